@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.18)
+project(shipbs VERSION 0.1.0 LANGUAGES CXX)
+
+option(SHIPBS_BUILD_PYTHON "Build the Python extension module shipbs._core" OFF)
+option(SHIPBS_BUILD_TESTS "Build the C++ tests (doctest)" OFF)
+option(SHIPBS_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
+option(SHIPBS_BUILD_EXAMPLES "Build the C++ examples" OFF)
+option(SHIPBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/FindEigenWithCmeel.cmake)
+shipbs_find_eigen()
+
+if(SHIPBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(cpp)
+
+if(SHIPBS_BUILD_PYTHON)
+  add_subdirectory(python_bindings)
+endif()
+
+if(SHIPBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+
+if(SHIPBS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(SHIPBS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,0 +1,120 @@
+// What all three trajectory-tracking controllers share (SPEC §7): parameters,
+// the per-sample input and output, the FTDO, actuator limits and the status
+// handling of the real-time step. Each law is a subclass.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "shipbs/actuator_limits.hpp"
+#include "shipbs/disturbance_observer.hpp"
+#include "shipbs/levant_differentiator.hpp"
+#include "shipbs/parameter_error.hpp"
+#include "shipbs/reference.hpp"
+#include "shipbs/types.hpp"
+#include "shipbs/vessel_model.hpp"
+
+namespace shipbs {
+
+enum class ControllerKind : std::int32_t {
+    Traditional = 0,              // (46)
+    Singular = 1,                 // (15), (23), (47)
+    Nonsingular = 2,              // (26), (38), (48) corrected: (S-5)
+    NonsingularPaperLiteral = 3,  // (38) as printed: -R' omega1 in place of -R' z1
+};
+
+const char* to_string(ControllerKind kind) noexcept;
+
+// Gains are per axis (diagonal); defaults are the paper's (SPEC §7), s1 = s2 = 1.
+struct ControllerParams {
+    Vec3 k1{Vec3::Constant(0.05)};
+    Vec3 k2{Vec3::Constant(120.0)};
+    Vec3 s1{Vec3::Constant(1.0)};
+    Vec3 s2{Vec3::Constant(1.0)};
+    double gamma = 0.6;
+    Vec3 rho1{Vec3::Constant(10.0)};
+    Vec3 rho2{Vec3::Constant(10.0)};
+    DisturbanceObserverParams observer{};
+    LevantDifferentiatorParams filter{};
+    Discretization compensator_discretization = Discretization::Implicit;
+    ActuatorLimits limits{};
+    // Diagnostic only: feed forward the true d (ControlInput::d_true) instead of d_hat.
+    bool use_true_disturbance = false;
+};
+
+ParameterCheck check(const ControllerParams& p);
+
+// One sample of measurements and reference.
+struct ControlInput {
+    Vec3 eta{Vec3::Zero()};  // measured pose [x, y, psi]; psi may be wrapped
+    Vec3 nu{Vec3::Zero()};   // measured body velocity [u, v, r]
+    ReferenceSample reference{};
+    Vec3 d_true{Vec3::Zero()};  // read only when use_true_disturbance
+};
+
+// tau and the internals of one sample, for logging. Laws without a command
+// filter report beta = alpha, beta_dot = analytic alpha', xi = 0, omega = z.
+struct ControllerOutput {
+    Vec3 tau{Vec3::Zero()};         // command sent to the actuators (limited, finite)
+    Vec3 tau_demand{Vec3::Zero()};  // the law's value before limits (may be non-finite)
+    Vec3 alpha{Vec3::Zero()}, beta{Vec3::Zero()}, beta_dot{Vec3::Zero()};
+    Vec3 xi1{Vec3::Zero()}, xi2{Vec3::Zero()};
+    Vec3 omega1{Vec3::Zero()}, omega2{Vec3::Zero()};
+    Vec3 z1{Vec3::Zero()}, z2{Vec3::Zero()};
+    Vec3 d_hat{Vec3::Zero()};
+    Status status = Status::Ok;
+};
+
+class Controller {
+public:
+    // Throws InvalidParameter naming the field and value.
+    Controller(const VesselModel& model, const ControllerParams& params);
+    virtual ~Controller() = default;
+
+    virtual ControllerKind kind() const noexcept = 0;
+
+    // Back to the initial conditions of SPEC §4-§6. The next step() takes its
+    // measurement as the initial state: p(0) = M nu(0), d_hat(0) = d_hat0,
+    // beta(0) = alpha(0), w(0) = 0, xi(0) = 0. tau0 is the command assumed held
+    // before that step (the rate limit's starting point).
+    void reset(const Vec3& d_hat0 = Vec3::Zero(), const Vec3& tau0 = Vec3::Zero()) noexcept;
+
+    // One real-time sample; h is the time since the previous step() (ignored on
+    // the first one after reset()). Never throws, never allocates.
+    //  - h not finite or <= 0: InvalidTimeStep; states untouched, tau held.
+    //  - non-finite measurement/reference: NonFiniteInput; states untouched, the
+    //    last finite tau held; the next good sample integrates over the dropped time.
+    //  - non-finite law output: NonFiniteOutput; the last finite tau held.
+    //  - a limit active: Saturated.
+    Status step(const ControlInput& in, double h, ControllerOutput& out) noexcept;
+
+    const VesselModel& model() const noexcept { return model_; }
+    const ControllerParams& params() const noexcept { return params_; }
+    const FiniteTimeDisturbanceObserver& observer() const noexcept { return observer_; }
+    const Vec3& last_tau() const noexcept { return tau_prev_; }
+
+protected:
+    // Computes out.tau_demand and the internals from the sample; `first` marks the
+    // first sample after reset. Law states that must not absorb a non-finite
+    // output are committed by commit().
+    virtual void compute(const ControlInput& in, double h, const Vec3& d, bool first,
+                         ControllerOutput& out) noexcept = 0;
+    virtual void commit() noexcept {}
+    virtual void reset_law() noexcept {}
+
+    VesselModel model_;
+    ControllerParams params_;
+
+private:
+    FiniteTimeDisturbanceObserver observer_;
+    Vec3 d_hat0_{Vec3::Zero()};
+    Vec3 tau_prev_{Vec3::Zero()};
+    double pending_dt_ = 0.0;
+    bool first_ = true;
+};
+
+// Checked factory by kind. Throws InvalidParameter.
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,
+                                            const ControllerParams& params = {});
+
+}  // namespace shipbs

@@ -1,0 +1,59 @@
+// Lumped body-frame disturbances d(t), same units as tau (SPEC §3).
+#pragma once
+
+#include <vector>
+
+#include "shipbs/types.hpp"
+
+namespace shipbs {
+
+class Disturbance {
+public:
+    virtual ~Disturbance() = default;
+    virtual Vec3 at(double t) const noexcept = 0;
+};
+
+// (50) multiplied by `scale`: scale = 1 is the paper's, 0.1 the common
+// CyberShip II literature form.
+class PaperDisturbance final : public Disturbance {
+public:
+    explicit PaperDisturbance(double scale = 1.0) noexcept : scale_(scale) {}
+    Vec3 at(double t) const noexcept override;
+
+private:
+    double scale_;
+};
+
+class ConstantDisturbance final : public Disturbance {
+public:
+    explicit ConstantDisturbance(const Vec3& d = Vec3::Zero()) noexcept : d_(d) {}
+    Vec3 at(double) const noexcept override { return d_; }
+
+private:
+    Vec3 d_;
+};
+
+// d(t) = offset + amplitude * sin(omega * t + phase), per axis.
+class SinusoidalDisturbance final : public Disturbance {
+public:
+    SinusoidalDisturbance(const Vec3& offset, const Vec3& amplitude, const Vec3& omega,
+                          const Vec3& phase) noexcept
+        : offset_(offset), amplitude_(amplitude), omega_(omega), phase_(phase) {}
+    Vec3 at(double t) const noexcept override;
+
+private:
+    Vec3 offset_, amplitude_, omega_, phase_;
+};
+
+// Uniform-grid samples t0 + i*dt, linearly interpolated, held beyond the ends.
+class SampledDisturbance final : public Disturbance {
+public:
+    SampledDisturbance(double t0, double dt, std::vector<Vec3> samples);
+    Vec3 at(double t) const noexcept override;
+
+private:
+    double t0_, dt_;
+    std::vector<Vec3> samples_;
+};
+
+}  // namespace shipbs

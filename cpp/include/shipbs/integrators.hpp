@@ -1,0 +1,29 @@
+// Fixed-step integrators of the plant (1) with tau held over the step and the
+// disturbance evaluated at the stage times (SPEC §8).
+#pragma once
+
+#include "shipbs/disturbance.hpp"
+#include "shipbs/types.hpp"
+#include "shipbs/vessel_model.hpp"
+
+namespace shipbs {
+
+struct VesselState {
+    Vec3 eta{Vec3::Zero()};  // [x, y, psi], earth frame
+    Vec3 nu{Vec3::Zero()};   // [u, v, r], body frame
+};
+
+enum class Integrator : std::int32_t { RK4 = 0, Euler = 1 };
+
+VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                       const VesselState& x, const Vec3& tau, double h) noexcept;
+
+// Classical 4th-order Runge-Kutta.
+VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                     const VesselState& x, const Vec3& tau, double h) noexcept;
+
+// `substeps` steps of h / substeps each (substeps >= 1).
+VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
+
+}  // namespace shipbs

@@ -1,0 +1,59 @@
+// Small elementwise helpers used by every component (SPEC §1).
+#pragma once
+
+#include <cmath>
+
+#include "shipbs/types.hpp"
+
+namespace shipbs {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// sign(0) = 0 (SPEC §1).
+inline double sign(double x) noexcept { return static_cast<double>((x > 0.0) - (x < 0.0)); }
+
+// sig^a(x) = sign(x)|x|^a, 0 < a < 1.
+inline double sig(double x, double a) noexcept { return sign(x) * std::pow(std::abs(x), a); }
+inline double sig_half(double x) noexcept { return sign(x) * std::sqrt(std::abs(x)); }
+
+inline Vec3 sign(const Vec3& x) noexcept { return Vec3(sign(x[0]), sign(x[1]), sign(x[2])); }
+inline Vec3 sig(const Vec3& x, double a) noexcept {
+    return Vec3(sig(x[0], a), sig(x[1], a), sig(x[2], a));
+}
+inline Vec3 sig_half(const Vec3& x) noexcept {
+    return Vec3(sig_half(x[0]), sig_half(x[1]), sig_half(x[2]));
+}
+
+// Smallest signed angle: wraps to [-pi, pi).
+inline double ssa(double angle) noexcept {
+    const double two_pi = 2.0 * kPi;
+    double a = std::fmod(angle + kPi, two_pi);
+    if (a < 0.0) a += two_pi;
+    return a - kPi;
+}
+
+// R(psi) of (1): body -> earth.
+inline Mat3 rotation(double psi) noexcept {
+    const double c = std::cos(psi), s = std::sin(psi);
+    Mat3 R;
+    R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+    return R;
+}
+
+// S(r) with dR/dt = R S(r).
+inline Mat3 skew_yaw(double r) noexcept {
+    Mat3 S;
+    S << 0.0, -r, 0.0, r, 0.0, 0.0, 0.0, 0.0, 0.0;
+    return S;
+}
+
+// eta - eta_d with the heading component wrapped by ssa (SPEC §1).
+inline Vec3 pose_error(const Vec3& eta, const Vec3& eta_d) noexcept {
+    Vec3 e = eta - eta_d;
+    e[2] = ssa(e[2]);
+    return e;
+}
+
+inline bool all_finite(const Vec3& v) noexcept { return v.allFinite(); }
+
+}  // namespace shipbs

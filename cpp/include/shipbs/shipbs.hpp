@@ -1,0 +1,20 @@
+// Umbrella header: the whole public API of shipbs.
+#pragma once
+
+#include "shipbs/actuator_limits.hpp"
+#include "shipbs/controller.hpp"
+#include "shipbs/disturbance.hpp"
+#include "shipbs/disturbance_observer.hpp"
+#include "shipbs/filter_compensator.hpp"
+#include "shipbs/integrators.hpp"
+#include "shipbs/l1_quadratic.hpp"
+#include "shipbs/levant_differentiator.hpp"
+#include "shipbs/math.hpp"
+#include "shipbs/nonsingular_backstepping.hpp"
+#include "shipbs/parameter_error.hpp"
+#include "shipbs/reference.hpp"
+#include "shipbs/simulator.hpp"
+#include "shipbs/singular_backstepping.hpp"
+#include "shipbs/traditional_backstepping.hpp"
+#include "shipbs/types.hpp"
+#include "shipbs/vessel_model.hpp"

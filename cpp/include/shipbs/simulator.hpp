@@ -1,0 +1,103 @@
+// Closed-loop simulation (SPEC §8, plant part): the controller sampled every dt
+// with tau held, the plant integrated with `substeps` RK4 (or Euler) steps per
+// sample, optional seeded Gaussian measurement noise, and an optional plant model
+// that differs from the controller's. Logs go into caller-provided buffers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <random>
+
+#include "shipbs/controller.hpp"
+#include "shipbs/disturbance.hpp"
+#include "shipbs/integrators.hpp"
+#include "shipbs/reference.hpp"
+
+namespace shipbs {
+
+struct SimulationConfig {
+    double dt = 1e-3;        // controller sample period h [s]
+    int substeps = 1;        // plant steps per sample
+    Integrator integrator = Integrator::RK4;
+    double duration = 300.0;  // [s]; samples at t = k dt, k = 0 .. round(duration / dt)
+    Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
+    Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
+    std::uint64_t seed = 0;
+    int decimation = 1;                // log every decimation-th sample
+    bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
+    bool stop_on_error = false;          // stop at the first error status
+};
+
+ParameterCheck check(const SimulationConfig& c);
+
+std::size_t sample_count(const SimulationConfig& c) noexcept;  // samples in a run
+std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full log needs
+
+// Row-major n x 3 buffers of at least `capacity` rows (n x 1 for t and status).
+// A null pointer means "not logged". The logged status of a row is the most
+// severe status since the previous row.
+struct SimulationLog {
+    std::size_t capacity = 0;
+    double* t = nullptr;
+    double* eta = nullptr;
+    double* nu = nullptr;
+    double* eta_d = nullptr;
+    double* tau = nullptr;
+    double* tau_demand = nullptr;
+    double* d = nullptr;
+    double* d_hat = nullptr;
+    double* z1 = nullptr;
+    double* z2 = nullptr;
+    double* alpha = nullptr;
+    double* beta = nullptr;
+    double* beta_dot = nullptr;
+    double* xi1 = nullptr;
+    double* xi2 = nullptr;
+    double* omega1 = nullptr;
+    double* omega2 = nullptr;
+    std::int32_t* status = nullptr;
+};
+
+struct SimulationSummary {
+    std::size_t samples = 0;  // samples run
+    std::size_t rows = 0;     // rows written
+    std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
+    bool stopped_early = false;  // stop_on_error, a full log, or a non-finite plant state
+    bool plant_diverged = false;
+};
+
+class ClosedLoopSimulator {
+public:
+    // Keeps references to controller, reference and disturbance (they must outlive
+    // the simulator) and a copy of the plant. Throws InvalidParameter on config.
+    ClosedLoopSimulator(Controller& controller, const VesselModel& plant, const Reference& reference,
+                        const Disturbance& disturbance, const SimulationConfig& config);
+
+    // Plant to x0 at t = 0, controller reset, noise reseeded.
+    void reset(const VesselState& x0) noexcept;
+
+    // One sample: measure (with noise), control, hold tau and integrate to the next sample.
+    Status step(ControllerOutput& out) noexcept;
+
+    // reset(x0) then every sample of the configured duration, logged into `log`.
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log) noexcept;
+
+    double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
+    std::size_t sample_index() const noexcept { return k_; }
+    const VesselState& state() const noexcept { return x_; }
+    const SimulationConfig& config() const noexcept { return config_; }
+
+private:
+    Controller& controller_;
+    VesselModel plant_;
+    const Reference& reference_;
+    const Disturbance& disturbance_;
+    SimulationConfig config_;
+    VesselState x_;
+    std::size_t k_ = 0;
+    std::mt19937_64 rng_;
+    std::normal_distribution<double> normal_{0.0, 1.0};
+    ControlInput input_;
+};
+
+}  // namespace shipbs

@@ -1,0 +1,32 @@
+// Fixed-size Eigen types and the status codes every real-time call returns.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace shipbs {
+
+using Vec3 = Eigen::Matrix<double, 3, 1>;
+using Mat3 = Eigen::Matrix<double, 3, 3>;
+
+// Result of a real-time step. Negative values are errors, positive are warnings
+// (the output is valid but something was limited); `Ok` is zero.
+enum class Status : std::int32_t {
+    Ok = 0,
+    Saturated = 1,         // an actuator magnitude or rate limit was active
+    NonFiniteInput = -1,   // NaN/inf in a measurement or reference: sample dropped
+    NonFiniteOutput = -2,  // the control law produced NaN/inf (singular law): held
+    InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
+};
+
+constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }
+
+const char* status_message(Status s) noexcept;
+
+// How a sign-based (set-valued) right-hand side is discretized (SPEC §8).
+enum class Discretization : std::int32_t {
+    Implicit = 0,  // backward Euler with the set-valued sign, closed form (default)
+    Explicit = 1,  // forward Euler: what a naive port does; kept for comparison
+};
+
+}  // namespace shipbs

@@ -1,0 +1,35 @@
+#include "shipbs/actuator_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shipbs {
+
+ParameterCheck check(const ActuatorLimits& p) {
+    ParameterCheck c;
+    // Positive, with +inf meaning "no limit".
+    for (int i = 0; i < 3; ++i) {
+        const std::string idx = "[" + std::to_string(i) + "]";
+        if (!(p.magnitude[i] > 0.0))
+            detail::require_positive(c, "limits.magnitude" + idx, p.magnitude[i]);
+        if (!(p.rate[i] > 0.0)) detail::require_positive(c, "limits.rate" + idx, p.rate[i]);
+    }
+    return c;
+}
+
+bool apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept {
+    bool limited = false;
+    for (int i = 0; i < 3; ++i) {
+        double v = tau[i];
+        if (std::isfinite(limits.rate[i])) {
+            const double step = limits.rate[i] * h;
+            v = std::clamp(v, tau_prev[i] - step, tau_prev[i] + step);
+        }
+        v = std::clamp(v, -limits.magnitude[i], limits.magnitude[i]);
+        limited |= (v != tau[i]);
+        tau[i] = v;
+    }
+    return limited;
+}
+
+}  // namespace shipbs

@@ -1,0 +1,214 @@
+#include "shipbs/controller.hpp"
+
+#include <limits>
+
+#include "shipbs/math.hpp"
+#include "shipbs/nonsingular_backstepping.hpp"
+#include "shipbs/singular_backstepping.hpp"
+#include "shipbs/traditional_backstepping.hpp"
+
+namespace shipbs {
+
+const char* to_string(ControllerKind kind) noexcept {
+    switch (kind) {
+        case ControllerKind::Traditional: return "traditional";
+        case ControllerKind::Singular: return "singular";
+        case ControllerKind::Nonsingular: return "nonsingular";
+        case ControllerKind::NonsingularPaperLiteral: return "paper_literal";
+    }
+    return "unknown";
+}
+
+ParameterCheck check(const ControllerParams& p) {
+    ParameterCheck c;
+    detail::require_positive(c, "k1", p.k1);
+    detail::require_positive(c, "k2", p.k2);
+    detail::require_positive(c, "s1", p.s1);
+    detail::require_positive(c, "s2", p.s2);
+    detail::require_open_unit(c, "gamma", p.gamma);
+    detail::require_positive(c, "rho1", p.rho1);
+    detail::require_positive(c, "rho2", p.rho2);
+    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
+        if (c.ok() && !sub.ok()) c = sub;
+    }
+    return c;
+}
+
+Controller::Controller(const VesselModel& model, const ControllerParams& params)
+    : model_(model), params_(params), observer_((check(params).throw_if_invalid(), model), params.observer) {}
+
+void Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
+    d_hat0_ = d_hat0;
+    tau_prev_ = tau0;
+    pending_dt_ = 0.0;
+    first_ = true;
+    reset_law();
+}
+
+static bool finite_input(const ControlInput& in, bool need_d) noexcept {
+    return in.eta.allFinite() && in.nu.allFinite() && in.reference.eta.allFinite() &&
+           in.reference.eta_dot.allFinite() && in.reference.eta_ddot.allFinite() &&
+           (!need_d || in.d_true.allFinite());
+}
+
+Status Controller::step(const ControlInput& in, double h, ControllerOutput& out) noexcept {
+    const bool h_ok = first_ || (std::isfinite(h) && h > 0.0);
+    if (!h_ok || !finite_input(in, params_.use_true_disturbance)) {
+        if (h_ok && !first_) pending_dt_ += h;  // the next good sample spans the dropped one
+        out.tau = tau_prev_;
+        out.status = h_ok ? Status::NonFiniteInput : Status::InvalidTimeStep;
+        return out.status;
+    }
+    const double h_eff = h + pending_dt_;
+    pending_dt_ = 0.0;
+
+    if (first_)
+        observer_.reset(in.nu, d_hat0_);  // (S-1) initial conditions from the first sample
+    else
+        observer_.step(in.nu, tau_prev_, h_eff);
+    out.d_hat = observer_.d_hat();
+    const Vec3& d = params_.use_true_disturbance ? in.d_true : out.d_hat;
+
+    compute(in, h_eff, d, first_, out);
+    if (!out.tau_demand.allFinite()) {
+        out.tau = tau_prev_;
+        out.status = Status::NonFiniteOutput;
+        first_ = false;
+        return out.status;
+    }
+    commit();
+    first_ = false;
+    out.tau = out.tau_demand;
+    // On the first sample h may be meaningless: the rate limit then starts next sample.
+    const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
+    const bool limited = apply_limits(params_.limits, tau_prev_, rate_h, out.tau);
+    tau_prev_ = out.tau;
+    out.status = limited ? Status::Saturated : Status::Ok;
+    return out.status;
+}
+
+// ---- (46) traditional backstepping -------------------------------------------------
+
+void TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
+                                      ControllerOutput& out) noexcept {
+    const ControllerParams& p = params_;
+    const ReferenceSample& ref = in.reference;
+    const Mat3 R = rotation(in.eta[2]);
+    const Mat3 Rt = R.transpose();
+    out.z1 = pose_error(in.eta, ref.eta);
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot);
+    const Vec3 z1_dot = R * in.nu - ref.eta_dot;
+    out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha + Rt * (-p.k1.cwiseProduct(z1_dot) + ref.eta_ddot);
+    out.beta = out.alpha;
+    out.z2 = in.nu - out.alpha;
+    out.omega1 = out.z1;
+    out.omega2 = out.z2;
+    out.xi1.setZero();
+    out.xi2.setZero();
+    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - Rt * out.z1 -
+                     p.k2.cwiseProduct(out.z2) - d;
+}
+
+// ---- (47) singular finite-time backstepping ----------------------------------------
+
+void SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
+                                             ControllerOutput& out) noexcept {
+    const ControllerParams& p = params_;
+    const ReferenceSample& ref = in.reference;
+    const Mat3 R = rotation(in.eta[2]);
+    const Mat3 Rt = R.transpose();
+    out.z1 = pose_error(in.eta, ref.eta);
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.z1, p.gamma)));  // (15)
+    const Vec3 z1_dot = R * in.nu - ref.eta_dot;
+    Vec3 singular_term;  // s1 gamma |z1|^(gamma-1) .* z1': unbounded at z1_i = 0
+    for (int i = 0; i < 3; ++i)
+        singular_term[i] = p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+    out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha +
+                   Rt * (-p.k1.cwiseProduct(z1_dot) + ref.eta_ddot - singular_term);  // analytic alpha'
+    out.beta = out.alpha;
+    out.z2 = in.nu - out.alpha;
+    out.omega1 = out.z1;
+    out.omega2 = out.z2;
+    out.xi1.setZero();
+    out.xi2.setZero();
+    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - Rt * out.z1 -
+                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.z2, p.gamma));  // (47)
+}
+
+// ---- (48) nonsingular finite-time backstepping, corrected (S-5) --------------------
+
+static FilterCompensatorParams compensator_params(const ControllerParams& p) {
+    FilterCompensatorParams c;
+    c.k1 = p.k1;
+    c.k2 = p.k2;
+    c.rho1 = p.rho1;
+    c.rho2 = p.rho2;
+    c.discretization = p.compensator_discretization;
+    return c;
+}
+
+NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const VesselModel& model,
+                                                                     const ControllerParams& params,
+                                                                     bool paper_literal)
+    : Controller(model, params),
+      paper_literal_(paper_literal),
+      filter_(params.filter),
+      filter_staged_(params.filter),
+      compensator_(model, compensator_params(params)) {}
+
+void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
+    compensator_.reset();  // xi(0) = 0; the filter is reset from alpha(0) at the first step
+}
+
+void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
+                                                bool first, ControllerOutput& out) noexcept {
+    const ControllerParams& p = params_;
+    const ReferenceSample& ref = in.reference;
+    // (S-3), (S-4) over the elapsed period, driven by the last committed sample.
+    if (!first) compensator_.step(R_, filter_error_, h);
+    const Mat3 R = rotation(in.eta[2]);
+    const Mat3 Rt = R.transpose();
+    out.z1 = pose_error(in.eta, ref.eta);
+    out.xi1 = compensator_.xi1();
+    out.xi2 = compensator_.xi2();
+    out.omega1 = out.z1 - out.xi1;                                                            // (28)
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.omega1, p.gamma)));  // (26)
+    filter_staged_ = filter_;
+    if (first) {
+        filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
+        out.beta = out.alpha;
+        out.beta_dot.setZero();
+    } else {
+        const FilterOutput f = filter_staged_.step(out.alpha, h);                           // (S-2)
+        out.beta = f.beta;
+        out.beta_dot = f.beta_dot;
+    }
+    out.z2 = in.nu - out.beta;
+    out.omega2 = out.z2 - out.xi2;
+    const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
+    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
+                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
+    staged_filter_error_ = out.beta - out.alpha;
+    staged_R_ = R;
+}
+
+void NonsingularFiniteTimeBackstepping::commit() noexcept {
+    filter_ = filter_staged_;
+    R_ = staged_R_;
+    filter_error_ = staged_filter_error_;
+}
+
+std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,
+                                            const ControllerParams& params) {
+    switch (kind) {
+        case ControllerKind::Traditional: return std::make_unique<TraditionalBackstepping>(model, params);
+        case ControllerKind::Singular: return std::make_unique<SingularFiniteTimeBackstepping>(model, params);
+        case ControllerKind::Nonsingular:
+            return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, false);
+        case ControllerKind::NonsingularPaperLiteral:
+            return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, true);
+    }
+    throw InvalidParameter("kind", "unknown controller kind " + std::to_string(static_cast<int>(kind)));
+}
+
+}  // namespace shipbs

@@ -1,0 +1,43 @@
+#include "shipbs/disturbance.hpp"
+
+#include <cmath>
+
+#include "shipbs/math.hpp"
+#include "shipbs/parameter_error.hpp"
+#include "shipbs/uniform_grid.hpp"
+
+namespace shipbs {
+
+Vec3 PaperDisturbance::at(double t) const noexcept {
+    // (50), stray labels removed (SPEC §10).
+    const Vec3 d(13.0 + 20.0 * std::sin(0.02 * t) + 15.0 * std::sin(0.1 * t),
+                 -9.0 + 20.0 * std::sin(0.02 * t - kPi / 6.0) + 15.0 * std::sin(0.3 * t),
+                 -10.0 * std::sin(0.09 * t + kPi / 3.0) - 40.0 * std::sin(0.01 * t));
+    return scale_ * d;
+}
+
+Vec3 SinusoidalDisturbance::at(double t) const noexcept {
+    Vec3 d;
+    for (int i = 0; i < 3; ++i) d[i] = offset_[i] + amplitude_[i] * std::sin(omega_[i] * t + phase_[i]);
+    return d;
+}
+
+SampledDisturbance::SampledDisturbance(double t0, double dt, std::vector<Vec3> samples)
+    : t0_(t0), dt_(dt), samples_(std::move(samples)) {
+    if (samples_.empty()) throw InvalidParameter("samples", "disturbance samples must not be empty");
+    if (!std::isfinite(t0)) throw InvalidParameter("t0", "t0 must be finite, got " + detail::format_value(t0));
+    ParameterCheck c;
+    detail::require_positive(c, "dt", dt);
+    c.throw_if_invalid();
+    for (std::size_t i = 0; i < samples_.size(); ++i)
+        if (!samples_[i].allFinite())
+            throw InvalidParameter("samples", "disturbance sample " + std::to_string(i) + " is not finite");
+}
+
+Vec3 SampledDisturbance::at(double t) const noexcept {
+    if (samples_.size() == 1) return samples_[0];
+    const auto g = detail::locate(t, t0_, dt_, samples_.size());
+    return (1.0 - g.w) * samples_[g.i] + g.w * samples_[g.i + 1];
+}
+
+}  // namespace shipbs

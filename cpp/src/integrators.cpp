@@ -1,0 +1,42 @@
+#include "shipbs/integrators.hpp"
+
+namespace shipbs {
+
+static VesselState derivative(const VesselModel& model, const Disturbance& disturbance, double t,
+                              const VesselState& x, const Vec3& tau) noexcept {
+    const StateDerivative d = model.dynamics(x.eta, x.nu, tau, disturbance.at(t));  // (1)
+    return {d.eta_dot, d.nu_dot};
+}
+
+static VesselState axpy(const VesselState& x, double a, const VesselState& k) noexcept {
+    return {x.eta + a * k.eta, x.nu + a * k.nu};
+}
+
+VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                       const VesselState& x, const Vec3& tau, double h) noexcept {
+    return axpy(x, h, derivative(model, disturbance, t, x, tau));
+}
+
+VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                     const VesselState& x, const Vec3& tau, double h) noexcept {
+    const VesselState k1 = derivative(model, disturbance, t, x, tau);
+    const VesselState k2 = derivative(model, disturbance, t + 0.5 * h, axpy(x, 0.5 * h, k1), tau);
+    const VesselState k3 = derivative(model, disturbance, t + 0.5 * h, axpy(x, 0.5 * h, k2), tau);
+    const VesselState k4 = derivative(model, disturbance, t + h, axpy(x, h, k3), tau);
+    return {x.eta + (h / 6.0) * (k1.eta + 2.0 * k2.eta + 2.0 * k3.eta + k4.eta),
+            x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
+}
+
+VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+    const double hs = h / substeps;
+    VesselState y = x;
+    for (int i = 0; i < substeps; ++i) {
+        const double ti = t + i * hs;
+        y = method == Integrator::RK4 ? rk4_step(model, disturbance, ti, y, tau, hs)
+                                      : euler_step(model, disturbance, ti, y, tau, hs);
+    }
+    return y;
+}
+
+}  // namespace shipbs

@@ -1,0 +1,66 @@
+#include "shipbs/parameter_error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace shipbs {
+
+const char* status_message(Status s) noexcept {
+    switch (s) {
+        case Status::Ok: return "ok";
+        case Status::Saturated: return "actuator limit active";
+        case Status::NonFiniteInput: return "non-finite measurement or reference: sample dropped";
+        case Status::NonFiniteOutput: return "control law produced a non-finite value: output held";
+        case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
+    }
+    return "unknown status";
+}
+
+namespace detail {
+
+std::string format_value(double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+}
+
+static bool fail(ParameterCheck& c, const std::string& name, const std::string& rule, double v) {
+    if (!c.ok()) return true;  // keep the first failure
+    c.parameter = name;
+    c.message = name + " must be " + rule + ", got " + format_value(v);
+    return true;
+}
+
+bool require_positive(ParameterCheck& c, const std::string& name, double v) {
+    return (std::isfinite(v) && v > 0.0) ? false : fail(c, name, "> 0 and finite", v);
+}
+
+bool require_positive(ParameterCheck& c, const std::string& name, const Vec3& v) {
+    bool bad = false;
+    for (int i = 0; i < 3; ++i) bad |= require_positive(c, name + "[" + std::to_string(i) + "]", v[i]);
+    return bad;
+}
+
+bool require_nonnegative(ParameterCheck& c, const std::string& name, const Vec3& v) {
+    bool bad = false;
+    for (int i = 0; i < 3; ++i) {
+        if (!(v[i] >= 0.0) || std::isnan(v[i]))
+            bad |= fail(c, name + "[" + std::to_string(i) + "]", ">= 0 (inf allowed)", v[i]);
+    }
+    return bad;
+}
+
+bool require_finite(ParameterCheck& c, const std::string& name, const Vec3& v) {
+    bool bad = false;
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(v[i])) bad |= fail(c, name + "[" + std::to_string(i) + "]", "finite", v[i]);
+    return bad;
+}
+
+bool require_open_unit(ParameterCheck& c, const std::string& name, double v) {
+    return (v > 0.0 && v < 1.0) ? false : fail(c, name, "in (0, 1)", v);
+}
+
+}  // namespace detail
+}  // namespace shipbs

@@ -1,0 +1,142 @@
+#include "shipbs/simulator.hpp"
+
+#include <cmath>
+
+#include "shipbs/math.hpp"
+
+namespace shipbs {
+
+ParameterCheck check(const SimulationConfig& c) {
+    ParameterCheck r;
+    detail::require_positive(r, "dt", c.dt);
+    detail::require_positive(r, "duration", c.duration);
+    if (r.ok() && c.substeps < 1) {
+        r.parameter = "substeps";
+        r.message = "substeps must be >= 1, got " + std::to_string(c.substeps);
+    }
+    if (r.ok() && c.decimation < 1) {
+        r.parameter = "decimation";
+        r.message = "decimation must be >= 1, got " + std::to_string(c.decimation);
+    }
+    detail::require_nonnegative(r, "noise_eta_std", c.noise_eta_std);
+    detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
+    detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
+    detail::require_finite(r, "noise_nu_std", c.noise_nu_std);
+    if (r.ok() && !(c.duration / c.dt < 1e12)) {
+        r.parameter = "duration";
+        r.message = "duration / dt must be < 1e12, got " + detail::format_value(c.duration / c.dt);
+    }
+    return r;
+}
+
+std::size_t sample_count(const SimulationConfig& c) noexcept {
+    return static_cast<std::size_t>(std::llround(c.duration / c.dt)) + 1;
+}
+
+std::size_t log_count(const SimulationConfig& c) noexcept {
+    return (sample_count(c) - 1) / static_cast<std::size_t>(c.decimation) + 1;
+}
+
+ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant,
+                                         const Reference& reference, const Disturbance& disturbance,
+                                         const SimulationConfig& config)
+    : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
+    check(config).throw_if_invalid();
+}
+
+void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
+    x_ = x0;
+    k_ = 0;
+    rng_.seed(config_.seed);
+    normal_.reset();
+    controller_.reset();
+}
+
+Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
+    const double t = time();
+    for (int i = 0; i < 3; ++i) {
+        input_.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * normal_(rng_) : 0.0);
+        input_.nu[i] = x_.nu[i] + (config_.noise_nu_std[i] > 0.0 ? config_.noise_nu_std[i] * normal_(rng_) : 0.0);
+    }
+    if (config_.wrap_measured_heading) input_.eta[2] = ssa(input_.eta[2]);
+    input_.reference = reference_.at(t);
+    if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
+    const Status s = controller_.step(input_, config_.dt, out);
+    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    ++k_;
+    return s;
+}
+
+static void put(double* buffer, std::size_t row, const Vec3& v) noexcept {
+    if (buffer) {
+        buffer[3 * row + 0] = v[0];
+        buffer[3 * row + 1] = v[1];
+        buffer[3 * row + 2] = v[2];
+    }
+}
+
+// Error beats warning beats ok.
+static int severity(Status s) noexcept {
+    return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
+}
+
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log) noexcept {
+    SimulationSummary summary;
+    reset(x0);
+    const std::size_t n = sample_count(config_);
+    const std::size_t dec = static_cast<std::size_t>(config_.decimation);
+    Status window = Status::Ok;  // most severe status since the last logged row
+    ControllerOutput out;
+    for (std::size_t k = 0; k < n; ++k) {
+        const VesselState x = x_;
+        const double t = time();
+        const Status s = step(out);
+        switch (s) {
+            case Status::Ok: ++summary.ok; break;
+            case Status::Saturated: ++summary.saturated; break;
+            case Status::NonFiniteInput: ++summary.non_finite_input; break;
+            case Status::NonFiniteOutput: ++summary.non_finite_output; break;
+            case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+        }
+        if (severity(s) > severity(window)) window = s;
+        ++summary.samples;
+        if (k % dec == 0) {
+            const std::size_t row = summary.rows;
+            if (row >= log.capacity) {
+                summary.stopped_early = true;
+                break;
+            }
+            if (log.t) log.t[row] = t;
+            put(log.eta, row, x.eta);
+            put(log.nu, row, x.nu);
+            put(log.eta_d, row, input_.reference.eta);
+            put(log.tau, row, out.tau);
+            put(log.tau_demand, row, out.tau_demand);
+            if (log.d) put(log.d, row, disturbance_.at(t));
+            put(log.d_hat, row, out.d_hat);
+            put(log.z1, row, out.z1);
+            put(log.z2, row, out.z2);
+            put(log.alpha, row, out.alpha);
+            put(log.beta, row, out.beta);
+            put(log.beta_dot, row, out.beta_dot);
+            put(log.xi1, row, out.xi1);
+            put(log.xi2, row, out.xi2);
+            put(log.omega1, row, out.omega1);
+            put(log.omega2, row, out.omega2);
+            if (log.status) log.status[row] = static_cast<std::int32_t>(window);
+            window = Status::Ok;
+            ++summary.rows;
+        }
+        if (!x_.eta.allFinite() || !x_.nu.allFinite()) {
+            summary.plant_diverged = summary.stopped_early = true;
+            break;
+        }
+        if (config_.stop_on_error && is_error(s)) {
+            summary.stopped_early = true;
+            break;
+        }
+    }
+    return summary;
+}
+
+}  // namespace shipbs

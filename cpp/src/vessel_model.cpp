@@ -1,0 +1,107 @@
+#include "shipbs/vessel_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "shipbs/math.hpp"
+
+namespace shipbs {
+
+VesselParams cybership2() {
+    VesselParams p;
+    p.M << 25.8, 0.0, 0.0,  //
+        0.0, 33.8, 1.0115,  //
+        0.0, 1.0115, 2.76;
+    // Skjetne, Smogeli & Fossen (2004), read as in the table of SPEC §2.
+    p.damping.d11 = {0.72253, 1.32742, 5.86643, 0.0, 0.0};
+    p.damping.d22 = {0.88965, 0.0, 0.0, 36.47287, 0.805};
+    p.damping.d23 = {7.250, 0.0, 0.0, 0.845, 3.450};
+    p.damping.d32 = {-0.03130, 0.0, 0.0, -3.95645, -0.130};
+    p.damping.d33 = {1.900, 0.0, 0.0, -0.080, 0.750};
+    return p;
+}
+
+VesselParams cybership2_skjetne2004() {
+    VesselParams p = cybership2();
+    p.M(1, 2) = p.M(2, 1) = 23.8 * 0.046;
+    return p;
+}
+
+ParameterCheck check(const VesselParams& p) {
+    ParameterCheck c;
+    if (!p.M.allFinite()) {
+        c.parameter = "M";
+        c.message = "M must be finite";
+        return c;
+    }
+    const double scale = p.M.cwiseAbs().maxCoeff();
+    if (!((p.M - p.M.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale)) {
+        c.parameter = "M";
+        c.message = "M must be symmetric";
+        return c;
+    }
+    Eigen::LLT<Mat3> llt(p.M);
+    if (llt.info() != Eigen::Success || !(p.M.diagonal().minCoeff() > 0.0)) {
+        c.parameter = "M";
+        c.message = "M must be positive definite";
+        return c;
+    }
+    const DampingEntry* entries[] = {&p.damping.d11, &p.damping.d22, &p.damping.d23,
+                                     &p.damping.d32, &p.damping.d33};
+    const char* names[] = {"d11", "d22", "d23", "d32", "d33"};
+    for (int i = 0; i < 5; ++i) {
+        const DampingEntry& e = *entries[i];
+        for (double v : {e.c0, e.abs_u, e.u2, e.abs_v, e.abs_r}) {
+            if (!std::isfinite(v)) {
+                c.parameter = std::string("damping.") + names[i];
+                c.message = c.parameter + " coefficients must be finite, got " + detail::format_value(v);
+                return c;
+            }
+        }
+    }
+    return c;
+}
+
+VesselModel::VesselModel(const VesselParams& params) : params_(params) {
+    check(params).throw_if_invalid();
+    M_inv_ = params_.M.inverse();
+}
+
+Mat3 VesselModel::C(const Vec3& nu) const noexcept {
+    const Mat3& M = params_.M;
+    // 3-DOF C(nu) from M (Fossen); reduces to SPEC §2 when m12 = m13 = 0.
+    const double a = M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2];
+    const double b = M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2];
+    Mat3 C;
+    C << 0.0, 0.0, -a,  //
+        0.0, 0.0, b,    //
+        a, -b, 0.0;
+    return C;
+}
+
+static double entry(const DampingEntry& e, const Vec3& nu) noexcept {
+    const double u = nu[0];
+    return e.c0 + e.abs_u * std::abs(u) + e.u2 * u * u + e.abs_v * std::abs(nu[1]) +
+           e.abs_r * std::abs(nu[2]);
+}
+
+Mat3 VesselModel::D(const Vec3& nu) const noexcept {
+    const DampingCoefficients& d = params_.damping;
+    Mat3 D;
+    D << entry(d.d11, nu), 0.0, 0.0,                 //
+        0.0, entry(d.d22, nu), entry(d.d23, nu),    //
+        0.0, entry(d.d32, nu), entry(d.d33, nu);
+    return D;
+}
+
+Vec3 VesselModel::coriolis_damping_force(const Vec3& nu) const noexcept {
+    return (C(nu) + D(nu)) * nu;
+}
+
+StateDerivative VesselModel::dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau,
+                                      const Vec3& d) const noexcept {
+    return {rotation(eta[2]) * nu, M_inv_ * (tau + d - coriolis_damping_force(nu))};
+}
+
+}  // namespace shipbs
