@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs what the tests need and runs all of them: C++ (ctest, a sanitizer
+# build, an example built against the installed package) and Python (pytest).
+# Usage: bash scripts/test.sh    (CI: .ci/run calls exactly this)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+jobs=$(nproc)
+
+step() { printf '\n==== %s\n' "$*"; }
+
+step "Debian packages"
+if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends libeigen3-dev doctest-dev libbenchmark-dev valgrind ninja-build >/dev/null
+fi
+
+step "C++ build and tests (Release)"
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DSHIPBS_BUILD_TESTS=ON -DSHIPBS_BUILD_BENCH=ON -DSHIPBS_BUILD_EXAMPLES=ON \
+  -DCMAKE_INSTALL_PREFIX="$root/build/install" >/dev/null
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+step "C++ tests with AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSHIPBS_BUILD_TESTS=ON -DSHIPBS_SANITIZE=ON >/dev/null
+cmake --build build/sanitize -j "$jobs"
+ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+
+step "Install, then build and run the example against the installed package"
+cmake --install build/release >/dev/null
+cmake -S examples -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/build/install" >/dev/null
+cmake --build build/consumer -j "$jobs"
+ctest --test-dir build/consumer --output-on-failure
+
+step "Python package and tests"
+python3 -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true
+python3 -m pip install --quiet ".[test]"
+python3 -m pytest
