@@ -1,3 +1,6 @@
+# Before target_include_directories: its INSTALL_INTERFACE needs CMAKE_INSTALL_INCLUDEDIR.
+include(GNUInstallDirs)
+
 add_library(shipbs_core
   src/actuator_limits.cpp
   src/controller.cpp
@@ -24,7 +27,6 @@ target_compile_options(shipbs_core PRIVATE -Wall -Wextra -Wpedantic)
 # Install tree with a package config: find_package(shipbs) pulls in Eigen3.
 # The Python wheel does not install these (component "dev").
 if(NOT SKBUILD)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(TARGETS shipbs_core EXPORT shipbsTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
