@@ -1,0 +1,181 @@
+"""Scores for a closed-loop run (SPEC §9), pure NumPy.
+
+Every function takes plain arrays, so it works on any result object that has
+``t (N,)`` and ``(N, 3)`` arrays ``eta, eta_d, tau, d, d_hat`` (and ``status``);
+:func:`summarize` collects them into one flat dict for a table.
+
+Conventions, chosen so that each number means one thing:
+
+- Position error is the planar distance ``|(x, y) - (x_d, y_d)|`` in m; heading
+  error is ``|ssa(psi - psi_d)|`` in rad (SPEC §1: the heading error is wrapped).
+- "After T" means the samples with ``t >= T``; RMS is over samples (the log is
+  uniform in time).
+- tau is held between samples (zero-order hold, SPEC §8), so integrals over
+  tau use the left rectangle rule on the sample grid, which is exact for it.
+- A settling time is the first logged time after which the error stays below
+  the threshold for the rest of the log; ``inf`` if the last sample is not below.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Dict, Optional
+
+import numpy as np
+
+__all__ = [
+    "STATUS_NAMES",
+    "ssa",
+    "tracking_error",
+    "position_error",
+    "heading_error",
+    "rms",
+    "max_abs",
+    "settling_time",
+    "peak_abs",
+    "total_variation_rate",
+    "control_energy",
+    "status_counts",
+    "summarize",
+]
+
+# The C++ Status codes (cpp/include/shipbs/types.hpp).
+STATUS_NAMES = {
+    0: "ok",
+    1: "saturated",
+    -1: "non_finite_input",
+    -2: "non_finite_output",
+    -3: "invalid_time_step",
+}
+
+
+def ssa(angle: Any) -> np.ndarray:
+    """Smallest signed angle, wrapped to [-pi, pi) (SPEC §1)."""
+    a = np.asarray(angle, dtype=float)
+    return np.mod(a + math.pi, 2.0 * math.pi) - math.pi
+
+
+def tracking_error(eta: Any, eta_d: Any) -> np.ndarray:
+    """z1 = eta - eta_d with the heading component wrapped, shape (N, 3)."""
+    e = np.asarray(eta, dtype=float) - np.asarray(eta_d, dtype=float)
+    e = e.copy()
+    e[:, 2] = ssa(e[:, 2])
+    return e
+
+
+def position_error(eta: Any, eta_d: Any) -> np.ndarray:
+    """Planar distance to the reference in m, shape (N,)."""
+    e = tracking_error(eta, eta_d)
+    return np.hypot(e[:, 0], e[:, 1])
+
+
+def heading_error(eta: Any, eta_d: Any) -> np.ndarray:
+    """|ssa(psi - psi_d)| in rad, shape (N,)."""
+    return np.abs(tracking_error(eta, eta_d)[:, 2])
+
+
+def _after(t: Any, x: Any, after: Optional[float]) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    if after is None:
+        return x
+    t = np.asarray(t, dtype=float)
+    if t.shape[0] != x.shape[0]:
+        raise ValueError(f"t has {t.shape[0]} samples but the signal has {x.shape[0]}")
+    return x[t >= after]
+
+
+def rms(x: Any, t: Any = None, after: Optional[float] = None) -> Any:
+    """Root mean square over samples (per column for 2-D x); NaN if no sample."""
+    x = _after(t, x, after)
+    if x.shape[0] == 0:
+        return np.full(x.shape[1:], np.nan) if x.ndim > 1 else math.nan
+    return np.sqrt(np.mean(np.square(x), axis=0))
+
+
+def max_abs(x: Any, t: Any = None, after: Optional[float] = None) -> Any:
+    """max |x| over samples (per column for 2-D x); NaN if no sample."""
+    x = _after(t, x, after)
+    if x.shape[0] == 0:
+        return np.full(x.shape[1:], np.nan) if x.ndim > 1 else math.nan
+    return np.max(np.abs(x), axis=0)
+
+
+def peak_abs(x: Any, t: Any = None, after: Optional[float] = None) -> np.ndarray:
+    """Peak |x| per axis of an (N, 3) signal, e.g. tau."""
+    return np.asarray(max_abs(np.atleast_2d(np.asarray(x, dtype=float)), t, after))
+
+
+def settling_time(t: Any, err: Any, threshold: float) -> float:
+    """First logged time after which err < threshold for the rest of the log.
+
+    t[0] if the error is always below; inf if the last sample is not below.
+    """
+    t = np.asarray(t, dtype=float)
+    err = np.asarray(err, dtype=float)
+    if t.shape != err.shape or t.ndim != 1 or t.size == 0:
+        raise ValueError(f"t and err must be equal-length 1-D arrays, got {t.shape} and {err.shape}")
+    if not threshold > 0:
+        raise ValueError(f"threshold must be > 0, got {threshold!r}")
+    above = np.flatnonzero(~(err < threshold))  # NaN counts as not settled
+    if above.size == 0:
+        return float(t[0])
+    last = above[-1]
+    return math.inf if last == t.size - 1 else float(t[last + 1])
+
+
+def total_variation_rate(t: Any, x: Any) -> np.ndarray:
+    """sum_k |x[k+1] - x[k]| / (t[-1] - t[0]) per axis: a chattering measure (units/s)."""
+    t = np.asarray(t, dtype=float)
+    x = np.atleast_2d(np.asarray(x, dtype=float))
+    span = t[-1] - t[0] if t.size > 1 else 0.0
+    if not span > 0:
+        return np.full(x.shape[1], np.nan)
+    return np.sum(np.abs(np.diff(x, axis=0)), axis=0) / span
+
+
+def control_energy(t: Any, tau: Any) -> float:
+    """Integral of |tau|^2 dt over [t[0], t[-1]] with tau held between samples (N^2 s)."""
+    t = np.asarray(t, dtype=float)
+    tau = np.atleast_2d(np.asarray(tau, dtype=float))
+    return float(np.sum(np.sum(np.square(tau[:-1]), axis=1) * np.diff(t)))
+
+
+def status_counts(status: Any) -> Dict[str, int]:
+    """Number of samples per non-Ok status name (Ok itself is left out)."""
+    codes, counts = np.unique(np.asarray(status).astype(int), return_counts=True)
+    return {
+        STATUS_NAMES.get(int(c), f"status_{int(c)}"): int(n)
+        for c, n in zip(codes, counts)
+        if c != 0
+    }
+
+
+def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
+    """All scores of one run as a flat {name: value} dict (names carry the unit).
+
+    ``result`` needs ``t, eta, eta_d, tau, d, d_hat, status``.
+    """
+    t = np.asarray(result.t, dtype=float)
+    pos = position_error(result.eta, result.eta_d)
+    psi = heading_error(result.eta, result.eta_d)
+    tau = np.asarray(result.tau, dtype=float)
+    dd = np.asarray(result.d, dtype=float) - np.asarray(result.d_hat, dtype=float)
+    out: Dict[str, float] = {}
+    for name, err, unit in (("pos", pos, "m"), ("psi", psi, "rad")):
+        out[f"rms_{name}_{unit}"] = float(rms(err))
+        out[f"max_{name}_{unit}"] = float(max_abs(err))
+        out[f"rms_{name}_after{after:g}s_{unit}"] = float(rms(err, t, after))
+        out[f"max_{name}_after{after:g}s_{unit}"] = float(max_abs(err, t, after))
+        for thr in thresholds:
+            out[f"settle_{name}_{thr:g}_s"] = settling_time(t, err, thr)
+    for i, v in enumerate(peak_abs(tau)):
+        out[f"peak_tau{i + 1}"] = float(v)
+    for i, v in enumerate(total_variation_rate(t, tau)):
+        out[f"tv_tau{i + 1}_per_s"] = float(v)
+    out["energy_N2s"] = control_energy(t, tau)
+    for i, v in enumerate(np.atleast_1d(rms(dd, t, after))):
+        out[f"rms_d_err{i + 1}_after{after:g}s"] = float(v)
+    counts = status_counts(result.status)
+    for code, name in STATUS_NAMES.items():
+        if code != 0:
+            out[f"n_{name}"] = counts.get(name, 0)
+    return out
