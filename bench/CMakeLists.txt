@@ -1,0 +1,6 @@
+# C++ latency benchmarks (issue 5). Built with the project's flags: a Release
+# build is -O3 -DNDEBUG for x86-64 baseline (no -march), as users get it; pass
+# e.g. -DCMAKE_CXX_FLAGS=-march=x86-64-v3 to measure a tuned build.
+add_executable(shipbs_latency latency.cpp)
+target_link_libraries(shipbs_latency PRIVATE shipbs::core)
+target_compile_options(shipbs_latency PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,278 @@
+// C++ per-call latency of every real-time piece of shipbs (issue 5).
+//
+// Each case replays inputs recorded from a paper-scenario closed loop, warms up,
+// then times every call individually with a fenced TSC read pair; the median
+// cost of an empty timed region is subtracted. Prints a table and one JSON line
+// per case (lines starting with '{').
+//
+//   shipbs_latency [--n N] [--warmup W] [--smoke] [--json] [--case SUBSTRING] [--cpu K]
+//
+// --smoke: tiny counts (for tests; the numbers mean nothing). --json: JSON lines only.
+// --cpu K: pin to CPU K first (sched_setaffinity).
+#include <sched.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "recording.hpp"
+#include "shipbs/shipbs.hpp"
+#include "timing.hpp"
+
+using namespace shipbs;
+using namespace shipbs_bench;
+
+namespace {
+
+constexpr double kH = 1e-3;  // controller sample period of the paper scenario
+
+struct Options {
+    std::size_t n = 200000;
+    std::size_t warmup = 20000;
+    int calibrate_ms = 200;
+    bool json_only = false;
+    std::string filter;
+    int cpu = -1;
+};
+
+using Call = std::function<void(std::size_t)>;
+
+// The timed call fn(i) and the untimed prepare(i) that loads its inputs.
+struct Timed {
+    Call call;
+    Call prepare = [](std::size_t) {};
+};
+
+// Brings samples i and i+1 of a recording into L1 before call i.
+inline Call touch_samples(const Sample* r) {
+    return [r](std::size_t i) { touch(r + i, 2 * sizeof(Sample)); };
+}
+
+struct Case {
+    const char* name;
+    const char* what;
+    std::function<Timed()> setup;  // builds its state from the recording
+};
+
+std::string json_line(const char* name, const Stats& s, double overhead_ns, double per_ns) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "{\"bench\": \"shipbs_latency\", \"case\": \"%s\", \"n\": %zu, \"median_ns\": %.1f, "
+                  "\"p99_ns\": %.1f, \"p999_ns\": %.1f, \"max_ns\": %.1f, \"mean_ns\": %.1f, "
+                  "\"min_ns\": %.1f, \"overhead_ns\": %.1f, \"tsc_ghz\": %.4f}",
+                  name, s.n, s.median, s.p99, s.p999, s.max, s.mean, s.min, overhead_ns, per_ns);
+    return buf;
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&](const char* flag) -> const char* {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "shipbs_latency: %s needs a value\n", flag);
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--n") {
+            o.n = std::strtoull(value("--n"), nullptr, 10);
+        } else if (a == "--warmup") {
+            o.warmup = std::strtoull(value("--warmup"), nullptr, 10);
+        } else if (a == "--smoke") {
+            o.n = 200;
+            o.warmup = 20;
+            o.calibrate_ms = 5;
+        } else if (a == "--json") {
+            o.json_only = true;
+        } else if (a == "--case") {
+            o.filter = value("--case");
+        } else if (a == "--cpu") {
+            o.cpu = std::atoi(value("--cpu"));
+        } else {
+            std::fprintf(stderr, "usage: shipbs_latency [--n N] [--warmup W] [--smoke] [--json] "
+                                 "[--case SUBSTRING] [--cpu K]\n  unknown argument: %s\n", a.c_str());
+            std::exit(2);
+        }
+    }
+    if (o.n == 0) {
+        std::fprintf(stderr, "shipbs_latency: --n must be >= 1\n");
+        std::exit(2);
+    }
+    return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Options opt = parse(argc, argv);
+    if (opt.cpu >= 0) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(opt.cpu, &set);
+        if (sched_setaffinity(0, sizeof set, &set) != 0) std::perror("sched_setaffinity");
+    }
+    const std::size_t total = opt.warmup + opt.n;
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    const ControllerParams params{};
+
+    // One recording per controller kind, made on first use.
+    std::vector<Sample> rec[4];
+    auto recording = [&](ControllerKind kind) -> const std::vector<Sample>& {
+        std::vector<Sample>& r = rec[static_cast<int>(kind)];
+        if (r.empty()) r = record(kind, total + 1, kH);
+        return r;
+    };
+    const auto& ns_rec = [&]() -> const std::vector<Sample>& { return recording(ControllerKind::Nonsingular); };
+
+    auto observer_case = [&](Discretization disc) {
+        return [&, disc]() -> Timed {
+            const Sample* r = ns_rec().data();
+            DisturbanceObserverParams p = params.observer;
+            p.discretization = disc;
+            auto obs = std::make_shared<FiniteTimeDisturbanceObserver>(model, p);
+            obs->reset(r[0].in.nu);
+            // Sample i+1: new measurement, tau held over the period before it.
+            return {[obs, r](std::size_t i) { keep(obs->step(r[i + 1].in.nu, r[i].out.tau, kH)); }, touch_samples(r)};
+        };
+    };
+    auto filter_case = [&](Discretization disc) {
+        return [&, disc]() -> Timed {
+            const Sample* r = ns_rec().data();
+            LevantDifferentiatorParams p = params.filter;
+            p.discretization = disc;
+            auto f = std::make_shared<LevantDifferentiator>(p);
+            f->reset(r[0].out.alpha);
+            return {[f, r](std::size_t i) { keep(f->step(r[i + 1].out.alpha, kH)); }, touch_samples(r)};
+        };
+    };
+    auto compensator_case = [&](Discretization disc) {
+        return [&, disc]() -> Timed {
+            const Sample* r = ns_rec().data();
+            FilterCompensatorParams p;
+            p.k1 = params.k1;
+            p.k2 = params.k2;
+            p.rho1 = params.rho1;
+            p.rho2 = params.rho2;
+            p.discretization = disc;
+            auto c = std::make_shared<FilterErrorCompensator>(model, p);
+            c->reset();
+            // R(psi) is what the controller computes anyway; precomputed here.
+            const std::size_t n = ns_rec().size();
+            auto Rs = std::make_shared<std::vector<Mat3>>(n);
+            auto errors = std::make_shared<std::vector<Vec3>>(n);
+            for (std::size_t k = 0; k < n; ++k) {
+                (*Rs)[k] = rotation(r[k].in.eta[2]);
+                (*errors)[k] = r[k].out.beta - r[k].out.alpha;
+            }
+            return {[c, Rs, errors](std::size_t i) {
+                        c->step((*Rs)[i], (*errors)[i], kH);
+                        keep(c->xi2());
+                    },
+                    [Rs, errors](std::size_t i) {
+                        touch(&(*Rs)[i], sizeof(Mat3));
+                        touch(&(*errors)[i], sizeof(Vec3));
+                    }};
+        };
+    };
+    auto controller_case = [&](ControllerKind kind) {
+        return [&, kind]() -> Timed {
+            const Sample* r = recording(kind).data();
+            std::shared_ptr<Controller> c = make_controller(kind, model, params);
+            c->reset();
+            auto out = std::make_shared<ControllerOutput>();
+            return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
+        };
+    };
+    auto closed_loop_case = [&](ControllerKind kind) {
+        return [&, kind]() -> Timed {
+            std::shared_ptr<Controller> c = make_controller(kind, model, params);
+            SimulationConfig config;
+            config.dt = kH;
+            config.substeps = 1;
+            config.integrator = Integrator::RK4;
+            config.duration = static_cast<double>(total + 1) * kH;
+            auto sim = std::make_shared<ClosedLoopSimulator>(*c, model, reference, disturbance, config);
+            sim->reset(paper_initial_state());
+            auto out = std::make_shared<ControllerOutput>();
+            return {[c, sim, out](std::size_t) { keep(sim->step(*out)); }};
+        };
+    };
+
+    const std::vector<Case> cases = {
+        {"vessel_dynamics", "VesselModel::dynamics (1)",
+         [&]() -> Timed {
+             const Sample* r = ns_rec().data();
+             return {[&model, r](std::size_t i) {
+                         keep(model.dynamics(r[i].x.eta, r[i].x.nu, r[i].out.tau, r[i].d));
+                     },
+                     touch_samples(r)};
+         }},
+        {"ftdo_step_implicit", "FTDO step (S-1), implicit", observer_case(Discretization::Implicit)},
+        {"ftdo_step_explicit", "FTDO step (S-1), explicit", observer_case(Discretization::Explicit)},
+        {"levant_step_implicit", "Levant filter step (S-2), implicit", filter_case(Discretization::Implicit)},
+        {"levant_step_explicit", "Levant filter step (S-2), explicit", filter_case(Discretization::Explicit)},
+        {"compensator_step_implicit", "compensator step (S-3),(S-4), implicit",
+         compensator_case(Discretization::Implicit)},
+        {"compensator_step_explicit", "compensator step (S-3),(S-4), explicit",
+         compensator_case(Discretization::Explicit)},
+        {"controller_traditional", "Controller::step, traditional (46)", controller_case(ControllerKind::Traditional)},
+        {"controller_singular", "Controller::step, singular (47)", controller_case(ControllerKind::Singular)},
+        {"controller_nonsingular", "Controller::step, nonsingular (S-5)", controller_case(ControllerKind::Nonsingular)},
+        {"controller_paper_literal", "Controller::step, nonsingular paper_literal",
+         controller_case(ControllerKind::NonsingularPaperLiteral)},
+        {"rk4_step", "rk4_step of (1) with PaperDisturbance",
+         [&]() -> Timed {
+             const Sample* r = ns_rec().data();
+             return {[&model, &disturbance, r](std::size_t i) {
+                         keep(rk4_step(model, disturbance, r[i].t, r[i].x, r[i].out.tau, kH));
+                     },
+                     touch_samples(r)};
+         }},
+        {"closed_loop_sample_traditional", "ClosedLoopSimulator::step, 1 RK4 substep, traditional",
+         closed_loop_case(ControllerKind::Traditional)},
+        {"closed_loop_sample_singular", "ClosedLoopSimulator::step, 1 RK4 substep, singular",
+         closed_loop_case(ControllerKind::Singular)},
+        {"closed_loop_sample_nonsingular", "ClosedLoopSimulator::step, 1 RK4 substep, nonsingular",
+         closed_loop_case(ControllerKind::Nonsingular)},
+    };
+
+    const double per_ns = tsc_per_ns(opt.calibrate_ms);
+    // The empty region goes through the same std::function call as every case.
+    const Timed empty{[](std::size_t i) { keep(i); }};
+    const Stats overhead = summarize(time_calls(opt.warmup, opt.n, empty.prepare, empty.call), 0.0, per_ns);
+    const double overhead_ticks = overhead.median * per_ns;
+
+    if (!opt.json_only) {
+        std::printf("shipbs C++ latency: n = %zu timed calls per case after %zu warm-up calls, h = 1 ms,\n"
+                    "inputs replayed from the paper scenario; TSC %.3f GHz; timer overhead %.1f ns "
+                    "(median, subtracted)\n\n",
+                    opt.n, opt.warmup, per_ns, overhead.median);
+        std::printf("%-32s %10s %10s %10s %10s %10s\n", "case", "median ns", "p99 ns", "p99.9 ns", "max ns",
+                    "mean ns");
+    }
+    std::vector<std::string> lines;
+    for (const Case& c : cases) {
+        if (!opt.filter.empty() && std::string(c.name).find(opt.filter) == std::string::npos) continue;
+        const Timed timed = c.setup();
+        const Stats s = summarize(time_calls(opt.warmup, opt.n, timed.prepare, timed.call), overhead_ticks, per_ns);
+        lines.push_back(json_line(c.name, s, overhead.median, per_ns));
+        if (opt.json_only) {
+            std::printf("%s\n", lines.back().c_str());
+        } else {
+            std::printf("%-32s %10.1f %10.1f %10.1f %10.1f %10.1f\n", c.name, s.median, s.p99, s.p999, s.max,
+                        s.mean);
+        }
+        std::fflush(stdout);
+    }
+    if (!opt.json_only) {
+        std::printf("\n");
+        for (const std::string& l : lines) std::printf("%s\n", l.c_str());
+    }
+    return 0;
+}
