@@ -1,0 +1,54 @@
+"""shipbs: finite-time trajectory-tracking control of marine surface vessels.
+
+The C++ core (shipbs._core) with a NumPy-first API: vessel models, the finite-time
+disturbance observer, the Levant command filter, the filter-error compensator, the
+traditional / singular / nonsingular backstepping controllers, and a closed-loop
+simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
+"""
+from __future__ import annotations
+
+import enum as _enum
+
+from . import _core
+from ._core import (
+    ConstantDisturbance,
+    Controller,
+    ControllerOutput,
+    Disturbance,
+    FilterErrorCompensator,
+    FiniteTimeDisturbanceObserver,
+    L1QuadraticSolver3,
+    LevantDifferentiator,
+    PaperDisturbance,
+    PaperReference,
+    Reference,
+    SampledDisturbance,
+    SampledReference,
+    SinusoidalDisturbance,
+    VesselModel,
+    cybership2,
+    cybership2_skjetne2004,
+    integrate,
+    rotation,
+    ssa,
+    status_message,
+)
+from .results import RunSummary, SimulationResult
+from .scenario import Gains, Scenario, paper_scenario
+from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
+
+__version__ = _core.__version__
+
+# An IntEnum mirror of the C++ status codes, so that it compares with the int32
+# status arrays of a SimulationResult (result.status == Status.Ok).
+Status = _enum.IntEnum("Status", {name: int(v) for name, v in _core.Status.__members__.items()})
+Status.__doc__ = "Status of a real-time step: 0 ok, > 0 warning, < 0 error (mirror of the C++ enum)."
+
+__all__ = [
+    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
+    "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
+    "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
+    "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
+    "Status", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
+    "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
+]

@@ -1,0 +1,140 @@
+"""SimulationResult: the logged arrays of one closed-loop run, with save/load and CSV."""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any, Union
+
+import numpy as np
+
+# (N, 3) logs, in the order of the C++ SimulationLog.
+VECTOR_FIELDS = (
+    "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
+    "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
+)
+ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
+
+PathLike = Union[str, Path]
+
+
+class RunSummary(dict):
+    """Counts of the statuses of a run and whether it stopped early or the plant diverged.
+
+    A dict (``summary["plant_diverged"]``); calling it, ``summary()``, gives a text report.
+    """
+
+    def __init__(self, counts: dict, text: str = "") -> None:
+        super().__init__(counts)
+        self._text = text
+
+    def __call__(self) -> str:
+        return self._text
+
+
+class SimulationResult:
+    """Arrays t (N,), eta ... omega2 (N, 3) and status (N,) int32 of one run.
+
+    Rows are the controller samples t = k dt (every ``decimation``-th); the state is the
+    plant's at t before the sample is applied, tau the command held from t to t + dt.
+    """
+
+    def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
+                 config: dict[str, Any], counts: dict[str, Any]) -> None:
+        missing = [k for k in ARRAY_FIELDS if k not in arrays]
+        if missing:
+            raise ValueError(f"arrays is missing {missing}")
+        for k in ARRAY_FIELDS:
+            a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64)
+            setattr(self, k, a)
+        self.controller = str(controller)
+        self.dt = float(dt)
+        self.config = dict(config)
+        self.summary = RunSummary(counts, "")
+        self.summary._text = self._summary_text()
+
+    # -- metrics used by the summary and the CLI
+    def metrics(self, after: float = 20.0) -> dict[str, float]:
+        """Scores over t >= after (position error in m, heading in rad, forces in N)."""
+        m = self.t >= after
+        e = self.eta[m] - self.eta_d[m]
+        e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
+        de = self.d[m] - self.d_hat[m]
+        tau_window = self.tau[self.t >= min(after, 5.0)]
+
+        def mx(a: np.ndarray) -> float:
+            return float(np.max(a)) if a.size else math.nan
+
+        return {
+            "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
+            "max_heading_error": mx(np.abs(e[:, 2])),
+            "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
+            "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
+        }
+
+    def _summary_text(self) -> str:
+        s = self.summary
+        lines = [f"{self.controller}: {len(self.t)} rows, t = 0 .. {self.t[-1] if len(self.t) else 0:g} s, "
+                 f"dt = {self.dt:g} s"]
+        lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in
+                                            ("ok", "saturated", "non_finite_input", "non_finite_output",
+                                             "invalid_time_step") if k in s))
+        if s.get("plant_diverged"):
+            lines.append("PLANT DIVERGED")
+        elif s.get("stopped_early"):
+            lines.append("stopped early")
+        if len(self.t) and self.t[-1] > 20.0:
+            m = self.metrics(20.0)
+            lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
+                         f"max heading error {m['max_heading_error']:.3g} rad, "
+                         f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")
+            lines.append(f"peak |tau| after 5 s: {m['peak_abs_tau_after_5s']:.4g}")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        s = self.summary
+        end = self.t[-1] if len(self.t) else 0.0
+        flag = " diverged" if s.get("plant_diverged") else ""
+        return (f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
+                f"errors={s.get('non_finite_input', 0) + s.get('non_finite_output', 0) + s.get('invalid_time_step', 0)}"
+                f"{flag}>")
+
+    def __str__(self) -> str:
+        return self.summary()
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    # -- persistence
+    def save(self, path: PathLike) -> Path:
+        """Write all arrays and the metadata to a compressed .npz file; returns the path."""
+        path = Path(path)
+        meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
+        np.savez_compressed(path, **{k: getattr(self, k) for k in ARRAY_FIELDS},
+                            _meta=np.array(json.dumps(meta, default=_jsonable)))
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+    @classmethod
+    def load(cls, path: PathLike) -> "SimulationResult":
+        """Read a file written by save()."""
+        with np.load(Path(path), allow_pickle=False) as f:
+            meta = json.loads(str(f["_meta"]))
+            arrays = {k: f[k] for k in ARRAY_FIELDS}
+        return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
+
+    def to_csv(self, path: PathLike) -> Path:
+        """One row per sample: t, eta_x, eta_y, eta_psi, nu_u, ... , status (header line first)."""
+        path = Path(path)
+        header = ["t"] + [f"{k}_{i}" for k in VECTOR_FIELDS for i in range(3)] + ["status"]
+        table = np.column_stack([self.t] + [getattr(self, k) for k in VECTOR_FIELDS] + [self.status])
+        fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]
+        np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
+        return path
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, np.generic):
+        return x.item()
+    return str(x)

@@ -1,0 +1,18 @@
+# The extension module shipbs._core. Built by scikit-build-core (pip install .),
+# which sets SHIPBS_BUILD_PYTHON=ON and SKBUILD; a plain CMake build can also
+# enable it (pybind11 located through the running Python).
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module REQUIRED)
+if(NOT SKBUILD)
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+    OUTPUT_VARIABLE _shipbs_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  list(APPEND CMAKE_PREFIX_PATH "${_shipbs_pybind11_dir}")
+endif()
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_core MODULE module.cpp)
+target_link_libraries(_core PRIVATE shipbs::core)
+target_compile_options(_core PRIVATE -Wall -Wextra)
+
+if(SKBUILD)
+  install(TARGETS _core LIBRARY DESTINATION shipbs COMPONENT python)
+endif()
