@@ -2,10 +2,10 @@
 
 namespace shipbs {
 
-static VesselState derivative(const VesselModel& model, const Disturbance& disturbance, double t,
-                              const VesselState& x, const Vec3& tau) noexcept {
-    const StateDerivative d = model.dynamics(x.eta, x.nu, tau, disturbance.at(t));  // (1)
-    return {d.eta_dot, d.nu_dot};
+static VesselState derivative(const VesselModel& model, const Vec3& d, const VesselState& x,
+                              const Vec3& tau) noexcept {
+    const StateDerivative dx = model.dynamics(x.eta, x.nu, tau, d);  // (1)
+    return {dx.eta_dot, dx.nu_dot};
 }
 
 static VesselState axpy(const VesselState& x, double a, const VesselState& k) noexcept {
@@ -14,15 +14,17 @@ static VesselState axpy(const VesselState& x, double a, const VesselState& k) no
 
 VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
                        const VesselState& x, const Vec3& tau, double h) noexcept {
-    return axpy(x, h, derivative(model, disturbance, t, x, tau));
+    return axpy(x, h, derivative(model, disturbance.at(t), x, tau));
 }
 
 VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
                      const VesselState& x, const Vec3& tau, double h) noexcept {
-    const VesselState k1 = derivative(model, disturbance, t, x, tau);
-    const VesselState k2 = derivative(model, disturbance, t + 0.5 * h, axpy(x, 0.5 * h, k1), tau);
-    const VesselState k3 = derivative(model, disturbance, t + 0.5 * h, axpy(x, 0.5 * h, k2), tau);
-    const VesselState k4 = derivative(model, disturbance, t + h, axpy(x, h, k3), tau);
+    // Stages 2 and 3 share the time t + h/2: evaluate d there once.
+    const Vec3 d_mid = disturbance.at(t + 0.5 * h);
+    const VesselState k1 = derivative(model, disturbance.at(t), x, tau);
+    const VesselState k2 = derivative(model, d_mid, axpy(x, 0.5 * h, k1), tau);
+    const VesselState k3 = derivative(model, d_mid, axpy(x, 0.5 * h, k2), tau);
+    const VesselState k4 = derivative(model, disturbance.at(t + h), axpy(x, h, k3), tau);
     return {x.eta + (h / 6.0) * (k1.eta + 2.0 * k2.eta + 2.0 * k3.eta + k4.eta),
             x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
 }

@@ -96,12 +96,25 @@ Mat3 VesselModel::D(const Vec3& nu) const noexcept {
 }
 
 Vec3 VesselModel::coriolis_damping_force(const Vec3& nu) const noexcept {
-    return (C(nu) + D(nu)) * nu;
+    // (C(nu) + D(nu)) nu written out (hot path: no 3x3 temporaries); the sums are
+    // grouped as Eigen's 3x3 product groups them, so results are bit-identical.
+    const Mat3& M = params_.M;
+    const DampingCoefficients& dc = params_.damping;
+    const double a = M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2];
+    const double b = M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2];
+    const double d11 = entry(dc.d11, nu), d22 = entry(dc.d22, nu), d23 = entry(dc.d23, nu);
+    const double d32 = entry(dc.d32, nu), d33 = entry(dc.d33, nu);
+    return Vec3(d11 * nu[0] + (-a) * nu[2],                       //
+                d22 * nu[1] + (b + d23) * nu[2],                  //
+                a * nu[0] + ((-b + d32) * nu[1] + d33 * nu[2]));
 }
 
 StateDerivative VesselModel::dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau,
                                       const Vec3& d) const noexcept {
-    return {rotation(eta[2]) * nu, M_inv_ * (tau + d - coriolis_damping_force(nu))};
+    // eta' = R(psi) nu, with R of (1) applied without forming it.
+    const double c = std::cos(eta[2]), s = std::sin(eta[2]);
+    const Vec3 eta_dot(c * nu[0] - s * nu[1], s * nu[0] + c * nu[1], nu[2]);
+    return {eta_dot, M_inv_ * (tau + d - coriolis_damping_force(nu))};
 }
 
 }  // namespace shipbs
