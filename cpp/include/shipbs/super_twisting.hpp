@@ -27,7 +27,10 @@ inline double super_twisting_implicit(double& x, double& w, double a, double f, 
         return x_dot;
     }
     const double hl1 = h * l1;
-    const double s = 0.5 * (-hl1 + std::sqrt(hl1 * hl1 + 4.0 * (std::abs(b) - h2l2)));
+    const double c = std::abs(b) - h2l2;  // > 0 here
+    // The positive root of s^2 + h l1 s = c, in the form without cancellation
+    // (-hl1 + sqrt(...) loses digits when s << h l1, i.e. just outside sliding).
+    const double s = 2.0 * c / (hl1 + std::sqrt(hl1 * hl1 + 4.0 * c));
     const double sb = sign(b);
     w += h * l2 * sb;
     const double x_dot = f + w + l1 * s * sb;
