@@ -1,0 +1,43 @@
+# C++ tests (doctest from Debian's doctest-dev). Three ctest entries per build:
+#   unit        - every fast test (all but suite "scenario"), seconds even under ASan/UBSan
+#   scenario    - the paper's 300 s closed-loop scenarios (suite "scenario")
+#   allocations - its own binary, because it replaces global operator new/delete
+# plus, when valgrind is found and SHIPBS_SANITIZE is off, unit_memcheck: the unit
+# suite under valgrind memcheck with a reduced property-test case count.
+find_package(doctest REQUIRED)
+
+add_executable(shipbs_tests
+  main.cpp
+  test_vessel_model.cpp
+  test_parameters.cpp
+  test_levant_differentiator.cpp
+  test_disturbance_observer.cpp
+  test_closed_forms.cpp
+  test_integrators.cpp
+  test_status.cpp
+  test_property.cpp
+  test_scenario.cpp)
+target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest)
+target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)
+
+add_executable(shipbs_allocation_test test_allocations.cpp)
+target_link_libraries(shipbs_allocation_test PRIVATE shipbs::core doctest::doctest)
+target_compile_options(shipbs_allocation_test PRIVATE -Wall -Wextra)
+
+add_test(NAME unit COMMAND shipbs_tests --test-suite-exclude=scenario)
+add_test(NAME scenario COMMAND shipbs_tests --test-suite=scenario)
+add_test(NAME allocations COMMAND shipbs_allocation_test)
+set_tests_properties(unit PROPERTIES LABELS "unit")
+set_tests_properties(scenario PROPERTIES LABELS "scenario;long")
+set_tests_properties(allocations PROPERTIES LABELS "unit")
+
+if(NOT SHIPBS_SANITIZE)
+  find_program(SHIPBS_VALGRIND valgrind)
+  if(SHIPBS_VALGRIND)
+    add_test(NAME unit_memcheck
+      COMMAND ${SHIPBS_VALGRIND} --tool=memcheck --error-exitcode=1 --leak-check=full
+              --errors-for-leak-kinds=definite,indirect --quiet
+              $<TARGET_FILE:shipbs_tests> --test-suite-exclude=scenario)
+    set_tests_properties(unit_memcheck PROPERTIES LABELS "memcheck" ENVIRONMENT "SHIPBS_PROPERTY_CASES=20")
+  endif()
+endif()

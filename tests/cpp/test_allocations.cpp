@@ -1,0 +1,127 @@
+// Zero heap allocations in the real-time path (issue 2 real-time contract): global
+// operator new/delete are replaced in this binary (hence its own executable) and
+// counted around 1e5 samples of ClosedLoopSimulator::step for each controller.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <vector>
+
+#include <shipbs/shipbs.hpp>
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t n) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+void* counted_aligned_alloc(std::size_t n, std::align_val_t a) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    const std::size_t al = static_cast<std::size_t>(a);
+    if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
+    throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted_alloc(n); }
+void* operator new[](std::size_t n) { return counted_alloc(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    return std::malloc(n ? n : 1);
+}
+void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned_alloc(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned_alloc(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace shipbs;
+
+namespace {
+const ControllerKind kKinds[] = {ControllerKind::Traditional, ControllerKind::Singular, ControllerKind::Nonsingular,
+                                 ControllerKind::NonsingularPaperLiteral};
+}
+
+TEST_CASE("the counter sees allocations (so a zero below means something)") {
+    const long before = g_allocations.load();
+    std::vector<double>* v = new std::vector<double>(100);
+    delete v;
+    CHECK(g_allocations.load() - before == 2);
+}
+
+TEST_CASE("zero allocations across 1e5 samples of ClosedLoopSimulator::step, per controller") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.noise_eta_std = Vec3(1e-3, 1e-3, 1e-4);  // exercise the noise path too
+    config.noise_nu_std = Vec3(1e-3, 1e-3, 1e-4);
+    for (ControllerKind kind : kKinds) {
+        CAPTURE(std::string(to_string(kind)));
+        ControllerParams p;
+        p.limits.magnitude = Vec3(60.0, 60.0, 30.0);
+        p.limits.rate = Vec3(1e4, 1e4, 1e4);
+        auto controller = make_controller(kind, model, p);                         // set-up: may allocate
+        ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+        VesselState x0;
+        x0.eta = Vec3(-0.5, 0.6, kPi / 4.0);
+        ControllerOutput out;
+        const long before = g_allocations.load();
+        sim.reset(x0);
+        long errors = 0;
+        for (int k = 0; k < 100000; ++k) errors += is_error(sim.step(out));
+        const long during = g_allocations.load() - before;
+        CHECK(during == 0);
+        CHECK(std::isfinite(sim.state().eta[0]));
+        MESSAGE(std::string(to_string(kind)), ": ", during, " allocations in 1e5 samples, ", errors, " error statuses");
+    }
+}
+
+TEST_CASE("zero allocations in run() with caller buffers, and in steps with faulty input") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.duration = 20.0;
+    config.decimation = 10;
+    const std::size_t n = log_count(config);
+    std::vector<double> t(n), eta(3 * n), tau(3 * n), d_hat(3 * n);
+    std::vector<std::int32_t> status(n);
+    SimulationLog log;
+    log.capacity = n;
+    log.t = t.data();
+    log.eta = eta.data();
+    log.tau = tau.data();
+    log.d_hat = d_hat.data();
+    log.status = status.data();
+    for (ControllerKind kind : kKinds) {
+        auto controller = make_controller(kind, model);
+        ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+        VesselState x0;
+        const long before = g_allocations.load();
+        const SimulationSummary s = sim.run(x0, log);
+        ControlInput in;
+        ControllerOutput out;
+        controller->reset();
+        for (int k = 0; k < 1000; ++k) {
+            in.eta = Vec3(k % 3 ? 0.1 * k : std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+            controller->step(in, k % 7 ? 1e-3 : -1.0, out);
+        }
+        CHECK(g_allocations.load() - before == 0);
+        CHECK(s.rows == n);
+    }
+}
