@@ -21,6 +21,23 @@
 namespace py = pybind11;
 using namespace shipbs;
 
+// A parameter that takes anything NumPy converts (a float, a sequence, an array): the
+// conversion and its error messages are ours (vec3, mat3, ...). Typed for the stubs.
+namespace shipbs_py {
+inline int accept_any(PyObject*) { return 1; }
+class ArrayLike : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, accept_any)
+};
+}  // namespace shipbs_py
+namespace pybind11::detail {
+template <>
+struct handle_type_name<shipbs_py::ArrayLike> {
+    static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+}  // namespace pybind11::detail
+using shipbs_py::ArrayLike;
+
 namespace {
 
 // ---- conversions --------------------------------------------------------------------
@@ -173,7 +190,7 @@ py::array_t<double> damping_array(const DampingCoefficients& d0) {
     return readonly(a);
 }
 
-VesselModel make_vessel(py::handle M, py::handle d) {
+VesselModel make_vessel(ArrayLike M, py::object d) {
     VesselParams p;
     p.M = mat3(M, "M");
     p.damping = damping(d);
@@ -182,11 +199,11 @@ VesselModel make_vessel(py::handle M, py::handle d) {
 
 // ---- controllers ------------------------------------------------------------------------
 
-ControllerParams controller_params(py::handle k1, py::handle k2, py::handle s1, py::handle s2, py::handle gamma,
-                                   py::handle rho1, py::handle rho2, py::handle kappa1, py::handle kappa2,
-                                   py::handle l1, py::handle l2, const std::string& observer_d,
+ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, ArrayLike s2, ArrayLike gamma,
+                                   ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
+                                   ArrayLike l1, ArrayLike l2, const std::string& observer_d,
                                    const std::string& filter_d, const std::string& compensator_d,
-                                   py::handle magnitude, py::handle rate, bool use_true_disturbance) {
+                                   ArrayLike magnitude, ArrayLike rate, bool use_true_disturbance) {
     ControllerParams p;
     p.k1 = vec3(k1, "k1", true);
     p.k2 = vec3(k2, "k2", true);
@@ -250,9 +267,9 @@ const char* const kLogNames[] = {"eta",   "nu",       "eta_d", "tau", "tau_deman
                                  "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2"};
 
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
-                          const Disturbance& disturbance, py::handle eta0, py::handle nu0, double dt, int substeps,
-                          const std::string& integrator_name, double duration, py::handle noise_eta_std,
-                          py::handle noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
+                          const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
+                          const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
+                          ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error) {
     SimulationConfig c;
     c.dt = dt;
@@ -346,16 +363,16 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("M_inv", [](const VesselModel& v) { return out(v.M_inv()); }, "M^-1.")
         .def_property_readonly("damping", [](const VesselModel& v) { return damping_array(v.params().damping); },
                                "(5, 5): rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|.")
-        .def("C", [](const VesselModel& v, py::handle nu) { return out(v.C(vec3(nu, "nu"))); }, py::arg("nu"),
+        .def("C", [](const VesselModel& v, ArrayLike nu) { return out(v.C(vec3(nu, "nu"))); }, py::arg("nu"),
              "Coriolis-centripetal matrix C(nu), skew-symmetric.")
-        .def("D", [](const VesselModel& v, py::handle nu) { return out(v.D(vec3(nu, "nu"))); }, py::arg("nu"),
+        .def("D", [](const VesselModel& v, ArrayLike nu) { return out(v.D(vec3(nu, "nu"))); }, py::arg("nu"),
              "Damping matrix D(nu).")
         .def("coriolis_damping_force",
-             [](const VesselModel& v, py::handle nu) { return out(v.coriolis_damping_force(vec3(nu, "nu"))); },
+             [](const VesselModel& v, ArrayLike nu) { return out(v.coriolis_damping_force(vec3(nu, "nu"))); },
              py::arg("nu"), "(C(nu) + D(nu)) nu.")
         .def(
             "dynamics",
-            [](const VesselModel& v, py::handle eta, py::handle nu, py::handle tau, py::handle d) {
+            [](const VesselModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, ArrayLike d) {
                 const StateDerivative s = v.dynamics(vec3(eta, "eta"), vec3(nu, "nu"), vec3(tau, "tau"),
                                                      d.is_none() ? Vec3::Zero() : vec3(d, "d"));
                 return py::make_tuple(out(s.eta_dot), out(s.nu_dot));
@@ -364,7 +381,7 @@ PYBIND11_MODULE(_core, m) {
             "(1): returns (eta_dot, nu_dot) = (R(psi) nu, M^-1 (tau + d - C nu - D nu)).")
         .def(py::pickle(
             [](const VesselModel& v) { return py::make_tuple(out(v.M()), damping_array(v.params().damping)); },
-            [](py::tuple t) { return make_vessel(t[0], t[1]); }))
+            [](py::tuple t) { return make_vessel(ArrayLike(t[0]), py::object(t[1])); }))
         .def("__repr__", [](const VesselModel& v) {
             std::ostringstream os;
             os << "VesselModel(M diag = [" << v.M()(0, 0) << ", " << v.M()(1, 1) << ", " << v.M()(2, 2)
@@ -389,7 +406,7 @@ PYBIND11_MODULE(_core, m) {
              py::arg("omega") = 0.02);
     py::class_<SampledReference, Reference>(m, "SampledReference",
                                             "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
-        .def(py::init([](double t0, double dt, py::handle eta, py::handle eta_dot, py::handle eta_ddot) {
+        .def(py::init([](double t0, double dt, ArrayLike eta, ArrayLike eta_dot, ArrayLike eta_ddot) {
                  const auto a = rows3(eta, "eta"), b = rows3(eta_dot, "eta_dot"), c = rows3(eta_ddot, "eta_ddot");
                  if (b.shape(0) != a.shape(0) || c.shape(0) != a.shape(0))
                      throw py::value_error("eta, eta_dot and eta_ddot must have the same number of rows");
@@ -407,7 +424,7 @@ PYBIND11_MODULE(_core, m) {
         .def("at", [](const Disturbance& d, double t) { return out(d.at(t)); }, py::arg("t"), "d at time t.")
         .def(
             "sample",
-            [](const Disturbance& d, py::handle t) {
+            [](const Disturbance& d, ArrayLike t) {
                 auto ta = as_double_array(t, "t");
                 if (ta.ndim() != 1) throw py::value_error("t must be one-dimensional, got shape " + shape_text(ta));
                 py::array_t<double> a({ta.shape(0), py::ssize_t(3)});
@@ -421,18 +438,18 @@ PYBIND11_MODULE(_core, m) {
     py::class_<PaperDisturbance, Disturbance>(m, "PaperDisturbance", "(50) times scale (0.1: the literature form).")
         .def(py::init<double>(), py::arg("scale") = 1.0);
     py::class_<ConstantDisturbance, Disturbance>(m, "ConstantDisturbance")
-        .def(py::init([](py::handle d) { return std::make_unique<ConstantDisturbance>(vec3(d, "d", true)); }),
+        .def(py::init([](ArrayLike d) { return std::make_unique<ConstantDisturbance>(vec3(d, "d", true)); }),
              py::arg("d"));
     py::class_<SinusoidalDisturbance, Disturbance>(m, "SinusoidalDisturbance",
                                                    "offset + amplitude sin(omega t + phase), per axis.")
-        .def(py::init([](py::handle o, py::handle a, py::handle w, py::handle p) {
+        .def(py::init([](ArrayLike o, ArrayLike a, ArrayLike w, ArrayLike p) {
                  return std::make_unique<SinusoidalDisturbance>(vec3(o, "offset", true), vec3(a, "amplitude", true),
                                                                 vec3(w, "omega", true), vec3(p, "phase", true));
              }),
              py::arg("offset"), py::arg("amplitude"), py::arg("omega"), py::arg("phase") = 0.0);
     py::class_<SampledDisturbance, Disturbance>(m, "SampledDisturbance",
                                                 "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
-        .def(py::init([](double t0, double dt, py::handle d) {
+        .def(py::init([](double t0, double dt, ArrayLike d) {
                  const auto a = rows3(d, "d");
                  std::vector<Vec3> s(static_cast<std::size_t>(a.shape(0)));
                  for (std::size_t i = 0; i < s.size(); ++i) s[i] = Eigen::Map<const Vec3>(a.data() + 3 * i);
@@ -443,7 +460,7 @@ PYBIND11_MODULE(_core, m) {
     // -- components
     py::class_<FiniteTimeDisturbanceObserver>(m, "FiniteTimeDisturbanceObserver",
                                               "FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.")
-        .def(py::init([](const VesselModel& model, py::handle kappa1, py::handle kappa2, const std::string& disc) {
+        .def(py::init([](const VesselModel& model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
                  DisturbanceObserverParams p;
                  p.kappa1 = vec3(kappa1, "kappa1", true);
                  p.kappa2 = vec3(kappa2, "kappa2", true);
@@ -454,13 +471,13 @@ PYBIND11_MODULE(_core, m) {
              py::arg("discretization") = "implicit")
         .def(
             "reset",
-            [](FiniteTimeDisturbanceObserver& o, py::handle nu0, py::handle d_hat0) {
+            [](FiniteTimeDisturbanceObserver& o, ArrayLike nu0, ArrayLike d_hat0) {
                 o.reset(vec3(nu0, "nu0"), d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0"));
             },
             py::arg("nu0"), py::arg("d_hat0") = py::none(), "p(0) = M nu0, d_hat(0) = d_hat0 (default 0).")
         .def(
             "step",
-            [](FiniteTimeDisturbanceObserver& o, py::handle nu, py::handle tau, double h) {
+            [](FiniteTimeDisturbanceObserver& o, ArrayLike nu, ArrayLike tau, double h) {
                 require_positive_h(h);
                 const Vec3 n = vec3(nu, "nu"), t = vec3(tau, "tau_applied");
                 require_finite(n, "nu");
@@ -476,7 +493,7 @@ PYBIND11_MODULE(_core, m) {
                                [](const FiniteTimeDisturbanceObserver& o) { return out(o.momentum_error()); });
 
     py::class_<LevantDifferentiator>(m, "LevantDifferentiator", "Finite-time command filter (27), (S-2).")
-        .def(py::init([](py::handle l1, py::handle l2, const std::string& disc) {
+        .def(py::init([](ArrayLike l1, ArrayLike l2, const std::string& disc) {
                  LevantDifferentiatorParams p;
                  p.l1 = vec3(l1, "l1", true);
                  p.l2 = vec3(l2, "l2", true);
@@ -485,11 +502,11 @@ PYBIND11_MODULE(_core, m) {
                  return std::make_unique<LevantDifferentiator>(p);
              }),
              py::arg("l1") = 200.0, py::arg("l2") = 4000.0, py::arg("discretization") = "implicit")
-        .def("reset", [](LevantDifferentiator& f, py::handle a) { f.reset(vec3(a, "alpha0")); }, py::arg("alpha0"),
+        .def("reset", [](LevantDifferentiator& f, ArrayLike a) { f.reset(vec3(a, "alpha0")); }, py::arg("alpha0"),
              "beta(0) = alpha0, w(0) = 0.")
         .def(
             "step",
-            [](LevantDifferentiator& f, py::handle alpha, double h) {
+            [](LevantDifferentiator& f, ArrayLike alpha, double h) {
                 require_positive_h(h);
                 const Vec3 a = vec3(alpha, "alpha");
                 require_finite(a, "alpha");
@@ -501,7 +518,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("w", [](const LevantDifferentiator& f) { return out(f.w()); });
 
     py::class_<FilterErrorCompensator>(m, "FilterErrorCompensator", "Filter-error compensation (S-3), (S-4).")
-        .def(py::init([](const VesselModel& model, py::handle k1, py::handle k2, py::handle rho1, py::handle rho2,
+        .def(py::init([](const VesselModel& model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
                          const std::string& disc) {
                  FilterCompensatorParams p;
                  p.k1 = vec3(k1, "k1", true);
@@ -517,7 +534,7 @@ PYBIND11_MODULE(_core, m) {
         .def("reset", &FilterErrorCompensator::reset, "xi(0) = 0.")
         .def(
             "step",
-            [](FilterErrorCompensator& c, double psi, py::handle filter_error, double h) {
+            [](FilterErrorCompensator& c, double psi, ArrayLike filter_error, double h) {
                 require_positive_h(h);
                 const Vec3 e = vec3(filter_error, "filter_error");
                 require_finite(e, "filter_error");
@@ -531,7 +548,7 @@ PYBIND11_MODULE(_core, m) {
 
     py::class_<L1QuadraticSolver3>(m, "L1QuadraticSolver3",
                                    "Exact minimizer of 1/2 x'Ax - c'x + sum lambda_i |x_i| (A SPD, 3 variables).")
-        .def(py::init([](py::handle A) {
+        .def(py::init([](ArrayLike A) {
                  const Mat3 a = mat3(A, "A");
                  if (!a.allFinite() || (a - a.transpose()).cwiseAbs().maxCoeff() > 1e-12 * a.cwiseAbs().maxCoeff() ||
                      a.llt().info() != Eigen::Success)
@@ -544,7 +561,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("A", [](const L1QuadraticSolver3& s) { return out(s.matrix()); })
         .def(
             "solve",
-            [](const L1QuadraticSolver3& s, py::handle c, py::handle lam) {
+            [](const L1QuadraticSolver3& s, ArrayLike c, ArrayLike lam) {
                 const Vec3 l = vec3(lam, "lam", true);
                 if (!(l.array() >= 0.0).all() || !l.allFinite())
                     throw py::value_error("lam must be >= 0 and finite");
@@ -553,13 +570,13 @@ PYBIND11_MODULE(_core, m) {
             py::arg("c"), py::arg("lam"))
         .def(
             "optimality_residual",
-            [](const L1QuadraticSolver3& s, py::handle x, py::handle c, py::handle lam) {
+            [](const L1QuadraticSolver3& s, ArrayLike x, ArrayLike c, ArrayLike lam) {
                 return s.optimality_residual(vec3(x, "x"), vec3(c, "c"), vec3(lam, "lam", true));
             },
             py::arg("x"), py::arg("c"), py::arg("lam"))
         .def(
             "cost",
-            [](const L1QuadraticSolver3& s, py::handle x, py::handle c, py::handle lam) {
+            [](const L1QuadraticSolver3& s, ArrayLike x, ArrayLike c, ArrayLike lam) {
                 return s.cost(vec3(x, "x"), vec3(c, "c"), vec3(lam, "lam", true));
             },
             py::arg("x"), py::arg("c"), py::arg("lam"));
@@ -593,7 +610,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("last_tau", [](const Controller& c) { return out(c.last_tau()); })
         .def(
             "reset",
-            [](Controller& c, py::handle d_hat0, py::handle tau0) {
+            [](Controller& c, ArrayLike d_hat0, ArrayLike tau0) {
                 c.reset(d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0"),
                         tau0.is_none() ? Vec3::Zero() : vec3(tau0, "tau0"));
             },
@@ -601,8 +618,8 @@ PYBIND11_MODULE(_core, m) {
             "Back to the initial conditions; the next step() initializes the states from its sample.")
         .def(
             "step",
-            [](Controller& c, py::handle eta, py::handle nu, py::handle eta_d, py::handle eta_d_dot,
-               py::handle eta_d_ddot, double dt, py::handle d_true) {
+            [](Controller& c, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike eta_d_dot,
+               ArrayLike eta_d_ddot, double dt, ArrayLike d_true) {
                 ControlInput in;
                 in.eta = vec3(eta, "eta");
                 in.nu = vec3(nu, "nu");
@@ -621,10 +638,10 @@ PYBIND11_MODULE(_core, m) {
 
     m.def(
         "make_controller",
-        [](const std::string& kind, const VesselModel& model, py::handle k1, py::handle k2, py::handle s1,
-           py::handle s2, py::handle gamma, py::handle rho1, py::handle rho2, py::handle kappa1, py::handle kappa2,
-           py::handle l1, py::handle l2, const std::string& observer_d, const std::string& filter_d,
-           const std::string& compensator_d, py::handle magnitude, py::handle rate, bool use_true_disturbance) {
+        [](const std::string& kind, const VesselModel& model, ArrayLike k1, ArrayLike k2, ArrayLike s1,
+           ArrayLike s2, ArrayLike gamma, ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
+           ArrayLike l1, ArrayLike l2, const std::string& observer_d, const std::string& filter_d,
+           const std::string& compensator_d, ArrayLike magnitude, ArrayLike rate, bool use_true_disturbance) {
             const ControllerKind k = controller_kind(kind);
             const ControllerParams p =
                 controller_params(k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2, observer_d, filter_d,
@@ -644,8 +661,8 @@ PYBIND11_MODULE(_core, m) {
     // -- integrators and simulation
     m.def(
         "integrate",
-        [](const VesselModel& model, const Disturbance& dist, double t, py::handle eta, py::handle nu,
-           py::handle tau, double h, int substeps, const std::string& method) {
+        [](const VesselModel& model, const Disturbance& dist, double t, ArrayLike eta, ArrayLike nu,
+           ArrayLike tau, double h, int substeps, const std::string& method) {
             require_positive_h(h);
             if (substeps < 1) throw py::value_error("substeps must be >= 1, got " + std::to_string(substeps));
             const VesselState x{vec3(eta, "eta"), vec3(nu, "nu")};
