@@ -16,7 +16,6 @@ from typing import Dict, List
 
 from . import _paper_claims as claims
 from . import _paper_runs as runs
-from . import plots
 
 FIGURES = {
     "fig3_trajectory_singular_nonsingular.png": "Fig. 3: path in the plane, singular vs nonsingular",
@@ -75,8 +74,17 @@ def _check_args(args) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    _check_args(args)
-    import shipbs  # the bindings; imported here so `shipbs --help` stays light
+    """Run everything and write DIR; 2 (with a message on stderr) for bad arguments."""
+    try:
+        _check_args(args)
+        from . import plots  # noqa: F401  (needs matplotlib: fail before the runs, not after)
+    except ValueError as e:
+        print(f"shipbs paper: error: {e}", file=sys.stderr)
+        return 2
+    except ImportError as e:
+        print(f"shipbs paper: error: needs matplotlib ({e}); pip install 'shipbs[plot]'", file=sys.stderr)
+        return 2
+    import shipbs
 
     say = (lambda msg: None) if args.quiet else runs.stderr_progress
     t0 = time.perf_counter()
@@ -85,7 +93,11 @@ def main(args: argparse.Namespace) -> int:
     specs = runs.build_specs(args.duration, args.sweep_duration)
     say(f"shipbs paper: {len(specs)} runs on {args.jobs} threads "
         f"({args.duration:g} s each, h sweep {min(args.sweep_duration, args.duration):g} s)")
-    traces = runs.run_all(shipbs.simulate, shipbs.paper_scenario(), specs, args.jobs, after, say)
+    bar = None if args.quiet else _bar(len(specs))
+    traces = runs.run_all(shipbs.simulate, shipbs.paper_scenario(), specs, args.jobs, after,
+                          say if bar is None else (lambda msg: (bar.set_postfix_str(msg, refresh=False), bar.update())))
+    if bar is not None:
+        bar.close()
     t_sim = time.perf_counter() - t0
 
     main_runs = [traces[s.key] for s in specs_order(specs)]
@@ -104,6 +116,15 @@ def main(args: argparse.Namespace) -> int:
     total = time.perf_counter() - t0
     say(f"shipbs paper: done in {total:.1f} s (simulation {t_sim:.1f} s) -> {args.out}")
     return 0
+
+
+def _bar(total: int):
+    """A tqdm progress bar on stderr if tqdm is installed, else None (one line per run)."""
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, file=sys.stderr, unit="run", leave=False)
 
 
 def specs_order(specs: List[runs.RunSpec]) -> List[runs.RunSpec]:
@@ -230,6 +251,7 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
 
 
 def draw_figures(out: str, traces: Dict[str, runs.Trace], sweep: List[Dict], sweep_t: float) -> None:
+    from . import plots
     p = lambda name: os.path.join(out, name)  # noqa: E731
     plots.trajectory(traces, ["singular_s{s}", "nonsingular_s{s}"],
                      p("fig3_trajectory_singular_nonsingular.png"),
@@ -267,12 +289,7 @@ def run(argv=None) -> int:
     """Standalone entry (the CLI normally dispatches to add_arguments/main)."""
     parser = argparse.ArgumentParser(prog="shipbs paper", description=__doc__.splitlines()[0])
     add_arguments(parser)
-    args = parser.parse_args(argv)
-    try:
-        return main(args)
-    except ValueError as e:
-        print(f"shipbs paper: error: {e}", file=sys.stderr)
-        return 2
+    return main(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

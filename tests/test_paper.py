@@ -1,0 +1,167 @@
+"""`shipbs paper` end to end on a short run: every promised file, valid PNGs, and
+summary verdicts that follow from the written metrics (re-derived here)."""
+import argparse
+import csv
+import math
+import re
+
+import numpy as np
+import pytest
+
+from shipbs import _paper_claims as claims
+from shipbs import _paper_runs as runs
+from shipbs import paper
+
+DURATION = 3.0  # s; "after" becomes 1.5 s
+SWEEP = 0.5  # s
+
+
+def _args(out, **kw):
+    parser = argparse.ArgumentParser()
+    paper.add_arguments(parser)
+    argv = ["--out", str(out), "--duration", str(DURATION), "--sweep-duration", str(SWEEP), "--quiet"]
+    for k, v in kw.items():
+        argv += [f"--{k.replace('_', '-')}", str(v)]
+    return parser.parse_args(argv)
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    d = tmp_path_factory.mktemp("paper")
+    assert paper.main(_args(d)) == 0
+    return d
+
+
+def _float(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def _csv(path):
+    with open(path, newline="") as f:
+        return [{k: _float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def _summary_verdicts(path):
+    """{(claim, s): verdict} from the markdown table of summary.md."""
+    got = {}
+    with open(path, encoding="utf-8") as f:
+        lines = f.readlines()
+    for line in lines:
+        m = re.match(r"\| (.+?) \| (Fig\. [^|]+) \| (\d+) \| \*\*(.+?)\*\* \|", line)
+        if m:
+            got[(m.group(1), int(m.group(3)))] = m.group(4)
+    return got
+
+
+def test_every_promised_file_is_written(out):
+    for name in list(paper.FIGURES) + list(paper.TABLES):
+        assert (out / name).is_file(), name
+        assert (out / name).stat().st_size > 100, name
+
+
+def test_figures_are_valid_pngs(out):
+    from matplotlib.image import imread
+
+    for name in paper.FIGURES:
+        data = (out / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n", name
+        img = imread(out / name)
+        assert img.ndim == 3 and img.shape[0] >= 300 and img.shape[1] >= 600, (name, img.shape)
+        assert img.std() > 0.01, f"{name} looks blank"
+
+
+def test_metrics_csv_has_one_row_per_run_with_the_run_length(out):
+    rows = _csv(out / "metrics.csv")
+    expected = {s.key for s in runs.build_specs(DURATION, SWEEP) if not s.sweep}
+    assert {r["run"] for r in rows} == expected
+    for r in rows:
+        assert r["duration_s"] == DURATION
+        assert r["peak_tau1"] >= 0 and r["energy_N2s"] >= 0
+    md = (out / "metrics.md").read_text(encoding="utf-8")
+    assert md.count("| nonsingular, s=1, implicit, h=1ms |") == 3  # one row in each table
+
+
+def test_singularity_csv_covers_the_sweep(out):
+    rows = _csv(out / "singularity.csv")
+    assert len(rows) == 2 * 2 * len(runs.SWEEP_DTS)
+    assert {r["controller"] for r in rows} == {"singular", "nonsingular"}
+    assert min(r["h_s"] for r in rows) == pytest.approx(1e-4)
+    assert max(r["h_s"] for r in rows) == pytest.approx(1e-2)
+    assert all(r["duration_s"] == SWEEP for r in rows)
+
+
+def _independent_compare(ns, other, keys, tol):
+    """The rule of summary.md re-written: a metric counts if clearly lower (by 5 % and tol);
+    any finite time is clearly lower than 'never' (inf)."""
+    lower = [ns[k] < other[k] and (other[k] == math.inf or other[k] - ns[k] > max(0.05 * other[k], tol))
+             for k in keys]
+    return "supported" if all(lower) else ("partly supported" if any(lower) else "not supported")
+
+
+def test_summary_verdicts_follow_the_written_metrics(out):
+    rows = {r["run"]: r for r in _csv(out / "metrics.csv")}
+    sweep = _csv(out / "singularity.csv")
+    got = _summary_verdicts(out / "summary.md")
+    assert len(got) == 16
+    a = f"{DURATION / 2:g}"
+    acc = [f"rms_pos_after{a}s_m", f"max_pos_after{a}s_m", f"rms_psi_after{a}s_rad", f"max_psi_after{a}s_rad"]
+    fast = ["settle_pos_0.01_s", "settle_pos_0.001_s", "settle_psi_0.01_s", "settle_psi_0.001_s"]
+    for s in (1, 10):
+        ns = rows[f"nonsingular_s{s}"]
+        for other, name in ((rows["traditional"], "traditional"), (rows[f"singular_s{s}"], "singular")):
+            assert got[(f"nonsingular tracks more accurately than {name}", s)] == _independent_compare(
+                ns, other, acc, 0.0)
+            assert got[(f"nonsingular tracks faster than {name}", s)] == _independent_compare(
+                ns, other, fast, 2e-3)
+        for law, claim in (("singular", "the singular controller's input has spikes (no limit as h -> 0)"),
+                           ("nonsingular", "the nonsingular controller's input has no spikes (a limit as h -> 0)")):
+            fine = sorted((r for r in sweep if r["controller"] == law and r["s"] == s), key=lambda r: r["h_s"])[:3]
+            peaks = [r["peak_tau_norm_inf"] for r in fine]
+            spread = max(peaks) / min(peaks)
+            nf = sum(r["n_non_finite_output"] for r in sweep if r["controller"] == law and r["s"] == s)
+            singular = spread > 1.25 or nf > 0
+            expected = singular if law == "singular" else not singular
+            assert got[(claim, s)] == ("supported" if expected else "not supported")
+
+
+def _fake_metrics(value_ns, value_other):
+    keys = ["rms_pos_after20s_m", "max_pos_after20s_m", "rms_psi_after20s_rad", "max_psi_after20s_rad"]
+    ns = {k: value_ns for k in keys}
+    other = {k: value_other for k in keys}
+    return {"nonsingular_s1": ns, "traditional": other}
+
+
+def test_verdicts_change_with_the_numbers():
+    better = claims._accuracy(_fake_metrics(1e-8, 0.2), 1, "traditional", 20.0, "Fig. 8")
+    worse = claims._accuracy(_fake_metrics(0.2, 1e-8), 1, "traditional", 20.0, "Fig. 8")
+    tie = claims._accuracy(_fake_metrics(1.0, 1.01), 1, "traditional", 20.0, "Fig. 8")
+    assert claims.verdict(better["checks"]) == claims.SUPPORTED
+    assert claims.verdict(worse["checks"]) == claims.NOT_SUPPORTED
+    assert claims.verdict(tie["checks"]) == claims.NOT_SUPPORTED and "4 equal" in tie["evidence"]
+    assert claims.verdict([True, False]) == claims.PARTLY
+
+
+def test_envelope_keeps_every_spike_and_the_time_order():
+    t = np.arange(10_000) * 1e-3
+    x = np.zeros((10_000, 3))
+    x[1234, 0] = 7.0
+    x[8765, 1] = -5.0
+    x[:, 2] = np.sin(t)
+    te, xe = runs.envelope(t, x, points=200)
+    assert xe.shape[0] <= 210
+    assert xe[:, 0].max() == 7.0 and te[np.argmax(xe[:, 0]), 0] == pytest.approx(1.234)
+    assert xe[:, 1].min() == -5.0
+    assert np.all(np.diff(te, axis=0) >= 0)
+    assert xe[:, 2].max() == pytest.approx(np.sin(t).max())
+
+
+def test_bad_arguments_name_the_option(tmp_path, capsys):
+    assert paper.main(_args(tmp_path, duration=-1)) == 2
+    assert "--duration" in capsys.readouterr().err
+    assert paper.main(_args(tmp_path, jobs=0)) == 2
+    assert "--jobs" in capsys.readouterr().err
+    assert paper.main(_args(tmp_path, sweep_duration=math.nan)) == 2
+    assert "--sweep-duration" in capsys.readouterr().err
