@@ -1,0 +1,204 @@
+"""One run of a sweep: the fields a sweep can vary, and the work function that applies them
+to a base scenario, simulates and reduces the result to its metrics.
+
+``run_task`` is a module-level function of plain data (a Scenario of strings, arrays and a
+VesselModel, a dict of field values), so that process pools and Dask can pickle it.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from typing import Any
+
+import numpy as np
+
+from . import _core, metrics
+from .scenario import Gains, Scenario
+from .simulation import CONTROLLERS, simulate
+
+GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
+# Scalar components of the initial state, for sampling one of them.
+STATE_COMPONENTS = {f"eta0_{c}": ("eta0", i) for i, c in enumerate(("x", "y", "psi"))}
+STATE_COMPONENTS.update({f"nu0_{c}": ("nu0", i) for i, c in enumerate(("u", "v", "r"))})
+DISCRETIZATION_FIELDS = ("observer_discretization", "filter_discretization", "compensator_discretization")
+# Passed to shipbs.simulate under the same name.
+SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation")
+OTHER_FIELDS = {
+    "discretization": "'implicit' or 'explicit' for observer, filter and compensator",
+    "disturbance": "'paper', 'paper_tenth', 'zero' or a constant length-3 vector",
+    "disturbance_scale": "factor on the disturbance (applied to the paper preset or a constant)",
+    "eta0": "initial eta [x, y, psi]",
+    "nu0": "initial nu [u, v, r]",
+    "plant_M_scale": "factor on M in the plant only (the controller keeps the nominal model)",
+    "plant_D_scale": "factor on every damping coefficient in the plant only",
+    "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
+    "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
+}
+FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
+
+OUTCOMES = ("ok", "non_finite", "diverged", "error")
+
+
+# Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
+_CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
+            "discretization": ("implicit", "explicit"),
+            **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
+_INTS = ("substeps", "seed", "decimation")
+_VECTORS = ("eta0", "nu0")
+_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
+
+
+def check_value(name: str, value: Any, where: str) -> None:
+    """TypeError/ValueError naming ``where`` if value has the wrong kind for field ``name``."""
+    def is_number(x: Any) -> bool:
+        return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
+
+    def is_vector(x: Any) -> bool:
+        return isinstance(x, (list, tuple)) and len(x) == 3 and all(is_number(v) for v in x)
+
+    if name in _CHOICES:
+        if value not in _CHOICES[name]:
+            raise ValueError(f"{where} must be one of {', '.join(map(repr, _CHOICES[name]))}, got {value!r}")
+    elif name == "disturbance":
+        if value not in ("paper", "paper_tenth", "zero") and not is_vector(value):
+            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'zero' or a length-3 list, got {value!r}")
+    elif name in _INTS:
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"{where} must be an integer, got {value!r}")
+    elif name in _VECTORS:
+        if not is_vector(value):
+            raise TypeError(f"{where} must be a list of 3 numbers, got {value!r}")
+    elif name in _NUMBER_OR_VECTOR:
+        if not (is_number(value) or is_vector(value)):
+            raise TypeError(f"{where} must be a number or a list of 3 numbers, got {value!r}")
+    elif not is_number(value):
+        raise TypeError(f"{where} must be a number, got {value!r}")
+
+
+def check_field(name: Any) -> str:
+    if not isinstance(name, str) or name not in FIELDS:
+        raise ValueError(f"unknown sweep field {name!r}; known: {', '.join(FIELDS)}")
+    return name
+
+
+def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, dict[str, Any]]:
+    """The scenario and the simulate() keyword arguments of one run."""
+    for name in fields:
+        check_field(name)
+    kwargs = {k: fields[k] for k in SIMULATE_FIELDS if k in fields}
+    gains = {k: fields[k] for k in GAIN_FIELDS if k in fields}
+    changes: dict[str, Any] = {}
+    if gains:
+        changes["gains"] = scenario.gains.replace(**gains)
+    for vec in ("eta0", "nu0"):
+        value = np.array(fields.get(vec, getattr(scenario, vec)), dtype=float)
+        if value.shape != (3,):
+            raise ValueError(f"{vec} must have 3 components, got shape {value.shape}")
+        for name, (target, i) in STATE_COMPONENTS.items():
+            if target == vec and name in fields:
+                value[i] = _number(fields[name], name)
+        changes[vec] = value
+    disturbance = fields.get("disturbance", scenario.disturbance)
+    if "disturbance_scale" in fields:
+        disturbance = _scaled_disturbance(disturbance, _number(fields["disturbance_scale"], "disturbance_scale"))
+    changes["disturbance"] = disturbance
+
+    disc = {"observer": "implicit", "filter": "implicit", "compensator": "implicit"}
+    if "discretization" in fields:
+        disc = dict.fromkeys(disc, fields["discretization"])
+    for name in DISCRETIZATION_FIELDS:
+        if name in fields:
+            disc[name.split("_")[0]] = fields[name]
+    kwargs["discretization"] = disc
+    limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
+    if limits:
+        kwargs["limits"] = limits
+    if "plant_M_scale" in fields or "plant_D_scale" in fields:
+        sm = _number(fields.get("plant_M_scale", 1.0), "plant_M_scale")
+        sd = _number(fields.get("plant_D_scale", 1.0), "plant_D_scale")
+        if not (sm > 0 and math.isfinite(sm)):
+            raise ValueError(f"plant_M_scale must be > 0 and finite, got {sm!r}")
+        if not math.isfinite(sd):
+            raise ValueError(f"plant_D_scale must be finite, got {sd!r}")
+        v = scenario.vessel
+        kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
+    return scenario.replace(**changes), kwargs
+
+
+def _number(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _scaled_disturbance(spec: Any, scale: float) -> Any:
+    if not math.isfinite(scale):
+        raise ValueError(f"disturbance_scale must be finite, got {scale!r}")
+    presets = {"paper": 1.0, "paper_tenth": 0.1}
+    if isinstance(spec, str) and spec in presets:
+        return _core.PaperDisturbance(presets[spec] * scale)  # (50) times the factor
+    if spec is None or (isinstance(spec, str) and spec == "zero"):
+        return spec
+    if not isinstance(spec, str) and not callable(spec) and not isinstance(spec, dict):
+        return np.asarray(spec, dtype=float) * scale
+    raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, "
+                     f"got {spec!r}")
+
+
+def metric_names(after: float) -> list[str]:
+    """The keys shipbs.metrics.summarize gives, in its order (from a 2-sample dummy run)."""
+    z = np.zeros((2, 3))
+    dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
+                                   status=np.zeros(2, dtype=np.int32)))
+    return list(metrics.summarize(dummy, after=after))
+
+
+def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: bool, after: float,
+             success_pos: float, success_psi: float) -> dict[str, Any]:
+    """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
+
+    Outcomes: "ok"; "non_finite" (the controller reported non-finite values at some samples,
+    the plant stayed finite); "diverged" (plant state or metrics not finite); "error" (the
+    parameters were rejected, or anything else raised; ``error`` holds the message).
+    """
+    start = time.perf_counter()
+    out: dict[str, Any] = {"outcome": "error", "error": "", "success": False, "steps": 0,
+                           "metrics": None, "trace": None}
+    try:
+        sc, kwargs = apply_fields(scenario, fields)
+        result = simulate(sc, **kwargs)
+        m = metrics.summarize(result, after=after)
+    except Exception as e:  # a bad run is data, not a reason to stop the sweep
+        out["error"] = f"{type(e).__name__}: {e}"
+        out["wall_s"] = time.perf_counter() - start
+        return out
+    s = result.summary
+    key_pos, key_psi = f"max_pos_after{after:g}s_m", f"max_psi_after{after:g}s_rad"
+    if s["plant_diverged"] or not (np.isfinite(result.eta).all() and np.isfinite(result.nu).all()):
+        out["outcome"] = "diverged"
+        out["error"] = f"plant diverged at t = {result.t[-1]:.6g} s" if len(result.t) else "plant diverged"
+    elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
+        n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
+        out["outcome"] = "non_finite"
+        out["error"] = f"controller error status at {n_bad} samples"
+    else:
+        out["outcome"] = "ok"
+    # NaN (no sample after `after`) compares False: not a success.
+    out["success"] = bool(out["outcome"] == "ok" and m[key_pos] <= success_pos and m[key_psi] <= success_psi)
+    out["steps"] = int(s["samples"])
+    out["metrics"] = m
+    out["trace"] = result if keep_trace else None
+    out["wall_s"] = time.perf_counter() - start
+    return out
+
+
+def plain(value: Any) -> Any:
+    """A field value as plain Python data (lists, floats, ints, str) for tables and pickling."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, (list, tuple)):
+        return [plain(v) for v in value]
+    return value
