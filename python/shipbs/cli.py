@@ -65,7 +65,7 @@ def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
     for name, (module, help_text) in LAZY_COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         # Import the module only when its subcommand is the one given (keeps --help fast).
-        if name in argv:
+        if name == _command(argv):
             try:
                 importlib.import_module(module).add_arguments(p)
             except ModuleNotFoundError as e:
@@ -75,6 +75,11 @@ def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
                 continue
         p.set_defaults(func=_lazy(module))
     return parser
+
+
+def _command(argv: Sequence[str]) -> Optional[str]:
+    """The subcommand named in argv: its first token that is not an option."""
+    return next((a for a in argv if not a.startswith("-")), None)
 
 
 def _missing(module: str) -> int:
