@@ -186,8 +186,7 @@ def findings(metrics: Dict[str, Dict], extra: Dict[str, Dict], sweep: List[Dict]
                    f"{g(pe)} explicit vs {g(pi)} implicit; total variation of tau1 {g(tve)} vs {g(tvi)} N/s; "
                    f"RMS position error after {after:g} s {g(ee)} vs {g(ei)} m.")
     pairs = [(f"nonsingular_s{s}", f"paper_literal_s{s}", f"s = {s}") for s in (1, 10)]
-    pairs += [("disc_explicit_h1ms", "paper_literal_s1_explicit", "s = 1, explicit observer + filter"),
-              ("nonsingular_s1_noise", "paper_literal_s1_noise", f"s = 1, noise std {NOISE_STD:g}"),
+    pairs += [("nonsingular_s1_noise", "paper_literal_s1_noise", f"s = 1, noise std {NOISE_STD:g}"),
               ("nonsingular_s1_all_explicit", "paper_literal_s1_all_explicit",
                "s = 1, explicit observer + filter + compensator")]
     for ns_key, lit_key, what in pairs:

@@ -81,8 +81,6 @@ def build_specs(duration: float, sweep_duration: float) -> List[RunSpec]:
     for c in ("nonsingular", "paper_literal"):
         specs.append(RunSpec(f"{c}_s1_all_explicit", c, 1.0, "all_explicit", duration=duration,
                              keep_eta=True))
-    specs.append(RunSpec("paper_literal_s1_explicit", "paper_literal", 1.0, "explicit",
-                         duration=duration, keep_eta=True))
     specs.append(RunSpec("paper_literal_s1_noise", "paper_literal", 1.0, noise=NOISE_STD,
                          duration=duration, keep_eta=True))
     # Discretization study (nonsingular, default s = 1); implicit, 1 ms, no noise is above.
@@ -92,8 +90,7 @@ def build_specs(duration: float, sweep_duration: float) -> List[RunSpec]:
                 if dt == 1e-3 and disc == "implicit":
                     continue
                 key = f"disc_{disc}_h{dt * 1e3:g}ms" + ("_noise" if noise else "")
-                specs.append(RunSpec(key, "nonsingular", 1.0, disc, dt, noise, duration,
-                                     keep_eta=(dt == 1e-3 and not noise)))
+                specs.append(RunSpec(key, "nonsingular", 1.0, disc, dt, noise, duration))
     sweep_t = min(sweep_duration, duration)
     for s in (1.0, 10.0):
         for controller in ("singular", "nonsingular"):
@@ -115,9 +112,8 @@ def envelope(t: np.ndarray, x: np.ndarray, points: int = ENVELOPE_POINTS):
         return np.repeat(t[:, None], m, axis=1), x
     nb = n // b
     xb = x[: nb * b].reshape(nb, b, m)
-    nan = np.isnan(xb)
-    imin = np.argmin(np.where(nan, np.inf, xb), axis=1)
-    imax = np.argmax(np.where(nan, -np.inf, xb), axis=1)
+    # A bin with a NaN yields that NaN (a gap in the plot), which is what a diverged run shows.
+    imin, imax = np.argmin(xb, axis=1), np.argmax(xb, axis=1)
     idx = np.stack([np.minimum(imin, imax), np.maximum(imin, imax)], axis=1)  # (nb, 2, m)
     idx = (idx + (np.arange(nb) * b)[:, None, None]).reshape(2 * nb, m)
     tail = np.repeat(np.arange(nb * b, n)[:, None], m, axis=1)

@@ -155,8 +155,8 @@ def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> D
     ``result`` needs ``t, eta, eta_d, tau, d, d_hat, status``.
     """
     t = np.asarray(result.t, dtype=float)
-    pos = position_error(result.eta, result.eta_d)
-    psi = heading_error(result.eta, result.eta_d)
+    e = tracking_error(result.eta, result.eta_d)
+    pos, psi = np.hypot(e[:, 0], e[:, 1]), np.abs(e[:, 2])
     tau = np.asarray(result.tau, dtype=float)
     dd = np.asarray(result.d, dtype=float) - np.asarray(result.d_hat, dtype=float)
     out: Dict[str, float] = {}

@@ -6,11 +6,13 @@ matplotlib API is used (no pyplot state), rendered by Agg.
 """
 from __future__ import annotations
 
+import io
 import math
 from typing import Dict, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from PIL import Image  # a dependency of matplotlib
 
 COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
           "nonsingular": "tab:blue", "paper_literal": "tab:orange"}
@@ -28,7 +30,12 @@ def _figure(w: float, h: float, **adjust) -> Figure:
 
 
 def _save(fig: Figure, path: str) -> None:
-    fig.savefig(path, dpi=DPI)
+    # A 64-colour palette PNG: a quarter of the size, no visible loss for line plots.
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI)
+    buf.seek(0)
+    with Image.open(buf) as im:
+        im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
 
 
 def _line(ax, env, col, **kw):
