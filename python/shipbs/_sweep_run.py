@@ -154,7 +154,7 @@ def metric_names(after: float) -> list[str]:
     return list(metrics.summarize(dummy, after=after))
 
 
-def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: bool, after: float,
+def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
              success_pos: float, success_psi: float) -> dict[str, Any]:
     """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
 
@@ -188,7 +188,8 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: bool, after
     out["success"] = bool(out["outcome"] == "ok" and m[key_pos] <= success_pos and m[key_psi] <= success_psi)
     out["steps"] = int(s["samples"])
     out["metrics"] = m
-    out["trace"] = result if keep_trace else None
+    keep = keep_trace is True or (keep_trace == "failed" and out["outcome"] != "ok")
+    out["trace"] = result if keep else None
     out["wall_s"] = time.perf_counter() - start
     return out
 
