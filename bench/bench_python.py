@@ -39,15 +39,17 @@ import shipbs  # noqa: E402
 CONTROLLERS = ("traditional", "singular", "nonsingular")
 
 
-def timed(fn: Callable[[], object], repeat: int) -> tuple[float, list[float], object]:
-    """Median wall time of `repeat` calls (after gc), all the times, and the last result."""
-    times, result = [], None
+def timed(fn: Callable[[], object], repeat: int) -> tuple[float, list[float], object, float]:
+    """Median wall time of `repeat` calls (after gc), all the wall times, the last result and
+    the median CPU time of this process (less sensitive to other jobs on a shared machine)."""
+    times, cpu, result = [], [], None
     for _ in range(repeat):
         gc.collect()
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         result = fn()
         times.append(time.perf_counter() - t0)
-    return statistics.median(times), times, result
+        cpu.append(time.process_time() - c0)
+    return statistics.median(times), times, result, statistics.median(cpu)
 
 
 class Report:
@@ -89,50 +91,51 @@ def machine() -> dict[str, object]:
     return info
 
 
-def bench_simulate(rep: Report, sc, duration: float, repeat: int) -> dict[str, float]:
+def bench_simulate(rep: Report, sc, duration: float, repeat: int) -> tuple[dict[str, float], dict[str, float]]:
     rep.text(f"## shipbs.simulate, paper scenario, {duration:g} s at h = 1 ms, RK4, full logs "
              f"(median of {repeat})")
-    rep.text(f"{'controller':<14} {'median s':>10} {'ns/sample':>10}")
-    medians = {}
+    rep.text(f"{'controller':<14} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
+    medians, cpus = {}, {}
     n = int(round(duration / 1e-3)) + 1
     for c in CONTROLLERS:
-        med, times, _ = timed(lambda: shipbs.simulate(sc, c, duration=duration), repeat)
-        medians[c] = med
-        rep.text(f"{c:<14} {med:>10.4f} {med / n * 1e9:>10.0f}")
-        rep.record("simulate", controller=c, duration_s=duration, median_s=med, times_s=times,
+        med, times, _, cpu = timed(lambda: shipbs.simulate(sc, c, duration=duration), repeat)
+        medians[c], cpus[c] = med, cpu
+        rep.text(f"{c:<14} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
+        rep.record("simulate", controller=c, duration_s=duration, median_s=med, times_s=times, cpu_s=cpu,
                    ns_per_sample=med / n * 1e9)
     total = sum(medians.values())
-    rep.text(f"{'all three':<14} {total:>10.4f}   (target <= 0.5 s for 300 s)")
-    rep.record("simulate_all_three", duration_s=duration, total_median_s=total)
-    return medians
+    rep.text(f"{'all three':<14} {total:>10.4f} {sum(cpus.values()):>10.4f}   (target <= 0.5 s for 300 s)")
+    rep.record("simulate_all_three", duration_s=duration, total_median_s=total, total_cpu_s=sum(cpus.values()))
+    return medians, cpus
 
 
 def bench_numpy(rep: Report, sc, np_duration: float, full_duration: float, repeat: int,
-                shipbs_full: dict[str, float]) -> None:
+                shipbs_full: dict[str, float], shipbs_cpu: dict[str, float]) -> None:
     scale = full_duration / np_duration
     rep.text(f"\n## plain NumPy loop (bench/numpy_loop.py) over {np_duration:g} s, scaled x{scale:g} "
              f"to {full_duration:g} s (median of {repeat})")
     rep.text(f"{'controller':<14} {'numpy s':>10} {'-> scaled':>10} {'shipbs s':>10} {'ratio':>8} "
-             f"{'same-run ratio':>15} {'max|d eta| m':>13}")
+             f"{'cpu ratio':>10} {'same-run ratio':>15} {'max|d eta| m':>13}")
     for c in CONTROLLERS:
-        med, times, (_, eta_np, _, _) = timed(lambda: numpy_loop.simulate(c, np_duration), repeat)
-        short, _, res = timed(lambda: shipbs.simulate(sc, c, duration=np_duration), max(repeat, 3))
+        med, times, (_, eta_np, _, _), cpu = timed(lambda: numpy_loop.simulate(c, np_duration), repeat)
+        short, _, res, _ = timed(lambda: shipbs.simulate(sc, c, duration=np_duration), max(repeat, 3))
         diff = float(np.max(np.abs(eta_np - res.eta)))
-        ratio = med * scale / shipbs_full[c]
+        ratio, cpu_ratio = med * scale / shipbs_full[c], cpu * scale / shipbs_cpu[c]
         rep.text(f"{c:<14} {med:>10.3f} {med * scale:>10.1f} {shipbs_full[c]:>10.4f} {ratio:>7.0f}x "
-                 f"{med / short:>14.0f}x {diff:>13.1e}")
-        rep.record("numpy_loop", controller=c, duration_s=np_duration, median_s=med, times_s=times,
+                 f"{cpu_ratio:>9.0f}x {med / short:>14.0f}x {diff:>13.1e}")
+        rep.record("numpy_loop", controller=c, duration_s=np_duration, median_s=med, times_s=times, cpu_s=cpu,
                    scaled_to_s=full_duration, scaled_s=med * scale, shipbs_s=shipbs_full[c], ratio=ratio,
+                   shipbs_cpu_s=shipbs_cpu[c], cpu_ratio=cpu_ratio,
                    shipbs_same_duration_s=short, same_duration_ratio=med / short, max_abs_eta_diff_m=diff)
-    rep.text("  (ratio: scaled NumPy time / shipbs 300 s time; same-run ratio: both over the short run;"
-             " target >= 200x)")
+    rep.text("  (ratio: scaled NumPy wall time / shipbs 300 s wall time; cpu ratio: the same in process CPU"
+             " time; same-run ratio: both over the short run; target >= 200x)")
 
 
 def bench_scipy(rep: Report, sc, duration: float, repeat: int, observer_duration: float) -> None:
     rep.text(f"\n## scipy.integrate.solve_ivp (RK45, rtol 1e-8, atol 1e-10, Python RHS), traditional (46), "
              f"true d, {duration:g} s (median of {repeat})")
-    med, times, (_, eta_sp, sol) = timed(lambda: scipy_baseline.simulate(duration), repeat)
-    short, _, res = timed(lambda: shipbs.simulate(sc, "traditional", duration=duration, use_true_disturbance=True),
+    med, times, (_, eta_sp, sol), _ = timed(lambda: scipy_baseline.simulate(duration), repeat)
+    short, _, res, _ = timed(lambda: shipbs.simulate(sc, "traditional", duration=duration, use_true_disturbance=True),
                           max(repeat, 3))
     diff = float(np.max(np.abs(eta_sp - res.eta)))
     rep.text(f"solve_ivp {med:.3f} s ({sol.nfev} RHS calls); shipbs.simulate (use_true_disturbance) "
@@ -190,24 +193,24 @@ def bench_step(rep: Report, sc, n_calls: int) -> None:
 def bench_scaling(rep: Report, sc, durations: list[float], decimations: list[int], dec_duration: float,
                   repeat: int) -> None:
     rep.text(f"\n## simulate time against duration, nonsingular (median of {repeat}; 3000 s once)")
-    rep.text(f"{'duration s':>10} {'decimation':>10} {'median s':>10} {'ns/sample':>10}")
+    rep.text(f"{'duration s':>10} {'decimation':>10} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
     for dec in (1, 100):
         for d in durations:
             r = 1 if d >= 3000 else repeat
-            med, times, _ = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=d, decimation=dec), r)
+            med, times, _, cpu = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=d, decimation=dec), r)
             n = int(round(d / 1e-3)) + 1
-            rep.text(f"{d:>10g} {dec:>10d} {med:>10.4f} {med / n * 1e9:>10.0f}")
+            rep.text(f"{d:>10g} {dec:>10d} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
             rep.record("duration_scaling", controller="nonsingular", duration_s=d, decimation=dec, median_s=med,
-                       times_s=times, ns_per_sample=med / n * 1e9)
+                       times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
     rep.text(f"\n## simulate time against logging decimation, nonsingular, {dec_duration:g} s (median of {repeat})")
-    rep.text(f"{'decimation':>10} {'median s':>10} {'ns/sample':>10}")
+    rep.text(f"{'decimation':>10} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
     n = int(round(dec_duration / 1e-3)) + 1
     for dec in decimations:
-        med, times, _ = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=dec_duration, decimation=dec),
-                              repeat)
-        rep.text(f"{dec:>10d} {med:>10.4f} {med / n * 1e9:>10.0f}")
+        med, times, _, cpu = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=dec_duration,
+                                                           decimation=dec), repeat)
+        rep.text(f"{dec:>10d} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
         rep.record("decimation", controller="nonsingular", duration_s=dec_duration, decimation=dec, median_s=med,
-                   times_s=times, ns_per_sample=med / n * 1e9)
+                   times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -236,8 +239,8 @@ def main(argv: list[str] | None = None) -> int:
     rep.record("machine", smoke=a.smoke, **info)
     sc = shipbs.paper_scenario()
     shipbs.simulate(sc, "nonsingular", duration=0.1)  # import and first-call costs out of the timings
-    full_medians = bench_simulate(rep, sc, full, rep_n)
-    bench_numpy(rep, sc, np_dur, full, np_rep, full_medians)
+    full_medians, full_cpu = bench_simulate(rep, sc, full, rep_n)
+    bench_numpy(rep, sc, np_dur, full, np_rep, full_medians, full_cpu)
     bench_scipy(rep, sc, sp_dur, 1 if a.smoke else 3, 0.0 if a.smoke else a.scipy_observer_duration)
     bench_step(rep, sc, calls)
     bench_scaling(rep, sc, durations, decimations, dec_dur, rep_n)
