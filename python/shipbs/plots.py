@@ -19,6 +19,7 @@ COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
 AXES = ("surge", "sway", "yaw")
 TAU_UNITS = ("N", "N", "N·m")
 DPI = 90
+_MEDIANCUT = getattr(getattr(Image, "Quantize", Image), "MEDIANCUT", 0)  # Pillow < 9.1 has no enum
 
 
 def _figure(w: float, h: float, **adjust) -> Figure:
@@ -35,7 +36,7 @@ def _save(fig: Figure, path: str) -> None:
     fig.savefig(buf, format="png", dpi=DPI)
     buf.seek(0)
     with Image.open(buf) as im:
-        im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
+        im.convert("RGB").quantize(colors=64, method=_MEDIANCUT).save(path, optimize=True)
 
 
 def _line(ax, env, col, **kw):
