@@ -326,6 +326,9 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     return py::make_tuple(arrays, summary);
 }
 
+// The component constructors default to the paper's vessel.
+VesselModel model_or_default(const VesselModel* m) { return m ? *m : VesselModel(cybership2()); }
+
 py::tuple state_out(const VesselState& x) { return py::make_tuple(out(x.eta), out(x.nu)); }
 
 }  // namespace
@@ -355,7 +358,7 @@ PYBIND11_MODULE(_core, m) {
 
     // -- vessel model
     py::class_<VesselModel>(m, "VesselModel", "The 3-DOF surface-vessel model (1), SPEC §2.")
-        .def(py::init(&make_vessel), py::arg("M"), py::arg("damping"),
+        .def(py::init(&make_vessel), py::arg("M"), py::arg("damping") = py::dict(),
              "M: (3, 3) symmetric positive definite inertia (rigid body + added mass).\n"
              "damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}\n"
              "(missing entries are zero) or a (5, 5) array with those rows.")
@@ -460,14 +463,14 @@ PYBIND11_MODULE(_core, m) {
     // -- components
     py::class_<FiniteTimeDisturbanceObserver>(m, "FiniteTimeDisturbanceObserver",
                                               "FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.")
-        .def(py::init([](const VesselModel& model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
+        .def(py::init([](const VesselModel* model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
                  DisturbanceObserverParams p;
                  p.kappa1 = vec3(kappa1, "kappa1", true);
                  p.kappa2 = vec3(kappa2, "kappa2", true);
                  p.discretization = discretization(disc, "discretization");
-                 return std::make_unique<FiniteTimeDisturbanceObserver>(model, p);
+                 return std::make_unique<FiniteTimeDisturbanceObserver>(model_or_default(model), p);
              }),
-             py::arg("model"), py::arg("kappa1") = 20.0, py::arg("kappa2") = 6.0,
+             py::arg("model") = py::none(), py::arg("kappa1") = 20.0, py::arg("kappa2") = 6.0,
              py::arg("discretization") = "implicit")
         .def(
             "reset",
@@ -518,7 +521,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("w", [](const LevantDifferentiator& f) { return out(f.w()); });
 
     py::class_<FilterErrorCompensator>(m, "FilterErrorCompensator", "Filter-error compensation (S-3), (S-4).")
-        .def(py::init([](const VesselModel& model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
+        .def(py::init([](const VesselModel* model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
                          const std::string& disc) {
                  FilterCompensatorParams p;
                  p.k1 = vec3(k1, "k1", true);
@@ -527,9 +530,9 @@ PYBIND11_MODULE(_core, m) {
                  p.rho2 = vec3(rho2, "rho2", true);
                  p.discretization = discretization(disc, "discretization");
                  check(p).throw_if_invalid();
-                 return std::make_unique<FilterErrorCompensator>(model, p);
+                 return std::make_unique<FilterErrorCompensator>(model_or_default(model), p);
              }),
-             py::arg("model"), py::arg("k1") = 0.05, py::arg("k2") = 120.0, py::arg("rho1") = 10.0,
+             py::arg("model") = py::none(), py::arg("k1") = 0.05, py::arg("k2") = 120.0, py::arg("rho1") = 10.0,
              py::arg("rho2") = 10.0, py::arg("discretization") = "implicit")
         .def("reset", &FilterErrorCompensator::reset, "xi(0) = 0.")
         .def(

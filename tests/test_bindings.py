@@ -1,5 +1,6 @@
 """The component bindings of shipbs._core, each against an independent computation."""
 import math
+import os
 import pickle
 
 import numpy as np
@@ -10,6 +11,8 @@ import shipbs
 from shipbs import _core
 
 M_CS2 = np.array([[25.8, 0.0, 0.0], [0.0, 33.8, 1.0115], [0.0, 1.0115, 2.76]])  # SPEC §2
+# Seeded random cases per property test; raise it for a longer search.
+CASES = int(os.environ.get("SHIPBS_RANDOM_CASES", "60"))
 
 
 # ---- vessel model -------------------------------------------------------------------------
@@ -99,7 +102,7 @@ def scipy_lasso(A, c, lam):
 def test_l1_solver_matches_scipy_and_is_optimal():
     rng = np.random.default_rng(11)
     A0 = M_CS2 + 1e-3 * np.diag([120.0] * 3)
-    for trial in range(60):
+    for trial in range(CASES):
         if trial % 2:
             B = rng.normal(size=(3, 3))
             A = B @ B.T + 0.3 * np.eye(3)
@@ -183,6 +186,15 @@ def test_ftdo_converges_to_a_constant_disturbance():
         d_hat = ob.step(nu, tau, h)
     np.testing.assert_allclose(d_hat, d, rtol=0, atol=1e-3)
     assert np.abs(ob.momentum_error).max() < 1e-6
+
+
+def test_component_defaults_are_the_paper_vessel():
+    ob = shipbs.FiniteTimeDisturbanceObserver()
+    ob.reset([0.1, 0.2, 0.3])
+    np.testing.assert_allclose(ob.momentum_estimate, M_CS2 @ [0.1, 0.2, 0.3], rtol=1e-15)
+    shipbs.FilterErrorCompensator().reset()
+    vm = shipbs.VesselModel(M=np.eye(3))  # no damping given: D = 0
+    np.testing.assert_array_equal(vm.D([1.0, 2.0, 3.0]), 0.0)
 
 
 def test_ftdo_rejects_nan_and_bad_gains():
@@ -329,3 +341,36 @@ def test_integrate_rk4_is_fourth_order():
     euler = [np.abs(np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, n, "euler")) -
                     np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, 4096))).max() for n in (64, 128)]
     assert 1.7 < euler[0] / euler[1] < 2.3  # first order
+
+
+# ---- property tests (hypothesis) ------------------------------------------------------------
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+finite = st.floats(-1e3, 1e3, allow_nan=False)
+
+
+@settings(max_examples=CASES * 3, deadline=None)
+@given(st.floats(-1e6, 1e6, allow_nan=False))
+def test_ssa_range_and_equivalence(a):
+    w = shipbs.ssa(a)
+    assert -math.pi <= w < math.pi
+    k = (a - w) / (2 * math.pi)
+    assert abs(k - round(k)) < 1e-9
+
+
+@settings(max_examples=CASES * 3, deadline=None)
+@given(st.lists(finite, min_size=3, max_size=3), st.lists(st.floats(0, 1e2), min_size=3, max_size=3),
+       st.floats(1e-4, 1.0))
+def test_l1_solver_optimal_for_the_s4_matrix(c, lam, h):
+    A = M_CS2 + h * np.diag([120.0] * 3)
+    s = shipbs.L1QuadraticSolver3(A)
+    x = s.solve(c, lam)
+    assert s.optimality_residual(x, c, lam) <= 1e-9 * (1 + max(map(abs, c)))
+    # no coordinate move lowers the cost: a direct check of the minimum
+    for i in range(3):
+        for step in (1e-6, -1e-6):
+            y = x.copy()
+            y[i] += step * (1 + abs(x[i]))
+            f = s.cost(x, c, lam)
+            assert s.cost(y, c, lam) >= f - 1e-12 * (1 + abs(f))

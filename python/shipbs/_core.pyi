@@ -76,7 +76,7 @@ class VesselModel:
         """
     def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         ...
-    def __init__(self, M: numpy.typing.ArrayLike, damping: typing.Any) -> None:
+    def __init__(self, M: numpy.typing.ArrayLike, damping: typing.Any = {}) -> None:
         """
         M: (3, 3) symmetric positive definite inertia (rigid body + added mass).
         damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}
@@ -166,7 +166,7 @@ class FiniteTimeDisturbanceObserver:
     """
     FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.
     """
-    def __init__(self, model: VesselModel, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
+    def __init__(self, model: VesselModel = None, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
         ...
     def reset(self, nu0: numpy.typing.ArrayLike, d_hat0: numpy.typing.ArrayLike = None) -> None:
         """
@@ -209,7 +209,7 @@ class FilterErrorCompensator:
     """
     Filter-error compensation (S-3), (S-4).
     """
-    def __init__(self, model: VesselModel, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
+    def __init__(self, model: VesselModel = None, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
         ...
     def reset(self) -> None:
         """
