@@ -94,8 +94,13 @@ def main(args: argparse.Namespace) -> int:
     say(f"shipbs paper: {len(specs)} runs on {args.jobs} threads "
         f"({args.duration:g} s each, h sweep {min(args.sweep_duration, args.duration):g} s)")
     bar = None if args.quiet else _bar(len(specs))
+
+    def tick(msg: str) -> None:
+        bar.set_postfix_str(msg, refresh=False)
+        bar.update()
+
     traces = runs.run_all(shipbs.simulate, shipbs.paper_scenario(), specs, args.jobs, after,
-                          say if bar is None else (lambda msg: (bar.set_postfix_str(msg, refresh=False), bar.update())))
+                          say if bar is None else tick)
     if bar is not None:
         bar.close()
     t_sim = time.perf_counter() - t0

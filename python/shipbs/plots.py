@@ -7,7 +7,6 @@ matplotlib API is used (no pyplot state), rendered by Agg.
 from __future__ import annotations
 
 import io
-import math
 from typing import Dict, Sequence
 
 import numpy as np
