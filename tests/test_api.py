@@ -239,6 +239,8 @@ def test_prebuilt_controller_and_reference_objects():
     assert r.controller == "traditional"
     r2 = shipbs.simulate(sc, "traditional", duration=0.5, discretization="implicit")
     assert np.abs(r.tau - r2.tau).max() > 0  # k1 = 0.1 differs from the default
+    with pytest.raises(ValueError, match="pass them to make_controller"):
+        shipbs.simulate(sc, ctrl, duration=0.5, discretization="explicit")
 
 
 def test_cli_run_and_help(capsys, tmp_path):

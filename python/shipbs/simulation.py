@@ -199,6 +199,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
+        if discretization != "implicit" or limits is not None or use_true_disturbance:
+            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
+                             "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
         ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
