@@ -2,6 +2,7 @@
 field the error metric against the field and the success rate against the field."""
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Any
 
@@ -9,6 +10,21 @@ import numpy as np
 
 _BINS = 8            # success rate of a continuous field: equal-width bins
 _MAX_DISTINCT = 12   # at most this many distinct values: one point per value
+
+
+def _save(fig: Any, path: Path) -> Path:
+    """A 64-colour palette PNG when Pillow is there (a quarter of the size), else plain."""
+    try:
+        from PIL import Image
+    except ImportError:
+        fig.savefig(path, dpi=110)
+        return path
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    buf.seek(0)
+    with Image.open(buf) as im:
+        im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
+    return path
 
 
 def _groups(table: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -77,8 +93,7 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
     a2.legend(fontsize=8)
     fig.suptitle(f"{len(t)} runs, varied: {', '.join(res.fields)}", fontsize=10)
     fig.tight_layout()
-    written.append(out / "overview.png")
-    fig.savefig(written[-1], dpi=110)
+    written.append(_save(fig, out / "overview.png"))
     plt.close(fig)
 
     for col, x in _x_columns(res):
@@ -106,7 +121,6 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
         fig.tight_layout()
-        written.append(out / f"field_{col}.png")
-        fig.savefig(written[-1], dpi=110)
+        written.append(_save(fig, out / f"field_{col}.png"))
         plt.close(fig)
     return written
