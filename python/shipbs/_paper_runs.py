@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import dataclasses
 import sys
+import threading
 import time
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from collections.abc import Mapping
+from concurrent.futures import Executor, Future
 from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
@@ -186,24 +188,43 @@ def reduce(spec: RunSpec, r, seconds: float, after: float) -> Trace:
     return Trace(spec, m, env, head, extra, seconds)
 
 
-def run_all(simulate: Callable, base, specs: Sequence[RunSpec], jobs: int, after: float,
-            progress: Optional[Callable[[str], None]] = None) -> Dict[str, Trace]:
-    """Run and reduce every spec on `jobs` threads; keyed by spec.key."""
-    def one(spec: RunSpec) -> Trace:
-        t0 = time.perf_counter()
-        r = _simulate(simulate, base, spec)
-        seconds = time.perf_counter() - t0
-        return reduce(spec, r, seconds, after)
+def run_one(simulate: Callable, base, spec: RunSpec, after: float) -> Trace:
+    t0 = time.perf_counter()
+    r = _simulate(simulate, base, spec)
+    return reduce(spec, r, time.perf_counter() - t0, after)
 
-    out: Dict[str, Trace] = {}
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {pool.submit(one, s): s for s in specs}
-        for i, f in enumerate(as_completed(futures), 1):
-            tr = f.result()
-            out[tr.spec.key] = tr
+
+class Runs(Mapping):
+    """Every spec submitted to a thread pool at once; ``runs[key]`` waits for that run, so
+    figures can be drawn (in the calling thread) while the others still simulate."""
+
+    def __init__(self, pool: Executor, simulate: Callable, base, specs: Sequence[RunSpec], after: float,
+                 progress: Optional[Callable[[str], None]] = None):
+        self._futures: Dict[str, Future] = {}
+        self._done = 0
+        self._lock = threading.Lock()
+        for spec in specs:
+            f = pool.submit(run_one, simulate, base, spec, after)
             if progress:
-                progress(f"[{i:2d}/{len(specs)}] {tr.spec.key} ({tr.seconds:.2f} s)")
-    return out
+                f.add_done_callback(lambda f, n=len(specs): self._report(f, n, progress))
+            self._futures[spec.key] = f
+
+    def _report(self, f: Future, n: int, progress: Callable[[str], None]) -> None:
+        if f.exception() is not None:
+            return
+        with self._lock:  # callbacks run in the worker threads
+            self._done += 1
+            tr = f.result()
+            progress(f"[{self._done:2d}/{n}] {tr.spec.key} ({tr.seconds:.2f} s)")
+
+    def __getitem__(self, key: str) -> Trace:
+        return self._futures[key].result()
+
+    def __iter__(self):
+        return iter(self._futures)
+
+    def __len__(self) -> int:
+        return len(self._futures)
 
 
 def stderr_progress(msg: str) -> None:

@@ -12,6 +12,7 @@ import math
 import os
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List
 
 from . import _paper_claims as claims
@@ -99,8 +100,13 @@ def main(args: argparse.Namespace) -> int:
         bar.set_postfix_str(msg, refresh=False)
         bar.update()
 
-    traces = runs.run_all(shipbs.simulate, shipbs.paper_scenario(), specs, args.jobs, after,
-                          say if bar is None else tick)
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        traces = runs.Runs(pool, shipbs.simulate, shipbs.paper_scenario(), specs, after,
+                           say if bar is None else tick)
+        # Figures first: each waits only for its own runs, so drawing overlaps the simulations.
+        sweep_t = min(args.sweep_duration, args.duration)
+        draw_figures(args.out, traces, sweep_t)
+        traces = dict(traces.items())
     if bar is not None:
         bar.close()
     t_sim = time.perf_counter() - t0
@@ -110,16 +116,14 @@ def main(args: argparse.Namespace) -> int:
     write_metrics_csv(os.path.join(args.out, "metrics.csv"), main_runs)
     write_metrics_md(os.path.join(args.out, "metrics.md"), main_runs, after)
     write_discretization_md(os.path.join(args.out, "discretization.md"), traces, after)
-    write_singularity(args.out, sweep, min(args.sweep_duration, args.duration))
+    write_singularity(args.out, sweep, sweep_t)
     m = {tr.spec.key: tr.metrics for tr in main_runs}
     extra = {tr.spec.key: tr.extra for tr in main_runs}
     verdicts = claims.evaluate(m, extra, sweep, after)
     write_summary(os.path.join(args.out, "summary.md"), verdicts, claims.findings(m, extra, sweep, after),
                   args, after)
-    say(f"tables written ({time.perf_counter() - t0:.1f} s); drawing figures")
-    draw_figures(args.out, traces, sweep, min(args.sweep_duration, args.duration))
     total = time.perf_counter() - t0
-    say(f"shipbs paper: done in {total:.1f} s (simulation {t_sim:.1f} s) -> {args.out}")
+    say(f"shipbs paper: done in {total:.1f} s (runs and figures {t_sim:.1f} s) -> {args.out}")
     return 0
 
 
@@ -140,7 +144,7 @@ def specs_order(specs: List[runs.RunSpec]) -> List[runs.RunSpec]:
                                  s.s, rank[s.controller]))
 
 
-def sweep_rows(traces: Dict[str, runs.Trace]) -> List[Dict]:
+def sweep_rows(traces) -> List[Dict]:
     rows = []
     for tr in traces.values():
         if tr.spec.sweep:
@@ -255,7 +259,8 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
         f.write("\n".join(lines) + "\n")
 
 
-def draw_figures(out: str, traces: Dict[str, runs.Trace], sweep: List[Dict], sweep_t: float) -> None:
+def draw_figures(out: str, traces, sweep_t: float) -> None:
+    """Every figure; ``traces`` maps run keys to Traces (a runs.Runs waits for each)."""
     from . import plots
     p = lambda name: os.path.join(out, name)  # noqa: E731
     plots.trajectory(traces, ["singular_s{s}", "nonsingular_s{s}"],
@@ -286,6 +291,7 @@ def draw_figures(out: str, traces: Dict[str, runs.Trace], sweep: List[Dict], swe
         what = "no noise" if not noise else f"noise std {runs.NOISE_STD:g} on every measured component"
         plots.discretization(traces, keys, p(name),
                              f"Observer + filter discretization, nonsingular s = 1, {what}")
+    sweep = sweep_rows(traces)  # needs every sweep run: drawn last
     plots.singularity(sweep, p("singularity.png"),
                       f"Peak |τ| against h (runs of {sweep_t:g} s, implicit discretization)")
 
