@@ -3,7 +3,10 @@
 // timed region subtracted, and order statistics of the samples.
 #pragma once
 
+#if defined(__x86_64__) || defined(__i386__)
 #include <x86intrin.h>
+#define SHIPBS_BENCH_TSC 1
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -16,11 +19,18 @@ namespace shipbs_bench {
 
 // lfence before and after rdtsc keeps the timed call from overlapping the reads
 // (Intel's recommended pattern without serializing cpuid).
+// Elsewhere: steady_clock nanoseconds (coarser, and calibrates to 1 tick per ns).
 inline std::uint64_t tsc_now() noexcept {
+#ifdef SHIPBS_BENCH_TSC
     _mm_lfence();
     const std::uint64_t t = __rdtsc();
     _mm_lfence();
     return t;
+#else
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                          std::chrono::steady_clock::now().time_since_epoch())
+                                          .count());
+#endif
 }
 
 // Keeps a value alive so the optimizer cannot drop the call that made it.
