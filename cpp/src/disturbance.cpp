@@ -8,6 +8,29 @@
 
 namespace shipbs {
 
+PaperDisturbance::PaperDisturbance(double scale) : scale_(scale) {
+    ParameterCheck c;
+    detail::require_finite(c, "scale", scale);
+    c.throw_if_invalid();
+}
+
+ConstantDisturbance::ConstantDisturbance(const Vec3& d) : d_(d) {
+    ParameterCheck c;
+    detail::require_finite(c, "d", d);
+    c.throw_if_invalid();
+}
+
+SinusoidalDisturbance::SinusoidalDisturbance(const Vec3& offset, const Vec3& amplitude, const Vec3& omega,
+                                             const Vec3& phase)
+    : offset_(offset), amplitude_(amplitude), omega_(omega), phase_(phase) {
+    ParameterCheck c;
+    detail::require_finite(c, "offset", offset);
+    detail::require_finite(c, "amplitude", amplitude);
+    detail::require_finite(c, "omega", omega);
+    detail::require_finite(c, "phase", phase);
+    c.throw_if_invalid();
+}
+
 Vec3 PaperDisturbance::at(double t) const noexcept {
     // (50), stray labels removed (SPEC §10).
     const Vec3 d(13.0 + 20.0 * std::sin(0.02 * t) + 15.0 * std::sin(0.1 * t),

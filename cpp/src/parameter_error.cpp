@@ -51,6 +51,10 @@ bool require_nonnegative(ParameterCheck& c, const std::string& name, const Vec3&
     return bad;
 }
 
+bool require_finite(ParameterCheck& c, const std::string& name, double v) {
+    return std::isfinite(v) ? false : fail(c, name, "finite", v);
+}
+
 bool require_finite(ParameterCheck& c, const std::string& name, const Vec3& v) {
     bool bad = false;
     for (int i = 0; i < 3; ++i)

@@ -7,6 +7,15 @@
 
 namespace shipbs {
 
+PaperReference::PaperReference(double amplitude_x, double amplitude_y, double omega)
+    : ax_(amplitude_x), ay_(amplitude_y), w_(omega) {
+    ParameterCheck c;
+    detail::require_finite(c, "amplitude_x", amplitude_x);
+    detail::require_finite(c, "amplitude_y", amplitude_y);
+    detail::require_finite(c, "omega", omega);
+    c.throw_if_invalid();
+}
+
 ReferenceSample PaperReference::at(double t) const noexcept {
     const double s = std::sin(w_ * t), c = std::cos(w_ * t);
     ReferenceSample r;

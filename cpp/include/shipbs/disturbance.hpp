@@ -14,10 +14,11 @@ public:
 };
 
 // (50) multiplied by `scale`: scale = 1 is the paper's, 0.1 the common
-// CyberShip II literature form.
+// CyberShip II literature form. The analytic disturbances throw InvalidParameter
+// on non-finite parameters (a NaN d would otherwise only show as a diverged plant).
 class PaperDisturbance final : public Disturbance {
 public:
-    explicit PaperDisturbance(double scale = 1.0) noexcept : scale_(scale) {}
+    explicit PaperDisturbance(double scale = 1.0);
     Vec3 at(double t) const noexcept override;
 
 private:
@@ -26,7 +27,7 @@ private:
 
 class ConstantDisturbance final : public Disturbance {
 public:
-    explicit ConstantDisturbance(const Vec3& d = Vec3::Zero()) noexcept : d_(d) {}
+    explicit ConstantDisturbance(const Vec3& d = Vec3::Zero());
     Vec3 at(double) const noexcept override { return d_; }
 
 private:
@@ -36,9 +37,7 @@ private:
 // d(t) = offset + amplitude * sin(omega * t + phase), per axis.
 class SinusoidalDisturbance final : public Disturbance {
 public:
-    SinusoidalDisturbance(const Vec3& offset, const Vec3& amplitude, const Vec3& omega,
-                          const Vec3& phase) noexcept
-        : offset_(offset), amplitude_(amplitude), omega_(omega), phase_(phase) {}
+    SinusoidalDisturbance(const Vec3& offset, const Vec3& amplitude, const Vec3& omega, const Vec3& phase);
     Vec3 at(double t) const noexcept override;
 
 private:

@@ -37,6 +37,7 @@ std::string format_value(double v);
 bool require_positive(ParameterCheck& c, const std::string& name, double v);
 bool require_positive(ParameterCheck& c, const std::string& name, const Vec3& v);
 bool require_nonnegative(ParameterCheck& c, const std::string& name, const Vec3& v);
+bool require_finite(ParameterCheck& c, const std::string& name, double v);
 bool require_finite(ParameterCheck& c, const std::string& name, const Vec3& v);
 bool require_open_unit(ParameterCheck& c, const std::string& name, double v);
 }  // namespace detail

@@ -20,12 +20,11 @@ public:
 };
 
 // (49): x_d = a_x sin(w t), y_d = a_y (1 - cos(w t)), psi_d = w t,
-// paper values a_x = 4, a_y = 2.5, w = 0.02; analytic derivatives.
+// paper values a_x = 4, a_y = 2.5, w = 0.02; analytic derivatives. Throws
+// InvalidParameter on a non-finite parameter.
 class PaperReference final : public Reference {
 public:
-    explicit PaperReference(double amplitude_x = 4.0, double amplitude_y = 2.5,
-                            double omega = 0.02) noexcept
-        : ax_(amplitude_x), ay_(amplitude_y), w_(omega) {}
+    explicit PaperReference(double amplitude_x = 4.0, double amplitude_y = 2.5, double omega = 0.02);
     ReferenceSample at(double t) const noexcept override;
 
 private:
