@@ -4,6 +4,7 @@
 // it raises instead of silently changing nothing. Bad input raises ValueError or
 // TypeError naming the parameter; InvalidParameter from the core maps to ValueError.
 #include <pybind11/pybind11.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -344,12 +345,15 @@ PYBIND11_MODULE(_core, m) {
         }
     });
 
-    py::enum_<Status>(m, "Status", "Outcome of a real-time step: negative = error, positive = warning.")
+    // A real enum.IntEnum, so that it compares with the int32 status arrays of a run.
+    py::native_enum<Status>(m, "Status", "enum.IntEnum",
+                            "Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.")
         .value("Ok", Status::Ok)
         .value("Saturated", Status::Saturated)
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
-        .value("InvalidTimeStep", Status::InvalidTimeStep);
+        .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
 

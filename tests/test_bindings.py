@@ -313,8 +313,12 @@ def test_make_controller_names_and_defaults():
     assert p["gamma"] == 0.6 and p["discretization"]["filter"] == "implicit"
 
 
-def test_status_mirror():
-    assert {s.name: int(s) for s in shipbs.Status} == {k: int(v) for k, v in _core.Status.__members__.items()}
+def test_status_is_an_int_enum():
+    import enum
+    assert issubclass(shipbs.Status, enum.IntEnum)
+    out = zeros_step(shipbs.make_controller("traditional"), dt=1e-3)
+    assert out.status is shipbs.Status.Ok and out.status == 0
+    assert (np.array([0, 1, -3], dtype=np.int32) == shipbs.Status.Saturated).tolist() == [False, True, False]
     assert (shipbs.Status.Ok, shipbs.Status.Saturated, shipbs.Status.NonFiniteInput, shipbs.Status.NonFiniteOutput,
             shipbs.Status.InvalidTimeStep) == (0, 1, -1, -2, -3)
     assert "non-finite" in shipbs.status_message(-1)

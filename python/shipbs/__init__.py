@@ -7,8 +7,6 @@ simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_s
 """
 from __future__ import annotations
 
-import enum as _enum
-
 from . import _core
 from ._core import (
     ConstantDisturbance,
@@ -39,10 +37,9 @@ from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
 
 __version__ = _core.__version__
 
-# An IntEnum mirror of the C++ status codes, so that it compares with the int32
-# status arrays of a SimulationResult (result.status == Status.Ok).
-Status = _enum.IntEnum("Status", {name: int(v) for name, v in _core.Status.__members__.items()})
-Status.__doc__ = "Status of a real-time step: 0 ok, > 0 warning, < 0 error (mirror of the C++ enum)."
+# The C++ status codes as an enum.IntEnum (Ok=0, Saturated=1, NonFiniteInput=-1,
+# NonFiniteOutput=-2, InvalidTimeStep=-3): compares with the int32 status arrays.
+Status = _core.Status
 
 __all__ = [
     "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",

@@ -2,65 +2,24 @@
 shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.
 """
 from __future__ import annotations
+import enum
 import numpy
 import numpy.typing
 import typing
 __all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
-class Status:
+class Status(enum.IntEnum):
     """
-    Outcome of a real-time step: negative = error, positive = warning.
-    
-    Members:
-    
-      Ok
-    
-      Saturated
-    
-      NonFiniteInput
-    
-      NonFiniteOutput
-    
-      InvalidTimeStep
+    Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
     NonFiniteOutput: typing.ClassVar[Status]
     Ok: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
-    __members__: typing.ClassVar[dict[str, Status]]
-    @typing.overload
-    def __eq__(self, other: Status) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Status) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class VesselModel:
     """
