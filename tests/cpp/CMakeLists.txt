@@ -16,8 +16,10 @@ add_executable(shipbs_tests
   test_integrators.cpp
   test_status.cpp
   test_property.cpp
+  test_reliability.cpp
   test_scenario.cpp)
-target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest)
+find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
+target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
 target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)
 
 add_executable(shipbs_allocation_test test_allocations.cpp)
