@@ -26,6 +26,13 @@ add_executable(shipbs_allocation_test test_allocations.cpp)
 target_link_libraries(shipbs_allocation_test PRIVATE shipbs::core doctest::doctest)
 target_compile_options(shipbs_allocation_test PRIVATE -Wall -Wextra)
 
+# Under ASan/UBSan the test sources (not the library) compile at -O1 with line tables
+# only: about half the compile time of -O2 -g, reports keep file:line.
+if(SHIPBS_SANITIZE)
+  target_compile_options(shipbs_tests PRIVATE -O1 -g1)
+  target_compile_options(shipbs_allocation_test PRIVATE -O1 -g1)
+endif()
+
 add_test(NAME unit COMMAND shipbs_tests --test-suite-exclude=scenario)
 add_test(NAME scenario COMMAND shipbs_tests --test-suite=scenario)
 add_test(NAME allocations COMMAND shipbs_allocation_test)
