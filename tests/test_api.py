@@ -252,3 +252,29 @@ def test_cli_run_and_help(capsys, tmp_path):
         cli.main(["--help"])
     assert e.value.code == 0
     assert {"run", "paper", "sweep"} <= set(cli.build_parser([])._subparsers._group_actions[0].choices)
+
+
+def test_singular_law_at_z1_zero_reports_and_stop_on_error():
+    """Starting exactly on the reference, |z1|^(gamma-1) = inf in (47) (SPEC §7): the first
+    sample is NonFiniteOutput, tau is held at 0, and stop_on_error ends the run there."""
+    sc = shipbs.paper_scenario().replace(eta0=np.zeros(3))  # eta_d(0) = 0
+    r = shipbs.simulate(sc, "singular", duration=1.0)
+    assert r.status[0] == shipbs.Status.NonFiniteOutput and (r.status[1:] == shipbs.Status.Ok).all()
+    assert not np.isfinite(r.tau_demand[0]).all()
+    np.testing.assert_array_equal(r.tau[0], 0.0)
+    assert r.summary["non_finite_output"] == 1 and not r.summary["stopped_early"]
+    stopped = shipbs.simulate(sc, "singular", duration=1.0, stop_on_error=True)
+    assert len(stopped) == 1 and stopped.summary["stopped_early"]
+    for k in ARRAY_FIELDS:
+        assert len(getattr(stopped, k)) == 1
+
+
+def test_scenario_and_result_pickle(short_run):
+    import pickle
+    sc = shipbs.paper_scenario().replace(vessel=shipbs.cybership2_skjetne2004(), gains=shipbs.Gains(k1=[0.1, 0.2, 0.3]))
+    back = pickle.loads(pickle.dumps(sc))
+    np.testing.assert_array_equal(back.vessel.M, sc.vessel.M)
+    assert back.gains == sc.gains
+    r = pickle.loads(pickle.dumps(short_run))
+    np.testing.assert_array_equal(r.tau, short_run.tau)
+    assert r.summary() == short_run.summary()
