@@ -12,8 +12,8 @@ from shipbs import _paper_claims as claims
 from shipbs import _paper_runs as runs
 from shipbs import paper
 
-DURATION = 3.0  # s; "after" becomes 1.5 s
-SWEEP = 0.5  # s
+DURATION = 2.0  # s; "after" becomes 1 s
+SWEEP = 0.2  # s
 
 
 def _args(out, **kw):
@@ -165,3 +165,20 @@ def test_bad_arguments_name_the_option(tmp_path, capsys):
     assert "--jobs" in capsys.readouterr().err
     assert paper.main(_args(tmp_path, sweep_duration=math.nan)) == 2
     assert "--sweep-duration" in capsys.readouterr().err
+
+
+def test_summary_reports_what_the_paper_does_not_say(out):
+    text = (out / "summary.md").read_text(encoding="utf-8")
+    for topic in ("Singularity, s = 1", "Singularity, s = 10", "Discretization, h = 1 ms",
+                  "Discretization, h = 10 ms", "paper_literal", "s1 = s2 = 10 vs 1"):
+        assert topic in text, topic
+
+
+def test_the_cli_dispatches_to_the_paper_command(capsys):
+    from shipbs import cli
+
+    with pytest.raises(SystemExit) as e:
+        cli.main(["paper", "--help"])
+    assert e.value.code == 0
+    help_text = capsys.readouterr().out
+    assert "--out" in help_text and "--duration" in help_text and "--sweep-duration" in help_text
