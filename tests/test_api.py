@@ -278,3 +278,26 @@ def test_scenario_and_result_pickle(short_run):
     r = pickle.loads(pickle.dumps(short_run))
     np.testing.assert_array_equal(r.tau, short_run.tau)
     assert r.summary() == short_run.summary()
+
+
+def test_metrics_on_synthetic_arrays():
+    """SimulationResult.metrics by hand: errors after `after`, heading wrapped, RMS per axis."""
+    t = np.arange(0.0, 31.0)
+    z = np.zeros((len(t), 3))
+    eta, eta_d, d, d_hat, tau = z.copy(), z.copy(), z.copy(), z.copy(), z.copy()
+    eta[25] = [3.0, 4.0, math.pi - 0.1]
+    eta_d[25, 2] = -math.pi + 0.1  # heading difference 2 pi - 0.2 wraps to -0.2
+    eta[10] = [100.0, 0.0, 0.0]  # before `after`: ignored
+    d_hat[20:, 1] = 2.0  # RMS of the sway error over t >= 20: 2
+    tau[3] = 1e4  # before 5 s: ignored
+    tau[6, 2] = -7.0
+    arrays = {k: z.copy() for k in ARRAY_FIELDS if k not in ("t", "status")}
+    arrays.update(t=t, eta=eta, eta_d=eta_d, d=d, d_hat=d_hat, tau=tau, status=np.zeros(len(t), np.int32))
+    r = shipbs.SimulationResult(arrays, "nonsingular", 1.0, {}, {"ok": len(t)})
+    m = r.metrics(after=20.0)
+    assert m["max_position_error"] == pytest.approx(5.0)
+    assert m["max_heading_error"] == pytest.approx(0.2)
+    assert m["rms_d_error"] == pytest.approx(2.0)
+    assert m["peak_abs_tau_after_5s"] == pytest.approx(7.0)
+    with pytest.raises(ValueError, match="missing"):
+        shipbs.SimulationResult({"t": t}, "x", 1.0, {}, {})

@@ -55,12 +55,13 @@ class SimulationResult:
 
     # -- metrics used by the summary and the CLI
     def metrics(self, after: float = 20.0) -> dict[str, float]:
-        """Scores over t >= after (position error in m, heading in rad, forces in N)."""
+        """Scores over t >= after (position error in m, heading in rad, forces in N);
+        peak |tau| is taken over t >= 5 s."""
         m = self.t >= after
         e = self.eta[m] - self.eta_d[m]
         e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
         de = self.d[m] - self.d_hat[m]
-        tau_window = self.tau[self.t >= min(after, 5.0)]
+        tau_window = self.tau[self.t >= 5.0]  # past the initial transient, whatever `after`
 
         def mx(a: np.ndarray) -> float:
             return float(np.max(a)) if a.size else math.nan
