@@ -60,7 +60,7 @@ def test_vessel_pickles():
 
 
 @pytest.mark.parametrize("M, damping, exc, words", [
-    (np.eye(2), {}, ValueError, "M must have shape (3, 3)"),
+    (np.eye(2), {}, ValueError, "M must have shape (3, 3), got shape (2,2)"),
     ([[1, 2, 0], [0, 1, 0], [0, 0, 1]], {}, ValueError, "M must be symmetric"),
     (-np.eye(3), {}, ValueError, "M must be positive definite"),
     (np.eye(3), {"d12": [0] * 5}, ValueError, "d12"),
