@@ -55,6 +55,12 @@ py::array_t<double> as_double_array(py::handle obj, const std::string& name) {
     if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
         throw py::type_error(name + " must be a number or an array of numbers, got " +
                              std::string(py::str(py::type::of(obj).attr("__name__"))));
+    // bool and complex would convert silently (True -> 1.0, the imaginary part dropped).
+    const py::array raw = py::array::ensure(obj);
+    if (raw && (raw.dtype().kind() == 'b' || raw.dtype().kind() == 'c'))
+        throw py::type_error(name + " must be real numbers, got " +
+                             (raw.dtype().kind() == 'b' ? "bool" : "complex") + " (dtype " +
+                             std::string(py::str(raw.dtype())) + ")");
     auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
     if (!a) {
         PyErr_Clear();
@@ -479,7 +485,10 @@ PYBIND11_MODULE(_core, m) {
         .def(
             "reset",
             [](FiniteTimeDisturbanceObserver& o, ArrayLike nu0, ArrayLike d_hat0) {
-                o.reset(vec3(nu0, "nu0"), d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0"));
+                const Vec3 n = vec3(nu0, "nu0"), d = d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0");
+                require_finite(n, "nu0");  // a non-finite initial state would never recover
+                require_finite(d, "d_hat0");
+                o.reset(n, d);
             },
             py::arg("nu0"), py::arg("d_hat0") = py::none(), "p(0) = M nu0, d_hat(0) = d_hat0 (default 0).")
         .def(
@@ -509,7 +518,14 @@ PYBIND11_MODULE(_core, m) {
                  return std::make_unique<LevantDifferentiator>(p);
              }),
              py::arg("l1") = 200.0, py::arg("l2") = 4000.0, py::arg("discretization") = "implicit")
-        .def("reset", [](LevantDifferentiator& f, ArrayLike a) { f.reset(vec3(a, "alpha0")); }, py::arg("alpha0"),
+        .def(
+            "reset",
+            [](LevantDifferentiator& f, ArrayLike a) {
+                const Vec3 a0 = vec3(a, "alpha0");
+                require_finite(a0, "alpha0");
+                f.reset(a0);
+            },
+            py::arg("alpha0"),
              "beta(0) = alpha0, w(0) = 0.")
         .def(
             "step",
@@ -545,6 +561,7 @@ PYBIND11_MODULE(_core, m) {
                 require_positive_h(h);
                 const Vec3 e = vec3(filter_error, "filter_error");
                 require_finite(e, "filter_error");
+                if (!std::isfinite(psi)) throw py::value_error("psi must be finite, got " + detail::format_value(psi));
                 c.step(rotation(psi), e, h);
                 return py::make_tuple(out(c.xi1()), out(c.xi2()));
             },
@@ -572,7 +589,9 @@ PYBIND11_MODULE(_core, m) {
                 const Vec3 l = vec3(lam, "lam", true);
                 if (!(l.array() >= 0.0).all() || !l.allFinite())
                     throw py::value_error("lam must be >= 0 and finite");
-                return out(s.solve(vec3(c, "c"), l));
+                const Vec3 cv = vec3(c, "c");
+                require_finite(cv, "c");
+                return out(s.solve(cv, l));
             },
             py::arg("c"), py::arg("lam"))
         .def(
@@ -618,8 +637,11 @@ PYBIND11_MODULE(_core, m) {
         .def(
             "reset",
             [](Controller& c, ArrayLike d_hat0, ArrayLike tau0) {
-                c.reset(d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0"),
-                        tau0.is_none() ? Vec3::Zero() : vec3(tau0, "tau0"));
+                const Vec3 d = d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0");
+                const Vec3 t = tau0.is_none() ? Vec3::Zero() : vec3(tau0, "tau0");
+                require_finite(d, "d_hat0");  // a NaN d_hat0 would make every later tau non-finite
+                require_finite(t, "tau0");
+                c.reset(d, t);
             },
             py::arg("d_hat0") = py::none(), py::arg("tau0") = py::none(),
             "Back to the initial conditions; the next step() initializes the states from its sample.")
@@ -673,7 +695,12 @@ PYBIND11_MODULE(_core, m) {
             require_positive_h(h);
             if (substeps < 1) throw py::value_error("substeps must be >= 1, got " + std::to_string(substeps));
             const VesselState x{vec3(eta, "eta"), vec3(nu, "nu")};
-            return state_out(integrate(integrator(method), model, dist, t, x, vec3(tau, "tau"), h, substeps));
+            const Vec3 u = vec3(tau, "tau");
+            if (!std::isfinite(t)) throw py::value_error("t must be finite, got " + detail::format_value(t));
+            require_finite(x.eta, "eta");
+            require_finite(x.nu, "nu");
+            require_finite(u, "tau");
+            return state_out(integrate(integrator(method), model, dist, t, x, u, h, substeps));
         },
         py::arg("model"), py::arg("disturbance"), py::arg("t"), py::arg("eta"), py::arg("nu"), py::arg("tau"),
         py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
