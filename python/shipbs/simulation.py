@@ -12,6 +12,10 @@ from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
 _COMPONENTS = ("observer", "filter", "compensator")
+# simulate() refuses a run whose log would need more memory than this (ValueError naming
+# duration and the bytes needed, before anything is allocated). Raise it if you mean it.
+MAX_LOG_BYTES = 2 * 1024**3
+_BYTES_PER_ROW = 8 + 4 + 16 * 3 * 8  # t, status and the sixteen (N, 3) logs of run_closed_loop
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
@@ -193,6 +197,12 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise ValueError(f"decimation must be >= 1, got {decimation}")
     if seed < 0:
         raise ValueError(f"seed must be >= 0, got {seed}")
+    if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
+        rows = int(round(dur / dt)) // decimation + 1
+        if rows * _BYTES_PER_ROW > MAX_LOG_BYTES:
+            raise ValueError(f"duration={dur!r} s at dt={dt!r} s with decimation={decimation} needs "
+                             f"{rows * _BYTES_PER_ROW} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
+                             f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
     if plant is not None and not isinstance(plant, _core.VesselModel):
