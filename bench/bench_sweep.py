@@ -4,8 +4,10 @@
 Cases: a plain Python loop over shipbs.simulate + shipbs.metrics.summarize (the baseline),
 shipbs.sweep on its thread pool with 1 and 2 workers, on a process pool of 2, and on a
 Dask LocalCluster (2 threads in-process; 2 worker processes). Executor start-up is kept
-out of the timed part and reported on its own. The machine is shared: every case is
-timed --repeat times, interleaved, and the best is reported, with the load average.
+out of the timed part and reported on its own. The machine is shared and its load
+changes quickly: every case is timed in --repeat rounds, each time between two 1-thread
+sweeps; reported are its best time and the median of its per-round speed-ups over the
+bracketing 1-thread sweeps.
 
     python bench/bench_sweep.py [--runs 60] [--duration 30] [--repeat 3] [--json] [--smoke]
 """
@@ -14,8 +16,10 @@ from __future__ import annotations
 import argparse
 import concurrent.futures as cf
 import json
+import logging
 import os
 import platform
+import statistics
 import time
 
 import shipbs
@@ -71,7 +75,7 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--json", action="store_true", help="one JSON object per line")
     ap.add_argument("--smoke", action="store_true", help="4 runs of 0.5 s: checks that every case works")
-    ap.add_argument("--repeat", type=int, default=3, help="timings per case; the best is reported")
+    ap.add_argument("--repeat", type=int, default=5, help="rounds per case")
     ap.add_argument("--no-dask", action="store_true")
     a = ap.parse_args()
     n, dur = (4, 0.5) if a.smoke else (a.runs, a.duration)
@@ -85,7 +89,8 @@ def main() -> None:
         if a.json:
             print(json.dumps(row), flush=True)
         else:
-            more = "  ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in extra.items())
+            more = "  ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in extra.items()
+                             if k != "speedup_per_round")
             print(f"{case:<22} {n / wall:8.2f} runs/s  ({wall:6.2f} s)  {more}", flush=True)
 
     if a.json:
@@ -95,42 +100,62 @@ def main() -> None:
         print(f"{m['cpu']}, {m['cpus']} CPUs, Python {m['python']}, load average {m['load_avg_1min']:.2f}")
         print(f"{n} runs of the paper scenario, {dur:g} s each (nonsingular, dt = 1 ms, RK4)")
     loop(2, min(dur, 1.0))  # warm caches and lazy imports
-    # The machine is shared: each case is timed `repeat` times, interleaved with the
-    # others, and its best time is reported (the least disturbed one).
+    # The machine is shared, and its load changes from second to second. Each case is
+    # timed in `repeat` rounds; in every round it is bracketed by two 1-thread sweeps, and
+    # its speed-up is the mean of the two brackets over its own time. Reported: the best
+    # time of each case and the median of its per-round speed-ups.
     best: dict[str, float] = {}
-
-    def keep(case: str, wall: float) -> None:
-        best[case] = min(best.get(case, float("inf")), wall)
-
+    ratios: dict[str, list] = {}
     startup: dict[str, float] = {}
-    for _ in range(a.repeat):
-        keep("python_loop", loop(n, dur))
-        keep("sweep_threads_1", timed_sweep(n, dur, workers=1)[0])
-        keep("sweep_threads_2", timed_sweep(n, dur, workers=2)[0])
-        start = time.perf_counter()
-        with cf.ProcessPoolExecutor(2) as pool:
-            warm(pool, 2)
-            startup["sweep_processes_2"] = time.perf_counter() - start
-            keep("sweep_processes_2", timed_sweep(n, dur, executor=pool)[0])
+
+    def one_thread() -> float:
+        wall = timed_sweep(n, dur, workers=1)[0]
+        best["sweep_threads_1"] = min(best.get("sweep_threads_1", float("inf")), wall)
+        return wall
+
+    def bracketed(case: str, run) -> None:
+        before = one_thread()
+        wall = run()
+        after = one_thread()
+        best[case] = min(best.get(case, float("inf")), wall)
+        ratios.setdefault(case, []).append(0.5 * (before + after) / wall)
+
+    clusters = []
     if not a.no_dask:
         from distributed import Client, LocalCluster
         for case, opts in (("dask_threads_2", dict(n_workers=1, threads_per_worker=2, processes=False)),
                            ("dask_processes_2", dict(n_workers=2, threads_per_worker=1, processes=True))):
             start = time.perf_counter()
-            with LocalCluster(dashboard_address=None, **opts) as cluster, Client(cluster) as client:
-                ex = client.get_executor()
-                warm(ex, 2)
-                startup[case] = time.perf_counter() - start
-                for _ in range(a.repeat):
-                    keep(case, timed_sweep(n, dur, executor=ex)[0])
-    base, one = best["python_loop"], best["sweep_threads_1"]
-    for case, wall in best.items():
-        extra = {} if case == "python_loop" else {"vs_loop": base / wall}
-        if case not in ("python_loop", "sweep_threads_1"):
-            extra["speedup_vs_1_thread"] = one / wall
+            cluster = LocalCluster(dashboard_address=":0", silence_logs=logging.ERROR, **opts)
+            client = Client(cluster)
+            ex = client.get_executor()
+            warm(ex, 2)
+            startup[case] = time.perf_counter() - start
+            clusters.append((case, cluster, client, ex))
+    start = time.perf_counter()
+    pool = cf.ProcessPoolExecutor(2)
+    warm(pool, 2)
+    startup["sweep_processes_2"] = time.perf_counter() - start
+    try:
+        for _ in range(a.repeat):
+            bracketed("python_loop", lambda: loop(n, dur))
+            bracketed("sweep_threads_2", lambda: timed_sweep(n, dur, workers=2)[0])
+            bracketed("sweep_processes_2", lambda: timed_sweep(n, dur, executor=pool)[0])
+            for case, _, _, ex in clusters:
+                bracketed(case, lambda: timed_sweep(n, dur, executor=ex)[0])
+    finally:
+        pool.shutdown()
+        for _, cluster, client, _ in clusters:
+            client.close()
+            cluster.close()
+    for case in ["python_loop", "sweep_threads_1"] + [c for c in best if c not in ("python_loop", "sweep_threads_1")]:
+        extra = {}
+        if case in ratios:
+            extra["speedup_vs_1_thread_median"] = statistics.median(ratios[case])
+            extra["speedup_per_round"] = [round(r, 3) for r in ratios[case]]
         if case in startup:
             extra["startup_s"] = startup[case]
-        report(case, wall, **extra)
+        report(case, best[case], **extra)
     end = {"case": "machine_end", "load_avg_1min": os.getloadavg()[0]}
     print(json.dumps(end) if a.json else f"load average at the end {end['load_avg_1min']:.2f}")
 

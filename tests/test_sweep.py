@@ -196,7 +196,7 @@ def test_same_table_on_threads_processes_and_dask():
         processes = sweep(**EXECUTOR_SWEEP, executor=pool, progress=False)
     import distributed  # in the test extras
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
         dask = sweep(**EXECUTOR_SWEEP, executor=client.get_executor(), progress=False)
     for other in (threads, processes, dask):
         assert_tables_equal(reference.table, other.table)

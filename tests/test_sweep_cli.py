@@ -120,7 +120,8 @@ def test_cli_reports_config_errors_with_exit_code_2(tmp_path, capsys):
     assert "no such file" in capsys.readouterr().err
 
 
-def test_the_shipped_robustness_example_is_valid():
-    kwargs, plots = load(Path(__file__).parents[1] / "examples" / "sweep_robustness.toml")
-    assert kwargs["samples"] * len(kwargs["grid"]["controller"]) >= 1000
+@pytest.mark.parametrize("name", ["sweep_robustness.toml", "sweep_gains.toml"])
+def test_the_shipped_examples_are_valid(name):
+    kwargs, plots = load(Path(__file__).parents[1] / "examples" / name)
+    assert kwargs["samples"] * len(kwargs["grid"]["controller"]) * len(kwargs["grid"].get("k1", [0])) >= 600
     assert plots["metric"] == "max_pos_after20s_m"

@@ -18,6 +18,7 @@ Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors nam
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 import tomllib
 from pathlib import Path
@@ -204,7 +205,8 @@ def main(args: argparse.Namespace) -> int:
         if args.dask:
             from distributed import Client, LocalCluster
             if args.dask == "local":
-                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=None)
+                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=":0",
+                                       silence_logs=logging.ERROR)
                 client = Client(cluster)
             else:
                 client = Client(args.dask)

@@ -93,8 +93,9 @@ class SweepResult:
             groups = [(str(c), t["controller"] == c) for c in _unique(t["controller"])]
         for name, m in groups:
             text = f"  {name}: success {np.mean(t['success'][m]):.1%} of {int(m.sum())}"
-            if key in self.columns and np.any(m & (t["outcome"] == "ok")):
-                e = t[key][m & (t["outcome"] == "ok")]
+            e = t[key][m & (t["outcome"] == "ok")] if key in self.columns else np.zeros(0)
+            e = e[np.isfinite(e)]  # NaN: no sample after `after`
+            if e.size:
                 text += f"; {key} median {np.median(e):.3g}, 95th pct {np.percentile(e, 95):.3g}, max {e.max():.3g}"
             lines.append(text)
         errors = sorted({str(e) for e in t["error"][t["outcome"] == "error"]})
