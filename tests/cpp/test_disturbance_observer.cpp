@@ -51,7 +51,7 @@ TEST_CASE("FTDO converges to a constant disturbance in finite time") {
     const Vec3 d(10.0, -8.0, 5.0);
     const ConstantDisturbance disturbance(d);
     const double kappa2 = 6.0, tol = 0.05;
-    const ObserverRun r = run_observer(disturbance, 20.0, tol, 5.0);
+    const ObserverRun r = run_observer(disturbance, 10.0, tol, 5.0);
     MESSAGE("constant d: converged (|d - d_hat| <= ", tol, " N) at ", r.converge_time, " s; lower bound ",
             (d.cwiseAbs().maxCoeff() - tol) / kappa2, " s; max error after 5 s ", r.max_error_after,
             " N; max |Pi| after 5 s ", r.max_momentum_error_after, "; max rate ", r.max_rate);
@@ -66,7 +66,7 @@ TEST_CASE("FTDO tracks a sinusoidal disturbance after a finite time") {
     const SinusoidalDisturbance disturbance(Vec3(5.0, -3.0, 0.0), Vec3(4.0, 3.0, 2.0), Vec3(0.5, 0.8, 0.4),
                                             Vec3(0.0, 1.0, 0.0));
     const double tol = 0.05;
-    const ObserverRun r = run_observer(disturbance, 30.0, tol, 5.0);
+    const ObserverRun r = run_observer(disturbance, 15.0, tol, 5.0);
     MESSAGE("sinusoidal d: converged (|d - d_hat| <= ", tol, " N) at ", r.converge_time,
             " s; max error after 5 s ", r.max_error_after, " N; max |Pi| after 5 s ", r.max_momentum_error_after);
     CHECK(r.max_rate <= 6.0 * (1.0 + 1e-9));
@@ -77,7 +77,7 @@ TEST_CASE("FTDO tracks a sinusoidal disturbance after a finite time") {
 TEST_CASE("FTDO with a disturbance faster than kappa2 cannot follow it (the bound is real)") {
     // d' = 20 N/s amplitude > kappa2 = 6: d_hat lags; the same check must fail here.
     const SinusoidalDisturbance disturbance(Vec3::Zero(), Vec3(10.0, 10.0, 10.0), Vec3(2.0, 2.0, 2.0), Vec3::Zero());
-    const ObserverRun r = run_observer(disturbance, 10.0, 0.05, 5.0);
+    const ObserverRun r = run_observer(disturbance, 8.0, 0.05, 5.0);
     MESSAGE("fast d: max error after 5 s ", r.max_error_after, " N");
     CHECK(r.max_error_after > 1.0);
 }

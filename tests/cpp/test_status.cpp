@@ -195,7 +195,8 @@ TEST_CASE("NonFiniteOutput: the singular law at z1_i = 0 with nonzero rate holds
     CHECK(n->step(in, 1e-3, out) == Status::Ok);
 }
 
-TEST_CASE("Saturated: magnitude and rate limits are never exceeded in the closed loop") {
+// Suite "closed_loop": long simulations, run by `unit` (and ASan) but not under valgrind.
+TEST_CASE("Saturated: magnitude and rate limits are never exceeded in the closed loop" * doctest::test_suite("closed_loop")) {
     ControllerParams p;
     p.limits.magnitude = Vec3(30.0, 30.0, 15.0);
     p.limits.rate = Vec3(500.0, 500.0, 200.0);  // per s
@@ -245,7 +246,8 @@ private:
 
 }  // namespace
 
-TEST_CASE("the simulator records every status, recovers after a NaN burst, and can stop on error") {
+TEST_CASE("the simulator records every status, recovers after a NaN burst, and can stop on error" *
+          doctest::test_suite("closed_loop")) {
     const VesselModel model;
     auto c = make_controller(ControllerKind::Nonsingular, model);
     const FaultyReference reference(30.0, 30.2);  // 200 bad samples at h = 1 ms
