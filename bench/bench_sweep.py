@@ -145,6 +145,7 @@ def main() -> None:
                 bracketed(case, lambda: timed_sweep(n, dur, executor=ex)[0])
     finally:
         pool.shutdown()
+        logging.getLogger("distributed").setLevel(logging.CRITICAL)  # close-time chatter
         for _, cluster, client, _ in clusters:
             client.close()
             cluster.close()
