@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import threading
 from typing import Any, Callable, Mapping, Optional, Union
 
 import numpy as np
@@ -16,6 +17,10 @@ _COMPONENTS = ("observer", "filter", "compensator")
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
 _BYTES_PER_ROW = 8 + 4 + 16 * 3 * 8  # t, status and the sixteen (N, 3) logs of run_closed_loop
+# Controllers inside a simulate() run: the run is outside the GIL and a Controller holds the
+# loop's state, so a second run of the same object at once would race (docs/reliability.md).
+_RUNNING: set[int] = set()
+_RUNNING_LOCK = threading.Lock()
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
@@ -224,11 +229,20 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     disturbance = _disturbance(sc.disturbance, grid)
     noise_eta, noise_nu = _noise(noise_std)
 
-    arrays, counts = _core.run_closed_loop(
-        ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
-        dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
-        noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
-        wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error))
+    with _RUNNING_LOCK:
+        if id(ctrl) in _RUNNING:
+            raise RuntimeError("this Controller is already running in another simulate() call; it holds the "
+                               "loop's state: give each thread its own (or pass the controller's name)")
+        _RUNNING.add(id(ctrl))
+    try:
+        arrays, counts = _core.run_closed_loop(
+            ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
+            dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
+            noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
+            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error))
+    finally:
+        with _RUNNING_LOCK:
+            _RUNNING.discard(id(ctrl))
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
