@@ -5,6 +5,8 @@ exceeded; NaN/inf bursts in the measurements of the paper scenario; determinism 
 the same, and a Python loop of step() calls = simulate in C++); threads = sequential;
 the log-memory limit."""
 import math
+import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -378,6 +380,22 @@ def test_threads_running_different_scenarios_equal_sequential():
     assert parallel == sequential
     assert len(set(sequential)) == len(jobs)  # they are different scenarios
 
+
+def test_one_controller_object_in_two_simultaneous_runs_is_refused():
+    """A Controller holds the loop's state; simulate refuses to run one object twice at once
+    (the runs are outside the GIL: they would race) and frees it when a run ends."""
+    c = ctrl()
+    first = threading.Thread(target=lambda: shipbs.simulate(controller=c, duration=300.0, decimation=1000))
+    first.start()
+    deadline = time.monotonic() + 30.0
+    while id(c) not in simulation._RUNNING and first.is_alive() and time.monotonic() < deadline:
+        time.sleep(1e-4)
+    assert id(c) in simulation._RUNNING
+    with pytest.raises(RuntimeError, match="already running in another simulate"):
+        shipbs.simulate(controller=c, duration=0.01)
+    first.join()
+    assert id(c) not in simulation._RUNNING
+    assert len(shipbs.simulate(controller=c, duration=0.01).t) == 11  # free again
 
 # ---- the documented numeric range (docs/reliability.md) -------------------------------------------
 
