@@ -7,10 +7,12 @@ matplotlib API is used (no pyplot state), rendered by Agg.
 from __future__ import annotations
 
 import io
+import math
 from typing import Dict, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter
 from PIL import Image  # a dependency of matplotlib
 
 COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
@@ -29,7 +31,41 @@ def _figure(w: float, h: float, **adjust) -> Figure:
     return fig
 
 
+def _tick_label(v: float, _pos=None) -> str:
+    """Plain tick labels for log axes: matplotlib's default 10^n labels go through mathtext,
+    which is most of the drawing time of these figures."""
+    if v == 0:
+        return "0"
+    e = math.log10(abs(v))
+    if abs(e - round(e)) > 1e-9:
+        return f"{v:g}"
+    e = int(round(e))
+    sign = "-" if v < 0 else ""
+    return f"{v:g}" if -2 <= e <= 3 else f"{sign}1e{e}"
+
+
+def _minor_formatter(axis) -> FuncFormatter:
+    """Label the 2, 3 and 5 minor ticks only on a log axis spanning under ~1.5 decades,
+    where there may be no major tick at all."""
+    def label(v: float, _pos=None) -> str:
+        lo, hi = axis.get_view_interval()
+        if axis.get_scale() != "log" or min(lo, hi) <= 0 or max(lo, hi) / min(lo, hi) > 30 or v <= 0:
+            return ""
+        m = v / 10 ** math.floor(math.log10(v) + 1e-12)
+        return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in (2, 3, 5) else ""
+    return FuncFormatter(label)
+
+
+def _plain_log_ticks(fig: Figure) -> None:
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() in ("log", "symlog"):
+                axis.set_major_formatter(FuncFormatter(_tick_label))
+                axis.set_minor_formatter(_minor_formatter(axis))
+
+
 def _save(fig: Figure, path: str) -> None:
+    _plain_log_ticks(fig)
     # A 64-colour palette PNG: a quarter of the size, no visible loss for line plots.
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI)
