@@ -81,7 +81,8 @@ def parse_distribution(spec: Any, where: str) -> tuple[str, tuple]:
         a, b = (np.asarray(x, dtype=float) for x in args)
     except (TypeError, ValueError):
         raise TypeError(f"{where}: {kind} arguments must be numbers (or length-3 lists), got {list(args)!r}") from None
-    if a.shape not in ((), (3,)) or b.shape not in ((), (3,)) or not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+    finite = np.all(np.isfinite(a)) and np.all(np.isfinite(b))
+    if a.shape not in ((), (3,)) or b.shape not in ((), (3,)) or not finite:
         raise ValueError(f"{where}: {kind} arguments must be finite numbers or length-3 lists, got {list(args)!r}")
     if kind in ("uniform", "loguniform", "integers") and not np.all(a < b):
         raise ValueError(f"{where}: {kind} needs low < high, got low={plain(a)!r}, high={plain(b)!r}")
