@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,14 +31,24 @@ class ArrayLike : public py::object {
 public:
     PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, accept_any)
 };
+// The same, for parameters whose default is None.
+class OptionalArrayLike : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(OptionalArrayLike, py::object, accept_any)
+};
 }  // namespace shipbs_py
 namespace pybind11::detail {
 template <>
 struct handle_type_name<shipbs_py::ArrayLike> {
     static constexpr auto name = const_name("numpy.typing.ArrayLike");
 };
+template <>
+struct handle_type_name<shipbs_py::OptionalArrayLike> {
+    static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
+};
 }  // namespace pybind11::detail
 using shipbs_py::ArrayLike;
+using shipbs_py::OptionalArrayLike;
 
 namespace {
 
@@ -210,7 +221,8 @@ ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, Arr
                                    ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
                                    ArrayLike l1, ArrayLike l2, const std::string& observer_d,
                                    const std::string& filter_d, const std::string& compensator_d,
-                                   ArrayLike magnitude, ArrayLike rate, bool use_true_disturbance) {
+                                   OptionalArrayLike magnitude, OptionalArrayLike rate,
+                                   bool use_true_disturbance) {
     ControllerParams p;
     p.k1 = vec3(k1, "k1", true);
     p.k2 = vec3(k2, "k2", true);
@@ -334,7 +346,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
 }
 
 // The component constructors default to the paper's vessel.
-VesselModel model_or_default(const VesselModel* m) { return m ? *m : VesselModel(cybership2()); }
+VesselModel model_or_default(const std::optional<VesselModel>& m) { return m ? *m : VesselModel(cybership2()); }
 
 py::tuple state_out(const VesselState& x) { return py::make_tuple(out(x.eta), out(x.nu)); }
 
@@ -385,7 +397,7 @@ PYBIND11_MODULE(_core, m) {
              py::arg("nu"), "(C(nu) + D(nu)) nu.")
         .def(
             "dynamics",
-            [](const VesselModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, ArrayLike d) {
+            [](const VesselModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, OptionalArrayLike d) {
                 const StateDerivative s = v.dynamics(vec3(eta, "eta"), vec3(nu, "nu"), vec3(tau, "tau"),
                                                      d.is_none() ? Vec3::Zero() : vec3(d, "d"));
                 return py::make_tuple(out(s.eta_dot), out(s.nu_dot));
@@ -473,7 +485,7 @@ PYBIND11_MODULE(_core, m) {
     // -- components
     py::class_<FiniteTimeDisturbanceObserver>(m, "FiniteTimeDisturbanceObserver",
                                               "FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.")
-        .def(py::init([](const VesselModel* model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
+        .def(py::init([](const std::optional<VesselModel>& model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
                  DisturbanceObserverParams p;
                  p.kappa1 = vec3(kappa1, "kappa1", true);
                  p.kappa2 = vec3(kappa2, "kappa2", true);
@@ -484,7 +496,7 @@ PYBIND11_MODULE(_core, m) {
              py::arg("discretization") = "implicit")
         .def(
             "reset",
-            [](FiniteTimeDisturbanceObserver& o, ArrayLike nu0, ArrayLike d_hat0) {
+            [](FiniteTimeDisturbanceObserver& o, ArrayLike nu0, OptionalArrayLike d_hat0) {
                 const Vec3 n = vec3(nu0, "nu0"), d = d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0");
                 require_finite(n, "nu0");  // a non-finite initial state would never recover
                 require_finite(d, "d_hat0");
@@ -541,7 +553,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("w", [](const LevantDifferentiator& f) { return out(f.w()); });
 
     py::class_<FilterErrorCompensator>(m, "FilterErrorCompensator", "Filter-error compensation (S-3), (S-4).")
-        .def(py::init([](const VesselModel* model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
+        .def(py::init([](const std::optional<VesselModel>& model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
                          const std::string& disc) {
                  FilterCompensatorParams p;
                  p.k1 = vec3(k1, "k1", true);
@@ -636,7 +648,7 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("last_tau", [](const Controller& c) { return out(c.last_tau()); })
         .def(
             "reset",
-            [](Controller& c, ArrayLike d_hat0, ArrayLike tau0) {
+            [](Controller& c, OptionalArrayLike d_hat0, OptionalArrayLike tau0) {
                 const Vec3 d = d_hat0.is_none() ? Vec3::Zero() : vec3(d_hat0, "d_hat0");
                 const Vec3 t = tau0.is_none() ? Vec3::Zero() : vec3(tau0, "tau0");
                 require_finite(d, "d_hat0");  // a NaN d_hat0 would make every later tau non-finite
@@ -648,7 +660,7 @@ PYBIND11_MODULE(_core, m) {
         .def(
             "step",
             [](Controller& c, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike eta_d_dot,
-               ArrayLike eta_d_ddot, double dt, ArrayLike d_true) {
+               ArrayLike eta_d_ddot, double dt, OptionalArrayLike d_true) {
                 ControlInput in;
                 in.eta = vec3(eta, "eta");
                 in.nu = vec3(nu, "nu");
@@ -670,7 +682,8 @@ PYBIND11_MODULE(_core, m) {
         [](const std::string& kind, const VesselModel& model, ArrayLike k1, ArrayLike k2, ArrayLike s1,
            ArrayLike s2, ArrayLike gamma, ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
            ArrayLike l1, ArrayLike l2, const std::string& observer_d, const std::string& filter_d,
-           const std::string& compensator_d, ArrayLike magnitude, ArrayLike rate, bool use_true_disturbance) {
+           const std::string& compensator_d, OptionalArrayLike magnitude, OptionalArrayLike rate,
+           bool use_true_disturbance) {
             const ControllerKind k = controller_kind(kind);
             const ControllerParams p =
                 controller_params(k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2, observer_d, filter_d,

@@ -49,7 +49,7 @@ class VesselModel:
         """
         (C(nu) + D(nu)) nu.
         """
-    def dynamics(self, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, d: numpy.typing.ArrayLike = None) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    def dynamics(self, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, d: numpy.typing.ArrayLike | None = None) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         """
         (1): returns (eta_dot, nu_dot) = (R(psi) nu, M^-1 (tau + d - C nu - D nu)).
         """
@@ -125,9 +125,9 @@ class FiniteTimeDisturbanceObserver:
     """
     FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.
     """
-    def __init__(self, model: VesselModel = None, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
+    def __init__(self, model: VesselModel | None = None, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
         ...
-    def reset(self, nu0: numpy.typing.ArrayLike, d_hat0: numpy.typing.ArrayLike = None) -> None:
+    def reset(self, nu0: numpy.typing.ArrayLike, d_hat0: numpy.typing.ArrayLike | None = None) -> None:
         """
         p(0) = M nu0, d_hat(0) = d_hat0 (default 0).
         """
@@ -168,7 +168,7 @@ class FilterErrorCompensator:
     """
     Filter-error compensation (S-3), (S-4).
     """
-    def __init__(self, model: VesselModel = None, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
+    def __init__(self, model: VesselModel | None = None, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
         ...
     def reset(self) -> None:
         """
@@ -248,11 +248,11 @@ class Controller:
     """
     A trajectory-tracking controller (SPEC §7); see make_controller.
     """
-    def reset(self, d_hat0: numpy.typing.ArrayLike = None, tau0: numpy.typing.ArrayLike = None) -> None:
+    def reset(self, d_hat0: numpy.typing.ArrayLike | None = None, tau0: numpy.typing.ArrayLike | None = None) -> None:
         """
         Back to the initial conditions; the next step() initializes the states from its sample.
         """
-    def step(self, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, eta_d: numpy.typing.ArrayLike, eta_d_dot: numpy.typing.ArrayLike, eta_d_ddot: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex, d_true: numpy.typing.ArrayLike = None) -> ControllerOutput:
+    def step(self, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, eta_d: numpy.typing.ArrayLike, eta_d_dot: numpy.typing.ArrayLike, eta_d_ddot: numpy.typing.ArrayLike, dt: typing.SupportsFloat | typing.SupportsIndex, d_true: numpy.typing.ArrayLike | None = None) -> ControllerOutput:
         """
         One real-time sample (never raises for NaN input or dt <= 0: see .status).
         dt is the time since the previous step (ignored on the first after reset).
@@ -283,7 +283,7 @@ def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFl
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
     """
-def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike = None, rate_limit: numpy.typing.ArrayLike = None, use_true_disturbance: bool = False) -> Controller:
+def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike | None = None, rate_limit: numpy.typing.ArrayLike | None = None, use_true_disturbance: bool = False) -> Controller:
     """
     Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.
     Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.

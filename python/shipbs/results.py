@@ -39,6 +39,25 @@ class SimulationResult:
     plant's at t before the sample is applied, tau the command held from t to t + dt.
     """
 
+    t: np.ndarray
+    eta: np.ndarray
+    nu: np.ndarray
+    eta_d: np.ndarray
+    tau: np.ndarray
+    tau_demand: np.ndarray
+    d: np.ndarray
+    d_hat: np.ndarray
+    z1: np.ndarray
+    z2: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+    beta_dot: np.ndarray
+    xi1: np.ndarray
+    xi2: np.ndarray
+    omega1: np.ndarray
+    omega2: np.ndarray
+    status: np.ndarray
+
     def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
                  config: dict[str, Any], counts: dict[str, Any]) -> None:
         missing = [k for k in ARRAY_FIELDS if k not in arrays]
