@@ -11,6 +11,8 @@ from typing import Dict, List
 
 import numpy as np
 
+from ._paper_runs import NOISE_STD
+
 SUPPORTED, PARTLY, NOT_SUPPORTED = "supported", "partly supported", "not supported"
 
 # A law is nonsingular if its peak |tau| has a limit as h -> 0: over the three finest
@@ -21,8 +23,7 @@ CONVERGED_SPREAD = 1.25
 FINEST = 3
 ESTIMATE_CLOSE = 1e-2  # RMS(d - d_hat) below 1 % of RMS(d): d_hat has converged to d
 NOISE_CLOSE = 0.1  # with noise: RMS(d - d_hat) below 10 % of RMS(d) is "close"
-NOISE_STD = 1e-3  # as in _paper_runs (the run's noise level, for the text)
-EQUAL = 0.05  # two errors or settling times within 5 % (or one sample) are a tie
+EQUAL = 0.05  # two errors or settling times within 5 % (or 2 ms for times) are a tie
 NOISE_BIAS = 1e-2  # with noise: |mean(d - d_hat)| below 1 % of RMS(d) is a "small bias"
 
 
@@ -33,6 +34,7 @@ def verdict(passed: List[bool]) -> str:
 
 
 def g(x: float) -> str:
+    """A number for the tables: 3 significant digits; inf (a time never reached) is "never"."""
     if isinstance(x, (int, np.integer)):
         return str(int(x))
     if not math.isfinite(x):
