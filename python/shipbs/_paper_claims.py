@@ -141,7 +141,7 @@ def _noise(m, extra, s, after) -> Dict:
     err = np.array([m[key][f"rms_d_err{i}_after{after:g}s"] for i in (1, 2, 3)])
     bias = np.abs(np.asarray(extra[key]["d_err_mean_after"]))
     checks = [bool(np.all(err / d_rms < NOISE_CLOSE)), bool(np.all(bias / d_rms < NOISE_BIAS))]
-    ev = (f"noise std 1e-3 on eta and nu: RMS(d - d_hat) after {after:g} s = "
+    ev = (f"noise std {NOISE_STD:g} on eta and nu: RMS(d - d_hat) after {after:g} s = "
           f"{', '.join(g(x) for x in err / d_rms)} of RMS(d) (close if < {NOISE_CLOSE:g}); "
           f"|mean(d - d_hat)| = {', '.join(g(x) for x in bias / d_rms)} of RMS(d) "
           f"(small bias if < {NOISE_BIAS:g})")
