@@ -235,12 +235,13 @@ class FaultyReference final : public Reference {
 public:
     FaultyReference(double t0, double t1) : t0_(t0), t1_(t1) {}
     ReferenceSample at(double t) const noexcept override {
-        ReferenceSample r = PaperReference().at(t);
+        ReferenceSample r = paper_.at(t);
         if (t >= t0_ && t < t1_) r.eta[0] = std::numeric_limits<double>::quiet_NaN();
         return r;
     }
 
 private:
+    PaperReference paper_;
     double t0_, t1_;
 };
 
