@@ -120,6 +120,19 @@ def test_model_error_changes_only_the_plant():
     np.testing.assert_array_equal(sc.vessel.M, v.M)  # the controller keeps the nominal model
 
 
+def test_disturbance_scale_multiplies_constants_and_refuses_objects():
+    res = sweep(base={"duration": 0.1, "disturbance_scale": 2.0},
+                runs=[{"disturbance": [1.0, 2.0, -3.0]}, {"disturbance": "zero"},
+                      {"disturbance": "paper_tenth"}], keep="all", progress=False)
+    np.testing.assert_array_equal(res.traces[0].d, np.tile([2.0, 4.0, -6.0], (101, 1)))
+    np.testing.assert_array_equal(res.traces[1].d, 0.0)
+    # (50) / 10 times 2 at t = 0, by hand
+    np.testing.assert_allclose(res.traces[2].d[0], 0.2 * np.array([13.0, -19.0, -10 * math.sin(math.pi / 3)]))
+    sc = shipbs.paper_scenario().replace(disturbance=shipbs.PaperDisturbance(0.1))
+    bad = sweep(sc, base={"duration": 0.1}, runs=[{"disturbance_scale": 2.0}], progress=False)
+    assert bad["outcome"][0] == "error" and "disturbance_scale needs" in bad["error"][0]
+
+
 def test_every_field_is_accepted_by_a_run():
     values = {"gamma": 0.7, "eta0": [0.1, 0.2, 0.3], "nu0": [0.0, 0.0, 0.0], "nu0_u": 0.1, "dt": 0.002,
               "substeps": 2, "integrator": "euler", "discretization": "implicit",

@@ -140,7 +140,8 @@ def _scaled_disturbance(spec: Any, scale: float) -> Any:
         return _core.PaperDisturbance(presets[spec] * scale)  # (50) times the factor
     if spec is None or (isinstance(spec, str) and spec == "zero"):
         return spec
-    if not isinstance(spec, str) and not callable(spec) and not isinstance(spec, dict):
+    if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
+        # a constant disturbance, per axis or the same on all three
         return np.asarray(spec, dtype=float) * scale
     raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, "
                      f"got {spec!r}")
