@@ -25,8 +25,11 @@ if(SHIPBS_BUILD_PYTHON)
   add_subdirectory(python_bindings)
 endif()
 
+if(SHIPBS_BUILD_TESTS OR SHIPBS_BUILD_EXAMPLES)
+  enable_testing()  # the examples register themselves as smoke tests
+endif()
+
 if(SHIPBS_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests/cpp)
 endif()
 
