@@ -7,7 +7,9 @@ cd "$(dirname "$0")/.."
 root=$PWD
 jobs=$(nproc)
 
-step() { printf '\n==== %s\n' "$*"; }
+start=$SECONDS
+step() { printf '\n==== [%4ds] %s\n' "$((SECONDS - start))" "$*"; }
+trap 'printf "\n==== [%4ds] done\n" "$((SECONDS - start))"' EXIT
 
 step "Debian packages"
 if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
