@@ -93,7 +93,9 @@ FaultRun run_with_bursts(ControllerKind kind, const std::vector<Burst>& bursts, 
 
 }  // namespace
 
-TEST_CASE("measurement bursts of NaN/inf in the paper scenario: no state corruption, tracking recovers") {
+// Suite "scenario" (ctest entry `scenario`, Release and ASan/UBSan): 40 s loops, too slow for valgrind.
+TEST_CASE("measurement bursts of NaN/inf in the paper scenario: no state corruption, tracking recovers" *
+          doctest::test_suite("scenario")) {
     // Bursts from 2 ms to 0.5 s, one component or all six, NaN, +inf and -inf, during
     // the transient (1 s) and in steady state (from 20 s); sample index = t / 1 ms.
     const std::vector<Burst> bursts = {
@@ -199,7 +201,8 @@ TEST_CASE("determinism: the same scenario and seed give bit-identical logs; anot
     CHECK(simulate_job(other, model, reference) != a);
 }
 
-TEST_CASE("threads: different scenarios at once, sharing model and reference, equal one after another") {
+TEST_CASE("threads: different scenarios at once, sharing model and reference, equal one after another" *
+          doctest::test_suite("scenario")) {
     // Shared read-only: VesselModel, Reference, Disturbance (const, no mutable state).
     // Per thread: Controller and ClosedLoopSimulator (they hold the loop's state).
     const VesselModel model(cybership2());
