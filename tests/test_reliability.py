@@ -423,3 +423,21 @@ def test_disturbance_rate_range_boundary():
     assert max_position_error_after_20s(scenario=scaled(1.2)) < 1e-6  # measured 3.2e-8 m
     assert max_position_error_after_20s(scenario=scaled(1.5)) > 1e-3  # measured 2.6e-3 m
     assert max_position_error_after_20s(scenario=scaled(3.0, kappa2=20.0)) < 1e-6  # measured 1.8e-7 m
+
+
+@pytest.mark.parametrize("psi0", [math.pi - 1e-9, -math.pi, 3 * math.pi, 1e6])
+@pytest.mark.parametrize("wrap", [False, True])
+def test_heading_range(psi0, wrap):
+    """Any initial heading up to 1e6 rad, the measured heading raw or wrapped: the heading
+    error is wrapped (ssa), so tracking is as in the paper scenario (2.3e-8 m, 9.7e-9 rad)."""
+    sc = shipbs.paper_scenario().replace(eta0=np.array([-0.5, 0.6, psi0]), duration=40.0)
+    r = shipbs.simulate(sc, decimation=10, wrap_heading=wrap)
+    e = (r.eta - r.eta_d)[r.t >= 20.0]
+    assert np.hypot(e[:, 0], e[:, 1]).max() < 1e-6
+    assert np.abs(np.vectorize(shipbs.ssa)(e[:, 2])).max() < 1e-6
+
+
+def test_speed_range():
+    """Reference (49) 25 times faster (2 m/s): still tracked to 2e-7 m (docs/reliability.md)."""
+    sc = shipbs.paper_scenario().replace(reference=shipbs.PaperReference(4.0, 2.5, 0.5), duration=60.0)
+    assert max_position_error_after_20s(scenario=sc) < 1e-6
