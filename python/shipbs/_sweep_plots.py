@@ -47,13 +47,18 @@ def _x_columns(res: Any) -> list[tuple[str, np.ndarray]]:
     return cols
 
 
-def _success_curve(x: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _log_axis(x: np.ndarray) -> bool:
+    """A positive field spanning a decade or more (a gain grid, a log-uniform draw)."""
+    return x.dtype.kind in "fi" and x.size > 0 and x.min() > 0 and x.max() >= 10 * x.min()
+
+
+def _success_curve(x: np.ndarray, ok: np.ndarray, log: bool) -> tuple[np.ndarray, np.ndarray]:
     values = np.unique(x)
     if len(values) <= _MAX_DISTINCT:
         return values, np.array([ok[x == v].mean() for v in values])
-    edges = np.linspace(x.min(), x.max(), _BINS + 1)
+    edges = np.geomspace(x.min(), x.max(), _BINS + 1) if log else np.linspace(x.min(), x.max(), _BINS + 1)
     idx = np.clip(np.digitize(x, edges) - 1, 0, _BINS - 1)
-    centers = 0.5 * (edges[:-1] + edges[1:])
+    centers = np.sqrt(edges[:-1] * edges[1:]) if log else 0.5 * (edges[:-1] + edges[1:])
     has = np.array([np.any(idx == b) for b in range(_BINS)])
     rate = np.array([ok[idx == b].mean() if h else np.nan for b, h in enumerate(has)])
     return centers[has], rate[has]
@@ -64,6 +69,7 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FormatStrFormatter, NullFormatter
 
     t = res.table
     groups = _groups(t)
@@ -99,12 +105,13 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
     for col, x in _x_columns(res):
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
         numeric = x.dtype.kind in "fi"
+        log_x = numeric and _log_axis(x)
         if not numeric:  # text values: categorical positions
             labels = list(dict.fromkeys(x.tolist()))
             x = np.array([labels.index(v) for v in x.tolist()], dtype=float)
         for name, m in groups:
             a1.plot(x[m & ok], t[metric][m & ok], ".", ms=3, alpha=0.6, label=name)
-            xs, rate = _success_curve(x[m], t["success"][m])
+            xs, rate = _success_curve(x[m], t["success"][m], log_x)
             a2.plot(xs, rate, "o-", label=name)
         bad = ~ok
         if np.any(bad):
@@ -117,6 +124,14 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
         if not numeric:
             for a in (a1, a2):
                 a.set_xticks(range(len(labels)), labels)
+        if log_x:
+            values = np.unique(x)
+            for a in (a1, a2):
+                a.set_xscale("log")
+                a.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on short axes
+                a.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+                if len(values) <= _MAX_DISTINCT:
+                    a.set_xticks(values)
         for a in (a1, a2):
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
