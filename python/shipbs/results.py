@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any, Union
+from typing import Any, Callable, Union
 
 import numpy as np
 
@@ -24,11 +24,13 @@ class RunSummary(dict):
     A dict (``summary["plant_diverged"]``); calling it, ``summary()``, gives a text report.
     """
 
-    def __init__(self, counts: dict, text: str = "") -> None:
+    def __init__(self, counts: dict, text: Union[str, Callable[[], str]] = "") -> None:
         super().__init__(counts)
-        self._text = text
+        self._text = text  # a callable is evaluated on first use: most runs never print it
 
     def __call__(self) -> str:
+        if callable(self._text):
+            self._text = self._text()
         return self._text
 
 
@@ -69,8 +71,7 @@ class SimulationResult:
         self.controller = str(controller)
         self.dt = float(dt)
         self.config = dict(config)
-        self.summary = RunSummary(counts, "")
-        self.summary._text = self._summary_text()
+        self.summary = RunSummary(counts, self._summary_text)
 
     # -- metrics used by the summary and the CLI
     def metrics(self, after: float = 20.0) -> dict[str, float]:
