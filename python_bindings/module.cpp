@@ -277,7 +277,9 @@ void require_positive_h(double h, const char* name = "h") {
 }
 
 void require_finite(const Vec3& v, const std::string& name) {
-    if (!v.allFinite()) throw py::value_error(name + " must be finite");
+    if (!v.allFinite())
+        throw py::value_error(name + " must be finite, got [" + detail::format_value(v[0]) + ", " +
+                              detail::format_value(v[1]) + ", " + detail::format_value(v[2]) + "]");
 }
 
 // ---- simulation -------------------------------------------------------------------------
