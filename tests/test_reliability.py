@@ -73,7 +73,8 @@ BAD_INPUTS = [
     ("limits not a dict", lambda: ctrl(limits=5.0), TypeError, "limits must be a dict"),
     # VesselModel
     ("M NaN", lambda: shipbs.VesselModel(np.full((3, 3), NAN)), ValueError, "M must be finite"),
-    ("M not symmetric", lambda: shipbs.VesselModel(np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])), ValueError, "M must be symmetric"),
+    ("M not symmetric", lambda: shipbs.VesselModel(np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])), ValueError,
+     "M must be symmetric"),
     ("M indefinite", lambda: shipbs.VesselModel(np.diag([1.0, -1.0, 1.0])), ValueError, "M must be positive definite"),
     ("M singular", lambda: shipbs.VesselModel(np.diag([1.0, 0.0, 1.0])), ValueError, "M must be positive definite"),
     ("M shape (3,)", lambda: shipbs.VesselModel(Z), ValueError, "M must have shape (3, 3), got shape (3,)"),
@@ -118,7 +119,8 @@ BAD_INPUTS = [
     ("step eta_d string", lambda: step(ctrl(), eta_d="north"), TypeError, "eta_d must be a number or an array"),
     ("step eta_d_dot complex", lambda: step(ctrl(), eta_d_dot=np.zeros(3, complex)), TypeError, "eta_d_dot"),
     ("step dt string", lambda: step(ctrl(), dt="1ms"), TypeError, "dt"),
-    ("reset d_hat0 NaN", lambda: ctrl().reset(d_hat0=[NAN, 0, 0]), ValueError, "d_hat0 must be finite"),
+    ("reset d_hat0 NaN", lambda: ctrl().reset(d_hat0=[NAN, 0, 0]), ValueError,
+     "d_hat0 must be finite, got [nan, 0, 0]"),
     ("reset tau0 inf", lambda: ctrl().reset(tau0=[0, 0, INF]), ValueError, "tau0 must be finite"),
     ("reset tau0 shape", lambda: ctrl().reset(tau0=[0, 0]), ValueError, "tau0 must have shape (3,)"),
     # integrate
