@@ -231,3 +231,62 @@ def test_every_public_callable_is_fuzzed():
     missing = set(shipbs.__all__) - not_callables - no_arguments - base_or_result_types - unvalidated_helper - fuzzed
     assert not missing, f"not fuzzed: {sorted(missing)}"
     assert _core.__name__ == "shipbs._core"
+
+
+# ---- random fault patterns: the dropped-sample contract -------------------------------------
+
+FIELDS = ("eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot")
+non_finite = st.sampled_from([math.nan, math.inf, -math.inf])
+bad_dt = st.sampled_from([0.0, -1e-3, math.nan, math.inf, -math.inf])
+sample_kind = st.one_of(
+    st.just(None),                                                                   # good
+    st.tuples(st.just("input"), st.sampled_from(FIELDS), st.integers(0, 2), non_finite),
+    st.tuples(st.just("dt"), bad_dt),
+)
+
+
+@settings(PROFILE)
+@given(name=st.sampled_from(shipbs.CONTROLLERS), kinds=st.lists(sample_kind, min_size=5, max_size=40),
+       dt=st.sampled_from([1e-3, 1e-2]), limited=st.booleans())
+def test_random_fault_patterns_equal_a_controller_that_never_saw_them(name, kinds, dt, limited):
+    """Any interleaving of good samples, non-finite inputs and invalid sample periods: every
+    bad sample holds the last tau, and the good ones are bit for bit those of a twin that
+    only ever got the good samples, with the period of every non-finite-input sample added
+    to the next good one (an invalid period is not time that passed)."""
+    limits = {"magnitude": 40.0, "rate": 2000.0} if limited else None
+    c, twin = shipbs.make_controller(name, limits=limits), shipbs.make_controller(name, limits=limits)
+    started, pending = False, 0.0
+    for k, kind in enumerate(kinds):
+        t = k * dt
+        ref = REF.at(t)
+        args = {"eta": ref[0] + [0.3 * math.cos(t), -0.2, 0.1], "nu": np.array([0.1, 0.05 * math.sin(t), 0.02]),
+                "eta_d": ref[0], "eta_d_dot": ref[1], "eta_d_ddot": ref[2]}
+        h = dt
+        if kind is not None and kind[0] == "input":
+            args[kind[1]] = np.array(args[kind[1]], dtype=float)
+            args[kind[1]][kind[2]] = kind[3]
+        elif kind is not None:
+            h = kind[1]
+        before = c.last_tau
+        out = c.step(**args, dt=h)
+        assert np.isfinite(out.tau).all()
+        if limited:
+            assert (np.abs(out.tau) <= 40.0).all()
+        input_ok = kind is None or kind[0] == "dt"
+        if not started and not input_ok:  # bad before the first good sample: dropped, no time
+            assert out.status == shipbs.Status.NonFiniteInput
+            continue
+        if started and kind is not None and kind[0] == "dt":
+            assert out.status == shipbs.Status.InvalidTimeStep
+            np.testing.assert_array_equal(out.tau, before)
+            continue
+        if not input_ok:
+            assert out.status == shipbs.Status.NonFiniteInput
+            np.testing.assert_array_equal(out.tau, before)
+            pending += h
+            continue
+        # on the first sample h only sets the rate limit's span (an invalid h: none), as for c
+        ref_out = twin.step(**args, dt=h + pending)
+        started, pending = True, 0.0
+        assert int(out.status) == int(ref_out.status)
+        assert out.tau.tobytes() == ref_out.tau.tobytes() and out.d_hat.tobytes() == ref_out.d_hat.tobytes()
