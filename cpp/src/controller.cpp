@@ -87,52 +87,45 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     return out.status;
 }
 
-// ---- (46) traditional backstepping -------------------------------------------------
+// ---- (46) and (47): the laws with an analytic alpha' ------------------------------
+
+// Traditional backstepping (46) is (47) without its finite-time terms; `finite_time`
+// adds -s1 sig^g(z1) to alpha (15), its analytic derivative, and -s2 sig^g(z2) to tau (47).
+static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, bool finite_time,
+                                  const ControlInput& in, const Vec3& d, ControllerOutput& out) noexcept {
+    const ReferenceSample& ref = in.reference;
+    const Mat3 R = rotation(in.eta[2]);
+    const Mat3 Rt = R.transpose();
+    out.z1 = pose_error(in.eta, ref.eta);
+    const Vec3 z1_dot = R * in.nu - ref.eta_dot;
+    Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;        // R alpha
+    Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;   // d/dt of it
+    if (finite_time) {
+        virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
+        for (int i = 0; i < 3; ++i)  // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0
+            virtual_rate_dot[i] -= p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+    }
+    out.alpha = Rt * virtual_rate;
+    out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha + Rt * virtual_rate_dot;  // analytic alpha'
+    out.beta = out.alpha;
+    out.z2 = in.nu - out.alpha;
+    out.omega1 = out.z1;
+    out.omega2 = out.z2;
+    out.xi1.setZero();
+    out.xi2.setZero();
+    out.tau_demand = model.coriolis_damping_force(in.nu) + model.M() * out.beta_dot - Rt * out.z1 -
+                     p.k2.cwiseProduct(out.z2) - d;
+    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(sig(out.z2, p.gamma));
+}
 
 void TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                       ControllerOutput& out) noexcept {
-    const ControllerParams& p = params_;
-    const ReferenceSample& ref = in.reference;
-    const Mat3 R = rotation(in.eta[2]);
-    const Mat3 Rt = R.transpose();
-    out.z1 = pose_error(in.eta, ref.eta);
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot);
-    const Vec3 z1_dot = R * in.nu - ref.eta_dot;
-    out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha + Rt * (-p.k1.cwiseProduct(z1_dot) + ref.eta_ddot);
-    out.beta = out.alpha;
-    out.z2 = in.nu - out.alpha;
-    out.omega1 = out.z1;
-    out.omega2 = out.z2;
-    out.xi1.setZero();
-    out.xi2.setZero();
-    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - Rt * out.z1 -
-                     p.k2.cwiseProduct(out.z2) - d;
+    analytic_backstepping(model_, params_, false, in, d, out);  // (46)
 }
-
-// ---- (47) singular finite-time backstepping ----------------------------------------
 
 void SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                              ControllerOutput& out) noexcept {
-    const ControllerParams& p = params_;
-    const ReferenceSample& ref = in.reference;
-    const Mat3 R = rotation(in.eta[2]);
-    const Mat3 Rt = R.transpose();
-    out.z1 = pose_error(in.eta, ref.eta);
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.z1, p.gamma)));  // (15)
-    const Vec3 z1_dot = R * in.nu - ref.eta_dot;
-    Vec3 singular_term;  // s1 gamma |z1|^(gamma-1) .* z1': unbounded at z1_i = 0
-    for (int i = 0; i < 3; ++i)
-        singular_term[i] = p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
-    out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha +
-                   Rt * (-p.k1.cwiseProduct(z1_dot) + ref.eta_ddot - singular_term);  // analytic alpha'
-    out.beta = out.alpha;
-    out.z2 = in.nu - out.alpha;
-    out.omega1 = out.z1;
-    out.omega2 = out.z2;
-    out.xi1.setZero();
-    out.xi2.setZero();
-    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - Rt * out.z1 -
-                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.z2, p.gamma));  // (47)
+    analytic_backstepping(model_, params_, true, in, d, out);  // (15), (23), (47)
 }
 
 // ---- (48) nonsingular finite-time backstepping, corrected (S-5) --------------------

@@ -47,11 +47,7 @@ Vec3 SinusoidalDisturbance::at(double t) const noexcept {
 
 SampledDisturbance::SampledDisturbance(double t0, double dt, std::vector<Vec3> samples)
     : t0_(t0), dt_(dt), samples_(std::move(samples)) {
-    if (samples_.empty()) throw InvalidParameter("samples", "disturbance samples must not be empty");
-    if (!std::isfinite(t0)) throw InvalidParameter("t0", "t0 must be finite, got " + detail::format_value(t0));
-    ParameterCheck c;
-    detail::require_positive(c, "dt", dt);
-    c.throw_if_invalid();
+    detail::check_uniform_grid(t0, dt, samples_.size(), "disturbance");
     for (std::size_t i = 0; i < samples_.size(); ++i)
         if (!samples_[i].allFinite())
             throw InvalidParameter("samples", "disturbance sample " + std::to_string(i) + " is not finite");

@@ -66,5 +66,13 @@ bool require_open_unit(ParameterCheck& c, const std::string& name, double v) {
     return (v > 0.0 && v < 1.0) ? false : fail(c, name, "in (0, 1)", v);
 }
 
+void check_uniform_grid(double t0, double dt, std::size_t n, const std::string& what) {
+    if (n == 0) throw InvalidParameter("samples", what + " samples must not be empty");
+    if (!std::isfinite(t0)) throw InvalidParameter("t0", "t0 must be finite, got " + format_value(t0));
+    ParameterCheck c;
+    require_positive(c, "dt", dt);
+    c.throw_if_invalid();
+}
+
 }  // namespace detail
 }  // namespace shipbs

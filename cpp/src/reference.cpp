@@ -28,11 +28,7 @@ ReferenceSample PaperReference::at(double t) const noexcept {
 
 SampledReference::SampledReference(double t0, double dt, std::vector<ReferenceSample> samples)
     : t0_(t0), dt_(dt), samples_(std::move(samples)) {
-    if (samples_.empty()) throw InvalidParameter("samples", "reference samples must not be empty");
-    if (!std::isfinite(t0)) throw InvalidParameter("t0", "t0 must be finite, got " + detail::format_value(t0));
-    ParameterCheck c;
-    detail::require_positive(c, "dt", dt);
-    c.throw_if_invalid();
+    detail::check_uniform_grid(t0, dt, samples_.size(), "reference");
     for (std::size_t i = 0; i < samples_.size(); ++i) {
         const ReferenceSample& s = samples_[i];
         if (!s.eta.allFinite() || !s.eta_dot.allFinite() || !s.eta_ddot.allFinite())

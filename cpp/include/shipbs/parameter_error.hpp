@@ -1,6 +1,7 @@
 // Construction-time validation: the only place shipbs throws.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,8 @@ bool require_nonnegative(ParameterCheck& c, const std::string& name, const Vec3&
 bool require_finite(ParameterCheck& c, const std::string& name, double v);
 bool require_finite(ParameterCheck& c, const std::string& name, const Vec3& v);
 bool require_open_unit(ParameterCheck& c, const std::string& name, double v);
+// Throws InvalidParameter unless n > 0 samples on a grid t0 + i*dt with finite t0 and dt > 0.
+void check_uniform_grid(double t0, double dt, std::size_t n, const std::string& what);
 }  // namespace detail
 
 }  // namespace shipbs
