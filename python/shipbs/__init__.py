@@ -34,6 +34,10 @@ from ._core import (
 from .results import RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
+from . import metrics
+# The function shadows its module as an attribute of the package (shipbs.sweep(...));
+# `from shipbs.sweep import ...` still reaches the module.
+from .sweep import SweepResult, sweep
 
 __version__ = _core.__version__
 
@@ -46,6 +50,6 @@ __all__ = [
     "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
-    "Status", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
+    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
     "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
 ]
