@@ -92,21 +92,27 @@ def machine() -> dict[str, object]:
 
 
 def bench_simulate(rep: Report, sc, duration: float, repeat: int) -> tuple[dict[str, float], dict[str, float]]:
-    rep.text(f"## shipbs.simulate, paper scenario, {duration:g} s at h = 1 ms, RK4, full logs "
-             f"(median of {repeat})")
-    rep.text(f"{'controller':<14} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
-    medians, cpus = {}, {}
+    """Full logs (every field, every sample), then the same runs logging every 10th sample."""
     n = int(round(duration / 1e-3)) + 1
-    for c in CONTROLLERS:
-        med, times, _, cpu = timed(lambda: shipbs.simulate(sc, c, duration=duration), repeat)
-        medians[c], cpus[c] = med, cpu
-        rep.text(f"{c:<14} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
-        rep.record("simulate", controller=c, duration_s=duration, median_s=med, times_s=times, cpu_s=cpu,
-                   ns_per_sample=med / n * 1e9)
-    total = sum(medians.values())
-    rep.text(f"{'all three':<14} {total:>10.4f} {sum(cpus.values()):>10.4f}   (target <= 0.5 s for 300 s)")
-    rep.record("simulate_all_three", duration_s=duration, total_median_s=total, total_cpu_s=sum(cpus.values()))
-    return medians, cpus
+    results = {}
+    for decimation in (1, 10):
+        rep.text(f"## shipbs.simulate, paper scenario, {duration:g} s at h = 1 ms, RK4, every field logged "
+                 f"every {decimation} sample(s) (median of {repeat})")
+        rep.text(f"{'controller':<14} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
+        medians, cpus = {}, {}
+        for c in CONTROLLERS:
+            med, times, _, cpu = timed(lambda: shipbs.simulate(sc, c, duration=duration, decimation=decimation),
+                                       repeat)
+            medians[c], cpus[c] = med, cpu
+            rep.text(f"{c:<14} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
+            rep.record("simulate", controller=c, duration_s=duration, decimation=decimation, median_s=med,
+                       times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
+        total = sum(medians.values())
+        rep.text(f"{'all three':<14} {total:>10.4f} {sum(cpus.values()):>10.4f}   (target <= 0.5 s for 300 s)")
+        rep.record("simulate_all_three", duration_s=duration, decimation=decimation, total_median_s=total,
+                   total_cpu_s=sum(cpus.values()))
+        results[decimation] = (medians, cpus)
+    return results[1]
 
 
 def bench_numpy(rep: Report, sc, np_duration: float, full_duration: float, repeat: int,

@@ -10,6 +10,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -291,7 +292,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
-                          bool stop_on_error) {
+                          bool stop_on_error, const std::optional<std::vector<std::string>>& fields) {
     SimulationConfig c;
     c.dt = dt;
     c.substeps = substeps;
@@ -322,7 +323,17 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
                         &log.d_hat, &log.z1,  &log.z2,    &log.alpha,    &log.beta,       &log.beta_dot,
                         &log.xi1, &log.xi2,   &log.omega1, &log.omega2};
     arrays["t"] = t;
-    for (std::size_t i = 0; i < sizeof(slots) / sizeof(slots[0]); ++i) {
+    const std::size_t n_logs = sizeof(slots) / sizeof(slots[0]);
+    if (fields) {  // unknown names are an error, not silently nothing
+        for (const std::string& f : *fields) {
+            if (f != "t" && f != "status" &&
+                std::find(std::begin(kLogNames), std::end(kLogNames), f) == std::end(kLogNames))
+                throw py::value_error("fields: unknown field '" + f + "'");
+        }
+    }
+    for (std::size_t i = 0; i < n_logs; ++i) {
+        // A field not asked for stays a null pointer: the C++ loop skips it, and no memory is touched.
+        if (fields && std::find(fields->begin(), fields->end(), kLogNames[i]) == fields->end()) continue;
         py::array_t<double> a({n, py::ssize_t(3)});
         *slots[i] = a.mutable_data();
         arrays[kLogNames[i]] = a;
@@ -726,9 +737,11 @@ PYBIND11_MODULE(_core, m) {
           py::arg("substeps") = 1, py::arg("integrator") = "rk4", py::arg("duration") = 300.0,
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
+          py::arg("fields") = py::none(),
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
-          "of full-length buffers (t, status and the (N, 3) logs; only the first summary['rows'] rows are\n"
-          "written). Do not step the same controller from another thread meanwhile.");
+          "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
+          "the first summary['rows'] rows are written). Do not step the same controller from another\n"
+          "thread meanwhile.");
 
     m.attr("__version__") = "0.1.0";
 }

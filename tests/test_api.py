@@ -301,3 +301,36 @@ def test_metrics_on_synthetic_arrays():
     assert m["peak_abs_tau_after_5s"] == pytest.approx(7.0)
     with pytest.raises(ValueError, match="missing"):
         shipbs.SimulationResult({"t": t}, "x", 1.0, {}, {})
+
+
+# -- simulate(fields=...): keep only some logs ------------------------------------------
+
+def test_fields_keeps_only_the_named_logs_with_the_same_values():
+    sc = shipbs.paper_scenario().replace(duration=2.0)
+    full = shipbs.simulate(sc)
+    part = shipbs.simulate(sc, fields=["tau", "eta"])
+    assert part.fields == ("t", "eta", "tau", "status")
+    np.testing.assert_array_equal(part.eta, full.eta)
+    np.testing.assert_array_equal(part.tau, full.tau)
+    np.testing.assert_array_equal(part.status, full.status)
+    with pytest.raises(AttributeError, match="d_hat was not logged"):
+        part.d_hat
+
+
+def test_fields_result_saves_loads_and_writes_csv(tmp_path):
+    part = shipbs.simulate(shipbs.paper_scenario().replace(duration=0.5), fields=["z1"])
+    back = shipbs.SimulationResult.load(part.save(tmp_path / "r.npz"))
+    assert back.fields == part.fields
+    np.testing.assert_array_equal(back.z1, part.z1)
+    header = part.to_csv(tmp_path / "r.csv").read_text().splitlines()[0]
+    assert header == "t,z1_0,z1_1,z1_2,status"
+
+
+@pytest.mark.parametrize("fields, error, match", [
+    (["nope"], ValueError, "unknown field 'nope'"),
+    ("tau", TypeError, "fields must be a list"),
+    ([3], TypeError, "fields must hold str"),
+])
+def test_fields_bad_input(fields, error, match):
+    with pytest.raises(error, match=match):
+        shipbs.simulate(shipbs.paper_scenario().replace(duration=0.1), fields=fields)

@@ -227,8 +227,11 @@ def test_every_public_callable_is_fuzzed():
     base_or_result_types = {"Controller", "ControllerOutput", "Reference", "Disturbance", "SimulationResult",
                             "RunSummary"}  # instances come from the functions above; their methods are in PUBLIC
     unvalidated_helper = {"stage_grid"}  # simulate's grid; simulate validates its arguments first
+    modules = {"metrics"}  # pure NumPy scores, tested in tests/test_metrics.py
+    sweep_api = {"sweep", "SweepResult"}  # bad sweep descriptions: tests/test_sweep.py, _cli.py
     fuzzed = {w for k in PUBLIC for w in k.replace(".", " ").split()}
-    missing = set(shipbs.__all__) - not_callables - no_arguments - base_or_result_types - unvalidated_helper - fuzzed
+    missing = (set(shipbs.__all__) - not_callables - no_arguments - base_or_result_types - unvalidated_helper
+               - modules - sweep_api - fuzzed)
     assert not missing, f"not fuzzed: {sorted(missing)}"
     assert _core.__name__ == "shipbs._core"
 

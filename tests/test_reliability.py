@@ -190,15 +190,20 @@ def test_bad_input_table_counts():
 
 
 def test_memory_limit_uses_the_real_row_size(monkeypatch):
-    """_BYTES_PER_ROW against the buffers run_closed_loop actually allocates."""
+    """_bytes_per_row against the buffers run_closed_loop actually allocates."""
     c = ctrl()
+    row = simulation._bytes_per_row(simulation.VECTOR_FIELDS)
     arrays, _ = shipbs._core.run_closed_loop(c, VM, REF, DIST, [0, 0, 0], Z, dt=H, duration=0.009)
-    assert sum(a.nbytes for a in arrays.values()) == 10 * simulation._BYTES_PER_ROW
-    monkeypatch.setattr(simulation, "MAX_LOG_BYTES", 10 * simulation._BYTES_PER_ROW)
+    assert sum(a.nbytes for a in arrays.values()) == 10 * row
+    arrays, _ = shipbs._core.run_closed_loop(c, VM, REF, DIST, [0, 0, 0], Z, dt=H, duration=0.009,
+                                             fields=["tau"])
+    assert sum(a.nbytes for a in arrays.values()) == 10 * simulation._bytes_per_row(["tau"])
+    monkeypatch.setattr(simulation, "MAX_LOG_BYTES", 10 * row)
     assert len(shipbs.simulate(duration=0.009).t) == 10  # exactly at the limit: runs
     with pytest.raises(ValueError, match=r"needs 4356 bytes of log, more than MAX_LOG_BYTES = 3960"):
         shipbs.simulate(duration=0.010)
     assert len(shipbs.simulate(duration=0.019, decimation=2).t) == 10  # decimation brings it back
+    assert len(shipbs.simulate(duration=0.010, fields=["tau"]).t) == 11  # so do fewer fields
 
 
 # ---- the safe tau and the dropped sample -------------------------------------------------------

@@ -2,6 +2,7 @@
 shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.
 """
 from __future__ import annotations
+import collections.abc
 import enum
 import numpy
 import numpy.typing
@@ -292,11 +293,12 @@ def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.N
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None) -> tuple:
     """
     Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
-    of full-length buffers (t, status and the (N, 3) logs; only the first summary['rows'] rows are
-    written). Do not step the same controller from another thread meanwhile.
+    of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
+    the first summary['rows'] rows are written). Do not step the same controller from another
+    thread meanwhile.
     """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

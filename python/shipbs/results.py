@@ -62,16 +62,24 @@ class SimulationResult:
 
     def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
                  config: dict[str, Any], counts: dict[str, Any]) -> None:
-        missing = [k for k in ARRAY_FIELDS if k not in arrays]
+        missing = [k for k in ("t", "status") if k not in arrays]
         if missing:
             raise ValueError(f"arrays is missing {missing}")
-        for k in ARRAY_FIELDS:
+        # The fields this run logged (simulate(fields=...) may keep fewer).
+        self.fields = tuple(k for k in ARRAY_FIELDS if k in arrays)
+        for k in self.fields:
             a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64)
             setattr(self, k, a)
         self.controller = str(controller)
         self.dt = float(dt)
         self.config = dict(config)
         self.summary = RunSummary(counts, self._summary_text)
+
+    def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
+        if name in ARRAY_FIELDS:
+            raise AttributeError(f"{name} was not logged in this run: simulate(..., fields=[...]) "
+                                 f"kept {', '.join(self.__dict__.get('fields', ()))}")
+        raise AttributeError(name)
 
     # -- metrics used by the summary and the CLI
     def metrics(self, after: float = 20.0) -> dict[str, float]:
@@ -104,7 +112,7 @@ class SimulationResult:
             lines.append("PLANT DIVERGED")
         elif s.get("stopped_early"):
             lines.append("stopped early")
-        if len(self.t) and self.t[-1] > 20.0:
+        if len(self.t) and self.t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(self.fields):
             m = self.metrics(20.0)
             lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
                          f"max heading error {m['max_heading_error']:.3g} rad, "
@@ -131,7 +139,7 @@ class SimulationResult:
         """Write all arrays and the metadata to a compressed .npz file; returns the path."""
         path = Path(path)
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
-        np.savez_compressed(path, **{k: getattr(self, k) for k in ARRAY_FIELDS},
+        np.savez_compressed(path, **{k: getattr(self, k) for k in self.fields},
                             _meta=np.array(json.dumps(meta, default=_jsonable)))
         return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
 
@@ -140,14 +148,15 @@ class SimulationResult:
         """Read a file written by save()."""
         with np.load(Path(path), allow_pickle=False) as f:
             meta = json.loads(str(f["_meta"]))
-            arrays = {k: f[k] for k in ARRAY_FIELDS}
+            arrays = {k: f[k] for k in ARRAY_FIELDS if k in f.files}
         return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
 
     def to_csv(self, path: PathLike) -> Path:
         """One row per sample: t, eta_x, eta_y, eta_psi, nu_u, ... , status (header line first)."""
         path = Path(path)
-        header = ["t"] + [f"{k}_{i}" for k in VECTOR_FIELDS for i in range(3)] + ["status"]
-        table = np.column_stack([self.t] + [getattr(self, k) for k in VECTOR_FIELDS] + [self.status])
+        logged = [k for k in VECTOR_FIELDS if k in self.fields]
+        header = ["t"] + [f"{k}_{i}" for k in logged for i in range(3)] + ["status"]
+        table = np.column_stack([self.t] + [getattr(self, k) for k in logged] + [self.status])
         fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]
         np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
         return path

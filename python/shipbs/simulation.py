@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import math
 import threading
-from typing import Any, Callable, Mapping, Optional, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
-from .results import SimulationResult
+from .results import VECTOR_FIELDS, SimulationResult
 from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
@@ -16,7 +16,8 @@ _COMPONENTS = ("observer", "filter", "compensator")
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
-_BYTES_PER_ROW = 8 + 4 + 16 * 3 * 8  # t, status and the sixteen (N, 3) logs of run_closed_loop
+def _bytes_per_row(fields: Sequence[str]) -> int:
+    return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
 # Controllers inside a simulate() run: the run is outside the GIL and a Controller holds the
 # loop's state, so a second run of the same object at once would race (docs/reliability.md).
 _RUNNING: set[int] = set()
@@ -50,6 +51,20 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         observer_discretization=disc["observer"], filter_discretization=disc["filter"],
         compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
         rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
+
+
+def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
+    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all."""
+    if spec is None:
+        return VECTOR_FIELDS
+    if isinstance(spec, str) or not isinstance(spec, (list, tuple, set, frozenset)):
+        raise TypeError(f"fields must be a list of field names, got {type(spec).__name__}")
+    for f in spec:
+        if not isinstance(f, str):
+            raise TypeError(f"fields must hold str names, got {type(f).__name__}")
+        if f not in VECTOR_FIELDS and f not in ("t", "status"):
+            raise ValueError(f"fields: unknown field {f!r}; known: {', '.join(VECTOR_FIELDS)}")
+    return tuple(f for f in VECTOR_FIELDS if f in spec)
 
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
@@ -172,7 +187,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              discretization: Union[str, Mapping[str, str]] = "implicit", noise_std: Any = None, seed: int = 0,
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
-             wrap_heading: bool = False, stop_on_error: bool = False) -> SimulationResult:
+             wrap_heading: bool = False, stop_on_error: bool = False,
+             fields: Optional[Sequence[str]] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -180,7 +196,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it. ``plant`` is a
     VesselModel for the plant only (model-error studies; the controller keeps
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
-    with every ``decimation``-th sample. The loop runs in C++ without the GIL, so threads
+    with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
+    all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
+    for long runs. The loop runs in C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
     """
@@ -202,11 +220,12 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise ValueError(f"decimation must be >= 1, got {decimation}")
     if seed < 0:
         raise ValueError(f"seed must be >= 0, got {seed}")
+    logged = _fields(fields)
     if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
         rows = int(round(dur / dt)) // decimation + 1
-        if rows * _BYTES_PER_ROW > MAX_LOG_BYTES:
+        if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
             raise ValueError(f"duration={dur!r} s at dt={dt!r} s with decimation={decimation} needs "
-                             f"{rows * _BYTES_PER_ROW} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
+                             f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
                              f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
@@ -239,7 +258,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
             ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
             dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
             noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
-            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error))
+            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged))
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(id(ctrl))
