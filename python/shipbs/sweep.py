@@ -31,6 +31,7 @@ import numpy as np
 
 from ._sweep_plan import DISTRIBUTIONS, plan
 from ._sweep_run import FIELDS, OUTCOMES, metric_names, plain, run_task
+from .results import _jsonable
 from .scenario import Scenario, paper_scenario
 
 __all__ = ["DISTRIBUTIONS", "FIELDS", "OUTCOMES", "SweepResult", "sweep", "add_arguments", "main"]
@@ -346,14 +347,6 @@ def _table(rows: list, fields: list, sample_index: list, results: list, names: l
     for name, _, values in columns:
         table[name] = values
     return table
-
-
-def _jsonable(x: Any) -> Any:
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    if isinstance(x, np.generic):
-        return x.item()
-    return str(x)
 
 
 # -- command line ------------------------------------------------------------------------------
