@@ -15,7 +15,7 @@ step "Debian packages"
 if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends libeigen3-dev doctest-dev libbenchmark-dev valgrind ninja-build >/dev/null
+  apt-get install -y -qq --no-install-recommends libeigen3-dev doctest-dev valgrind ninja-build >/dev/null
 fi
 
 step "C++ build and tests (Release)"
