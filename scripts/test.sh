@@ -38,6 +38,5 @@ cmake --build build/consumer -j "$jobs"
 ctest --test-dir build/consumer --output-on-failure
 
 step "Python package and tests"
-python3 -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true
 python3 -m pip install --quiet ".[test]"
 python3 -m pytest
