@@ -292,7 +292,8 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
-                          bool stop_on_error, const std::optional<std::vector<std::string>>& fields) {
+                          bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
+                          double divergence_bound) {
     SimulationConfig c;
     c.dt = dt;
     c.substeps = substeps;
@@ -304,6 +305,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     c.decimation = decimation;
     c.wrap_measured_heading = wrap_heading;
     c.stop_on_error = stop_on_error;
+    c.divergence_bound = divergence_bound;
     VesselState x0;
     x0.eta = vec3(eta0, "eta0");
     x0.nu = vec3(nu0, "nu0");
@@ -737,7 +739,7 @@ PYBIND11_MODULE(_core, m) {
           py::arg("substeps") = 1, py::arg("integrator") = "rk4", py::arg("duration") = 300.0,
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
-          py::arg("fields") = py::none(),
+          py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
           "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"

@@ -448,3 +448,17 @@ def test_speed_range():
     """Reference (49) 25 times faster (2 m/s): still tracked to 2e-7 m (docs/reliability.md)."""
     sc = shipbs.paper_scenario().replace(reference=shipbs.PaperReference(4.0, 2.5, 0.5), duration=60.0)
     assert max_position_error_after_20s(scenario=sc) < 1e-6
+
+
+def test_a_plant_past_the_stability_limit_stops_as_diverged():
+    """h = 100 ms (past h k2 / m33 = 2): the state grows without bound while still finite; the
+    run stops as diverged once a component passes divergence_bound, instead of logging 1e80 m."""
+    r = shipbs.simulate(dt=0.1)
+    assert r.summary["plant_diverged"] and r.summary["stopped_early"]
+    assert r.t[-1] < 10.0
+    assert np.abs(r.eta).max() <= 1e9
+    tight = shipbs.simulate(dt=0.1, divergence_bound=10.0)
+    assert tight.t[-1] < r.t[-1] and np.abs(tight.eta).max() <= 10.0
+    assert not shipbs.simulate(duration=5.0).summary["plant_diverged"]
+    with pytest.raises(ValueError, match="divergence_bound must be > 0"):
+        shipbs.simulate(duration=1.0, divergence_bound=0.0)

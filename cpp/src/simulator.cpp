@@ -18,6 +18,7 @@ ParameterCheck check(const SimulationConfig& c) {
         r.parameter = "decimation";
         r.message = "decimation must be >= 1, got " + std::to_string(c.decimation);
     }
+    detail::require_positive(r, "divergence_bound", c.divergence_bound);
     detail::require_nonnegative(r, "noise_eta_std", c.noise_eta_std);
     detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
     detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
@@ -127,7 +128,8 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             window = Status::Ok;
             ++summary.rows;
         }
-        if (!x_.eta.allFinite() || !x_.nu.allFinite()) {
+        const double bound = config_.divergence_bound;  // the negated test also catches NaN
+        if (!(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
             summary.plant_diverged = summary.stopped_early = true;
             break;
         }

@@ -188,7 +188,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -198,7 +198,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
     all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
-    for long runs. The loop runs in C++ without the GIL, so threads
+    for long runs. The run stops with ``summary["plant_diverged"]`` once a plant state
+    component exceeds ``divergence_bound`` in magnitude (or is non-finite). The loop runs in
+    C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
     """
@@ -206,7 +208,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     if not isinstance(sc, Scenario):
         raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
     dur = sc.duration if duration is None else duration
-    for name, value in (("dt", dt), ("duration", dur)):
+    for name, value in (("dt", dt), ("duration", dur), ("divergence_bound", divergence_bound)):
         if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
             raise TypeError(f"{name} must be a number, got {type(value).__name__}")
         if not (math.isfinite(value) and value > 0):
@@ -258,7 +260,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
             ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
             dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
             noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
-            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged))
+            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
+            divergence_bound=float(divergence_bound))
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(id(ctrl))
@@ -271,7 +274,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
                                                                        "nu": np.broadcast_to(noise_nu, 3).tolist()},
         "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
         "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
-        "stop_on_error": bool(stop_on_error),
+        "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
                   if k not in ("discretization", "limits", "use_true_disturbance")},
     }

@@ -287,3 +287,20 @@ TEST_CASE("the simulator records every status, recovers after a NaN burst, and c
     CHECK(s2.non_finite_input == 1);
     CHECK(s2.samples == 30001);  // t = 30.000 s is sample 30000, the 30001st
 }
+
+TEST_CASE("a plant that blows up is stopped as diverged, finite or not" * doctest::test_suite("closed_loop")) {
+    // h = 100 ms is past the sampled velocity loop's stability limit (h k2 / m33 > 2,
+    // docs/reliability.md): the state grows without bound long before it is non-finite.
+    const test::ScenarioLog run = test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 300.0, 0.1);
+    CHECK(run.summary.plant_diverged);
+    CHECK(run.summary.stopped_early);
+    CHECK(run.summary.rows < 100);  // stopped within 10 s, not after 300 s of garbage
+    for (std::size_t i = 0; i < run.summary.rows; ++i)
+        CHECK(run.row(run.eta, i).cwiseAbs().maxCoeff() <= SimulationConfig{}.divergence_bound);
+
+    SimulationConfig bad;
+    bad.divergence_bound = 0.0;
+    CHECK(check(bad).parameter == "divergence_bound");
+    // A stable run never trips it.
+    CHECK_FALSE(test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 5.0).summary.plant_diverged);
+}

@@ -26,6 +26,9 @@ struct SimulationConfig {
     int decimation = 1;                // log every decimation-th sample
     bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
     bool stop_on_error = false;          // stop at the first error status
+    // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
+    // non-finite): a state of 1e80 m is as useless as NaN and would otherwise run to the end.
+    double divergence_bound = 1e9;
 };
 
 ParameterCheck check(const SimulationConfig& c);
@@ -62,8 +65,8 @@ struct SimulationSummary {
     std::size_t samples = 0;  // samples run
     std::size_t rows = 0;     // rows written
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
-    bool stopped_early = false;  // stop_on_error, a full log, or a non-finite plant state
-    bool plant_diverged = false;
+    bool stopped_early = false;  // stop_on_error, a full log, or a diverged plant
+    bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
 };
 
 class ClosedLoopSimulator {
