@@ -334,3 +334,19 @@ def test_fields_result_saves_loads_and_writes_csv(tmp_path):
 def test_fields_bad_input(fields, error, match):
     with pytest.raises(error, match=match):
         shipbs.simulate(shipbs.paper_scenario().replace(duration=0.1), fields=fields)
+
+
+def test_a_discarded_result_is_freed_at_once():
+    """No reference cycle: a 300 s result (115 MB) must not wait for the cyclic GC."""
+    import gc
+    import weakref
+    r = shipbs.simulate(shipbs.paper_scenario().replace(duration=1.0))
+    text = r.summary()
+    alive = weakref.ref(r)
+    gc.disable()  # only reference counting may free it
+    try:
+        del r
+        assert alive() is None
+    finally:
+        gc.enable()
+    assert text.startswith("nonsingular: 1001 rows")

@@ -1,6 +1,7 @@
 """SimulationResult: the logged arrays of one closed-loop run, with save/load and CSV."""
 from __future__ import annotations
 
+import functools
 import json
 import math
 from pathlib import Path
@@ -73,7 +74,11 @@ class SimulationResult:
         self.controller = str(controller)
         self.dt = float(dt)
         self.config = dict(config)
-        self.summary = RunSummary(counts, self._summary_text)
+        # The text is built on first use from the arrays, never from self: a bound method here
+        # would make a reference cycle that keeps every discarded 115 MB result alive until
+        # the cyclic garbage collector runs (and each new run pay for fresh memory).
+        logged = {k: getattr(self, k) for k in self.fields}
+        self.summary = RunSummary(counts, functools.partial(_summary_text, self.controller, self.dt, logged, counts))
 
     def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
         if name in ARRAY_FIELDS:
@@ -85,40 +90,7 @@ class SimulationResult:
     def metrics(self, after: float = 20.0) -> dict[str, float]:
         """Scores over t >= after (position error in m, heading in rad, forces in N);
         peak |tau| is taken over t >= 5 s."""
-        m = self.t >= after
-        e = self.eta[m] - self.eta_d[m]
-        e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
-        de = self.d[m] - self.d_hat[m]
-        tau_window = self.tau[self.t >= 5.0]  # past the initial transient, whatever `after`
-
-        def mx(a: np.ndarray) -> float:
-            return float(np.max(a)) if a.size else math.nan
-
-        return {
-            "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
-            "max_heading_error": mx(np.abs(e[:, 2])),
-            "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
-            "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
-        }
-
-    def _summary_text(self) -> str:
-        s = self.summary
-        lines = [f"{self.controller}: {len(self.t)} rows, t = 0 .. {self.t[-1] if len(self.t) else 0:g} s, "
-                 f"dt = {self.dt:g} s"]
-        lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in
-                                            ("ok", "saturated", "non_finite_input", "non_finite_output",
-                                             "invalid_time_step") if k in s))
-        if s.get("plant_diverged"):
-            lines.append("PLANT DIVERGED")
-        elif s.get("stopped_early"):
-            lines.append("stopped early")
-        if len(self.t) and self.t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(self.fields):
-            m = self.metrics(20.0)
-            lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
-                         f"max heading error {m['max_heading_error']:.3g} rad, "
-                         f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")
-            lines.append(f"peak |tau| after 5 s: {m['peak_abs_tau_after_5s']:.4g}")
-        return "\n".join(lines)
+        return _scores({k: getattr(self, k) for k in self.fields}, after)
 
     def __repr__(self) -> str:
         s = self.summary
@@ -160,6 +132,44 @@ class SimulationResult:
         fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]
         np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
         return path
+
+
+def _scores(a: dict[str, np.ndarray], after: float) -> dict[str, float]:
+    """SimulationResult.metrics on a dict of its arrays."""
+    m = a["t"] >= after
+    e = a["eta"][m] - a["eta_d"][m]
+    e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    de = a["d"][m] - a["d_hat"][m]
+    tau_window = a["tau"][a["t"] >= 5.0]  # past the initial transient, whatever `after`
+
+    def mx(x: np.ndarray) -> float:
+        return float(np.max(x)) if x.size else math.nan
+
+    return {
+        "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
+        "max_heading_error": mx(np.abs(e[:, 2])),
+        "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
+        "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
+    }
+
+
+def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[str, Any]) -> str:
+    t = a["t"]
+    lines = [f"{controller}: {len(t)} rows, t = 0 .. {t[-1] if len(t) else 0:g} s, dt = {dt:g} s"]
+    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in
+                                        ("ok", "saturated", "non_finite_input", "non_finite_output",
+                                         "invalid_time_step") if k in s))
+    if s.get("plant_diverged"):
+        lines.append("PLANT DIVERGED")
+    elif s.get("stopped_early"):
+        lines.append("stopped early")
+    if len(t) and t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(a):
+        m = _scores(a, 20.0)
+        lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
+                     f"max heading error {m['max_heading_error']:.3g} rad, "
+                     f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")
+        lines.append(f"peak |tau| after 5 s: {m['peak_abs_tau_after_5s']:.4g}")
+    return "\n".join(lines)
 
 
 def _jsonable(x: Any) -> Any:
