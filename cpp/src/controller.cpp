@@ -35,6 +35,7 @@ ParameterCheck check(const ControllerParams& p) {
 }
 
 Controller::Controller(const VesselModel& model, const ControllerParams& params)
+    // The comma expression validates every parameter before any member is built from them.
     : model_(model), params_(params), observer_((check(params).throw_if_invalid(), model), params.observer) {}
 
 void Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {

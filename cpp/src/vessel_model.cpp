@@ -68,11 +68,19 @@ VesselModel::VesselModel(const VesselParams& params) : params_(params) {
     M_inv_ = params_.M.inverse();
 }
 
+// The two distinct entries of C(nu): C = [[0, 0, -a], [0, 0, b], [a, -b, 0]].
+struct CoriolisEntries {
+    double a, b;
+};
+
+static CoriolisEntries coriolis_entries(const Mat3& M, const Vec3& nu) noexcept {
+    return {M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2],
+            M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2]};
+}
+
 Mat3 VesselModel::C(const Vec3& nu) const noexcept {
-    const Mat3& M = params_.M;
     // 3-DOF C(nu) from M (Fossen); reduces to SPEC §2 when m12 = m13 = 0.
-    const double a = M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2];
-    const double b = M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2];
+    const auto [a, b] = coriolis_entries(params_.M, nu);
     Mat3 C;
     C << 0.0, 0.0, -a,  //
         0.0, 0.0, b,    //
@@ -98,10 +106,8 @@ Mat3 VesselModel::D(const Vec3& nu) const noexcept {
 Vec3 VesselModel::coriolis_damping_force(const Vec3& nu) const noexcept {
     // (C(nu) + D(nu)) nu written out (hot path: no 3x3 temporaries); the sums are
     // grouped as Eigen's 3x3 product groups them, so results are bit-identical.
-    const Mat3& M = params_.M;
     const DampingCoefficients& dc = params_.damping;
-    const double a = M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2];
-    const double b = M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2];
+    const auto [a, b] = coriolis_entries(params_.M, nu);
     const double d11 = entry(dc.d11, nu), d22 = entry(dc.d22, nu), d23 = entry(dc.d23, nu);
     const double d32 = entry(dc.d32, nu), d33 = entry(dc.d33, nu);
     return Vec3(d11 * nu[0] + (-a) * nu[2],                       //
