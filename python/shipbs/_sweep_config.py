@@ -19,14 +19,16 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import sys
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 from . import _core
-from ._sweep_plan import check_fields, parse_distribution, plan
+from ._sweep_plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
 from ._sweep_run import _CHOICES, _INTS, check_value, metric_names
+from .files import check_writable_dir, write_text
 from .scenario import paper_scenario
 
 SWEEP_KEYS = {
@@ -39,6 +41,7 @@ SWEEP_KEYS = {
     "executor": "'threads' (default) or 'processes'",
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
+    "max_runs": "refuse a sweep of more runs than this before building it (default 100000)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
 TABLES = ("sweep", "base", "grid", "random", "runs", "plots")
@@ -67,8 +70,9 @@ def _number(value: Any, where: str) -> float:
     return float(value)
 
 
-def parse(doc: dict) -> tuple[dict, dict]:
-    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document."""
+def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
+    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document;
+    ``max_runs`` (the command line's) overrides sweep.max_runs."""
     unknown = sorted(set(doc) - set(TABLES))
     if unknown:
         raise ConfigError(f"unknown table(s) {unknown}; known: {list(TABLES)}")
@@ -95,6 +99,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
+    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS),
+                                                                     "sweep.max_runs", 1)
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
@@ -121,7 +127,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 for name, value in check_fields(r, f"runs[{i}]").items():
                     check_value(name, value, f"runs[{i}].{name}")
         kwargs.update(base=base, grid=grid, random=random, runs=runs)
-        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs)
+        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs, kwargs["max_runs"])
+        check_rows(rows)
     except ConfigError:
         raise
     except (TypeError, ValueError) as e:
@@ -156,7 +163,7 @@ def _check_random(name: str, spec: Any) -> None:
         raise ConfigError(f"{where}: an integer field takes an integers or choice distribution, got {kind}")
 
 
-def load(path: Any) -> tuple[dict, dict]:
+def load(path: Any, max_runs: Optional[int] = None) -> tuple[dict, dict]:
     """parse() of a TOML file; ConfigError names the file."""
     path = Path(path)
     try:
@@ -164,19 +171,27 @@ def load(path: Any) -> tuple[dict, dict]:
             doc = tomllib.load(f)
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
-    except tomllib.TOMLDecodeError as e:
+    except IsADirectoryError:
+        raise ConfigError(f"{path} is a directory, not a TOML file") from None
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot be read ({e.strerror or e})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise ConfigError(f"{path}: not valid TOML: {e}") from None
     try:
-        return parse(doc)
+        return parse(doc, max_runs)
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.description = "Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots."
+    p.description = ("Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots. "
+                     "Every finished run is appended to DIR/runs.jsonl as it finishes: after Ctrl-C or a "
+                     "crash, the same command with --resume runs only what is missing.")
+    p.epilog = "example: shipbs sweep examples/sweep_gains.toml --out sweep-out --workers 2"
+    p.formatter_class = argparse.ArgumentDefaultsHelpFormatter
     p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers)")
+    p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers; default all cores)")
     p.add_argument("--executor", choices=["threads", "processes"], default=None,
                    help="overrides sweep.executor (default threads)")
     p.add_argument("--dask", metavar="ADDRESS", default=None,
@@ -184,52 +199,101 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                    help="progress bar (default: only on a terminal)")
     p.add_argument("--no-plots", action="store_true", help="write only the table and the summary")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the interrupted sweep in DIR: run only the runs DIR/runs.jsonl lacks")
+    p.add_argument("--fresh", action="store_true",
+                   help="start over even if DIR holds an interrupted sweep (its finished runs are discarded)")
+    p.add_argument("--max-runs", type=int, default=None, metavar="N",
+                   help=f"refuse a sweep of more than N runs (overrides sweep.max_runs; default {MAX_RUNS})")
+    p.add_argument("--dask-timeout", type=float, default=10.0, metavar="S",
+                   help="seconds to wait for the Dask scheduler")
+
+
+def _usage_error(message: str) -> int:
+    print(f"shipbs sweep: error: {message}", file=sys.stderr)
+    return 2
+
+
+def _check_args(args: argparse.Namespace) -> Optional[str]:
+    """The first command-line mistake, as one line, or None."""
+    for name in ("workers", "max_runs"):
+        v = getattr(args, name)
+        if v is not None and v < 1:
+            return f"--{name.replace('_', '-')} must be an integer >= 1, got {v}"
+    if not (math.isfinite(args.dask_timeout) and args.dask_timeout > 0):
+        return f"--dask-timeout must be a positive number of seconds, got {args.dask_timeout!r}"
+    if args.resume and args.fresh:
+        return "--resume and --fresh exclude each other"
+    try:
+        check_writable_dir(args.out, "--out")
+    except ValueError as e:
+        return str(e)
+    return None
+
+
+def _connect(address: str, workers: Optional[int], timeout: float):
+    """(client, cluster or None) for --dask; OSError/TimeoutError if unreachable."""
+    from distributed import Client, LocalCluster
+    if address == "local":
+        cluster = LocalCluster(n_workers=workers, dashboard_address=":0", silence_logs=logging.ERROR)
+        return Client(cluster), cluster
+    return Client(address, timeout=f"{timeout}s"), None
 
 
 def main(args: argparse.Namespace) -> int:
+    from ._sweep_journal import JournalError, count
     from .sweep import sweep
 
+    problem = _check_args(args)
+    if problem:
+        return _usage_error(problem)
     try:
-        kwargs, plot_opts = load(args.config)
+        kwargs, plot_opts = load(args.config, args.max_runs)
     except ConfigError as e:
-        print(f"shipbs sweep: {e}", file=sys.stderr)
-        return 2
+        return _usage_error(str(e))
     if args.workers is not None:
         kwargs["workers"] = args.workers
     if args.executor is not None:
         kwargs["executor"] = args.executor
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    journal = out / "runs.jsonl"
+    if journal.exists() and not args.resume and not args.fresh:
+        found = count(journal)
+        if found is not None and found[0] < found[1]:
+            return _usage_error(f"--out {str(out)!r} holds an interrupted sweep ({found[0]} of {found[1]} runs "
+                                f"in {journal.name}): add --resume to continue it or --fresh to start over")
     client = cluster = None
     try:
         if args.dask:
-            from distributed import Client, LocalCluster
-            if args.dask == "local":
-                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=":0",
-                                       silence_logs=logging.ERROR)
-                client = Client(cluster)
-            else:
-                client = Client(args.dask)
+            try:
+                client, cluster = _connect(args.dask, kwargs.get("workers"), args.dask_timeout)
+            except (OSError, TimeoutError) as e:
+                return _usage_error(f"--dask {args.dask!r}: no scheduler reachable ({type(e).__name__}: {e})")
             kwargs["executor"] = client.get_executor()
             kwargs.pop("workers", None)
-        res = sweep(progress=args.progress, **kwargs)
+        res = sweep(progress=args.progress, journal=journal, resume=args.resume, **kwargs)
+    except JournalError as e:
+        return _usage_error(str(e))
     except KeyboardInterrupt:
-        print("shipbs sweep: interrupted; pending runs cancelled", file=sys.stderr)
+        found = count(journal)
+        saved = f"{found[0]} of {found[1]} runs" if found else "the finished runs"
+        print(f"shipbs sweep: interrupted; {saved} are saved in {journal}; to continue: "
+              f"shipbs sweep {args.config} --out {args.out} --resume", file=sys.stderr)
         return 130
     finally:
         if client is not None:
             client.close()
         if cluster is not None:
             cluster.close()
-    written = [res.to_csv(out / "table.csv"), res.save(out / "table.npz")]
-    (out / "summary.txt").write_text(res.summary() + "\n")
-    written.append(out / "summary.txt")
+    written = [res.to_csv(out / "table.csv"), res.save(out / "table.npz"),
+               write_text(out / "summary.txt", res.summary() + "\n")]
     if res.traces:
-        (out / "traces").mkdir(exist_ok=True)
-        written += [t.save(out / "traces" / f"run_{i}.npz") for i, t in sorted(res.traces.items())]
+        written += sorted((out / "traces").glob("run_*.npz"))
     if not args.no_plots:
         from ._sweep_plots import summary_plots
         written += summary_plots(res, out, **plot_opts)
     print(res.summary())
+    if res.info.get("resumed"):
+        print(f"resumed: {res.info['resumed']} runs from {journal}, {len(res) - res.info['resumed']} run now")
     print("wrote " + ", ".join(str(p) for p in written[:8]) + (" ..." if len(written) > 8 else ""))
     return 0

@@ -8,12 +8,17 @@ perturbations).
 from __future__ import annotations
 
 import itertools
+import json
+import math
 import zlib
 from typing import Any, Mapping, Optional, Sequence
 
 import numpy as np
 
-from ._sweep_run import check_field, plain
+from ._sweep_run import INT_RANGES, check_field, plain
+
+# The largest sweep built without being asked: its rows alone take about 1 kB each.
+MAX_RUNS = 100_000
 
 # name -> (argument names, help)
 DISTRIBUTIONS = {
@@ -114,10 +119,38 @@ def draw(name: str, kind: str, args: tuple, n: int, seed: int) -> list:
     return [plain(v) for v in x]
 
 
+def count_runs(grid: Mapping[str, list], samples: int) -> int:
+    return math.prod(len(v) for v in grid.values()) * samples
+
+
+def check_count(n: int, max_runs: int) -> None:
+    if n > max_runs:
+        raise ValueError(f"the sweep has {n:,} runs, more than the limit of {max_runs:,}; to run it, raise "
+                         f"the limit: max_runs= (Python), sweep.max_runs (TOML) or --max-runs (command line)")
+
+
+def check_rows(rows: list[dict]) -> None:
+    """Every run's fields fit the table and the journal: JSON data, integers in range.
+    Raised before the first run, naming the run and the field."""
+    for i, row in enumerate(rows):
+        for name, value in row.items():
+            if name in INT_RANGES and isinstance(value, int) and not isinstance(value, bool):
+                low, high = INT_RANGES[name]
+                if not low <= value <= high:
+                    raise ValueError(f"run {i}: {name} must be an integer in [{low}, {high}], got {value!r}")
+            try:
+                json.dumps(value, allow_nan=True)
+            except (TypeError, ValueError):
+                raise TypeError(f"run {i}: {name} must be plain data (numbers, strings, lists), "
+                                f"got {type(value).__name__} {value!r}") from None
+
+
 def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapping], samples: Optional[int],
-         seed: int, runs: Optional[Sequence[Mapping]] = None) -> tuple[list[dict], list[str], list[int]]:
+         seed: int, runs: Optional[Sequence[Mapping]] = None,
+         max_runs: int = MAX_RUNS) -> tuple[list[dict], list[str], list[int]]:
     """The field values of every run (base overridden), the varied field names, and each
-    run's random-sample index (-1 without random fields)."""
+    run's random-sample index (-1 without random fields). The runs are counted before any is
+    built: more than ``max_runs`` is a ValueError giving the count."""
     base = check_fields(base, "base")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be an int >= 0, got {seed!r}")
@@ -126,6 +159,7 @@ def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapp
             raise ValueError("runs is an explicit list of runs: give it without grid, random or samples")
         if isinstance(runs, (str, Mapping)) or not isinstance(runs, Sequence):
             raise TypeError(f"runs must be a list of dicts of field values, got {type(runs).__name__}")
+        check_count(len(runs), max_runs)
         rows = [check_fields(r, f"runs[{i}]") for i, r in enumerate(runs)]
         columns = list(dict.fromkeys(k for r in rows for k in r))
         return [{**base, **{k: plain(v) for k, v in r.items()}} for r in rows], columns, [-1] * len(rows)
@@ -140,6 +174,7 @@ def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapp
     if not random and samples:
         raise ValueError(f"samples={samples!r} needs random fields (identical runs would repeat)")
     n = int(samples) if random else 1
+    check_count(count_runs(grid, n), max_runs)
     drawn = {name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
              for name, spec in random.items()}
     rows, sample_index = [], []

@@ -8,23 +8,25 @@ from typing import Any
 
 import numpy as np
 
+from .files import write_bytes
+
 _BINS = 8            # success rate of a continuous field: equal-width bins
 _MAX_DISTINCT = 12   # at most this many distinct values: one point per value
 
 
 def _save(fig: Any, path: Path) -> Path:
     """A 64-colour palette PNG when Pillow is there (a quarter of the size), else plain."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
     try:
         from PIL import Image
     except ImportError:
-        fig.savefig(path, dpi=110)
-        return path
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
+        return write_bytes(path, buf.getvalue())
     buf.seek(0)
+    small = io.BytesIO()
     with Image.open(buf) as im:
-        im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(path, optimize=True)
-    return path
+        im.convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT).save(small, format="png", optimize=True)
+    return write_bytes(path, small.getvalue())
 
 
 def _groups(table: np.ndarray) -> list[tuple[str, np.ndarray]]:

@@ -45,6 +45,8 @@ _CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
             "discretization": ("implicit", "explicit"),
             **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 _INTS = ("substeps", "seed", "decimation")
+# What the C++ side and the table's int64 columns hold.
+INT_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1)}
 _VECTORS = ("eta0", "nu0")
 _NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
 
@@ -66,6 +68,9 @@ def check_value(name: str, value: Any, where: str) -> None:
     elif name in _INTS:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{where} must be an integer, got {value!r}")
+        low, high = INT_RANGES[name]
+        if not low <= value <= high:
+            raise ValueError(f"{where} must be an integer in [{low}, {high}], got {value!r}")
     elif name in _VECTORS:
         if not is_vector(value):
             raise TypeError(f"{where} must be a list of 3 numbers, got {value!r}")

@@ -17,6 +17,7 @@ from typing import Dict, List
 
 from . import _paper_claims as claims
 from . import _paper_runs as runs
+from .files import atomic_open
 
 FIGURES = {
     "fig3_trajectory_singular_nonsingular.png": "Fig. 3: path in the plane, singular vs nonsingular",
@@ -162,7 +163,7 @@ def _spec_cols(tr: runs.Trace) -> Dict:
 
 def write_metrics_csv(path: str, traces: List[runs.Trace]) -> None:
     rows = [dict(_spec_cols(tr), **tr.metrics) for tr in traces]
-    with open(path, "w", newline="") as f:
+    with atomic_open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
@@ -184,7 +185,7 @@ def write_metrics_md(path: str, traces: List[runs.Trace], after: float) -> None:
         header = ["run"] + [c[0].format(a=a) for c in cols]
         rows = [[tr.spec.label] + [claims.g(tr.metrics[c[1].format(a=a)]) for c in cols] for tr in traces]
         parts.append(f"## {title}\n\n" + _md_table(header, rows))
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("\n".join(parts))
 
 
@@ -209,7 +210,7 @@ def write_discretization_md(path: str, traces: Dict[str, runs.Trace], after: flo
                      claims.g(float(max(tr.extra["peak_tau_after5"]))), claims.g(m["tv_tau1_per_s"]),
                      claims.g(m[f"rms_pos_after{a}s_m"]), claims.g(m[f"rms_psi_after{a}s_rad"]),
                      claims.g(m[f"rms_d_err1_after{a}s"]), claims.g(m["n_non_finite_output"])])
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("# Discretization study (nonsingular controller, s1 = s2 = 1)\n\n"
                 "explicit = forward Euler of the FTDO (S-1) and the command filter (S-2); implicit = the "
                 "closed-form backward Euler of SPEC §8. The compensator (S-3, S-4) is implicit in both; "
@@ -220,7 +221,7 @@ def write_discretization_md(path: str, traces: Dict[str, runs.Trace], after: flo
 def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
     cols = ["controller", "s", "h_s", "duration_s", "peak_tau1", "peak_tau2", "peak_tau3",
             "peak_tau_norm_inf", "t_peak_s", "peak_beta_dot", "n_non_finite_output"]
-    with open(os.path.join(out, "singularity.csv"), "w", newline="") as f:
+    with atomic_open(os.path.join(out, "singularity.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore", restval=0)
         w.writeheader()
         w.writerows(rows)
@@ -229,7 +230,7 @@ def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
     body = [[r["controller"], f"{r['s']:g}", f"{r['h_s'] * 1e3:g}", claims.g(r["peak_tau1"]),
              claims.g(r["peak_tau2"]), claims.g(r["peak_tau3"]), claims.g(r["t_peak_s"]),
              claims.g(r["peak_beta_dot"]), str(r.get("n_non_finite_output", 0))] for r in rows]
-    with open(os.path.join(out, "singularity.md"), "w") as f:
+    with atomic_open(os.path.join(out, "singularity.md"), "w") as f:
         f.write(f"# Singularity study: peak |τ| over {duration:g} s runs against the sample period h\n\n")
         f.write("A truly singular law's peak has no limit as h shrinks: it depends on how close a sample "
                 "lands to a zero crossing of z1, where |z1|^(gamma-1) is unbounded, and grows on average "
@@ -255,7 +256,7 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
     lines.append(_md_table(header, rows))
     lines.append("\n## What the paper does not say\n")
     lines += [f"- {x}" for x in found]
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
 

@@ -15,6 +15,8 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter
 from PIL import Image  # a dependency of matplotlib
 
+from .files import write_bytes
+
 COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
           "nonsingular": "tab:blue", "paper_literal": "tab:orange"}
 AXES = ("surge", "sway", "yaw")
@@ -70,8 +72,10 @@ def _save(fig: Figure, path: str) -> None:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI)
     buf.seek(0)
+    small = io.BytesIO()
     with Image.open(buf) as im:
-        im.convert("RGB").quantize(colors=64, method=_MEDIANCUT).save(path, optimize=True)
+        im.convert("RGB").quantize(colors=64, method=_MEDIANCUT).save(small, format="png", optimize=True)
+    write_bytes(path, small.getvalue())
 
 
 def _line(ax, env, col, **kw):

@@ -9,6 +9,8 @@ from typing import Any, Callable, Union
 
 import numpy as np
 
+from .files import atomic_open
+
 # (N, 3) logs, in the order of the C++ SimulationLog.
 VECTOR_FIELDS = (
     "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
@@ -109,11 +111,12 @@ class SimulationResult:
     # -- persistence
     def save(self, path: PathLike) -> Path:
         """Write all arrays and the metadata to a compressed .npz file; returns the path."""
-        path = Path(path)
+        path = npz_path(path)
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
-        np.savez_compressed(path, **{k: getattr(self, k) for k in self.fields},
-                            _meta=np.array(json.dumps(meta, default=_jsonable)))
-        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+        with atomic_open(path, "wb") as f:
+            np.savez_compressed(f, **{k: getattr(self, k) for k in self.fields},
+                                _meta=np.array(json.dumps(meta, default=_jsonable)))
+        return path
 
     @classmethod
     def load(cls, path: PathLike) -> "SimulationResult":
@@ -130,8 +133,15 @@ class SimulationResult:
         header = ["t"] + [f"{k}_{i}" for k in logged for i in range(3)] + ["status"]
         table = np.column_stack([self.t] + [getattr(self, k) for k in logged] + [self.status])
         fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]
-        np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
+        with atomic_open(path, "w") as f:
+            np.savetxt(f, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
         return path
+
+
+def npz_path(path: PathLike) -> Path:
+    """The file numpy.savez writes for ``path``: ``.npz`` is appended when missing."""
+    path = Path(path)
+    return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
 
 
 def _scores(a: dict[str, np.ndarray], after: float) -> dict[str, float]:

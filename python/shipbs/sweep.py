@@ -29,12 +29,14 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from ._sweep_plan import DISTRIBUTIONS, plan
+from ._sweep_journal import Journal, fingerprint
+from ._sweep_plan import DISTRIBUTIONS, MAX_RUNS, check_rows, plan
 from ._sweep_run import FIELDS, OUTCOMES, metric_names, plain, run_task
-from .results import _jsonable
+from .files import atomic_open
+from .results import SimulationResult, _jsonable, npz_path
 from .scenario import Scenario, paper_scenario
 
-__all__ = ["DISTRIBUTIONS", "FIELDS", "OUTCOMES", "SweepResult", "sweep", "add_arguments", "main"]
+__all__ = ["DISTRIBUTIONS", "FIELDS", "MAX_RUNS", "OUTCOMES", "SweepResult", "sweep", "add_arguments", "main"]
 
 PathLike = Union[str, Path]
 
@@ -116,7 +118,7 @@ class SweepResult:
     def to_csv(self, path: PathLike) -> Path:
         """One line per run, header first; floats written exactly (repr)."""
         path = Path(path)
-        with open(path, "w", newline="") as f:
+        with atomic_open(path, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(self.columns)
             for row in self.table.tolist():
@@ -125,10 +127,11 @@ class SweepResult:
 
     def save(self, path: PathLike) -> Path:
         """The table and its description in a compressed .npz (no pickle); see load()."""
-        path = Path(path)
+        path = npz_path(path)
         meta = {"fields": self.fields, "metrics": self.metrics, "info": self.info}
-        np.savez_compressed(path, table=self.table, meta=np.array(json.dumps(meta, default=_jsonable)))
-        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+        with atomic_open(path, "wb") as f:
+            np.savez_compressed(f, table=self.table, meta=np.array(json.dumps(meta, default=_jsonable)))
+        return path
 
     @classmethod
     def load(cls, path: PathLike) -> "SweepResult":
@@ -144,7 +147,8 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
           keep: Union[Iterable[int], str] = (), after: float = 20.0, success_pos: float = 0.1,
           success_psi: float = 0.1, executor: Union[None, str, cf.Executor] = None,
           workers: Optional[int] = None, max_pending: Optional[int] = None,
-          progress: Optional[bool] = None) -> SweepResult:
+          progress: Optional[bool] = None, journal: Optional[PathLike] = None, resume: bool = False,
+          max_runs: int = MAX_RUNS) -> SweepResult:
     """Run every combination of ``grid`` values times ``samples`` draws of the ``random`` fields
     on ``scenario`` (default: the paper's) with ``base`` field values; or the explicit ``runs``.
 
@@ -165,6 +169,12 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     max_pending: futures in flight at once (default 4 per worker), so that Ctrl-C stops
     promptly: pending runs are cancelled and KeyboardInterrupt is raised again.
     progress: a progress bar on stderr (tqdm if installed); None = only on a terminal.
+    journal: a file (JSON lines) to which every finished run is appended and flushed as it
+    finishes, so that a crash, a kill or Ctrl-C keeps it; kept traces go to ``traces/run_<i>.npz``
+    beside it. resume: read the journal first and run only the runs it does not hold (it must
+    be this sweep's: same runs, same criteria); the table is the uninterrupted sweep's.
+    max_runs: a sweep of more runs is refused before anything is built (ValueError with the
+    count); raise it to run a bigger one.
     """
     sc = scenario if scenario is not None else paper_scenario()
     if not isinstance(sc, Scenario):
@@ -172,34 +182,60 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     for name, value in (("after", after), ("success_pos", success_pos), ("success_psi", success_psi)):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
             raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    rows, fields, sample_index = plan(base, grid, random, samples, seed, runs)
+    if not isinstance(resume, bool):
+        raise TypeError(f"resume must be True or False, got {resume!r}")
+    if resume and journal is None:
+        raise ValueError("resume=True needs the journal file of the interrupted sweep (journal=...)")
+    rows, fields, sample_index = plan(base, grid, random, samples, seed, runs,
+                                      max_runs=_positive_int(max_runs, "max_runs"))
+    check_rows(rows)
     keep_flags = _keep_flags(keep, len(rows))
     names = metric_names(after)
+    book = None
+    results: list = [None] * len(rows)
+    if journal is not None:
+        settings = {"after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
+                    "scenario": _scenario_key(sc)}
+        book = Journal(journal, len(rows), fingerprint(rows, settings), resume)
+        traces_dir = Path(journal).parent / "traces"
+        for i, r in book.done.items():
+            trace = traces_dir / f"run_{i}.npz"
+            results[i] = {**r, "trace": SimulationResult.load(trace) if keep_flags[i] and trace.exists() else None}
+    todo = [i for i in range(len(rows)) if results[i] is None]
 
     own = executor is None or isinstance(executor, str)
     ex, description, capacity = _executor(executor, workers)
     pending_limit = _positive_int(max_pending, "max_pending") if max_pending is not None else 4 * capacity
-    results: list = [None] * len(rows)
     bar = _progress_bar(len(rows), progress)
+    if bar is not None and len(todo) < len(rows):
+        bar.update(len(rows) - len(todo))
     start = time.perf_counter()
     futures: dict = {}
     try:
-        next_run = 0
-        while next_run < len(rows) or futures:
-            while next_run < len(rows) and len(futures) < pending_limit:
+        queue = iter(todo)
+        next_run = next(queue, None)
+        while next_run is not None or futures:
+            while next_run is not None and len(futures) < pending_limit:
                 f = ex.submit(run_task, sc, rows[next_run], keep_flags[next_run], float(after),
                               float(success_pos), float(success_psi))
                 futures[f] = next_run
-                next_run += 1
+                next_run = next(queue, None)
             # A timeout keeps the main thread responsive to Ctrl-C whatever the executor.
             done, _ = cf.wait(futures, timeout=0.2, return_when=cf.FIRST_COMPLETED)
             for f in done:
                 i = futures.pop(f)
+                failed = False
                 try:
                     results[i] = f.result()
                 except Exception as e:  # the executor failed the run (pickling, a lost worker)
+                    failed = True
                     results[i] = {"outcome": "error", "error": f"{type(e).__name__}: {e}", "success": False,
                                   "steps": 0, "metrics": None, "trace": None, "wall_s": math.nan}
+                if book is not None:
+                    if results[i]["trace"] is not None:
+                        (Path(journal).parent / "traces").mkdir(exist_ok=True)
+                        results[i]["trace"].save(Path(journal).parent / "traces" / f"run_{i}.npz")
+                    book.append(i, results[i], executor_error=failed)
                 if bar is not None:
                     bar.update(1)
     except KeyboardInterrupt:
@@ -214,11 +250,13 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
             bar.close()
         if own:
             ex.shutdown(wait=True)
+        if book is not None:
+            book.close()
     wall = time.perf_counter() - start
 
     table = _table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {"n_runs": len(rows), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
+    info = {"n_runs": len(rows), "resumed": len(rows) - len(todo), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
             "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
             "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
             "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
@@ -226,6 +264,14 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
 
 # -- helpers ---------------------------------------------------------------------------------
+
+def _scenario_key(sc: Scenario) -> str:
+    """What identifies the base scenario in a journal's fingerprint: its fields as text, with
+    arrays in full (a callable is named by its qualified name only)."""
+    with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
+        return repr([sc.vessel.M, sc.vessel.damping, sc.eta0, sc.nu0, sc.reference, sc.disturbance,
+                     sc.gains, sc.duration])
+
 
 def _positive_int(value: Any, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
