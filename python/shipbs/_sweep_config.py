@@ -19,13 +19,13 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import sys
 import tomllib
 from pathlib import Path
 from typing import Any, Optional
 
 from . import _core
+from .cli import positive_float, positive_int, usage_error
 from ._sweep_plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
 from ._sweep_run import _CHOICES, _INTS, check_value, metric_names
 from .files import check_writable_dir, write_text
@@ -191,7 +191,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.formatter_class = argparse.ArgumentDefaultsHelpFormatter
     p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers; default all cores)")
+    p.add_argument("--workers", type=positive_int, default=None, help="workers (overrides sweep.workers; default all cores)")
     p.add_argument("--executor", choices=["threads", "processes"], default=None,
                    help="overrides sweep.executor (default threads)")
     p.add_argument("--dask", metavar="ADDRESS", default=None,
@@ -203,25 +203,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="continue the interrupted sweep in DIR: run only the runs DIR/runs.jsonl lacks")
     p.add_argument("--fresh", action="store_true",
                    help="start over even if DIR holds an interrupted sweep (its finished runs are discarded)")
-    p.add_argument("--max-runs", type=int, default=None, metavar="N",
+    p.add_argument("--max-runs", type=positive_int, default=None, metavar="N",
                    help=f"refuse a sweep of more than N runs (overrides sweep.max_runs; default {MAX_RUNS})")
-    p.add_argument("--dask-timeout", type=float, default=10.0, metavar="S",
+    p.add_argument("--dask-timeout", type=positive_float, default=10.0, metavar="S",
                    help="seconds to wait for the Dask scheduler")
 
 
 def _usage_error(message: str) -> int:
-    print(f"shipbs sweep: error: {message}", file=sys.stderr)
-    return 2
+    return usage_error("sweep", message)
 
 
 def _check_args(args: argparse.Namespace) -> Optional[str]:
-    """The first command-line mistake, as one line, or None."""
-    for name in ("workers", "max_runs"):
-        v = getattr(args, name)
-        if v is not None and v < 1:
-            return f"--{name.replace('_', '-')} must be an integer >= 1, got {v}"
-    if not (math.isfinite(args.dask_timeout) and args.dask_timeout > 0):
-        return f"--dask-timeout must be a positive number of seconds, got {args.dask_timeout!r}"
+    """The first command-line mistake that argparse cannot see, as one line, or None."""
     if args.resume and args.fresh:
         return "--resume and --fresh exclude each other"
     try:

@@ -1,46 +1,127 @@
-"""The `shipbs` command: `run` (one simulation, a short metrics summary), and `paper`
-and `sweep`, which are loaded only when used (modules shipbs.paper and shipbs.sweep,
-each with add_arguments(parser) and main(args) -> int)."""
+"""The `shipbs` command line.
+
+Every command checks its options before it starts: a mistake is one line on stderr naming
+the option and the value, with exit status 2.
+"""
 from __future__ import annotations
 
 import argparse
 import importlib
+import math
 import sys
 import time
-from typing import Optional, Sequence
+from pathlib import Path
+from typing import Callable, NoReturn, Optional, Sequence
 
-# Subcommands implemented in other modules: name -> (module, one-line help).
+DESCRIPTION = """\
+Finite-time trajectory tracking of a marine surface vessel (CyberShip II): simulate the
+paper's scenario, reproduce the paper's figures and claims, or run parameter sweeps."""
+
+EPILOG = """\
+examples:
+  shipbs run                                   # 300 s of the paper scenario, nonsingular law
+  shipbs run --controller singular --s 10 --duration 60 --save run.npz
+  shipbs paper --out paper-output              # every figure, table and verdict (~1 min)
+  shipbs sweep examples/sweep_gains.toml --out sweep-out --workers 2
+
+'shipbs COMMAND --help' lists the options of a command with their defaults."""
+
+# Subcommands implemented in other modules, imported only when used (keeps --help fast):
+# name -> (module with add_arguments(parser) and main(args) -> exit code, one-line help).
 LAZY_COMMANDS = {
-    "paper": ("shipbs.paper", "reproduce the paper's figures and claims"),
-    "sweep": ("shipbs.sweep", "parameter sweeps over gains, sample periods and noise"),
+    "paper": ("shipbs.paper", "reproduce the paper's figures, tables and claims (SPEC §9)"),
+    "sweep": ("shipbs.sweep", "run a parameter sweep described in a TOML file"),
 }
+SAVE_SUFFIXES = (".npz", ".csv")
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line (no usage dump), exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+# -- option types: argparse names the option in the error ("argument --dt: ...") -----------
+
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+
+
+def positive_float(text: str) -> float:
+    """A finite number > 0 (a time, a period, a gain)."""
+    v = _number(text)
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return v
+
+
+def nonnegative_float(text: str) -> float:
+    v = _number(text)
+    if not (math.isfinite(v) and v >= 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text!r}")
+    return v
+
+
+def positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
+    if not 1 <= v <= 2**31 - 1:
+        raise argparse.ArgumentTypeError(f"must be an integer in [1, {2**31 - 1}], got {text!r}")
+    return v
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("run", help="simulate the paper scenario and print a metrics summary",
-                       description="Simulate the paper scenario (SPEC §9) and print a short metrics summary.")
+    p = sub.add_parser(
+        "run", help="simulate the paper scenario once and print a metrics summary",
+        description="Simulate the paper scenario (SPEC §9) with one controller and print a short "
+                    "metrics summary; exit status 1 if the plant diverged.",
+        epilog="example: shipbs run --controller singular --s 10 --duration 60 --save run.npz",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--controller", default="nonsingular",
-                   choices=["traditional", "singular", "nonsingular", "paper_literal"])
-    p.add_argument("--duration", type=float, default=300.0, help="simulated time [s] (default 300)")
-    p.add_argument("--dt", type=float, default=1e-3, help="controller sample period [s] (default 1e-3)")
-    p.add_argument("--substeps", type=int, default=1, help="plant RK4 steps per sample (default 1)")
-    p.add_argument("--discretization", default="implicit", choices=["implicit", "explicit"])
-    p.add_argument("--s", type=float, default=None, metavar="S", help="set s1 = s2 = S (default 1)")
-    p.add_argument("--noise", type=float, default=None, metavar="STD", help="measurement noise std on eta and nu")
-    p.add_argument("--disturbance", default="paper", choices=["paper", "paper_tenth", "zero"])
-    p.add_argument("--save", default=None, metavar="PATH", help="save the result (.npz, or .csv)")
+                   choices=["traditional", "singular", "nonsingular", "paper_literal"], help="the control law")
+    p.add_argument("--duration", type=positive_float, default=300.0, help="simulated time [s]")
+    p.add_argument("--dt", type=positive_float, default=1e-3, help="controller sample period h [s]")
+    p.add_argument("--substeps", type=positive_int, default=1, help="plant RK4 steps per sample")
+    p.add_argument("--discretization", default="implicit", choices=["implicit", "explicit"],
+                   help="of the observer, command filter and compensator")
+    p.add_argument("--s", type=positive_float, default=1.0, metavar="S", help="the gains s1 = s2 = S")
+    p.add_argument("--noise", type=nonnegative_float, default=0.0, metavar="STD",
+                   help="measurement noise std on eta and nu (0: none)")
+    p.add_argument("--disturbance", default="paper", choices=["paper", "paper_tenth", "zero"],
+                   help="the disturbance: (50), (50)/10 or none")
+    p.add_argument("--save", default=None, metavar="PATH",
+                   help="save the result: PATH ending in .npz (all arrays, SimulationResult.load) or .csv")
     p.set_defaults(func=_run)
 
 
+def _check_save(path: Optional[str]) -> None:
+    """Refuse a --save the run could not write, before the run."""
+    if path is None:
+        return
+    from .files import check_writable_file
+    if Path(path).suffix not in SAVE_SUFFIXES:
+        raise ValueError(f"--save {path!r} must end in .npz or .csv (the format is chosen by the suffix)")
+    check_writable_file(path, "--save")
+
+
 def _run(args: argparse.Namespace) -> int:
+    try:
+        _check_save(args.save)
+    except ValueError as e:
+        return usage_error("run", str(e))
     import shipbs
 
     sc = shipbs.paper_scenario().replace(disturbance=args.disturbance)
-    if args.s is not None:
-        sc = sc.replace(gains=sc.gains.replace(s1=args.s, s2=args.s))
+    sc = sc.replace(gains=sc.gains.replace(s1=args.s, s2=args.s))
     start = time.perf_counter()
     r = shipbs.simulate(sc, args.controller, dt=args.dt, substeps=args.substeps, duration=args.duration,
-                        discretization=args.discretization, noise_std=args.noise)
+                        discretization=args.discretization, noise_std=args.noise or None)
     wall = time.perf_counter() - start
     print(r.summary())
     print(f"wall time {wall:.2f} s")
@@ -50,21 +131,28 @@ def _run(args: argparse.Namespace) -> int:
     return 1 if r.summary["plant_diverged"] else 0
 
 
-def _lazy(module: str):
+def usage_error(command: str, message: str) -> int:
+    """Print a command-line mistake as one line; the exit status of a usage error."""
+    print(f"shipbs {command}: error: {message}", file=sys.stderr)
+    return 2
+
+
+def _lazy(module: str) -> Callable[[argparse.Namespace], int]:
     def run(args: argparse.Namespace) -> int:
         return int(importlib.import_module(module).main(args) or 0)
     return run
 
 
 def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="shipbs", description=__doc__.split("\n\n")[0].replace("\n", " "))
+    parser = Parser(prog="shipbs", description=DESCRIPTION, epilog=EPILOG,
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
     from . import __version__
     parser.add_argument("--version", action="version", version=f"shipbs {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_run(sub)
     for name, (module, help_text) in LAZY_COMMANDS.items():
-        p = sub.add_parser(name, help=help_text, description=help_text)
-        # Import the module only when its subcommand is the one given (keeps --help fast).
+        p = sub.add_parser(name, help=help_text, description=help_text,
+                           formatter_class=argparse.ArgumentDefaultsHelpFormatter)
         if name == _command(argv):
             try:
                 importlib.import_module(module).add_arguments(p)

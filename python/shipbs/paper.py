@@ -17,7 +17,7 @@ from typing import Dict, List
 
 from . import _paper_claims as claims
 from . import _paper_runs as runs
-from .files import atomic_open
+from .files import atomic_open, check_writable_dir
 
 FIGURES = {
     "fig3_trajectory_singular_nonsingular.png": "Fig. 3: path in the plane, singular vs nonsingular",
@@ -57,22 +57,32 @@ MD_GROUPS = {
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", default="paper-output", help="output directory (created)")
-    parser.add_argument("--duration", type=float, default=300.0,
-                        help="simulated time of each run in s (paper: 300)")
-    parser.add_argument("--sweep-duration", type=float, default=20.0,
+    parser.description = ("Reproduce the paper's simulation study: the figures of Fig. 3-9, a discretization "
+                          "and a singularity study, metrics tables and summary.md with every claim's verdict "
+                          "computed from the numbers; index.html shows it all in a browser.")
+    parser.epilog = "example: shipbs paper --out paper-output   (about a minute on 2 cores)"
+    parser.add_argument("--out", default="paper-output", metavar="DIR", help="output directory (created)")
+    parser.add_argument("--duration", type=float, default=300.0, metavar="S",
+                        help=f"simulated time of each run in s (paper: 300; at least {MIN_DURATION:g})")
+    parser.add_argument("--sweep-duration", type=float, default=20.0, metavar="S",
                         help="simulated time of each run of the h sweep in s (capped by --duration)")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel runs")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N", help="parallel runs")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+# The shortest run whose metrics are all defined: 10 samples of the coarsest (10 ms) run.
+MIN_DURATION = 0.1
 
 
 def _check_args(args) -> None:
     for name in ("duration", "sweep_duration"):
         v = getattr(args, name)
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"--{name.replace('_', '-')} must be a positive number of seconds, got {v!r}")
-    if args.jobs < 1:
-        raise ValueError(f"--jobs must be >= 1, got {args.jobs!r}")
+        if not (math.isfinite(v) and v >= MIN_DURATION):
+            raise ValueError(f"--{name.replace('_', '-')} must be a number of seconds >= {MIN_DURATION:g}, "
+                             f"got {v!r}")
+    if isinstance(args.jobs, bool) or not isinstance(args.jobs, int) or args.jobs < 1:
+        raise ValueError(f"--jobs must be an integer >= 1, got {args.jobs!r}")
+    check_writable_dir(args.out, "--out")
 
 
 def main(args: argparse.Namespace) -> int:
