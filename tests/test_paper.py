@@ -8,8 +8,8 @@ import re
 import numpy as np
 import pytest
 
-from shipbs import _paper_claims as claims
-from shipbs import _paper_runs as runs
+from shipbs.paper import claims
+from shipbs.paper import runs
 from shipbs import paper
 
 DURATION = 2.0  # s; "after" becomes 1 s

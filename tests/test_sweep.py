@@ -13,7 +13,7 @@ import pytest
 
 import shipbs
 from shipbs import metrics
-from shipbs._sweep_run import apply_fields
+from shipbs.sweep.fields import apply_fields
 from shipbs.sweep import FIELDS, SweepResult, sweep
 
 SHORT = {"duration": 1.0}

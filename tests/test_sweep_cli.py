@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from shipbs import cli
-from shipbs._sweep_config import ConfigError, load
+from shipbs.sweep.config import ConfigError, load
 from shipbs.sweep import SweepResult, sweep
 
 GOOD = """

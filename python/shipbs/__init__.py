@@ -35,8 +35,8 @@ from .results import RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
 from . import metrics
-# The function shadows its module as an attribute of the package (shipbs.sweep(...));
-# `from shipbs.sweep import ...` still reaches the module.
+# The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
+# `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
 
 __version__ = _core.__version__

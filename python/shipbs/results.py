@@ -112,7 +112,7 @@ class SimulationResult:
         path = Path(path)
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
         np.savez_compressed(path, **{k: getattr(self, k) for k in self.fields},
-                            _meta=np.array(json.dumps(meta, default=_jsonable)))
+                            _meta=np.array(json.dumps(meta, default=jsonable)))
         return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
 
     @classmethod
@@ -172,7 +172,7 @@ def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[
     return "\n".join(lines)
 
 
-def _jsonable(x: Any) -> Any:
+def jsonable(x: Any) -> Any:
     if isinstance(x, np.ndarray):
         return x.tolist()
     if isinstance(x, np.generic):

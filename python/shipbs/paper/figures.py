@@ -1,6 +1,6 @@
 """Figures of the paper reproduction (paper Fig. 3-9 and two studies it leaves out).
 
-Every function takes the reduced traces of shipbs._paper_runs (min/max envelopes,
+Every function takes the reduced traces of shipbs.paper.runs (min/max envelopes,
 so spikes survive decimation) and writes one small PNG. Only the object-oriented
 matplotlib API is used (no pyplot state), rendered by Agg.
 """

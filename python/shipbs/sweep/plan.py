@@ -13,7 +13,7 @@ from typing import Any, Mapping, Optional, Sequence
 
 import numpy as np
 
-from ._sweep_run import check_field, plain
+from .fields import check_field, plain
 
 # name -> (argument names, help)
 DISTRIBUTIONS = {

@@ -11,7 +11,7 @@ from typing import Dict, List
 
 import numpy as np
 
-from ._paper_runs import NOISE_STD
+from .runs import NOISE_STD
 
 SUPPORTED, PARTLY, NOT_SUPPORTED = "supported", "partly supported", "not supported"
 

@@ -17,17 +17,15 @@ Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors nam
 """
 from __future__ import annotations
 
-import argparse
-import logging
-import sys
 import tomllib
 from pathlib import Path
 from typing import Any
 
-from . import _core
-from ._sweep_plan import check_fields, parse_distribution, plan
-from ._sweep_run import _CHOICES, _INTS, check_value, metric_names
-from .scenario import paper_scenario
+from .. import _core
+from ..scenario import paper_scenario
+from .fields import CHOICES, INTEGER_FIELDS, check_value
+from .plan import check_fields, parse_distribution, plan
+from .run import metric_names
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",
@@ -150,9 +148,9 @@ def _check_random(name: str, spec: Any) -> None:
     if kind == "choice":
         for i, v in enumerate(args[0]):
             check_value(name, v, f"{where}.choice[{i}]")
-    elif name in _CHOICES or name == "disturbance":
+    elif name in CHOICES or name == "disturbance":
         raise ConfigError(f"{where}: a text field takes only a choice distribution, got {kind}")
-    elif name in _INTS and kind != "integers":
+    elif name in INTEGER_FIELDS and kind != "integers":
         raise ConfigError(f"{where}: an integer field takes an integers or choice distribution, got {kind}")
 
 
@@ -170,66 +168,3 @@ def load(path: Any) -> tuple[dict, dict]:
         return parse(doc)
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None
-
-
-def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.description = "Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots."
-    p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers)")
-    p.add_argument("--executor", choices=["threads", "processes"], default=None,
-                   help="overrides sweep.executor (default threads)")
-    p.add_argument("--dask", metavar="ADDRESS", default=None,
-                   help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bar (default: only on a terminal)")
-    p.add_argument("--no-plots", action="store_true", help="write only the table and the summary")
-
-
-def main(args: argparse.Namespace) -> int:
-    from .sweep import sweep
-
-    try:
-        kwargs, plot_opts = load(args.config)
-    except ConfigError as e:
-        print(f"shipbs sweep: {e}", file=sys.stderr)
-        return 2
-    if args.workers is not None:
-        kwargs["workers"] = args.workers
-    if args.executor is not None:
-        kwargs["executor"] = args.executor
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    client = cluster = None
-    try:
-        if args.dask:
-            from distributed import Client, LocalCluster
-            if args.dask == "local":
-                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=":0",
-                                       silence_logs=logging.ERROR)
-                client = Client(cluster)
-            else:
-                client = Client(args.dask)
-            kwargs["executor"] = client.get_executor()
-            kwargs.pop("workers", None)
-        res = sweep(progress=args.progress, **kwargs)
-    except KeyboardInterrupt:
-        print("shipbs sweep: interrupted; pending runs cancelled", file=sys.stderr)
-        return 130
-    finally:
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
-    written = [res.to_csv(out / "table.csv"), res.save(out / "table.npz")]
-    (out / "summary.txt").write_text(res.summary() + "\n")
-    written.append(out / "summary.txt")
-    if res.traces:
-        (out / "traces").mkdir(exist_ok=True)
-        written += [t.save(out / "traces" / f"run_{i}.npz") for i, t in sorted(res.traces.items())]
-    if not args.no_plots:
-        from ._sweep_plots import summary_plots
-        written += summary_plots(res, out, **plot_opts)
-    print(res.summary())
-    print("wrote " + ", ".join(str(p) for p in written[:8]) + (" ..." if len(written) > 8 else ""))
-    return 0

@@ -17,7 +17,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
-from . import metrics
+from .. import metrics
 
 # Explicit = forward Euler of the observer (S-1) and the command filter (S-2); the
 # compensator (S-3, S-4) stays implicit so that the study isolates those two.

@@ -2,7 +2,7 @@
 
 Writes to DIR the figures of the paper's Fig. 3-9, a discretization study and a
 singularity study (figures + tables), metrics.csv / metrics.md, and summary.md
-whose verdicts are computed from the metrics (shipbs._paper_claims).
+whose verdicts are computed from the metrics (shipbs.paper.claims).
 """
 from __future__ import annotations
 
@@ -15,8 +15,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List
 
-from . import _paper_claims as claims
-from . import _paper_runs as runs
+from . import claims
+from . import runs
 
 FIGURES = {
     "fig3_trajectory_singular_nonsingular.png": "Fig. 3: path in the plane, singular vs nonsingular",
@@ -78,7 +78,7 @@ def main(args: argparse.Namespace) -> int:
     """Run everything and write DIR; 2 (with a message on stderr) for bad arguments."""
     try:
         _check_args(args)
-        from . import plots  # noqa: F401  (needs matplotlib: fail before the runs, not after)
+        from . import figures  # noqa: F401  (needs matplotlib: fail before the runs, not after)
     except ValueError as e:
         print(f"shipbs paper: error: {e}", file=sys.stderr)
         return 2
@@ -248,7 +248,7 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
     lines = ["# Summary: the paper's claims (SPEC §9) against our runs\n",
              f"Runs of {args.duration:g} s at h = 1 ms (RK4 plant, implicit discretization unless "
              f"stated), h sweep of {min(args.sweep_duration, args.duration):g} s. Every verdict below "
-             "is computed from metrics.csv / singularity.csv by `shipbs._paper_claims`; the "
+             "is computed from metrics.csv / singularity.csv by `shipbs.paper.claims`; the "
              "thresholds are stated with the numbers.\n"]
     header = ["claim", "paper", "s1 = s2", "verdict", "numbers"]
     rows = [[v["claim"], v["figure"], str(v["s"]), f"**{v['verdict']}**", v["evidence"]] for v in verdicts]
@@ -261,27 +261,27 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
 
 def draw_figures(out: str, traces, sweep_t: float) -> None:
     """Every figure; ``traces`` maps run keys to Traces (a runs.Runs waits for each)."""
-    from . import plots
+    from . import figures
     p = lambda name: os.path.join(out, name)  # noqa: E731
-    plots.trajectory(traces, ["singular_s{s}", "nonsingular_s{s}"],
+    figures.trajectory(traces, ["singular_s{s}", "nonsingular_s{s}"],
                      p("fig3_trajectory_singular_nonsingular.png"),
                      "Fig. 3: singular vs nonsingular finite-time backstepping")
-    plots.control_input(traces, "singular", p("fig4_tau_singular.png"),
+    figures.control_input(traces, "singular", p("fig4_tau_singular.png"),
                         "Fig. 4: singular finite-time backstepping, control input")
-    plots.control_input(traces, "nonsingular", p("fig5_tau_nonsingular.png"),
+    figures.control_input(traces, "nonsingular", p("fig5_tau_nonsingular.png"),
                         "Fig. 5: nonsingular finite-time backstepping, control input")
-    plots.trajectory(traces, ["traditional", "nonsingular_s{s}"],
+    figures.trajectory(traces, ["traditional", "nonsingular_s{s}"],
                      p("fig6_trajectory_nonsingular_traditional.png"),
                      "Fig. 6: nonsingular finite-time vs traditional backstepping")
-    plots.disturbance(traces, [("nonsingular_s10", "s = 10", dict(color="tab:red", alpha=0.6)),
+    figures.disturbance(traces, [("nonsingular_s10", "s = 10", dict(color="tab:red", alpha=0.6)),
                                ("nonsingular_s1", "s = 1", dict(color="tab:blue"))],
                       p("fig7_disturbance_estimate.png"), "Fig. 7: disturbance (50) and FTDO estimate")
-    plots.position_error(traces, [("traditional", dict(color="tab:green")),
+    figures.position_error(traces, [("traditional", dict(color="tab:green")),
                                   ("nonsingular_s10", dict(color="tab:red", alpha=0.7)),
                                   ("nonsingular_s1", dict(color="tab:blue"))],
                          p("fig8_position_error.png"),
                          "Fig. 8: tracking errors, nonsingular vs traditional (h = 1 ms)")
-    plots.disturbance(traces, [("nonsingular_s1_noise", "noise std 1e-3", dict(color="tab:orange", alpha=0.8)),
+    figures.disturbance(traces, [("nonsingular_s1_noise", "noise std 1e-3", dict(color="tab:orange", alpha=0.8)),
                                ("nonsingular_s1", "no noise", dict(color="tab:blue"))],
                       p("fig9_ftdo_noise.png"),
                       "Fig. 9: FTDO with and without measurement noise (nonsingular, s = 1)")
@@ -289,10 +289,10 @@ def draw_figures(out: str, traces, sweep_t: float) -> None:
         keys = {h: {d: (f"nonsingular_s1{noise}" if (h, d) == ("1", "implicit") else f"disc_{d}_h{h}ms{noise}")
                     for d in ("implicit", "explicit")} for h in ("1", "10")}
         what = "no noise" if not noise else f"noise std {runs.NOISE_STD:g} on every measured component"
-        plots.discretization(traces, keys, p(name),
+        figures.discretization(traces, keys, p(name),
                              f"Observer + filter discretization, nonsingular s = 1, {what}")
     sweep = sweep_rows(traces)  # needs every sweep run: drawn last
-    plots.singularity(sweep, p("singularity.png"),
+    figures.singularity(sweep, p("singularity.png"),
                       f"Peak |τ| against h (runs of {sweep_t:g} s, implicit discretization)")
 
 

@@ -1,21 +1,16 @@
-"""One run of a sweep: the fields a sweep can vary, and the work function that applies them
-to a base scenario, simulates and reduces the result to its metrics.
-
-``run_task`` is a module-level function of plain data (a Scenario of strings, arrays and a
-VesselModel, a dict of field values), so that process pools and Dask can pickle it.
-"""
+"""The fields a sweep can vary: their names, the kind of value each takes, and how a run's
+field values are applied to a base scenario (``apply_fields``)."""
 from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from typing import Any
 
 import numpy as np
 
-from . import _core, metrics
-from .scenario import Gains, Scenario
-from .simulation import CONTROLLERS, simulate
+from .. import _core
+from ..scenario import Gains, Scenario
+from ..simulation import CONTROLLERS
 
 GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
 # Scalar components of the initial state, for sampling one of them.
@@ -37,16 +32,14 @@ OTHER_FIELDS = {
 }
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
-OUTCOMES = ("ok", "non_finite", "diverged", "error")
-
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
-_CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
-            "discretization": ("implicit", "explicit"),
-            **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
-_INTS = ("substeps", "seed", "decimation")
-_VECTORS = ("eta0", "nu0")
-_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
+CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
+           "discretization": ("implicit", "explicit"),
+           **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
+INTEGER_FIELDS = ("substeps", "seed", "decimation")
+VECTOR_FIELDS = ("eta0", "nu0")
+NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -57,19 +50,19 @@ def check_value(name: str, value: Any, where: str) -> None:
     def is_vector(x: Any) -> bool:
         return isinstance(x, (list, tuple)) and len(x) == 3 and all(is_number(v) for v in x)
 
-    if name in _CHOICES:
-        if value not in _CHOICES[name]:
-            raise ValueError(f"{where} must be one of {', '.join(map(repr, _CHOICES[name]))}, got {value!r}")
+    if name in CHOICES:
+        if value not in CHOICES[name]:
+            raise ValueError(f"{where} must be one of {', '.join(map(repr, CHOICES[name]))}, got {value!r}")
     elif name == "disturbance":
         if value not in ("paper", "paper_tenth", "zero") and not is_vector(value):
             raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'zero' or a length-3 list, got {value!r}")
-    elif name in _INTS:
+    elif name in INTEGER_FIELDS:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{where} must be an integer, got {value!r}")
-    elif name in _VECTORS:
+    elif name in VECTOR_FIELDS:
         if not is_vector(value):
             raise TypeError(f"{where} must be a list of 3 numbers, got {value!r}")
-    elif name in _NUMBER_OR_VECTOR:
+    elif name in NUMBER_OR_VECTOR_FIELDS:
         if not (is_number(value) or is_vector(value)):
             raise TypeError(f"{where} must be a number or a list of 3 numbers, got {value!r}")
     elif not is_number(value):
@@ -145,54 +138,6 @@ def _scaled_disturbance(spec: Any, scale: float) -> Any:
         return np.asarray(spec, dtype=float) * scale
     raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, "
                      f"got {spec!r}")
-
-
-def metric_names(after: float) -> list[str]:
-    """The keys shipbs.metrics.summarize gives, in its order (from a 2-sample dummy run)."""
-    z = np.zeros((2, 3))
-    dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
-                                   status=np.zeros(2, dtype=np.int32)))
-    return list(metrics.summarize(dummy, after=after))
-
-
-def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
-             success_pos: float, success_psi: float) -> dict[str, Any]:
-    """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
-
-    Outcomes: "ok"; "non_finite" (the controller reported non-finite values at some samples,
-    the plant stayed finite); "diverged" (plant state or metrics not finite); "error" (the
-    parameters were rejected, or anything else raised; ``error`` holds the message).
-    """
-    start = time.perf_counter()
-    out: dict[str, Any] = {"outcome": "error", "error": "", "success": False, "steps": 0,
-                           "metrics": None, "trace": None}
-    try:
-        sc, kwargs = apply_fields(scenario, fields)
-        result = simulate(sc, **kwargs)
-        m = metrics.summarize(result, after=after)
-    except Exception as e:  # a bad run is data, not a reason to stop the sweep
-        out["error"] = f"{type(e).__name__}: {e}"
-        out["wall_s"] = time.perf_counter() - start
-        return out
-    s = result.summary
-    key_pos, key_psi = f"max_pos_after{after:g}s_m", f"max_psi_after{after:g}s_rad"
-    if s["plant_diverged"] or not (np.isfinite(result.eta).all() and np.isfinite(result.nu).all()):
-        out["outcome"] = "diverged"
-        out["error"] = f"plant diverged at t = {result.t[-1]:.6g} s" if len(result.t) else "plant diverged"
-    elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
-        n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
-        out["outcome"] = "non_finite"
-        out["error"] = f"controller error status at {n_bad} samples"
-    else:
-        out["outcome"] = "ok"
-    # NaN (no sample after `after`) compares False: not a success.
-    out["success"] = bool(out["outcome"] == "ok" and m[key_pos] <= success_pos and m[key_psi] <= success_psi)
-    out["steps"] = int(s["samples"])
-    out["metrics"] = m
-    keep = keep_trace is True or (keep_trace == "failed" and out["outcome"] != "ok")
-    out["trace"] = result if keep else None
-    out["wall_s"] = time.perf_counter() - start
-    return out
 
 
 def plain(value: Any) -> Any:

@@ -1,0 +1,122 @@
+#include "conversions.hpp"
+
+#include <sstream>
+
+namespace shipbs_py {
+using namespace shipbs;
+
+std::string shape_text(const py::array& a) {
+    std::ostringstream os;
+    os << "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) os << a.shape(i) << (a.ndim() == 1 || i + 1 < a.ndim() ? "," : "");
+    os << ")";
+    return os.str();
+}
+
+py::array_t<double> as_double_array(py::handle obj, const std::string& name) {
+    if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+        throw py::type_error(name + " must be a number or an array of numbers, got " +
+                             std::string(py::str(py::type::of(obj).attr("__name__"))));
+    // bool and complex would convert silently (True -> 1.0, the imaginary part dropped).
+    const py::array raw = py::array::ensure(obj);
+    if (raw && (raw.dtype().kind() == 'b' || raw.dtype().kind() == 'c'))
+        throw py::type_error(name + " must be real numbers, got " +
+                             (raw.dtype().kind() == 'b' ? "bool" : "complex") + " (dtype " +
+                             std::string(py::str(raw.dtype())) + ")");
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+    if (!a) {
+        PyErr_Clear();
+        throw py::type_error(name + " must be a number or an array of numbers, got " +
+                             std::string(py::str(py::type::of(obj).attr("__name__"))));
+    }
+    return a;
+}
+
+Vec3 vec3(py::handle obj, const std::string& name, bool scalar_ok) {
+    const auto a = as_double_array(obj, name);
+    if (a.ndim() == 0 && scalar_ok) return Vec3::Constant(*a.data());
+    if (a.ndim() != 1 || a.shape(0) != 3)
+        throw py::value_error(name + " must have shape (3,)" + (scalar_ok ? std::string(" or be a scalar") : "") +
+                              ", got shape " + shape_text(a));
+    return Vec3(a.data()[0], a.data()[1], a.data()[2]);
+}
+
+Mat3 mat3(py::handle obj, const std::string& name) {
+    const auto a = as_double_array(obj, name);
+    if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
+        throw py::value_error(name + " must have shape (3, 3), got shape " + shape_text(a));
+    Mat3 m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m(i, j) = a.data()[3 * i + j];
+    return m;
+}
+
+double scalar(py::handle obj, const std::string& name) {
+    const auto a = as_double_array(obj, name);
+    if (a.ndim() != 0) throw py::value_error(name + " must be a scalar, got shape " + shape_text(a));
+    return *a.data();
+}
+
+py::array_t<double> rows3(py::handle obj, const std::string& name) {
+    auto a = as_double_array(obj, name);
+    if (a.ndim() != 2 || a.shape(1) != 3 || a.shape(0) < 1)
+        throw py::value_error(name + " must have shape (N, 3) with N >= 1, got shape " + shape_text(a));
+    return a;
+}
+
+py::array_t<double> readonly(py::array_t<double> a) {
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return a;
+}
+
+py::array_t<double> out(const Vec3& v) {
+    py::array_t<double> a(3);
+    for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
+    return readonly(a);
+}
+
+py::array_t<double> out(const Mat3& m) {
+    py::array_t<double> a({3, 3});
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a.mutable_data()[3 * i + j] = m(i, j);
+    return readonly(a);
+}
+
+Discretization discretization(const std::string& s, const std::string& name) {
+    if (s == "implicit") return Discretization::Implicit;
+    if (s == "explicit") return Discretization::Explicit;
+    throw py::value_error(name + " must be 'implicit' or 'explicit', got '" + s + "'");
+}
+
+const char* to_text(Discretization d) { return d == Discretization::Implicit ? "implicit" : "explicit"; }
+
+Integrator integrator(const std::string& s) {
+    if (s == "rk4") return Integrator::RK4;
+    if (s == "euler") return Integrator::Euler;
+    throw py::value_error("integrator must be 'rk4' or 'euler', got '" + s + "'");
+}
+
+ControllerKind controller_kind(const std::string& s) {
+    for (ControllerKind k : {ControllerKind::Traditional, ControllerKind::Singular, ControllerKind::Nonsingular,
+                             ControllerKind::NonsingularPaperLiteral})
+        if (s == to_string(k)) return k;
+    throw py::value_error("controller must be one of 'traditional', 'singular', 'nonsingular', 'paper_literal', got '" +
+                          s + "'");
+}
+
+void require_positive_h(double h, const char* name) {
+    if (!(std::isfinite(h) && h > 0.0))
+        throw py::value_error(std::string(name) + " must be > 0 and finite, got " + detail::format_value(h));
+}
+
+void require_finite(const Vec3& v, const std::string& name) {
+    if (!v.allFinite())
+        throw py::value_error(name + " must be finite, got [" + detail::format_value(v[0]) + ", " +
+                              detail::format_value(v[1]) + ", " + detail::format_value(v[2]) + "]");
+}
+
+VesselModel model_or_default(const std::optional<VesselModel>& m) { return m ? *m : VesselModel(cybership2()); }
+
+py::tuple state_out(const VesselState& x) { return py::make_tuple(out(x.eta), out(x.nu)); }
+
+}  // namespace shipbs_py

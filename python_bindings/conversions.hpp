@@ -1,0 +1,69 @@
+// Conversions between Python objects and the core's types, shared by every binding file.
+// NumPy in and out: every vector argument accepts a float (where a per-axis gain is meant)
+// or anything of shape (3,); every returned array is a fresh, read-only copy, so that
+// writing into it raises instead of silently changing nothing. Bad input raises ValueError
+// or TypeError naming the parameter.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <optional>
+#include <string>
+
+#include "shipbs/shipbs.hpp"
+
+namespace shipbs_py {
+namespace py = pybind11;
+
+// A parameter that takes anything NumPy converts (a float, a sequence, an array): the
+// conversion and its error messages are ours (vec3, mat3, ...). Typed for the stubs.
+inline int accept_any(PyObject*) { return 1; }
+class ArrayLike : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(ArrayLike, py::object, accept_any)
+};
+// The same, for parameters whose default is None.
+class OptionalArrayLike : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(OptionalArrayLike, py::object, accept_any)
+};
+
+std::string shape_text(const py::array& a);
+// A C-contiguous float64 array of obj; TypeError for None, text, bool and complex.
+py::array_t<double> as_double_array(py::handle obj, const std::string& name);
+// A length-3 vector; a scalar is broadcast when `scalar_ok` (per-axis gains).
+shipbs::Vec3 vec3(py::handle obj, const std::string& name, bool scalar_ok = false);
+shipbs::Mat3 mat3(py::handle obj, const std::string& name);
+double scalar(py::handle obj, const std::string& name);
+// An (N, 3) array of samples.
+py::array_t<double> rows3(py::handle obj, const std::string& name);
+
+py::array_t<double> readonly(py::array_t<double> a);
+py::array_t<double> out(const shipbs::Vec3& v);
+py::array_t<double> out(const shipbs::Mat3& m);
+py::tuple state_out(const shipbs::VesselState& x);
+
+shipbs::Discretization discretization(const std::string& s, const std::string& name);
+const char* to_text(shipbs::Discretization d);
+shipbs::Integrator integrator(const std::string& s);
+shipbs::ControllerKind controller_kind(const std::string& s);
+
+void require_positive_h(double h, const char* name = "h");
+void require_finite(const shipbs::Vec3& v, const std::string& name);
+
+// The component constructors default to the paper's vessel.
+shipbs::VesselModel model_or_default(const std::optional<shipbs::VesselModel>& m);
+
+}  // namespace shipbs_py
+
+namespace pybind11::detail {
+template <>
+struct handle_type_name<shipbs_py::ArrayLike> {
+    static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+template <>
+struct handle_type_name<shipbs_py::OptionalArrayLike> {
+    static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
+};
+}  // namespace pybind11::detail
