@@ -114,13 +114,13 @@ def test_an_exception_in_the_block_leaves_no_file(tmp_path):
 def test_figures_are_written_whole(tmp_path, full_disk):
     from matplotlib.figure import Figure
 
-    from shipbs import plots
+    from shipbs.paper import figures
     path = tmp_path / "fig.png"
     path.write_bytes(b"old figure")
     fig = Figure()
     fig.subplots().plot([0, 1], [1, 0])
     with pytest.raises(OSError):
-        plots._save(fig, str(path))
+        figures._save(fig, str(path))
     assert_untouched(path, b"old figure")
 
 

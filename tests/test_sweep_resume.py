@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from shipbs import cli
-from shipbs._sweep_journal import JournalError
+from shipbs.sweep.journal import JournalError
 from shipbs.sweep import MAX_RUNS, SweepResult, sweep
 
 N_RUNS = 150

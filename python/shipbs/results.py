@@ -115,7 +115,7 @@ class SimulationResult:
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
         with atomic_open(path, "wb") as f:
             np.savez_compressed(f, **{k: getattr(self, k) for k in self.fields},
-                                _meta=np.array(json.dumps(meta, default=_jsonable)))
+                                _meta=np.array(json.dumps(meta, default=jsonable)))
         return path
 
     @classmethod
@@ -182,7 +182,7 @@ def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[
     return "\n".join(lines)
 
 
-def _jsonable(x: Any) -> Any:
+def jsonable(x: Any) -> Any:
     if isinstance(x, np.ndarray):
         return x.tolist()
     if isinstance(x, np.generic):

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from .files import write_bytes
+from ..files import write_bytes
 
 _BINS = 8            # success rate of a continuous field: equal-width bins
 _MAX_DISTINCT = 12   # at most this many distinct values: one point per value

@@ -15,7 +15,7 @@ from typing import Any, Mapping, Optional, Sequence
 
 import numpy as np
 
-from ._sweep_run import INT_RANGES, check_field, plain
+from .fields import INTEGER_RANGES, check_field, plain
 
 # The largest sweep built without being asked: its rows alone take about 1 kB each.
 MAX_RUNS = 100_000
@@ -134,8 +134,8 @@ def check_rows(rows: list[dict]) -> None:
     Raised before the first run, naming the run and the field."""
     for i, row in enumerate(rows):
         for name, value in row.items():
-            if name in INT_RANGES and isinstance(value, int) and not isinstance(value, bool):
-                low, high = INT_RANGES[name]
+            if name in INTEGER_RANGES and isinstance(value, int) and not isinstance(value, bool):
+                low, high = INTEGER_RANGES[name]
                 if not low <= value <= high:
                     raise ValueError(f"run {i}: {name} must be an integer in [{low}, {high}], got {value!r}")
             try:
