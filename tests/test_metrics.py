@@ -57,6 +57,26 @@ def test_settling_time_rejects_bad_threshold():
         metrics.settling_time([0.0, 1.0], [0.0, 0.0], 0.0)
 
 
+def test_high_frequency_rms_against_the_moving_average_gain():
+    h = 1e-3
+    t = np.arange(0.0, 100.0, h)
+    slow = np.sin(2 * np.pi * 0.01 * t)  # a 100 s period, like the paper's reference
+    alternating = (-1.0) ** np.arange(t.size)  # +-1 at every sample: chattering
+    x = np.column_stack([slow, 5 * alternating, 3 * slow + 2 * alternating])
+    got = metrics.high_frequency_rms(t, x, window=1.0)
+    # A centred average over w = 1001 samples passes a sine of frequency f with gain
+    # sin(pi f w h) / (w sin(pi f h)); the residual of an alternating sequence is A (1 - 1/w).
+    w = 1001
+    f = 0.01
+    gain = np.sin(np.pi * f * w * h) / (w * np.sin(np.pi * f * h))
+    np.testing.assert_allclose(got[0], (1 - gain) / np.sqrt(2), rtol=0.02)
+    np.testing.assert_allclose(got[1], 5 * (1 - 1 / w), rtol=1e-9)
+    np.testing.assert_allclose(got[2], np.hypot(3 * (1 - gain) / np.sqrt(2), 2 * (1 - 1 / w)), rtol=1e-6)
+    # after: only t >= after counts; too short a log is NaN, not a number
+    np.testing.assert_allclose(metrics.high_frequency_rms(t, x, 1.0, after=50.0)[1], 5 * (1 - 1 / w), rtol=1e-9)
+    assert np.all(np.isnan(metrics.high_frequency_rms(t[:1500], x[:1500], 1.0)))
+
+
 def test_total_variation_rate():
     t = np.array([0.0, 0.5, 1.0, 1.5, 2.0])
     tau = np.array([[0.0, 1.0, 5.0], [2.0, 1.0, 5.0], [0.0, 1.0, 5.0], [2.0, 1.0, 5.0], [0.0, 1.0, 6.0]])

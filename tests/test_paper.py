@@ -105,7 +105,7 @@ def test_summary_verdicts_follow_the_written_metrics(out):
     rows = {r["run"]: r for r in _csv(out / "metrics.csv")}
     sweep = _csv(out / "singularity.csv")
     got = _summary_verdicts(out / "summary.md")
-    assert len(got) == 16
+    assert len(got) == 18
     a = f"{DURATION / 2:g}"
     acc = [f"rms_pos_after{a}s_m", f"max_pos_after{a}s_m", f"rms_psi_after{a}s_rad", f"max_psi_after{a}s_rad"]
     fast = ["settle_pos_0.01_s", "settle_pos_0.001_s", "settle_psi_0.01_s", "settle_psi_0.001_s"]
@@ -182,3 +182,133 @@ def test_the_cli_dispatches_to_the_paper_command(capsys):
     assert e.value.code == 0
     help_text = capsys.readouterr().out
     assert "--out" in help_text and "--duration" in help_text and "--sweep-duration" in help_text
+
+
+# -- the reports as a reader sees them ---------------------------------------------------------
+
+def _gfm_tables(path):
+    """Every table of a Markdown file as a GFM renderer sees it: [(header, rows)] of cell texts."""
+    from markdown_it import MarkdownIt
+
+    tokens = MarkdownIt("commonmark").enable("table").parse(path.read_text(encoding="utf-8"))
+    tables, row, cells = [], None, None
+    for tok in tokens:
+        if tok.type == "table_open":
+            tables.append([])
+        elif tok.type == "tr_open":
+            row = []
+        elif tok.type in ("th_open", "td_open"):
+            cells = row
+        elif tok.type == "inline" and cells is not None:
+            cells.append(tok.content.replace("\\|", "|"))
+        elif tok.type in ("th_close", "td_close"):
+            cells = None
+        elif tok.type == "tr_close":
+            tables[-1].append(row)
+    return [(t[0], t[1:]) for t in tables]
+
+
+def _source_cells(line):
+    """Cells of a Markdown table line split at unescaped bars (what a renderer would count)."""
+    return len(re.split(r"(?<!\\)\|", line.strip()[1:-1]))
+
+
+def test_every_generated_table_renders_with_its_rows_and_columns(out):
+    n_main = len([s for s in runs.build_specs(DURATION, SWEEP) if not s.sweep])
+    n_sweep = 2 * 2 * len(runs.SWEEP_DTS)
+    expected = {  # file: [(columns, rows) per table]
+        "metrics.md": [(13, n_main), (8, n_main), (8, n_main)],
+        "discretization.md": [(9, 9)],
+        "singularity.md": [(4, 4), (10, n_sweep)],
+        "summary.md": [(5, 18)],
+    }
+    for name, shapes in expected.items():
+        tables = _gfm_tables(out / name)
+        assert [(len(h), len(rows)) for h, rows in tables] == shapes, name
+        for line in (out / name).read_text(encoding="utf-8").splitlines():
+            if line.startswith("|") and not line.startswith("|---"):
+                # a row with more cells than its header would lose the extra ones on a renderer
+                assert _source_cells(line) in {c for c, _ in shapes}, (name, line)
+    # the spike verdicts keep their numbers: "peak |tau|" survives inside the cell
+    summary = _gfm_tables(out / "summary.md")[0][1]
+    spikes = [r for r in summary if r[0].startswith("the singular controller's input has spikes")]
+    assert len(spikes) == 2 and all("peak |tau| at h = " in r[4] and "non-finite outputs" in r[4] for r in spikes)
+    sing_header = _gfm_tables(out / "singularity.md")[1][0]
+    assert sing_header[3] == "peak |τ1| [N]" and sing_header[7] == "t of that peak [s]"
+
+
+def test_singularity_table_times_belong_to_the_peak_beside_them(out):
+    header, rows = _gfm_tables(out / "singularity.md")[1]
+    csv_rows = _csv(out / "singularity.csv")
+    for r, c in zip(rows, sorted(csv_rows, key=lambda r: (r["s"], r["controller"], -r["h_s"]))):
+        assert float(r[6]) == pytest.approx(max(c["peak_tau1"], c["peak_tau2"], c["peak_tau3"]), rel=5e-3)
+        assert float(r[7]) == pytest.approx(c["t_peak_s"], rel=5e-3, abs=1e-9)
+
+
+def test_index_html_holds_every_figure_and_table(out):
+    import base64
+    from html.parser import HTMLParser
+
+    class Collect(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.images, self.tables, self.sections, self.text = [], [], [], []
+
+        def handle_starttag(self, tag, attrs):
+            a = dict(attrs)
+            if tag == "img":
+                self.images.append(a["src"])
+            elif tag == "figure":
+                self.sections.append(a["id"])
+            elif tag == "table":
+                self.tables.append(0)
+            elif tag == "tr":
+                self.tables[-1] += 1
+
+        def handle_data(self, data):
+            self.text.append(data)
+
+    page = Collect()
+    page.feed((out / "index.html").read_text(encoding="utf-8"))
+    assert page.sections == list(paper.FIGURES)
+    assert len(page.images) == len(paper.FIGURES)
+    for src, name in zip(page.images, paper.FIGURES):
+        assert src.startswith("data:image/png;base64,"), name  # embedded: the page stands alone
+        assert base64.b64decode(src.split(",", 1)[1]) == (out / name).read_bytes(), name
+    expected_tables = [t for name in paper.REPORTS for t in _gfm_tables(out / name)]
+    assert page.tables == [1 + len(rows) for _, rows in expected_tables]
+    text = " ".join(page.text)
+    for verdict in ("supported", "not supported", "the nonsingular controller's input does not chatter"):
+        assert verdict in text
+    assert "src=\"http" not in (out / "index.html").read_text(encoding="utf-8")
+
+
+class _FakeRun:
+    """The arrays reduce() reads, for a run whose tau is given."""
+
+    def __init__(self, t, tau):
+        z = np.zeros((t.size, 3))
+        self.t, self.tau, self.eta, self.eta_d, self.nu = t, tau, z, z, z
+        self.d = np.column_stack([np.sin(0.02 * t) + 2] * 3)
+        self.d_hat, self.beta_dot = self.d.copy(), z
+        self.status = np.zeros(t.size, dtype=np.int32)
+
+
+def test_chattering_verdict_tells_chattering_from_a_smooth_input():
+    t = np.arange(0.0, 60.0, 1e-3)
+    smooth = np.column_stack([20 * np.sin(0.02 * t), 10 * np.cos(0.1 * t), 5 + 0 * t])
+    alternating = (-1.0) ** np.arange(t.size)
+    chatter = smooth + np.column_stack([100 * alternating, 0 * t, 0 * t])  # +-100 N on tau1 only
+    extra = {}
+    for key, tau in (("nonsingular_s1", smooth), ("nonsingular_s10", chatter)):
+        spec = runs.RunSpec(key, "nonsingular", 1.0, duration=60.0)
+        extra[key] = runs.reduce(spec, _FakeRun(t, tau), 0.0, 20.0).extra
+    calm = claims._no_chattering(extra, 1, 20.0)
+    noisy = claims._no_chattering(extra, 10, 20.0)
+    assert claims.verdict(calm["checks"]) == claims.SUPPORTED
+    assert claims.verdict(noisy["checks"]) == claims.NOT_SUPPORTED
+    # the fraction in the evidence: tau1's fast part is ~100 N against RMS(tau1) ~ sqrt(100^2 + rms(smooth)^2)
+    frac = claims.chattering_fraction(extra, "nonsingular_s10")
+    late = t >= 20.0
+    expected = 100 / np.sqrt(np.mean(chatter[late, 0] ** 2))
+    assert frac[0] == pytest.approx(expected, rel=0.01) and frac[1] < 0.01

@@ -33,6 +33,7 @@ __all__ = [
     "settling_time",
     "peak_abs",
     "total_variation_rate",
+    "high_frequency_rms",
     "control_energy",
     "status_counts",
     "summarize",
@@ -130,6 +131,32 @@ def total_variation_rate(t: Any, x: Any) -> np.ndarray:
     if not span > 0:
         return np.full(x.shape[1], np.nan)
     return np.sum(np.abs(np.diff(x, axis=0)), axis=0) / span
+
+
+def high_frequency_rms(t: Any, x: Any, window: float = 1.0, after: Optional[float] = None) -> np.ndarray:
+    """RMS per axis of x minus its centred moving average over ``window`` seconds, over t >= after:
+    the part of a signal faster than about 1/window Hz, a chattering measure (units of x).
+
+    A slow signal (the paper's reference and disturbance have periods of 60-300 s) gives about
+    0; a sample-to-sample oscillation of amplitude A gives A. The first and last half windows
+    are left out (the average is not centred there). NaN if fewer than two windows remain.
+    """
+    t = np.asarray(t, dtype=float)
+    x = _after(t, x, after)
+    x = x[:, None] if x.ndim == 1 else x
+    if after is not None:
+        t = t[t >= after]
+    if t.size < 2 or not window > 0:
+        return np.full(x.shape[1], np.nan)
+    n = int(round(window / ((t[-1] - t[0]) / (t.size - 1))))  # samples per window (uniform log)
+    half = n // 2
+    if n < 1 or t.size < 2 * n + 1:
+        return np.full(x.shape[1], np.nan)
+    c = np.concatenate([np.zeros((1, x.shape[1])), np.cumsum(x, axis=0)])
+    width = 2 * half + 1
+    mean = (c[width:] - c[:-width]) / width  # mean of x[k - half .. k + half], k = half .. N-1-half
+    residual = x[half:x.shape[0] - half] - mean
+    return np.sqrt(np.mean(np.square(residual), axis=0))
 
 
 def control_energy(t: Any, tau: Any) -> float:

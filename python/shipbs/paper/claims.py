@@ -11,7 +11,7 @@ from typing import Dict, List
 
 import numpy as np
 
-from .runs import NOISE_STD
+from .runs import NOISE_STD, TRANSIENT_FROM
 
 SUPPORTED, PARTLY, NOT_SUPPORTED = "supported", "partly supported", "not supported"
 
@@ -25,6 +25,10 @@ ESTIMATE_CLOSE = 1e-2  # RMS(d - d_hat) below 1 % of RMS(d): d_hat has converged
 NOISE_CLOSE = 0.1  # with noise: RMS(d - d_hat) below 10 % of RMS(d) is "close"
 EQUAL = 0.05  # two errors or settling times within 5 % (or 2 ms for times) are a tie
 NOISE_BIAS = 1e-2  # with noise: |mean(d - d_hat)| below 1 % of RMS(d) is a "small bias"
+# Chattering: the part of tau faster than ~1 Hz (tau minus its 1 s moving average) has an RMS
+# above this fraction of tau's RMS on some axis. The reference and disturbance have periods of
+# 60-300 s, so a law that only follows them has a fraction near 0.01; chattering gives ~1.
+CHATTER_FRACTION = 0.1
 
 
 def verdict(passed: List[bool]) -> str:
@@ -114,12 +118,33 @@ def _spikes(sweep, s) -> Dict:
                 figure="Fig. 4", checks=[spread > CONVERGED_SPREAD or nf > 0], evidence=ev)
 
 
-def _no_spikes(sweep, s) -> Dict:
+def _no_spikes(sweep, extra, s) -> Dict:
     rows, spread, _ = sweep_limit(sweep, "nonsingular", s)
     nf = sum(r.get("n_non_finite_output", 0) for r in rows)
+    ev = _sweep_text(rows, spread, "nonsingular")
+    (ns, ns_t), (sg, sg_t) = extra[f"nonsingular_s{s}"]["transient_peak"], extra[f"singular_s{s}"]["transient_peak"]
+    if ns > sg * (1 + EQUAL):
+        ev += (f"; but its transient is larger than the singular law's: after the start-up kick "
+               f"(t >= {TRANSIENT_FROM:g} s, h = 1 ms) peak |tau| {g(ns)} at t = {g(ns_t)} s vs {g(sg)} at "
+               f"t = {g(sg_t)} s")
     return dict(claim="the nonsingular controller's input has no spikes (a limit as h -> 0)",
-                figure="Fig. 5", checks=[spread <= CONVERGED_SPREAD and nf == 0],
-                evidence=_sweep_text(rows, spread, "nonsingular"))
+                figure="Fig. 5", checks=[spread <= CONVERGED_SPREAD and nf == 0], evidence=ev)
+
+
+def chattering_fraction(extra, key) -> np.ndarray:
+    """Per axis: RMS of tau's part faster than ~1 Hz over RMS of tau, after `after`."""
+    return np.asarray(extra[key]["tau_hf_rms"]) / np.asarray(extra[key]["tau_rms_after"])
+
+
+def _no_chattering(extra, s, after) -> Dict:
+    key = f"nonsingular_s{s}"
+    frac = chattering_fraction(extra, key)
+    hf = np.asarray(extra[key]["tau_hf_rms"])
+    ev = (f"after {after:g} s, RMS of tau minus its 1 s moving average per axis {', '.join(g(x) for x in hf)} "
+          f"N, N, N m = {', '.join(g(x) for x in frac)} of RMS(tau) (chattering if > {CHATTER_FRACTION:g} on "
+          f"an axis; spikes and chattering differ: a law can have a limit as h -> 0 and still chatter)")
+    return dict(claim="the nonsingular controller's input does not chatter", figure="Fig. 5",
+                checks=[bool(np.all(frac <= CHATTER_FRACTION))], evidence=ev)
 
 
 def _estimate(m, extra, s, after) -> Dict:
@@ -157,7 +182,7 @@ def evaluate(metrics: Dict[str, Dict], extra: Dict[str, Dict], sweep: List[Dict]
                   _accuracy(metrics, s, "traditional", after, "Fig. 6, 8"),
                   _speed(metrics, s, f"singular_s{s}", "Fig. 3"),
                   _speed(metrics, s, "traditional", "Fig. 6, 8"),
-                  _spikes(sweep, s), _no_spikes(sweep, s),
+                  _spikes(sweep, s), _no_spikes(sweep, extra, s), _no_chattering(extra, s, after),
                   _estimate(metrics, extra, s, after), _noise(metrics, extra, s, after)):
             c["s"] = s
             c["verdict"] = verdict(c.pop("checks"))

@@ -1,8 +1,9 @@
 """`shipbs paper --out DIR`: reproduce the paper's simulation study (SPEC §9).
 
 Writes to DIR the figures of the paper's Fig. 3-9, a discretization study and a
-singularity study (figures + tables), metrics.csv / metrics.md, and summary.md
-whose verdicts are computed from the metrics (shipbs.paper.claims).
+singularity study (figures + tables), metrics.csv / metrics.md, summary.md whose
+verdicts are computed from the metrics (shipbs.paper.claims), and index.html, all of
+it in one self-contained page (shipbs.paper.html).
 """
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List
 
 from ..files import atomic_open, check_writable_dir
-from . import claims
+from . import claims, html
 from . import runs
 
 FIGURES = {
@@ -31,7 +32,10 @@ FIGURES = {
     "discretization_noise.png": "explicit vs implicit observer + filter, noise std 1e-3",
     "singularity.png": "peak |tau| against the sample period h",
 }
-TABLES = ("metrics.csv", "metrics.md", "discretization.md", "singularity.csv", "singularity.md", "summary.md")
+TABLES = ("metrics.csv", "metrics.md", "discretization.md", "singularity.csv", "singularity.md", "summary.md",
+          "index.html")
+# The Markdown reports, in the order index.html shows them (the summary with its verdicts first).
+REPORTS = ("summary.md", "metrics.md", "discretization.md", "singularity.md")
 
 # Columns of metrics.md, grouped; "{a}" is the after-time of the run.
 MD_GROUPS = {
@@ -133,6 +137,7 @@ def main(args: argparse.Namespace) -> int:
     verdicts = claims.evaluate(m, extra, sweep, after)
     write_summary(os.path.join(args.out, "summary.md"), verdicts, claims.findings(m, extra, sweep, after),
                   args, after)
+    html.write_index(args.out, FIGURES, REPORTS, "shipbs: reproduction of the paper's simulation study")
     total = time.perf_counter() - t0
     say(f"shipbs paper: done in {total:.1f} s (runs and figures {t_sim:.1f} s) -> {args.out}")
     return 0
@@ -179,9 +184,14 @@ def write_metrics_csv(path: str, traces: List[runs.Trace]) -> None:
         w.writerows(rows)
 
 
+def md_cell(text: str) -> str:
+    """A table cell for GitHub-flavoured Markdown: a literal | would end the cell."""
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
 def _md_table(header: List[str], rows: List[List[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    lines = ["| " + " | ".join(map(md_cell, header)) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(map(md_cell, r)) + " |" for r in rows]
     return "\n".join(lines) + "\n"
 
 
@@ -236,10 +246,11 @@ def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
         w.writeheader()
         w.writerows(rows)
     header = ["controller", "s1 = s2", "h [ms]", "peak |τ1| [N]", "peak |τ2| [N]", "peak |τ3| [N·m]",
-              "at t [s]", "peak |α̇ or β̇|", "non-finite out"]
+              "peak maxᵢ |τᵢ|", "t of that peak [s]", "peak |α̇ or β̇|", "non-finite out"]
     body = [[r["controller"], f"{r['s']:g}", f"{r['h_s'] * 1e3:g}", claims.g(r["peak_tau1"]),
-             claims.g(r["peak_tau2"]), claims.g(r["peak_tau3"]), claims.g(r["t_peak_s"]),
-             claims.g(r["peak_beta_dot"]), str(r.get("n_non_finite_output", 0))] for r in rows]
+             claims.g(r["peak_tau2"]), claims.g(r["peak_tau3"]), claims.g(r["peak_tau_norm_inf"]),
+             claims.g(r["t_peak_s"]), claims.g(r["peak_beta_dot"]), str(r.get("n_non_finite_output", 0))]
+            for r in rows]
     with atomic_open(os.path.join(out, "singularity.md"), "w") as f:
         f.write(f"# Singularity study: peak |τ| over {duration:g} s runs against the sample period h\n\n")
         f.write("A truly singular law's peak has no limit as h shrinks: it depends on how close a sample "

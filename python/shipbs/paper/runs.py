@@ -29,6 +29,8 @@ NOISE_STD = 1e-3  # std on every measured component of eta and nu (m, rad, m/s, 
 SWEEP_DTS = tuple(float(h) for h in np.logspace(-2, -4, 13))
 HEAD_SECONDS = 5.0  # full-rate part of the log kept for zoomed plots
 ENVELOPE_POINTS = 1200  # points per plotted line
+CHATTER_WINDOW = 1.0  # s: tau minus its 1 s moving average is its high-frequency part
+TRANSIENT_FROM = 0.5  # s: the first samples' start-up kick is over (tau is then below 100 N)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -170,6 +172,18 @@ def reduce(spec: RunSpec, r, seconds: float, after: float) -> Trace:
     extra["peak_tau_after5"] = (
         metrics.peak_abs(tau[after5]) if after5.any() else np.full(3, np.nan)
     )
+    # Chattering: the part of tau faster than 1 Hz, against tau's RMS (SPEC §9, Fig. 5).
+    # A short test run gets a shorter window: at least four fit after `after`.
+    window = min(CHATTER_WINDOW, (spec.duration - after) / 4)
+    extra["tau_hf_rms"] = metrics.high_frequency_rms(t, tau, window, after)
+    extra["tau_rms_after"] = metrics.rms(tau, t, after)
+    # The largest transient after the start-up kick of the first samples (the same for every law).
+    w = (t >= TRANSIENT_FROM) & (t <= HEAD_SECONDS)
+    if w.any():
+        k = int(np.argmax(np.max(np.abs(tau[w]), axis=1)))
+        extra["transient_peak"] = (float(np.max(np.abs(tau[w][k]))), float(t[w][k]))
+    else:
+        extra["transient_peak"] = (np.nan, np.nan)
     if spec.keep_eta:
         extra["eta"] = np.asarray(r.eta, dtype=float).copy()
     env = {
