@@ -34,10 +34,11 @@ def main(argv: list) -> int:
             ax[1].semilogy(r.t, np.hypot(r.z1[:, 0], r.z1[:, 1]) + 1e-12, label=name)
         r = results["nonsingular"]
         ax[0].plot(r.eta_d[:, 1], r.eta_d[:, 0], "k--", label="reference (49)")
-        ax[0].set(xlabel="y (east) [m]", ylabel="x (north) [m]", aspect="equal")
-        ax[1].set(xlabel="t [s]", ylabel="position error [m]")
-        ax[0].legend()
-        fig.tight_layout()
+        ax[0].set(xlabel="$y$ (east) [m]", ylabel="$x$ (north) [m]", aspect="equal")
+        ax[1].set(xlabel="$t$ [s]", ylabel=r"position error $|(x, y) - (x_d, y_d)|$ [m]")
+        # One legend for both panels, below them: inside, it would cover the trajectory.
+        fig.legend(*ax[0].get_legend_handles_labels(), loc="lower center", ncol=4, frameon=False)
+        fig.tight_layout(rect=(0, 0.08, 1, 1))
         fig.savefig(argv[argv.index("--plot") + 1])
     ok = results["nonsingular"].metrics(min(20.0, duration / 2))["max_position_error"] < \
         results["traditional"].metrics(min(20.0, duration / 2))["max_position_error"]

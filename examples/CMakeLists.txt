@@ -19,3 +19,7 @@ enable_testing()
 add_executable(shipbs_example_autopilot_loop 01_autopilot_loop.cpp)
 target_link_libraries(shipbs_example_autopilot_loop PRIVATE shipbs::core)
 add_test(NAME example_01_autopilot_loop COMMAND shipbs_example_autopilot_loop)
+
+# The runnable C++ blocks of the docs, compiled and run like the examples.
+include("${CMAKE_CURRENT_LIST_DIR}/doc_snippets.cmake")
+shipbs_doc_snippets("${CMAKE_CURRENT_LIST_DIR}/../docs")

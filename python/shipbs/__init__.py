@@ -5,8 +5,6 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
-from __future__ import annotations
-
 from . import _core
 from ._core import (
     ConstantDisturbance,

@@ -5,7 +5,7 @@ import functools
 import json
 import math
 from pathlib import Path
-from typing import Any, Callable, Union
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
@@ -17,6 +17,9 @@ VECTOR_FIELDS = (
     "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
 )
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
+# What metrics() and plot() read.
+SCORED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
+PLOTTED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
 
 PathLike = Union[str, Path]
 
@@ -42,6 +45,7 @@ class SimulationResult:
 
     Rows are the controller samples t = k dt (every ``decimation``-th); the state is the
     plant's at t before the sample is applied, tau the command held from t to t + dt.
+    The arrays are read-only (a result is a record of a run; ``.copy()`` one to change it).
     """
 
     t: np.ndarray
@@ -71,7 +75,9 @@ class SimulationResult:
         # The fields this run logged (simulate(fields=...) may keep fewer).
         self.fields = tuple(k for k in ARRAY_FIELDS if k in arrays)
         for k in self.fields:
-            a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64)
+            # A read-only view: the caller's array keeps its own flags.
+            a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64).view()
+            a.flags.writeable = False
             setattr(self, k, a)
         self.controller = str(controller)
         self.dt = float(dt)
@@ -91,8 +97,40 @@ class SimulationResult:
     # -- metrics used by the summary and the CLI
     def metrics(self, after: float = 20.0) -> dict[str, float]:
         """Scores over t >= after (position error in m, heading in rad, forces in N);
-        peak |tau| is taken over t >= 5 s."""
+        peak |tau| is taken over t >= 5 s. ValueError if no sample has t >= after, or if
+        the run did not log the arrays the scores need."""
+        self._require(SCORED_FIELDS, "metrics()")
+        end = float(self.t[-1]) if len(self.t) else math.nan
+        if not end >= after:
+            raise ValueError(f"metrics(after={after!r}): the run ends at t = {end:g} s, so no sample has "
+                             f"t >= {after!r}; give after <= {end:g}")
         return _scores({k: getattr(self, k) for k in self.fields}, after)
+
+    def _require(self, names: Sequence[str], what: str) -> None:
+        missing = [k for k in names if k not in self.fields]
+        if missing:
+            raise ValueError(f"{what} needs {', '.join(missing)}, which this run did not log "
+                             f"(simulate(..., fields=[...]) kept {', '.join(self.fields)})")
+
+    # -- a quick look
+    def plot(self, path: Optional[PathLike] = None):
+        """A figure of the run: the path in the plane with the reference, the position and
+        heading errors, tau, and d with d_hat. Returns the matplotlib Figure (written to
+        ``path`` too when given); needs matplotlib."""
+        self._require(PLOTTED_FIELDS, "plot()")
+        from .quicklook import plot_result  # matplotlib is optional: imported on use
+        return plot_result(self, path)
+
+    def to_pandas(self):
+        """The logged arrays as a pandas DataFrame indexed by t, with the columns of to_csv
+        (eta_0, eta_1, eta_2, nu_0, ..., status); ImportError saying how to install pandas."""
+        try:
+            import pandas as pd
+        except ImportError as e:
+            raise ImportError("SimulationResult.to_pandas needs pandas (pip install pandas)") from e
+        names, columns = csv_columns(self)
+        frame = pd.DataFrame(dict(zip(names[1:], columns[1:])), index=pd.Index(self.t, name="t"))
+        return frame
 
     def __repr__(self) -> str:
         s = self.summary
@@ -120,8 +158,11 @@ class SimulationResult:
 
     @classmethod
     def load(cls, path: PathLike) -> "SimulationResult":
-        """Read a file written by save()."""
+        """Read a file written by save(); ValueError for any other .npz file."""
         with np.load(Path(path), allow_pickle=False) as f:
+            if "_meta" not in f.files or not {"t", "status"} <= set(f.files):
+                raise ValueError(f"{path} was not written by SimulationResult.save (it holds "
+                                 f"{', '.join(f.files) or 'nothing'}; expected _meta, t, status, ...)")
             meta = json.loads(str(f["_meta"]))
             arrays = {k: f[k] for k in ARRAY_FIELDS if k in f.files}
         return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
@@ -129,13 +170,23 @@ class SimulationResult:
     def to_csv(self, path: PathLike) -> Path:
         """One row per sample: t, eta_x, eta_y, eta_psi, nu_u, ... , status (header line first)."""
         path = Path(path)
-        logged = [k for k in VECTOR_FIELDS if k in self.fields]
-        header = ["t"] + [f"{k}_{i}" for k in logged for i in range(3)] + ["status"]
-        table = np.column_stack([self.t] + [getattr(self, k) for k in logged] + [self.status])
+        header, columns = csv_columns(self)
+        table = np.column_stack(columns)
         fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]
         with atomic_open(path, "w") as f:
             np.savetxt(f, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
         return path
+
+
+def csv_columns(r: SimulationResult) -> tuple[list[str], list[np.ndarray]]:
+    """Column names and 1-D columns of a result: t, eta_0 .. eta_2, nu_0 .., status."""
+    names, columns = ["t"], [r.t]
+    for k in VECTOR_FIELDS:
+        if k in r.fields:
+            a = getattr(r, k)
+            names += [f"{k}_{i}" for i in range(3)]
+            columns += [a[:, i] for i in range(3)]
+    return names + ["status"], columns + [r.status]
 
 
 def npz_path(path: PathLike) -> Path:

@@ -13,6 +13,9 @@ from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
 _COMPONENTS = ("observer", "filter", "compensator")
+_DISCRETIZATIONS = ("implicit", "explicit")
+# What the core's int parameters hold (C++ int, uint64 seed).
+_INT_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**64 - 1)}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
@@ -39,7 +42,7 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         raise TypeError(f"controller must be a str, got {type(name).__name__}")
     if name not in CONTROLLERS:
         raise ValueError(f"controller must be one of {', '.join(map(repr, CONTROLLERS))}, got {name!r}")
-    values = (gains if gains is not None else Gains()).as_dict()
+    values = _gains(gains).as_dict()
     unknown = sorted(set(gain_values) - set(values))
     if unknown:
         raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(values)}")
@@ -67,8 +70,25 @@ def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
     return tuple(f for f in VECTOR_FIELDS if f in spec)
 
 
+def _gains(gains: Any) -> Gains:
+    """A Gains from None (the paper's), a Gains, or a dict of gain values."""
+    if gains is None:
+        return Gains()
+    if isinstance(gains, Gains):
+        return gains
+    if isinstance(gains, Mapping):
+        known = Gains().as_dict()
+        unknown = sorted(set(gains) - set(known), key=str)
+        if unknown:
+            raise TypeError(f"gains has unknown gain(s) {', '.join(map(str, unknown))}; known: {', '.join(known)}")
+        return Gains(**gains)
+    raise TypeError(f"gains must be a shipbs.Gains or a dict of gain values, got {type(gains).__name__}")
+
+
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
     if isinstance(spec, str):
+        if spec not in _DISCRETIZATIONS:
+            raise ValueError(f"discretization must be 'implicit' or 'explicit' (or a dict per component), got {spec!r}")
         return {c: spec for c in _COMPONENTS}
     if isinstance(spec, Mapping):
         unknown = sorted(set(spec) - set(_COMPONENTS))
@@ -216,12 +236,11 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     for name, value in (("substeps", substeps), ("decimation", decimation), ("seed", seed)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{name} must be an int, got {type(value).__name__}")
-    if substeps < 1:
-        raise ValueError(f"substeps must be >= 1, got {substeps}")
-    if decimation < 1:
-        raise ValueError(f"decimation must be >= 1, got {decimation}")
-    if seed < 0:
-        raise ValueError(f"seed must be >= 0, got {seed}")
+        low, high = _INT_RANGES[name]
+        if value < low:
+            raise ValueError(f"{name} must be >= {low}, got {value}")
+        if value > high:
+            raise ValueError(f"{name} must be at most {high} (what the core holds), got {value}")
     logged = _fields(fields)
     if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
         rows = int(round(dur / dt)) // decimation + 1

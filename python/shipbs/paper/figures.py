@@ -48,13 +48,15 @@ def _tick_label(v: float, _pos=None) -> str:
 
 def _minor_formatter(axis) -> FuncFormatter:
     """Label the 2, 3 and 5 minor ticks only on a log axis spanning under ~1.5 decades,
-    where there may be no major tick at all."""
+    where there may be no major tick at all (every minor tick under half a decade)."""
     def label(v: float, _pos=None) -> str:
         lo, hi = axis.get_view_interval()
         if axis.get_scale() != "log" or min(lo, hi) <= 0 or max(lo, hi) / min(lo, hi) > 30 or v <= 0:
             return ""
         m = v / 10 ** math.floor(math.log10(v) + 1e-12)
-        return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in (2, 3, 5) else ""
+        # Under half a decade (e.g. 130-300) 2, 3, 5 alone leave one or two labels: label all.
+        shown = (2, 3, 5) if max(lo, hi) / min(lo, hi) > 3 else range(1, 10)
+        return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in shown else ""
     return FuncFormatter(label)
 
 
@@ -96,11 +98,11 @@ def trajectory(traces, keys: Sequence[str], path: str, title: str) -> None:
             _, eta = tr.env["eta"]
             ax.plot(eta[:, 1], eta[:, 0], color=COLORS[tr.spec.controller], lw=lw, label=tr.spec.controller)
         start = traces[f"nonsingular_s{s}"].env["eta"][1][0]
-        ax.plot(start[1], start[0], "ko", ms=4, label="start η(0)")
-        ax.set_xlabel("east y [m]")
-        ax.set_ylabel("north x [m]")
+        ax.plot(start[1], start[0], "ko", ms=4, label=r"start $\eta(0)$")
+        ax.set_xlabel("east $y$ [m]")
+        ax.set_ylabel("north $x$ [m]")
         ax.set_aspect("equal", adjustable="datalim")
-        ax.set_title(f"s1 = s2 = {s}, 0-{traces[keys[-1].format(s=s)].spec.duration:g} s")
+        ax.set_title(f"$s_1 = s_2 = {s}$, 0-{traces[keys[-1].format(s=s)].spec.duration:g} s")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper left")
         _inset_start(ax, traces, keys, widths, s)
@@ -130,18 +132,18 @@ def control_input(traces, controller: str, path: str, title: str) -> None:
         tr = traces[f"{controller}_s{s}"]
         head = tr.head
         for i in range(3):
-            axes[i, 0].plot(head["t"], head["tau"][:, i], lw=0.8, label=f"s1 = s2 = {s}", **style)
-            _line(axes[i, 1], tr.env["tau"], i, label=f"s1 = s2 = {s}", **style)
+            axes[i, 0].plot(head["t"], head["tau"][:, i], lw=0.8, label=f"$s_1 = s_2 = {s}$", **style)
+            _line(axes[i, 1], tr.env["tau"], i, label=f"$s_1 = s_2 = {s}$", **style)
     for i in range(3):
         for j in range(2):
             ax = axes[i, j]
             ax.set_yscale("symlog", linthresh=10.0)
-            ax.set_ylabel(f"τ{i + 1} ({AXES[i]}) [{TAU_UNITS[i]}]")
+            ax.set_ylabel(f"$\\tau_{i + 1}$ ({AXES[i]}) [{TAU_UNITS[i]}]")
             ax.grid(alpha=0.3)
     axes[0, 0].set_title(f"first {head['t'][-1]:.3g} s, every sample (h = 1 ms)")
     axes[0, 1].set_title("whole run (min/max envelope)")
-    axes[2, 0].set_xlabel("t [s]")
-    axes[2, 1].set_xlabel("t [s]")
+    axes[2, 0].set_xlabel("$t$ [s]")
+    axes[2, 1].set_xlabel("$t$ [s]")
     axes[0, 1].legend(fontsize=8, loc="upper right")
     fig.suptitle(title + "  (symlog y: linear within ±10)")
     _save(fig, path)
@@ -151,10 +153,10 @@ def position_error(traces, keys: Sequence[str], path: str, title: str) -> None:
     """Fig. 8: |x - x_d|, |y - y_d|, |psi - psi_d| on a log scale."""
     fig = _figure(9, 7)
     axes = fig.subplots(3, 1, sharex=True)
-    names = ("|x − x_d| [m]", "|y − y_d| [m]", "|ψ − ψ_d| [rad]")
+    names = (r"$|x - x_d|$ [m]", r"$|y - y_d|$ [m]", r"$|\psi - \psi_d|$ [rad]")
     for key, style in keys:
         tr = traces[key]
-        lbl = tr.spec.controller + ("" if tr.spec.controller == "traditional" else f", s1 = s2 = {tr.spec.s:g}")
+        lbl = tr.spec.controller + ("" if tr.spec.controller == "traditional" else f", $s_1 = s_2 = {tr.spec.s:g}$")
         for i in range(3):
             t, x = tr.env["abs_err"]
             axes[i].semilogy(t[:, i], np.maximum(x[:, i], 1e-12), lw=0.8, label=lbl, **style)
@@ -162,7 +164,7 @@ def position_error(traces, keys: Sequence[str], path: str, title: str) -> None:
         axes[i].set_ylabel(names[i])
         axes[i].grid(alpha=0.3, which="both")
         axes[i].set_ylim(1e-12, 10)
-    axes[2].set_xlabel("t [s]")
+    axes[2].set_xlabel("$t$ [s]")
     axes[0].legend(fontsize=8, loc="upper right")
     fig.suptitle(title)
     _save(fig, path)
@@ -174,20 +176,20 @@ def disturbance(traces, pairs: Sequence[tuple], path: str, title: str) -> None:
     axes = fig.subplots(3, 2, sharex="col")
     ref = traces[pairs[0][0]]
     for i in range(3):
-        _line(axes[i, 0], ref.env["d"], i, color="k", ls="--", label="d (50)")
+        _line(axes[i, 0], ref.env["d"], i, color="k", ls="--", label="$d$ (50)")
         for key, label, style in pairs:
             tr = traces[key]
             _line(axes[i, 0], tr.env["d_hat"], i, label=rf"$\hat d$, {label}", **style)
             t, x = tr.env["abs_d_err"]
             axes[i, 1].semilogy(t[:, i], np.maximum(x[:, i], 1e-9), lw=0.8, label=label, **style)
-        axes[i, 0].set_ylabel(f"d{i + 1} ({AXES[i]}) [{TAU_UNITS[i]}]")
+        axes[i, 0].set_ylabel(f"$d_{i + 1}$ ({AXES[i]}) [{TAU_UNITS[i]}]")
         axes[i, 1].set_ylabel(rf"$|d_{i + 1} - \hat d_{i + 1}|$ [{TAU_UNITS[i]}]")
         for j in range(2):
             axes[i, j].grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7, loc="upper right")
     axes[0, 1].legend(fontsize=7, loc="upper right")
-    axes[2, 0].set_xlabel("t [s]")
-    axes[2, 1].set_xlabel("t [s]")
+    axes[2, 0].set_xlabel("$t$ [s]")
+    axes[2, 1].set_xlabel("$t$ [s]")
     fig.suptitle(title)
     _save(fig, path)
 
@@ -208,11 +210,11 @@ def discretization(traces, keys: Dict[str, Dict[str, str]], path: str, title: st
         axes[0, j].set_title(f"h = {h} ms")
         axes[0, j].set_yscale("symlog", linthresh=100.0)
         axes[1, j].set_yscale("symlog", linthresh=0.1)
-        axes[2, j].set_xlabel("t [s]")
+        axes[2, j].set_xlabel("$t$ [s]")
         axes[0, j].legend(fontsize=8, loc="upper right")
-    axes[0, 0].set_ylabel("τ1 (surge) [N]")
+    axes[0, 0].set_ylabel(r"$\tau_1$ (surge) [N]")
     axes[1, 0].set_ylabel(r"$\dot\beta_1$ (surge) [m/s²]")
-    axes[2, 0].set_ylabel("|x − x_d| [m]")
+    axes[2, 0].set_ylabel(r"$|x - x_d|$ [m]")
     for ax in axes.flat:
         ax.grid(alpha=0.3)
     fig.suptitle(title)
@@ -239,13 +241,13 @@ def singularity(rows, path: str, title: str) -> None:
                               color=COLORS[controller],
                               label=r"analytic $\dot\alpha$ (47)" if controller == "singular"
                               else r"filter $\dot\beta$ (S-2)")
-        axes[0, j].set_title(f"s1 = s2 = {s:g}")
-        axes[1, j].set_xlabel("sample period h [ms]  (h shrinks to the right)")
+        axes[0, j].set_title(f"$s_1 = s_2 = {s:g}$")
+        axes[1, j].set_xlabel("sample period $h$ [ms]  ($h$ shrinks to the right)")
         for ax in axes[:, j]:
             ax.grid(alpha=0.3, which="both")
             ax.legend(fontsize=8)
     axes[0, 0].invert_xaxis()
-    axes[0, 0].set_ylabel("peak max_i |τ_i| [N, N·m]")
+    axes[0, 0].set_ylabel(r"peak $\max_i |\tau_i|$ [N, N·m]")
     axes[1, 0].set_ylabel(r"peak max$_i$ $|\dot\alpha_i|$ or $|\dot\beta_i|$ [m/s², rad/s²]")
     fig.suptitle(title)
     _save(fig, path)

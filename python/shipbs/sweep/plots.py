@@ -9,9 +9,13 @@ from typing import Any
 import numpy as np
 
 from ..files import write_bytes
+from ..labels import label
 
 _BINS = 8            # success rate of a continuous field: equal-width bins
 _MAX_DISTINCT = 12   # at most this many distinct values: one point per value
+# Per group (controller): marker, line style, marker size. Sizes shrink and markers are hollow,
+# so that a series lying exactly on another (two laws at 100 % success) stays visible.
+_STYLES = [("o", "-", 9), ("s", "--", 6.5), ("^", ":", 4.5), ("D", "-.", 3.5)]
 
 
 def _save(fig: Any, path: Path) -> Path:
@@ -83,7 +87,7 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
         e = np.sort(t[metric][m & ok])
         if e.size:
             a1.step(e, np.arange(1, e.size + 1) / m.sum(), where="post", label=f"{name} ({e.size} ok)")
-    a1.set(xlabel=metric, ylabel="fraction of runs with error <= x", title="error distribution")
+    a1.set(xlabel=label(metric), ylabel=r"fraction of runs with error $\leq x$", title="error distribution")
     if log:
         a1.set_xscale("log")
     a1.grid(True, which="both", alpha=0.3)
@@ -111,18 +115,19 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
         if not numeric:  # text values: categorical positions
             labels = list(dict.fromkeys(x.tolist()))
             x = np.array([labels.index(v) for v in x.tolist()], dtype=float)
-        for name, m in groups:
+        for k, (name, m) in enumerate(groups):
+            marker, ls, size = _STYLES[k % len(_STYLES)]
             a1.plot(x[m & ok], t[metric][m & ok], ".", ms=3, alpha=0.6, label=name)
             xs, rate = _success_curve(x[m], t["success"][m], log_x)
-            a2.plot(xs, rate, "o-", label=name)
+            a2.plot(xs, rate, marker=marker, ls=ls, ms=size, mfc="none", mew=1.3, label=name, zorder=3 + k)
         bad = ~ok
         if np.any(bad):
             top = np.nanmax(t[metric][ok]) if np.any(ok) else 1.0
             a1.plot(x[bad], np.full(bad.sum(), top), "x", color="tab:red", label="failed run (at top)")
-        a1.set(xlabel=col, ylabel=metric, title=f"{metric} vs {col}")
+        a1.set(xlabel=label(col), ylabel=label(metric), title=f"{label(metric)} vs {label(col)}")
         if log and np.any(t[metric][ok] > 0):
             a1.set_yscale("log")
-        a2.set(xlabel=col, ylabel="success rate", ylim=(-0.05, 1.05), title=f"success rate vs {col}")
+        a2.set(xlabel=label(col), ylabel="success rate", ylim=(-0.05, 1.05), title=f"success rate vs {label(col)}")
         if not numeric:
             for a in (a1, a2):
                 a.set_xticks(range(len(labels)), labels)

@@ -69,6 +69,8 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     rows, fields, sample_index = plan(base, grid, random, samples, seed, runs,
                                       max_runs=_positive_int(max_runs, "max_runs"))
     check_rows(rows)
+    # Runs that end before `after` have no sample to score: summary() says why they fail.
+    short = sum(1 for r in rows if _number_or(r.get("duration"), sc.duration) < after)
     keep_flags = _keep_flags(keep, len(rows))
     names = metric_names(after)
     book = None
@@ -136,7 +138,7 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
     table = build_table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {"n_runs": len(rows), "resumed": len(rows) - len(todo), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
+    info = {"n_runs": len(rows), "short_runs": short, "resumed": len(rows) - len(todo), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
             "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
             "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
             "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
@@ -144,6 +146,12 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
 
 # -- helpers ---------------------------------------------------------------------------------
+
+def _number_or(value: Any, default: float) -> float:
+    """A run's duration field, or the scenario's when absent or not a number (the run reports it)."""
+    ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+    return float(value) if ok else float(default)
+
 
 def _scenario_key(sc: Scenario) -> str:
     """What identifies the base scenario in a journal's fingerprint: its fields as text, with

@@ -78,6 +78,10 @@ class SweepResult:
             if e.size:
                 text += f"; {key} median {np.median(e):.3g}, 95th pct {np.percentile(e, 95):.3g}, max {e.max():.3g}"
             lines.append(text)
+        if self.info.get("short_runs"):
+            lines.append(f"  note: {self.info['short_runs']} of {len(t)} runs end before after = "
+                         f"{self.info.get('after', 0):g} s: they have no sample to score and cannot succeed; "
+                         f"lower after (TOML: sweep.after)")
         errors = sorted({str(e) for e in t["error"][t["outcome"] == "error"]})
         for e in errors[:5]:
             lines.append(f"  error: {e}")

@@ -1,0 +1,98 @@
+"""Axis labels for figures: every logged array, sweep field and metric column as a human
+label with its unit, in matplotlib mathtext (no literal underscores).
+
+``label(name)`` covers the log fields (``tau``, ``d_hat``, ``eta`` ...), their components
+(``tau_0``), sweep fields (``k2``, ``plant_M_scale``, ``eta0_psi``) and metric columns
+(``max_pos_after20s_m``); an unknown name comes back unchanged.
+"""
+from __future__ import annotations
+
+import re
+
+# Log fields: (mathtext symbol without $, its subscript or "", unit per component: surge, sway, yaw).
+LOG_FIELDS = {
+    "t": ("t", "", ("s",) * 3),
+    "status": (r"\rm status", "", ("code",) * 3),
+    "eta": (r"\eta", "", ("m", "m", "rad")),
+    "nu": (r"\nu", "", ("m/s", "m/s", "rad/s")),
+    "eta_d": (r"\eta", "d", ("m", "m", "rad")),
+    "tau": (r"\tau", "", ("N", "N", "N·m")),
+    "tau_demand": (r"\tau", r"\rm demand", ("N", "N", "N·m")),
+    "d": ("d", "", ("N", "N", "N·m")),
+    "d_hat": (r"\hat d", "", ("N", "N", "N·m")),
+    "z1": ("z", "1", ("m", "m", "rad")),
+    "z2": ("z", "2", ("m/s", "m/s", "rad/s")),
+    "alpha": (r"\alpha", "", ("m/s", "m/s", "rad/s")),
+    "beta": (r"\beta", "", ("m/s", "m/s", "rad/s")),
+    "beta_dot": (r"\dot\beta", "", ("m/s²", "m/s²", "rad/s²")),
+    "xi1": (r"\xi", "1", ("m", "m", "rad")),
+    "xi2": (r"\xi", "2", ("m/s", "m/s", "rad/s")),
+    "omega1": (r"\omega", "1", ("m/s", "m/s", "rad/s")),
+    "omega2": (r"\omega", "2", ("m/s²", "m/s²", "rad/s²")),
+}
+# Component names in the subscript: x, y, psi for positions, u, v, r for velocities, else 1-3.
+COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r")}
+
+
+def _tex(symbol: str, sub: str) -> str:
+    return f"${symbol}_{{{sub}}}$" if sub else f"${symbol}$"
+
+
+# Sweep fields (shipbs.sweep.FIELDS) that are not log fields.
+FIELDS = {
+    "k1": r"gain $k_1$", "k2": r"gain $k_2$", "s1": r"gain $s_1$", "s2": r"gain $s_2$",
+    "gamma": r"exponent $\gamma$", "rho1": r"gain $\rho_1$", "rho2": r"gain $\rho_2$",
+    "kappa1": r"FTDO gain $\kappa_1$", "kappa2": r"FTDO gain $\kappa_2$",
+    "l1": r"filter gain $l_1$", "l2": r"filter gain $l_2$",
+    "dt": r"sample period $h$ [s]", "substeps": "plant substeps per sample", "duration": "duration [s]",
+    "noise_std": "measurement noise std", "seed": "noise seed", "decimation": "log decimation",
+    "disturbance_scale": "disturbance scale factor", "plant_M_scale": r"plant $M$ scale factor",
+    "plant_D_scale": r"plant damping scale factor", "magnitude_limit": "actuator limit [N, N·m]",
+    "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
+    "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
+    "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
+}
+_VECTOR_FIELDS = {"eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
+                  "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]"))}
+
+# Metric columns of shipbs.metrics.summarize; {a} is the after-time.
+_METRICS = [
+    (r"(rms|max)_pos_after(.+)s_m", lambda m: f"{_stat(m[1])} position error after {m[2]} s [m]"),
+    (r"(rms|max)_psi_after(.+)s_rad", lambda m: f"{_stat(m[1])} heading error after {m[2]} s [rad]"),
+    (r"(rms|max)_pos_m", lambda m: f"{_stat(m[1])} position error [m]"),
+    (r"(rms|max)_psi_rad", lambda m: f"{_stat(m[1])} heading error [rad]"),
+    (r"settle_pos_(.+)_s", lambda m: f"position error < {m[1]} m from [s]"),
+    (r"settle_psi_(.+)_s", lambda m: f"heading error < {m[1]} rad from [s]"),
+    (r"peak_tau(\d)", lambda m: rf"peak $|\tau_{m[1]}|$ [{LOG_FIELDS['tau'][2][int(m[1]) - 1]}]"),
+    (r"tv_tau(\d)_per_s", lambda m: rf"total variation of $\tau_{m[1]}$ [{LOG_FIELDS['tau'][2][int(m[1]) - 1]}/s]"),
+    (r"energy_N2s", lambda m: r"control energy $\int|\tau|^2 dt$ [N²s]"),
+    (r"rms_d_err(\d)_after(.+)s", lambda m: rf"RMS $d_{m[1]} - \hat d_{m[1]}$ after {m[2]} s"),
+    (r"n_(.+)", lambda m: m[1].replace('_', ' ').replace('non finite', 'non-finite') + " samples"),
+]
+
+
+def _stat(s: str) -> str:
+    return "RMS" if s == "rms" else "max"
+
+
+def label(name: str) -> str:
+    """A human label with unit for a log field, a component, a sweep field or a metric."""
+    if name in LOG_FIELDS:
+        symbol, sub, units = LOG_FIELDS[name]
+        return f"{_tex(symbol, sub)} [{', '.join(dict.fromkeys(units))}]"
+    m = re.fullmatch(r"(.+)_([012])", name)
+    if m and m[1] in LOG_FIELDS:
+        symbol, sub, units = LOG_FIELDS[m[1]]
+        i = int(m[2])
+        part = COMPONENTS.get(m[1], ("1", "2", "3"))[i]
+        return f"{_tex(symbol, f'{sub},{part}' if sub else part)} [{units[i]}]"
+    if m and m[1] in _VECTOR_FIELDS:
+        what, parts = _VECTOR_FIELDS[m[1]]
+        return f"{what} {parts[int(m[2])]}"
+    if name in FIELDS:
+        return FIELDS[name]
+    for pattern, text in _METRICS:
+        mm = re.fullmatch(pattern, name)
+        if mm:
+            return text(mm)
+    return name
