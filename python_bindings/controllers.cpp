@@ -112,7 +112,10 @@ void bind_controllers(py::module_& m) {
         .def(
             "step",
             [](Controller& c, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike eta_d_dot,
-               ArrayLike eta_d_ddot, double dt, OptionalArrayLike d_true) {
+               ArrayLike eta_d_ddot, Number dt_arg, OptionalArrayLike d_true) {
+                // A float is taken as is (the common case, no array made); anything else converts or
+                // raises TypeError naming dt.
+                const double dt = PyFloat_Check(dt_arg.ptr()) ? PyFloat_AS_DOUBLE(dt_arg.ptr()) : scalar(dt_arg, "dt");
                 ControlInput in;
                 in.eta = vec3(eta, "eta");
                 in.nu = vec3(nu, "nu");

@@ -28,6 +28,12 @@ class OptionalArrayLike : public py::object {
 public:
     PYBIND11_OBJECT_DEFAULT(OptionalArrayLike, py::object, accept_any)
 };
+// A float parameter converted by scalar(), so that a wrong kind (text, None) is a TypeError
+// naming the parameter instead of pybind11's dump of every signature.
+class Number : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(Number, py::object, accept_any)
+};
 
 std::string shape_text(const py::array& a);
 // A C-contiguous float64 array of obj; TypeError for None, text, bool and complex.
@@ -65,5 +71,9 @@ struct handle_type_name<shipbs_py::ArrayLike> {
 template <>
 struct handle_type_name<shipbs_py::OptionalArrayLike> {
     static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
+};
+template <>
+struct handle_type_name<shipbs_py::Number> {
+    static constexpr auto name = const_name("typing.SupportsFloat | typing.SupportsIndex");
 };
 }  // namespace pybind11::detail

@@ -24,7 +24,7 @@ void bind_disturbances(py::module_& m) {
                     const Vec3 v = d.at(ta.data()[i]);
                     for (int j = 0; j < 3; ++j) a.mutable_data()[3 * i + j] = v[j];
                 }
-                return a;
+                return readonly(a);
             },
             py::arg("t"), "d at each time of a 1-D array: shape (N, 3).");
     py::class_<PaperDisturbance, Disturbance>(m, "PaperDisturbance", "(50) times scale (0.1: the literature form).")
