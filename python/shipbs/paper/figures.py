@@ -12,7 +12,7 @@ from typing import Dict, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter
+from matplotlib.ticker import FuncFormatter, LogLocator
 from PIL import Image  # a dependency of matplotlib
 
 from ..files import write_bytes
@@ -22,6 +22,7 @@ COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
 AXES = ("surge", "sway", "yaw")
 TAU_UNITS = ("N", "N", "N·m")
 DPI = 90
+NARROW_LOG_SPAN = 3.0  # a log axis spanning less than this factor gets a tick every half step
 _MEDIANCUT = getattr(getattr(Image, "Quantize", Image), "MEDIANCUT", 0)  # Pillow < 9.1 has no enum
 
 
@@ -54,9 +55,9 @@ def _minor_formatter(axis) -> FuncFormatter:
         if axis.get_scale() != "log" or min(lo, hi) <= 0 or max(lo, hi) / min(lo, hi) > 30 or v <= 0:
             return ""
         m = v / 10 ** math.floor(math.log10(v) + 1e-12)
-        # Under half a decade (e.g. 130-300) 2, 3, 5 alone leave one or two labels: label all.
-        shown = (2, 3, 5) if max(lo, hi) / min(lo, hi) > 3 else range(1, 10)
-        return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in shown else ""
+        if max(lo, hi) / min(lo, hi) <= NARROW_LOG_SPAN:  # every tick of the finer locator below
+            return f"{v:g}"
+        return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in (2, 3, 5) else ""
     return FuncFormatter(label)
 
 
@@ -65,6 +66,10 @@ def _plain_log_ticks(fig: Figure) -> None:
         for axis in (ax.xaxis, ax.yaxis):
             if axis.get_scale() in ("log", "symlog"):
                 axis.set_major_formatter(FuncFormatter(_tick_label))
+                lo, hi = axis.get_view_interval()
+                if axis.get_scale() == "log" and min(lo, hi) > 0 and max(lo, hi) / min(lo, hi) <= NARROW_LOG_SPAN:
+                    # 130-300 holds only the minor ticks 200 and 300: add the halves (150, 250).
+                    axis.set_minor_locator(LogLocator(base=10, subs=np.arange(1.0, 10.0, 0.5)))
                 axis.set_minor_formatter(_minor_formatter(axis))
 
 
