@@ -129,7 +129,8 @@ def test_writable_checks_name_the_option(tmp_path):
     f.write_text("")
     with pytest.raises(ValueError, match=r"--out '.*file' is a file, not a directory"):
         files.check_writable_dir(f, "--out")
-    with pytest.raises(ValueError, match=r"--save '/nonexistent/dir/x.npz': directory '/nonexistent/dir' does not exist"):
+    with pytest.raises(ValueError, match=r"--save '/nonexistent/dir/x.npz': directory '/nonexistent/dir' "
+                                         r"does not exist"):
         files.check_writable_file("/nonexistent/dir/x.npz", "--save")
     if os.geteuid() != 0:  # root writes anywhere
         ro = tmp_path / "ro"

@@ -1,11 +1,9 @@
 """Nothing lost: a sweep's finished runs survive Ctrl-C, a crash and a failing writer; --resume
 runs only what is missing and gives the uninterrupted table; a huge sweep is refused unbuilt."""
 import json
-import os
 import signal
 import subprocess
 import sys
-import textwrap
 import time
 
 import numpy as np

@@ -25,7 +25,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.formatter_class = argparse.ArgumentDefaultsHelpFormatter
     p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=positive_int, default=None, help="workers (overrides sweep.workers; default all cores)")
+    p.add_argument("--workers", type=positive_int, default=None,
+                   help="workers (overrides sweep.workers; default all cores)")
     p.add_argument("--executor", choices=["threads", "processes"], default=None,
                    help="overrides sweep.executor (default threads)")
     p.add_argument("--dask", metavar="ADDRESS", default=None,

@@ -49,10 +49,11 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     max_pending: futures in flight at once (default 4 per worker), so that Ctrl-C stops
     promptly: pending runs are cancelled and KeyboardInterrupt is raised again.
     progress: a progress bar on stderr (tqdm if installed); None = only on a terminal.
-    journal: a file (JSON lines) to which every finished run is appended and flushed as it
-    finishes, so that a crash, a kill or Ctrl-C keeps it; kept traces go to ``traces/run_<i>.npz``
-    beside it. resume: read the journal first and run only the runs it does not hold (it must
-    be this sweep's: same runs, same criteria); the table is the uninterrupted sweep's.
+    journal: a file (JSON lines, started afresh unless ``resume``) to which every finished run
+    is appended and flushed as it finishes, so that a crash, a kill or Ctrl-C keeps it; kept
+    traces go to ``traces/run_<i>.npz`` beside it. resume: read the journal first and run only
+    the runs it does not hold (it must be this sweep's: same runs, same criteria); the table is
+    the uninterrupted sweep's.
     max_runs: a sweep of more runs is refused before anything is built (ValueError with the
     count); raise it to run a bigger one.
     """
@@ -73,6 +74,7 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     short = sum(1 for r in rows if _number_or(r.get("duration"), sc.duration) < after)
     keep_flags = _keep_flags(keep, len(rows))
     names = metric_names(after)
+    pending = _positive_int(max_pending, "max_pending") if max_pending is not None else None
     book = None
     results: list = [None] * len(rows)
     if journal is not None:
@@ -86,8 +88,13 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     todo = [i for i in range(len(rows)) if results[i] is None]
 
     own = executor is None or isinstance(executor, str)
-    ex, description, capacity = _executor(executor, workers)
-    pending_limit = _positive_int(max_pending, "max_pending") if max_pending is not None else 4 * capacity
+    try:
+        ex, description, capacity = _executor(executor, workers)
+    except BaseException:
+        if book is not None:
+            book.close()
+        raise
+    pending_limit = pending if pending is not None else 4 * capacity
     bar = _progress_bar(len(rows), progress)
     if bar is not None and len(todo) < len(rows):
         bar.update(len(rows) - len(todo))
@@ -115,8 +122,8 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
                                   "steps": 0, "metrics": None, "trace": None, "wall_s": math.nan}
                 if book is not None:
                     if results[i]["trace"] is not None:
-                        (Path(journal).parent / "traces").mkdir(exist_ok=True)
-                        results[i]["trace"].save(Path(journal).parent / "traces" / f"run_{i}.npz")
+                        traces_dir.mkdir(exist_ok=True)
+                        results[i]["trace"].save(traces_dir / f"run_{i}.npz")
                     book.append(i, results[i], executor_error=failed)
                 if bar is not None:
                     bar.update(1)
@@ -138,7 +145,8 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
     table = build_table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {"n_runs": len(rows), "short_runs": short, "resumed": len(rows) - len(todo), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
+    info = {"n_runs": len(rows), "short_runs": short, "resumed": len(rows) - len(todo), "seed": int(seed),
+            "samples": samples, "base": plain(dict(base or {})),
             "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
             "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
             "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
