@@ -176,3 +176,18 @@ def test_cli_checks_the_seed_range_from_toml(tmp_path, capsys):
     cfg.write_text("[base]\nduration = 0.1\n[grid]\nseed = [1, 18446744073709551615]\n")
     assert cli.main(["sweep", str(cfg), "--out", str(tmp_path / "o")]) == 2
     assert "grid.seed[1] must be an integer in [0, 9223372036854775807]" in capsys.readouterr().err
+
+
+def test_resume_recognises_a_scenario_rebuilt_with_new_objects(tmp_path):
+    import shipbs
+
+    journal = tmp_path / "runs.jsonl"
+    small = dict(API, samples=2)
+
+    def scenario():  # a fresh bound object each time, as a rerun of a script makes
+        return shipbs.paper_scenario().replace(disturbance=shipbs.PaperDisturbance(0.5))
+
+    first = sweep(scenario(), **small, journal=journal)
+    again = sweep(scenario(), **small, journal=journal, resume=True)
+    assert again.info["resumed"] == 2
+    assert_same_table(again.table, first.table)

@@ -15,7 +15,7 @@ import json
 import os
 import time
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, BinaryIO, Optional
 
 FORMAT = "shipbs-sweep-journal/1"
 FSYNC_EVERY_S = 1.0  # a line is flushed at once; the disk is synced at most once a second
@@ -30,9 +30,9 @@ def fingerprint(rows: list, settings: dict) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def read(path: Path, n_runs: int, print_: str) -> tuple[dict[int, dict], int]:
+def read(path: Path, n_runs: int, key: str) -> tuple[dict[int, dict], int]:
     """(finished results by run index, byte length of the complete lines) of a journal;
-    JournalError if it is not this sweep's (``print_`` is its fingerprint)."""
+    JournalError if it is not this sweep's (``key``: its fingerprint)."""
     results: dict[int, dict] = {}
     good = 0
     with open(path, "rb") as f:
@@ -47,7 +47,7 @@ def read(path: Path, n_runs: int, print_: str) -> tuple[dict[int, dict], int]:
         if k == 0:
             if not isinstance(entry, dict) or entry.get("format") != FORMAT:
                 raise JournalError(f"{path} is not a shipbs sweep journal")
-            if entry.get("n_runs") != n_runs or entry.get("fingerprint") != print_:
+            if entry.get("n_runs") != n_runs or entry.get("fingerprint") != key:
                 raise JournalError(f"{path} belongs to a different sweep ({entry.get('n_runs')} runs, "
                                    f"other fields or settings); give a new --out directory or start over")
         else:
@@ -63,23 +63,24 @@ def read(path: Path, n_runs: int, print_: str) -> tuple[dict[int, dict], int]:
 class Journal:
     """Appends finished runs to ``path``; open with ``resume`` to keep what is there."""
 
-    def __init__(self, path: Any, n_runs: int, print_: str, resume: bool) -> None:
+    def __init__(self, path: Any, n_runs: int, key: str, resume: bool) -> None:
         self.path = Path(path)
         self.done: dict[int, dict] = {}
+        self._f: BinaryIO
         if resume and self.path.exists():
-            self.done, good = read(self.path, n_runs, print_)
+            self.done, good = read(self.path, n_runs, key)
             self._f = open(self.path, "r+b")
             self._f.truncate(good)  # drop a line cut short by a crash
             self._f.seek(good)
             if good == 0:
-                self._write_header(n_runs, print_)
+                self._write_header(n_runs, key)
         else:
             self._f = open(self.path, "wb")
-            self._write_header(n_runs, print_)
+            self._write_header(n_runs, key)
         self._synced = time.monotonic()
 
-    def _write_header(self, n_runs: int, print_: str) -> None:
-        self._line({"format": FORMAT, "n_runs": n_runs, "fingerprint": print_})
+    def _write_header(self, n_runs: int, key: str) -> None:
+        self._line({"format": FORMAT, "n_runs": n_runs, "fingerprint": key})
         self._sync()
 
     def _line(self, entry: dict) -> None:

@@ -3,8 +3,10 @@ concurrent.futures.Executor (shipbs.simulate releases the GIL, so threads use ev
 from __future__ import annotations
 
 import concurrent.futures as cf
+import hashlib
 import math
 import os
+import pickle
 import sys
 import time
 from pathlib import Path
@@ -13,7 +15,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from ..results import SimulationResult
-from ..scenario import Scenario, paper_scenario
+from ..scenario import Gains, Scenario, paper_scenario
 from .fields import plain
 from .journal import Journal, fingerprint
 from .plan import MAX_RUNS, check_rows, plan
@@ -162,11 +164,20 @@ def _number_or(value: Any, default: float) -> float:
 
 
 def _scenario_key(sc: Scenario) -> str:
-    """What identifies the base scenario in a journal's fingerprint: its fields as text, with
-    arrays in full (a callable is named by its qualified name only)."""
+    """What identifies the base scenario in a journal's fingerprint: its fields as text, arrays
+    in full. An object without a stable text (a bound C++ disturbance, a callable) counts by
+    its pickle if it has one, else by its type or qualified name only."""
+    def text(x: Any) -> str:
+        if x is None or isinstance(x, (str, int, float, list, tuple, np.ndarray, Gains)):
+            return repr(x)
+        try:
+            return hashlib.sha256(pickle.dumps(x)).hexdigest()
+        except Exception:  # not picklable: a lambda, most bound objects
+            return getattr(x, "__qualname__", type(x).__qualname__)
+
     with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
-        return repr([sc.vessel.M, sc.vessel.damping, sc.eta0, sc.nu0, sc.reference, sc.disturbance,
-                     sc.gains, sc.duration])
+        return "|".join(text(x) for x in (sc.vessel.M, sc.vessel.damping, np.asarray(sc.eta0), np.asarray(sc.nu0),
+                                           sc.reference, sc.disturbance, sc.gains, sc.duration))
 
 
 def _positive_int(value: Any, name: str) -> int:
