@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
             p.discretization = disc;
             auto f = std::make_shared<LevantDifferentiator>(p);
             f->reset(r[0].out.alpha);
-            return {[f, r](std::size_t i) { keep(f->step(r[i + 1].out.alpha, kH)); }, touch_samples(r)};
+            auto out = std::make_shared<FilterOutput>();
+            return {[f, r, out](std::size_t i) { keep(f->step(r[i + 1].out.alpha, kH, *out)); }, touch_samples(r)};
         };
     };
     auto compensator_case = [&](Discretization disc) {

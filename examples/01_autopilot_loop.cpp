@@ -56,7 +56,10 @@ int main(int argc, char** argv) {
             max_yaw_err = std::max(max_yaw_err, std::abs(out.z1[2]));
             max_tau = std::max(max_tau, out.tau.cwiseAbs().maxCoeff());
         }
-        ship = integrate(Integrator::RK4, model, environment, t, ship, out.tau, h, 10);  // thrusters hold tau
+        if (integrate(Integrator::RK4, model, environment, t, ship, out.tau, h, 10) != Status::Ok) {  // thrusters hold tau
+            std::printf("plant simulation failed at t = %.3f s\n", t);
+            return 1;
+        }
     }
 
     std::printf("shipbs autopilot loop: %s controller at %.0f Hz for %.0f s (%ld ticks)\n",

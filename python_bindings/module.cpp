@@ -386,6 +386,8 @@ PYBIND11_MODULE(_core, m) {
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
         .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .value("TimeStepTooLarge", Status::TimeStepTooLarge)
+        .value("InvalidArgument", Status::InvalidArgument)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
@@ -525,7 +527,9 @@ PYBIND11_MODULE(_core, m) {
                 const Vec3 n = vec3(nu, "nu"), t = vec3(tau, "tau_applied");
                 require_finite(n, "nu");
                 require_finite(t, "tau_applied");
-                return out(o.step(n, t, h));
+                const Status s = o.step(n, t, h);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
+                return out(o.d_hat());
             },
             py::arg("nu"), py::arg("tau_applied"), py::arg("h"),
             "Advance over a period h with tau_applied held, to the new measurement nu; returns d_hat.")
@@ -560,7 +564,9 @@ PYBIND11_MODULE(_core, m) {
                 require_positive_h(h);
                 const Vec3 a = vec3(alpha, "alpha");
                 require_finite(a, "alpha");
-                const FilterOutput o = f.step(a, h);
+                FilterOutput o;
+                const Status s = f.step(a, h, o);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
                 return py::make_tuple(out(o.beta), out(o.beta_dot));
             },
             py::arg("alpha"), py::arg("h"), "One sample; returns (beta, beta_dot).")
@@ -589,7 +595,8 @@ PYBIND11_MODULE(_core, m) {
                 const Vec3 e = vec3(filter_error, "filter_error");
                 require_finite(e, "filter_error");
                 if (!std::isfinite(psi)) throw py::value_error("psi must be finite, got " + detail::format_value(psi));
-                c.step(rotation(psi), e, h);
+                const Status s = c.step(rotation(psi), e, h);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
                 return py::make_tuple(out(c.xi1()), out(c.xi2()));
             },
             py::arg("psi"), py::arg("filter_error"), py::arg("h"),
@@ -728,7 +735,10 @@ PYBIND11_MODULE(_core, m) {
             require_finite(x.eta, "eta");
             require_finite(x.nu, "nu");
             require_finite(u, "tau");
-            return state_out(integrate(integrator(method), model, dist, t, x, u, h, substeps));
+            VesselState y = x;
+            const Status s = integrate(integrator(method), model, dist, t, y, u, h, substeps);
+            if (s != Status::Ok) throw py::value_error(std::string("integrate rejected: ") + status_message(s));
+            return state_out(y);
         },
         py::arg("model"), py::arg("disturbance"), py::arg("t"), py::arg("eta"), py::arg("nu"), py::arg("tau"),
         py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",

@@ -17,8 +17,13 @@ ParameterCheck check(const ActuatorLimits& p) {
     return c;
 }
 
-bool apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept {
+Status apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept {
+    // Negated tests: a NaN limit or h is invalid too (std::clamp requires lo <= hi).
+    if (!(limits.magnitude.minCoeff() > 0.0 && limits.rate.minCoeff() > 0.0 && h >= 0.0) ||
+        limits.magnitude.hasNaN() || limits.rate.hasNaN())
+        return Status::InvalidArgument;
     bool limited = false;
+    Vec3 limited_tau = tau;
     for (int i = 0; i < 3; ++i) {
         double v = tau[i];
         if (std::isfinite(limits.rate[i])) {
@@ -27,9 +32,10 @@ bool apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, 
         }
         v = std::clamp(v, -limits.magnitude[i], limits.magnitude[i]);
         limited |= (v != tau[i]);
-        tau[i] = v;
+        limited_tau[i] = v;
     }
-    return limited;
+    tau = limited_tau;
+    return limited ? Status::Saturated : Status::Ok;
 }
 
 }  // namespace shipbs

@@ -28,6 +28,7 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_open_unit(c, "gamma", p.gamma);
     detail::require_positive(c, "rho1", p.rho1);
     detail::require_positive(c, "rho2", p.rho2);
+    detail::require_positive(c, "max_period", p.max_period);
     for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
@@ -38,12 +39,13 @@ Controller::Controller(const VesselModel& model, const ControllerParams& params)
     // The comma expression validates every parameter before any member is built from them.
     : model_(model), params_(params), observer_((check(params).throw_if_invalid(), model), params.observer) {}
 
-void Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
-    d_hat0_ = d_hat0;
-    tau_prev_ = tau0;
-    pending_dt_ = 0.0;
-    first_ = true;
+Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
+    if (!d_hat0.allFinite() || !tau0.allFinite()) return Status::NonFiniteInput;
+    state_ = State{};
+    state_.d_hat0 = d_hat0;
+    state_.tau_prev = tau0;
     reset_law();
+    return Status::Ok;
 }
 
 static bool finite_input(const ControlInput& in, bool need_d) noexcept {
@@ -52,39 +54,49 @@ static bool finite_input(const ControlInput& in, bool need_d) noexcept {
            (!need_d || in.d_true.allFinite());
 }
 
+// Why the sample must be dropped before anything is computed (Ok if it need not).
+static Status sample_fault(const ControlInput& in, double h, bool first, const ControllerParams& p) noexcept {
+    if (!first && !(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!first && h > p.max_period) return Status::TimeStepTooLarge;
+    if (!finite_input(in, p.use_true_disturbance)) return Status::NonFiniteInput;
+    return Status::Ok;
+}
+
 Status Controller::step(const ControlInput& in, double h, ControllerOutput& out) noexcept {
-    const bool h_ok = first_ || (std::isfinite(h) && h > 0.0);
-    if (!h_ok || !finite_input(in, params_.use_true_disturbance)) {
-        if (h_ok && !first_) pending_dt_ += h;  // the next good sample spans the dropped one
-        out.tau = tau_prev_;
-        out.status = h_ok ? Status::NonFiniteInput : Status::InvalidTimeStep;
+    const bool first = state_.first;
+    Status s = sample_fault(in, h, first, params_);
+    const double h_eff = h + state_.pending_dt;
+    // The candidate next state; state_ changes only by the assignment at the end.
+    State next = state_;
+    if (s == Status::Ok) {
+        s = first ? observer_.initial_state(in.nu, state_.d_hat0, next.observer)  // (S-1) from the first sample
+                  : observer_.advance(state_.observer, in.nu, state_.tau_prev, h_eff, next.observer);
+        if (s != Status::Ok) s = Status::NonFiniteOutput;  // inputs and h were checked above
+    }
+    if (s == Status::Ok) {
+        out.d_hat = next.observer.d_hat;
+        const Vec3& d = params_.use_true_disturbance ? in.d_true : out.d_hat;
+        s = compute(in, h_eff, d, first, out);
+        if (s == Status::Ok && !out.tau_demand.allFinite()) s = Status::NonFiniteOutput;
+    }
+    if (s != Status::Ok) {
+        // Time passes for dropped measurements and rejected outputs, not for a wrong h.
+        const bool time_passed = !first && (s == Status::NonFiniteInput || s == Status::NonFiniteOutput);
+        if (time_passed) state_.pending_dt += h;
+        out.tau = state_.tau_prev;
+        out.status = s;
         return out.status;
     }
-    const double h_eff = h + pending_dt_;
-    pending_dt_ = 0.0;
-
-    if (first_)
-        observer_.reset(in.nu, d_hat0_);  // (S-1) initial conditions from the first sample
-    else
-        observer_.step(in.nu, tau_prev_, h_eff);
-    out.d_hat = observer_.d_hat();
-    const Vec3& d = params_.use_true_disturbance ? in.d_true : out.d_hat;
-
-    compute(in, h_eff, d, first_, out);
-    if (!out.tau_demand.allFinite()) {
-        out.tau = tau_prev_;
-        out.status = Status::NonFiniteOutput;
-        first_ = false;
-        return out.status;
-    }
-    commit();
-    first_ = false;
     out.tau = out.tau_demand;
     // On the first sample h may be meaningless: the rate limit then starts next sample.
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
-    const bool limited = apply_limits(params_.limits, tau_prev_, rate_h, out.tau);
-    tau_prev_ = out.tau;
-    out.status = limited ? Status::Saturated : Status::Ok;
+    const Status limited = apply_limits(params_.limits, state_.tau_prev, rate_h, out.tau);
+    next.tau_prev = out.tau;
+    next.pending_dt = 0.0;
+    next.first = false;
+    state_ = next;  // commit: the base state and the law's, both after every check passed
+    commit();
+    out.status = limited;
     return out.status;
 }
 
@@ -103,8 +115,14 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;   // d/dt of it
     if (finite_time) {
         virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
-        for (int i = 0; i < 3; ++i)  // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0
+        for (int i = 0; i < 3; ++i) {
+            // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0 with z1_i' != 0 (reported as
+            // NonFiniteOutput). At z1_i = z1_i' = 0 (a set-point reached at rest) it is 0 * inf:
+            // the term is |z1|^(gamma-1) z1' = d/dt sig^gamma(z1) / gamma, and sig^gamma(z1_i)
+            // stays 0 along such a trajectory, so its limit 0 is used.
+            if (out.z1[i] == 0.0 && z1_dot[i] == 0.0) continue;
             virtual_rate_dot[i] -= p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+        }
     }
     out.alpha = Rt * virtual_rate;
     out.beta_dot = -skew_yaw(in.nu[2]) * out.alpha + Rt * virtual_rate_dot;  // analytic alpha'
@@ -119,14 +137,16 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     if (finite_time) out.tau_demand -= p.s2.cwiseProduct(sig(out.z2, p.gamma));
 }
 
-void TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                      ControllerOutput& out) noexcept {
+Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
+                                        ControllerOutput& out) noexcept {
     analytic_backstepping(model_, params_, false, in, d, out);  // (46)
+    return Status::Ok;
 }
 
-void SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                             ControllerOutput& out) noexcept {
+Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
+                                               ControllerOutput& out) noexcept {
     analytic_backstepping(model_, params_, true, in, d, out);  // (15), (23), (47)
+    return Status::Ok;
 }
 
 // ---- (48) nonsingular finite-time backstepping, corrected (S-5) --------------------
@@ -147,33 +167,38 @@ NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const Vesse
     : Controller(model, params),
       paper_literal_(paper_literal),
       filter_(params.filter),
-      filter_staged_(params.filter),
       compensator_(model, compensator_params(params)) {}
 
 void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
-    compensator_.reset();  // xi(0) = 0; the filter is reset from alpha(0) at the first step
+    law_ = State{};  // xi(0) = 0; the filter starts from alpha(0) at the first step
 }
 
-void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
-                                                bool first, ControllerOutput& out) noexcept {
+Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
+                                                  bool first, ControllerOutput& out) noexcept {
     const ControllerParams& p = params_;
     const ReferenceSample& ref = in.reference;
+    State& next = candidate_;
+    next = law_;
     // (S-3), (S-4) over the elapsed period, driven by the last committed sample.
-    if (!first) compensator_.step(R_, filter_error_, h);
+    if (!first && compensator_.advance(law_.compensator, law_.R, law_.filter_error, h, next.compensator) !=
+                      Status::Ok)
+        return Status::NonFiniteOutput;
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
     out.z1 = pose_error(in.eta, ref.eta);
-    out.xi1 = compensator_.xi1();
-    out.xi2 = compensator_.xi2();
+    out.xi1 = next.compensator.xi1;
+    out.xi2 = next.compensator.xi2;
     out.omega1 = out.z1 - out.xi1;                                                            // (28)
     out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.omega1, p.gamma)));  // (26)
-    filter_staged_ = filter_;
     if (first) {
-        filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
+        // beta(0) = alpha(0), w(0) = 0: beta' = 0
+        if (LevantDifferentiator::initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
         out.beta = out.alpha;
         out.beta_dot.setZero();
     } else {
-        const FilterOutput f = filter_staged_.step(out.alpha, h);                           // (S-2)
+        FilterOutput f;
+        if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)     // (S-2)
+            return Status::NonFiniteOutput;
         out.beta = f.beta;
         out.beta_dot = f.beta_dot;
     }
@@ -182,15 +207,12 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
                      p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
-    staged_filter_error_ = out.beta - out.alpha;
-    staged_R_ = R;
+    next.filter_error = out.beta - out.alpha;
+    next.R = R;
+    return next.filter_error.allFinite() ? Status::Ok : Status::NonFiniteOutput;
 }
 
-void NonsingularFiniteTimeBackstepping::commit() noexcept {
-    filter_ = filter_staged_;
-    R_ = staged_R_;
-    filter_error_ = staged_filter_error_;
-}
+void NonsingularFiniteTimeBackstepping::commit() noexcept { law_ = candidate_; }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,
                                             const ControllerParams& params) {

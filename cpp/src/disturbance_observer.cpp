@@ -1,5 +1,7 @@
 #include "shipbs/disturbance_observer.hpp"
 
+#include <cmath>
+
 #include "shipbs/super_twisting.hpp"
 
 namespace shipbs {
@@ -17,27 +19,43 @@ FiniteTimeDisturbanceObserver::FiniteTimeDisturbanceObserver(const VesselModel& 
     check(params).throw_if_invalid();
 }
 
-void FiniteTimeDisturbanceObserver::reset(const Vec3& nu0, const Vec3& d_hat0) noexcept {
-    p_ = model_.M() * nu0;
-    d_hat_ = d_hat0;
-    nu_prev_ = nu0;
+Status FiniteTimeDisturbanceObserver::initial_state(const Vec3& nu0, const Vec3& d_hat0, State& s) const noexcept {
+    if (!nu0.allFinite() || !d_hat0.allFinite()) return Status::NonFiniteInput;
+    const State init{model_.M() * nu0, d_hat0, nu0};
+    if (!init.p.allFinite()) return Status::NonFiniteOutput;
+    s = init;
+    return Status::Ok;
 }
 
-const Vec3& FiniteTimeDisturbanceObserver::step(const Vec3& nu, const Vec3& tau_applied, double h) noexcept {
+Status FiniteTimeDisturbanceObserver::advance(const State& s, const Vec3& nu, const Vec3& tau_applied, double h,
+                                              State& next) const noexcept {
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!nu.allFinite() || !tau_applied.allFinite()) return Status::NonFiniteInput;
     // In x = p, a = M nu, w = d_hat, f = drift: p' = f - kappa1 sig^1/2(p - M nu) + d_hat (S-1).
-    const Vec3 drift = tau_applied - model_.coriolis_damping_force(nu_prev_);
+    State x = s;
+    const Vec3 drift = tau_applied - model_.coriolis_damping_force(s.nu_prev);
     const bool implicit = params_.discretization == Discretization::Implicit;
-    const Vec3 momentum = model_.M() * (implicit ? nu : nu_prev_);
+    const Vec3 momentum = model_.M() * (implicit ? nu : s.nu_prev);
     for (int i = 0; i < 3; ++i) {
         if (implicit)
-            detail::super_twisting_implicit(p_[i], d_hat_[i], momentum[i], drift[i],
-                                            params_.kappa1[i], params_.kappa2[i], h);
+            detail::super_twisting_implicit(x.p[i], x.d_hat[i], momentum[i], drift[i], params_.kappa1[i],
+                                            params_.kappa2[i], h);
         else
-            detail::super_twisting_explicit(p_[i], d_hat_[i], momentum[i], drift[i],
-                                            params_.kappa1[i], params_.kappa2[i], h);
+            detail::super_twisting_explicit(x.p[i], x.d_hat[i], momentum[i], drift[i], params_.kappa1[i],
+                                            params_.kappa2[i], h);
     }
-    nu_prev_ = nu;
-    return d_hat_;
+    x.nu_prev = nu;
+    if (!x.p.allFinite() || !x.d_hat.allFinite()) return Status::NonFiniteOutput;
+    next = x;
+    return Status::Ok;
+}
+
+Status FiniteTimeDisturbanceObserver::reset(const Vec3& nu0, const Vec3& d_hat0) noexcept {
+    return initial_state(nu0, d_hat0, state_);
+}
+
+Status FiniteTimeDisturbanceObserver::step(const Vec3& nu, const Vec3& tau_applied, double h) noexcept {
+    return advance(state_, nu, tau_applied, h, state_);
 }
 
 }  // namespace shipbs

@@ -1,5 +1,7 @@
 #include "shipbs/filter_compensator.hpp"
 
+#include <cmath>
+
 #include "shipbs/math.hpp"
 
 namespace shipbs {
@@ -19,31 +21,38 @@ FilterErrorCompensator::FilterErrorCompensator(const VesselModel& model,
     check(params).throw_if_invalid();
 }
 
-void FilterErrorCompensator::reset() noexcept {
-    xi1_.setZero();
-    xi2_.setZero();
+Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3& filter_error, double h,
+                                       State& next) const noexcept {
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!R.allFinite() || !filter_error.allFinite()) return Status::NonFiniteInput;
+    const FilterCompensatorParams& p = params_;
+    State x;
+    if (p.discretization == Discretization::Explicit) {
+        const Vec3 xi1_dot = -p.k1.cwiseProduct(s.xi1) + R * filter_error + R * s.xi2 -
+                             p.rho1.cwiseProduct(sign(s.xi1));                       // (S-3)
+        const Vec3 xi2_dot = M_inv_ * (-p.k2.cwiseProduct(s.xi2) - R.transpose() * s.xi1 -
+                                       p.rho2.cwiseProduct(sign(s.xi2)));            // (S-4)
+        x.xi1 = s.xi1 + h * xi1_dot;
+        x.xi2 = s.xi2 + h * xi2_dot;
+    } else {
+        // (S-3) implicit: (1 + h k1) xi1+ + h rho1 Sign(xi1+) ∋ xi1 + h R (beta - alpha + xi2).
+        const Vec3 c1 = s.xi1 + h * (R * (filter_error + s.xi2));
+        if (!c1.allFinite()) return Status::NonFiniteOutput;  // the soft-threshold would turn inf - inf into 0
+        x.xi1 = soft_threshold(c1, h * p.rho1).cwiseQuotient(Vec3::Ones() + h * p.k1);
+        // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
+        if (h != solver_h_) {
+            solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
+            solver_h_ = h;
+        }
+        x.xi2 = solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1), h * p.rho2);
+    }
+    if (!x.xi1.allFinite() || !x.xi2.allFinite()) return Status::NonFiniteOutput;
+    next = x;
+    return Status::Ok;
 }
 
-void FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, double h) noexcept {
-    const FilterCompensatorParams& p = params_;
-    if (p.discretization == Discretization::Explicit) {
-        const Vec3 xi1_dot = -p.k1.cwiseProduct(xi1_) + R * filter_error + R * xi2_ -
-                             p.rho1.cwiseProduct(sign(xi1_));                        // (S-3)
-        const Vec3 xi2_dot = M_inv_ * (-p.k2.cwiseProduct(xi2_) - R.transpose() * xi1_ -
-                                       p.rho2.cwiseProduct(sign(xi2_)));             // (S-4)
-        xi1_ += h * xi1_dot;
-        xi2_ += h * xi2_dot;
-        return;
-    }
-    // (S-3) implicit: (1 + h k1) xi1+ + h rho1 Sign(xi1+) ∋ xi1 + h R (beta - alpha + xi2).
-    const Vec3 c1 = xi1_ + h * (R * (filter_error + xi2_));
-    xi1_ = soft_threshold(c1, h * p.rho1).cwiseQuotient(Vec3::Ones() + h * p.k1);
-    // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
-    if (h != solver_h_) {
-        solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
-        solver_h_ = h;
-    }
-    xi2_ = solver_.solve(M_ * xi2_ - h * (R.transpose() * xi1_), h * p.rho2);
+Status FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, double h) noexcept {
+    return advance(state_, R, filter_error, h, state_);
 }
 
 }  // namespace shipbs

@@ -1,5 +1,7 @@
 #include "shipbs/integrators.hpp"
 
+#include <cmath>
+
 namespace shipbs {
 
 static VesselState derivative(const VesselModel& model, const Vec3& d, const VesselState& x,
@@ -29,8 +31,12 @@ VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, d
             x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
 }
 
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
+                 VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+    if (substeps < 1) return Status::InvalidArgument;
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!std::isfinite(t) || !x.eta.allFinite() || !x.nu.allFinite() || !tau.allFinite())
+        return Status::NonFiniteInput;
     const double hs = h / substeps;
     VesselState y = x;
     for (int i = 0; i < substeps; ++i) {
@@ -38,7 +44,9 @@ VesselState integrate(Integrator method, const VesselModel& model, const Disturb
         y = method == Integrator::RK4 ? rk4_step(model, disturbance, ti, y, tau, hs)
                                       : euler_step(model, disturbance, ti, y, tau, hs);
     }
-    return y;
+    if (!y.eta.allFinite() || !y.nu.allFinite()) return Status::NonFiniteOutput;
+    x = y;
+    return Status::Ok;
 }
 
 }  // namespace shipbs

@@ -4,10 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "exact_scaling.hpp"
+
 namespace shipbs {
 
-void L1QuadraticSolver3::set_matrix(const Mat3& A) noexcept {
-    A_ = A;
+void L1QuadraticSolver3::set_matrix(const Mat3& A_unscaled) noexcept {
+    A_ = A_unscaled;
+    // The inverses of A * scale, scaled back below: exact at any magnitude of A.
+    const double scale = detail::exact_scale(A_unscaled);
+    const Mat3 A = A_unscaled * scale;
     for (unsigned mask = 0; mask < 8; ++mask) {
         Mat3 inv = Mat3::Zero();
         int idx[3], n = 0;
@@ -25,7 +30,7 @@ void L1QuadraticSolver3::set_matrix(const Mat3& A) noexcept {
         } else if (n == 3) {
             inv = A.inverse();
         }
-        inverse_[mask] = inv;
+        inverse_[mask] = inv * scale;
     }
 }
 

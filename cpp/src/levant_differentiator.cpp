@@ -1,5 +1,7 @@
 #include "shipbs/levant_differentiator.hpp"
 
+#include <cmath>
+
 #include "shipbs/super_twisting.hpp"
 
 namespace shipbs {
@@ -15,25 +17,39 @@ LevantDifferentiator::LevantDifferentiator(const LevantDifferentiatorParams& par
     check(params).throw_if_invalid();
 }
 
-void LevantDifferentiator::reset(const Vec3& alpha0) noexcept {
-    beta_ = alpha0;
-    w_.setZero();
+Status LevantDifferentiator::initial_state(const Vec3& alpha0, State& s) noexcept {
+    if (!alpha0.allFinite()) return Status::NonFiniteInput;
+    s = State{alpha0, Vec3::Zero()};
+    return Status::Ok;
 }
 
-FilterOutput LevantDifferentiator::step(const Vec3& alpha, double h) noexcept {
-    FilterOutput out;
+Status LevantDifferentiator::advance(const State& s, const Vec3& alpha, double h, State& next,
+                                     FilterOutput& out) const noexcept {
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!alpha.allFinite()) return Status::NonFiniteInput;
+    State x = s;
+    FilterOutput y;
     if (params_.discretization == Discretization::Implicit) {
         for (int i = 0; i < 3; ++i)
-            out.beta_dot[i] = detail::super_twisting_implicit(beta_[i], w_[i], alpha[i], 0.0,
-                                                              params_.l1[i], params_.l2[i], h);
-        out.beta = beta_;
+            y.beta_dot[i] = detail::super_twisting_implicit(x.beta[i], x.w[i], alpha[i], 0.0, params_.l1[i],
+                                                            params_.l2[i], h);
+        y.beta = x.beta;
     } else {
-        out.beta = beta_;
+        y.beta = x.beta;
         for (int i = 0; i < 3; ++i)
-            out.beta_dot[i] = detail::super_twisting_explicit(beta_[i], w_[i], alpha[i], 0.0,
-                                                              params_.l1[i], params_.l2[i], h);
+            y.beta_dot[i] = detail::super_twisting_explicit(x.beta[i], x.w[i], alpha[i], 0.0, params_.l1[i],
+                                                            params_.l2[i], h);
     }
-    return out;
+    if (!x.beta.allFinite() || !x.w.allFinite() || !y.beta_dot.allFinite()) return Status::NonFiniteOutput;
+    next = x;
+    out = y;
+    return Status::Ok;
+}
+
+Status LevantDifferentiator::reset(const Vec3& alpha0) noexcept { return initial_state(alpha0, state_); }
+
+Status LevantDifferentiator::step(const Vec3& alpha, double h, FilterOutput& out) noexcept {
+    return advance(state_, alpha, h, state_, out);
 }
 
 }  // namespace shipbs

@@ -10,8 +10,10 @@ const char* status_message(Status s) noexcept {
         case Status::Ok: return "ok";
         case Status::Saturated: return "actuator limit active";
         case Status::NonFiniteInput: return "non-finite measurement or reference: sample dropped";
-        case Status::NonFiniteOutput: return "control law produced a non-finite value: output held";
+        case Status::NonFiniteOutput: return "a state or the command would be non-finite: sample rejected, output held";
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
+        case Status::TimeStepTooLarge: return "sample period above max_period: sample dropped";
+        case Status::InvalidArgument: return "argument outside its valid range: nothing done";
     }
     return "unknown status";
 }

@@ -43,11 +43,16 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
                                          const SimulationConfig& config)
     : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
     check(config).throw_if_invalid();
+    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
+        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
+                                         detail::format_value(controller.params().max_period) + ", got " +
+                                         detail::format_value(config.dt));
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     x_ = x0;
     k_ = 0;
+    plant_failed_ = false;
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
@@ -63,7 +68,8 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    plant_failed_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt,
+                              config_.substeps) != Status::Ok;
     ++k_;
     return s;
 }
@@ -97,7 +103,9 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::Saturated: ++summary.saturated; break;
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
-            case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+            case Status::InvalidTimeStep:
+            case Status::TimeStepTooLarge:  // cannot occur: dt <= max_period is checked at construction
+            case Status::InvalidArgument: ++summary.invalid_time_step; break;
         }
         if (severity(s) > severity(window)) window = s;
         ++summary.samples;
@@ -129,7 +137,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             ++summary.rows;
         }
         const double bound = config_.divergence_bound;  // the negated test also catches NaN
-        if (!(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
+        if (plant_failed_ || !(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
             summary.plant_diverged = summary.stopped_early = true;
             break;
         }
@@ -138,6 +146,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             break;
         }
     }
+    // Samples after the last row (the tail of a decimated run, or the sample that stopped
+    // it) fold into that row's status, so no error is lost from the log.
+    if (log.status && summary.rows > 0 && severity(window) > severity(static_cast<Status>(log.status[summary.rows - 1])))
+        log.status[summary.rows - 1] = static_cast<std::int32_t>(window);
     return summary;
 }
 

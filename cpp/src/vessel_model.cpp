@@ -1,9 +1,11 @@
 #include "shipbs/vessel_model.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 
+#include "exact_scaling.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {
@@ -28,6 +30,11 @@ VesselParams cybership2_skjetne2004() {
     return p;
 }
 
+// Limits of check(): magnitudes far from overflow (entries squared and cubed in the
+// determinant stay representable after scaling, M nu for |nu| up to 1e150), and a
+// condition number at which M^-1 keeps about 8 correct digits.
+constexpr double kMinEntry = 1e-150, kMaxEntry = 1e150, kMaxCondition = 1e8;
+
 ParameterCheck check(const VesselParams& p) {
     ParameterCheck c;
     if (!p.M.allFinite()) {
@@ -41,10 +48,25 @@ ParameterCheck check(const VesselParams& p) {
         c.message = "M must be symmetric";
         return c;
     }
-    Eigen::LLT<Mat3> llt(p.M);
+    if (!(scale >= kMinEntry && scale <= kMaxEntry)) {
+        c.parameter = "M";
+        c.message = "M's largest entry must be in [1e-150, 1e150] (so that M^-1 and M nu stay far from "
+                    "overflow and underflow), got " + detail::format_value(scale);
+        return c;
+    }
+    const Mat3 M_scaled = p.M * detail::exact_scale(p.M);  // the checks below at unit scale
+    Eigen::LLT<Mat3> llt(M_scaled);
     if (llt.info() != Eigen::Success || !(p.M.diagonal().minCoeff() > 0.0)) {
         c.parameter = "M";
         c.message = "M must be positive definite";
+        return c;
+    }
+    const Vec3 eig = Eigen::SelfAdjointEigenSolver<Mat3>(M_scaled, Eigen::EigenvaluesOnly).eigenvalues();
+    const double condition = eig.maxCoeff() / eig.minCoeff();
+    if (!(eig.minCoeff() > 0.0 && condition <= kMaxCondition)) {
+        c.parameter = "M";
+        c.message = "M is too ill-conditioned to invert accurately: condition number " +
+                    detail::format_value(condition) + " > 1e8";
         return c;
     }
     const DampingEntry* entries[] = {&p.damping.d11, &p.damping.d22, &p.damping.d23,
@@ -65,7 +87,8 @@ ParameterCheck check(const VesselParams& p) {
 
 VesselModel::VesselModel(const VesselParams& params) : params_(params) {
     check(params).throw_if_invalid();
-    M_inv_ = params_.M.inverse();
+    const double s = detail::exact_scale(params_.M);
+    M_inv_ = (params_.M * s).inverse() * s;  // bit-identical to M.inverse() where that one is finite
 }
 
 // The two distinct entries of C(nu): C = [[0, 0, -a], [0, 0, b], [a, -b, 0]].

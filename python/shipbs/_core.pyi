@@ -12,11 +12,13 @@ class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
+    InvalidArgument: typing.ClassVar[Status]
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
     NonFiniteOutput: typing.ClassVar[Status]
     Ok: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
+    TimeStepTooLarge: typing.ClassVar[Status]
     @classmethod
     def __new__(cls, value):
         ...

@@ -90,7 +90,7 @@ TEST_CASE("implicit compensator step satisfies (S-3) and (S-4) backward-Euler in
         const Mat3 R = rotation(test::uniform(rng, -kPi, kPi));
         const Vec3 fe = test::uniform3(rng, -1.0, 1.0) * test::log_uniform(rng, 1e-3, 30.0);
         const Vec3 xi1 = comp.xi1(), xi2 = comp.xi2();
-        comp.step(R, fe, h);
+        REQUIRE(comp.step(R, fe, h) == Status::Ok);
         const Vec3 y1 = comp.xi1(), y2 = comp.xi2();
         // (S-3): y1 = xi1 + h(-k1 y1 + R fe + R xi2 - rho1 s1), s1 in Sign(y1).
         const Vec3 g1 = (xi1 + h * (R * (fe + xi2)) - (Vec3::Ones() + h * p.k1).cwiseProduct(y1)) / h;  // = rho1 s1

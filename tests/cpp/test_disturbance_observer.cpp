@@ -31,9 +31,10 @@ ObserverRun run_observer(const Disturbance& d, double duration, double tol, doub
     for (long k = 0; k < n; ++k) {
         const double t = k * h;
         const Vec3 tau(5.0 + 3.0 * std::sin(0.5 * t), 2.0 * std::cos(0.3 * t), 0.5 * std::sin(0.7 * t));
-        x = integrate(Integrator::RK4, model, d, t, x, tau, h, 4);  // tau held over the sample
+        REQUIRE(integrate(Integrator::RK4, model, d, t, x, tau, h, 4) == Status::Ok);  // tau held over the sample
         const Vec3 before = observer.d_hat();
-        const Vec3& d_hat = observer.step(x.nu, tau, h);
+        REQUIRE(observer.step(x.nu, tau, h) == Status::Ok);
+        const Vec3& d_hat = observer.d_hat();
         r.max_rate = std::max(r.max_rate, (d_hat - before).cwiseAbs().maxCoeff() / h);
         const double err = (d.at(t + h) - d_hat).cwiseAbs().maxCoeff();
         if (err > tol) r.converge_time = t + h;

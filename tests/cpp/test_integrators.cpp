@@ -31,7 +31,7 @@ VesselState solve(Integrator method, double h, double T, const Disturbance& d) {
     VesselState x = start();
     const long n = std::lround(T / h);
     for (long k = 0; k < n; ++k) {
-        x = integrate(method, model, d, k * h, x, kTau, h, 1);
+        REQUIRE(integrate(method, model, d, k * h, x, kTau, h, 1) == Status::Ok);
     }
     return x;
 }
@@ -70,7 +70,8 @@ TEST_CASE("integrate with n substeps equals n single steps of h/n") {
         for (int i = 0; i < 5; ++i)
             manual = method == Integrator::RK4 ? rk4_step(model, d, t0 + i * h / 5, manual, kTau, h / 5)
                                                : euler_step(model, d, t0 + i * h / 5, manual, kTau, h / 5);
-        const VesselState sub = integrate(method, model, d, t0, x0, kTau, h, 5);
+        VesselState sub = x0;
+        REQUIRE(integrate(method, model, d, t0, sub, kTau, h, 5) == Status::Ok);
         CHECK(error(manual, sub) <= 1e-15);
     }
 }

@@ -40,7 +40,8 @@ FilterRun run_filter(Discretization disc, const Signal& s, double h, double dura
     long turns = 0, count = 0;
     for (long k = 1; k <= n; ++k) {
         const double t = k * h;
-        const FilterOutput out = filter.step(s.f(t) * scale, h);
+        FilterOutput out;
+        REQUIRE(filter.step(s.f(t) * scale, h, out) == Status::Ok);
         // Explicit returns the pre-update state, i.e. the estimate at the previous sample.
         const double t_est = disc == Discretization::Implicit ? t : t - h;
         for (int i = 0; i < 3; ++i) {

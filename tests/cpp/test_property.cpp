@@ -48,7 +48,7 @@ TEST_CASE("property: random parameters, states and inputs give a status and a fi
     const long cases = test::property_cases(300);
     std::mt19937_64 rng(20240601);
     long constructed = 0, rejected = 0, steps = 0, errors = 0, bad = 0;
-    long counts[5] = {0, 0, 0, 0, 0};
+    long counts[7] = {0, 0, 0, 0, 0, 0, 0};
     for (long c = 0; c < cases; ++c) {
         ControllerParams p;
         p.k1 = gain(rng, 1e-3, 10.0);
@@ -98,8 +98,8 @@ TEST_CASE("property: random parameters, states and inputs give a status and a fi
             const Status s = controller->step(in, h, out);
             ++steps;
             const int code = static_cast<int>(s);
-            const bool known = code >= -3 && code <= 1;
-            if (known) ++counts[code + 3];
+            const bool known = code >= -5 && code <= 1;
+            if (known) ++counts[code + 5];
             const bool tau_ok = out.tau.allFinite() && out.status == s && out.tau == controller->last_tau() &&
                                 (out.tau.cwiseAbs() - p.limits.magnitude).maxCoeff() <= 0.0;
             const bool demand_ok = is_error(s) || out.tau_demand.allFinite();
@@ -114,8 +114,9 @@ TEST_CASE("property: random parameters, states and inputs give a status and a fi
         }
     }
     MESSAGE("property: ", cases, " cases, ", constructed, " constructed, ", rejected, " rejected, ", steps,
-            " steps (", errors, " with an error status); statuses InvalidTimeStep ", counts[0], ", NonFiniteOutput ",
-            counts[1], ", NonFiniteInput ", counts[2], ", Ok ", counts[3], ", Saturated ", counts[4]);
+            " steps (", errors, " with an error status); statuses InvalidArgument ", counts[0], ", TimeStepTooLarge ",
+            counts[1], ", InvalidTimeStep ", counts[2], ", NonFiniteOutput ", counts[3], ", NonFiniteInput ", counts[4],
+            ", Ok ", counts[5], ", Saturated ", counts[6]);
     CHECK(bad == 0);
     CHECK(constructed > 0);
 }

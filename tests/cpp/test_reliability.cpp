@@ -86,7 +86,7 @@ FaultRun run_with_bursts(ControllerKind kind, const std::vector<Burst>& bursts, 
             r.max_pos_error_after = std::max(r.max_pos_error_after, std::hypot(e[0], e[1]));
             r.max_heading_error_after = std::max(r.max_heading_error_after, std::abs(e[2]));
         }
-        x = integrate(Integrator::RK4, model, disturbance, t, x, out.tau, h, 1);
+        REQUIRE(integrate(Integrator::RK4, model, disturbance, t, x, out.tau, h, 1) == Status::Ok);
     }
     return r;
 }

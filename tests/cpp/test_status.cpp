@@ -37,13 +37,13 @@ struct Snapshot {
 };
 
 Snapshot snapshot(const Controller& c) {
-    Snapshot s{c.observer().momentum_estimate(), c.observer().d_hat(), c.last_tau(), Vec3::Zero(), Vec3::Zero(),
+    Snapshot s{c.state().observer.p, c.state().observer.d_hat, c.last_tau(), Vec3::Zero(), Vec3::Zero(),
                Vec3::Zero(), Vec3::Zero()};
     if (const auto* n = dynamic_cast<const NonsingularFiniteTimeBackstepping*>(&c)) {
-        s.beta = n->filter().beta();
-        s.w = n->filter().w();
-        s.xi1 = n->compensator().xi1();
-        s.xi2 = n->compensator().xi2();
+        s.beta = n->law_state().filter.beta;
+        s.w = n->law_state().filter.w;
+        s.xi1 = n->law_state().compensator.xi1;
+        s.xi2 = n->law_state().compensator.xi2;
     }
     return s;
 }

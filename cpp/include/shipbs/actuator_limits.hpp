@@ -17,7 +17,9 @@ struct ActuatorLimits {
 ParameterCheck check(const ActuatorLimits& p);
 
 // Clamps `tau` to the rate limit around `tau_prev` over h, then to the magnitude
-// limit; returns true if either limit changed it.
-bool apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept;
+// limit; returns Saturated if either limit changed it, else Ok. Limits that
+// check() rejects (a limit <= 0 or NaN) or an h that is NaN or < 0: InvalidArgument,
+// tau unchanged.
+Status apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept;
 
 }  // namespace shipbs

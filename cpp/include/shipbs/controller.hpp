@@ -40,6 +40,9 @@ struct ControllerParams {
     ActuatorLimits limits{};
     // Diagnostic only: feed forward the true d (ControlInput::d_true) instead of d_hat.
     bool use_true_disturbance = false;
+    // Largest accepted sample period h [s]; a longer one is TimeStepTooLarge. Far above
+    // any real control rate: it keeps an absurd h (1e308) out of the integrators.
+    double max_period = 1.0;
 };
 
 ParameterCheck check(const ControllerParams& p);
@@ -67,38 +70,51 @@ struct ControllerOutput {
 
 class Controller {
 public:
+    // What the base class evolves; each law adds its own State (docs/cpp.md).
+    struct State {
+        FiniteTimeDisturbanceObserver::State observer{};
+        Vec3 tau_prev{Vec3::Zero()};  // the last command sent (the rate limit's start)
+        Vec3 d_hat0{Vec3::Zero()};    // d_hat(0) for the first sample
+        double pending_dt = 0.0;      // time of dropped samples since the last good one
+        bool first = true;            // the next good sample is the first after reset()
+    };
+
     // Throws InvalidParameter naming the field and value.
     Controller(const VesselModel& model, const ControllerParams& params);
     virtual ~Controller() = default;
 
     virtual ControllerKind kind() const noexcept = 0;
 
-    // Back to the initial conditions of SPEC §4-§6. The next step() takes its
-    // measurement as the initial state: p(0) = M nu(0), d_hat(0) = d_hat0,
-    // beta(0) = alpha(0), w(0) = 0, xi(0) = 0. tau0 is the command assumed held
-    // before that step (the rate limit's starting point).
-    void reset(const Vec3& d_hat0 = Vec3::Zero(), const Vec3& tau0 = Vec3::Zero()) noexcept;
+    // Back to the initial conditions of SPEC §4-§6, every state of the law included.
+    // The next step() takes its measurement as the initial state: p(0) = M nu(0),
+    // d_hat(0) = d_hat0, beta(0) = alpha(0), w(0) = 0, xi(0) = 0. tau0 is the command
+    // assumed held before that step (the rate limit's starting point). Non-finite
+    // d_hat0 or tau0: NonFiniteInput, nothing changed.
+    Status reset(const Vec3& d_hat0 = Vec3::Zero(), const Vec3& tau0 = Vec3::Zero()) noexcept;
 
-    // One real-time sample; h is the time since the previous step() (ignored on
-    // the first one after reset()). Never throws, never allocates.
-    //  - h not finite or <= 0: InvalidTimeStep; states untouched, tau held.
-    //  - non-finite measurement/reference: NonFiniteInput; states untouched, the
-    //    last finite tau held; the next good sample integrates over the dropped time.
-    //  - non-finite law output: NonFiniteOutput; the last finite tau held.
+    // One real-time sample; h is the time since the previous step() (ignored on the
+    // first one after reset()). Never throws, never allocates. An error status means
+    // the sample changed no state and the last finite tau is held (docs/reliability.md):
+    //  - h not finite or <= 0: InvalidTimeStep;  h > params().max_period: TimeStepTooLarge.
+    //  - non-finite measurement/reference: NonFiniteInput; the next good sample
+    //    integrates over the dropped time.
+    //  - a state or the command would be non-finite: NonFiniteOutput; likewise. A first
+    //    sample that fails leaves the controller waiting for its first sample.
     //  - a limit active: Saturated.
     Status step(const ControlInput& in, double h, ControllerOutput& out) noexcept;
 
     const VesselModel& model() const noexcept { return model_; }
     const ControllerParams& params() const noexcept { return params_; }
-    const FiniteTimeDisturbanceObserver& observer() const noexcept { return observer_; }
-    const Vec3& last_tau() const noexcept { return tau_prev_; }
+    const State& state() const noexcept { return state_; }
+    const Vec3& last_tau() const noexcept { return state_.tau_prev; }
 
 protected:
-    // Computes out.tau_demand and the internals from the sample; `first` marks the
-    // first sample after reset. Law states that must not absorb a non-finite
-    // output are committed by commit().
-    virtual void compute(const ControlInput& in, double h, const Vec3& d, bool first,
-                         ControllerOutput& out) noexcept = 0;
+    // Computes out.tau_demand and the internals from the sample and the law's
+    // candidate next state; `first` marks the first sample after reset. Returns Ok or
+    // NonFiniteOutput (a candidate state is not finite). commit() makes the candidate
+    // the law's state (one assignment); reset_law() returns it to its initial value.
+    virtual Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+                           ControllerOutput& out) noexcept = 0;
     virtual void commit() noexcept {}
     virtual void reset_law() noexcept {}
 
@@ -106,11 +122,8 @@ protected:
     ControllerParams params_;
 
 private:
-    FiniteTimeDisturbanceObserver observer_;
-    Vec3 d_hat0_{Vec3::Zero()};
-    Vec3 tau_prev_{Vec3::Zero()};
-    double pending_dt_ = 0.0;
-    bool first_ = true;
+    FiniteTimeDisturbanceObserver observer_;  // the kernel; its state lives in state_
+    State state_;
 };
 
 // Checked factory by kind. Throws InvalidParameter.

@@ -19,28 +19,40 @@ ParameterCheck check(const DisturbanceObserverParams& p);
 
 class FiniteTimeDisturbanceObserver {
 public:
+    // Everything that evolves: the momentum estimate p, d_hat and the last measurement.
+    struct State {
+        Vec3 p{Vec3::Zero()}, d_hat{Vec3::Zero()}, nu_prev{Vec3::Zero()};
+    };
+
     // Keeps a copy of the model (no reference to outlive). Throws InvalidParameter.
     FiniteTimeDisturbanceObserver(const VesselModel& model, const DisturbanceObserverParams& params = {});
 
-    // p(0) = M nu0, d_hat(0) = d_hat0 (SPEC §4: 0).
-    void reset(const Vec3& nu0, const Vec3& d_hat0 = Vec3::Zero()) noexcept;
+    // p(0) = M nu0, d_hat(0) = d_hat0 (SPEC §4: 0) into `s`. NonFiniteInput or
+    // NonFiniteOutput (M nu0 overflows) leave `s` as it was.
+    Status initial_state(const Vec3& nu0, const Vec3& d_hat0, State& s) const noexcept;
 
-    // Advances over one period h in which `tau_applied` was held, to the new
-    // measurement `nu`. The drift tau - (C+D)nu is taken at the previous
-    // measurement (IMEX: only the set-valued part is implicit). Returns d_hat.
-    // Preconditions (checked by the controllers): finite inputs, h > 0.
-    const Vec3& step(const Vec3& nu, const Vec3& tau_applied, double h) noexcept;
+    // The state one period h after `s`, in which `tau_applied` was held, at the new
+    // measurement `nu`, into `next`. The drift tau - (C+D)nu is taken at the previous
+    // measurement (IMEX: only the set-valued part is implicit). Pure: `s` is read only.
+    // Errors leave `next` as it was: InvalidTimeStep (h not finite or <= 0),
+    // NonFiniteInput (nu or tau), NonFiniteOutput (the result would not be finite).
+    Status advance(const State& s, const Vec3& nu, const Vec3& tau_applied, double h, State& next) const noexcept;
 
-    const Vec3& d_hat() const noexcept { return d_hat_; }
-    const Vec3& momentum_estimate() const noexcept { return p_; }
+    // The held state: initial_state() or advance() applied to it, committed only on Ok.
+    Status reset(const Vec3& nu0, const Vec3& d_hat0 = Vec3::Zero()) noexcept;
+    Status step(const Vec3& nu, const Vec3& tau_applied, double h) noexcept;
+
+    const State& state() const noexcept { return state_; }
+    const Vec3& d_hat() const noexcept { return state_.d_hat; }
+    const Vec3& momentum_estimate() const noexcept { return state_.p; }
     // Pi = M nu - p at the last measurement: the observer's sliding variable.
-    Vec3 momentum_error() const noexcept { return model_.M() * nu_prev_ - p_; }
+    Vec3 momentum_error() const noexcept { return model_.M() * state_.nu_prev - state_.p; }
     const DisturbanceObserverParams& params() const noexcept { return params_; }
 
 private:
     VesselModel model_;
     DisturbanceObserverParams params_;
-    Vec3 p_{Vec3::Zero()}, d_hat_{Vec3::Zero()}, nu_prev_{Vec3::Zero()};
+    State state_;
 };
 
 }  // namespace shipbs

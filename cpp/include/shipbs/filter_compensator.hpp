@@ -22,27 +22,38 @@ ParameterCheck check(const FilterCompensatorParams& p);
 
 class FilterErrorCompensator {
 public:
+    struct State {
+        Vec3 xi1{Vec3::Zero()}, xi2{Vec3::Zero()};  // xi(0) = 0 (SPEC §6)
+    };
+
     FilterErrorCompensator(const VesselModel& model, const FilterCompensatorParams& params = {});
 
-    // xi(0) = 0 (SPEC §6).
-    void reset() noexcept;
-
-    // Advances xi over one period h with the filter error beta - alpha and R = R(psi).
+    // xi over one period h from `s` into `next`, with the filter error beta - alpha and R = R(psi).
     // Implicit: (S-3) as a componentwise soft-threshold by h rho1 with xi2 from the
     // previous sample, then (S-4) as the l1-regularized problem
     //   (M + h K2) xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+   solved exactly.
-    void step(const Mat3& R, const Vec3& filter_error, double h) noexcept;
+    // Pure in the state (`s` is read only). Errors leave `next` as it was:
+    // InvalidTimeStep (h not finite or <= 0), NonFiniteInput (R or the filter error),
+    // NonFiniteOutput (the result would not be finite).
+    Status advance(const State& s, const Mat3& R, const Vec3& filter_error, double h, State& next) const noexcept;
 
-    const Vec3& xi1() const noexcept { return xi1_; }
-    const Vec3& xi2() const noexcept { return xi2_; }
+    // The held state: xi = 0, or advance() applied to it and committed only on Ok.
+    void reset() noexcept { state_ = State{}; }
+    Status step(const Mat3& R, const Vec3& filter_error, double h) noexcept;
+
+    const State& state() const noexcept { return state_; }
+    const Vec3& xi1() const noexcept { return state_.xi1; }
+    const Vec3& xi2() const noexcept { return state_.xi2; }
     const FilterCompensatorParams& params() const noexcept { return params_; }
 
 private:
     Mat3 M_, M_inv_;
     FilterCompensatorParams params_;
-    Vec3 xi1_{Vec3::Zero()}, xi2_{Vec3::Zero()};
-    L1QuadraticSolver3 solver_;
-    double solver_h_ = 0.0;  // h for which solver_ holds M + h K2
+    State state_;
+    // A cache, not state: the factorizations of M + h K2 for the last h (set_matrix is a
+    // pure function of h, so the result of advance() never depends on what was cached).
+    mutable L1QuadraticSolver3 solver_;
+    mutable double solver_h_ = 0.0;
 };
 
 // Componentwise soft-threshold: sign(c) max(|c| - t, 0).

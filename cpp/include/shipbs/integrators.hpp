@@ -22,8 +22,11 @@ VesselState euler_step(const VesselModel& model, const Disturbance& disturbance,
 VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
                      const VesselState& x, const Vec3& tau, double h) noexcept;
 
-// `substeps` steps of h / substeps each (substeps >= 1).
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
+// The checked entry: advances x from t over h in `substeps` steps of h / substeps each
+// (the two kernels above assume valid arguments). Errors leave x unchanged:
+// InvalidArgument (substeps < 1), InvalidTimeStep (h not finite or <= 0),
+// NonFiniteInput (t, x or tau not finite), NonFiniteOutput (the result is not finite).
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
+                 VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
 
 }  // namespace shipbs

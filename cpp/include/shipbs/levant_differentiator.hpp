@@ -17,29 +17,40 @@ struct LevantDifferentiatorParams {
 ParameterCheck check(const LevantDifferentiatorParams& p);
 
 struct FilterOutput {
-    Vec3 beta;      // filtered command, ~ alpha
-    Vec3 beta_dot;  // its derivative z, ~ alpha'
+    Vec3 beta{Vec3::Zero()};      // filtered command, ~ alpha
+    Vec3 beta_dot{Vec3::Zero()};  // its derivative z, ~ alpha'
 };
 
 class LevantDifferentiator {
 public:
+    struct State {
+        Vec3 beta{Vec3::Zero()}, w{Vec3::Zero()};
+    };
+
     explicit LevantDifferentiator(const LevantDifferentiatorParams& params = {});
 
-    // beta(0) = alpha0, w(0) = 0 (SPEC §5).
-    void reset(const Vec3& alpha0) noexcept;
+    // beta(0) = alpha0, w(0) = 0 (SPEC §5). NonFiniteInput leaves `s` as it was.
+    static Status initial_state(const Vec3& alpha0, State& s) noexcept;
 
-    // One sample of period h with input alpha (SPEC §8). Implicit: returns the
-    // new beta and (beta+ - beta)/h. Explicit: returns the current beta and z,
-    // then advances by forward Euler.
-    FilterOutput step(const Vec3& alpha, double h) noexcept;
+    // One sample of period h with input alpha from `s` into `next` and `out` (SPEC §8).
+    // Implicit: out = the new beta and (beta+ - beta)/h. Explicit: out = the current
+    // beta and z, then forward Euler. Pure: `s` is read only. Errors leave `next` and
+    // `out` as they were: InvalidTimeStep (h not finite or <= 0), NonFiniteInput
+    // (alpha), NonFiniteOutput (the new state or the output would not be finite).
+    Status advance(const State& s, const Vec3& alpha, double h, State& next, FilterOutput& out) const noexcept;
 
-    const Vec3& beta() const noexcept { return beta_; }
-    const Vec3& w() const noexcept { return w_; }
+    // The held state, committed only on Ok.
+    Status reset(const Vec3& alpha0) noexcept;
+    Status step(const Vec3& alpha, double h, FilterOutput& out) noexcept;
+
+    const State& state() const noexcept { return state_; }
+    const Vec3& beta() const noexcept { return state_.beta; }
+    const Vec3& w() const noexcept { return state_.w; }
     const LevantDifferentiatorParams& params() const noexcept { return params_; }
 
 private:
     LevantDifferentiatorParams params_;
-    Vec3 beta_{Vec3::Zero()}, w_{Vec3::Zero()};
+    State state_;
 };
 
 }  // namespace shipbs

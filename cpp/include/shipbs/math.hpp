@@ -29,6 +29,7 @@ inline double ssa(double angle) noexcept {
     const double two_pi = 2.0 * kPi;
     double a = std::fmod(angle + kPi, two_pi);
     if (a < 0.0) a += two_pi;
+    if (a >= two_pi) a = 0.0;  // a tiny negative a rounds to two_pi above: that is -pi, not +pi
     return a - kPi;
 }
 
@@ -53,7 +54,5 @@ inline Vec3 pose_error(const Vec3& eta, const Vec3& eta_d) noexcept {
     e[2] = ssa(e[2]);
     return e;
 }
-
-inline bool all_finite(const Vec3& v) noexcept { return v.allFinite(); }
 
 }  // namespace shipbs

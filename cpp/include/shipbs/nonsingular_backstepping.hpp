@@ -19,23 +19,29 @@ public:
     ControllerKind kind() const noexcept override {
         return paper_literal_ ? ControllerKind::NonsingularPaperLiteral : ControllerKind::Nonsingular;
     }
-    const LevantDifferentiator& filter() const noexcept { return filter_; }
-    const FilterErrorCompensator& compensator() const noexcept { return compensator_; }
+    // The law's state: one value, replaced by the candidate of a sample only when the
+    // whole sample succeeded (Controller::step).
+    struct State {
+        LevantDifferentiator::State filter{};
+        FilterErrorCompensator::State compensator{};
+        // Compensator inputs of the last committed sample: they drive (S-3), (S-4) over the next period.
+        Mat3 R{Mat3::Identity()};
+        Vec3 filter_error{Vec3::Zero()};
+    };
+    const State& law_state() const noexcept { return law_; }
 
 protected:
-    void compute(const ControlInput& in, double h, const Vec3& d, bool first,
-                 ControllerOutput& out) noexcept override;
+    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+                   ControllerOutput& out) noexcept override;
     void commit() noexcept override;
     void reset_law() noexcept override;
 
 private:
     bool paper_literal_;
-    LevantDifferentiator filter_, filter_staged_;  // staged: committed only if tau is finite
+    LevantDifferentiator filter_;        // kernels: their states live in state_
     FilterErrorCompensator compensator_;
-    // Compensator inputs of the last committed sample (they drive (S-3), (S-4) over
-    // the next period) and of the current one, applied by commit().
-    Mat3 R_{Mat3::Identity()}, staged_R_{Mat3::Identity()};
-    Vec3 filter_error_{Vec3::Zero()}, staged_filter_error_{Vec3::Zero()};
+    State law_;
+    State candidate_;  // of the sample being computed; commit() makes it law_
 };
 
 }  // namespace shipbs

@@ -38,7 +38,8 @@ std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full lo
 
 // Row-major n x 3 buffers of at least `capacity` rows (n x 1 for t and status).
 // A null pointer means "not logged". The logged status of a row is the most
-// severe status since the previous row.
+// severe status since the previous row (error > warning > ok; the first of equal
+// severity); the last row's status also covers every sample run after it.
 struct SimulationLog {
     std::size_t capacity = 0;
     double* t = nullptr;
@@ -72,7 +73,8 @@ struct SimulationSummary {
 class ClosedLoopSimulator {
 public:
     // Keeps references to controller, reference and disturbance (they must outlive
-    // the simulator) and a copy of the plant. Throws InvalidParameter on config.
+    // the simulator) and a copy of the plant. Throws InvalidParameter on config, or
+    // if config.dt exceeds the controller's max_period.
     ClosedLoopSimulator(Controller& controller, const VesselModel& plant, const Reference& reference,
                         const Disturbance& disturbance, const SimulationConfig& config);
 
@@ -88,6 +90,8 @@ public:
     double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
     std::size_t sample_index() const noexcept { return k_; }
     const VesselState& state() const noexcept { return x_; }
+    // The last step's plant integration was rejected (non-finite); the state is the one before it.
+    bool plant_failed() const noexcept { return plant_failed_; }
     const SimulationConfig& config() const noexcept { return config_; }
 
 private:
@@ -98,6 +102,7 @@ private:
     SimulationConfig config_;
     VesselState x_;
     std::size_t k_ = 0;
+    bool plant_failed_ = false;  // the last integration was rejected (non-finite plant)
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     ControlInput input_;

@@ -17,8 +17,8 @@ public:
     ControllerKind kind() const noexcept override { return ControllerKind::Singular; }
 
 protected:
-    void compute(const ControlInput& in, double h, const Vec3& d, bool first,
-                 ControllerOutput& out) noexcept override;
+    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+                   ControllerOutput& out) noexcept override;
 };
 
 }  // namespace shipbs

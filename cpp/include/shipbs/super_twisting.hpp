@@ -30,7 +30,10 @@ inline double super_twisting_implicit(double& x, double& w, double a, double f, 
     const double c = std::abs(b) - h2l2;  // > 0 here
     // The positive root of s^2 + h l1 s = c, in the form without cancellation
     // (-hl1 + sqrt(...) loses digits when s << h l1, i.e. just outside sliding).
-    const double s = 2.0 * c / (hl1 + std::sqrt(hl1 * hl1 + 4.0 * c));
+    // Where hl1^2 + 4c overflows (|b| near the largest double) the same root in hypot form.
+    const double disc = hl1 * hl1 + 4.0 * c;
+    const double s = std::isfinite(disc) ? 2.0 * c / (hl1 + std::sqrt(disc))
+                                         : c / (0.5 * hl1 + std::hypot(0.5 * hl1, std::sqrt(c)));
     const double sb = sign(b);
     w += h * l2 * sb;
     const double x_dot = f + w + l1 * s * sb;
