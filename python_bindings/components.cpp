@@ -45,7 +45,9 @@ void bind_components(py::module_& m) {
                 const Vec3 n = vec3(nu, "nu"), t = vec3(tau, "tau_applied");
                 require_finite(n, "nu");
                 require_finite(t, "tau_applied");
-                return out(o.step(n, t, h));
+                const Status s = o.step(n, t, h);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
+                return out(o.d_hat());
             },
             py::arg("nu"), py::arg("tau_applied"), py::arg("h"),
             "Advance over a period h with tau_applied held, to the new measurement nu; returns d_hat.")
@@ -80,7 +82,9 @@ void bind_components(py::module_& m) {
                 require_positive_h(h);
                 const Vec3 a = vec3(alpha, "alpha");
                 require_finite(a, "alpha");
-                const FilterOutput o = f.step(a, h);
+                FilterOutput o;
+                const Status s = f.step(a, h, o);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
                 return py::make_tuple(out(o.beta), out(o.beta_dot));
             },
             py::arg("alpha"), py::arg("h"), "One sample; returns (beta, beta_dot).")
@@ -109,7 +113,8 @@ void bind_components(py::module_& m) {
                 const Vec3 e = vec3(filter_error, "filter_error");
                 require_finite(e, "filter_error");
                 if (!std::isfinite(psi)) throw py::value_error("psi must be finite, got " + detail::format_value(psi));
-                c.step(rotation(psi), e, h);
+                const Status s = c.step(rotation(psi), e, h);
+                if (s != Status::Ok) throw py::value_error(std::string("step rejected: ") + status_message(s));
                 return py::make_tuple(out(c.xi1()), out(c.xi2()));
             },
             py::arg("psi"), py::arg("filter_error"), py::arg("h"),

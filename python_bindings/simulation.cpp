@@ -109,7 +109,10 @@ void bind_simulation(py::module_& m) {
             require_finite(x.eta, "eta");
             require_finite(x.nu, "nu");
             require_finite(u, "tau");
-            return state_out(integrate(integrator(method), model, dist, t, x, u, h, substeps));
+            VesselState y = x;
+            const Status s = integrate(integrator(method), model, dist, t, y, u, h, substeps);
+            if (s != Status::Ok) throw py::value_error(std::string("integrate rejected: ") + status_message(s));
+            return state_out(y);
         },
         py::arg("model"), py::arg("disturbance"), py::arg("t"), py::arg("eta"), py::arg("nu"), py::arg("tau"),
         py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",

@@ -27,6 +27,8 @@ void bind_status(py::module_& m) {
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
         .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .value("TimeStepTooLarge", Status::TimeStepTooLarge)
+        .value("InvalidArgument", Status::InvalidArgument)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
