@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parameter_checks.hpp"
+
 namespace shipbs {
 
 ParameterCheck check(const ActuatorLimits& p) {

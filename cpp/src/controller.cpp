@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/singular_backstepping.hpp"

@@ -2,9 +2,10 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 #include "shipbs/parameter_error.hpp"
-#include "shipbs/uniform_grid.hpp"
+#include "uniform_grid.hpp"
 
 namespace shipbs {
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {

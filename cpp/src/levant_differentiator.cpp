@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "shipbs/super_twisting.hpp"
+#include "parameter_checks.hpp"
+#include "super_twisting.hpp"
 
 namespace shipbs {
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "parameter_checks.hpp"
+
 namespace shipbs {
 
 const char* status_message(Status s) noexcept {

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/parameter_error.hpp"
-#include "shipbs/uniform_grid.hpp"
+#include "uniform_grid.hpp"
 
 namespace shipbs {
 

@@ -24,6 +24,7 @@ add_executable(shipbs_tests
   test_edge_cases.cpp)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
 target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
+target_include_directories(shipbs_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)  # white-box tests of internal kernels
 target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)
 
 add_executable(shipbs_allocation_test test_allocations.cpp)

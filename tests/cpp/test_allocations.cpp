@@ -1,4 +1,4 @@
-// Zero heap allocations in the real-time path (issue 2 real-time contract): global
+// Zero heap allocations in the real-time path (the real-time contract): global
 // operator new/delete are replaced in this binary (hence its own executable) and
 // counted around 1e5 samples of ClosedLoopSimulator::step for each controller.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN

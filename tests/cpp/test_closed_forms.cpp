@@ -4,8 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <limits>
-#include <shipbs/super_twisting.hpp>
 
+#include "super_twisting.hpp"  // an internal kernel (cpp/src)
 #include "test_support.hpp"
 
 using namespace shipbs;

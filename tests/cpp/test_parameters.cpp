@@ -1,4 +1,4 @@
-// Construction-time validation (issue 6): every bad parameter is rejected with
+// Construction-time validation: every bad parameter is rejected with
 // InvalidParameter (a std::invalid_argument) naming the field and the value.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Seeded randomized property test (issue 6): random parameters (valid or not),
+// Seeded randomized property test: random parameters (valid or not),
 // states, references, inputs and sample periods, including NaN, +-inf and huge
 // values. Property: construction either succeeds or throws InvalidParameter;
 // every step returns a known status with a finite tau within the magnitude limits,

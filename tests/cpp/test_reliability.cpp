@@ -1,4 +1,4 @@
-// Reliability (issue 6, docs/reliability.md): measurement-fault bursts in the paper
+// Reliability (docs/reliability.md): measurement-fault bursts in the paper
 // scenario against a twin controller that simply never saw the bad samples, the
 // singular law's non-finite output kept out of the plant, determinism, several
 // threads = one after another, and the analytic signals' parameter checks.

@@ -1,4 +1,4 @@
-// Status behaviour of the real-time step (controller.hpp, issue 6):
+// Status behaviour of the real-time step (controller.hpp):
 // NonFiniteInput, InvalidTimeStep, NonFiniteOutput and Saturated, each against the
 // contract: what tau is sent, which states move, and how the next sample continues.
 #include <doctest/doctest.h>

@@ -1,7 +1,6 @@
 // Construction-time validation: the only place shipbs throws.
 #pragma once
 
-#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -32,17 +31,9 @@ struct ParameterCheck {
     }
 };
 
-// Helpers that build the checks; each returns true when the value is bad.
 namespace detail {
+// A double as the messages print it (17 significant digits).
 std::string format_value(double v);
-bool require_positive(ParameterCheck& c, const std::string& name, double v);
-bool require_positive(ParameterCheck& c, const std::string& name, const Vec3& v);
-bool require_nonnegative(ParameterCheck& c, const std::string& name, const Vec3& v);
-bool require_finite(ParameterCheck& c, const std::string& name, double v);
-bool require_finite(ParameterCheck& c, const std::string& name, const Vec3& v);
-bool require_open_unit(ParameterCheck& c, const std::string& name, double v);
-// Throws InvalidParameter unless n > 0 samples on a grid t0 + i*dt with finite t0 and dt > 0.
-void check_uniform_grid(double t0, double dt, std::size_t n, const std::string& what);
 }  // namespace detail
 
 }  // namespace shipbs

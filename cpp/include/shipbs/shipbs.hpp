@@ -1,4 +1,5 @@
-// Umbrella header: the whole public API of shipbs.
+// Umbrella header: the whole public API of shipbs. In every header, "SPEC §n" cites
+// section n of docs/spec.md, "(S-n)" its equations and "(n)" the paper's.
 #pragma once
 
 #include "shipbs/actuator_limits.hpp"
