@@ -33,7 +33,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy_loop  # noqa: E402
 import scipy_baseline  # noqa: E402
-
 import shipbs  # noqa: E402
 
 CONTROLLERS = ("traditional", "singular", "nonsingular")

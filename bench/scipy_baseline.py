@@ -16,9 +16,8 @@ import argparse
 import time
 
 import numpy as np
+from numpy_loop import ETA0, K1, K2, KAPPA1, KAPPA2, M_INV, M, coriolis_damping, disturbance, reference, rotation, ssa
 from scipy.integrate import solve_ivp
-
-from numpy_loop import ETA0, K1, K2, KAPPA1, KAPPA2, M, M_INV, coriolis_damping, disturbance, reference, rotation, ssa
 
 
 def traditional_tau(t: float, eta: np.ndarray, nu: np.ndarray, d_hat: np.ndarray) -> np.ndarray:

@@ -13,7 +13,6 @@ import math
 import sys
 
 import numpy as np
-
 import shipbs
 
 

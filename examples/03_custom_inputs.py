@@ -11,7 +11,6 @@ import math
 import sys
 
 import numpy as np
-
 import shipbs
 
 

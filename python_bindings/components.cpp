@@ -11,6 +11,7 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -20,15 +21,12 @@ void bind_components(py::module_& m) {
     // -- components
     py::class_<FiniteTimeDisturbanceObserver>(m, "FiniteTimeDisturbanceObserver",
                                               "FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.")
-        .def(py::init([](const std::optional<VesselModel>& model, ArrayLike kappa1, ArrayLike kappa2, const std::string& disc) {
-                 DisturbanceObserverParams p;
-                 p.kappa1 = vec3(kappa1, "kappa1", true);
-                 p.kappa2 = vec3(kappa2, "kappa2", true);
-                 p.discretization = discretization(disc, "discretization");
-                 return std::make_unique<FiniteTimeDisturbanceObserver>(model_or_default(model), p);
+        .def(py::init([](const std::optional<VesselModel>& model, const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<FiniteTimeDisturbanceObserver>(
+                     model_or_default(model), params_or_default<DisturbanceObserverParams>(params, changes));
              }),
-             py::arg("model") = py::none(), py::arg("kappa1") = 20.0, py::arg("kappa2") = 6.0,
-             py::arg("discretization") = "implicit")
+             py::arg("model") = py::none(), py::arg("params") = py::none(),
+             "params: DisturbanceObserverParams (default: the paper's), changed by keyword (kappa1=...).")
         .def(
             "reset",
             [](FiniteTimeDisturbanceObserver& o, ArrayLike nu0, OptionalArrayLike d_hat0) {
@@ -56,15 +54,12 @@ void bind_components(py::module_& m) {
                                [](const FiniteTimeDisturbanceObserver& o) { return out(o.momentum_error()); });
 
     py::class_<LevantDifferentiator>(m, "LevantDifferentiator", "Finite-time command filter (27), (S-2).")
-        .def(py::init([](ArrayLike l1, ArrayLike l2, const std::string& disc) {
-                 LevantDifferentiatorParams p;
-                 p.l1 = vec3(l1, "l1", true);
-                 p.l2 = vec3(l2, "l2", true);
-                 p.discretization = discretization(disc, "discretization");
-                 check(p).throw_if_invalid();
-                 return std::make_unique<LevantDifferentiator>(p);
+        .def(py::init([](const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<LevantDifferentiator>(
+                     params_or_default<LevantDifferentiatorParams>(params, changes));
              }),
-             py::arg("l1") = 200.0, py::arg("l2") = 4000.0, py::arg("discretization") = "implicit")
+             py::arg("params") = py::none(),
+             "params: LevantDifferentiatorParams (default: the paper's), changed by keyword (l1=...).")
         .def(
             "reset",
             [](LevantDifferentiator& f, ArrayLike a) {
@@ -88,19 +83,12 @@ void bind_components(py::module_& m) {
         .def_property_readonly("w", [](const LevantDifferentiator& f) { return out(f.w()); });
 
     py::class_<FilterErrorCompensator>(m, "FilterErrorCompensator", "Filter-error compensation (S-3), (S-4).")
-        .def(py::init([](const std::optional<VesselModel>& model, ArrayLike k1, ArrayLike k2, ArrayLike rho1, ArrayLike rho2,
-                         const std::string& disc) {
-                 FilterCompensatorParams p;
-                 p.k1 = vec3(k1, "k1", true);
-                 p.k2 = vec3(k2, "k2", true);
-                 p.rho1 = vec3(rho1, "rho1", true);
-                 p.rho2 = vec3(rho2, "rho2", true);
-                 p.discretization = discretization(disc, "discretization");
-                 check(p).throw_if_invalid();
-                 return std::make_unique<FilterErrorCompensator>(model_or_default(model), p);
+        .def(py::init([](const std::optional<VesselModel>& model, const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<FilterErrorCompensator>(
+                     model_or_default(model), params_or_default<FilterCompensatorParams>(params, changes));
              }),
-             py::arg("model") = py::none(), py::arg("k1") = 0.05, py::arg("k2") = 120.0, py::arg("rho1") = 10.0,
-             py::arg("rho2") = 10.0, py::arg("discretization") = "implicit")
+             py::arg("model") = py::none(), py::arg("params") = py::none(),
+             "params: FilterCompensatorParams (default: the paper's), changed by keyword (k1=...).")
         .def("reset", &FilterErrorCompensator::reset, "xi(0) = 0.")
         .def(
             "step",

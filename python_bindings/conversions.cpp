@@ -1,6 +1,8 @@
 #include "conversions.hpp"
 
+#include <cstdint>
 #include <sstream>
+#include <vector>
 
 namespace shipbs_py {
 using namespace shipbs;
@@ -19,6 +21,8 @@ py::array_t<double> as_double_array(py::handle obj, const std::string& name) {
                              std::string(py::str(py::type::of(obj).attr("__name__"))));
     // bool and complex would convert silently (True -> 1.0, the imaginary part dropped).
     const py::array raw = py::array::ensure(obj);
+    if (raw && raw.dtype().kind() == 'b' && raw.ndim() == 0)
+        throw py::type_error(name + " must be a number, got bool");
     if (raw && (raw.dtype().kind() == 'b' || raw.dtype().kind() == 'c'))
         throw py::type_error(name + " must be real numbers, got " +
                              (raw.dtype().kind() == 'b' ? "bool" : "complex") + " (dtype " +
@@ -82,26 +86,62 @@ py::array_t<double> out(const Mat3& m) {
     return readonly(a);
 }
 
-Discretization discretization(const std::string& s, const std::string& name) {
-    if (s == "implicit") return Discretization::Implicit;
-    if (s == "explicit") return Discretization::Explicit;
-    throw py::value_error(name + " must be 'implicit' or 'explicit', got '" + s + "'");
+// The Python names of the core's option enums: one table each, for parsing, printing and
+// the module's DISCRETIZATIONS / INTEGRATORS.
+const std::vector<std::pair<const char*, Discretization>>& discretization_names() {
+    static const std::vector<std::pair<const char*, Discretization>> names{{"implicit", Discretization::Implicit},
+                                                                           {"explicit", Discretization::Explicit}};
+    return names;
 }
 
-const char* to_text(Discretization d) { return d == Discretization::Implicit ? "implicit" : "explicit"; }
+const std::vector<std::pair<const char*, Integrator>>& integrator_names() {
+    static const std::vector<std::pair<const char*, Integrator>> names{{"rk4", Integrator::RK4},
+                                                                       {"euler", Integrator::Euler}};
+    return names;
+}
 
-Integrator integrator(const std::string& s) {
-    if (s == "rk4") return Integrator::RK4;
-    if (s == "euler") return Integrator::Euler;
-    throw py::value_error("integrator must be 'rk4' or 'euler', got '" + s + "'");
+template <class E>
+static E parse(const std::vector<std::pair<const char*, E>>& names, const std::string& s, const std::string& name) {
+    std::string known;
+    for (const auto& [text, value] : names) {
+        if (s == text) return value;
+        known += std::string(known.empty() ? "'" : " or '") + text + "'";
+    }
+    throw py::value_error(name + " must be " + known + ", got '" + s + "'");
+}
+
+template <class E>
+static const char* text_of(const std::vector<std::pair<const char*, E>>& names, E e) {
+    for (const auto& [text, value] : names)
+        if (value == e) return text;
+    return "unknown";
+}
+
+Discretization discretization(const std::string& s, const std::string& name) {
+    return parse(discretization_names(), s, name);
+}
+const char* to_text(Discretization d) { return text_of(discretization_names(), d); }
+Integrator integrator(const std::string& s, const std::string& name) { return parse(integrator_names(), s, name); }
+const char* to_text(Integrator i) { return text_of(integrator_names(), i); }
+
+const std::vector<ControllerKind>& controller_kinds() {
+    // The kinds are numbered from 0 and named by to_string(), the one list of them.
+    static const std::vector<ControllerKind> kinds = [] {
+        std::vector<ControllerKind> k;
+        for (std::int32_t i = 0; std::string(to_string(static_cast<ControllerKind>(i))) != "unknown"; ++i)
+            k.push_back(static_cast<ControllerKind>(i));
+        return k;
+    }();
+    return kinds;
 }
 
 ControllerKind controller_kind(const std::string& s) {
-    for (ControllerKind k : {ControllerKind::Traditional, ControllerKind::Singular, ControllerKind::Nonsingular,
-                             ControllerKind::NonsingularPaperLiteral})
+    std::string names;
+    for (ControllerKind k : controller_kinds()) {
         if (s == to_string(k)) return k;
-    throw py::value_error("controller must be one of 'traditional', 'singular', 'nonsingular', 'paper_literal', got '" +
-                          s + "'");
+        names += std::string(names.empty() ? "'" : ", '") + to_string(k) + "'";
+    }
+    throw py::value_error("controller must be one of " + names + ", got '" + s + "'");
 }
 
 void require_positive_h(double h, const char* name) {

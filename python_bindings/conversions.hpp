@@ -10,6 +10,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "shipbs/shipbs.hpp"
 
@@ -44,9 +46,13 @@ py::array_t<double> out(const shipbs::Vec3& v);
 py::array_t<double> out(const shipbs::Mat3& m);
 py::tuple state_out(const shipbs::VesselState& x);
 
+const std::vector<std::pair<const char*, shipbs::Discretization>>& discretization_names();
+const std::vector<std::pair<const char*, shipbs::Integrator>>& integrator_names();
 shipbs::Discretization discretization(const std::string& s, const std::string& name);
 const char* to_text(shipbs::Discretization d);
-shipbs::Integrator integrator(const std::string& s);
+const char* to_text(shipbs::Integrator i);
+shipbs::Integrator integrator(const std::string& s, const std::string& name = "integrator");
+const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 
 void require_positive_h(double h, const char* name = "h");

@@ -104,9 +104,12 @@ void bind_model(py::module_& m) {
             },
             py::arg("eta"), py::arg("nu"), py::arg("tau"), py::arg("d") = py::none(),
             "(1): returns (eta_dot, nu_dot) = (R(psi) nu, M^-1 (tau + d - C nu - D nu)).")
-        .def(py::pickle(
-            [](const VesselModel& v) { return py::make_tuple(out(v.M()), damping_array(v.params().damping)); },
-            [](py::tuple t) { return make_vessel(ArrayLike(t[0]), py::object(t[1])); }))
+        .def("__reduce__",
+             [](const py::object& self) {
+                 const auto& v = self.cast<const VesselModel&>();
+                 return py::make_tuple(py::type::of(self),
+                                       py::make_tuple(out(v.M()), damping_array(v.params().damping)));
+             })
         .def("__repr__", [](const VesselModel& v) {
             std::ostringstream os;
             os << "VesselModel(M diag = [" << v.M()(0, 0) << ", " << v.M()(1, 1) << ", " << v.M()(2, 2)

@@ -10,9 +10,11 @@ void bind_status(py::module_& m);
 void bind_model(py::module_& m);
 void bind_references(py::module_& m);
 void bind_disturbances(py::module_& m);
+void bind_params(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulation(py::module_& m);
+void refuse_use_before_init(py::module_& m);  // last: covers every class above
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.";
@@ -20,8 +22,10 @@ PYBIND11_MODULE(_core, m) {
     bind_model(m);
     bind_references(m);
     bind_disturbances(m);
+    bind_params(m);
     bind_components(m);
     bind_controllers(m);
     bind_simulation(m);
+    refuse_use_before_init(m);
     m.attr("__version__") = "0.1.0";
 }

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -11,6 +12,9 @@
 #include <vector>
 
 #include "conversions.hpp"
+#include "in_use.hpp"
+#include "shipbs/log_fields.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -18,27 +22,29 @@ using namespace shipbs_py;
 
 namespace {
 
-const char* const kLogNames[] = {"eta",   "nu",       "eta_d", "tau", "tau_demand", "d",      "d_hat", "z1",
-                                 "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2"};
+// Polled by the C++ loop (every 256 samples): at most every 50 ms it takes the GIL for a
+// moment to run Python's signal handlers, so that Ctrl-C stops a long run promptly.
+class SignalCheck final : public RunMonitor {
+public:
+    bool keep_going() noexcept override {
+        const auto now = std::chrono::steady_clock::now();
+        if (now < next_) return true;
+        next_ = now + std::chrono::milliseconds(50);
+        const PyGILState_STATE gil = PyGILState_Ensure();
+        const bool raised = PyErr_CheckSignals() != 0;  // the exception stays set for the caller
+        PyGILState_Release(gil);
+        return !raised;
+    }
+
+private:
+    std::chrono::steady_clock::time_point next_ = std::chrono::steady_clock::now();
+};
 
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
-                          const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
-                          const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
-                          ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
-                          bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound) {
-    SimulationConfig c;
-    c.dt = dt;
-    c.substeps = substeps;
-    c.integrator = integrator(integrator_name);
-    c.duration = duration;
-    c.noise_eta_std = vec3(noise_eta_std, "noise_std['eta']", true);
-    c.noise_nu_std = vec3(noise_nu_std, "noise_std['nu']", true);
-    c.seed = seed;
-    c.decimation = decimation;
-    c.wrap_measured_heading = wrap_heading;
-    c.stop_on_error = stop_on_error;
-    c.divergence_bound = divergence_bound;
+                          const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, const py::object& config,
+                          const std::optional<std::vector<std::string>>& fields, const py::kwargs& changes) {
+    SimulationConfig c = config.is_none() ? SimulationConfig{} : from_python<SimulationConfig>(config, "config");
+    assign(c, changes);
     VesselState x0;
     x0.eta = vec3(eta0, "eta0");
     x0.nu = vec3(nu0, "nu0");
@@ -46,6 +52,14 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     require_finite(x0.nu, "nu0");
     ClosedLoopSimulator sim(controller, plant, reference, disturbance, c);  // checks c
 
+    if (fields) {  // unknown names are an error, not silently nothing
+        for (const std::string& f : *fields) {
+            const bool known = f == "t" || f == "status" ||
+                               std::any_of(std::begin(kLogFields), std::end(kLogFields),
+                                           [&](const LogField& l) { return f == l.name; });
+            if (!known) throw py::value_error("fields: unknown field '" + f + "'");
+        }
+    }
     const auto n = static_cast<py::ssize_t>(log_count(c));
     py::dict arrays;
     py::array_t<double> t(n);
@@ -54,32 +68,24 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     log.capacity = static_cast<std::size_t>(n);
     log.t = t.mutable_data();
     log.status = status.mutable_data();
-    double** slots[] = {&log.eta, &log.nu,    &log.eta_d, &log.tau,      &log.tau_demand, &log.d,
-                        &log.d_hat, &log.z1,  &log.z2,    &log.alpha,    &log.beta,       &log.beta_dot,
-                        &log.xi1, &log.xi2,   &log.omega1, &log.omega2};
     arrays["t"] = t;
-    const std::size_t n_logs = sizeof(slots) / sizeof(slots[0]);
-    if (fields) {  // unknown names are an error, not silently nothing
-        for (const std::string& f : *fields) {
-            if (f != "t" && f != "status" &&
-                std::find(std::begin(kLogNames), std::end(kLogNames), f) == std::end(kLogNames))
-                throw py::value_error("fields: unknown field '" + f + "'");
-        }
-    }
-    for (std::size_t i = 0; i < n_logs; ++i) {
+    for (const LogField& f : kLogFields) {
         // A field not asked for stays a null pointer: the C++ loop skips it, and no memory is touched.
-        if (fields && std::find(fields->begin(), fields->end(), kLogNames[i]) == fields->end()) continue;
+        if (fields && std::find(fields->begin(), fields->end(), f.name) == fields->end()) continue;
         py::array_t<double> a({n, py::ssize_t(3)});
-        *slots[i] = a.mutable_data();
-        arrays[kLogNames[i]] = a;
+        log.*f.buffer = a.mutable_data();
+        arrays[f.name] = a;
     }
     arrays["status"] = status;
 
+    const InUse use(&controller, "run_closed_loop");
+    SignalCheck signals;
     SimulationSummary s;
     {
         py::gil_scoped_release release;  // the run touches only C++ objects and the buffers above
-        s = sim.run(x0, log);
+        s = sim.run(x0, log, &signals);
     }
+    if (s.interrupted) throw py::error_already_set();  // KeyboardInterrupt (or a signal handler's error)
     py::dict summary;
     summary["samples"] = s.samples;
     summary["rows"] = s.rows;
@@ -115,14 +121,15 @@ void bind_simulation(py::module_& m) {
         py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
         "Plant (1) over h with tau held, d at the stage times; returns (eta, nu).");
 
+    py::list log_fields;
+    for (const LogField& f : kLogFields) log_fields.append(py::make_tuple(f.name, f.unit, f.description));
+    m.attr("LOG_FIELDS") = py::tuple(log_fields);
     m.def("run_closed_loop", &run_closed_loop, py::arg("controller"), py::arg("plant"), py::arg("reference"),
-          py::arg("disturbance"), py::arg("eta0"), py::arg("nu0"), py::kw_only(), py::arg("dt") = 1e-3,
-          py::arg("substeps") = 1, py::arg("integrator") = "rk4", py::arg("duration") = 300.0,
-          py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
-          py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
-          py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
-          "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
-          "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
-          "the first summary['rows'] rows are written). Do not step the same controller from another\n"
-          "thread meanwhile.");
+          py::arg("disturbance"), py::arg("eta0"), py::arg("nu0"), py::arg("config") = py::none(), py::kw_only(),
+          py::arg("fields") = py::none(),
+          "Run the closed loop in C++ with the GIL released. config: a SimulationConfig (default: its\n"
+          "C++ defaults), changed by keyword (dt=..., duration=...). Returns (arrays, summary): arrays is a\n"
+          "dict of full-length buffers (t, status and the (N, 3) logs of LOG_FIELDS named in `fields`, all\n"
+          "when None; only the first summary['rows'] rows are written). Ctrl-C stops it (KeyboardInterrupt);\n"
+          "a second user of the same controller meanwhile is refused (RuntimeError).");
 }

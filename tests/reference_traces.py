@@ -10,7 +10,6 @@ import csv
 from pathlib import Path
 
 import numpy as np
-
 import shipbs
 
 DATA = Path(__file__).resolve().parent / "data"

@@ -25,7 +25,6 @@ import math
 
 import numpy as np
 import pytest
-
 import reference_numpy as ref
 import shipbs
 

@@ -4,7 +4,6 @@ import threading
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import cli
 from shipbs.results import ARRAY_FIELDS, VECTOR_FIELDS
@@ -104,7 +103,7 @@ def test_two_threads_equal_sequential():
     (dict(integrator="rk45"), ValueError, "integrator"),
     (dict(discretization="semi-implicit"), ValueError, "discretization"),
     (dict(noise_std=-0.1), ValueError, "noise_eta_std"),
-    (dict(noise_std={"eta": [0.1, 0.1]}), ValueError, "noise_std['eta'] must have shape (3,)"),
+    (dict(noise_std={"eta": [0.1, 0.1]}), ValueError, "noise_eta_std must have shape (3,)"),
     (dict(noise_std={"psi": 0.1}), ValueError, "psi"),
     (dict(limits={"magnitude": math.nan}), ValueError, "limits.magnitude"),
     (dict(plant="cybership2"), TypeError, "plant"),

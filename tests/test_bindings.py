@@ -5,9 +5,8 @@ import pickle
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
-
 import shipbs
+from scipy.optimize import minimize
 from shipbs import _core
 
 M_CS2 = np.array([[25.8, 0.0, 0.0], [0.0, 33.8, 1.0115], [0.0, 1.0115, 2.76]])  # SPEC §2
@@ -306,11 +305,12 @@ def test_make_controller_names_and_defaults():
     with pytest.raises(ValueError, match="controller must be one of"):
         shipbs.make_controller("backstepping")
     p = shipbs.make_controller("nonsingular", k1=[0.1, 0.2, 0.3]).params
-    np.testing.assert_array_equal(p["k1"], [0.1, 0.2, 0.3])
-    np.testing.assert_array_equal(p["k2"], 120.0)  # SPEC §7 paper gains
-    np.testing.assert_array_equal(p["kappa1"], 20.0)
-    np.testing.assert_array_equal(p["l2"], 4000.0)
-    assert p["gamma"] == 0.6 and p["discretization"]["filter"] == "implicit"
+    assert isinstance(p, shipbs.ControllerParams)
+    np.testing.assert_array_equal(p.k1, [0.1, 0.2, 0.3])
+    np.testing.assert_array_equal(p.k2, 120.0)  # SPEC §7 paper gains
+    np.testing.assert_array_equal(p.observer.kappa1, 20.0)
+    np.testing.assert_array_equal(p.filter.l2, 4000.0)
+    assert p.gamma == 0.6 and p.filter.discretization == "implicit"
 
 
 def test_status_is_an_int_enum():

@@ -7,10 +7,8 @@ import re
 
 import numpy as np
 import pytest
-
-from shipbs.paper import claims
-from shipbs.paper import runs
 from shipbs import paper
+from shipbs.paper import claims, runs
 
 DURATION = 2.0  # s; "after" becomes 1 s
 SWEEP = 0.2  # s

@@ -12,10 +12,9 @@ import math
 import os
 
 import numpy as np
+import shipbs
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import shipbs
 from shipbs import _core
 
 _EXAMPLES = os.environ.get("SHIPBS_HYPOTHESIS_EXAMPLES")
@@ -83,7 +82,7 @@ def test_random_parameters_error_at_construction_or_finite_steps(name, k1, k2, s
     assert 0 < gamma < 1
     rng = np.random.default_rng(seed)
     h = 10.0 ** rng.uniform(-4, -1)
-    for k in range(25):
+    for _ in range(25):
         eta = rng.normal(0, 10, 3)
         nu = rng.normal(0, 2, 3)
         out = c.step(eta, nu, rng.normal(0, 10, 3), rng.normal(0, 2, 3), rng.normal(0, 1, 3), h)
@@ -160,13 +159,15 @@ PUBLIC = {
     "SampledDisturbance": (shipbs.SampledDisturbance, 3),
     "Disturbance.at": (DIST.at, 1),
     "Disturbance.sample": (DIST.sample, 1),
-    "FiniteTimeDisturbanceObserver": (lambda *a: shipbs.FiniteTimeDisturbanceObserver(None, *a), 3),
+    "FiniteTimeDisturbanceObserver": (lambda a, b, c: shipbs.FiniteTimeDisturbanceObserver(
+        None, kappa1=a, kappa2=b, discretization=c), 3),
     "FiniteTimeDisturbanceObserver.reset": (lambda *a: shipbs.FiniteTimeDisturbanceObserver().reset(*a), 2),
     "FiniteTimeDisturbanceObserver.step": (lambda *a: shipbs.FiniteTimeDisturbanceObserver().step(*a), 3),
-    "LevantDifferentiator": (shipbs.LevantDifferentiator, 3),
+    "LevantDifferentiator": (lambda a, b, c: shipbs.LevantDifferentiator(l1=a, l2=b, discretization=c), 3),
     "LevantDifferentiator.reset": (lambda *a: shipbs.LevantDifferentiator().reset(*a), 1),
     "LevantDifferentiator.step": (lambda *a: shipbs.LevantDifferentiator().step(*a), 2),
-    "FilterErrorCompensator": (lambda *a: shipbs.FilterErrorCompensator(None, *a), 5),
+    "FilterErrorCompensator": (lambda a, b, c, d, e: shipbs.FilterErrorCompensator(
+        None, k1=a, k2=b, rho1=c, rho2=d, discretization=e), 5),
     "FilterErrorCompensator.step": (lambda *a: shipbs.FilterErrorCompensator().step(*a), 3),
     "L1QuadraticSolver3": (shipbs.L1QuadraticSolver3, 1),
     "L1QuadraticSolver3.solve": (lambda *a: shipbs.L1QuadraticSolver3(np.eye(3)).solve(*a), 2),
@@ -184,6 +185,16 @@ PUBLIC = {
         shipbs.Scenario(eta0=eta0, nu0=nu0, disturbance=dist, duration=0.05), dt=_short(dt, 5e-14, 1e-4, 1e-4)), 4),
     "simulate options": (lambda dur, noise, seed, integ: shipbs.simulate(
         duration=_short(dur, 0.0, 1e9, 0.05), noise_std=noise, seed=seed, integrator=integ), 4),
+    "ControllerParams": (lambda a, b, c: shipbs.ControllerParams(k1=a, gamma=b, use_true_disturbance=c).check(), 3),
+    "ControllerParams.replace": (lambda a, b: shipbs.ControllerParams().replace(kappa1=a, rate=b).check(), 2),
+    "DisturbanceObserverParams": (lambda a, b: shipbs.DisturbanceObserverParams(kappa1=a, discretization=b).check(),
+                                  2),
+    "LevantDifferentiatorParams": (lambda a, b: shipbs.LevantDifferentiatorParams(l1=a, l2=b).check(), 2),
+    "FilterCompensatorParams": (lambda a, b: shipbs.FilterCompensatorParams(k1=a, rho2=b).check(), 2),
+    "ActuatorLimits": (lambda a, b: shipbs.ActuatorLimits(magnitude=a, rate=b).check(), 2),
+    "SimulationConfig": (lambda a, b, c, d: shipbs.SimulationConfig(dt=a, substeps=b, seed=c, integrator=d).check(),
+                         4),
+    "controller_params": (lambda a, b: shipbs.controller_params(discretization=a, limits=b), 2),
     "Gains + make_controller": (lambda a, b: shipbs.make_controller("singular", gains=shipbs.Gains(kappa1=a,
                                                                                                    rho2=b)), 2),
 }
@@ -196,7 +207,7 @@ def _check_outcome(fn, args):
         assert str(e), "an error must say what is wrong"
         return
     except OverflowError as e:  # pragma: no cover - would be a finding
-        raise AssertionError(f"OverflowError instead of ValueError/TypeError: {e}")
+        raise AssertionError(f"OverflowError instead of ValueError/TypeError: {e}") from e
     if isinstance(out, shipbs.ControllerOutput):
         assert int(out.status) in VALID_STATUSES and np.isfinite(out.tau).all()
 
@@ -222,7 +233,7 @@ def test_garbage_work_amounts(substeps, decimation, integ):
 
 def test_every_public_callable_is_fuzzed():
     """A new public function or class must join PUBLIC (or be listed here with the reason)."""
-    not_callables = {"CONTROLLERS", "Status", "__version__"}
+    not_callables = {"CONTROLLERS", "LOG_FIELDS", "Status", "__version__"}
     no_arguments = {"cybership2", "cybership2_skjetne2004", "paper_scenario"}
     base_or_result_types = {"Controller", "ControllerOutput", "Reference", "Disturbance", "SimulationResult",
                             "RunSummary"}  # instances come from the functions above; their methods are in PUBLIC

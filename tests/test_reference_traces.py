@@ -4,7 +4,6 @@ import csv
 
 import numpy as np
 import pytest
-
 import reference_traces as ref
 import shipbs
 

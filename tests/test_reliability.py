@@ -5,13 +5,10 @@ exceeded; NaN/inf bursts in the measurements of the paper scenario; determinism 
 the same, and a Python loop of step() calls = simulate in C++); threads = sequential;
 the log-memory limit."""
 import math
-import threading
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import simulation
 
@@ -56,7 +53,7 @@ BAD_INPUTS = [
     ("k2 shape (3,3)", lambda: ctrl(k2=EYE), ValueError, "k2 must have shape (3,) or be a scalar, got shape (3,"),
     ("s1 string", lambda: ctrl(s1="1"), TypeError, "s1 must be a number or an array of numbers, got str"),
     ("kappa1 None", lambda: ctrl(kappa1=None), TypeError, "kappa1"),
-    ("k1 bool", lambda: ctrl(k1=True), TypeError, "k1 must be real numbers, got bool"),
+    ("k1 bool", lambda: ctrl(k1=True), TypeError, "k1 must be a number, got bool"),
     ("l1 bool array", lambda: ctrl(l1=np.array([True, True, False])), TypeError, "l1 must be real numbers, got bool"),
     ("k2 complex", lambda: ctrl(k2=[1j, 1, 1]), TypeError, "k2 must be real numbers, got complex"),
     ("unknown gain", lambda: ctrl(kappa3=1.0), TypeError, "unknown gain(s) kappa3"),
@@ -68,7 +65,7 @@ BAD_INPUTS = [
     ("limit magnitude 0", lambda: ctrl(limits={"magnitude": 0}), ValueError, "limits.magnitude[0] must be > 0"),
     ("limit magnitude NaN", lambda: ctrl(limits={"magnitude": NAN}), ValueError, "limits.magnitude[0]"),
     ("limit rate negative", lambda: ctrl(limits={"rate": [1, 1, -1]}), ValueError, "limits.rate[2]"),
-    ("limit rate shape", lambda: ctrl(limits={"rate": [1, 1]}), ValueError, "limits['rate'] must have shape (3,)"),
+    ("limit rate shape", lambda: ctrl(limits={"rate": [1, 1]}), ValueError, "limits.rate must have shape (3,)"),
     ("limits unknown key", lambda: ctrl(limits={"slew": 1}), ValueError, "slew"),
     ("limits not a dict", lambda: ctrl(limits=5.0), TypeError, "limits must be a dict"),
     # VesselModel
@@ -134,7 +131,7 @@ BAD_INPUTS = [
     ("integrate t NaN", lambda: shipbs.integrate(VM, DIST, NAN, Z, Z, Z, H), ValueError, "t must be finite"),
     ("integrate model None", lambda: shipbs.integrate(None, DIST, 0, Z, Z, Z, H), TypeError, "model"),
     # simulate
-    ("simulate dt 0", lambda: shipbs.simulate(dt=0.0), ValueError, "dt must be > 0 and finite, got 0.0"),
+    ("simulate dt 0", lambda: shipbs.simulate(dt=0.0), ValueError, "dt must be > 0 and finite, got 0"),
     ("simulate dt NaN", lambda: shipbs.simulate(dt=NAN), ValueError, "dt must be > 0 and finite"),
     ("simulate dt bool", lambda: shipbs.simulate(dt=True), TypeError, "dt must be a number, got bool"),
     ("simulate duration -1", lambda: shipbs.simulate(duration=-1.0), ValueError, "duration must be > 0"),
@@ -387,22 +384,6 @@ def test_threads_running_different_scenarios_equal_sequential():
     assert parallel == sequential
     assert len(set(sequential)) == len(jobs)  # they are different scenarios
 
-
-def test_one_controller_object_in_two_simultaneous_runs_is_refused():
-    """A Controller holds the loop's state; simulate refuses to run one object twice at once
-    (the runs are outside the GIL: they would race) and frees it when a run ends."""
-    c = ctrl()
-    first = threading.Thread(target=lambda: shipbs.simulate(controller=c, duration=300.0, decimation=1000))
-    first.start()
-    deadline = time.monotonic() + 30.0
-    while id(c) not in simulation._RUNNING and first.is_alive() and time.monotonic() < deadline:
-        time.sleep(1e-4)
-    assert id(c) in simulation._RUNNING
-    with pytest.raises(RuntimeError, match="already running in another simulate"):
-        shipbs.simulate(controller=c, duration=0.01)
-    first.join()
-    assert id(c) not in simulation._RUNNING
-    assert len(shipbs.simulate(controller=c, duration=0.01).t) == 11  # free again
 
 # ---- the documented numeric range (docs/reliability.md) -------------------------------------------
 

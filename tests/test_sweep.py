@@ -10,11 +10,10 @@ import threading
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import metrics
-from shipbs.sweep.fields import apply_fields
 from shipbs.sweep import FIELDS, SweepResult, sweep
+from shipbs.sweep.fields import apply_fields
 
 SHORT = {"duration": 1.0}
 

@@ -5,10 +5,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from shipbs import cli
-from shipbs.sweep.config import ConfigError, load
 from shipbs.sweep import SweepResult, sweep
+from shipbs.sweep.config import ConfigError, load
 
 GOOD = """
 [sweep]

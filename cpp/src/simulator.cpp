@@ -81,7 +81,8 @@ static int severity(Status s) noexcept {
     return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
 }
 
-SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log) noexcept {
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
+                                           std::size_t poll_every) noexcept {
     SimulationSummary summary;
     reset(x0);
     const std::size_t n = sample_count(config_);
@@ -135,6 +136,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
         }
         if (config_.stop_on_error && is_error(s)) {
             summary.stopped_early = true;
+            break;
+        }
+        if (monitor && poll_every > 0 && (k + 1) % poll_every == 0 && !monitor->keep_going()) {
+            summary.interrupted = summary.stopped_early = true;
             break;
         }
     }

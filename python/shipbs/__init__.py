@@ -7,21 +7,27 @@ simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_s
 """
 from __future__ import annotations
 
-from . import _core
+from . import _core, metrics
 from ._core import (
+    ActuatorLimits,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
+    ControllerParams,
     Disturbance,
+    DisturbanceObserverParams,
+    FilterCompensatorParams,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
     LevantDifferentiator,
+    LevantDifferentiatorParams,
     PaperDisturbance,
     PaperReference,
     Reference,
     SampledDisturbance,
     SampledReference,
+    SimulationConfig,
     SinusoidalDisturbance,
     VesselModel,
     cybership2,
@@ -31,10 +37,10 @@ from ._core import (
     ssa,
     status_message,
 )
-from .results import RunSummary, SimulationResult
+from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
-from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
-from . import metrics
+from .simulation import CONTROLLERS, controller_params, make_controller, simulate, stage_grid
+
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
@@ -46,8 +52,9 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
-    "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
+    "ActuatorLimits", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
+    "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
+    "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
     "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ActuatorLimits', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'DISCRETIZATIONS', 'Disturbance', 'DisturbanceObserverParams', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -26,6 +26,9 @@ class VesselModel:
     """
     The 3-DOF surface-vessel model (1), SPEC §2.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def C(self, nu: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Coriolis-centripetal matrix C(nu), skew-symmetric.
@@ -34,17 +37,15 @@ class VesselModel:
         """
         Damping matrix D(nu).
         """
-    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
-        ...
     def __init__(self, M: numpy.typing.ArrayLike, damping: typing.Any = {}) -> None:
         """
         M: (3, 3) symmetric positive definite inertia (rigid body + added mass).
         damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}
         (missing entries are zero) or a (5, 5) array with those rows.
         """
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]]:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
         ...
     def coriolis_damping_force(self, nu: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -73,6 +74,9 @@ class Reference:
     """
     A desired trajectory: eta_d, eta_d', eta_d'' at time t.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         """
         (eta_d, eta_d_dot, eta_d_ddot) at time t.
@@ -81,18 +85,27 @@ class PaperReference(Reference):
     """
     (49) with analytic derivatives.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, amplitude_x: typing.SupportsFloat | typing.SupportsIndex = 4.0, amplitude_y: typing.SupportsFloat | typing.SupportsIndex = 2.5, omega: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> None:
         ...
 class SampledReference(Reference):
     """
     Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, eta_dot: numpy.typing.ArrayLike, eta_ddot: numpy.typing.ArrayLike) -> None:
         ...
 class Disturbance:
     """
     A lumped body-frame disturbance d(t).
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
         d at time t.
@@ -105,29 +118,526 @@ class PaperDisturbance(Disturbance):
     """
     (50) times scale (0.1: the literature form).
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
 class ConstantDisturbance(Disturbance):
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, d: numpy.typing.ArrayLike) -> None:
         ...
 class SinusoidalDisturbance(Disturbance):
     """
     offset + amplitude sin(omega t + phase), per axis.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, offset: numpy.typing.ArrayLike, amplitude: numpy.typing.ArrayLike, omega: numpy.typing.ArrayLike, phase: numpy.typing.ArrayLike = 0.0) -> None:
         ...
 class SampledDisturbance(Disturbance):
     """
     Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, d: numpy.typing.ArrayLike) -> None:
+        ...
+class DisturbanceObserverParams:
+    """
+    Gains of the finite-time disturbance observer (9)-(11).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('kappa1', 'kappa2', 'discretization')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'kappa1': ('kappa1'), 'kappa2': ('kappa2'), 'discretization': ('discretization')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> DisturbanceObserverParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DisturbanceObserverParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> DisturbanceObserverParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def discretization(self) -> typing.Any:
+        """
+        'implicit' (default) or 'explicit' (SPEC §8)
+        """
+    @discretization.setter
+    def discretization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa1(self) -> typing.Any:
+        """
+        FTDO gain on sig^(1/2) of the momentum error, per axis (9)-(11)
+        """
+    @kappa1.setter
+    def kappa1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa2(self) -> typing.Any:
+        """
+        FTDO gain on sign of the momentum error, per axis (9)-(11)
+        """
+    @kappa2.setter
+    def kappa2(self, arg1: typing.Any) -> None:
+        ...
+class LevantDifferentiatorParams:
+    """
+    Gains of the command filter (27).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('l1', 'l2', 'discretization')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'l1': ('l1'), 'l2': ('l2'), 'discretization': ('discretization')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> LevantDifferentiatorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> LevantDifferentiatorParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> LevantDifferentiatorParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def discretization(self) -> typing.Any:
+        """
+        'implicit' (default) or 'explicit' (SPEC §8)
+        """
+    @discretization.setter
+    def discretization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def l1(self) -> typing.Any:
+        """
+        command-filter gain l1, per axis (27)
+        """
+    @l1.setter
+    def l1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def l2(self) -> typing.Any:
+        """
+        command-filter gain l2, per axis (27)
+        """
+    @l2.setter
+    def l2(self, arg1: typing.Any) -> None:
+        ...
+class ActuatorLimits:
+    """
+    Actuator magnitude and rate limits (inf: none).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('magnitude', 'rate')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'magnitude': ('magnitude'), 'rate': ('rate')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> ActuatorLimits:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ActuatorLimits:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> ActuatorLimits:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def magnitude(self) -> typing.Any:
+        """
+        |tau_i| limit [N, N, N m] (inf: none)
+        """
+    @magnitude.setter
+    def magnitude(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rate(self) -> typing.Any:
+        """
+        |dtau_i/dt| limit [N/s, N/s, N m/s] (inf: none)
+        """
+    @rate.setter
+    def rate(self, arg1: typing.Any) -> None:
+        ...
+class FilterCompensatorParams:
+    """
+    Gains of the filter-error compensator (S-3), (S-4).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 'rho1', 'rho2', 'discretization')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'discretization': ('discretization')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> FilterCompensatorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> FilterCompensatorParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> FilterCompensatorParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def discretization(self) -> typing.Any:
+        """
+        'implicit' (default) or 'explicit' (SPEC §8)
+        """
+    @discretization.setter
+    def discretization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k1(self) -> typing.Any:
+        """
+        compensator gain k1, per axis (S-3)
+        """
+    @k1.setter
+    def k1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k2(self) -> typing.Any:
+        """
+        compensator gain k2, per axis (S-4)
+        """
+    @k2.setter
+    def k2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rho1(self) -> typing.Any:
+        """
+        compensator sign gain rho1, per axis (S-3)
+        """
+    @rho1.setter
+    def rho1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rho2(self) -> typing.Any:
+        """
+        compensator sign gain rho2, per axis (S-4)
+        """
+    @rho2.setter
+    def rho2(self, arg1: typing.Any) -> None:
+        ...
+class ControllerParams:
+    """
+    Every parameter of a controller (SPEC §7); defaults are the paper's, s1 = s2 = 1.
+    """
+    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'use_true_disturbance')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> ControllerParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ControllerParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> ControllerParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def compensator_discretization(self) -> typing.Any:
+        """
+        'implicit' (default) or 'explicit' for the compensator (SPEC §8)
+        """
+    @compensator_discretization.setter
+    def compensator_discretization(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def filter(self) -> LevantDifferentiatorParams:
+        """
+        the Levant command filter (27)
+        """
+    @filter.setter
+    def filter(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gamma(self) -> typing.Any:
+        """
+        finite-time exponent, 0 < gamma < 1 (26), (38)
+        """
+    @gamma.setter
+    def gamma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k1(self) -> typing.Any:
+        """
+        position-error gain k1, per axis (26), (S-3)
+        """
+    @k1.setter
+    def k1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def k2(self) -> typing.Any:
+        """
+        velocity-error gain k2, per axis (38), (S-4)
+        """
+    @k2.setter
+    def k2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def limits(self) -> ActuatorLimits:
+        """
+        actuator magnitude and rate limits
+        """
+    @limits.setter
+    def limits(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def observer(self) -> DisturbanceObserverParams:
+        """
+        the finite-time disturbance observer (9)-(11)
+        """
+    @observer.setter
+    def observer(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rho1(self) -> typing.Any:
+        """
+        compensator sign gain rho1, per axis (S-3)
+        """
+    @rho1.setter
+    def rho1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rho2(self) -> typing.Any:
+        """
+        compensator sign gain rho2, per axis (S-4)
+        """
+    @rho2.setter
+    def rho2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def s1(self) -> typing.Any:
+        """
+        nonsingular term gain s1 on sig^gamma(omega1), per axis (26)
+        """
+    @s1.setter
+    def s1(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def s2(self) -> typing.Any:
+        """
+        nonsingular term gain s2 on sig^gamma(omega2), per axis (38)
+        """
+    @s2.setter
+    def s2(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def use_true_disturbance(self) -> typing.Any:
+        """
+        diagnostic: feed forward the true d instead of d_hat
+        """
+    @use_true_disturbance.setter
+    def use_true_disturbance(self, arg1: typing.Any) -> None:
+        ...
+class SimulationConfig:
+    """
+    How a closed loop is simulated (SPEC §8).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> SimulationConfig:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> SimulationConfig:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> SimulationConfig:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def decimation(self) -> typing.Any:
+        """
+        log every decimation-th sample
+        """
+    @decimation.setter
+    def decimation(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def divergence_bound(self) -> typing.Any:
+        """
+        stop as diverged once any |eta_i| or |nu_i| exceeds this
+        """
+    @divergence_bound.setter
+    def divergence_bound(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def dt(self) -> typing.Any:
+        """
+        controller sample period h [s]
+        """
+    @dt.setter
+    def dt(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def duration(self) -> typing.Any:
+        """
+        simulated time [s]; samples at t = k dt, k = 0 .. round(duration / dt)
+        """
+    @duration.setter
+    def duration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def integrator(self) -> typing.Any:
+        """
+        'rk4' (default) or 'euler'
+        """
+    @integrator.setter
+    def integrator(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def noise_eta_std(self) -> typing.Any:
+        """
+        measurement noise std on [x, y, psi]
+        """
+    @noise_eta_std.setter
+    def noise_eta_std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def noise_nu_std(self) -> typing.Any:
+        """
+        measurement noise std on [u, v, r]
+        """
+    @noise_nu_std.setter
+    def noise_nu_std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seed(self) -> typing.Any:
+        """
+        seed of the measurement noise
+        """
+    @seed.setter
+    def seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def stop_on_error(self) -> typing.Any:
+        """
+        stop at the first error status
+        """
+    @stop_on_error.setter
+    def stop_on_error(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def substeps(self) -> typing.Any:
+        """
+        plant integration steps per sample
+        """
+    @substeps.setter
+    def substeps(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wrap_measured_heading(self) -> typing.Any:
+        """
+        feed the controller ssa(psi), as a compass does
+        """
+    @wrap_measured_heading.setter
+    def wrap_measured_heading(self, arg1: typing.Any) -> None:
         ...
 class FiniteTimeDisturbanceObserver:
     """
     FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.
     """
-    def __init__(self, model: VesselModel | None = None, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def __init__(self, model: VesselModel | None = None, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: DisturbanceObserverParams (default: the paper's), changed by keyword (kappa1=...).
+        """
     def reset(self, nu0: numpy.typing.ArrayLike, d_hat0: numpy.typing.ArrayLike | None = None) -> None:
         """
         p(0) = M nu0, d_hat(0) = d_hat0 (default 0).
@@ -149,8 +659,13 @@ class LevantDifferentiator:
     """
     Finite-time command filter (27), (S-2).
     """
-    def __init__(self, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, discretization: str = 'implicit') -> None:
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def __init__(self, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: LevantDifferentiatorParams (default: the paper's), changed by keyword (l1=...).
+        """
     def reset(self, alpha0: numpy.typing.ArrayLike) -> None:
         """
         beta(0) = alpha0, w(0) = 0.
@@ -169,8 +684,13 @@ class FilterErrorCompensator:
     """
     Filter-error compensation (S-3), (S-4).
     """
-    def __init__(self, model: VesselModel | None = None, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def __init__(self, model: VesselModel | None = None, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: FilterCompensatorParams (default: the paper's), changed by keyword (k1=...).
+        """
     def reset(self) -> None:
         """
         xi(0) = 0.
@@ -189,6 +709,9 @@ class L1QuadraticSolver3:
     """
     Exact minimizer of 1/2 x'Ax - c'x + sum lambda_i |x_i| (A SPD, 3 variables).
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __init__(self, A: numpy.typing.ArrayLike) -> None:
         ...
     def cost(self, x: numpy.typing.ArrayLike, c: numpy.typing.ArrayLike, lam: numpy.typing.ArrayLike) -> float:
@@ -204,6 +727,9 @@ class ControllerOutput:
     """
     tau and the internals of one sample (read-only copies).
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def __repr__(self) -> str:
         ...
     @property
@@ -249,6 +775,9 @@ class Controller:
     """
     A trajectory-tracking controller (SPEC §7); see make_controller.
     """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
     def reset(self, d_hat0: numpy.typing.ArrayLike | None = None, tau0: numpy.typing.ArrayLike | None = None) -> None:
         """
         Back to the initial conditions; the next step() initializes the states from its sample.
@@ -260,7 +789,9 @@ class Controller:
         """
     @property
     def kind(self) -> str:
-        ...
+        """
+        The law's name (one of CONTROLLERS).
+        """
     @property
     def last_tau(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
@@ -268,10 +799,14 @@ class Controller:
     def model(self) -> VesselModel:
         ...
     @property
-    def params(self) -> dict:
+    def params(self) -> ControllerParams:
         """
-        The parameters as a dict of read-only arrays.
+        A copy of the ControllerParams it was built with.
         """
+def _struct_from_fields(arg0: typing.Any, arg1: dict) -> typing.Any:
+    """
+    Unpickling helper: type(**fields).
+    """
 def cybership2() -> VesselModel:
     """
     The paper's CyberShip II (m23 = 1.0115).
@@ -284,21 +819,23 @@ def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFl
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
     """
-def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike | None = None, rate_limit: numpy.typing.ArrayLike | None = None, use_true_disturbance: bool = False) -> Controller:
+def make_controller(kind: str, model: VesselModel, params: typing.Any = None, **kwargs) -> Controller:
     """
-    Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.
-    Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.
+    Checked factory: kind is one of CONTROLLERS; params a ControllerParams (default: the paper's,
+    s1 = s2 = 1), changed by keyword (field or flat names: k1=0.1, kappa1=30, limits_rate=50, ...).
+    ValueError names a rejected field and its value.
     """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, config: typing.Any = None, *, fields: collections.abc.Sequence[str] | None = None, **kwargs) -> tuple:
     """
-    Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
-    of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
-    the first summary['rows'] rows are written). Do not step the same controller from another
-    thread meanwhile.
+    Run the closed loop in C++ with the GIL released. config: a SimulationConfig (default: its
+    C++ defaults), changed by keyword (dt=..., duration=...). Returns (arrays, summary): arrays is a
+    dict of full-length buffers (t, status and the (N, 3) logs of LOG_FIELDS named in `fields`, all
+    when None; only the first summary['rows'] rows are written). Ctrl-C stops it (KeyboardInterrupt);
+    a second user of the same controller meanwhile is refused (RuntimeError).
     """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -308,4 +845,8 @@ def status_message(status: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
     Human-readable text of a status code.
     """
+CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
+DISCRETIZATIONS: tuple = ('implicit', 'explicit')
+INTEGRATORS: tuple = ('rk4', 'euler')
+LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'))
 __version__: str = '0.1.0'

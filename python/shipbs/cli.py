@@ -17,14 +17,17 @@ LAZY_COMMANDS = {
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
+    from . import _core
+    from .simulation import CONTROLLERS
+
     p = sub.add_parser("run", help="simulate the paper scenario and print a metrics summary",
                        description="Simulate the paper scenario (SPEC §9) and print a short metrics summary.")
     p.add_argument("--controller", default="nonsingular",
-                   choices=["traditional", "singular", "nonsingular", "paper_literal"])
+                   choices=CONTROLLERS)
     p.add_argument("--duration", type=float, default=300.0, help="simulated time [s] (default 300)")
     p.add_argument("--dt", type=float, default=1e-3, help="controller sample period [s] (default 1e-3)")
     p.add_argument("--substeps", type=int, default=1, help="plant RK4 steps per sample (default 1)")
-    p.add_argument("--discretization", default="implicit", choices=["implicit", "explicit"])
+    p.add_argument("--discretization", default="implicit", choices=_core.DISCRETIZATIONS)
     p.add_argument("--s", type=float, default=None, metavar="S", help="set s1 = s2 = S (default 1)")
     p.add_argument("--noise", type=float, default=None, metavar="STD", help="measurement noise std on eta and nu")
     p.add_argument("--disturbance", default="paper", choices=["paper", "paper_tenth", "zero"])

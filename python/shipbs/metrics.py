@@ -18,9 +18,12 @@ Conventions, chosen so that each number means one thing:
 from __future__ import annotations
 
 import math
+import re
 from typing import Any, Dict, Optional
 
 import numpy as np
+
+from . import _core
 
 __all__ = [
     "STATUS_NAMES",
@@ -36,16 +39,17 @@ __all__ = [
     "control_energy",
     "status_counts",
     "summarize",
+    "metric_names",
+    "headline",
 ]
 
-# The C++ Status codes (cpp/include/shipbs/types.hpp).
-STATUS_NAMES = {
-    0: "ok",
-    1: "saturated",
-    -1: "non_finite_input",
-    -2: "non_finite_output",
-    -3: "invalid_time_step",
-}
+def _snake(name: str) -> str:
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
+
+
+# The C++ Status codes by their snake_case names (NonFiniteInput -> non_finite_input), from
+# the bound enum: a status added in C++ appears here with no other edit.
+STATUS_NAMES: Dict[int, str] = {int(s): _snake(s.name) for s in _core.Status}
 
 
 def ssa(angle: Any) -> np.ndarray:
@@ -149,6 +153,19 @@ def status_counts(status: Any) -> Dict[str, int]:
     }
 
 
+def metric_names(after: float = 20.0, thresholds=(1e-2, 1e-3)) -> list[str]:
+    """The keys of :func:`summarize`, in its order (the columns of a sweep table)."""
+    names = []
+    for name, unit in (("pos", "m"), ("psi", "rad")):
+        names += [f"rms_{name}_{unit}", f"max_{name}_{unit}", f"rms_{name}_after{after:g}s_{unit}",
+                  f"max_{name}_after{after:g}s_{unit}"]
+        names += [f"settle_{name}_{thr:g}_s" for thr in thresholds]
+    names += [f"peak_tau{i}" for i in (1, 2, 3)] + [f"tv_tau{i}_per_s" for i in (1, 2, 3)] + ["energy_N2s"]
+    names += [f"rms_d_err{i}_after{after:g}s" for i in (1, 2, 3)]
+    names += [f"n_{name}" for code, name in STATUS_NAMES.items() if code != 0]
+    return names
+
+
 def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
     """All scores of one run as a flat {name: value} dict (names carry the unit).
 
@@ -178,4 +195,26 @@ def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> D
     for code, name in STATUS_NAMES.items():
         if code != 0:
             out[f"n_{name}"] = counts.get(name, 0)
+    assert list(out) == metric_names(after, thresholds)  # the declared names, in order
     return out
+
+
+def headline(arrays: Dict[str, np.ndarray], after: float) -> Dict[str, float]:
+    """The four scores of SimulationResult.metrics and its text summary, from its arrays:
+    max position and heading error and the largest per-axis RMS(d - d_hat) over t >= after,
+    and peak |tau| over t >= 5 s (past the initial transient, whatever ``after``)."""
+    t = arrays["t"]
+    m = t >= after
+    e = tracking_error(arrays["eta"][m], arrays["eta_d"][m])
+    de = arrays["d"][m] - arrays["d_hat"][m]
+    tau_window = arrays["tau"][t >= 5.0]
+
+    def mx(x: np.ndarray) -> float:
+        return float(np.max(x)) if x.size else math.nan
+
+    return {
+        "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
+        "max_heading_error": mx(np.abs(e[:, 2])),
+        "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
+        "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
+    }

@@ -3,17 +3,16 @@ from __future__ import annotations
 
 import functools
 import json
-import math
 from pathlib import Path
 from typing import Any, Callable, Union
 
 import numpy as np
 
-# (N, 3) logs, in the order of the C++ SimulationLog.
-VECTOR_FIELDS = (
-    "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
-    "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
-)
+from . import _core, metrics
+
+# The (N, 3) logs: name -> (unit, description), from the one C++ table (shipbs/log_fields.hpp).
+LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.LOG_FIELDS}
+VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
 
 PathLike = Union[str, Path]
@@ -42,24 +41,7 @@ class SimulationResult:
     plant's at t before the sample is applied, tau the command held from t to t + dt.
     """
 
-    t: np.ndarray
-    eta: np.ndarray
-    nu: np.ndarray
-    eta_d: np.ndarray
-    tau: np.ndarray
-    tau_demand: np.ndarray
-    d: np.ndarray
-    d_hat: np.ndarray
-    z1: np.ndarray
-    z2: np.ndarray
-    alpha: np.ndarray
-    beta: np.ndarray
-    beta_dot: np.ndarray
-    xi1: np.ndarray
-    xi2: np.ndarray
-    omega1: np.ndarray
-    omega2: np.ndarray
-    status: np.ndarray
+    # t (N,), status (N,) int32 and each logged field of VECTOR_FIELDS (N, 3) are attributes.
 
     def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
                  config: dict[str, Any], counts: dict[str, Any]) -> None:
@@ -90,7 +72,7 @@ class SimulationResult:
     def metrics(self, after: float = 20.0) -> dict[str, float]:
         """Scores over t >= after (position error in m, heading in rad, forces in N);
         peak |tau| is taken over t >= 5 s."""
-        return _scores({k: getattr(self, k) for k in self.fields}, after)
+        return metrics.headline({k: getattr(self, k) for k in self.fields}, after)
 
     def __repr__(self) -> str:
         s = self.summary
@@ -134,25 +116,6 @@ class SimulationResult:
         return path
 
 
-def _scores(a: dict[str, np.ndarray], after: float) -> dict[str, float]:
-    """SimulationResult.metrics on a dict of its arrays."""
-    m = a["t"] >= after
-    e = a["eta"][m] - a["eta_d"][m]
-    e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
-    de = a["d"][m] - a["d_hat"][m]
-    tau_window = a["tau"][a["t"] >= 5.0]  # past the initial transient, whatever `after`
-
-    def mx(x: np.ndarray) -> float:
-        return float(np.max(x)) if x.size else math.nan
-
-    return {
-        "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
-        "max_heading_error": mx(np.abs(e[:, 2])),
-        "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
-        "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
-    }
-
-
 def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[str, Any]) -> str:
     t = a["t"]
     lines = [f"{controller}: {len(t)} rows, t = 0 .. {t[-1] if len(t) else 0:g} s, dt = {dt:g} s"]
@@ -164,7 +127,7 @@ def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[
     elif s.get("stopped_early"):
         lines.append("stopped early")
     if len(t) and t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(a):
-        m = _scores(a, 20.0)
+        m = metrics.headline(a, 20.0)
         lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
                      f"max heading error {m['max_heading_error']:.3g} rad, "
                      f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")

@@ -1,4 +1,10 @@
-"""Gains and scenarios: plain dataclasses that describe a run (SPEC §7, §9)."""
+"""Gains and scenarios: what describes a run (SPEC §7, §9).
+
+The gains are the numeric fields of the C++ ``ControllerParams`` (with those of its nested
+observer and filter structs, by their flat names: kappa1, l1, ...), read from its field list:
+a gain added in C++ appears here, in sweeps and in the TOML schema with no other edit, and
+its default is the C++ one.
+"""
 from __future__ import annotations
 
 import dataclasses
@@ -13,32 +19,85 @@ from . import _core
 GainValue = Union[float, "np.typing.ArrayLike"]
 
 
-@dataclass
+def flat_values(params: Any) -> dict[str, Any]:
+    """{flat name: value} of a bound C++ struct (ControllerParams.FLAT_FIELDS order)."""
+    out = {}
+    for name, path in type(params).FLAT_FIELDS.items():
+        value = params
+        for part in path:
+            value = getattr(value, part)
+        out[name] = value
+    return out
+
+
+def _plain_gain(value: Any) -> Any:
+    """A C++ default as the user would write it: a float when the three axes agree."""
+    if isinstance(value, np.ndarray) and value.shape == (3,):
+        return float(value[0]) if value[0] == value[1] == value[2] else value.tolist()
+    return value
+
+
+def _gain_defaults() -> dict[str, Any]:
+    """The numeric fields of ControllerParams, limits aside (simulate(limits=...) sets those)."""
+    paths = _core.ControllerParams.FLAT_FIELDS
+    return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
+            if paths[name][0] != "limits" and not isinstance(v, (bool, str))
+            and isinstance(v, (float, np.ndarray))}
+
+
+GAIN_DEFAULTS = _gain_defaults()
+
+
 class Gains:
     """Controller, observer and filter gains; each a scalar or a length-3 per-axis value.
 
-    Defaults are the paper's (SPEC §7); s1 and s2 are not given there, 1 is our default.
-    Values are validated when a controller is built (ValueError naming the gain).
+    The fields (GAIN_DEFAULTS) and their defaults come from the C++ ControllerParams: the
+    paper's (SPEC §7), with s1 = s2 = 1 (not given there). Values are checked by the C++
+    check() when a controller is built (ValueError naming the gain).
     """
 
-    k1: GainValue = 0.05
-    k2: GainValue = 120.0
-    s1: GainValue = 1.0
-    s2: GainValue = 1.0
-    gamma: float = 0.6
-    rho1: GainValue = 10.0
-    rho2: GainValue = 10.0
-    kappa1: GainValue = 20.0
-    kappa2: GainValue = 6.0
-    l1: GainValue = 200.0
-    l2: GainValue = 4000.0
+    def __init__(self, **values: GainValue) -> None:
+        unknown = sorted(set(values) - set(GAIN_DEFAULTS))
+        if unknown:
+            raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(GAIN_DEFAULTS)}")
+        self._values = {**GAIN_DEFAULTS, **values}
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_") or name not in GAIN_DEFAULTS:
+            raise AttributeError(name)
+        return self._values[name]
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "_values":
+            object.__setattr__(self, name, value)
+        elif name in GAIN_DEFAULTS:
+            self._values[name] = value
+        else:
+            raise AttributeError(f"Gains has no gain {name!r}; known: {', '.join(GAIN_DEFAULTS)}")
 
     def as_dict(self) -> dict[str, Any]:
-        """The gains as keyword arguments of make_controller."""
-        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        """The gains as keyword arguments of make_controller (flat ControllerParams names)."""
+        return dict(self._values)
 
     def replace(self, **changes: Any) -> "Gains":
-        return dataclasses.replace(self, **changes)
+        return Gains(**{**self._values, **changes})
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Gains):
+            return NotImplemented
+        return all(np.array_equal(np.asarray(self._values[k]), np.asarray(other._values[k])) for k in GAIN_DEFAULTS)
+
+    __hash__ = None  # type: ignore[assignment]  # mutable
+
+    def __repr__(self) -> str:
+        return "Gains(" + ", ".join(f"{k}={v!r}" for k, v in self._values.items()) + ")"
+
+    def __reduce__(self) -> tuple:
+        return (_gains_from_values, (self._values,))
+
+
+def _gains_from_values(values: dict[str, Any]) -> Gains:
+    return Gains(**values)
 
 
 ReferenceSpec = Union[str, Callable[[float], Any], _core.Reference, dict]
@@ -55,6 +114,7 @@ class Scenario:
     disturbance: "paper" (50), "paper_tenth" (the literature form, (50) / 10), "zero" or None,
                  a constant length-3 vector, a callable t -> d, a shipbs.Disturbance, or a dict
                  {"t": (N,), "d": (N, 3)} of uniform samples.
+    duration:    default the C++ SimulationConfig's (300 s, the paper's).
     Callables are evaluated in Python before the run (see shipbs.simulate).
     """
 
@@ -64,7 +124,7 @@ class Scenario:
     reference: ReferenceSpec = "paper"
     disturbance: DisturbanceSpec = "paper"
     gains: Gains = field(default_factory=Gains)
-    duration: float = 300.0
+    duration: float = field(default_factory=lambda: _core.SimulationConfig().duration)
 
     def replace(self, **changes: Any) -> "Scenario":
         """A copy with the given fields changed (dataclasses.replace)."""

@@ -1,56 +1,61 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
 from __future__ import annotations
 
-import math
-import threading
 from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
 from .results import VECTOR_FIELDS, SimulationResult
-from .scenario import Gains, Scenario
+from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
-CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
-_COMPONENTS = ("observer", "filter", "compensator")
+# The laws' names, from the C++ ControllerKind (to_string): the one list of them.
+CONTROLLERS: tuple[str, ...] = _core.CONTROLLERS
+_COMPONENTS = {"observer": "observer_discretization", "filter": "filter_discretization",
+               "compensator": "compensator_discretization"}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
+
+
 def _bytes_per_row(fields: Sequence[str]) -> int:
     return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
-# Controllers inside a simulate() run: the run is outside the GIL and a Controller holds the
-# loop's state, so a second run of the same object at once would race (docs/reliability.md).
-_RUNNING: set[int] = set()
-_RUNNING_LOCK = threading.Lock()
+
+
+def controller_params(gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                      limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                      **gain_values: Any) -> _core.ControllerParams:
+    """The C++ ControllerParams of make_controller's arguments (types and shapes checked here,
+    values by the C++ check() when the controller is built)."""
+    values = (gains if gains is not None else Gains()).as_dict()
+    unknown = sorted(set(gain_values) - set(values))
+    if unknown:
+        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(values)}")
+    values.update(gain_values)
+    for component, value in _discretization(discretization).items():
+        values[_COMPONENTS[component]] = value
+    for key, value in _limits(limits).items():
+        values[key] = value  # "magnitude" / "rate": the flat names of ControllerParams.limits
+    values["use_true_disturbance"] = use_true_disturbance
+    return _core.ControllerParams(**values)
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
                     gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                     **gain_values: Any) -> _core.Controller:
-    """A controller by name: "traditional" (46), "singular" (47), "nonsingular" (S-5) or
-    "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains) updated by keyword
-    values (k1=..., l2=..., scalars or length-3); defaults are the paper's. ``model``
-    defaults to cybership2(). ``discretization`` is "implicit", "explicit" or a dict per
-    component ("observer", "filter", "compensator"); ``limits`` a dict with "magnitude"
+    """A controller by name (one of CONTROLLERS): "traditional" (46), "singular" (47),
+    "nonsingular" (S-5) or "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains)
+    updated by keyword values (k1=..., l2=..., scalars or length-3); defaults are the paper's.
+    ``model`` defaults to cybership2(). ``discretization`` is "implicit", "explicit" or a dict
+    per component ("observer", "filter", "compensator"); ``limits`` a dict with "magnitude"
     and/or "rate" (scalars or length-3). Raises ValueError naming a bad parameter.
+    For the C++ struct itself: shipbs.ControllerParams and _core.make_controller(name, model, params).
     """
     if not isinstance(name, str):
         raise TypeError(f"controller must be a str, got {type(name).__name__}")
-    if name not in CONTROLLERS:
-        raise ValueError(f"controller must be one of {', '.join(map(repr, CONTROLLERS))}, got {name!r}")
-    values = (gains if gains is not None else Gains()).as_dict()
-    unknown = sorted(set(gain_values) - set(values))
-    if unknown:
-        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(values)}")
-    values.update(gain_values)
-    disc = _discretization(discretization)
-    lim = _limits(limits)
-    return _core.make_controller(
-        name, model if model is not None else _core.cybership2(), **values,
-        observer_discretization=disc["observer"], filter_discretization=disc["filter"],
-        compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
-        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
+    params = controller_params(gains, discretization, limits, use_true_disturbance, **gain_values)
+    return _core.make_controller(name, model if model is not None else _core.cybership2(), params)
 
 
 def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
@@ -69,12 +74,12 @@ def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
     if isinstance(spec, str):
-        return {c: spec for c in _COMPONENTS}
+        return dict.fromkeys(_COMPONENTS, spec)
     if isinstance(spec, Mapping):
         unknown = sorted(set(spec) - set(_COMPONENTS))
         if unknown:
             raise ValueError(f"discretization has unknown component(s) {unknown}; known: {list(_COMPONENTS)}")
-        return {c: spec.get(c, "implicit") for c in _COMPONENTS}
+        return dict(spec)
     raise TypeError(f"discretization must be a str or a dict, got {type(spec).__name__}")
 
 
@@ -108,28 +113,57 @@ def stage_grid(dt: float, substeps: int, duration: float) -> np.ndarray:
     return np.arange(n_samples * m + 1) * (dt / m)
 
 
+# Points per vectorized call of a user's function: bounds the memory of one call (a 300 s run
+# at substeps=100 has 6e7 stage times) and the time until Ctrl-C is seen.
+EVALUATION_CHUNK = 1 << 16
+
+
 def _evaluate(fn: Callable, t: np.ndarray, width: int, name: str) -> np.ndarray:
-    """fn on every t: one vectorized call when fn accepts arrays and agrees with scalar calls
-    at a few points, else one Python call per point (the cost noted in docs/python.md)."""
+    """fn on every t: vectorized calls on chunks of EVALUATION_CHUNK times when fn accepts
+    arrays and agrees with scalar calls at a few points, else one Python call per point (the
+    cost noted in docs/python.md). The user's exception is raised again as ValueError naming
+    the time; MemoryError and KeyboardInterrupt pass through untouched."""
+    def call(x: Any, when: str) -> np.ndarray:
+        try:
+            return np.asarray(fn(x), dtype=float)
+        except (MemoryError, KeyboardInterrupt):
+            raise
+        except Exception as e:
+            raise ValueError(f"{name} raised {type(e).__name__} at {when}: {e}") from e
+
     def scalar_rows(ts: np.ndarray) -> np.ndarray:
-        return np.array([np.asarray(fn(float(x)), dtype=float).reshape(-1) for x in ts])
+        return np.array([call(float(x), f"t = {float(x)!r}").reshape(-1) for x in ts])
+
+    def rows(ts: np.ndarray) -> Optional[np.ndarray]:
+        """One vectorized call on ts as (len(ts), width) rows; None if fn is not vectorized."""
+        try:
+            with np.errstate(all="ignore"):
+                v = np.asarray(fn(ts), dtype=float)
+            if v.shape == (len(ts), width):
+                return v
+            return np.moveaxis(v, -1, 0).reshape(len(ts), width)
+        except (MemoryError, KeyboardInterrupt):
+            raise
+        except Exception:
+            return None
 
     probe = t[[0, len(t) // 2, -1]]
-    try:
-        expected = scalar_rows(probe)
-    except Exception as e:  # the user's function failed: say which input
-        raise ValueError(f"{name} raised {type(e).__name__}: {e}") from e
+    expected = scalar_rows(probe)
     if expected.shape != (3, width):
         raise ValueError(f"{name} must return {width} numbers per time, got shape {expected.shape[1:]}")
-    try:
-        with np.errstate(all="ignore"):
-            v = np.asarray(fn(t), dtype=float)
-        v = v.reshape(len(t), width) if v.shape == (len(t), width) else np.moveaxis(v, -1, 0).reshape(len(t), width)
-        if np.allclose(v[[0, len(t) // 2, -1]], expected, rtol=1e-12, atol=1e-12):
-            return v
-    except Exception:  # not vectorized: fall back to scalar calls
-        pass
-    return scalar_rows(t)
+    with np.errstate(all="ignore"):
+        vectorized = rows(probe)
+    if vectorized is None or not np.allclose(vectorized, expected, rtol=1e-12, atol=1e-12):
+        return scalar_rows(t)
+    out = np.empty((len(t), width))
+    for start in range(0, len(t), EVALUATION_CHUNK):
+        chunk = t[start:start + EVALUATION_CHUNK]
+        v = rows(chunk)
+        if v is None:  # vectorized on the probe, failing here: the error, with its times
+            call(chunk, f"t in [{chunk[0]!r}, {chunk[-1]!r}]")
+            raise ValueError(f"{name} returned a wrong shape for t in [{chunk[0]!r}, {chunk[-1]!r}]")
+        out[start:start + len(chunk)] = v
+    return out
 
 
 def _reference(spec: Any, grid: np.ndarray) -> _core.Reference:
@@ -140,7 +174,7 @@ def _reference(spec: Any, grid: np.ndarray) -> _core.Reference:
     if isinstance(spec, _core.Reference):
         return spec
     if isinstance(spec, Mapping):
-        t0, h = _uniform(spec, "reference")
+        t0, h = _uniform(spec, "reference", ("eta", "eta_dot", "eta_ddot"))
         return _core.SampledReference(t0, h, spec["eta"], spec["eta_dot"], spec["eta_ddot"])
     if callable(spec):
         v = _evaluate(lambda t: np.concatenate([np.asarray(a, dtype=float) for a in spec(t)], axis=0),
@@ -163,19 +197,25 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
     if isinstance(spec, _core.Disturbance):
         return spec
     if isinstance(spec, Mapping):
-        t0, h = _uniform(spec, "disturbance")
+        t0, h = _uniform(spec, "disturbance", ("d",))
         return _core.SampledDisturbance(t0, h, spec["d"])
     if callable(spec):
         return _core.SampledDisturbance(0.0, grid[1] - grid[0], _evaluate(spec, grid, 3, "disturbance"))
     return _core.ConstantDisturbance(np.asarray(spec, dtype=float) if not np.isscalar(spec) else spec)
 
 
-def _uniform(spec: Mapping, name: str) -> tuple[float, float]:
-    if "t" not in spec:
-        raise ValueError(f"{name} samples need a 't' array")
+def _uniform(spec: Mapping, name: str, values: Sequence[str]) -> tuple[float, float]:
+    for key in ("t", *values):
+        if key not in spec:
+            raise ValueError(f"{name} samples need a {key!r} array")
     t = np.asarray(spec["t"], dtype=float)
     if t.ndim != 1 or len(t) < 2:
         raise ValueError(f"{name}['t'] must be 1-D with at least 2 times")
+    for key in values:
+        n = len(np.asarray(spec[key]))
+        if n != len(t):
+            raise ValueError(f"{name}[{key!r}] has {n} rows but {name}['t'] has {len(t)} times: "
+                             f"one value row per time")
     h = np.diff(t)
     if not np.allclose(h, h[0], rtol=1e-9, atol=0.0) or h[0] <= 0:
         raise ValueError(f"{name}['t'] must be uniformly spaced and increasing")
@@ -183,52 +223,50 @@ def _uniform(spec: Mapping, name: str) -> tuple[float, float]:
 
 
 def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.Controller] = "nonsingular", *,
-             dt: float = 1e-3, substeps: int = 1, integrator: str = "rk4",
-             discretization: Union[str, Mapping[str, str]] = "implicit", noise_std: Any = None, seed: int = 0,
-             decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
-             limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
-             wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             dt: Optional[float] = None, substeps: Optional[int] = None, integrator: Optional[str] = None,
+             discretization: Union[str, Mapping[str, str]] = "implicit", noise_std: Any = None,
+             seed: Optional[int] = None, decimation: Optional[int] = None, duration: Optional[float] = None,
+             plant: Optional[_core.VesselModel] = None, limits: Optional[Mapping[str, Any]] = None,
+             use_true_disturbance: bool = False, wrap_heading: Optional[bool] = None,
+             stop_on_error: Optional[bool] = None, fields: Optional[Sequence[str]] = None,
+             divergence_bound: Optional[float] = None,
+             config: Optional[_core.SimulationConfig] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
-    The controller is sampled every ``dt`` with tau held; the plant is integrated with
-    ``substeps`` RK4 (or "euler") steps per sample. ``noise_std`` is a float for every
-    measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it. ``plant`` is a
-    VesselModel for the plant only (model-error studies; the controller keeps
+    The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
+    integrated with ``substeps`` RK4 (or "euler") steps per sample. ``noise_std`` is a float
+    for every measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it. ``plant``
+    is a VesselModel for the plant only (model-error studies; the controller keeps
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
     all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
     for long runs. The run stops with ``summary["plant_diverged"]`` once a plant state
-    component exceeds ``divergence_bound`` in magnitude (or is non-finite). The loop runs in
-    C++ without the GIL, so threads
-    run simulations in parallel. Python callables for the reference or disturbance are
-    evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
+    component exceeds ``divergence_bound`` (default 1e9) in magnitude (or is non-finite).
+    ``config`` is a shipbs.SimulationConfig to start from (the keywords above change it;
+    defaults are the C++ struct's). The loop runs in C++ without the GIL, so threads run
+    simulations in parallel; Ctrl-C stops it (KeyboardInterrupt). Python callables for the
+    reference or disturbance are evaluated before the run, in bounded chunks, on all plant
+    stage times (spacing dt / (2 substeps)).
     """
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
         raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
-    dur = sc.duration if duration is None else duration
-    for name, value in (("dt", dt), ("duration", dur), ("divergence_bound", divergence_bound)):
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-        if not (math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be > 0 and finite, got {value!r}")
-    for name, value in (("substeps", substeps), ("decimation", decimation), ("seed", seed)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-            raise TypeError(f"{name} must be an int, got {type(value).__name__}")
-    if substeps < 1:
-        raise ValueError(f"substeps must be >= 1, got {substeps}")
-    if decimation < 1:
-        raise ValueError(f"decimation must be >= 1, got {decimation}")
-    if seed < 0:
-        raise ValueError(f"seed must be >= 0, got {seed}")
+    if config is not None and not isinstance(config, _core.SimulationConfig):
+        raise TypeError(f"config must be a shipbs.SimulationConfig, got {type(config).__name__}")
+    noise_eta, noise_nu = _noise(noise_std)
+    changes = {"dt": dt, "substeps": substeps, "integrator": integrator, "seed": seed, "decimation": decimation,
+               "wrap_measured_heading": wrap_heading, "stop_on_error": stop_on_error,
+               "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu}
+    cfg = (config if config is not None else _core.SimulationConfig()).replace(
+        duration=sc.duration if duration is None else duration,
+        **{k: v for k, v in changes.items() if v is not None})
+    cfg.check()  # the C++ check(): ValueError naming the field and its value
     logged = _fields(fields)
-    if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
-        rows = int(round(dur / dt)) // decimation + 1
-        if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
-            raise ValueError(f"duration={dur!r} s at dt={dt!r} s with decimation={decimation} needs "
-                             f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
-                             f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
+    rows = int(round(cfg.duration / cfg.dt)) // cfg.decimation + 1
+    if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
+        raise ValueError(f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
+                         f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
+                         f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
     if plant is not None and not isinstance(plant, _core.VesselModel):
@@ -245,37 +283,27 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
         callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)
-    grid = stage_grid(float(dt), int(substeps), float(dur)) if needs_grid else np.zeros(2)
+    grid = stage_grid(cfg.dt, cfg.substeps, cfg.duration) if needs_grid else np.zeros(2)
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
-    noise_eta, noise_nu = _noise(noise_std)
 
-    with _RUNNING_LOCK:
-        if id(ctrl) in _RUNNING:
-            raise RuntimeError("this Controller is already running in another simulate() call; it holds the "
-                               "loop's state: give each thread its own (or pass the controller's name)")
-        _RUNNING.add(id(ctrl))
-    try:
-        arrays, counts = _core.run_closed_loop(
-            ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
-            dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
-            noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
-            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
-            divergence_bound=float(divergence_bound))
-    finally:
-        with _RUNNING_LOCK:
-            _RUNNING.discard(id(ctrl))
+    # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
+    arrays, counts = _core.run_closed_loop(ctrl, plant if plant is not None else sc.vessel, reference,
+                                           disturbance, sc.eta0, sc.nu0, cfg, fields=list(logged))
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
-    config = {
-        "dt": float(dt), "substeps": int(substeps), "integrator": integrator, "duration": float(dur),
-        "discretization": ctrl.params["discretization"], "noise_std": {"eta": np.broadcast_to(noise_eta, 3).tolist(),
-                                                                       "nu": np.broadcast_to(noise_nu, 3).tolist()},
-        "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
-        "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
-        "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
-        "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
-                  if k not in ("discretization", "limits", "use_true_disturbance")},
+    params = ctrl.params
+    flat = flat_values(params)
+    config_out = {
+        "dt": cfg.dt, "substeps": cfg.substeps, "integrator": cfg.integrator, "duration": cfg.duration,
+        "discretization": {c: flat[k] for c, k in _COMPONENTS.items()},
+        "noise_std": {"eta": cfg.noise_eta_std.tolist(), "nu": cfg.noise_nu_std.tolist()},
+        "seed": cfg.seed, "decimation": cfg.decimation,
+        "limits": limits,
+        "plant_differs": plant is not None, "use_true_disturbance": params.use_true_disturbance,
+        "wrap_heading": cfg.wrap_measured_heading, "stop_on_error": cfg.stop_on_error,
+        "divergence_bound": cfg.divergence_bound,
+        "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
     }
-    return SimulationResult(arrays, name, float(dt), config, counts)
+    return SimulationResult(arrays, name, cfg.dt, config_out, counts)

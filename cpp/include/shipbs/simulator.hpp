@@ -67,6 +67,15 @@ struct SimulationSummary {
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
     bool stopped_early = false;  // stop_on_error, a full log, or a diverged plant
     bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
+    bool interrupted = false;     // a RunMonitor asked to stop
+};
+
+// Polled by run() every `poll_every` samples, never inside a sample: returning false stops
+// the run (stopped_early and interrupted). The Python bindings check for Ctrl-C here.
+class RunMonitor {
+public:
+    virtual ~RunMonitor() = default;
+    virtual bool keep_going() noexcept = 0;
 };
 
 class ClosedLoopSimulator {
@@ -83,7 +92,8 @@ public:
     Status step(ControllerOutput& out) noexcept;
 
     // reset(x0) then every sample of the configured duration, logged into `log`.
-    SimulationSummary run(const VesselState& x0, const SimulationLog& log) noexcept;
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor = nullptr,
+                          std::size_t poll_every = 256) noexcept;
 
     double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
     std::size_t sample_index() const noexcept { return k_; }

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import io
 import math
-from typing import Dict, Sequence
+from typing import Any, Dict, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -121,7 +121,7 @@ def control_input(traces, controller: str, path: str, title: str) -> None:
     """Fig. 4 / Fig. 5: tau1-tau3, the first seconds at full rate and the whole run."""
     fig = _figure(10, 7)
     axes = fig.subplots(3, 2, sharex="col")
-    styles = {"10": dict(color="tab:red", alpha=0.6), "1": dict(color="tab:blue")}  # s = 1 on top
+    styles: Dict[str, Dict[str, Any]] = {"10": dict(color="tab:red", alpha=0.6), "1": dict(color="tab:blue")}  # s = 1 on top
     for s, style in styles.items():
         tr = traces[f"{controller}_s{s}"]
         head = tr.head
@@ -143,7 +143,7 @@ def control_input(traces, controller: str, path: str, title: str) -> None:
     _save(fig, path)
 
 
-def position_error(traces, keys: Sequence[str], path: str, title: str) -> None:
+def position_error(traces, keys: Sequence[tuple[str, Dict[str, Any]]], path: str, title: str) -> None:
     """Fig. 8: |x - x_d|, |y - y_d|, |psi - psi_d| on a log scale."""
     fig = _figure(9, 7)
     axes = fig.subplots(3, 1, sharex=True)
@@ -164,7 +164,7 @@ def position_error(traces, keys: Sequence[str], path: str, title: str) -> None:
     _save(fig, path)
 
 
-def disturbance(traces, pairs: Sequence[tuple], path: str, title: str) -> None:
+def disturbance(traces, pairs: Sequence[tuple[str, str, Dict[str, Any]]], path: str, title: str) -> None:
     """Fig. 7 / Fig. 9: d and d_hat per axis, and |d - d_hat| on a log scale."""
     fig = _figure(10, 7, wspace=0.3)
     axes = fig.subplots(3, 2, sharex="col")
@@ -192,7 +192,7 @@ def discretization(traces, keys: Dict[str, Dict[str, str]], path: str, title: st
     """Explicit vs implicit observer + filter at h = 1 ms and 10 ms: tau1, beta_dot1, error."""
     fig = _figure(11, 7.5)
     axes = fig.subplots(3, 2, sharex=True)
-    styles = {"implicit": dict(color="tab:blue"), "explicit": dict(color="tab:red", alpha=0.6)}
+    styles: Dict[str, Dict[str, Any]] = {"implicit": dict(color="tab:blue"), "explicit": dict(color="tab:red", alpha=0.6)}
     for j, h in enumerate(("1", "10")):
         for disc in ("explicit", "implicit"):
             tr = traces[keys[h][disc]]

@@ -13,10 +13,10 @@ import os
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
-from typing import Dict, List
+from typing import Dict, List, Mapping
 
-from . import claims
-from . import runs
+from ..simulation import CONTROLLERS
+from . import claims, runs
 
 FIGURES = {
     "fig3_trajectory_singular_nonsingular.png": "Fig. 3: path in the plane, singular vs nonsingular",
@@ -97,11 +97,12 @@ def main(args: argparse.Namespace) -> int:
     bar = None if args.quiet else _bar(len(specs))
 
     def tick(msg: str) -> None:
+        assert bar is not None
         bar.set_postfix_str(msg, refresh=False)
         bar.update()
 
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        traces = runs.Runs(pool, shipbs.simulate, shipbs.paper_scenario(), specs, after,
+        traces: Mapping[str, runs.Trace] = runs.Runs(pool, shipbs.simulate, shipbs.paper_scenario(), specs, after,
                            say if bar is None else tick)
         # Figures first: each waits only for its own runs, so drawing overlaps the simulations.
         sweep_t = min(args.sweep_duration, args.duration)
@@ -138,7 +139,7 @@ def _bar(total: int):
 
 def specs_order(specs: List[runs.RunSpec]) -> List[runs.RunSpec]:
     """Table order: the main comparison, then noise, then the discretization study."""
-    rank = {"traditional": 0, "singular": 1, "nonsingular": 2, "paper_literal": 3}
+    rank = {name: i for i, name in enumerate(CONTROLLERS)}  # the C++ ControllerKind order
     return sorted((s for s in specs if not s.sweep),
                   key=lambda s: (s.key.startswith("disc_"), s.noise > 0, s.dt, s.discretization != "implicit",
                                  s.s, rank[s.controller]))
@@ -188,7 +189,7 @@ def write_metrics_md(path: str, traces: List[runs.Trace], after: float) -> None:
         f.write("\n".join(parts))
 
 
-def write_discretization_md(path: str, traces: Dict[str, runs.Trace], after: float) -> None:
+def write_discretization_md(path: str, traces: Mapping[str, runs.Trace], after: float) -> None:
     a = f"{after:g}"
     keys = []
     for noise in ("", "_noise"):

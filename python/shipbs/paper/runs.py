@@ -8,12 +8,13 @@ spikes are). simulate() releases the GIL, so runs go to a thread pool.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import sys
 import threading
 import time
 from collections.abc import Mapping
 from concurrent.futures import Executor, Future
-from typing import Callable, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -61,7 +62,7 @@ class Trace:
     metrics: Dict[str, float]
     env: Dict[str, tuple]  # name -> (t (K, 3), x (K, 3)) envelope
     head: Dict[str, np.ndarray]  # name -> full-rate rows with t <= HEAD_SECONDS ("t" included)
-    extra: Dict[str, object]
+    extra: Dict[str, Any]
     seconds: float  # wall time of the simulate call
 
 
@@ -124,7 +125,7 @@ def envelope(t: np.ndarray, x: np.ndarray, points: int = ENVELOPE_POINTS):
 
 
 def scenario_for(base, spec: RunSpec):
-    gains = dataclasses.replace(base.gains, s1=spec.s, s2=spec.s)
+    gains = base.gains.replace(s1=spec.s, s2=spec.s)
     return base.replace(gains=gains)
 
 
@@ -144,7 +145,7 @@ def reduce(spec: RunSpec, r, seconds: float, after: float) -> Trace:
     """Score the full-rate result and keep what the figures and summary need."""
     t = np.asarray(r.t, dtype=float)
     tau = np.asarray(r.tau, dtype=float)
-    extra: Dict[str, object] = {}
+    extra: Dict[str, Any] = {}
     if spec.sweep:
         peak = metrics.peak_abs(tau)
         k = int(np.argmax(np.max(np.abs(tau), axis=1)))
@@ -206,7 +207,7 @@ class Runs(Mapping):
         for spec in specs:
             f = pool.submit(run_one, simulate, base, spec, after)
             if progress:
-                f.add_done_callback(lambda f, n=len(specs): self._report(f, n, progress))
+                f.add_done_callback(functools.partial(self._report, n=len(specs), progress=progress))
             self._futures[spec.key] = f
 
     def _report(self, f: Future, n: int, progress: Callable[[str], None]) -> None:

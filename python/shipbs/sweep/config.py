@@ -22,10 +22,10 @@ from pathlib import Path
 from typing import Any
 
 from .. import _core
+from ..metrics import metric_names
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
 from .plan import check_fields, parse_distribution, plan
-from .run import metric_names
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",

@@ -2,17 +2,17 @@
 field values are applied to a base scenario (``apply_fields``)."""
 from __future__ import annotations
 
-import dataclasses
 import math
 from typing import Any
 
 import numpy as np
 
 from .. import _core
-from ..scenario import Gains, Scenario
+from ..scenario import GAIN_DEFAULTS, Scenario
 from ..simulation import CONTROLLERS
 
-GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
+# Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
+GAIN_FIELDS = tuple(GAIN_DEFAULTS)
 # Scalar components of the initial state, for sampling one of them.
 STATE_COMPONENTS = {f"eta0_{c}": ("eta0", i) for i, c in enumerate(("x", "y", "psi"))}
 STATE_COMPONENTS.update({f"nu0_{c}": ("nu0", i) for i, c in enumerate(("u", "v", "r"))})
@@ -34,9 +34,9 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
-CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
-           "discretization": ("implicit", "explicit"),
-           **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
+# The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
+CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS,
+           "discretization": _core.DISCRETIZATIONS, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS)}
 INTEGER_FIELDS = ("substeps", "seed", "decimation")
 VECTOR_FIELDS = ("eta0", "nu0")
 NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")

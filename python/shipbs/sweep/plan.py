@@ -103,6 +103,7 @@ def draw(name: str, kind: str, args: tuple, n: int, seed: int) -> list:
         return [values[i] for i in rng.integers(0, len(values), n)]
     a, b = args
     size = (n,) + np.broadcast_shapes(a.shape, b.shape)
+    x: np.ndarray  # float draws, or int64 for "integers"
     if kind == "uniform":
         x = rng.uniform(a, b, size)
     elif kind == "loguniform":
@@ -139,7 +140,7 @@ def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapp
         raise ValueError(f"samples must be an int >= 1 when random fields are given, got {samples!r}")
     if not random and samples:
         raise ValueError(f"samples={samples!r} needs random fields (identical runs would repeat)")
-    n = int(samples) if random else 1
+    n = int(samples) if random and samples is not None else 1
     drawn = {name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
              for name, spec in random.items()}
     rows, sample_index = [], []

@@ -28,7 +28,7 @@ def _save(fig: Any, path: Path) -> Path:
 
 
 def _groups(table: np.ndarray) -> list[tuple[str, np.ndarray]]:
-    if "controller" in table.dtype.names:
+    if "controller" in (table.dtype.names or ()):
         return [(str(c), table["controller"] == c) for c in dict.fromkeys(table["controller"].tolist())]
     return [("all runs", np.ones(len(table), bool))]
 

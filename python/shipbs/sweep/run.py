@@ -19,14 +19,6 @@ from .fields import apply_fields
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 
-def metric_names(after: float) -> list[str]:
-    """The keys shipbs.metrics.summarize gives, in its order (from a 2-sample dummy run)."""
-    z = np.zeros((2, 3))
-    dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
-                                   status=np.zeros(2, dtype=np.int32)))
-    return list(metrics.summarize(dummy, after=after))
-
-
 def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
              success_pos: float, success_psi: float) -> dict[str, Any]:
     """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).

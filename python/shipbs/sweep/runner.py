@@ -11,10 +11,11 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
+from ..metrics import metric_names
 from ..scenario import Scenario, paper_scenario
 from .fields import plain
 from .plan import plan
-from .run import metric_names, run_task
+from .run import run_task
 from .table import SweepResult, build_table
 
 

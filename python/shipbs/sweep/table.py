@@ -48,7 +48,7 @@ class SweepResult:
 
     @property
     def columns(self) -> tuple:
-        return self.table.dtype.names
+        return self.table.dtype.names or ()
 
     def success_rate(self, by: Optional[str] = None) -> Any:
         """Fraction of successful runs, overall or {value: fraction} per value of column ``by``."""

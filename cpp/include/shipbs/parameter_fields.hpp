@@ -1,0 +1,103 @@
+// The field list of every parameter and configuration struct: name, member and meaning, in
+// one place. FieldsOf<T>::visit(f) calls f(name, &T::member, doc) for each field of T, in
+// order. The Python bindings build their classes from these lists (attributes, repr,
+// equality, pickling, replace), so a field added here appears in Python, in sweeps and in
+// the TOML schema without another edit. Defaults stay in the structs themselves.
+#pragma once
+
+#include "shipbs/controller.hpp"
+#include "shipbs/filter_compensator.hpp"
+#include "shipbs/simulator.hpp"
+
+namespace shipbs {
+
+template <class T>
+struct FieldsOf;  // specialized below for each struct that has a field list
+
+template <>
+struct FieldsOf<DisturbanceObserverParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = DisturbanceObserverParams;
+        f("kappa1", &P::kappa1, "FTDO gain on sig^(1/2) of the momentum error, per axis (9)-(11)");
+        f("kappa2", &P::kappa2, "FTDO gain on sign of the momentum error, per axis (9)-(11)");
+        f("discretization", &P::discretization, "'implicit' (default) or 'explicit' (SPEC §8)");
+    }
+};
+
+template <>
+struct FieldsOf<LevantDifferentiatorParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = LevantDifferentiatorParams;
+        f("l1", &P::l1, "command-filter gain l1, per axis (27)");
+        f("l2", &P::l2, "command-filter gain l2, per axis (27)");
+        f("discretization", &P::discretization, "'implicit' (default) or 'explicit' (SPEC §8)");
+    }
+};
+
+template <>
+struct FieldsOf<ActuatorLimits> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = ActuatorLimits;
+        f("magnitude", &P::magnitude, "|tau_i| limit [N, N, N m] (inf: none)");
+        f("rate", &P::rate, "|dtau_i/dt| limit [N/s, N/s, N m/s] (inf: none)");
+    }
+};
+
+template <>
+struct FieldsOf<FilterCompensatorParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = FilterCompensatorParams;
+        f("k1", &P::k1, "compensator gain k1, per axis (S-3)");
+        f("k2", &P::k2, "compensator gain k2, per axis (S-4)");
+        f("rho1", &P::rho1, "compensator sign gain rho1, per axis (S-3)");
+        f("rho2", &P::rho2, "compensator sign gain rho2, per axis (S-4)");
+        f("discretization", &P::discretization, "'implicit' (default) or 'explicit' (SPEC §8)");
+    }
+};
+
+template <>
+struct FieldsOf<ControllerParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = ControllerParams;
+        f("k1", &P::k1, "position-error gain k1, per axis (26), (S-3)");
+        f("k2", &P::k2, "velocity-error gain k2, per axis (38), (S-4)");
+        f("s1", &P::s1, "nonsingular term gain s1 on sig^gamma(omega1), per axis (26)");
+        f("s2", &P::s2, "nonsingular term gain s2 on sig^gamma(omega2), per axis (38)");
+        f("gamma", &P::gamma, "finite-time exponent, 0 < gamma < 1 (26), (38)");
+        f("rho1", &P::rho1, "compensator sign gain rho1, per axis (S-3)");
+        f("rho2", &P::rho2, "compensator sign gain rho2, per axis (S-4)");
+        f("observer", &P::observer, "the finite-time disturbance observer (9)-(11)");
+        f("filter", &P::filter, "the Levant command filter (27)");
+        f("compensator_discretization", &P::compensator_discretization,
+          "'implicit' (default) or 'explicit' for the compensator (SPEC §8)");
+        f("limits", &P::limits, "actuator magnitude and rate limits");
+        f("use_true_disturbance", &P::use_true_disturbance,
+          "diagnostic: feed forward the true d instead of d_hat");
+    }
+};
+
+template <>
+struct FieldsOf<SimulationConfig> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = SimulationConfig;
+        f("dt", &P::dt, "controller sample period h [s]");
+        f("substeps", &P::substeps, "plant integration steps per sample");
+        f("integrator", &P::integrator, "'rk4' (default) or 'euler'");
+        f("duration", &P::duration, "simulated time [s]; samples at t = k dt, k = 0 .. round(duration / dt)");
+        f("noise_eta_std", &P::noise_eta_std, "measurement noise std on [x, y, psi]");
+        f("noise_nu_std", &P::noise_nu_std, "measurement noise std on [u, v, r]");
+        f("seed", &P::seed, "seed of the measurement noise");
+        f("decimation", &P::decimation, "log every decimation-th sample");
+        f("wrap_measured_heading", &P::wrap_measured_heading, "feed the controller ssa(psi), as a compass does");
+        f("stop_on_error", &P::stop_on_error, "stop at the first error status");
+        f("divergence_bound", &P::divergence_bound, "stop as diverged once any |eta_i| or |nu_i| exceeds this");
+    }
+};
+
+}  // namespace shipbs

@@ -1,0 +1,50 @@
+#include "structs.hpp"
+
+#include <limits>
+
+namespace shipbs_py {
+
+std::string type_name(py::handle obj) { return std::string(py::str(py::type::of(obj).attr("__name__"))); }
+
+std::string repr_double(double x) { return std::string(py::repr(py::float_(x))); }
+
+bool as_bool(py::handle obj, const std::string& name) {
+    // Only True and False: "no" or 0.0 would otherwise be truthy or falsy by accident.
+    if (!PyBool_Check(obj.ptr()) && !py::isinstance(obj, py::module_::import("numpy").attr("bool_")))
+        throw py::type_error(name + " must be True or False, got " + type_name(obj) + " " +
+                             std::string(py::repr(obj)));
+    return PyObject_IsTrue(obj.ptr()) == 1;
+}
+
+static py::int_ integer(py::handle obj, const std::string& name) {
+    if (PyBool_Check(obj.ptr()) || !PyIndex_Check(obj.ptr()))
+        throw py::type_error(name + " must be an int, got " + type_name(obj) + " " + std::string(py::repr(obj)));
+    PyObject* i = PyNumber_Index(obj.ptr());  // NULL for e.g. an array of several numbers
+    if (i == nullptr) {
+        PyErr_Clear();
+        throw py::type_error(name + " must be an int, got " + type_name(obj) + " " + std::string(py::repr(obj)));
+    }
+    return py::reinterpret_steal<py::int_>(i);
+}
+
+long long as_integer(py::handle obj, const std::string& name, long long low, long long high) {
+    const py::int_ i = integer(obj, name);
+    int overflow = 0;
+    const long long v = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+    if (overflow != 0 || v < low || v > high)
+        throw py::value_error(name + " must be an int in [" + std::to_string(low) + ", " + std::to_string(high) +
+                              "], got " + std::string(py::repr(i)));
+    return v;
+}
+
+std::uint64_t as_uint64(py::handle obj, const std::string& name) {
+    const py::int_ i = integer(obj, name);
+    const unsigned long long v = PyLong_AsUnsignedLongLong(i.ptr());
+    if (PyErr_Occurred()) {  // negative or >= 2**64
+        PyErr_Clear();
+        throw py::value_error(name + " must be >= 0 and < 2**64, got " + std::string(py::repr(i)));
+    }
+    return static_cast<std::uint64_t>(v);
+}
+
+}  // namespace shipbs_py

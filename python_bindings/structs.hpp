@@ -1,0 +1,283 @@
+// A Python class for each C++ parameter/config struct, built from its field list
+// (shipbs/parameter_fields.hpp): one attribute per field, keyword construction, a readable
+// repr, equality, pickling and replace(**changes). Values are converted (type and shape)
+// here; their ranges are checked only by the struct's C++ check() (method .check(), and
+// when a component is built from it). Defaults are those of the C++ struct.
+//
+// Fields of a nested struct are also reachable by a flat name: "<member>_<field>" always,
+// and "<field>" alone when no other field has that name (ControllerParams(kappa1=30) sets
+// observer.kappa1; "discretization" is ambiguous, so it is observer_discretization).
+#pragma once
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "conversions.hpp"
+#include "shipbs/parameter_fields.hpp"
+
+namespace shipbs_py {
+
+template <class T, class = void>
+struct has_fields : std::false_type {};
+template <class T>
+struct has_fields<T, std::void_t<decltype(sizeof(shipbs::FieldsOf<T>))>> : std::true_type {};
+
+template <class M>
+struct member_value;
+template <class T, class V>
+struct member_value<V T::*> {
+    using type = V;
+};
+template <class M>
+using member_value_t = typename member_value<M>::type;
+
+std::string type_name(py::handle obj);
+std::string repr_double(double x);
+bool as_bool(py::handle obj, const std::string& name);
+long long as_integer(py::handle obj, const std::string& name, long long low, long long high);
+std::uint64_t as_uint64(py::handle obj, const std::string& name);
+
+template <class V>
+V from_python(py::handle obj, const std::string& name) {
+    using namespace shipbs;
+    if constexpr (std::is_same_v<V, Vec3>) {
+        return vec3(obj, name, true);
+    } else if constexpr (std::is_same_v<V, double>) {
+        return scalar(obj, name);
+    } else if constexpr (std::is_same_v<V, bool>) {
+        return as_bool(obj, name);
+    } else if constexpr (std::is_same_v<V, std::uint64_t>) {
+        return as_uint64(obj, name);
+    } else if constexpr (std::is_same_v<V, int>) {
+        return static_cast<int>(as_integer(obj, name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    } else if constexpr (std::is_same_v<V, Discretization> || std::is_same_v<V, Integrator>) {
+        if (!py::isinstance<py::str>(obj)) throw py::type_error(name + " must be a str, got " + type_name(obj));
+        if constexpr (std::is_same_v<V, Discretization>)
+            return discretization(obj.cast<std::string>(), name);
+        else
+            return integrator(obj.cast<std::string>(), name);
+    } else {
+        static_assert(has_fields<V>::value, "a field type without a conversion");
+        if (!py::isinstance<V>(obj))
+            throw py::type_error(name + " must be a " + std::string(py::str(py::type::of<V>().attr("__name__"))) +
+                                 ", got " + type_name(obj));
+        return obj.cast<V>();
+    }
+}
+
+template <class V>
+py::object to_python(const V& v) {
+    using namespace shipbs;
+    if constexpr (std::is_same_v<V, Vec3>) {
+        return out(v);
+    } else if constexpr (std::is_same_v<V, double>) {
+        return py::float_(v);
+    } else if constexpr (std::is_same_v<V, bool>) {
+        return py::bool_(v);
+    } else if constexpr (std::is_integral_v<V>) {
+        return py::int_(v);
+    } else if constexpr (std::is_same_v<V, Discretization> || std::is_same_v<V, Integrator>) {
+        return py::str(to_text(v));
+    } else {
+        return py::cast(v);
+    }
+}
+
+template <class V>
+std::string repr_value(const V& v) {
+    if constexpr (std::is_same_v<V, shipbs::Vec3>) {
+        if (v[0] == v[1] && v[1] == v[2]) return repr_double(v[0]);
+        return "[" + repr_double(v[0]) + ", " + repr_double(v[1]) + ", " + repr_double(v[2]) + "]";
+    } else if constexpr (std::is_same_v<V, double>) {
+        return repr_double(v);
+    } else {
+        return std::string(py::repr(to_python(v)));
+    }
+}
+
+template <class T>
+std::string struct_name() {
+    return std::string(py::str(py::type::of<T>().attr("__name__")));
+}
+
+template <class T>
+std::string repr_struct(const T& p) {
+    std::ostringstream os;
+    os << struct_name<T>() << "(";
+    const char* sep = "";
+    shipbs::FieldsOf<T>::visit([&](const char* name, auto member, const char*) {
+        using V = member_value_t<decltype(member)>;
+        if constexpr (has_fields<V>::value)
+            os << sep << name << "=" << repr_struct(p.*member);
+        else
+            os << sep << name << "=" << repr_value(p.*member);
+        sep = ", ";
+    });
+    os << ")";
+    return os.str();
+}
+
+template <class T>
+bool equal(const T& a, const T& b) {
+    bool same = true;
+    shipbs::FieldsOf<T>::visit([&](const char*, auto member, const char*) {
+        using V = member_value_t<decltype(member)>;
+        if constexpr (has_fields<V>::value)
+            same = same && equal(a.*member, b.*member);
+        else
+            same = same && a.*member == b.*member;
+    });
+    return same;
+}
+
+// Sets the field at `path` (a field name, then the names inside nested structs); false if
+// no such field.
+template <class T>
+bool set_path(T& p, const std::vector<std::string>& path, std::size_t i, py::handle value, const std::string& where) {
+    bool found = false;
+    shipbs::FieldsOf<T>::visit([&](const char* name, auto member, const char*) {
+        using V = member_value_t<decltype(member)>;
+        if (found || path[i] != name) return;
+        if (i + 1 == path.size()) {
+            p.*member = from_python<V>(value, where);
+            found = true;
+        } else if constexpr (has_fields<V>::value) {
+            found = set_path(p.*member, path, i + 1, value, where);
+        }
+    });
+    return found;
+}
+
+// Flat name -> path: own fields by name; nested fields as "<member>_<field>" and, when
+// unique, "<field>". The preferred flat names (FLAT_FIELDS) are the short ones.
+template <class T>
+std::vector<std::pair<std::string, std::vector<std::string>>> flat_fields(bool with_long_aliases) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> own, nested;
+    shipbs::FieldsOf<T>::visit([&](const char* name, auto member, const char*) {
+        using V = member_value_t<decltype(member)>;
+        if constexpr (has_fields<V>::value) {
+            if (with_long_aliases) own.emplace_back(name, std::vector<std::string>{name});  // the whole struct
+            for (auto& [leaf, path] : flat_fields<V>(false)) {
+                std::vector<std::string> full{name};
+                full.insert(full.end(), path.begin(), path.end());
+                nested.emplace_back(leaf, full);
+            }
+        } else {
+            own.emplace_back(name, std::vector<std::string>{name});
+        }
+    });
+    std::map<std::string, int> count;
+    for (auto& f : own) ++count[f.first];
+    for (auto& f : nested) ++count[f.first];
+    std::vector<std::pair<std::string, std::vector<std::string>>> result = own;
+    for (auto& [leaf, path] : nested) {
+        const std::string prefixed = path[0] + "_" + leaf;
+        if (count[leaf] == 1) {
+            result.emplace_back(leaf, path);
+            if (with_long_aliases) result.emplace_back(prefixed, path);
+        } else {
+            result.emplace_back(prefixed, path);
+        }
+    }
+    return result;
+}
+
+// Applies keyword changes (field names or flat names) to p; TypeError for an unknown name.
+template <class T>
+void assign(T& p, const py::dict& changes) {
+    static const auto names = flat_fields<T>(true);
+    for (auto item : changes) {
+        const std::string key = py::str(item.first);
+        const std::vector<std::string>* path = nullptr;
+        for (auto& [flat, full] : names)
+            if (flat == key) path = &full;
+        if (!path) {
+            std::string known;
+            for (auto& f : flat_fields<T>(false)) known += (known.empty() ? "" : ", ") + f.first;
+            throw py::type_error(struct_name<T>() + " has no field '" + key + "'; fields: " + known);
+        }
+        std::string where;  // the dotted path: limits.rate, observer.kappa1
+        for (const auto& part : *path) where += (where.empty() ? "" : ".") + part;
+        set_path(p, *path, 0, item.second, where);
+    }
+}
+
+// None (the C++ defaults) or a T, then keyword changes; checked by the C++ check().
+template <class T>
+T params_or_default(const py::object& params, const py::kwargs& changes) {
+    T p = params.is_none() ? T{} : from_python<T>(params, "params");
+    assign(p, changes);
+    shipbs::check(p).throw_if_invalid();
+    return p;
+}
+
+template <class T>
+py::dict state(const T& p) {
+    py::dict d;
+    shipbs::FieldsOf<T>::visit([&](const char* name, auto member, const char*) { d[name] = to_python(p.*member); });
+    return d;
+}
+
+template <class T>
+py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
+    py::class_<T> cls(m, name, doc);
+    cls.def(py::init([](const py::kwargs& changes) {
+                T p;
+                assign(p, changes);
+                return p;
+            }),
+            "The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).");
+    py::list names;
+    shipbs::FieldsOf<T>::visit([&](const char* fname, auto member, const char* fdoc) {
+        using V = member_value_t<decltype(member)>;
+        names.append(fname);
+        const std::string where = fname;
+        auto set = [member, where](T& p, const py::object& v) { p.*member = from_python<V>(v, where); };
+        if constexpr (has_fields<V>::value) {
+            // A reference into the parent, so that params.observer.kappa1 = 30 changes params.
+            cls.def_property(fname, py::cpp_function([member](T& p) -> V& { return p.*member; },
+                                                     py::return_value_policy::reference_internal),
+                             set, fdoc);
+        } else {
+            cls.def_property(fname, [member](const T& p) { return to_python(p.*member); }, set, fdoc);
+        }
+    });
+    py::dict flat;  // flat name -> path of field names
+    for (auto& [name, path] : flat_fields<T>(false)) flat[py::str(name)] = py::tuple(py::cast(path));
+    cls.attr("FIELDS") = py::tuple(names);
+    cls.attr("FLAT_FIELDS") = flat;
+    cls.def(
+           "replace",
+           [](const T& p, const py::kwargs& changes) {
+               T copy = p;
+               assign(copy, changes);
+               return copy;
+           },
+           "A copy with the given fields (or flat names) changed.")
+        .def(
+            "check", [](const T& p) { shipbs::check(p).throw_if_invalid(); },
+            "ValueError naming the field and value if the C++ check() rejects these values.")
+        .def("__repr__", [](const T& p) { return repr_struct(p); })
+        .def("__eq__",
+             [](const T& a, const py::object& b) -> py::object {
+                 if (!py::isinstance<T>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+                 return py::bool_(equal(a, b.cast<const T&>()));
+             })
+        .def("__copy__", [](const T& p) { return p; })
+        .def("__deepcopy__", [](const T& p, const py::object&) { return p; }, py::arg("memo"))
+        .def("__reduce__", [m](const py::object& self) -> py::tuple {
+            // Type(**fields) rebuilds it (through a module function: pickle names it).
+            const py::object rebuild = m.attr("_struct_from_fields");
+            return py::make_tuple(rebuild, py::make_tuple(py::type::of(self), state(self.cast<const T&>())));
+        });
+    return cls;
+}
+
+}  // namespace shipbs_py
