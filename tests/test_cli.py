@@ -3,7 +3,6 @@ status 2, before any work starts; the help is written for users."""
 import time
 
 import pytest
-
 from shipbs import cli
 
 

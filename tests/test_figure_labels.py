@@ -5,11 +5,10 @@ import re
 
 import numpy as np
 import pytest
-
 from shipbs.labels import label
+from shipbs.metrics import metric_names
 from shipbs.results import ARRAY_FIELDS, VECTOR_FIELDS
 from shipbs.sweep import FIELDS, sweep
-from shipbs.sweep.run import metric_names
 
 
 def outside_math(text):
@@ -39,8 +38,9 @@ def test_labels_carry_units():
 
 
 def test_labels_render_in_mathtext():
-    from matplotlib.figure import Figure
     import io
+
+    from matplotlib.figure import Figure
 
     fig = Figure()
     ax = fig.subplots()

@@ -8,10 +8,9 @@ import time
 
 import numpy as np
 import pytest
-
 from shipbs import cli
-from shipbs.sweep.journal import JournalError
 from shipbs.sweep import MAX_RUNS, SweepResult, sweep
+from shipbs.sweep.journal import JournalError
 
 N_RUNS = 150
 CONFIG = f"""

@@ -14,12 +14,13 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
+from ..metrics import metric_names
 from ..results import SimulationResult
 from ..scenario import Gains, Scenario, paper_scenario
 from .fields import plain
 from .journal import Journal, fingerprint
 from .plan import MAX_RUNS, check_rows, plan
-from .run import metric_names, run_task
+from .run import run_task
 from .table import PathLike, SweepResult, build_table
 
 
