@@ -68,3 +68,12 @@ def test_sweep_plots_use_labels_and_keep_overlapping_series_visible(tmp_path, mo
     styles = [(ln.get_marker(), ln.get_linestyle(), ln.get_markersize(), ln.get_markerfacecolor()) for ln in lines]
     assert styles[0][:3] != styles[1][:3] and styles[0][2] > styles[1][2]  # the one below is larger
     assert all(s[3] == "none" for s in styles)  # hollow: the lower one shows through
+
+
+def test_log_field_units_are_the_log_field_tables():
+    import shipbs
+
+    for name, (units, _) in shipbs.LOG_FIELDS.items():
+        for i, unit in enumerate(units.split(", ")):
+            pretty = unit.replace("N m", "N·m").replace("/s2", "/s²")
+            assert label(f"{name}_{i}").endswith(f"[{pretty}]"), (name, i, label(f"{name}_{i}"))

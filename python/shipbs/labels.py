@@ -9,27 +9,35 @@ from __future__ import annotations
 
 import re
 
-# Log fields: (mathtext symbol without $, its subscript or "", unit per component: surge, sway, yaw).
-LOG_FIELDS = {
-    "t": ("t", "", ("s",) * 3),
-    "status": (r"\rm status", "", ("code",) * 3),
-    "eta": (r"\eta", "", ("m", "m", "rad")),
-    "nu": (r"\nu", "", ("m/s", "m/s", "rad/s")),
-    "eta_d": (r"\eta", "d", ("m", "m", "rad")),
-    "tau": (r"\tau", "", ("N", "N", "N·m")),
-    "tau_demand": (r"\tau", r"\rm demand", ("N", "N", "N·m")),
-    "d": ("d", "", ("N", "N", "N·m")),
-    "d_hat": (r"\hat d", "", ("N", "N", "N·m")),
-    "z1": ("z", "1", ("m", "m", "rad")),
-    "z2": ("z", "2", ("m/s", "m/s", "rad/s")),
-    "alpha": (r"\alpha", "", ("m/s", "m/s", "rad/s")),
-    "beta": (r"\beta", "", ("m/s", "m/s", "rad/s")),
-    "beta_dot": (r"\dot\beta", "", ("m/s²", "m/s²", "rad/s²")),
-    "xi1": (r"\xi", "1", ("m", "m", "rad")),
-    "xi2": (r"\xi", "2", ("m/s", "m/s", "rad/s")),
-    "omega1": (r"\omega", "1", ("m/s", "m/s", "rad/s")),
-    "omega2": (r"\omega", "2", ("m/s²", "m/s²", "rad/s²")),
+from .results import LOG_FIELDS as LOG_TABLE
+
+# Log fields: the mathtext symbol (without $) and its subscript; the units per component come
+# from the one log-field table (shipbs.results.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
+SYMBOLS = {
+    "eta": (r"\eta", ""), "nu": (r"\nu", ""), "eta_d": (r"\eta", "d"), "tau": (r"\tau", ""),
+    "tau_demand": (r"\tau", r"\rm demand"), "d": ("d", ""), "d_hat": (r"\hat d", ""),
+    "z1": ("z", "1"), "z2": ("z", "2"), "alpha": (r"\alpha", ""), "beta": (r"\beta", ""),
+    "beta_dot": (r"\dot\beta", ""), "xi1": (r"\xi", "1"), "xi2": (r"\xi", "2"),
+    "omega1": (r"\omega", "1"), "omega2": (r"\omega", "2"),
 }
+# Not in the table: the time and status columns.
+_OTHER = {"t": ("t", "", ("s",) * 3), "status": (r"\rm status", "", ("code",) * 3)}
+
+
+def _pretty(unit: str) -> str:
+    return unit.replace("N m", "N·m").replace("/s2", "/s²")
+
+
+def _log_field(name: str) -> tuple[str, str, tuple[str, ...]]:
+    """(symbol, subscript, unit of each component) of a log field."""
+    if name in _OTHER:
+        return _OTHER[name]
+    symbol, sub = SYMBOLS.get(name, (r"\rm " + name.replace("_", r"\_"), ""))
+    units = tuple(_pretty(u.strip()) for u in LOG_TABLE[name][0].split(","))
+    return symbol, sub, units
+
+
+LOG_FIELDS = tuple(LOG_TABLE) + tuple(_OTHER)
 # Component names in the subscript: x, y, psi for positions, u, v, r for velocities, else 1-3.
 COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r")}
 
@@ -63,8 +71,8 @@ _METRICS = [
     (r"(rms|max)_psi_rad", lambda m: f"{_stat(m[1])} heading error [rad]"),
     (r"settle_pos_(.+)_s", lambda m: f"position error < {m[1]} m from [s]"),
     (r"settle_psi_(.+)_s", lambda m: f"heading error < {m[1]} rad from [s]"),
-    (r"peak_tau(\d)", lambda m: rf"peak $|\tau_{m[1]}|$ [{LOG_FIELDS['tau'][2][int(m[1]) - 1]}]"),
-    (r"tv_tau(\d)_per_s", lambda m: rf"total variation of $\tau_{m[1]}$ [{LOG_FIELDS['tau'][2][int(m[1]) - 1]}/s]"),
+    (r"peak_tau(\d)", lambda m: rf"peak $|\tau_{m[1]}|$ [{_log_field('tau')[2][int(m[1]) - 1]}]"),
+    (r"tv_tau(\d)_per_s", lambda m: rf"total variation of $\tau_{m[1]}$ [{_log_field('tau')[2][int(m[1]) - 1]}/s]"),
     (r"energy_N2s", lambda m: r"control energy $\int|\tau|^2 dt$ [N²s]"),
     (r"rms_d_err(\d)_after(.+)s", lambda m: rf"RMS $d_{m[1]} - \hat d_{m[1]}$ after {m[2]} s"),
     (r"n_(.+)", lambda m: m[1].replace('_', ' ').replace('non finite', 'non-finite') + " samples"),
@@ -78,11 +86,11 @@ def _stat(s: str) -> str:
 def label(name: str) -> str:
     """A human label with unit for a log field, a component, a sweep field or a metric."""
     if name in LOG_FIELDS:
-        symbol, sub, units = LOG_FIELDS[name]
+        symbol, sub, units = _log_field(name)
         return f"{_tex(symbol, sub)} [{', '.join(dict.fromkeys(units))}]"
     m = re.fullmatch(r"(.+)_([012])", name)
     if m and m[1] in LOG_FIELDS:
-        symbol, sub, units = LOG_FIELDS[m[1]]
+        symbol, sub, units = _log_field(m[1])
         i = int(m[2])
         part = COMPONENTS.get(m[1], ("1", "2", "3"))[i]
         return f"{_tex(symbol, f'{sub},{part}' if sub else part)} [{units[i]}]"
