@@ -1,6 +1,5 @@
 """SimulationResult as a user meets it: read-only arrays, a quick plot, a DataFrame, and clear
 errors for the mistakes a new user makes."""
-
 import sys
 
 import numpy as np
@@ -80,11 +79,8 @@ def test_metrics_of_a_run_that_logged_nothing_names_what_is_missing():
 
 
 def test_a_misspelt_discretization_names_the_value():
-    with pytest.raises(
-        ValueError,
-        match=r"^discretization must be 'implicit' or 'explicit' \(or a dict per "
-        r"component\), got 'implict'$",
-    ):
+    with pytest.raises(ValueError, match=r"^discretization must be 'implicit' or 'explicit' \(or a dict per "
+                                         r"component\), got 'implict'$"):
         shipbs.simulate(duration=0.1, discretization="implict")
 
 

@@ -5,7 +5,6 @@ label with its unit, in matplotlib mathtext (no literal underscores).
 (``tau_0``), sweep fields (``k2``, ``plant_M_scale``, ``eta0_psi``) and metric columns
 (``max_pos_after20s_m``); an unknown name comes back unchanged.
 """
-
 from __future__ import annotations
 
 import re
@@ -15,22 +14,11 @@ from .results import LOG_FIELDS as LOG_TABLE
 # Log fields: the mathtext symbol (without $) and its subscript; the units per component come
 # from the one log-field table (shipbs.results.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
 SYMBOLS = {
-    "eta": (r"\eta", ""),
-    "nu": (r"\nu", ""),
-    "eta_d": (r"\eta", "d"),
-    "tau": (r"\tau", ""),
-    "tau_demand": (r"\tau", r"\rm demand"),
-    "d": ("d", ""),
-    "d_hat": (r"\hat d", ""),
-    "z1": ("z", "1"),
-    "z2": ("z", "2"),
-    "alpha": (r"\alpha", ""),
-    "beta": (r"\beta", ""),
-    "beta_dot": (r"\dot\beta", ""),
-    "xi1": (r"\xi", "1"),
-    "xi2": (r"\xi", "2"),
-    "omega1": (r"\omega", "1"),
-    "omega2": (r"\omega", "2"),
+    "eta": (r"\eta", ""), "nu": (r"\nu", ""), "eta_d": (r"\eta", "d"), "tau": (r"\tau", ""),
+    "tau_demand": (r"\tau", r"\rm demand"), "d": ("d", ""), "d_hat": (r"\hat d", ""),
+    "z1": ("z", "1"), "z2": ("z", "2"), "alpha": (r"\alpha", ""), "beta": (r"\beta", ""),
+    "beta_dot": (r"\dot\beta", ""), "xi1": (r"\xi", "1"), "xi2": (r"\xi", "2"),
+    "omega1": (r"\omega", "1"), "omega2": (r"\omega", "2"),
 }
 # Not in the table: the time and status columns.
 _OTHER = {"t": ("t", "", ("s",) * 3), "status": (r"\rm status", "", ("code",) * 3)}
@@ -60,40 +48,20 @@ def _tex(symbol: str, sub: str) -> str:
 
 # Sweep fields (shipbs.sweep.FIELDS) that are not log fields.
 FIELDS = {
-    "k1": r"gain $k_1$",
-    "k2": r"gain $k_2$",
-    "s1": r"gain $s_1$",
-    "s2": r"gain $s_2$",
-    "gamma": r"exponent $\gamma$",
-    "rho1": r"gain $\rho_1$",
-    "rho2": r"gain $\rho_2$",
-    "kappa1": r"FTDO gain $\kappa_1$",
-    "kappa2": r"FTDO gain $\kappa_2$",
-    "l1": r"filter gain $l_1$",
-    "l2": r"filter gain $l_2$",
-    "dt": r"sample period $h$ [s]",
-    "substeps": "plant substeps per sample",
-    "duration": "duration [s]",
-    "noise_std": "measurement noise std",
-    "seed": "noise seed",
-    "decimation": "log decimation",
-    "disturbance_scale": "disturbance scale factor",
-    "plant_M_scale": r"plant $M$ scale factor",
-    "plant_D_scale": r"plant damping scale factor",
-    "magnitude_limit": "actuator limit [N, N·m]",
-    "rate_limit": "actuator rate limit [N/s, N·m/s]",
-    "wall_s": "wall time per run [s]",
-    "eta0_x": r"initial $x$ [m]",
-    "eta0_y": r"initial $y$ [m]",
-    "eta0_psi": r"initial $\psi$ [rad]",
-    "nu0_u": r"initial $u$ [m/s]",
-    "nu0_v": r"initial $v$ [m/s]",
-    "nu0_r": r"initial $r$ [rad/s]",
+    "k1": r"gain $k_1$", "k2": r"gain $k_2$", "s1": r"gain $s_1$", "s2": r"gain $s_2$",
+    "gamma": r"exponent $\gamma$", "rho1": r"gain $\rho_1$", "rho2": r"gain $\rho_2$",
+    "kappa1": r"FTDO gain $\kappa_1$", "kappa2": r"FTDO gain $\kappa_2$",
+    "l1": r"filter gain $l_1$", "l2": r"filter gain $l_2$",
+    "dt": r"sample period $h$ [s]", "substeps": "plant substeps per sample", "duration": "duration [s]",
+    "noise_std": "measurement noise std", "seed": "noise seed", "decimation": "log decimation",
+    "disturbance_scale": "disturbance scale factor", "plant_M_scale": r"plant $M$ scale factor",
+    "plant_D_scale": r"plant damping scale factor", "magnitude_limit": "actuator limit [N, N·m]",
+    "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
+    "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
+    "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
 }
-_VECTOR_FIELDS = {
-    "eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
-    "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]")),
-}
+_VECTOR_FIELDS = {"eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
+                  "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]"))}
 
 # Metric columns of shipbs.metrics.summarize; {a} is the after-time.
 _METRICS = [
@@ -107,7 +75,7 @@ _METRICS = [
     (r"tv_tau(\d)_per_s", lambda m: rf"total variation of $\tau_{m[1]}$ [{_log_field('tau')[2][int(m[1]) - 1]}/s]"),
     (r"energy_N2s", lambda m: r"control energy $\int|\tau|^2 dt$ [N²s]"),
     (r"rms_d_err(\d)_after(.+)s", lambda m: rf"RMS $d_{m[1]} - \hat d_{m[1]}$ after {m[2]} s"),
-    (r"n_(.+)", lambda m: m[1].replace("_", " ").replace("non finite", "non-finite") + " samples"),
+    (r"n_(.+)", lambda m: m[1].replace('_', ' ').replace('non finite', 'non-finite') + " samples"),
 ]
 
 

@@ -15,7 +15,6 @@
 Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors name the key
 (e.g. "random.plant_M_scale: unknown distribution 'unifrom'").
 """
-
 from __future__ import annotations
 
 import tomllib
@@ -92,14 +91,12 @@ def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
         kwargs["executor"] = opts["executor"]
     if "keep" in opts:
         keep = opts["keep"]
-        if not (
-            keep in ("failed", "all")
-            or isinstance(keep, list)
-            and all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)
-        ):
+        if not (keep in ("failed", "all") or isinstance(keep, list) and
+                all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
-    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS), "sweep.max_runs", 1)
+    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS),
+                                                                     "sweep.max_runs", 1)
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
