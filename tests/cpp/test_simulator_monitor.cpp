@@ -37,8 +37,10 @@ TEST_CASE("a RunMonitor that says stop ends the run between samples, interrupted
     SimulationConfig cfg;
     cfg.duration = 10.0;  // 10 001 samples
     ClosedLoopSimulator sim(*c, model, ref, dist, cfg);
+    SimulationLog log;  // room for every row, no buffer: nothing is written
+    log.capacity = log_count(cfg);
     StopAfter monitor(3);
-    const SimulationSummary s = sim.run(VesselState{}, SimulationLog{}, &monitor, 100);
+    const SimulationSummary s = sim.run(VesselState{}, log, &monitor, 100);
     CHECK(monitor.calls == 3);
     CHECK(s.samples == 300);  // polled after samples 100, 200, 300
     CHECK(s.interrupted);
@@ -46,7 +48,7 @@ TEST_CASE("a RunMonitor that says stop ends the run between samples, interrupted
     CHECK_FALSE(s.plant_diverged);
 
     StopAfter never(1 << 30);
-    const SimulationSummary full = sim.run(VesselState{}, SimulationLog{}, &never, 100);
+    const SimulationSummary full = sim.run(VesselState{}, log, &never, 100);
     CHECK(full.samples == 10001);
     CHECK(never.calls == 100);  // after samples 100, ..., 10000
     CHECK_FALSE(full.interrupted);
