@@ -7,6 +7,7 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -79,11 +80,19 @@ void bind_model(py::module_& m) {
     m.def("rotation", [](double psi) { return out(rotation(psi)); }, py::arg("psi"), "R(psi) of (1), body -> earth.");
 
     // -- vessel model
+    bind_struct<DampingEntry>(m, "DampingEntry", "One damping entry: c0 + abs_u|u| + u2 u^2 + abs_v|v| + abs_r|r|.");
+    bind_struct<DampingCoefficients>(m, "DampingCoefficients", "The entries of D(nu) (SPEC §2).");
+    bind_struct<VesselParams>(m, "VesselParams", "Inertia and damping of a vessel (SPEC §2); see cybership2().params.");
+
     py::class_<VesselModel>(m, "VesselModel", "The 3-DOF surface-vessel model (1), SPEC §2.")
+        .def(py::init([](const VesselParams& p) { return VesselModel(p); }), py::arg("params"),
+             "From a VesselParams (checked: M symmetric positive definite, coefficients finite).")
         .def(py::init(&make_vessel), py::arg("M"), py::arg("damping") = py::dict(),
              "M: (3, 3) symmetric positive definite inertia (rigid body + added mass).\n"
              "damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}\n"
              "(missing entries are zero) or a (5, 5) array with those rows.")
+        .def_property_readonly("params", [](const VesselModel& v) -> VesselParams { return v.params(); },
+                               "A copy of its VesselParams.")
         .def_property_readonly("M", [](const VesselModel& v) { return out(v.M()); }, "Inertia matrix M.")
         .def_property_readonly("M_inv", [](const VesselModel& v) { return out(v.M_inv()); }, "M^-1.")
         .def_property_readonly("damping", [](const VesselModel& v) { return damping_array(v.params().damping); },

@@ -25,6 +25,17 @@
 namespace shipbs_py {
 
 template <class T, class = void>
+struct has_check : std::false_type {};
+template <class T>
+struct has_check<T, std::void_t<decltype(shipbs::check(std::declval<const T&>()))>> : std::true_type {};
+
+// ValueError naming the field if T's C++ check() rejects p (T without a check(): nothing to check).
+template <class T>
+void check_values(const T& p) {
+    if constexpr (has_check<T>::value) shipbs::check(p).throw_if_invalid();
+}
+
+template <class T, class = void>
 struct has_fields : std::false_type {};
 template <class T>
 struct has_fields<T, std::void_t<decltype(sizeof(shipbs::FieldsOf<T>))>> : std::true_type {};
@@ -49,6 +60,8 @@ V from_python(py::handle obj, const std::string& name) {
     using namespace shipbs;
     if constexpr (std::is_same_v<V, Vec3>) {
         return vec3(obj, name, true);
+    } else if constexpr (std::is_same_v<V, Mat3>) {
+        return mat3(obj, name);
     } else if constexpr (std::is_same_v<V, double>) {
         return scalar(obj, name);
     } else if constexpr (std::is_same_v<V, bool>) {
@@ -75,7 +88,7 @@ V from_python(py::handle obj, const std::string& name) {
 template <class V>
 py::object to_python(const V& v) {
     using namespace shipbs;
-    if constexpr (std::is_same_v<V, Vec3>) {
+    if constexpr (std::is_same_v<V, Vec3> || std::is_same_v<V, Mat3>) {
         return out(v);
     } else if constexpr (std::is_same_v<V, double>) {
         return py::float_(v);
@@ -214,7 +227,7 @@ template <class T>
 T params_or_default(const py::object& params, const py::kwargs& changes) {
     T p = params.is_none() ? T{} : from_python<T>(params, "params");
     assign(p, changes);
-    shipbs::check(p).throw_if_invalid();
+    check_values(p);
     return p;
 }
 
@@ -262,7 +275,7 @@ py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
            },
            "A copy with the given fields (or flat names) changed.")
         .def(
-            "check", [](const T& p) { shipbs::check(p).throw_if_invalid(); },
+            "check", [](const T& p) { check_values(p); },
             "ValueError naming the field and value if the C++ check() rejects these values.")
         .def("__repr__", [](const T& p) { return repr_struct(p); })
         .def("__eq__",

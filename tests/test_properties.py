@@ -265,6 +265,9 @@ PUBLIC = {
     "FilterCompensatorParams": (lambda a, b: shipbs.FilterCompensatorParams(k1=a, rho2=b).check(), 2),
     "ActuatorLimits": (lambda a, b: shipbs.ActuatorLimits(magnitude=a, rate=b).check(), 2),
     "SimulationConfig": (lambda a, b, c, d: shipbs.SimulationConfig(dt=a, substeps=b, seed=c, integrator=d).check(), 4),
+    "VesselParams": (lambda a, b: shipbs.VesselModel(shipbs.VesselParams(M=a, d11_c0=b)), 2),
+    "DampingCoefficients": (lambda a: shipbs.DampingCoefficients(d22_abs_v=a).check(), 1),
+    "DampingEntry": (lambda a, b: shipbs.DampingEntry(c0=a, u2=b).check(), 2),
     "controller_params": (lambda a, b: shipbs.controller_params(discretization=a, limits=b), 2),
     "Gains + make_controller": (
         lambda a, b: shipbs.make_controller("singular", gains=shipbs.Gains(kappa1=a, rho2=b)),

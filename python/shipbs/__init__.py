@@ -15,6 +15,8 @@ from ._core import (
     Controller,
     ControllerOutput,
     ControllerParams,
+    DampingCoefficients,
+    DampingEntry,
     Disturbance,
     DisturbanceObserverParams,
     FilterCompensatorParams,
@@ -31,6 +33,7 @@ from ._core import (
     SimulationConfig,
     SinusoidalDisturbance,
     VesselModel,
+    VesselParams,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -54,6 +57,9 @@ Status = _core.Status
 
 __all__ = [
     "ActuatorLimits",
+    "DampingCoefficients",
+    "DampingEntry",
+    "VesselParams",
     "CONTROLLERS",
     "ConstantDisturbance",
     "Controller",

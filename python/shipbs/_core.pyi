@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'DISCRETIZATIONS', 'Disturbance', 'DisturbanceObserverParams', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ActuatorLimits', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'VesselParams', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -21,6 +21,198 @@ class Status(enum.IntEnum):
     def __new__(cls, value):
         ...
     def __format__(self, format_spec):
+        ...
+class DampingEntry:
+    """
+    One damping entry: c0 + abs_u|u| + u2 u^2 + abs_v|v| + abs_r|r|.
+    """
+    FIELDS: typing.ClassVar[tuple] = ('c0', 'abs_u', 'u2', 'abs_v', 'abs_r')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'c0': ('c0'), 'abs_u': ('abs_u'), 'u2': ('u2'), 'abs_v': ('abs_v'), 'abs_r': ('abs_r')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> DampingEntry:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DampingEntry:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> DampingEntry:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def abs_r(self) -> typing.Any:
+        """
+        coefficient of |r|
+        """
+    @abs_r.setter
+    def abs_r(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def abs_u(self) -> typing.Any:
+        """
+        coefficient of |u|
+        """
+    @abs_u.setter
+    def abs_u(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def abs_v(self) -> typing.Any:
+        """
+        coefficient of |v|
+        """
+    @abs_v.setter
+    def abs_v(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def c0(self) -> typing.Any:
+        """
+        constant (linear) damping coefficient
+        """
+    @c0.setter
+    def c0(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def u2(self) -> typing.Any:
+        """
+        coefficient of u^2
+        """
+    @u2.setter
+    def u2(self, arg1: typing.Any) -> None:
+        ...
+class DampingCoefficients:
+    """
+    The entries of D(nu) (SPEC §2).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('d11', 'd22', 'd23', 'd32', 'd33')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'d11_c0': ('d11', 'c0'), 'd11_abs_u': ('d11', 'abs_u'), 'd11_u2': ('d11', 'u2'), 'd11_abs_v': ('d11', 'abs_v'), 'd11_abs_r': ('d11', 'abs_r'), 'd22_c0': ('d22', 'c0'), 'd22_abs_u': ('d22', 'abs_u'), 'd22_u2': ('d22', 'u2'), 'd22_abs_v': ('d22', 'abs_v'), 'd22_abs_r': ('d22', 'abs_r'), 'd23_c0': ('d23', 'c0'), 'd23_abs_u': ('d23', 'abs_u'), 'd23_u2': ('d23', 'u2'), 'd23_abs_v': ('d23', 'abs_v'), 'd23_abs_r': ('d23', 'abs_r'), 'd32_c0': ('d32', 'c0'), 'd32_abs_u': ('d32', 'abs_u'), 'd32_u2': ('d32', 'u2'), 'd32_abs_v': ('d32', 'abs_v'), 'd32_abs_r': ('d32', 'abs_r'), 'd33_c0': ('d33', 'c0'), 'd33_abs_u': ('d33', 'abs_u'), 'd33_u2': ('d33', 'u2'), 'd33_abs_v': ('d33', 'abs_v'), 'd33_abs_r': ('d33', 'abs_r')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> DampingCoefficients:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DampingCoefficients:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> DampingCoefficients:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def d11(self) -> DampingEntry:
+        """
+        D(nu)[0, 0]
+        """
+    @d11.setter
+    def d11(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d22(self) -> DampingEntry:
+        """
+        D(nu)[1, 1]
+        """
+    @d22.setter
+    def d22(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d23(self) -> DampingEntry:
+        """
+        D(nu)[1, 2]
+        """
+    @d23.setter
+    def d23(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d32(self) -> DampingEntry:
+        """
+        D(nu)[2, 1]
+        """
+    @d32.setter
+    def d32(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def d33(self) -> DampingEntry:
+        """
+        D(nu)[2, 2]
+        """
+    @d33.setter
+    def d33(self, arg1: typing.Any) -> None:
+        ...
+class VesselParams:
+    """
+    Inertia and damping of a vessel (SPEC §2); see cybership2().params.
+    """
+    FIELDS: typing.ClassVar[tuple] = ('M', 'damping')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'M': ('M'), 'd11_c0': ('damping', 'd11', 'c0'), 'd11_abs_u': ('damping', 'd11', 'abs_u'), 'd11_u2': ('damping', 'd11', 'u2'), 'd11_abs_v': ('damping', 'd11', 'abs_v'), 'd11_abs_r': ('damping', 'd11', 'abs_r'), 'd22_c0': ('damping', 'd22', 'c0'), 'd22_abs_u': ('damping', 'd22', 'abs_u'), 'd22_u2': ('damping', 'd22', 'u2'), 'd22_abs_v': ('damping', 'd22', 'abs_v'), 'd22_abs_r': ('damping', 'd22', 'abs_r'), 'd23_c0': ('damping', 'd23', 'c0'), 'd23_abs_u': ('damping', 'd23', 'abs_u'), 'd23_u2': ('damping', 'd23', 'u2'), 'd23_abs_v': ('damping', 'd23', 'abs_v'), 'd23_abs_r': ('damping', 'd23', 'abs_r'), 'd32_c0': ('damping', 'd32', 'c0'), 'd32_abs_u': ('damping', 'd32', 'abs_u'), 'd32_u2': ('damping', 'd32', 'u2'), 'd32_abs_v': ('damping', 'd32', 'abs_v'), 'd32_abs_r': ('damping', 'd32', 'abs_r'), 'd33_c0': ('damping', 'd33', 'c0'), 'd33_abs_u': ('damping', 'd33', 'abs_u'), 'd33_u2': ('damping', 'd33', 'u2'), 'd33_abs_v': ('damping', 'd33', 'abs_v'), 'd33_abs_r': ('damping', 'd33', 'abs_r')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> VesselParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> VesselParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> VesselParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def M(self) -> typing.Any:
+        """
+        inertia matrix, symmetric positive definite (rigid body + added mass)
+        """
+    @M.setter
+    def M(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def damping(self) -> DampingCoefficients:
+        """
+        the damping entries of D(nu) (SPEC §2)
+        """
+    @damping.setter
+    def damping(self, arg1: typing.Any) -> None:
         ...
 class VesselModel:
     """
@@ -37,6 +229,12 @@ class VesselModel:
         """
         Damping matrix D(nu).
         """
+    @typing.overload
+    def __init__(self, params: VesselParams) -> None:
+        """
+        From a VesselParams (checked: M symmetric positive definite, coefficients finite).
+        """
+    @typing.overload
     def __init__(self, M: numpy.typing.ArrayLike, damping: typing.Any = {}) -> None:
         """
         M: (3, 3) symmetric positive definite inertia (rigid body + added mass).
@@ -69,6 +267,11 @@ class VesselModel:
     def damping(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (5, 5): rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|.
+        """
+    @property
+    def params(self) -> VesselParams:
+        """
+        A copy of its VesselParams.
         """
 class Reference:
     """

@@ -8,11 +8,48 @@
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
 #include "shipbs/simulator.hpp"
+#include "shipbs/vessel_model.hpp"
 
 namespace shipbs {
 
 template <class T>
 struct FieldsOf;  // specialized below for each struct that has a field list
+
+template <>
+struct FieldsOf<DampingEntry> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = DampingEntry;
+        f("c0", &P::c0, "constant (linear) damping coefficient");
+        f("abs_u", &P::abs_u, "coefficient of |u|");
+        f("u2", &P::u2, "coefficient of u^2");
+        f("abs_v", &P::abs_v, "coefficient of |v|");
+        f("abs_r", &P::abs_r, "coefficient of |r|");
+    }
+};
+
+template <>
+struct FieldsOf<DampingCoefficients> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = DampingCoefficients;
+        f("d11", &P::d11, "D(nu)[0, 0]");
+        f("d22", &P::d22, "D(nu)[1, 1]");
+        f("d23", &P::d23, "D(nu)[1, 2]");
+        f("d32", &P::d32, "D(nu)[2, 1]");
+        f("d33", &P::d33, "D(nu)[2, 2]");
+    }
+};
+
+template <>
+struct FieldsOf<VesselParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = VesselParams;
+        f("M", &P::M, "inertia matrix, symmetric positive definite (rigid body + added mass)");
+        f("damping", &P::damping, "the damping entries of D(nu) (SPEC §2)");
+    }
+};
 
 template <>
 struct FieldsOf<DisturbanceObserverParams> {
