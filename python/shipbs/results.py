@@ -84,9 +84,13 @@ class SimulationResult:
         flag = " diverged" if s.get("plant_diverged") else ""
         return (
             f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
-            f"errors={s.get('non_finite_input', 0) + s.get('non_finite_output', 0) + s.get('invalid_time_step', 0)}"
+            f"errors={self.error_count()}"
             f"{flag}>"
         )
+
+    def error_count(self) -> int:
+        """Samples with an error status (every negative Status of the bound enum)."""
+        return sum(int(self.summary.get(name, 0)) for code, name in metrics.STATUS_NAMES.items() if code < 0)
 
     def __str__(self) -> str:
         return self.summary()
@@ -130,7 +134,7 @@ def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[
         "status: "
         + ", ".join(
             f"{k} {s[k]}"
-            for k in ("ok", "saturated", "non_finite_input", "non_finite_output", "invalid_time_step")
+            for k in metrics.STATUS_NAMES.values()  # the bound Status enum's names
             if k in s
         )
     )

@@ -51,8 +51,8 @@ def run_task(
     if s["plant_diverged"] or not (np.isfinite(result.eta).all() and np.isfinite(result.nu).all()):
         out["outcome"] = "diverged"
         out["error"] = f"plant diverged at t = {result.t[-1]:.6g} s" if len(result.t) else "plant diverged"
-    elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
-        n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
+    elif result.error_count():
+        n_bad = result.error_count()
         out["outcome"] = "non_finite"
         out["error"] = f"controller error status at {n_bad} samples"
     else:
