@@ -3,7 +3,6 @@ shipbs.simulate, and a short comparison table; optionally a figure.
 
 Usage: python examples/02_paper_scenario.py [duration_s=300] [--plot out.png]
 """
-
 import sys
 import time
 
@@ -20,14 +19,11 @@ def main(argv: list) -> int:
         results[name] = r = shipbs.simulate(sc, name)
         wall = time.perf_counter() - start
         m = r.metrics(after=min(20.0, duration / 2))
-        print(
-            f"{name:12s} max position error {m['max_position_error']:9.3g} m   "
-            f"max heading error {m['max_heading_error']:9.3g} rad   "
-            f"max RMS(d - d_hat) {m['rms_d_error']:8.3g}   ({wall:.2f} s)"
-        )
+        print(f"{name:12s} max position error {m['max_position_error']:9.3g} m   "
+              f"max heading error {m['max_heading_error']:9.3g} rad   "
+              f"max RMS(d - d_hat) {m['rms_d_error']:8.3g}   ({wall:.2f} s)")
     if "--plot" in argv:
         import matplotlib
-
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
@@ -42,10 +38,8 @@ def main(argv: list) -> int:
         ax[0].legend()
         fig.tight_layout()
         fig.savefig(argv[argv.index("--plot") + 1])
-    ok = (
-        results["nonsingular"].metrics(min(20.0, duration / 2))["max_position_error"]
-        < results["traditional"].metrics(min(20.0, duration / 2))["max_position_error"]
-    )
+    ok = results["nonsingular"].metrics(min(20.0, duration / 2))["max_position_error"] < \
+        results["traditional"].metrics(min(20.0, duration / 2))["max_position_error"]
     return 0 if ok else 1
 
 

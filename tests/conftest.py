@@ -1,5 +1,4 @@
 """Shared fixtures of the Python tests."""
-
 import pytest
 import shipbs
 

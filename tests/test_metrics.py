@@ -1,5 +1,4 @@
 """shipbs.metrics against values computed by hand on tiny signals."""
-
 import math
 from types import SimpleNamespace
 

@@ -1,7 +1,6 @@
 """The C++ parameter and config structs are the Python API: bound field by field from their
 C++ field lists, defaults only in C++, values checked only by the C++ check(); and one table
 per vocabulary (log fields, statuses, controller names) that everything else reads."""
-
 import copy
 import pickle
 import re
@@ -13,17 +12,8 @@ import shipbs
 from shipbs import _core, metrics
 from shipbs.sweep.fields import FIELDS as SWEEP_FIELDS
 
-STRUCTS = [
-    shipbs.VesselParams,
-    shipbs.DampingCoefficients,
-    shipbs.DampingEntry,
-    shipbs.ControllerParams,
-    shipbs.DisturbanceObserverParams,
-    shipbs.LevantDifferentiatorParams,
-    shipbs.FilterCompensatorParams,
-    shipbs.ActuatorLimits,
-    shipbs.SimulationConfig,
-]
+STRUCTS = [shipbs.VesselParams, shipbs.DampingCoefficients, shipbs.DampingEntry, shipbs.ControllerParams, shipbs.DisturbanceObserverParams, shipbs.LevantDifferentiatorParams,
+           shipbs.FilterCompensatorParams, shipbs.ActuatorLimits, shipbs.SimulationConfig]
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
 
@@ -39,14 +29,8 @@ def test_paper_defaults_come_from_cpp():
     np.testing.assert_array_equal(p.filter.l1, 200.0)
     np.testing.assert_array_equal(p.filter.l2, 4000.0)
     assert np.isinf(p.limits.magnitude).all() and np.isinf(p.limits.rate).all()
-    assert shipbs.Gains().as_dict() == {
-        **expected,
-        "gamma": 0.6,
-        "kappa1": 20.0,
-        "kappa2": 6.0,
-        "l1": 200.0,
-        "l2": 4000.0,
-    }
+    assert shipbs.Gains().as_dict() == {**expected, "gamma": 0.6, "kappa1": 20.0, "kappa2": 6.0, "l1": 200.0,
+                                        "l2": 4000.0}
     c = shipbs.SimulationConfig()
     assert (c.dt, c.substeps, c.integrator, c.duration, c.decimation) == (1e-3, 1, "rk4", 300.0, 1)
     assert shipbs.Scenario().duration == c.duration
@@ -59,8 +43,7 @@ def test_every_struct_has_repr_equality_pickling_copies_and_replace(cls):
     assert p == cls() and p != object()
     assert pickle.loads(pickle.dumps(p)) == p and copy.copy(p) == p and copy.deepcopy(p) == p
     first = cls.FIELDS[0]
-    value = getattr(p, first)
-    changed = p.replace(**{first: value})
+    changed = p.replace(**{first: getattr(p, first)})
     assert changed == p and changed is not p
     with pytest.raises(TypeError, match="has no field 'no_such_field'"):
         p.replace(no_such_field=1)
@@ -106,28 +89,16 @@ def test_make_controller_takes_the_struct_or_keyword_changes():
 def test_a_gain_of_the_cpp_struct_is_a_gain_a_sweep_field_and_a_toml_key():
     gains = set(shipbs.Gains().as_dict())
     flat = shipbs.ControllerParams.FLAT_FIELDS
-    numeric = {
-        n
-        for n, path in flat.items()
-        if path[0] != "limits"
-        and n
-        not in (
-            "compensator_discretization",
-            "observer_discretization",
-            "filter_discretization",
-            "use_true_disturbance",
-        )
-    }
+    numeric = {n for n, path in flat.items() if path[0] != "limits" and n not in (
+        "compensator_discretization", "observer_discretization", "filter_discretization", "use_true_disturbance")}
     assert gains == numeric
     assert gains <= set(SWEEP_FIELDS)
     from shipbs.sweep.config import parse
-
     kwargs, _ = parse({"base": {name: 1.0 for name in gains if name != "gamma"}})
     assert set(kwargs["base"]) == gains - {"gamma"}
 
 
 # ---- one table per vocabulary -------------------------------------------------------------------
-
 
 def test_log_fields_are_one_table_read_by_results_csv_and_docs(tmp_path):
     names = [f[0] for f in _core.LOG_FIELDS]
@@ -138,19 +109,14 @@ def test_log_fields_are_one_table_read_by_results_csv_and_docs(tmp_path):
     header = r.to_csv(tmp_path / "r.csv").read_text().splitlines()[0].split(",")
     assert header == ["t"] + [f"{n}_{i}" for n in names for i in range(3)] + ["status"]
     rows = re.findall(r"^\| `(\w+)` \| ([^|]*) \| ([^|]*) \|$", (DOCS / "python.md").read_text(), re.M)
-    assert [(n, u.strip(), d.strip()) for n, u, d in rows] == list(_core.LOG_FIELDS), (
+    assert [(n, u.strip(), d.strip()) for n, u, d in rows] == list(_core.LOG_FIELDS), \
         "docs/python.md's log-field table differs from _core.LOG_FIELDS (cpp/include/shipbs/log_fields.hpp)"
-    )
 
 
 def test_status_names_come_from_the_bound_enum():
-    assert metrics.STATUS_NAMES == {
-        0: "ok",
-        1: "saturated",
-        -1: "non_finite_input",
-        -2: "non_finite_output",
-        -3: "invalid_time_step",
-    } | {int(s): metrics.STATUS_NAMES[int(s)] for s in shipbs.Status if int(s) not in range(-3, 2)}
+    assert metrics.STATUS_NAMES == {0: "ok", 1: "saturated", -1: "non_finite_input", -2: "non_finite_output",
+                                    -3: "invalid_time_step"} | {int(s): metrics.STATUS_NAMES[int(s)]
+                                                                for s in shipbs.Status if int(s) not in range(-3, 2)}
     keys = [k for k in metrics.summarize(shipbs.simulate(duration=0.01)) if k.startswith("n_")]
     assert keys == [f"n_{metrics.STATUS_NAMES[int(s)]}" for s in shipbs.Status if int(s) != 0]
 
@@ -159,7 +125,6 @@ def test_controller_names_come_from_the_cpp_enum():
     assert shipbs.CONTROLLERS == ("traditional", "singular", "nonsingular", "paper_literal")
     assert [shipbs.make_controller(n).kind for n in shipbs.CONTROLLERS] == list(shipbs.CONTROLLERS)
     from shipbs import cli
-
     run = cli.build_parser(["run"])._subparsers._group_actions[0].choices["run"]
     choices = next(a.choices for a in run._actions if a.dest == "controller")
     assert tuple(choices) == shipbs.CONTROLLERS

@@ -5,7 +5,6 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
-
 from __future__ import annotations
 
 from . import _core, metrics
@@ -56,49 +55,11 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorLimits",
-    "DampingCoefficients",
-    "DampingEntry",
-    "VesselParams",
-    "CONTROLLERS",
-    "ConstantDisturbance",
-    "Controller",
-    "ControllerOutput",
-    "ControllerParams",
-    "Disturbance",
-    "DisturbanceObserverParams",
-    "FilterCompensatorParams",
-    "LOG_FIELDS",
-    "LevantDifferentiatorParams",
-    "SimulationConfig",
-    "controller_params",
-    "FilterErrorCompensator",
-    "FiniteTimeDisturbanceObserver",
-    "Gains",
-    "L1QuadraticSolver3",
-    "LevantDifferentiator",
-    "PaperDisturbance",
-    "PaperReference",
-    "Reference",
-    "RunSummary",
-    "SampledDisturbance",
-    "SampledReference",
-    "Scenario",
-    "SimulationResult",
-    "SinusoidalDisturbance",
-    "Status",
-    "SweepResult",
-    "metrics",
-    "sweep",
-    "VesselModel",
-    "cybership2",
-    "cybership2_skjetne2004",
-    "integrate",
-    "make_controller",
-    "paper_scenario",
-    "rotation",
-    "simulate",
-    "ssa",
-    "stage_grid",
-    "status_message",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
+    "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
+    "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
+    "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
+    "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
+    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
+    "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
 ]

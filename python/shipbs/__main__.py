@@ -1,5 +1,4 @@
 """python -m shipbs: the command-line interface (see shipbs.cli)."""
-
 import sys
 
 from .cli import main

@@ -1,7 +1,6 @@
 """The `shipbs` command: `run` (one simulation, a short metrics summary), and `paper`
 and `sweep`, which are loaded only when used (modules shipbs.paper and shipbs.sweep,
 each with add_arguments(parser) and main(args) -> int)."""
-
 from __future__ import annotations
 
 import argparse
@@ -21,12 +20,10 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     from . import _core
     from .simulation import CONTROLLERS
 
-    p = sub.add_parser(
-        "run",
-        help="simulate the paper scenario and print a metrics summary",
-        description="Simulate the paper scenario (SPEC §9) and print a short metrics summary.",
-    )
-    p.add_argument("--controller", default="nonsingular", choices=CONTROLLERS)
+    p = sub.add_parser("run", help="simulate the paper scenario and print a metrics summary",
+                       description="Simulate the paper scenario (SPEC §9) and print a short metrics summary.")
+    p.add_argument("--controller", default="nonsingular",
+                   choices=CONTROLLERS)
     p.add_argument("--duration", type=float, default=300.0, help="simulated time [s] (default 300)")
     p.add_argument("--dt", type=float, default=1e-3, help="controller sample period [s] (default 1e-3)")
     p.add_argument("--substeps", type=int, default=1, help="plant RK4 steps per sample (default 1)")
@@ -45,15 +42,8 @@ def _run(args: argparse.Namespace) -> int:
     if args.s is not None:
         sc = sc.replace(gains=sc.gains.replace(s1=args.s, s2=args.s))
     start = time.perf_counter()
-    r = shipbs.simulate(
-        sc,
-        args.controller,
-        dt=args.dt,
-        substeps=args.substeps,
-        duration=args.duration,
-        discretization=args.discretization,
-        noise_std=args.noise,
-    )
+    r = shipbs.simulate(sc, args.controller, dt=args.dt, substeps=args.substeps, duration=args.duration,
+                        discretization=args.discretization, noise_std=args.noise)
     wall = time.perf_counter() - start
     print(r.summary())
     print(f"wall time {wall:.2f} s")
@@ -66,14 +56,12 @@ def _run(args: argparse.Namespace) -> int:
 def _lazy(module: str):
     def run(args: argparse.Namespace) -> int:
         return int(importlib.import_module(module).main(args) or 0)
-
     return run
 
 
 def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="shipbs", description=__doc__.split("\n\n")[0].replace("\n", " "))
     from . import __version__
-
     parser.add_argument("--version", action="version", version=f"shipbs {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_run(sub)

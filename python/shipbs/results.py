@@ -1,5 +1,4 @@
 """SimulationResult: the logged arrays of one closed-loop run, with save/load and CSV."""
-
 from __future__ import annotations
 
 import functools
@@ -44,9 +43,8 @@ class SimulationResult:
 
     # t (N,), status (N,) int32 and each logged field of VECTOR_FIELDS (N, 3) are attributes.
 
-    def __init__(
-        self, arrays: dict[str, np.ndarray], controller: str, dt: float, config: dict[str, Any], counts: dict[str, Any]
-    ) -> None:
+    def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
+                 config: dict[str, Any], counts: dict[str, Any]) -> None:
         missing = [k for k in ("t", "status") if k not in arrays]
         if missing:
             raise ValueError(f"arrays is missing {missing}")
@@ -66,10 +64,8 @@ class SimulationResult:
 
     def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
         if name in ARRAY_FIELDS:
-            raise AttributeError(
-                f"{name} was not logged in this run: simulate(..., fields=[...]) "
-                f"kept {', '.join(self.__dict__.get('fields', ()))}"
-            )
+            raise AttributeError(f"{name} was not logged in this run: simulate(..., fields=[...]) "
+                                 f"kept {', '.join(self.__dict__.get('fields', ()))}")
         raise AttributeError(name)
 
     # -- metrics used by the summary and the CLI
@@ -82,11 +78,9 @@ class SimulationResult:
         s = self.summary
         end = self.t[-1] if len(self.t) else 0.0
         flag = " diverged" if s.get("plant_diverged") else ""
-        return (
-            f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
-            f"errors={self.error_count()}"
-            f"{flag}>"
-        )
+        return (f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
+                f"errors={self.error_count()}"
+                f"{flag}>")
 
     def error_count(self) -> int:
         """Samples with an error status (every negative Status of the bound enum)."""
@@ -103,9 +97,8 @@ class SimulationResult:
         """Write all arrays and the metadata to a compressed .npz file; returns the path."""
         path = Path(path)
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
-        np.savez_compressed(
-            path, **{k: getattr(self, k) for k in self.fields}, _meta=np.array(json.dumps(meta, default=jsonable))
-        )
+        np.savez_compressed(path, **{k: getattr(self, k) for k in self.fields},
+                            _meta=np.array(json.dumps(meta, default=jsonable)))
         return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
 
     @classmethod
@@ -130,25 +123,17 @@ class SimulationResult:
 def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[str, Any]) -> str:
     t = a["t"]
     lines = [f"{controller}: {len(t)} rows, t = 0 .. {t[-1] if len(t) else 0:g} s, dt = {dt:g} s"]
-    lines.append(
-        "status: "
-        + ", ".join(
-            f"{k} {s[k]}"
-            for k in metrics.STATUS_NAMES.values()  # the bound Status enum's names
-            if k in s
-        )
-    )
+    # the status counts, named as the bound Status enum
+    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in metrics.STATUS_NAMES.values() if k in s))
     if s.get("plant_diverged"):
         lines.append("PLANT DIVERGED")
     elif s.get("stopped_early"):
         lines.append("stopped early")
     if len(t) and t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(a):
         m = metrics.headline(a, 20.0)
-        lines.append(
-            f"after 20 s: max position error {m['max_position_error']:.3g} m, "
-            f"max heading error {m['max_heading_error']:.3g} rad, "
-            f"max RMS(d - d_hat) {m['rms_d_error']:.3g}"
-        )
+        lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
+                     f"max heading error {m['max_heading_error']:.3g} rad, "
+                     f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")
         lines.append(f"peak |tau| after 5 s: {m['peak_abs_tau_after_5s']:.4g}")
     return "\n".join(lines)
 

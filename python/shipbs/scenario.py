@@ -5,7 +5,6 @@ observer and filter structs, by their flat names: kappa1, l1, ...), read from it
 a gain added in C++ appears here, in sweeps and in the TOML schema with no other edit, and
 its default is the C++ one.
 """
-
 from __future__ import annotations
 
 import dataclasses
@@ -41,11 +40,9 @@ def _plain_gain(value: Any) -> Any:
 def _gain_defaults() -> dict[str, Any]:
     """The numeric fields of ControllerParams, limits aside (simulate(limits=...) sets those)."""
     paths = _core.ControllerParams.FLAT_FIELDS
-    return {
-        name: _plain_gain(v)
-        for name, v in flat_values(_core.ControllerParams()).items()
-        if paths[name][0] != "limits" and not isinstance(v, (bool, str)) and isinstance(v, (float, np.ndarray))
-    }
+    return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
+            if paths[name][0] != "limits" and not isinstance(v, (bool, str))
+            and isinstance(v, (float, np.ndarray))}
 
 
 GAIN_DEFAULTS = _gain_defaults()

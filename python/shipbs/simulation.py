@@ -1,5 +1,4 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
-
 from __future__ import annotations
 
 from typing import Any, Callable, Mapping, Optional, Sequence, Union
@@ -12,11 +11,8 @@ from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
 # The laws' names, from the C++ ControllerKind (to_string): the one list of them.
 CONTROLLERS: tuple[str, ...] = _core.CONTROLLERS
-_COMPONENTS = {
-    "observer": "observer_discretization",
-    "filter": "filter_discretization",
-    "compensator": "compensator_discretization",
-}
+_COMPONENTS = {"observer": "observer_discretization", "filter": "filter_discretization",
+               "compensator": "compensator_discretization"}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
@@ -26,13 +22,9 @@ def _bytes_per_row(fields: Sequence[str]) -> int:
     return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
 
 
-def controller_params(
-    gains: Optional[Gains] = None,
-    discretization: Union[str, Mapping[str, str]] = "implicit",
-    limits: Optional[Mapping[str, Any]] = None,
-    use_true_disturbance: bool = False,
-    **gain_values: Any,
-) -> _core.ControllerParams:
+def controller_params(gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                      limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                      **gain_values: Any) -> _core.ControllerParams:
     """The C++ ControllerParams of make_controller's arguments (types and shapes checked here,
     values by the C++ check() when the controller is built)."""
     values = (gains if gains is not None else Gains()).as_dict()
@@ -48,16 +40,10 @@ def controller_params(
     return _core.ControllerParams(**values)
 
 
-def make_controller(
-    name: str = "nonsingular",
-    model: Optional[_core.VesselModel] = None,
-    *,
-    gains: Optional[Gains] = None,
-    discretization: Union[str, Mapping[str, str]] = "implicit",
-    limits: Optional[Mapping[str, Any]] = None,
-    use_true_disturbance: bool = False,
-    **gain_values: Any,
-) -> _core.Controller:
+def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
+                    gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                    limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                    **gain_values: Any) -> _core.Controller:
     """A controller by name (one of CONTROLLERS): "traditional" (46), "singular" (47),
     "nonsingular" (S-5) or "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains)
     updated by keyword values (k1=..., l2=..., scalars or length-3); defaults are the paper's.
@@ -137,7 +123,6 @@ def _evaluate(fn: Callable, t: np.ndarray, width: int, name: str) -> np.ndarray:
     arrays and agrees with scalar calls at a few points, else one Python call per point (the
     cost noted in docs/python.md). The user's exception is raised again as ValueError naming
     the time; MemoryError and KeyboardInterrupt pass through untouched."""
-
     def call(x: Any, when: str) -> np.ndarray:
         try:
             return np.asarray(fn(x), dtype=float)
@@ -172,12 +157,12 @@ def _evaluate(fn: Callable, t: np.ndarray, width: int, name: str) -> np.ndarray:
         return scalar_rows(t)
     out = np.empty((len(t), width))
     for start in range(0, len(t), EVALUATION_CHUNK):
-        chunk = t[start : start + EVALUATION_CHUNK]
+        chunk = t[start:start + EVALUATION_CHUNK]
         v = rows(chunk)
         if v is None:  # vectorized on the probe, failing here: the error, with its times
             call(chunk, f"t in [{chunk[0]!r}, {chunk[-1]!r}]")
             raise ValueError(f"{name} returned a wrong shape for t in [{chunk[0]!r}, {chunk[-1]!r}]")
-        out[start : start + len(chunk)] = v
+        out[start:start + len(chunk)] = v
     return out
 
 
@@ -192,9 +177,8 @@ def _reference(spec: Any, grid: np.ndarray) -> _core.Reference:
         t0, h = _uniform(spec, "reference", ("eta", "eta_dot", "eta_ddot"))
         return _core.SampledReference(t0, h, spec["eta"], spec["eta_dot"], spec["eta_ddot"])
     if callable(spec):
-        v = _evaluate(
-            lambda t: np.concatenate([np.asarray(a, dtype=float) for a in spec(t)], axis=0), grid, 9, "reference"
-        )
+        v = _evaluate(lambda t: np.concatenate([np.asarray(a, dtype=float) for a in spec(t)], axis=0),
+                      grid, 9, "reference")
         return _core.SampledReference(0.0, grid[1] - grid[0], v[:, 0:3], v[:, 3:6], v[:, 6:9])
     raise TypeError(f"reference must be 'paper', a callable, a Reference or a dict, got {type(spec).__name__}")
 
@@ -208,10 +192,8 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
             return _core.PaperDisturbance(presets[spec])
         if spec == "zero":
             return _core.ConstantDisturbance(0.0)
-        raise ValueError(
-            f"disturbance must be 'paper', 'paper_tenth', 'zero', a length-3 constant, "
-            f"a callable, a Disturbance or a dict of samples, got {spec!r}"
-        )
+        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'zero', a length-3 constant, "
+                         f"a callable, a Disturbance or a dict of samples, got {spec!r}")
     if isinstance(spec, _core.Disturbance):
         return spec
     if isinstance(spec, Mapping):
@@ -232,34 +214,23 @@ def _uniform(spec: Mapping, name: str, values: Sequence[str]) -> tuple[float, fl
     for key in values:
         n = len(np.asarray(spec[key]))
         if n != len(t):
-            raise ValueError(f"{name}[{key!r}] has {n} rows but {name}['t'] has {len(t)} times: one value row per time")
+            raise ValueError(f"{name}[{key!r}] has {n} rows but {name}['t'] has {len(t)} times: "
+                             f"one value row per time")
     h = np.diff(t)
     if not np.allclose(h, h[0], rtol=1e-9, atol=0.0) or h[0] <= 0:
         raise ValueError(f"{name}['t'] must be uniformly spaced and increasing")
     return float(t[0]), float(h[0])
 
 
-def simulate(
-    scenario: Optional[Scenario] = None,
-    controller: Union[str, _core.Controller] = "nonsingular",
-    *,
-    dt: Optional[float] = None,
-    substeps: Optional[int] = None,
-    integrator: Optional[str] = None,
-    discretization: Union[str, Mapping[str, str]] = "implicit",
-    noise_std: Any = None,
-    seed: Optional[int] = None,
-    decimation: Optional[int] = None,
-    duration: Optional[float] = None,
-    plant: Optional[_core.VesselModel] = None,
-    limits: Optional[Mapping[str, Any]] = None,
-    use_true_disturbance: bool = False,
-    wrap_heading: Optional[bool] = None,
-    stop_on_error: Optional[bool] = None,
-    fields: Optional[Sequence[str]] = None,
-    divergence_bound: Optional[float] = None,
-    config: Optional[_core.SimulationConfig] = None,
-) -> SimulationResult:
+def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.Controller] = "nonsingular", *,
+             dt: Optional[float] = None, substeps: Optional[int] = None, integrator: Optional[str] = None,
+             discretization: Union[str, Mapping[str, str]] = "implicit", noise_std: Any = None,
+             seed: Optional[int] = None, decimation: Optional[int] = None, duration: Optional[float] = None,
+             plant: Optional[_core.VesselModel] = None, limits: Optional[Mapping[str, Any]] = None,
+             use_true_disturbance: bool = False, wrap_heading: Optional[bool] = None,
+             stop_on_error: Optional[bool] = None, fields: Optional[Sequence[str]] = None,
+             divergence_bound: Optional[float] = None,
+             config: Optional[_core.SimulationConfig] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
@@ -283,30 +254,19 @@ def simulate(
     if config is not None and not isinstance(config, _core.SimulationConfig):
         raise TypeError(f"config must be a shipbs.SimulationConfig, got {type(config).__name__}")
     noise_eta, noise_nu = _noise(noise_std)
-    changes = {
-        "dt": dt,
-        "substeps": substeps,
-        "integrator": integrator,
-        "seed": seed,
-        "decimation": decimation,
-        "wrap_measured_heading": wrap_heading,
-        "stop_on_error": stop_on_error,
-        "divergence_bound": divergence_bound,
-        "noise_eta_std": noise_eta,
-        "noise_nu_std": noise_nu,
-    }
+    changes = {"dt": dt, "substeps": substeps, "integrator": integrator, "seed": seed, "decimation": decimation,
+               "wrap_measured_heading": wrap_heading, "stop_on_error": stop_on_error,
+               "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu}
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
-        duration=sc.duration if duration is None else duration, **{k: v for k, v in changes.items() if v is not None}
-    )
+        duration=sc.duration if duration is None else duration,
+        **{k: v for k, v in changes.items() if v is not None})
     cfg.check()  # the C++ check(): ValueError naming the field and its value
     logged = _fields(fields)
     rows = int(round(cfg.duration / cfg.dt)) // cfg.decimation + 1
     if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
-        raise ValueError(
-            f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
-            f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
-            f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration"
-        )
+        raise ValueError(f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
+                         f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
+                         f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
     if plant is not None and not isinstance(plant, _core.VesselModel):
@@ -314,61 +274,35 @@ def simulate(
 
     if isinstance(controller, _core.Controller):
         if discretization != "implicit" or limits is not None or use_true_disturbance:
-            raise ValueError(
-                "discretization, limits and use_true_disturbance configure a controller built by "
-                "simulate; pass them to make_controller when giving a Controller"
-            )
+            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
+                             "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
-        ctrl = make_controller(
-            controller,
-            sc.vessel,
-            gains=sc.gains,
-            discretization=discretization,
-            limits=limits,
-            use_true_disturbance=use_true_disturbance,
-        )
+        ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
+                               limits=limits, use_true_disturbance=use_true_disturbance)
         name = controller
-    needs_grid = (
-        callable(sc.reference)
-        and not isinstance(sc.reference, _core.Reference)
-        or callable(sc.disturbance)
-        and not isinstance(sc.disturbance, _core.Disturbance)
-    )
+    needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
+        callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)
     grid = stage_grid(cfg.dt, cfg.substeps, cfg.duration) if needs_grid else np.zeros(2)
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
 
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
-    arrays, counts = _core.run_closed_loop(
-        ctrl,
-        plant if plant is not None else sc.vessel,
-        reference,
-        disturbance,
-        sc.eta0,
-        sc.nu0,
-        cfg,
-        fields=list(logged),
-    )
+    arrays, counts = _core.run_closed_loop(ctrl, plant if plant is not None else sc.vessel, reference,
+                                           disturbance, sc.eta0, sc.nu0, cfg, fields=list(logged))
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
     params = ctrl.params
     flat = flat_values(params)
     config_out = {
-        "dt": cfg.dt,
-        "substeps": cfg.substeps,
-        "integrator": cfg.integrator,
-        "duration": cfg.duration,
+        "dt": cfg.dt, "substeps": cfg.substeps, "integrator": cfg.integrator, "duration": cfg.duration,
         "discretization": {c: flat[k] for c, k in _COMPONENTS.items()},
         "noise_std": {"eta": cfg.noise_eta_std.tolist(), "nu": cfg.noise_nu_std.tolist()},
-        "seed": cfg.seed,
-        "decimation": cfg.decimation,
+        "seed": cfg.seed, "decimation": cfg.decimation,
         "limits": limits,
-        "plant_differs": plant is not None,
-        "use_true_disturbance": params.use_true_disturbance,
-        "wrap_heading": cfg.wrap_measured_heading,
-        "stop_on_error": cfg.stop_on_error,
+        "plant_differs": plant is not None, "use_true_disturbance": params.use_true_disturbance,
+        "wrap_heading": cfg.wrap_measured_heading, "stop_on_error": cfg.stop_on_error,
         "divergence_bound": cfg.divergence_bound,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
     }

@@ -1,6 +1,5 @@
 """`shipbs sweep CONFIG.toml --out DIR`: load and check the TOML description, run the sweep,
 write the table (CSV, NPZ), a summary, the kept traces and the summary plots."""
-
 from __future__ import annotations
 
 import argparse
@@ -17,21 +16,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
     p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers)")
-    p.add_argument(
-        "--executor", choices=["threads", "processes"], default=None, help="overrides sweep.executor (default threads)"
-    )
-    p.add_argument(
-        "--dask",
-        metavar="ADDRESS",
-        default=None,
-        help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)",
-    )
-    p.add_argument(
-        "--progress",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="progress bar (default: only on a terminal)",
-    )
+    p.add_argument("--executor", choices=["threads", "processes"], default=None,
+                   help="overrides sweep.executor (default threads)")
+    p.add_argument("--dask", metavar="ADDRESS", default=None,
+                   help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                   help="progress bar (default: only on a terminal)")
     p.add_argument("--no-plots", action="store_true", help="write only the table and the summary")
 
 
@@ -51,11 +41,9 @@ def main(args: argparse.Namespace) -> int:
     try:
         if args.dask:
             from distributed import Client, LocalCluster
-
             if args.dask == "local":
-                cluster = LocalCluster(
-                    n_workers=kwargs.get("workers"), dashboard_address=":0", silence_logs=logging.ERROR
-                )
+                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=":0",
+                                       silence_logs=logging.ERROR)
                 client = Client(cluster)
             else:
                 client = Client(args.dask)

@@ -15,7 +15,6 @@
 Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors name the key
 (e.g. "random.plant_M_scale: unknown distribution 'unifrom'").
 """
-
 from __future__ import annotations
 
 import tomllib
@@ -90,11 +89,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
         kwargs["executor"] = opts["executor"]
     if "keep" in opts:
         keep = opts["keep"]
-        if not (
-            keep in ("failed", "all")
-            or isinstance(keep, list)
-            and all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)
-        ):
+        if not (keep in ("failed", "all") or isinstance(keep, list) and
+                all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
     vessel = opts.get("vessel", "cybership2")

@@ -1,6 +1,5 @@
 """The fields a sweep can vary: their names, the kind of value each takes, and how a run's
 field values are applied to a base scenario (``apply_fields``)."""
-
 from __future__ import annotations
 
 import math
@@ -36,12 +35,8 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 # The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
-CHOICES = {
-    "controller": CONTROLLERS,
-    "integrator": _core.INTEGRATORS,
-    "discretization": _core.DISCRETIZATIONS,
-    **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
-}
+CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS,
+           "discretization": _core.DISCRETIZATIONS, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS)}
 INTEGER_FIELDS = ("substeps", "seed", "decimation")
 VECTOR_FIELDS = ("eta0", "nu0")
 NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
@@ -49,7 +44,6 @@ NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("nois
 
 def check_value(name: str, value: Any, where: str) -> None:
     """TypeError/ValueError naming ``where`` if value has the wrong kind for field ``name``."""
-
     def is_number(x: Any) -> bool:
         return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
 
@@ -142,7 +136,8 @@ def _scaled_disturbance(spec: Any, scale: float) -> Any:
     if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
         # a constant disturbance, per axis or the same on all three
         return np.asarray(spec, dtype=float) * scale
-    raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
+    raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, "
+                     f"got {spec!r}")
 
 
 def plain(value: Any) -> Any:

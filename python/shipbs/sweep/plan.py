@@ -5,7 +5,6 @@ or removing a field leaves the samples of the others unchanged; the same samples
 at every grid point (common random numbers: a comparison of controllers sees the same
 perturbations).
 """
-
 from __future__ import annotations
 
 import itertools
@@ -61,14 +60,13 @@ def parse_distribution(spec: Any, where: str) -> tuple[str, tuple]:
     if isinstance(spec, Mapping):
         if len(spec) != 1:
             raise ValueError(f"{where} must have exactly one distribution key, got {sorted(spec)}")
-        ((kind, args),) = spec.items()
+        (kind, args), = spec.items()
         args = tuple(args) if kind != "choice" else (args,)
     elif isinstance(spec, (list, tuple)) and spec and isinstance(spec[0], str):
         kind, args = spec[0], tuple(spec[1:])
     else:
-        raise TypeError(
-            f"{where} must be a distribution such as ('uniform', 0.8, 1.2) or {{uniform = [0.8, 1.2]}}, got {spec!r}"
-        )
+        raise TypeError(f"{where} must be a distribution such as ('uniform', 0.8, 1.2) or "
+                        f"{{uniform = [0.8, 1.2]}}, got {spec!r}")
     if kind not in DISTRIBUTIONS:
         raise ValueError(f"{where}: unknown distribution {kind!r}; known: {', '.join(DISTRIBUTIONS)}")
     names = DISTRIBUTIONS[kind][0]
@@ -117,14 +115,8 @@ def draw(name: str, kind: str, args: tuple, n: int, seed: int) -> list:
     return [plain(v) for v in x]
 
 
-def plan(
-    base: Optional[Mapping],
-    grid: Optional[Mapping],
-    random: Optional[Mapping],
-    samples: Optional[int],
-    seed: int,
-    runs: Optional[Sequence[Mapping]] = None,
-) -> tuple[list[dict], list[str], list[int]]:
+def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapping], samples: Optional[int],
+         seed: int, runs: Optional[Sequence[Mapping]] = None) -> tuple[list[dict], list[str], list[int]]:
     """The field values of every run (base overridden), the varied field names, and each
     run's random-sample index (-1 without random fields)."""
     base = check_fields(base, "base")
@@ -149,10 +141,8 @@ def plan(
     if not random and samples:
         raise ValueError(f"samples={samples!r} needs random fields (identical runs would repeat)")
     n = int(samples) if random and samples is not None else 1
-    drawn = {
-        name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
-        for name, spec in random.items()
-    }
+    drawn = {name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
+             for name, spec in random.items()}
     rows, sample_index = [], []
     for point in itertools.product(*grid.values()):
         for i in range(n):

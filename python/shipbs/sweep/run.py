@@ -4,7 +4,6 @@ simulates and reduces the result to its metrics.
 ``run_task`` is a module-level function of plain data (a Scenario of strings, arrays and a
 VesselModel, a dict of field values), so that process pools and Dask can pickle it.
 """
-
 from __future__ import annotations
 
 import time
@@ -20,9 +19,8 @@ from .fields import apply_fields
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 
-def run_task(
-    scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float, success_pos: float, success_psi: float
-) -> dict[str, Any]:
+def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
+             success_pos: float, success_psi: float) -> dict[str, Any]:
     """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
 
     Outcomes: "ok"; "non_finite" (the controller reported non-finite values at some samples,
@@ -30,14 +28,8 @@ def run_task(
     parameters were rejected, or anything else raised; ``error`` holds the message).
     """
     start = time.perf_counter()
-    out: dict[str, Any] = {
-        "outcome": "error",
-        "error": "",
-        "success": False,
-        "steps": 0,
-        "metrics": None,
-        "trace": None,
-    }
+    out: dict[str, Any] = {"outcome": "error", "error": "", "success": False, "steps": 0,
+                           "metrics": None, "trace": None}
     try:
         sc, kwargs = apply_fields(scenario, fields)
         result = simulate(sc, **kwargs)

@@ -1,6 +1,5 @@
 """sweep(): many closed-loop runs, each reduced to its metrics, on a thread pool or any
 concurrent.futures.Executor (shipbs.simulate releases the GIL, so threads use every core)."""
-
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -20,24 +19,13 @@ from .run import run_task
 from .table import SweepResult, build_table
 
 
-def sweep(
-    scenario: Optional[Scenario] = None,
-    *,
-    base: Optional[Mapping[str, Any]] = None,
-    grid: Optional[Mapping[str, Sequence]] = None,
-    random: Optional[Mapping[str, Any]] = None,
-    samples: Optional[int] = None,
-    seed: int = 0,
-    runs: Optional[Sequence[Mapping[str, Any]]] = None,
-    keep: Union[Iterable[int], str] = (),
-    after: float = 20.0,
-    success_pos: float = 0.1,
-    success_psi: float = 0.1,
-    executor: Union[None, str, cf.Executor] = None,
-    workers: Optional[int] = None,
-    max_pending: Optional[int] = None,
-    progress: Optional[bool] = None,
-) -> SweepResult:
+def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, Any]] = None,
+          grid: Optional[Mapping[str, Sequence]] = None, random: Optional[Mapping[str, Any]] = None,
+          samples: Optional[int] = None, seed: int = 0, runs: Optional[Sequence[Mapping[str, Any]]] = None,
+          keep: Union[Iterable[int], str] = (), after: float = 20.0, success_pos: float = 0.1,
+          success_psi: float = 0.1, executor: Union[None, str, cf.Executor] = None,
+          workers: Optional[int] = None, max_pending: Optional[int] = None,
+          progress: Optional[bool] = None) -> SweepResult:
     """Run every combination of ``grid`` values times ``samples`` draws of the ``random`` fields
     on ``scenario`` (default: the paper's) with ``base`` field values; or the explicit ``runs``.
 
@@ -80,15 +68,8 @@ def sweep(
         next_run = 0
         while next_run < len(rows) or futures:
             while next_run < len(rows) and len(futures) < pending_limit:
-                f = ex.submit(
-                    run_task,
-                    sc,
-                    rows[next_run],
-                    keep_flags[next_run],
-                    float(after),
-                    float(success_pos),
-                    float(success_psi),
-                )
+                f = ex.submit(run_task, sc, rows[next_run], keep_flags[next_run], float(after),
+                              float(success_pos), float(success_psi))
                 futures[f] = next_run
                 next_run += 1
             # A timeout keeps the main thread responsive to Ctrl-C whatever the executor.
@@ -98,15 +79,8 @@ def sweep(
                 try:
                     results[i] = f.result()
                 except Exception as e:  # the executor failed the run (pickling, a lost worker)
-                    results[i] = {
-                        "outcome": "error",
-                        "error": f"{type(e).__name__}: {e}",
-                        "success": False,
-                        "steps": 0,
-                        "metrics": None,
-                        "trace": None,
-                        "wall_s": math.nan,
-                    }
+                    results[i] = {"outcome": "error", "error": f"{type(e).__name__}: {e}", "success": False,
+                                  "steps": 0, "metrics": None, "trace": None, "wall_s": math.nan}
                 if bar is not None:
                     bar.update(1)
     except KeyboardInterrupt:
@@ -125,25 +99,14 @@ def sweep(
 
     table = build_table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {
-        "n_runs": len(rows),
-        "seed": int(seed),
-        "samples": samples,
-        "base": plain(dict(base or {})),
-        "grid": plain(dict(grid or {})),
-        "random": {k: plain(v) for k, v in (random or {}).items()},
-        "after": float(after),
-        "success_pos": float(success_pos),
-        "success_psi": float(success_psi),
-        "error_metric": f"max_pos_after{after:g}s_m",
-        "executor": description,
-        "wall_s": wall,
-    }
+    info = {"n_runs": len(rows), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
+            "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
+            "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
+            "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
     return SweepResult(table, fields, names, traces, info)
 
 
 # -- helpers ---------------------------------------------------------------------------------
-
 
 def _positive_int(value: Any, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
