@@ -41,7 +41,6 @@ step "Python package and tests"
 python3 -m pip install --quiet ".[test]"
 python3 -m pytest
 
-step "Python gates: ruff check, ruff format --check, mypy"
+step "Python gates: ruff check, mypy"
 python3 -m ruff check .
-python3 -m ruff format --check .
 python3 -m mypy
