@@ -12,6 +12,8 @@ from ._core import (
     Controller,
     ControllerOutput,
     ControllerParams,
+    DampingCoefficients,
+    DampingEntry,
     Disturbance,
     DisturbanceObserverParams,
     FilterCompensatorParams,
@@ -28,6 +30,7 @@ from ._core import (
     SimulationConfig,
     SinusoidalDisturbance,
     VesselModel,
+    VesselParams,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -50,7 +53,7 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorLimits", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
     "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
     "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",

@@ -119,8 +119,12 @@ class SimulationResult:
         end = self.t[-1] if len(self.t) else 0.0
         flag = " diverged" if s.get("plant_diverged") else ""
         return (f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
-                f"errors={s.get('non_finite_input', 0) + s.get('non_finite_output', 0) + s.get('invalid_time_step', 0)}"
+                f"errors={self.error_count()}"
                 f"{flag}>")
+
+    def error_count(self) -> int:
+        """Samples with an error status (every negative Status of the bound enum)."""
+        return sum(int(self.summary.get(name, 0)) for code, name in metrics.STATUS_NAMES.items() if code < 0)
 
     def __str__(self) -> str:
         return self.summary()
@@ -180,9 +184,8 @@ def npz_path(path: PathLike) -> Path:
 def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[str, Any]) -> str:
     t = a["t"]
     lines = [f"{controller}: {len(t)} rows, t = 0 .. {t[-1] if len(t) else 0:g} s, dt = {dt:g} s"]
-    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in
-                                        ("ok", "saturated", "non_finite_input", "non_finite_output",
-                                         "invalid_time_step") if k in s))
+    # the status counts, named as the bound Status enum
+    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in metrics.STATUS_NAMES.values() if k in s))
     if s.get("plant_diverged"):
         lines.append("PLANT DIVERGED")
     elif s.get("stopped_early"):
