@@ -69,7 +69,7 @@ def _plain_log_ticks(fig: Figure) -> None:
                 lo, hi = axis.get_view_interval()
                 if axis.get_scale() == "log" and min(lo, hi) > 0 and max(lo, hi) / min(lo, hi) <= NARROW_LOG_SPAN:
                     # 130-300 holds only the minor ticks 200 and 300: add the halves (150, 250).
-                    axis.set_minor_locator(LogLocator(base=10, subs=np.arange(1.0, 10.0, 0.5)))
+                    axis.set_minor_locator(LogLocator(base=10, subs=[1.0 + 0.5 * k for k in range(18)]))
                 axis.set_minor_formatter(_minor_formatter(axis))
 
 
