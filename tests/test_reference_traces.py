@@ -25,4 +25,10 @@ def test_every_law_reproduces_its_reference_trace_bit_for_bit(name):
 def test_the_sweep_reproduces_its_reference_table_bit_for_bit():
     with open(ref.SWEEP_TABLE, newline="") as f:
         expected = list(csv.reader(f))
-    assert ref.sweep_rows() == expected
+    got = ref.sweep_rows()
+    # Columns added since the reference was saved may only be counts of statuses that did not
+    # occur (a new Status adds an n_<status> column); every saved column is compared exactly.
+    added = [i for i, name in enumerate(got[0]) if name not in expected[0]]
+    assert all(got[0][i].startswith("n_") and all(row[i] == "0" for row in got[1:]) for i in added), added
+    keep = [got[0].index(name) for name in expected[0]]
+    assert [[row[i] for i in keep] for row in got] == expected
