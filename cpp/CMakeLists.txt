@@ -3,6 +3,7 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/checked.cpp
   src/controller.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp

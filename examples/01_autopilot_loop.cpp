@@ -5,6 +5,9 @@
 // controller step, check its status and send tau to the thrusters, which hold it
 // until the next tick (the plant is integrated over the tick with RK4 substeps).
 //
+// Built with -fno-exceptions, as many autopilot code bases are: the set-up uses the
+// checked factories (try_make_*), which return the object or the failed check.
+//
 // Usage: shipbs_example_autopilot_loop [rate_hz=100] [duration_s=300]
 // Exit code 0 when the loop tracked the reference (a smoke test for ctest).
 #include <shipbs/shipbs.hpp>
@@ -25,12 +28,23 @@ int main(int argc, char** argv) {
     }
     const double h = 1.0 / rate_hz;
 
-    // Set-up (may allocate and throw): model, gains, controller, environment.
-    const VesselModel model(cybership2());
+    // Set-up (may allocate, never throws): model, gains, controller, environment.
+    const Checked<VesselModel> vessel = try_make_vessel_model(cybership2());
+    if (!vessel) {
+        std::fprintf(stderr, "vessel model: %s\n", vessel.check().message.c_str());
+        return 2;
+    }
+    const VesselModel& model = vessel.value();
     ControllerParams params;  // the paper's gains, s1 = s2 = 1, implicit discretizations
     params.limits.magnitude = Vec3(200.0, 200.0, 100.0);  // thruster limits [N, N, N m]
-    std::unique_ptr<Controller> controller = make_controller(ControllerKind::Nonsingular, model, params);
-    const PaperReference guidance;
+    params.max_period = std::max(params.max_period, h);  // accept this loop's period
+    Checked<std::unique_ptr<Controller>> made = try_make_controller(ControllerKind::Nonsingular, model, params);
+    if (!made) {
+        std::fprintf(stderr, "controller: %s\n", made.check().message.c_str());
+        return 2;
+    }
+    Controller* controller = made.value().get();
+    const PaperReference guidance;  // finite literal parameters: these constructors cannot throw
     const PaperDisturbance environment;  // (50): unknown to the controller
 
     // The real-time loop: no allocation, no exception.

@@ -18,4 +18,6 @@ enable_testing()
 
 add_executable(shipbs_example_autopilot_loop 01_autopilot_loop.cpp)
 target_link_libraries(shipbs_example_autopilot_loop PRIVATE shipbs::core)
+# The embedding case without exceptions: the public headers and try_make_* must suffice.
+target_compile_options(shipbs_example_autopilot_loop PRIVATE -fno-exceptions)
 add_test(NAME example_01_autopilot_loop COMMAND shipbs_example_autopilot_loop)

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "parameter_checks.hpp"
+#include "shipbs/checked.hpp"
 #include "shipbs/math.hpp"
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/singular_backstepping.hpp"
@@ -217,15 +218,9 @@ void NonsingularFiniteTimeBackstepping::commit() noexcept { law_ = candidate_; }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,
                                             const ControllerParams& params) {
-    switch (kind) {
-        case ControllerKind::Traditional: return std::make_unique<TraditionalBackstepping>(model, params);
-        case ControllerKind::Singular: return std::make_unique<SingularFiniteTimeBackstepping>(model, params);
-        case ControllerKind::Nonsingular:
-            return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, false);
-        case ControllerKind::NonsingularPaperLiteral:
-            return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, true);
-    }
-    throw InvalidParameter("kind", "unknown controller kind " + std::to_string(static_cast<int>(kind)));
+    Checked<std::unique_ptr<Controller>> c = try_make_controller(kind, model, params);
+    c.check().throw_if_invalid();
+    return std::move(c.value());
 }
 
 }  // namespace shipbs

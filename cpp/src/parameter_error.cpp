@@ -20,6 +20,10 @@ const char* status_message(Status s) noexcept {
     return "unknown status";
 }
 
+void ParameterCheck::throw_if_invalid() const {
+    if (!ok()) throw InvalidParameter(parameter, message);
+}
+
 namespace detail {
 
 std::string format_value(double v) {

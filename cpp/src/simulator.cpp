@@ -31,6 +31,16 @@ ParameterCheck check(const SimulationConfig& c) {
     return r;
 }
 
+ParameterCheck check(const SimulationConfig& c, const Controller& controller) {
+    ParameterCheck r = check(c);
+    if (r.ok() && c.dt > controller.params().max_period) {  // every sample would be TimeStepTooLarge
+        r.parameter = "dt";
+        r.message = "dt must be <= the controller's max_period " +
+                    detail::format_value(controller.params().max_period) + ", got " + detail::format_value(c.dt);
+    }
+    return r;
+}
+
 std::size_t sample_count(const SimulationConfig& c) noexcept {
     return static_cast<std::size_t>(std::llround(c.duration / c.dt)) + 1;
 }
@@ -43,11 +53,7 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
                                          const Reference& reference, const Disturbance& disturbance,
                                          const SimulationConfig& config)
     : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
-    check(config).throw_if_invalid();
-    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
-        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
-                                         detail::format_value(controller.params().max_period) + ", got " +
-                                         detail::format_value(config.dt));
+    check(config, controller).throw_if_invalid();
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {

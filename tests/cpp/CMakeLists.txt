@@ -21,7 +21,11 @@ add_executable(shipbs_tests
   test_reliability.cpp
   test_scenario.cpp
   test_rejected_samples.cpp
-  test_edge_cases.cpp)
+  test_edge_cases.cpp
+  test_checked.cpp
+  no_exceptions_user.cpp)
+# A user translation unit built without exceptions: the public headers must compile so.
+set_source_files_properties(no_exceptions_user.cpp PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
 target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
 target_include_directories(shipbs_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)  # white-box tests of internal kernels

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "shipbs/types.hpp"
 
@@ -10,7 +11,7 @@ namespace shipbs {
 
 // Thrown by constructors when a parameter is invalid; the message names the
 // parameter and its value, e.g. "kappa1[2] must be > 0 and finite, got -1".
-// Users building with -fno-exceptions call the matching `check(params)` first.
+// Code built with -fno-exceptions uses the try_make_* factories of checked.hpp instead.
 class InvalidParameter : public std::invalid_argument {
 public:
     InvalidParameter(std::string parameter, const std::string& message)
@@ -26,9 +27,9 @@ struct ParameterCheck {
     std::string parameter;
     std::string message;
     bool ok() const noexcept { return parameter.empty(); }
-    void throw_if_invalid() const {
-        if (!ok()) throw InvalidParameter(parameter, message);
-    }
+    // Throws InvalidParameter unless ok(). Defined in the library (built with exceptions), so
+    // this header compiles with -fno-exceptions; such code uses the try_make_* factories.
+    void throw_if_invalid() const;
 };
 
 namespace detail {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shipbs/actuator_limits.hpp"
+#include "shipbs/checked.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/disturbance_observer.hpp"

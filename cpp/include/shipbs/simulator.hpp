@@ -32,6 +32,8 @@ struct SimulationConfig {
 };
 
 ParameterCheck check(const SimulationConfig& c);
+// check(c), and c.dt within the controller's max_period.
+ParameterCheck check(const SimulationConfig& c, const Controller& controller);
 
 std::size_t sample_count(const SimulationConfig& c) noexcept;  // samples in a run
 std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full log needs
