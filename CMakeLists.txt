@@ -7,6 +7,21 @@ option(SHIPBS_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
 option(SHIPBS_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(SHIPBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# On for development builds; off for pip installs, where another compiler's new warning
+# must not fail a user's build.
+if(SKBUILD)
+  option(SHIPBS_WERROR "Treat warnings as errors in the library and its tests" OFF)
+else()
+  option(SHIPBS_WERROR "Treat warnings as errors in the library and its tests" ON)
+endif()
+
+# The warning gate of the library and its C++ tests (the bindings and third-party
+# headers are not held to it: Eigen and pybind11 are included as system headers).
+set(SHIPBS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+if(SHIPBS_WERROR)
+  list(APPEND SHIPBS_WARNINGS -Werror)
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

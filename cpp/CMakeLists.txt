@@ -23,7 +23,7 @@ target_include_directories(shipbs_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen)
-target_compile_options(shipbs_core PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(shipbs_core PRIVATE ${SHIPBS_WARNINGS})
 
 # Install tree with a package config: find_package(shipbs) pulls in Eigen3.
 # The Python wheel does not install these (component "dev").

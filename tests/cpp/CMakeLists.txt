@@ -29,11 +29,11 @@ set_source_files_properties(no_exceptions_user.cpp PROPERTIES COMPILE_OPTIONS -f
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
 target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
 target_include_directories(shipbs_tests PRIVATE ${PROJECT_SOURCE_DIR}/cpp/src)  # white-box tests of internal kernels
-target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)
+target_compile_options(shipbs_tests PRIVATE ${SHIPBS_WARNINGS})
 
 add_executable(shipbs_allocation_test test_allocations.cpp)
 target_link_libraries(shipbs_allocation_test PRIVATE shipbs::core doctest::doctest)
-target_compile_options(shipbs_allocation_test PRIVATE -Wall -Wextra)
+target_compile_options(shipbs_allocation_test PRIVATE ${SHIPBS_WARNINGS})
 
 # Under ASan/UBSan the test sources (not the library) compile at -O1 with line tables
 # only: about half the compile time of -O2 -g, reports keep file:line.
