@@ -1,6 +1,7 @@
 #include "shipbs/checked.hpp"
 
 #include <string>
+#include <utility>
 
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/singular_backstepping.hpp"
@@ -9,31 +10,28 @@
 namespace shipbs {
 
 // Each factory runs the check its constructor runs, so the constructor cannot throw.
+template <class T, class... Args>
+static Checked<T> checked(const ParameterCheck& c, Args&&... args) {
+    if (!c.ok()) return c;
+    return Checked<T>(std::in_place, std::forward<Args>(args)...);
+}
 
 Checked<VesselModel> try_make_vessel_model(const VesselParams& params) {
-    ParameterCheck c = check(params);
-    if (!c.ok()) return c;
-    return Checked<VesselModel>(std::in_place, params);
+    return checked<VesselModel>(check(params), params);
 }
 
 Checked<FiniteTimeDisturbanceObserver> try_make_observer(const VesselModel& model,
                                                         const DisturbanceObserverParams& params) {
-    ParameterCheck c = check(params);
-    if (!c.ok()) return c;
-    return Checked<FiniteTimeDisturbanceObserver>(std::in_place, model, params);
+    return checked<FiniteTimeDisturbanceObserver>(check(params), model, params);
 }
 
 Checked<LevantDifferentiator> try_make_filter(const LevantDifferentiatorParams& params) {
-    ParameterCheck c = check(params);
-    if (!c.ok()) return c;
-    return Checked<LevantDifferentiator>(std::in_place, params);
+    return checked<LevantDifferentiator>(check(params), params);
 }
 
 Checked<FilterErrorCompensator> try_make_compensator(const VesselModel& model,
                                                      const FilterCompensatorParams& params) {
-    ParameterCheck c = check(params);
-    if (!c.ok()) return c;
-    return Checked<FilterErrorCompensator>(std::in_place, model, params);
+    return checked<FilterErrorCompensator>(check(params), model, params);
 }
 
 Checked<std::unique_ptr<Controller>> try_make_controller(ControllerKind kind, const VesselModel& model,
@@ -61,9 +59,8 @@ Checked<std::unique_ptr<Controller>> try_make_controller(ControllerKind kind, co
 Checked<ClosedLoopSimulator> try_make_simulator(Controller& controller, const VesselModel& plant,
                                                 const Reference& reference, const Disturbance& disturbance,
                                                 const SimulationConfig& config) {
-    ParameterCheck c = check(config, controller);
-    if (!c.ok()) return c;
-    return Checked<ClosedLoopSimulator>(std::in_place, controller, plant, reference, disturbance, config);
+    return checked<ClosedLoopSimulator>(check(config, controller), controller, plant, reference, disturbance,
+                                             config);
 }
 
 }  // namespace shipbs

@@ -29,7 +29,7 @@ ObserverRun run_observer(const Disturbance& d, double duration, double tol, doub
     ObserverRun r;
     const long n = std::lround(duration / h);
     for (long k = 0; k < n; ++k) {
-        const double t = k * h;
+        const double t = static_cast<double>(k) * h;
         const Vec3 tau(5.0 + 3.0 * std::sin(0.5 * t), 2.0 * std::cos(0.3 * t), 0.5 * std::sin(0.7 * t));
         REQUIRE(integrate(Integrator::RK4, model, d, t, x, tau, h, 4) == Status::Ok);  // tau held over the sample
         const Vec3 before = observer.d_hat();

@@ -31,7 +31,7 @@ VesselState solve(Integrator method, double h, double T, const Disturbance& d) {
     VesselState x = start();
     const long n = std::lround(T / h);
     for (long k = 0; k < n; ++k) {
-        REQUIRE(integrate(method, model, d, k * h, x, kTau, h, 1) == Status::Ok);
+        REQUIRE(integrate(method, model, d, static_cast<double>(k) * h, x, kTau, h, 1) == Status::Ok);
     }
     return x;
 }

@@ -39,7 +39,7 @@ FilterRun run_filter(Discretization disc, const Signal& s, double h, double dura
     double last_bad = 0.0, prev_e = 0.0, prev_de = 0.0, sum2 = 0.0;
     long turns = 0, count = 0;
     for (long k = 1; k <= n; ++k) {
-        const double t = k * h;
+        const double t = static_cast<double>(k) * h;
         FilterOutput out;
         REQUIRE(filter.step(s.f(t) * scale, h, out) == Status::Ok);
         // Explicit returns the pre-update state, i.e. the estimate at the previous sample.
@@ -64,8 +64,8 @@ FilterRun run_filter(Discretization disc, const Signal& s, double h, double dura
         }
     }
     r.settle_time = last_bad;
-    r.alternation = count ? static_cast<double>(turns) / count : 0.0;
-    r.error_rms_after = count ? std::sqrt(sum2 / count) : 0.0;
+    r.alternation = count ? static_cast<double>(turns) / static_cast<double>(count) : 0.0;
+    r.error_rms_after = count ? std::sqrt(sum2 / static_cast<double>(count)) : 0.0;
     return r;
 }
 
