@@ -1,8 +1,9 @@
 """`shipbs paper --out DIR`: reproduce the paper's simulation study (SPEC §9).
 
 Writes to DIR the figures of the paper's Fig. 3-9, a discretization study and a
-singularity study (figures + tables), metrics.csv / metrics.md, and summary.md
-whose verdicts are computed from the metrics (shipbs.paper.claims).
+singularity study (figures + tables), metrics.csv / metrics.md, summary.md whose
+verdicts are computed from the metrics (shipbs.paper.claims), and index.html, all of
+it in one self-contained page (shipbs.paper.html).
 """
 from __future__ import annotations
 
@@ -15,7 +16,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List
 
-from . import claims
+from ..files import atomic_open, check_writable_dir
+from . import claims, html
 from . import runs
 
 FIGURES = {
@@ -30,7 +32,10 @@ FIGURES = {
     "discretization_noise.png": "explicit vs implicit observer + filter, noise std 1e-3",
     "singularity.png": "peak |tau| against the sample period h",
 }
-TABLES = ("metrics.csv", "metrics.md", "discretization.md", "singularity.csv", "singularity.md", "summary.md")
+TABLES = ("metrics.csv", "metrics.md", "discretization.md", "singularity.csv", "singularity.md", "summary.md",
+          "index.html")
+# The Markdown reports, in the order index.html shows them (the summary with its verdicts first).
+REPORTS = ("summary.md", "metrics.md", "discretization.md", "singularity.md")
 
 # Columns of metrics.md, grouped; "{a}" is the after-time of the run.
 MD_GROUPS = {
@@ -56,22 +61,32 @@ MD_GROUPS = {
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", default="paper-output", help="output directory (created)")
-    parser.add_argument("--duration", type=float, default=300.0,
-                        help="simulated time of each run in s (paper: 300)")
-    parser.add_argument("--sweep-duration", type=float, default=20.0,
+    parser.description = ("Reproduce the paper's simulation study: the figures of Fig. 3-9, a discretization "
+                          "and a singularity study, metrics tables and summary.md with every claim's verdict "
+                          "computed from the numbers; index.html shows it all in a browser.")
+    parser.epilog = "example: shipbs paper --out paper-output   (about a minute on 2 cores)"
+    parser.add_argument("--out", default="paper-output", metavar="DIR", help="output directory (created)")
+    parser.add_argument("--duration", type=float, default=300.0, metavar="S",
+                        help=f"simulated time of each run in s (paper: 300; at least {MIN_DURATION:g})")
+    parser.add_argument("--sweep-duration", type=float, default=20.0, metavar="S",
                         help="simulated time of each run of the h sweep in s (capped by --duration)")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel runs")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N", help="parallel runs")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+# The shortest run whose metrics are all defined: 10 samples of the coarsest (10 ms) run.
+MIN_DURATION = 0.1
 
 
 def _check_args(args) -> None:
     for name in ("duration", "sweep_duration"):
         v = getattr(args, name)
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"--{name.replace('_', '-')} must be a positive number of seconds, got {v!r}")
-    if args.jobs < 1:
-        raise ValueError(f"--jobs must be >= 1, got {args.jobs!r}")
+        if not (math.isfinite(v) and v >= MIN_DURATION):
+            raise ValueError(f"--{name.replace('_', '-')} must be a number of seconds >= {MIN_DURATION:g}, "
+                             f"got {v!r}")
+    if isinstance(args.jobs, bool) or not isinstance(args.jobs, int) or args.jobs < 1:
+        raise ValueError(f"--jobs must be an integer >= 1, got {args.jobs!r}")
+    check_writable_dir(args.out, "--out")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -122,6 +137,7 @@ def main(args: argparse.Namespace) -> int:
     verdicts = claims.evaluate(m, extra, sweep, after)
     write_summary(os.path.join(args.out, "summary.md"), verdicts, claims.findings(m, extra, sweep, after),
                   args, after)
+    html.write_index(args.out, FIGURES, REPORTS, "shipbs: reproduction of the paper's simulation study")
     total = time.perf_counter() - t0
     say(f"shipbs paper: done in {total:.1f} s (runs and figures {t_sim:.1f} s) -> {args.out}")
     return 0
@@ -162,15 +178,20 @@ def _spec_cols(tr: runs.Trace) -> Dict:
 
 def write_metrics_csv(path: str, traces: List[runs.Trace]) -> None:
     rows = [dict(_spec_cols(tr), **tr.metrics) for tr in traces]
-    with open(path, "w", newline="") as f:
+    with atomic_open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
 
 
+def md_cell(text: str) -> str:
+    """A table cell for GitHub-flavoured Markdown: a literal | would end the cell."""
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
 def _md_table(header: List[str], rows: List[List[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    lines = ["| " + " | ".join(map(md_cell, header)) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(map(md_cell, r)) + " |" for r in rows]
     return "\n".join(lines) + "\n"
 
 
@@ -184,7 +205,7 @@ def write_metrics_md(path: str, traces: List[runs.Trace], after: float) -> None:
         header = ["run"] + [c[0].format(a=a) for c in cols]
         rows = [[tr.spec.label] + [claims.g(tr.metrics[c[1].format(a=a)]) for c in cols] for tr in traces]
         parts.append(f"## {title}\n\n" + _md_table(header, rows))
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("\n".join(parts))
 
 
@@ -209,7 +230,7 @@ def write_discretization_md(path: str, traces: Dict[str, runs.Trace], after: flo
                      claims.g(float(max(tr.extra["peak_tau_after5"]))), claims.g(m["tv_tau1_per_s"]),
                      claims.g(m[f"rms_pos_after{a}s_m"]), claims.g(m[f"rms_psi_after{a}s_rad"]),
                      claims.g(m[f"rms_d_err1_after{a}s"]), claims.g(m["n_non_finite_output"])])
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("# Discretization study (nonsingular controller, s1 = s2 = 1)\n\n"
                 "explicit = forward Euler of the FTDO (S-1) and the command filter (S-2); implicit = the "
                 "closed-form backward Euler of SPEC §8. The compensator (S-3, S-4) is implicit in both; "
@@ -220,16 +241,17 @@ def write_discretization_md(path: str, traces: Dict[str, runs.Trace], after: flo
 def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
     cols = ["controller", "s", "h_s", "duration_s", "peak_tau1", "peak_tau2", "peak_tau3",
             "peak_tau_norm_inf", "t_peak_s", "peak_beta_dot", "n_non_finite_output"]
-    with open(os.path.join(out, "singularity.csv"), "w", newline="") as f:
+    with atomic_open(os.path.join(out, "singularity.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore", restval=0)
         w.writeheader()
         w.writerows(rows)
     header = ["controller", "s1 = s2", "h [ms]", "peak |τ1| [N]", "peak |τ2| [N]", "peak |τ3| [N·m]",
-              "at t [s]", "peak |α̇ or β̇|", "non-finite out"]
+              "peak maxᵢ |τᵢ|", "t of that peak [s]", "peak |α̇ or β̇|", "non-finite out"]
     body = [[r["controller"], f"{r['s']:g}", f"{r['h_s'] * 1e3:g}", claims.g(r["peak_tau1"]),
-             claims.g(r["peak_tau2"]), claims.g(r["peak_tau3"]), claims.g(r["t_peak_s"]),
-             claims.g(r["peak_beta_dot"]), str(r.get("n_non_finite_output", 0))] for r in rows]
-    with open(os.path.join(out, "singularity.md"), "w") as f:
+             claims.g(r["peak_tau2"]), claims.g(r["peak_tau3"]), claims.g(r["peak_tau_norm_inf"]),
+             claims.g(r["t_peak_s"]), claims.g(r["peak_beta_dot"]), str(r.get("n_non_finite_output", 0))]
+            for r in rows]
+    with atomic_open(os.path.join(out, "singularity.md"), "w") as f:
         f.write(f"# Singularity study: peak |τ| over {duration:g} s runs against the sample period h\n\n")
         f.write("A truly singular law's peak has no limit as h shrinks: it depends on how close a sample "
                 "lands to a zero crossing of z1, where |z1|^(gamma-1) is unbounded, and grows on average "
@@ -255,7 +277,7 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
     lines.append(_md_table(header, rows))
     lines.append("\n## What the paper does not say\n")
     lines += [f"- {x}" for x in found]
-    with open(path, "w") as f:
+    with atomic_open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
