@@ -12,6 +12,8 @@ add_library(shipbs_core
   src/levant_differentiator.cpp
   src/parameter_error.cpp
   src/reference.cpp
+  src/robust_gains.cpp
+  src/second_order_differentiator.cpp
   src/simulator.cpp
   src/vessel_model.cpp
 )

@@ -51,6 +51,11 @@ struct handle_type_name<shipbs_py::OptionalArrayLike> {
 using shipbs_py::ArrayLike;
 using shipbs_py::OptionalArrayLike;
 
+// noise.cpp: the nonsingular law's noise options (docs/noise.md).
+void apply_noise_options(ControllerParams& p, const py::dict& options);
+void add_noise_options(py::dict& d, const ControllerParams& p);
+void bind_noise(py::module_& m);
+
 namespace {
 
 // ---- conversions --------------------------------------------------------------------
@@ -269,6 +274,7 @@ py::dict params_dict(const ControllerParams& p) {
     limits["rate"] = out(p.limits.rate);
     d["limits"] = limits;
     d["use_true_disturbance"] = p.use_true_disturbance;
+    add_noise_options(d, p);
     return d;
 }
 
@@ -698,11 +704,13 @@ PYBIND11_MODULE(_core, m) {
            ArrayLike s2, ArrayLike gamma, ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
            ArrayLike l1, ArrayLike l2, const std::string& observer_d, const std::string& filter_d,
            const std::string& compensator_d, OptionalArrayLike magnitude, OptionalArrayLike rate,
-           bool use_true_disturbance) {
+           bool use_true_disturbance, const py::dict& options) {
             const ControllerKind k = controller_kind(kind);
-            const ControllerParams p =
+            ControllerParams p =
                 controller_params(k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2, observer_d, filter_d,
                                   compensator_d, magnitude, rate, use_true_disturbance);
+            apply_noise_options(p, options);
+            check(p).throw_if_invalid();
             return make_controller(k, model, p);
         },
         py::arg("kind"), py::arg("model"), py::kw_only(), py::arg("k1") = 0.05, py::arg("k2") = 120.0,
@@ -711,9 +719,10 @@ PYBIND11_MODULE(_core, m) {
         py::arg("l2") = 4000.0, py::arg("observer_discretization") = "implicit",
         py::arg("filter_discretization") = "implicit", py::arg("compensator_discretization") = "implicit",
         py::arg("magnitude_limit") = py::none(), py::arg("rate_limit") = py::none(),
-        py::arg("use_true_disturbance") = false,
+        py::arg("use_true_disturbance") = false, py::arg("options") = py::dict(),
         "Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.\n"
-        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.");
+        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.\n"
+        "options: the noise options of docs/noise.md (filter, derivative, lipschitz, linear_zone1, ...).");
 
     // -- integrators and simulation
     m.def(
@@ -745,5 +754,6 @@ PYBIND11_MODULE(_core, m) {
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"
           "thread meanwhile.");
 
+    bind_noise(m);
     m.attr("__version__") = "0.1.0";
 }

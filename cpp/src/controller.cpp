@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "shipbs/linear_zone.hpp"
 #include "shipbs/math.hpp"
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/singular_backstepping.hpp"
@@ -28,6 +29,8 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_open_unit(c, "gamma", p.gamma);
     detail::require_positive(c, "rho1", p.rho1);
     detail::require_positive(c, "rho2", p.rho2);
+    detail::require_nonnegative(c, "linear_zone1", p.linear_zone1);
+    detail::require_nonnegative(c, "linear_zone2", p.linear_zone2);
     for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
@@ -166,7 +169,7 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     out.xi1 = compensator_.xi1();
     out.xi2 = compensator_.xi2();
     out.omega1 = out.z1 - out.xi1;                                                            // (28)
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.omega1, p.gamma)));  // (26)
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, p.linear_zone1)));  // (26)
     filter_staged_ = filter_;
     if (first) {
         filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
@@ -181,7 +184,7 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     out.omega2 = out.z2 - out.xi2;
     const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
-                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
+                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
     staged_filter_error_ = out.beta - out.alpha;
     staged_R_ = R;
 }

@@ -13,6 +13,9 @@ from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
 _COMPONENTS = ("observer", "filter", "compensator")
+# The nonsingular law's noise options (docs/noise.md), passed to the core as one dict.
+NOISE_OPTIONS = ("filter", "derivative", "l1_initial", "l2_initial", "schedule_time", "lipschitz", "omega",
+                 "zeta", "linear_zone1", "linear_zone2")
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
@@ -40,17 +43,18 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
     if name not in CONTROLLERS:
         raise ValueError(f"controller must be one of {', '.join(map(repr, CONTROLLERS))}, got {name!r}")
     values = (gains if gains is not None else Gains()).as_dict()
-    unknown = sorted(set(gain_values) - set(values))
+    unknown = sorted(set(gain_values) - set(values) - set(NOISE_OPTIONS))
     if unknown:
-        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(values)}")
+        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(list(values) + list(NOISE_OPTIONS))}")
     values.update(gain_values)
+    options = {k: values.pop(k) for k in NOISE_OPTIONS if k in values}
     disc = _discretization(discretization)
     lim = _limits(limits)
     return _core.make_controller(
         name, model if model is not None else _core.cybership2(), **values,
         observer_discretization=disc["observer"], filter_discretization=disc["filter"],
         compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
-        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
+        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance), options=options)
 
 
 def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:

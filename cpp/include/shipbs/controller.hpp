@@ -34,6 +34,10 @@ struct ControllerParams {
     double gamma = 0.6;
     Vec3 rho1{Vec3::Constant(10.0)};
     Vec3 rho2{Vec3::Constant(10.0)};
+    // Nonsingular law: linear zones of sig^gamma(omega1) in alpha and sig^gamma(omega2) in
+    // tau (linear_zone.hpp, SPEC §11); 0 (default) is the paper's sig^gamma.
+    Vec3 linear_zone1{Vec3::Zero()};
+    Vec3 linear_zone2{Vec3::Zero()};
     DisturbanceObserverParams observer{};
     LevantDifferentiatorParams filter{};
     Discretization compensator_discretization = Discretization::Implicit;

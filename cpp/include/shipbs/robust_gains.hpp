@@ -1,0 +1,38 @@
+// Gain selection for the nonsingular law under measurement noise (SPEC §11, docs/noise.md):
+// the named preset "robust", from what a user knows: the noise std of each measured signal,
+// the sample period h, optionally bounds on |alpha''| and |d'|. The paper's gains stay the
+// default of ControllerParams; this function returns a different ControllerParams.
+#pragma once
+
+#include "shipbs/controller.hpp"
+
+namespace shipbs {
+
+struct MeasurementNoise {
+    double position = 1e-3;  // std of x, y [m]
+    double heading = 1e-3;   // std of psi [rad]
+    double velocity = 1e-3;  // std of u, v [m/s]
+    double yaw_rate = 1e-3;  // std of r [rad/s]
+};
+
+struct RobustGainInputs {
+    MeasurementNoise noise{};
+    double h = 1e-3;                     // controller sample period [s]
+    double alpha_ddot_bound = 4.0;       // L of the command filter: bound of |alpha''| after the transient
+    double disturbance_rate_bound = 6.0 / 1.1;  // bound of |d'| [N/s]: the paper's kappa2 = 6 (50) needs > 4.9
+};
+
+ParameterCheck check(const RobustGainInputs& in);
+
+// The paper's gains (SPEC §7) with, per axis (derived in docs/noise.md, measured in
+// python/shipbs/studies/noise.py):
+//   command filter: Levant (S-2) with l1 = c1 sqrt(L), l2 = c2 L, L = alpha_ddot_bound, and
+//                   w output as beta' (DerivativeEstimate::Integral);
+//   FTDO:           kappa1 = c1 sqrt(D), kappa2 = c2 D, D = disturbance_rate_bound;
+//   linear zones:   zone1 = (h s1)^(1/(1-gamma)) on x, y (slope 1/(h s1): the largest gain a
+//                   one-sample loop takes without overshoot; removes the noise-free chatter),
+//                   max of that and 10 sigma_heading on psi; zone2 = 0.
+// Throws InvalidParameter naming the input.
+ControllerParams robust_gains(const RobustGainInputs& in = {});
+
+}  // namespace shipbs
