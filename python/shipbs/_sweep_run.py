@@ -15,7 +15,7 @@ import numpy as np
 
 from . import _core, metrics
 from .scenario import Gains, Scenario
-from .simulation import CONTROLLERS, simulate
+from .simulation import CONTROLLERS, noise_per_signal, simulate
 
 GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
 # Scalar components of the initial state, for sampling one of them.
@@ -34,6 +34,8 @@ OTHER_FIELDS = {
     "plant_D_scale": "factor on every damping coefficient in the plant only",
     "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
+    **{f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
+       for k in ("position", "heading", "velocity", "yaw_rate")},
 }
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
@@ -43,10 +45,11 @@ OUTCOMES = ("ok", "non_finite", "diverged", "error")
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 _CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
             "discretization": ("implicit", "explicit"),
+            "filter": ("levant", "second_order", "filtering", "linear"), "derivative": ("sliding", "integral"),
             **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 _INTS = ("substeps", "seed", "decimation")
 _VECTORS = ("eta0", "nu0")
-_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
+_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g not in ("gamma", "filter", "derivative", "schedule_time", "zeta")) + ("noise_std", "magnitude_limit", "rate_limit")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -111,6 +114,13 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         if name in fields:
             disc[name.split("_")[0]] = fields[name]
     kwargs["discretization"] = disc
+    per_signal = {k[len("noise_"):]: fields[k] for k in ("noise_position", "noise_heading", "noise_velocity",
+                                                          "noise_yaw_rate") if k in fields}
+    if per_signal:  # each signal's std: its own field, else noise_std's value for it
+        base = noise_per_signal(kwargs.get("noise_std"))
+        merged = {k: _number(per_signal[k], f"noise_{k}") if k in per_signal else max(np.atleast_1d(v))
+                  for k, v in base.items()}
+        kwargs["noise_std"] = merged
     limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
     if limits:
         kwargs["limits"] = limits

@@ -32,6 +32,17 @@ class Gains:
     kappa2: GainValue = 6.0
     l1: GainValue = 200.0
     l2: GainValue = 4000.0
+    # Noise options of the nonsingular law (docs/noise.md); the defaults are the paper's law.
+    filter: str = "levant"          # "levant" (S-2), "second_order", "filtering" (S-6), "linear" (S-7)
+    derivative: str = "sliding"     # Levant's beta': "sliding" (z, the paper's) or "integral" (w)
+    linear_zone1: GainValue = 0.0   # linear zone of sig^gamma(omega1) in alpha
+    linear_zone2: GainValue = 0.0   # linear zone of sig^gamma(omega2) in tau
+    schedule_time: float = 0.0      # Levant gains from l1_initial, l2_initial to l1, l2 over this time
+    l1_initial: GainValue = 200.0
+    l2_initial: GainValue = 4000.0
+    lipschitz: GainValue = 1.0      # L of "second_order" and "filtering"
+    omega: GainValue = 10.0         # "linear": natural frequency [rad/s]
+    zeta: float = 1.0               # "linear": damping ratio
 
     def as_dict(self) -> dict[str, Any]:
         """The gains as keyword arguments of make_controller."""
@@ -39,6 +50,22 @@ class Gains:
 
     def replace(self, **changes: Any) -> "Gains":
         return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def robust(cls, noise_std: Any = 1e-3, dt: float = 1e-3, *, alpha_ddot_bound: float = 4.0,
+               disturbance_rate_bound: float = 6.0 / 1.1) -> "Gains":
+        """The "robust" preset of the nonsingular law for measurement noise ``noise_std`` (what
+        shipbs.simulate takes: a float, {"eta": ..., "nu": ...} or {"position", "heading",
+        "velocity", "yaw_rate"}) at sample period ``dt``: the C++ robust_gains (docs/noise.md).
+        alpha_ddot_bound is the command filter's Lipschitz bound L, disturbance_rate_bound a
+        bound of |d'| (the FTDO's). The paper's gains with a noise-proof filter and observer."""
+        from .simulation import noise_per_signal
+        sigma = noise_per_signal(noise_std)
+        values = _core.robust_gains(
+            sigma_position=max(sigma["position"]), sigma_heading=sigma["heading"],
+            sigma_velocity=max(sigma["velocity"]), sigma_yaw_rate=sigma["yaw_rate"], h=dt,
+            alpha_ddot_bound=alpha_ddot_bound, disturbance_rate_bound=disturbance_rate_bound)
+        return cls(**{k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in values.items()})
 
 
 ReferenceSpec = Union[str, Callable[[float], Any], _core.Reference, dict]

@@ -28,7 +28,7 @@ _RUNNING_LOCK = threading.Lock()
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
-                    gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                    gains: Union[None, str, Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                     **gain_values: Any) -> _core.Controller:
     """A controller by name: "traditional" (46), "singular" (47), "nonsingular" (S-5) or
@@ -42,7 +42,7 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         raise TypeError(f"controller must be a str, got {type(name).__name__}")
     if name not in CONTROLLERS:
         raise ValueError(f"controller must be one of {', '.join(map(repr, CONTROLLERS))}, got {name!r}")
-    values = (gains if gains is not None else Gains()).as_dict()
+    values = _gains(gains).as_dict()
     unknown = sorted(set(gain_values) - set(values) - set(NOISE_OPTIONS))
     if unknown:
         raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(list(values) + list(NOISE_OPTIONS))}")
@@ -55,6 +55,17 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         observer_discretization=disc["observer"], filter_discretization=disc["filter"],
         compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
         rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance), options=options)
+
+
+def _gains(spec: Union[None, str, Gains], noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
+    """A Gains from None (the paper's), a Gains, or a preset name ("paper", "robust")."""
+    if spec is None or isinstance(spec, Gains):
+        return spec if spec is not None else Gains()
+    if spec == "paper":
+        return Gains()
+    if spec == "robust":
+        return Gains.robust(noise_std if noise_std is not None else 0.0, dt)
+    raise ValueError(f"gains must be a Gains, 'paper' or 'robust', got {spec!r}")
 
 
 def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
@@ -93,15 +104,42 @@ def _limits(spec: Optional[Mapping[str, Any]]) -> dict[str, Any]:
     return dict(spec)
 
 
+NOISE_SIGNALS = ("position", "heading", "velocity", "yaw_rate")
+
+
 def _noise(spec: Any) -> tuple[Any, Any]:
+    """noise_std as the (eta, nu) std vectors of the simulator. A float is every signal; a dict
+    has "eta" and/or "nu" (each a float or length 3), or per signal "position" (x, y),
+    "heading" (psi), "velocity" (u, v), "yaw_rate" (r); a missing key is 0."""
     if spec is None:
         return 0.0, 0.0
     if isinstance(spec, Mapping):
-        unknown = sorted(set(spec) - {"eta", "nu"})
-        if unknown:
-            raise ValueError(f"noise_std has unknown key(s) {unknown}; known: ['eta', 'nu']")
+        per_signal = set(spec) & set(NOISE_SIGNALS)
+        unknown = sorted(set(spec) - {"eta", "nu"} - set(NOISE_SIGNALS))
+        if unknown or (per_signal and set(spec) & {"eta", "nu"}):
+            raise ValueError(f"noise_std has unknown or mixed key(s) {sorted(spec)}; known: either "
+                             f"['eta', 'nu'] or {list(NOISE_SIGNALS)}")
+        if per_signal:
+            s = {k: _noise_scalar(spec.get(k, 0.0), k) for k in NOISE_SIGNALS}
+            return ([s["position"], s["position"], s["heading"]], [s["velocity"], s["velocity"], s["yaw_rate"]])
         return spec.get("eta", 0.0), spec.get("nu", 0.0)
     return spec, spec
+
+
+def _noise_scalar(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"noise_std[{name!r}] must be a number, got {type(value).__name__}")
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"noise_std[{name!r}] must be >= 0 and finite, got {value!r}")
+    return float(value)
+
+
+def noise_per_signal(spec: Any) -> dict[str, Any]:
+    """noise_std (any form simulate takes) as the std of each signal: "position" and
+    "velocity" as pairs (x, y) and (u, v), "heading" and "yaw_rate" as floats."""
+    eta, nu = (np.broadcast_to(np.asarray(v, dtype=float), 3) for v in _noise(spec))
+    return {"position": (float(eta[0]), float(eta[1])), "heading": float(eta[2]),
+            "velocity": (float(nu[0]), float(nu[1])), "yaw_rate": float(nu[2])}
 
 
 def stage_grid(dt: float, substeps: int, duration: float) -> np.ndarray:
@@ -192,7 +230,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             gains: Union[None, str, Gains] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -207,6 +246,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
+    ``gains`` overrides ``scenario.gains``: a Gains, "paper", or "robust" (Gains.robust sized
+    from this run's ``noise_std`` and ``dt``, docs/noise.md).
     """
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -239,12 +280,13 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if discretization != "implicit" or limits is not None or use_true_disturbance:
-            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
+        if discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None:
+            raise ValueError("discretization, limits, use_true_disturbance and gains configure a controller built by "
                              "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
-        ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
+        run_gains = sc.gains if gains is None else _gains(gains, noise_std, float(dt))
+        ctrl = make_controller(controller, sc.vessel, gains=run_gains, discretization=discretization,
                                limits=limits, use_true_disturbance=use_true_disturbance)
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \

@@ -13,6 +13,7 @@ add_executable(shipbs_tests
   test_vessel_model.cpp
   test_parameters.cpp
   test_levant_differentiator.cpp
+  test_noise_filters.cpp
   test_disturbance_observer.cpp
   test_closed_forms.cpp
   test_integrators.cpp
