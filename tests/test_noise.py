@@ -1,0 +1,113 @@
+"""The noise options of the nonsingular law (docs/noise.md): the "robust" preset against its
+documented formula, per-signal measurement noise in simulate and sweeps, the option checks,
+the paper's defaults untouched, and the study module's quick run."""
+import math
+
+import numpy as np
+import pytest
+
+import shipbs
+from shipbs._sweep_run import apply_fields
+
+
+def test_robust_preset_follows_the_documented_formula():
+    g = shipbs.Gains.robust({"position": 1e-3, "heading": 2e-3, "velocity": 1e-3, "yaw_rate": 1e-3}, dt=2e-3,
+                            alpha_ddot_bound=9.0, disturbance_rate_bound=4.0)
+    np.testing.assert_allclose(g.l1, 1.5 * math.sqrt(9.0))
+    np.testing.assert_allclose(g.l2, 1.1 * 9.0)
+    np.testing.assert_allclose(g.kappa1, 1.5 * math.sqrt(4.0))
+    np.testing.assert_allclose(g.kappa2, 1.1 * 4.0)
+    chatter = (2e-3 * 1.0) ** (1 / (1 - 0.6))  # (h s1)^(1/(1-gamma))
+    np.testing.assert_allclose(g.linear_zone1, [chatter, chatter, 10 * 2e-3])
+    assert g.derivative == "integral" and g.filter == "levant"
+    paper = shipbs.Gains()
+    assert (g.k1, g.k2, g.s1, g.s2, g.gamma) == (
+        [paper.k1] * 3, [paper.k2] * 3, [paper.s1] * 3, [paper.s2] * 3, paper.gamma)
+
+
+def test_paper_gains_stay_the_default():
+    p = shipbs.make_controller("nonsingular").params
+    assert p["filter"] == "levant" and p["derivative"] == "sliding" and p["schedule_time"] == 0.0
+    np.testing.assert_array_equal(p["linear_zone1"], 0.0)
+    np.testing.assert_array_equal(p["l2"], 4000.0)
+    np.testing.assert_array_equal(p["kappa1"], 20.0)
+
+
+def test_paper_gains_by_name_and_default_are_bit_identical():
+    a = shipbs.simulate(duration=3.0, fields=["tau"])
+    b = shipbs.simulate(duration=3.0, fields=["tau"], gains="paper")
+    np.testing.assert_array_equal(a.tau, b.tau)
+
+
+def test_robust_by_name_is_sized_from_the_run_noise():
+    r = shipbs.simulate(duration=1.0, fields=["tau"], gains="robust", noise_std={"heading": 3e-3})
+    np.testing.assert_allclose(r.config["gains"]["linear_zone1"][2], 3e-2)
+    assert r.config["gains"]["derivative"] == "integral"
+
+
+def test_robust_preset_calms_the_command_and_keeps_tracking():
+    # 25 s at sigma = 1e-3: the paper gains' tau rate is thousands of N/s, the preset's a few hundred.
+    kw = dict(duration=25.0, noise_std=1e-3, fields=["eta", "eta_d", "tau"])
+    paper = shipbs.simulate(**kw)
+    robust = shipbs.simulate(gains="robust", **kw)
+    rate = lambda r: np.mean(np.abs(np.diff(r.tau[r.t >= 20], axis=0)), axis=0) / r.dt
+    assert np.all(rate(robust) < 300) and np.all(rate(paper) > 3000)
+    e = robust.eta - robust.eta_d
+    assert np.sqrt(np.mean(np.sum(e[robust.t >= 20, :2] ** 2, axis=1))) < 1.5e-3
+
+
+def test_per_signal_noise_maps_to_eta_and_nu():
+    r = shipbs.simulate(duration=0.1, fields=["eta"], noise_std={"position": 1e-3, "heading": 2e-3,
+                                                                 "velocity": 3e-3, "yaw_rate": 4e-3})
+    assert r.config["noise_std"] == {"eta": [1e-3, 1e-3, 2e-3], "nu": [3e-3, 3e-3, 4e-3]}
+    # A missing signal is noise-free; the scalar form still works.
+    r = shipbs.simulate(duration=0.1, fields=["eta"], noise_std={"heading": 2e-3})
+    assert r.config["noise_std"] == {"eta": [0.0, 0.0, 2e-3], "nu": [0.0, 0.0, 0.0]}
+    r = shipbs.simulate(duration=0.1, fields=["eta"], noise_std=1e-3)
+    assert r.config["noise_std"] == {"eta": [1e-3] * 3, "nu": [1e-3] * 3}
+
+
+def test_per_signal_noise_bad_input():
+    with pytest.raises(ValueError, match="mixed"):
+        shipbs.simulate(duration=0.1, noise_std={"eta": 1e-3, "heading": 1e-3})
+    with pytest.raises(ValueError, match="heading"):
+        shipbs.simulate(duration=0.1, noise_std={"heading": -1.0})
+    with pytest.raises(TypeError, match="yaw_rate"):
+        shipbs.simulate(duration=0.1, noise_std={"yaw_rate": "1e-3"})
+
+
+def test_sweep_fields_per_signal_noise():
+    _, kwargs = apply_fields(shipbs.paper_scenario(), {"noise_std": 1e-3, "noise_heading": 5e-3})
+    assert kwargs["noise_std"] == {"position": 1e-3, "heading": 5e-3, "velocity": 1e-3, "yaw_rate": 1e-3}
+    sc, _ = apply_fields(shipbs.paper_scenario(), {"derivative": "integral", "linear_zone1": 1e-3})
+    assert sc.gains.derivative == "integral" and sc.gains.linear_zone1 == 1e-3
+
+
+def test_noise_options_are_checked():
+    with pytest.raises(ValueError, match="filter"):
+        shipbs.make_controller("nonsingular", filter="kalman")
+    with pytest.raises(ValueError, match="linear_zone1"):
+        shipbs.make_controller("nonsingular", linear_zone1=-1.0)
+    with pytest.raises(ValueError, match="discretization"):
+        shipbs.make_controller("nonsingular", filter="linear", discretization="explicit")
+    with pytest.raises(ValueError, match="gains"):
+        shipbs.make_controller("nonsingular", gains="calm")
+    with pytest.raises(ValueError, match="h"):
+        shipbs.Gains.robust(1e-3, dt=0.0)
+
+
+@pytest.mark.parametrize("kind", ["second_order", "filtering", "linear"])
+def test_every_filter_kind_runs_the_paper_scenario(kind):
+    r = shipbs.simulate(duration=5.0, fields=["eta", "eta_d"], gains=shipbs.Gains().replace(
+        filter=kind, lipschitz=10.0, omega=20.0, kappa1=3.5))
+    e = r.eta - r.eta_d
+    assert np.all(np.isfinite(e)) and np.hypot(e[-1, 0], e[-1, 1]) < 0.05
+
+
+def test_study_quick_run(tmp_path):
+    from shipbs.studies import noise
+    md = noise.run(tmp_path, quick=True)
+    for png in ("noise_sweep.png", "noise_transient.png", "noise_pareto.png"):
+        assert (tmp_path / png).stat().st_size > 1000
+        assert f"({png})" in md
+    assert "nonsingular robust" in md and "| paper |" in md
