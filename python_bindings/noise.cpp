@@ -1,39 +1,19 @@
 // Bindings of the noise options of the nonsingular law (docs/noise.md): the command-filter
 // kind and its parameters, the linear zones, and the robust gain selection. make_controller
 // passes its `options` dict through apply_noise_options; params_dict reports them back.
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
+#include "noise.hpp"
+
 #include <pybind11/stl.h>
 
 #include <string>
 
-#include "shipbs/shipbs.hpp"
+#include "conversions.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
+using namespace shipbs_py;
 
 namespace {
-
-Vec3 option_vec3(py::handle v, const std::string& name) {
-    if (py::isinstance<py::str>(v) || py::isinstance<py::bool_>(v) || v.is_none())
-        throw py::type_error(name + " must be a number or a length-3 array, got " +
-                             std::string(py::str(py::type::of(v).attr("__name__"))));
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
-    if (!a) {
-        PyErr_Clear();
-        throw py::type_error(name + " must be a number or a length-3 array");
-    }
-    if (a.ndim() == 0) return Vec3::Constant(*a.data());
-    if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(name + " must be a scalar or have shape (3,)");
-    return Vec3(a.data()[0], a.data()[1], a.data()[2]);
-}
-
-double option_scalar(py::handle v, const std::string& name) {
-    if (py::isinstance<py::str>(v) || py::isinstance<py::bool_>(v) || !py::isinstance<py::float_>(v) && !py::isinstance<py::int_>(v) &&
-                                                                          !py::hasattr(v, "__float__"))
-        throw py::type_error(name + " must be a number, got " + std::string(py::str(py::type::of(v).attr("__name__"))));
-    return v.cast<double>();
-}
 
 const char* const kFilterNames[] = {"levant", "second_order", "filtering", "linear"};
 const char* const kDerivativeNames[] = {"sliding", "integral"};
@@ -57,14 +37,14 @@ void apply_noise_options(ControllerParams& p, const py::dict& options) {
         const py::handle v = item.second;
         if (key == "filter") f.kind = named<CommandFilterKind>(v, kFilterNames, "filter");
         else if (key == "derivative") f.derivative = named<DerivativeEstimate>(v, kDerivativeNames, "derivative");
-        else if (key == "l1_initial") f.l1_initial = option_vec3(v, key);
-        else if (key == "l2_initial") f.l2_initial = option_vec3(v, key);
-        else if (key == "schedule_time") f.schedule_time = option_scalar(v, key);
-        else if (key == "lipschitz") f.lipschitz = option_vec3(v, key);
-        else if (key == "omega") f.omega = option_vec3(v, key);
-        else if (key == "zeta") f.zeta = option_scalar(v, key);
-        else if (key == "linear_zone1") p.linear_zone1 = option_vec3(v, key);
-        else if (key == "linear_zone2") p.linear_zone2 = option_vec3(v, key);
+        else if (key == "l1_initial") f.l1_initial = vec3(v, key, true);
+        else if (key == "l2_initial") f.l2_initial = vec3(v, key, true);
+        else if (key == "schedule_time") f.schedule_time = scalar(v, key);
+        else if (key == "lipschitz") f.lipschitz = vec3(v, key, true);
+        else if (key == "omega") f.omega = vec3(v, key, true);
+        else if (key == "zeta") f.zeta = scalar(v, key);
+        else if (key == "linear_zone1") p.linear_zone1 = vec3(v, key, true);
+        else if (key == "linear_zone2") p.linear_zone2 = vec3(v, key, true);
         else
             throw py::type_error("unknown filter option '" + key +
                                  "'; known: filter, derivative, l1_initial, l2_initial, schedule_time, lipschitz, "
@@ -72,24 +52,18 @@ void apply_noise_options(ControllerParams& p, const py::dict& options) {
     }
 }
 
-static py::array_t<double> out3(const Vec3& v) {
-    py::array_t<double> a(3);
-    for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
-    return a;
-}
-
 void add_noise_options(py::dict& d, const ControllerParams& p) {
     const LevantDifferentiatorParams& f = p.filter;
     d["filter"] = kFilterNames[static_cast<int>(f.kind)];
     d["derivative"] = kDerivativeNames[static_cast<int>(f.derivative)];
-    d["l1_initial"] = out3(f.l1_initial);
-    d["l2_initial"] = out3(f.l2_initial);
+    d["l1_initial"] = out(f.l1_initial);
+    d["l2_initial"] = out(f.l2_initial);
     d["schedule_time"] = f.schedule_time;
-    d["lipschitz"] = out3(f.lipschitz);
-    d["omega"] = out3(f.omega);
+    d["lipschitz"] = out(f.lipschitz);
+    d["omega"] = out(f.omega);
     d["zeta"] = f.zeta;
-    d["linear_zone1"] = out3(p.linear_zone1);
-    d["linear_zone2"] = out3(p.linear_zone2);
+    d["linear_zone1"] = out(p.linear_zone1);
+    d["linear_zone2"] = out(p.linear_zone2);
 }
 
 void bind_noise(py::module_& m) {
@@ -104,17 +78,17 @@ void bind_noise(py::module_& m) {
             in.disturbance_rate_bound = disturbance_rate_bound;
             const ControllerParams p = robust_gains(in);
             py::dict d;
-            d["k1"] = out3(p.k1);
-            d["k2"] = out3(p.k2);
-            d["s1"] = out3(p.s1);
-            d["s2"] = out3(p.s2);
+            d["k1"] = out(p.k1);
+            d["k2"] = out(p.k2);
+            d["s1"] = out(p.s1);
+            d["s2"] = out(p.s2);
             d["gamma"] = p.gamma;
-            d["rho1"] = out3(p.rho1);
-            d["rho2"] = out3(p.rho2);
-            d["kappa1"] = out3(p.observer.kappa1);
-            d["kappa2"] = out3(p.observer.kappa2);
-            d["l1"] = out3(p.filter.l1);
-            d["l2"] = out3(p.filter.l2);
+            d["rho1"] = out(p.rho1);
+            d["rho2"] = out(p.rho2);
+            d["kappa1"] = out(p.observer.kappa1);
+            d["kappa2"] = out(p.observer.kappa2);
+            d["l1"] = out(p.filter.l1);
+            d["l2"] = out(p.filter.l2);
             add_noise_options(d, p);
             return d;
         },

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import shipbs
-from shipbs._sweep_run import apply_fields
+from shipbs.sweep.fields import apply_fields
 
 
 def test_robust_preset_follows_the_documented_formula():
