@@ -189,6 +189,15 @@ int main(int argc, char** argv) {
             return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
         };
     };
+    // The "robust" preset (docs/noise.md) on the same replayed inputs as the paper's gains.
+    const ControllerParams robust = robust_gains();
+    auto robust_case = [&]() -> Timed {
+        const Sample* r = ns_rec().data();
+        std::shared_ptr<Controller> c = make_controller(ControllerKind::Nonsingular, model, robust);
+        c->reset();
+        auto out = std::make_shared<ControllerOutput>();
+        return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
+    };
     auto closed_loop_case = [&](ControllerKind kind) {
         return [&, kind]() -> Timed {
             std::shared_ptr<Controller> c = make_controller(kind, model, params);
@@ -224,6 +233,7 @@ int main(int argc, char** argv) {
         {"controller_traditional", "Controller::step, traditional (46)", controller_case(ControllerKind::Traditional)},
         {"controller_singular", "Controller::step, singular (47)", controller_case(ControllerKind::Singular)},
         {"controller_nonsingular", "Controller::step, nonsingular (S-5)", controller_case(ControllerKind::Nonsingular)},
+        {"controller_nonsingular_robust", "Controller::step, nonsingular, gains robust_gains()", robust_case},
         {"controller_paper_literal", "Controller::step, nonsingular paper_literal",
          controller_case(ControllerKind::NonsingularPaperLiteral)},
         {"rk4_step", "rk4_step of (1) with PaperDisturbance",
