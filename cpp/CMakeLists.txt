@@ -10,6 +10,7 @@ add_library(shipbs_core
   src/integrators.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
+  src/noise_level.cpp
   src/parameter_error.cpp
   src/reference.cpp
   src/robust_gains.cpp

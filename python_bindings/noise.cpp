@@ -45,10 +45,14 @@ void apply_noise_options(ControllerParams& p, const py::dict& options) {
         else if (key == "zeta") f.zeta = scalar(v, key);
         else if (key == "linear_zone1") p.linear_zone1 = vec3(v, key, true);
         else if (key == "linear_zone2") p.linear_zone2 = vec3(v, key, true);
+        else if (key == "adaptive_zone_gain") p.adaptive_zone.gain = vec3(v, key, true);
+        else if (key == "adaptive_zone_max_sigma") p.adaptive_zone.max_sigma = vec3(v, key, true);
+        else if (key == "noise_time_constant") p.adaptive_zone.time_constant = scalar(v, key);
         else
             throw py::type_error("unknown filter option '" + key +
                                  "'; known: filter, derivative, l1_initial, l2_initial, schedule_time, lipschitz, "
-                                 "omega, zeta, linear_zone1, linear_zone2");
+                                 "omega, zeta, linear_zone1, linear_zone2, adaptive_zone_gain, adaptive_zone_max_sigma, "
+                                 "noise_time_constant");
     }
 }
 
@@ -64,6 +68,9 @@ void add_noise_options(py::dict& d, const ControllerParams& p) {
     d["zeta"] = f.zeta;
     d["linear_zone1"] = out(p.linear_zone1);
     d["linear_zone2"] = out(p.linear_zone2);
+    d["adaptive_zone_gain"] = out(p.adaptive_zone.gain);
+    d["adaptive_zone_max_sigma"] = out(p.adaptive_zone.max_sigma);
+    d["noise_time_constant"] = p.adaptive_zone.time_constant;
 }
 
 void bind_noise(py::module_& m) {

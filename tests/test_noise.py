@@ -18,7 +18,9 @@ def test_robust_preset_follows_the_documented_formula():
     np.testing.assert_allclose(g.kappa1, 1.5 * math.sqrt(4.0))
     np.testing.assert_allclose(g.kappa2, 1.1 * 4.0)
     chatter = (2e-3 * 1.0) ** (1 / (1 - 0.6))  # (h s1)^(1/(1-gamma))
-    np.testing.assert_allclose(g.linear_zone1, [chatter, chatter, 10 * 2e-3])
+    np.testing.assert_allclose(g.linear_zone1, chatter)
+    np.testing.assert_allclose(g.adaptive_zone_gain, 10.0)
+    np.testing.assert_allclose(g.adaptive_zone_max_sigma, [1e-3, 1e-3, 2e-3])  # position, position, heading
     assert g.derivative == "integral" and g.filter == "levant"
     paper = shipbs.Gains()
     assert (g.k1, g.k2, g.s1, g.s2, g.gamma) == (
@@ -29,6 +31,7 @@ def test_paper_gains_stay_the_default():
     p = shipbs.make_controller("nonsingular").params
     assert p["filter"] == "levant" and p["derivative"] == "sliding" and p["schedule_time"] == 0.0
     np.testing.assert_array_equal(p["linear_zone1"], 0.0)
+    np.testing.assert_array_equal(p["adaptive_zone_gain"], 0.0)
     np.testing.assert_array_equal(p["l2"], 4000.0)
     np.testing.assert_array_equal(p["kappa1"], 20.0)
 
@@ -41,7 +44,7 @@ def test_paper_gains_by_name_and_default_are_bit_identical():
 
 def test_robust_by_name_is_sized_from_the_run_noise():
     r = shipbs.simulate(duration=1.0, fields=["tau"], gains="robust", noise_std={"heading": 3e-3})
-    np.testing.assert_allclose(r.config["gains"]["linear_zone1"][2], 3e-2)
+    np.testing.assert_allclose(r.config["gains"]["adaptive_zone_max_sigma"], [0.0, 0.0, 3e-3])
     assert r.config["gains"]["derivative"] == "integral"
 
 

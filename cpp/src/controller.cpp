@@ -31,7 +31,7 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_positive(c, "rho2", p.rho2);
     detail::require_nonnegative(c, "linear_zone1", p.linear_zone1);
     detail::require_nonnegative(c, "linear_zone2", p.linear_zone2);
-    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
+    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
     return c;
@@ -151,10 +151,13 @@ NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const Vesse
       paper_literal_(paper_literal),
       filter_(params.filter),
       filter_staged_(params.filter),
-      compensator_(model, compensator_params(params)) {}
+      compensator_(model, compensator_params(params)),
+      noise_(params.adaptive_zone.time_constant),
+      noise_staged_(noise_) {}
 
 void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     compensator_.reset();  // xi(0) = 0; the filter is reset from alpha(0) at the first step
+    noise_.reset();
 }
 
 void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
@@ -169,7 +172,13 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     out.xi1 = compensator_.xi1();
     out.xi2 = compensator_.xi2();
     out.omega1 = out.z1 - out.xi1;                                                            // (28)
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, p.linear_zone1)));  // (26)
+    Vec3 zone1 = p.linear_zone1;
+    noise_staged_ = noise_;
+    if (adaptive_zone_) {  // (S-8): the zone follows the measured noise, capped by the declared one
+        const Vec3& sigma = noise_staged_.update(out.z1, R * in.nu - ref.eta_dot, h);
+        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
+    }
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
     filter_staged_ = filter_;
     if (first) {
         filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
@@ -191,6 +200,7 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
 
 void NonsingularFiniteTimeBackstepping::commit() noexcept {
     filter_ = filter_staged_;
+    noise_ = noise_staged_;
     R_ = staged_R_;
     filter_error_ = staged_filter_error_;
 }

@@ -1,6 +1,5 @@
 #include "shipbs/robust_gains.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace shipbs {
@@ -27,10 +26,9 @@ ControllerParams robust_gains(const RobustGainInputs& in) {
     p.filter.derivative = DerivativeEstimate::Integral;
     p.observer.kappa1 = Vec3::Constant(kLevantC1 * std::sqrt(D));
     p.observer.kappa2 = Vec3::Constant(kLevantC2 * D);
-    for (int i = 0; i < 3; ++i) {
-        const double chatter = std::pow(in.h * p.s1[i], 1.0 / (1.0 - p.gamma));
-        p.linear_zone1[i] = i == 2 ? std::max(chatter, 10.0 * in.noise.heading) : chatter;
-    }
+    for (int i = 0; i < 3; ++i) p.linear_zone1[i] = std::pow(in.h * p.s1[i], 1.0 / (1.0 - p.gamma));
+    p.adaptive_zone.gain = Vec3::Constant(kZoneNoiseGain);
+    p.adaptive_zone.max_sigma = Vec3(in.noise.position, in.noise.position, in.noise.heading);
     return p;
 }
 

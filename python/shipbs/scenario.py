@@ -37,6 +37,9 @@ class Gains:
     derivative: str = "sliding"     # Levant's beta': "sliding" (z, the paper's) or "integral" (w)
     linear_zone1: GainValue = 0.0   # linear zone of sig^gamma(omega1) in alpha
     linear_zone2: GainValue = 0.0   # linear zone of sig^gamma(omega2) in tau
+    adaptive_zone_gain: GainValue = 0.0       # linear_zone1 widened to this * the measured noise
+    adaptive_zone_max_sigma: GainValue = 0.0  # ... at most this * adaptive_zone_gain
+    noise_time_constant: float = 1.0          # of the noise estimate [s]
     schedule_time: float = 0.0      # Levant gains from l1_initial, l2_initial to l1, l2 over this time
     l1_initial: GainValue = 200.0
     l2_initial: GainValue = 4000.0

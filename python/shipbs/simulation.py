@@ -15,7 +15,8 @@ CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
 _COMPONENTS = ("observer", "filter", "compensator")
 # The nonsingular law's noise options (docs/noise.md), passed to the core as one dict.
 NOISE_OPTIONS = ("filter", "derivative", "l1_initial", "l2_initial", "schedule_time", "lipschitz", "omega",
-                 "zeta", "linear_zone1", "linear_zone2")
+                 "zeta", "linear_zone1", "linear_zone2", "adaptive_zone_gain", "adaptive_zone_max_sigma",
+                 "noise_time_constant")
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3

@@ -130,6 +130,29 @@ TEST_CASE("linear zone: sig^gamma outside, its chord inside, bit-identical at de
     CHECK(sig_linear_zone(0.1, 0.6, 0.1) == doctest::Approx(std::pow(0.1, 0.6)));  // continuous at the edge
 }
 
+TEST_CASE("noise level estimate: sigma of white noise, ~0 on a smooth signal") {
+    // Independent: z1 = smooth motion (its rate known exactly) + Gaussian noise of std sigma.
+    const double h = 1e-3;
+    for (double sigma : {0.0, 1e-5, 1e-3}) {
+        NoiseLevelEstimator est(1.0);
+        est.reset();
+        std::mt19937_64 rng(5);
+        std::normal_distribution<double> n(0.0, 1.0);
+        for (long k = 0; k <= 20000; ++k) {
+            const double t = k * h;
+            const Vec3 smooth(0.3 * std::sin(0.5 * t), 0.1 * t * t, 2.0 * std::cos(t));
+            const Vec3 rate(0.15 * std::cos(0.5 * t), 0.2 * t, -2.0 * std::sin(t));
+            est.update(smooth + sigma * Vec3(n(rng), n(rng), n(rng)), rate, h);
+        }
+        CAPTURE(sigma);
+        for (int i = 0; i < 3; ++i) {
+            // 20 time constants: the average of ~1000 effective samples, 10 % is 3 of its std.
+            CHECK(est.sigma()[i] <= 1.1 * sigma + 1e-9);
+            CHECK(est.sigma()[i] >= 0.9 * sigma);
+        }
+    }
+}
+
 TEST_CASE("robust preset: the documented formula") {
     RobustGainInputs in;
     in.noise.heading = 2e-3;
@@ -145,7 +168,9 @@ TEST_CASE("robust preset: the documented formula") {
     CHECK(p.observer.kappa1[1] == doctest::Approx(1.5 * 2.0));
     CHECK(p.observer.kappa2[1] == doctest::Approx(1.1 * 4.0));
     CHECK(p.linear_zone1[0] == doctest::Approx(std::pow(2e-3, 2.5)));  // (h s1)^(1/(1-gamma))
-    CHECK(p.linear_zone1[2] == doctest::Approx(10.0 * 2e-3));
+    CHECK(p.linear_zone1[2] == doctest::Approx(std::pow(2e-3, 2.5)));
+    CHECK(p.adaptive_zone.gain == Vec3::Constant(10.0));
+    CHECK(p.adaptive_zone.max_sigma == Vec3(1e-3, 1e-3, 2e-3));  // declared position, position, heading
     CHECK(p.linear_zone2 == Vec3::Zero());
     CHECK(p.k1 == paper.k1);
     CHECK(p.k2 == paper.k2);
@@ -161,6 +186,7 @@ TEST_CASE("robust preset: the documented formula") {
     CHECK(paper.linear_zone1 == Vec3::Zero());
     CHECK(paper.filter.derivative == DerivativeEstimate::Sliding);
     CHECK(paper.filter.schedule_time == 0.0);
+    CHECK(paper.adaptive_zone.gain == Vec3::Zero());
 }
 
 TEST_CASE("filter parameters are validated") {

@@ -9,6 +9,7 @@
 #include "shipbs/actuator_limits.hpp"
 #include "shipbs/disturbance_observer.hpp"
 #include "shipbs/levant_differentiator.hpp"
+#include "shipbs/noise_level.hpp"
 #include "shipbs/parameter_error.hpp"
 #include "shipbs/reference.hpp"
 #include "shipbs/types.hpp"
@@ -38,6 +39,8 @@ struct ControllerParams {
     // tau (linear_zone.hpp, SPEC §11); 0 (default) is the paper's sig^gamma.
     Vec3 linear_zone1{Vec3::Zero()};
     Vec3 linear_zone2{Vec3::Zero()};
+    // Nonsingular law: widens linear_zone1 to gain * the measured noise (noise_level.hpp).
+    AdaptiveZoneParams adaptive_zone{};
     DisturbanceObserverParams observer{};
     LevantDifferentiatorParams filter{};
     Discretization compensator_discretization = Discretization::Implicit;

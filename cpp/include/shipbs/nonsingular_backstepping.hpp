@@ -8,6 +8,7 @@
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
 #include "shipbs/levant_differentiator.hpp"
+#include "shipbs/noise_level.hpp"
 
 namespace shipbs {
 
@@ -32,6 +33,8 @@ private:
     bool paper_literal_;
     LevantDifferentiator filter_, filter_staged_;  // staged: committed only if tau is finite
     FilterErrorCompensator compensator_;
+    NoiseLevelEstimator noise_, noise_staged_;  // for the adaptive linear zone (staged like the filter)
+    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
     // Compensator inputs of the last committed sample (they drive (S-3), (S-4) over
     // the next period) and of the current one, applied by commit().
     Mat3 R_{Mat3::Identity()}, staged_R_{Mat3::Identity()};

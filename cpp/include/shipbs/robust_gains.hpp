@@ -29,9 +29,12 @@ ParameterCheck check(const RobustGainInputs& in);
 //   command filter: Levant (S-2) with l1 = c1 sqrt(L), l2 = c2 L, L = alpha_ddot_bound, and
 //                   w output as beta' (DerivativeEstimate::Integral);
 //   FTDO:           kappa1 = c1 sqrt(D), kappa2 = c2 D, D = disturbance_rate_bound;
-//   linear zones:   zone1 = (h s1)^(1/(1-gamma)) on x, y (slope 1/(h s1): the largest gain a
+//   linear zone of sig^gamma(omega1): (h s1)^(1/(1-gamma)) (slope 1/(h s1): the largest gain a
 //                   one-sample loop takes without overshoot; removes the noise-free chatter),
-//                   max of that and 10 sigma_heading on psi; zone2 = 0.
+//                   widened online to kZoneNoiseGain * the measured position noise (S-8),
+//                   capped by the declared noise: sigma (position, position, heading).
+// The velocity and yaw-rate noise do not enter (docs/noise.md: nothing to remedy there).
+inline constexpr double kZoneNoiseGain = 10.0;
 // Throws InvalidParameter naming the input.
 ControllerParams robust_gains(const RobustGainInputs& in = {});
 

@@ -11,6 +11,7 @@
 #include "shipbs/levant_differentiator.hpp"
 #include "shipbs/linear_zone.hpp"
 #include "shipbs/math.hpp"
+#include "shipbs/noise_level.hpp"
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/parameter_error.hpp"
 #include "shipbs/reference.hpp"

@@ -43,7 +43,7 @@ CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
 INTEGER_FIELDS = ("substeps", "seed", "decimation")
 VECTOR_FIELDS = ("eta0", "nu0")
 NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g not in ("gamma", "filter", "derivative", "schedule_time",
-                                                                     "zeta")) + ("noise_std", "magnitude_limit",
+                                                                     "zeta", "noise_time_constant")) + ("noise_std", "magnitude_limit",
                                                                                  "rate_limit")
 
 

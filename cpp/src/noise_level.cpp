@@ -1,0 +1,40 @@
+#include "shipbs/noise_level.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shipbs/math.hpp"
+
+namespace shipbs {
+
+ParameterCheck check(const AdaptiveZoneParams& p) {
+    ParameterCheck c;
+    detail::require_nonnegative(c, "adaptive_zone.gain", p.gain);
+    detail::require_finite(c, "adaptive_zone.gain", p.gain);
+    detail::require_nonnegative(c, "adaptive_zone.max_sigma", p.max_sigma);
+    detail::require_finite(c, "adaptive_zone.max_sigma", p.max_sigma);
+    detail::require_positive(c, "adaptive_zone.time_constant", p.time_constant);
+    return c;
+}
+
+void NoiseLevelEstimator::reset() noexcept {
+    mean_square_.setZero();
+    sigma_.setZero();
+    started_ = false;
+}
+
+const Vec3& NoiseLevelEstimator::update(const Vec3& z1, const Vec3& z1_rate, double h) noexcept {
+    if (started_) {
+        Vec3 e = z1 - z1_prev_ - 0.5 * h * (z1_rate + rate_prev_);  // (S-8)
+        e[2] = ssa(e[2]);
+        const double a = std::min(1.0, h / time_constant_);
+        mean_square_ += a * (0.5 * e.cwiseProduct(e) - mean_square_);
+        sigma_ = mean_square_.cwiseSqrt();
+    }
+    z1_prev_ = z1;
+    rate_prev_ = z1_rate;
+    started_ = true;
+    return sigma_;
+}
+
+}  // namespace shipbs
