@@ -46,8 +46,10 @@ def _rejected() -> List[Tuple[str, Gains]]:
     return [
         ("Levant L=4, z output", base.replace(**lev)),
         ("Levant L=4, w output, no zone", base.replace(**lev, derivative="integral")),
-        ("Levant scheduled L 3600->1", r.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
-        ("zone 3e-3 on x, y, psi", r.replace(linear_zone1=3e-3, linear_zone2=3e-3)),
+        ("robust, scheduled L 3600->1", r.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
+        ("fixed zone 3e-3 on omega1, omega2", r.replace(adaptive_zone_gain=0.0, linear_zone1=3e-3, linear_zone2=3e-3)),
+        ("robust with a fixed zone 10 sigma on psi", r.replace(adaptive_zone_gain=0.0,
+                                                                linear_zone1=[r.linear_zone1[0]] * 2 + [1e-2])),
         ("second order, L=100", base.replace(filter="second_order", lipschitz=100.0)),
         ("filtering, L=10", base.replace(filter="filtering", lipschitz=10.0)),
         ("linear, omega=20", base.replace(filter="linear", omega=20.0)),
