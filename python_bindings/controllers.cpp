@@ -43,6 +43,9 @@ ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, Arr
     return p;
 }
 
+}  // namespace
+
+// Declared in noise.hpp: the robust preset reports its gains the same way.
 py::dict params_dict(const ControllerParams& p) {
     py::dict d;
     d["k1"] = out(p.k1);
@@ -69,8 +72,6 @@ py::dict params_dict(const ControllerParams& p) {
     add_noise_options(d, p);
     return d;
 }
-
-}  // namespace
 
 void bind_controllers(py::module_& m) {
     // -- controllers

@@ -83,26 +83,12 @@ void bind_noise(py::module_& m) {
             in.h = h;
             in.alpha_ddot_bound = alpha_ddot_bound;
             in.disturbance_rate_bound = disturbance_rate_bound;
-            const ControllerParams p = robust_gains(in);
-            py::dict d;
-            d["k1"] = out(p.k1);
-            d["k2"] = out(p.k2);
-            d["s1"] = out(p.s1);
-            d["s2"] = out(p.s2);
-            d["gamma"] = p.gamma;
-            d["rho1"] = out(p.rho1);
-            d["rho2"] = out(p.rho2);
-            d["kappa1"] = out(p.observer.kappa1);
-            d["kappa2"] = out(p.observer.kappa2);
-            d["l1"] = out(p.filter.l1);
-            d["l2"] = out(p.filter.l2);
-            add_noise_options(d, p);
-            return d;
+            return params_dict(robust_gains(in));
         },
         py::kw_only(), py::arg("sigma_position") = 1e-3, py::arg("sigma_heading") = 1e-3,
         py::arg("sigma_velocity") = 1e-3, py::arg("sigma_yaw_rate") = 1e-3, py::arg("h") = 1e-3,
         py::arg("alpha_ddot_bound") = RobustGainInputs{}.alpha_ddot_bound,
         py::arg("disturbance_rate_bound") = RobustGainInputs{}.disturbance_rate_bound,
-        "The 'robust' gains of the nonsingular law (C++ robust_gains, docs/noise.md) as a dict of\n"
-        "make_controller keywords. Raises ValueError naming a bad input.");
+        "The 'robust' parameters of the nonsingular law (C++ robust_gains, docs/noise.md), as\n"
+        "Controller.params gives them. Raises ValueError naming a bad input.");
 }

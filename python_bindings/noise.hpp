@@ -10,3 +10,5 @@
 void apply_noise_options(shipbs::ControllerParams& p, const pybind11::dict& options);
 void add_noise_options(pybind11::dict& d, const shipbs::ControllerParams& p);
 void bind_noise(pybind11::module_& m);
+// controllers.cpp: the parameters as the dict Controller.params returns.
+pybind11::dict params_dict(const shipbs::ControllerParams& p);

@@ -21,7 +21,8 @@ ROOT = Path(__file__).resolve().parents[1]
 CPP_CASES = {
     "vessel_dynamics", "ftdo_step_implicit", "ftdo_step_explicit", "levant_step_implicit",
     "levant_step_explicit", "compensator_step_implicit", "compensator_step_explicit",
-    "controller_traditional", "controller_singular", "controller_nonsingular", "controller_paper_literal",
+    "controller_traditional", "controller_singular", "controller_nonsingular", "controller_nonsingular_robust",
+    "controller_paper_literal",
     "rk4_step", "closed_loop_sample_traditional", "closed_loop_sample_singular",
     "closed_loop_sample_nonsingular",
 }

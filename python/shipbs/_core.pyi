@@ -292,8 +292,8 @@ def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike
     """
 def robust_gains(*, sigma_position: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_heading: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_velocity: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.001, h: typing.SupportsFloat | typing.SupportsIndex = 0.001, alpha_ddot_bound: typing.SupportsFloat | typing.SupportsIndex = 4.0, disturbance_rate_bound: typing.SupportsFloat | typing.SupportsIndex = 5.454545454545454) -> dict:
     """
-    The 'robust' gains of the nonsingular law (C++ robust_gains, docs/noise.md) as a dict of
-    make_controller keywords. Raises ValueError naming a bad input.
+    The 'robust' parameters of the nonsingular law (C++ robust_gains, docs/noise.md), as
+    Controller.params gives them. Raises ValueError naming a bad input.
     """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """

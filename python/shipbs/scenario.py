@@ -68,7 +68,8 @@ class Gains:
             sigma_position=max(sigma["position"]), sigma_heading=sigma["heading"],
             sigma_velocity=max(sigma["velocity"]), sigma_yaw_rate=sigma["yaw_rate"], h=dt,
             alpha_ddot_bound=alpha_ddot_bound, disturbance_rate_bound=disturbance_rate_bound)
-        return cls(**{k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in values.items()})
+        names = {f.name for f in dataclasses.fields(cls)}
+        return cls(**{k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in values.items() if k in names})
 
 
 ReferenceSpec = Union[str, Callable[[float], Any], _core.Reference, dict]
