@@ -5,7 +5,6 @@ import math
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs.sweep.fields import apply_fields
 
@@ -50,7 +49,7 @@ def test_robust_by_name_is_sized_from_the_run_noise():
 
 def test_robust_preset_calms_the_command_and_keeps_tracking():
     # 25 s at sigma = 1e-3: the paper gains' tau rate is thousands of N/s, the preset's a few hundred.
-    kw = dict(duration=25.0, noise_std=1e-3, fields=["eta", "eta_d", "tau"])
+    kw = {"duration": 25.0, "noise_std": 1e-3, "fields": ["eta", "eta_d", "tau"]}
     paper = shipbs.simulate(**kw)
     robust = shipbs.simulate(gains="robust", **kw)
     rate = lambda r: np.mean(np.abs(np.diff(r.tau[r.t >= 20], axis=0)), axis=0) / r.dt

@@ -10,8 +10,9 @@ reference of our own). ``run(out_dir, quick)`` writes PNGs and returns a Markdow
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -27,7 +28,7 @@ LOGGED = ["eta", "eta_d", "tau", "d", "d_hat"]
 
 # (label, controller, gains): the laws with the paper's gains, the recommended preset, and
 # the options studied and not kept (docs/noise.md says with numbers why).
-def _options() -> List[Tuple[str, str, Callable[[Any], Gains]]]:
+def _options() -> list[tuple[str, str, Callable[[Any], Gains]]]:
     paper = Gains()
     return [
         ("traditional", "traditional", lambda s: paper),
@@ -37,19 +38,19 @@ def _options() -> List[Tuple[str, str, Callable[[Any], Gains]]]:
     ]
 
 
-def _rejected() -> List[Tuple[str, Gains]]:
+def _rejected() -> list[tuple[str, Gains]]:
     """The options studied and not kept, each on top of the robust FTDO gains."""
     r = Gains.robust(1e-3)
-    ftdo = dict(kappa1=r.kappa1, kappa2=r.kappa2)
+    ftdo = {"kappa1": r.kappa1, "kappa2": r.kappa2}
     base = Gains().replace(**ftdo)
-    lev = dict(l1=1.5 * 2.0, l2=1.1 * 4.0)
+    lev = {"l1": 1.5 * 2.0, "l2": 1.1 * 4.0}
     return [
         ("Levant L=4, z output", base.replace(**lev)),
         ("Levant L=4, w output, no zone", base.replace(**lev, derivative="integral")),
         ("robust, scheduled L 3600->1", r.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
         ("fixed zone 3e-3 on omega1, omega2", r.replace(adaptive_zone_gain=0.0, linear_zone1=3e-3, linear_zone2=3e-3)),
         ("robust with a fixed zone 10 sigma on psi", r.replace(adaptive_zone_gain=0.0,
-                                                                linear_zone1=[r.linear_zone1[0]] * 2 + [1e-2])),
+                                                                linear_zone1=[_first(r.linear_zone1)] * 2 + [1e-2])),
         ("second order, L=100", base.replace(filter="second_order", lipschitz=100.0)),
         ("filtering, L=10", base.replace(filter="filtering", lipschitz=10.0)),
         ("linear, omega=20", base.replace(filter="linear", omega=20.0)),
@@ -57,7 +58,11 @@ def _rejected() -> List[Tuple[str, Gains]]:
     ]
 
 
-def metrics(r: Any, after: float = AFTER) -> Dict[str, Any]:
+def _first(v: Any) -> float:
+    return float(np.atleast_1d(np.asarray(v, dtype=float))[0])
+
+
+def metrics(r: Any, after: float = AFTER) -> dict[str, Any]:
     """Per-axis goal metrics of one run after ``after`` s, from the TRUE plant state."""
     m = r.t >= after
     e = r.eta - r.eta_d
@@ -76,8 +81,8 @@ def metrics(r: Any, after: float = AFTER) -> Dict[str, Any]:
     }
 
 
-def _run(controller: str, gains: Gains, sigma: float, duration: float, scenario: Optional[Scenario] = None,
-         plant: Optional[_core.VesselModel] = None, fields: Sequence[str] = LOGGED) -> Any:
+def _run(controller: str, gains: Gains, sigma: float, duration: float, scenario: Scenario | None = None,
+         plant: _core.VesselModel | None = None, fields: Sequence[str] = LOGGED) -> Any:
     sc = scenario if scenario is not None else paper_scenario()
     return simulate(sc, controller, gains=gains, noise_std=sigma if sigma > 0 else None, duration=duration,
                     plant=plant, fields=list(fields))
@@ -87,7 +92,7 @@ def _v(x: Any, fmt: str = "{:.3g}") -> str:
     return " / ".join(fmt.format(v) for v in np.atleast_1d(x))
 
 
-def other_reference(t: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+def other_reference(t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A figure-eight with a slow heading oscillation: differs from (49) in shape and speed."""
     t = np.asarray(t, dtype=float)
     w = 0.05
@@ -99,7 +104,7 @@ def other_reference(t: Any) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 # ---- figures --------------------------------------------------------------------------
 
-def _sweep_figure(path: Path, sigmas: Sequence[float], table: Dict[str, List[Dict[str, Any]]]) -> None:
+def _sweep_figure(path: Path, sigmas: Sequence[float], table: dict[str, list[dict[str, Any]]]) -> None:
     fig = Figure(figsize=(11, 7.5))
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.93, hspace=0.35, wspace=0.3)
     rows = [("tau_rms", "τ RMS"), ("tau_rate", "mean |dτ/dt|"), ("max_error", "true max |η − η_d|")]
@@ -117,7 +122,7 @@ def _sweep_figure(path: Path, sigmas: Sequence[float], table: Dict[str, List[Dic
     fig.savefig(path, dpi=80)
 
 
-def _transient_figure(path: Path, runs: Dict[str, Any]) -> None:
+def _transient_figure(path: Path, runs: dict[str, Any]) -> None:
     fig = Figure(figsize=(10, 6))
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08, top=0.93, hspace=0.3)
     ax = fig.add_subplot(2, 1, 1)
@@ -136,7 +141,7 @@ def _transient_figure(path: Path, runs: Dict[str, Any]) -> None:
     fig.savefig(path, dpi=80)
 
 
-def _pareto_figure(path: Path, points: Dict[str, Dict[str, Any]], sigma: float) -> None:
+def _pareto_figure(path: Path, points: dict[str, dict[str, Any]], sigma: float) -> None:
     fig = Figure(figsize=(8, 5.5))
     fig.subplots_adjust(left=0.1, right=0.98, bottom=0.1, top=0.93)
     ax = fig.add_subplot(1, 1, 1)
@@ -159,13 +164,13 @@ def run(out_dir: Path, quick: bool = False) -> str:
     duration = 25.0 if quick else 300.0
     sigmas = [1e-4, 1e-3] if quick else [1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2]
     options = _options() if not quick else [o for o in _options() if o[0] in ("traditional", "nonsingular robust")]
-    md: List[str] = ["## Beyond the paper: measurement noise", "",
-                     f"Paper scenario, h = 1 ms, implicit, {duration:g} s; metrics after {AFTER:g} s, per axis "
-                     "(surge / sway / yaw); errors are true errors (plant − reference). Mechanism and design: "
-                     "docs/noise.md.", ""]
+    md: list[str] = ["## Beyond the paper: measurement noise", "",
+                     (f"Paper scenario, h = 1 ms, implicit, {duration:g} s; metrics after {AFTER:g} s, per axis "
+                      "(surge / sway / yaw); errors are true errors (plant − reference). Mechanism and design: "
+                      "docs/noise.md."), ""]
 
     # sigma sweep of every law and the preset
-    table: Dict[str, List[Dict[str, Any]]] = {}
+    table: dict[str, list[dict[str, Any]]] = {}
     for label, ctrl, gains in options:
         table[label] = [metrics(_run(ctrl, gains(s), s, duration)) for s in sigmas]
     _sweep_figure(out_dir / "noise_sweep.png", sigmas, table)
@@ -201,19 +206,19 @@ def run(out_dir: Path, quick: bool = False) -> str:
     return "\n".join(md) + "\n"
 
 
-def goal_table(duration: float, quick: bool = False) -> List[str]:
+def goal_table(duration: float, quick: bool = False) -> list[str]:
     """The goals of docs/noise.md for gains="robust" at sigma = 1e-3 on each case."""
     sc = paper_scenario()
     v = sc.vessel
-    cases: List[Tuple[str, Scenario, Optional[_core.VesselModel]]] = [("paper", sc, None)]
+    cases: list[tuple[str, Scenario, _core.VesselModel | None]] = [("paper", sc, None)]
     if not quick:
         cases += [("one-tenth disturbance", sc.replace(disturbance="paper_tenth"), None),
                   ("plant M, D +20 %", sc, _core.VesselModel(v.M * 1.2, v.damping * 1.2)),
                   ("plant M, D −20 %", sc, _core.VesselModel(v.M * 0.8, v.damping * 0.8)),
                   ("other reference", sc.replace(reference=other_reference, eta0=np.array([-0.5, 0.6, 0.5])), None)]
     robust = Gains.robust(1e-3)
-    lines = ["| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
-             "planar RMS [m] | noise-free max error after 20 s | position < 1 cm by [s] | peak abs(τ) after 5 s |",
+    lines = [("| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
+              "planar RMS [m] | noise-free max error after 20 s | position < 1 cm by [s] | peak abs(τ) after 5 s |"),
              "|---|---|---|---|---|---|---|---|"]
     for name, scen, plant in cases:
         noisy = metrics(_run("nonsingular", robust, 1e-3, duration, scen, plant))
@@ -225,6 +230,6 @@ def goal_table(duration: float, quick: bool = False) -> List[str]:
             f"{_v(noisy['tau_rate'] / trad['tau_rate'], '{:.2f}')} | "
             f"{_v(noisy['max_error'] / sing['max_error'], '{:.2f}')} | {noisy['planar_rms']:.3g} | "
             f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |")
-    lines += ["", "Goals: τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, noise-free "
-              "max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N.", ""]
+    lines += ["", ("Goals: τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, noise-free "
+                   "max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N."), ""]
     return lines
