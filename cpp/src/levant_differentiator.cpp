@@ -2,8 +2,9 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/second_order_differentiator.hpp"
-#include "shipbs/super_twisting.hpp"
+#include "super_twisting.hpp"
 
 namespace shipbs {
 
@@ -35,80 +36,90 @@ LevantDifferentiator::LevantDifferentiator(const LevantDifferentiatorParams& par
     check(params).throw_if_invalid();
 }
 
-void LevantDifferentiator::reset(const Vec3& alpha0) noexcept {
-    beta_ = alpha0;
-    w_.setZero();
-    z2_.setZero();
+Status LevantDifferentiator::initial_state(const Vec3& alpha0, State& s) const noexcept {
+    if (!alpha0.allFinite()) return Status::NonFiniteInput;
+    s = State{alpha0, Vec3::Zero(), Vec3::Zero(), 0.0};
     if (params_.kind == CommandFilterKind::Filtering) {
-        beta_.setZero();  // z0 - integral of alpha
-        w_ = alpha0;      // z1 ~ alpha
+        s.beta.setZero();  // z0 - integral of alpha
+        s.w = alpha0;      // z1 ~ alpha
     }
-    elapsed_ = 0.0;
+    return Status::Ok;
 }
 
-FilterOutput LevantDifferentiator::step_levant(const Vec3& alpha, double h) noexcept {
+void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h, FilterOutput& y) const noexcept {
     const LevantDifferentiatorParams& p = params_;
     Vec3 l1 = p.l1, l2 = p.l2;
-    if (p.schedule_time > 0.0 && elapsed_ < p.schedule_time) {
-        const double q = elapsed_ / p.schedule_time;  // geometric interpolation in L
+    if (p.schedule_time > 0.0 && x.elapsed < p.schedule_time) {
+        const double q = x.elapsed / p.schedule_time;  // geometric interpolation in L
         for (int i = 0; i < 3; ++i) {
             l1[i] = p.l1_initial[i] * std::pow(p.l1[i] / p.l1_initial[i], q);
             l2[i] = p.l2_initial[i] * std::pow(p.l2[i] / p.l2_initial[i], q);
         }
     }
-    elapsed_ += h;
+    x.elapsed += h;
     const bool integral = p.derivative == DerivativeEstimate::Integral;
-    FilterOutput out;
     if (p.discretization == Discretization::Implicit) {
         for (int i = 0; i < 3; ++i) {
-            out.beta_dot[i] = detail::super_twisting_implicit(beta_[i], w_[i], alpha[i], 0.0, l1[i], l2[i], h);
-            if (integral) out.beta_dot[i] = w_[i];
+            y.beta_dot[i] = detail::super_twisting_implicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h);
+            if (integral) y.beta_dot[i] = x.w[i];
         }
-        out.beta = beta_;
+        y.beta = x.beta;
     } else {
-        out.beta = beta_;
+        y.beta = x.beta;
         for (int i = 0; i < 3; ++i) {
-            const double w_before = w_[i];
-            out.beta_dot[i] = detail::super_twisting_explicit(beta_[i], w_[i], alpha[i], 0.0, l1[i], l2[i], h);
-            if (integral) out.beta_dot[i] = w_before;
+            const double w_before = x.w[i];
+            y.beta_dot[i] = detail::super_twisting_explicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h);
+            if (integral) y.beta_dot[i] = w_before;
         }
     }
-    return out;
 }
 
-FilterOutput LevantDifferentiator::step(const Vec3& alpha, double h) noexcept {
-    FilterOutput out;
+Status LevantDifferentiator::advance(const State& s, const Vec3& alpha, double h, State& next,
+                                     FilterOutput& out) const noexcept {
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!alpha.allFinite()) return Status::NonFiniteInput;
+    State x = s;
+    FilterOutput y;
     switch (params_.kind) {
-        case CommandFilterKind::Levant: return step_levant(alpha, h);
-        case CommandFilterKind::SecondOrder:  // (S-6) on alpha: z0 = beta_, z1 = w_
+        case CommandFilterKind::Levant: advance_levant(x, alpha, h, y); break;
+        case CommandFilterKind::SecondOrder:  // (S-6) on alpha: z0 = beta, z1 = w
             for (int i = 0; i < 3; ++i) {
-                const double b = beta_[i] + h * w_[i] + h * h * z2_[i] - alpha[i];
-                beta_[i] = alpha[i] + detail::second_order_implicit(b, w_[i], z2_[i], params_.lipschitz[i], h);
+                const double b = x.beta[i] + h * x.w[i] + h * h * x.z2[i] - alpha[i];
+                x.beta[i] = alpha[i] + detail::second_order_implicit(b, x.w[i], x.z2[i], params_.lipschitz[i], h);
             }
-            out.beta = beta_;
-            out.beta_dot = w_;
-            return out;
+            y.beta = x.beta;
+            y.beta_dot = x.w;
+            break;
         case CommandFilterKind::Filtering:  // (S-6) on the integral of alpha, rectangle rule
             for (int i = 0; i < 3; ++i) {
-                const double b = beta_[i] + h * w_[i] + h * h * z2_[i] - h * alpha[i];
-                beta_[i] = detail::second_order_implicit(b, w_[i], z2_[i], params_.lipschitz[i], h);
+                const double b = x.beta[i] + h * x.w[i] + h * h * x.z2[i] - h * alpha[i];
+                x.beta[i] = detail::second_order_implicit(b, x.w[i], x.z2[i], params_.lipschitz[i], h);
             }
-            out.beta = w_;
-            out.beta_dot = z2_;
-            return out;
+            y.beta = x.w;
+            y.beta_dot = x.z2;
+            break;
         case CommandFilterKind::Linear:  // (S-7) by backward Euler, exact 2x2 solve
             for (int i = 0; i < 3; ++i) {
                 const double om = params_.omega[i], z = params_.zeta;
-                w_[i] = (w_[i] - h * om * om * (beta_[i] - alpha[i])) / (1.0 + 2.0 * z * om * h + om * om * h * h);
-                beta_[i] += h * w_[i];
+                x.w[i] = (x.w[i] - h * om * om * (x.beta[i] - alpha[i])) / (1.0 + 2.0 * z * om * h + om * om * h * h);
+                x.beta[i] += h * x.w[i];
             }
-            out.beta = beta_;
-            out.beta_dot = w_;
-            return out;
+            y.beta = x.beta;
+            y.beta_dot = x.w;
+            break;
     }
-    out.beta = beta_;
-    out.beta_dot.setZero();
-    return out;
+    if (!x.beta.allFinite() || !x.w.allFinite() || !x.z2.allFinite() || !y.beta.allFinite() ||
+        !y.beta_dot.allFinite())
+        return Status::NonFiniteOutput;
+    next = x;
+    out = y;
+    return Status::Ok;
+}
+
+Status LevantDifferentiator::reset(const Vec3& alpha0) noexcept { return initial_state(alpha0, state_); }
+
+Status LevantDifferentiator::step(const Vec3& alpha, double h, FilterOutput& out) noexcept {
+    return advance(state_, alpha, h, state_, out);
 }
 
 }  // namespace shipbs

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parameter_checks.hpp"
+
 #include "shipbs/math.hpp"
 
 namespace shipbs {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
+
 namespace shipbs {
 
 ParameterCheck check(const RobustGainInputs& in) {

@@ -17,6 +17,9 @@ _COMPONENTS = ("observer", "filter", "compensator")
 NOISE_OPTIONS = ("filter", "derivative", "l1_initial", "l2_initial", "schedule_time", "lipschitz", "omega",
                  "zeta", "linear_zone1", "linear_zone2", "adaptive_zone_gain", "adaptive_zone_max_sigma",
                  "noise_time_constant")
+_DISCRETIZATIONS = ("implicit", "explicit")
+# What the core's int parameters hold (C++ int, uint64 seed).
+_INT_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**64 - 1)}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
@@ -29,7 +32,7 @@ _RUNNING_LOCK = threading.Lock()
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
-                    gains: Union[None, str, Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                    gains: Union[None, str, Gains, Mapping[str, Any]] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                     **gain_values: Any) -> _core.Controller:
     """A controller by name: "traditional" (46), "singular" (47), "nonsingular" (S-5) or
@@ -58,17 +61,6 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance), options=options)
 
 
-def _gains(spec: Union[None, str, Gains], noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
-    """A Gains from None (the paper's), a Gains, or a preset name ("paper", "robust")."""
-    if spec is None or isinstance(spec, Gains):
-        return spec if spec is not None else Gains()
-    if spec == "paper":
-        return Gains()
-    if spec == "robust":
-        return Gains.robust(noise_std if noise_std is not None else 0.0, dt)
-    raise ValueError(f"gains must be a Gains, 'paper' or 'robust', got {spec!r}")
-
-
 def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
     """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all."""
     if spec is None:
@@ -83,8 +75,31 @@ def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
     return tuple(f for f in VECTOR_FIELDS if f in spec)
 
 
+def _gains(gains: Any, noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
+    """A Gains from None (the paper's), a Gains, a preset name ("paper"; "robust": Gains.robust
+    for ``noise_std`` and ``dt``, docs/noise.md), or a dict of gain values."""
+    if gains is None or (isinstance(gains, str) and gains == "paper"):
+        return Gains()
+    if isinstance(gains, Gains):
+        return gains
+    if isinstance(gains, str):
+        if gains == "robust":
+            return Gains.robust(noise_std if noise_std is not None else 0.0, dt)
+        raise ValueError(f"gains must be a Gains, a dict, 'paper' or 'robust', got {gains!r}")
+    if isinstance(gains, Mapping):
+        known = Gains().as_dict()
+        unknown = sorted(set(gains) - set(known), key=str)
+        if unknown:
+            raise TypeError(f"gains has unknown gain(s) {', '.join(map(str, unknown))}; known: {', '.join(known)}")
+        return Gains(**gains)
+    raise TypeError(f"gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', "
+                    f"got {type(gains).__name__}")
+
+
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
     if isinstance(spec, str):
+        if spec not in _DISCRETIZATIONS:
+            raise ValueError(f"discretization must be 'implicit' or 'explicit' (or a dict per component), got {spec!r}")
         return {c: spec for c in _COMPONENTS}
     if isinstance(spec, Mapping):
         unknown = sorted(set(spec) - set(_COMPONENTS))
@@ -262,12 +277,11 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     for name, value in (("substeps", substeps), ("decimation", decimation), ("seed", seed)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{name} must be an int, got {type(value).__name__}")
-    if substeps < 1:
-        raise ValueError(f"substeps must be >= 1, got {substeps}")
-    if decimation < 1:
-        raise ValueError(f"decimation must be >= 1, got {decimation}")
-    if seed < 0:
-        raise ValueError(f"seed must be >= 0, got {seed}")
+        low, high = _INT_RANGES[name]
+        if value < low:
+            raise ValueError(f"{name} must be >= {low}, got {value}")
+        if value > high:
+            raise ValueError(f"{name} must be at most {high} (what the core holds), got {value}")
     logged = _fields(fields)
     if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
         rows = int(round(dur / dt)) // decimation + 1

@@ -23,12 +23,13 @@ double derivative_error(LevantDifferentiatorParams p, double eps, double duratio
     LevantDifferentiator filter(p);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-eps, eps);
-    filter.reset(Vec3::Constant(f(0.0)));
+    REQUIRE(filter.reset(Vec3::Constant(f(0.0))) == Status::Ok);
     double worst = 0.0;
     const bool filtering = p.kind == CommandFilterKind::Filtering;
     for (long k = 1; k <= std::lround(duration / h); ++k) {
         const double t = k * h;
-        const FilterOutput out = filter.step(Vec3::Constant(f(t) + u(rng)), h);
+        FilterOutput out;
+        REQUIRE(filter.step(Vec3::Constant(f(t) + u(rng)), h, out) == Status::Ok);
         // The filtering form's estimates lag the rectangle-rule integral by about h/2.
         const double te = filtering ? t - 0.5 * h : t;
         if (t >= t_check) worst = std::max(worst, (out.beta_dot - Vec3::Constant(f_dot(te))).cwiseAbs().maxCoeff());
@@ -98,12 +99,13 @@ TEST_CASE("linear command filter is backward Euler of (S-7)") {
     p.omega = Vec3(5.0, 10.0, 20.0);
     p.zeta = 0.8;
     LevantDifferentiator filter(p);
-    filter.reset(Vec3::Constant(0.3));
+    REQUIRE(filter.reset(Vec3::Constant(0.3)) == Status::Ok);
     Vec3 x1 = Vec3::Constant(0.3), x2 = Vec3::Zero();
     const double h = 1e-2;
     for (int k = 1; k <= 200; ++k) {
         const double a = f(k * h);
-        const FilterOutput out = filter.step(Vec3::Constant(a), h);
+        FilterOutput out;
+        REQUIRE(filter.step(Vec3::Constant(a), h, out) == Status::Ok);
         for (int i = 0; i < 3; ++i) {  // [1, -h; w^2 h, 1 + 2 zeta w h] [x1+; x2+] = [x1; x2 + h w^2 a]
             const double w = p.omega[i];
             Eigen::Matrix2d A;

@@ -50,34 +50,46 @@ ParameterCheck check(const LevantDifferentiatorParams& p);
 inline constexpr double kLevantC1 = 1.5, kLevantC2 = 1.1;
 
 struct FilterOutput {
-    Vec3 beta;      // filtered command, ~ alpha
-    Vec3 beta_dot;  // its derivative z, ~ alpha'
+    Vec3 beta{Vec3::Zero()};      // filtered command, ~ alpha
+    Vec3 beta_dot{Vec3::Zero()};  // its derivative z, ~ alpha'
 };
 
 class LevantDifferentiator {
 public:
+    // Levant: beta, w. SecondOrder: z0 = beta, z1 = w, z2. Filtering: z0 - integral of alpha
+    // in beta, z1 = w, z2. Linear: beta, beta' = w.
+    struct State {
+        Vec3 beta{Vec3::Zero()}, w{Vec3::Zero()}, z2{Vec3::Zero()};
+        double elapsed = 0.0;  // since the initial state, for the gain schedule
+    };
+
     explicit LevantDifferentiator(const LevantDifferentiatorParams& params = {});
 
     // beta(0) = alpha0, w(0) = 0 (SPEC §5); the other kinds start at rest on alpha0.
-    void reset(const Vec3& alpha0) noexcept;
+    // NonFiniteInput leaves `s` as it was.
+    Status initial_state(const Vec3& alpha0, State& s) const noexcept;
 
-    // One sample of period h with input alpha (SPEC §8). Implicit: returns the
-    // new beta and (beta+ - beta)/h. Explicit: returns the current beta and z,
-    // then advances by forward Euler.
-    FilterOutput step(const Vec3& alpha, double h) noexcept;
+    // One sample of period h with input alpha from `s` into `next` and `out` (SPEC §8).
+    // Implicit: out = the new beta and (beta+ - beta)/h. Explicit: out = the current
+    // beta and z, then forward Euler. Pure: `s` is read only. Errors leave `next` and
+    // `out` as they were: InvalidTimeStep (h not finite or <= 0), NonFiniteInput
+    // (alpha), NonFiniteOutput (the new state or the output would not be finite).
+    Status advance(const State& s, const Vec3& alpha, double h, State& next, FilterOutput& out) const noexcept;
 
-    const Vec3& beta() const noexcept { return beta_; }
-    const Vec3& w() const noexcept { return w_; }
+    // The held state, committed only on Ok.
+    Status reset(const Vec3& alpha0) noexcept;
+    Status step(const Vec3& alpha, double h, FilterOutput& out) noexcept;
+
+    const State& state() const noexcept { return state_; }
+    const Vec3& beta() const noexcept { return state_.beta; }
+    const Vec3& w() const noexcept { return state_.w; }
     const LevantDifferentiatorParams& params() const noexcept { return params_; }
 
 private:
-    FilterOutput step_levant(const Vec3& alpha, double h) noexcept;
+    void advance_levant(State& x, const Vec3& alpha, double h, FilterOutput& y) const noexcept;
 
     LevantDifferentiatorParams params_;
-    // Levant: beta, w. SecondOrder: z0, z1, z2. Filtering: z0 - integral of alpha, z1, z2.
-    // Linear: beta, beta'.
-    Vec3 beta_{Vec3::Zero()}, w_{Vec3::Zero()}, z2_{Vec3::Zero()};
-    double elapsed_ = 0.0;  // since reset, for the gain schedule
+    State state_;
 };
 
 }  // namespace shipbs

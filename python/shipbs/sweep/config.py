@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 from .. import _core
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
-from .plan import check_fields, parse_distribution, plan
+from .plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
 from .run import metric_names
 
 SWEEP_KEYS = {
@@ -37,6 +37,7 @@ SWEEP_KEYS = {
     "executor": "'threads' (default) or 'processes'",
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
+    "max_runs": "refuse a sweep of more runs than this before building it (default 100000)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
 TABLES = ("sweep", "base", "grid", "random", "runs", "plots")
@@ -65,8 +66,9 @@ def _number(value: Any, where: str) -> float:
     return float(value)
 
 
-def parse(doc: dict) -> tuple[dict, dict]:
-    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document."""
+def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
+    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document;
+    ``max_runs`` (the command line's) overrides sweep.max_runs."""
     unknown = sorted(set(doc) - set(TABLES))
     if unknown:
         raise ConfigError(f"unknown table(s) {unknown}; known: {list(TABLES)}")
@@ -93,6 +95,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
+    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS),
+                                                                     "sweep.max_runs", 1)
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
@@ -119,7 +123,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 for name, value in check_fields(r, f"runs[{i}]").items():
                     check_value(name, value, f"runs[{i}].{name}")
         kwargs.update(base=base, grid=grid, random=random, runs=runs)
-        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs)
+        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs, kwargs["max_runs"])
+        check_rows(rows)
     except ConfigError:
         raise
     except (TypeError, ValueError) as e:
@@ -154,7 +159,7 @@ def _check_random(name: str, spec: Any) -> None:
         raise ConfigError(f"{where}: an integer field takes an integers or choice distribution, got {kind}")
 
 
-def load(path: Any) -> tuple[dict, dict]:
+def load(path: Any, max_runs: Optional[int] = None) -> tuple[dict, dict]:
     """parse() of a TOML file; ConfigError names the file."""
     path = Path(path)
     try:
@@ -162,9 +167,13 @@ def load(path: Any) -> tuple[dict, dict]:
             doc = tomllib.load(f)
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
-    except tomllib.TOMLDecodeError as e:
+    except IsADirectoryError:
+        raise ConfigError(f"{path} is a directory, not a TOML file") from None
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot be read ({e.strerror or e})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise ConfigError(f"{path}: not valid TOML: {e}") from None
     try:
-        return parse(doc)
+        return parse(doc, max_runs)
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None
