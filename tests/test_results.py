@@ -91,7 +91,7 @@ def test_gains_take_a_dict_or_say_what_is_expected():
     np.testing.assert_array_equal(by_dict.tau, by_gains.tau)
     with pytest.raises(TypeError, match="gains has unknown gain"):
         shipbs.make_controller(gains={"k9": 1.0})
-    with pytest.raises(TypeError, match="gains must be a shipbs.Gains or a dict of gain values, got list"):
+    with pytest.raises(TypeError, match="gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', got list"):
         shipbs.make_controller(gains=[1.0])
 
 

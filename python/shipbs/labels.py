@@ -51,6 +51,16 @@ FIELDS = {
     "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
+    # the noise options (docs/noise.md)
+    "filter": "command filter", "derivative": r"filter output for $\dot\beta$",
+    "linear_zone1": r"linear zone of sig$^\gamma(\omega_1)$", "linear_zone2": r"linear zone of sig$^\gamma(\omega_2)$",
+    "adaptive_zone_gain": "zone / measured noise", "adaptive_zone_max_sigma": "declared noise std (zone cap)",
+    "noise_time_constant": "noise estimate time constant [s]", "schedule_time": "filter gain schedule time [s]",
+    "l1_initial": r"initial filter gain $l_1$", "l2_initial": r"initial filter gain $l_2$",
+    "lipschitz": r"filter Lipschitz bound $L$", "omega": r"linear filter $\omega$ [rad/s]",
+    "zeta": r"linear filter $\zeta$", "noise_position": "position noise std [m]",
+    "noise_heading": "heading noise std [rad]", "noise_velocity": "velocity noise std [m/s]",
+    "noise_yaw_rate": "yaw-rate noise std [rad/s]",
 }
 _VECTOR_FIELDS = {"eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
                   "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]"))}
