@@ -11,8 +11,11 @@ add_library(shipbs_core
   src/integrators.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
+  src/noise_level.cpp
   src/parameter_error.cpp
   src/reference.cpp
+  src/robust_gains.cpp
+  src/second_order_differentiator.cpp
   src/simulator.cpp
   src/vessel_model.cpp
 )

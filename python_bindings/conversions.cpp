@@ -124,6 +124,34 @@ const char* to_text(Discretization d) { return text_of(discretization_names(), d
 Integrator integrator(const std::string& s, const std::string& name) { return parse(integrator_names(), s, name); }
 const char* to_text(Integrator i) { return text_of(integrator_names(), i); }
 
+const std::vector<std::pair<const char*, CommandFilterKind>>& filter_kind_names() {
+    static const std::vector<std::pair<const char*, CommandFilterKind>> names{
+        {"levant", CommandFilterKind::Levant},
+        {"second_order", CommandFilterKind::SecondOrder},
+        {"filtering", CommandFilterKind::Filtering},
+        {"linear", CommandFilterKind::Linear}};
+    return names;
+}
+const std::vector<std::pair<const char*, DerivativeEstimate>>& derivative_names() {
+    static const std::vector<std::pair<const char*, DerivativeEstimate>> names{{"sliding", DerivativeEstimate::Sliding},
+                                                                               {"integral", DerivativeEstimate::Integral}};
+    return names;
+}
+const char* to_text(CommandFilterKind k) { return text_of(filter_kind_names(), k); }
+const char* to_text(DerivativeEstimate d) { return text_of(derivative_names(), d); }
+Discretization from_text(const std::string& s, const std::string& name, Discretization*) {
+    return parse(discretization_names(), s, name);
+}
+Integrator from_text(const std::string& s, const std::string& name, Integrator*) {
+    return parse(integrator_names(), s, name);
+}
+CommandFilterKind from_text(const std::string& s, const std::string& name, CommandFilterKind*) {
+    return parse(filter_kind_names(), s, name);
+}
+DerivativeEstimate from_text(const std::string& s, const std::string& name, DerivativeEstimate*) {
+    return parse(derivative_names(), s, name);
+}
+
 const std::vector<ControllerKind>& controller_kinds() {
     // The kinds are numbered from 0 and named by to_string(), the one list of them.
     static const std::vector<ControllerKind> kinds = [] {

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -58,6 +59,19 @@ shipbs::Discretization discretization(const std::string& s, const std::string& n
 const char* to_text(shipbs::Discretization d);
 const char* to_text(shipbs::Integrator i);
 shipbs::Integrator integrator(const std::string& s, const std::string& name = "integrator");
+const std::vector<std::pair<const char*, shipbs::CommandFilterKind>>& filter_kind_names();
+const std::vector<std::pair<const char*, shipbs::DerivativeEstimate>>& derivative_names();
+const char* to_text(shipbs::CommandFilterKind k);
+const char* to_text(shipbs::DerivativeEstimate d);
+// The named enums of the parameter structs, by type: from_text(s, name, (E*)nullptr).
+shipbs::Discretization from_text(const std::string& s, const std::string& name, shipbs::Discretization*);
+shipbs::Integrator from_text(const std::string& s, const std::string& name, shipbs::Integrator*);
+shipbs::CommandFilterKind from_text(const std::string& s, const std::string& name, shipbs::CommandFilterKind*);
+shipbs::DerivativeEstimate from_text(const std::string& s, const std::string& name, shipbs::DerivativeEstimate*);
+template <class V>
+inline constexpr bool is_named_enum =
+    std::is_same_v<V, shipbs::Discretization> || std::is_same_v<V, shipbs::Integrator> ||
+    std::is_same_v<V, shipbs::CommandFilterKind> || std::is_same_v<V, shipbs::DerivativeEstimate>;
 const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 

@@ -14,12 +14,19 @@ void bind_params(py::module_& m) {
     for (const auto& i : integrator_names()) integrators.append(i.first);
     m.attr("DISCRETIZATIONS") = py::tuple(discretizations);
     m.attr("INTEGRATORS") = py::tuple(integrators);
+    py::list filter_kinds, derivatives;
+    for (const auto& k : filter_kind_names()) filter_kinds.append(k.first);
+    for (const auto& d : derivative_names()) derivatives.append(d.first);
+    m.attr("FILTER_KINDS") = py::tuple(filter_kinds);
+    m.attr("DERIVATIVES") = py::tuple(derivatives);
     m.def(
         "_struct_from_fields", [](const py::object& type, const py::dict& fields) { return type(**fields); },
         "Unpickling helper: type(**fields).");
     bind_struct<DisturbanceObserverParams>(m, "DisturbanceObserverParams",
                                            "Gains of the finite-time disturbance observer (9)-(11).");
     bind_struct<LevantDifferentiatorParams>(m, "LevantDifferentiatorParams", "Gains of the command filter (27).");
+    bind_struct<AdaptiveZoneParams>(m, "AdaptiveZoneParams",
+                                    "The nonsingular law's linear zone sized online from the measured noise (S-8).");
     bind_struct<ActuatorLimits>(m, "ActuatorLimits", "Actuator magnitude and rate limits (inf: none).");
     bind_struct<FilterCompensatorParams>(m, "FilterCompensatorParams",
                                          "Gains of the filter-error compensator (S-3), (S-4).");

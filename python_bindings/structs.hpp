@@ -70,12 +70,9 @@ V from_python(py::handle obj, const std::string& name) {
         return as_uint64(obj, name);
     } else if constexpr (std::is_same_v<V, int>) {
         return static_cast<int>(as_integer(obj, name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-    } else if constexpr (std::is_same_v<V, Discretization> || std::is_same_v<V, Integrator>) {
+    } else if constexpr (is_named_enum<V>) {
         if (!py::isinstance<py::str>(obj)) throw py::type_error(name + " must be a str, got " + type_name(obj));
-        if constexpr (std::is_same_v<V, Discretization>)
-            return discretization(obj.cast<std::string>(), name);
-        else
-            return integrator(obj.cast<std::string>(), name);
+        return from_text(obj.cast<std::string>(), name, static_cast<V*>(nullptr));
     } else {
         static_assert(has_fields<V>::value, "a field type without a conversion");
         if (!py::isinstance<V>(obj))
@@ -96,7 +93,7 @@ py::object to_python(const V& v) {
         return py::bool_(v);
     } else if constexpr (std::is_integral_v<V>) {
         return py::int_(v);
-    } else if constexpr (std::is_same_v<V, Discretization> || std::is_same_v<V, Integrator>) {
+    } else if constexpr (is_named_enum<V>) {
         return py::str(to_text(v));
     } else {
         return py::cast(v);

@@ -29,8 +29,12 @@ def test_paper_defaults_come_from_cpp():
     np.testing.assert_array_equal(p.filter.l1, 200.0)
     np.testing.assert_array_equal(p.filter.l2, 4000.0)
     assert np.isinf(p.limits.magnitude).all() and np.isinf(p.limits.rate).all()
-    assert shipbs.Gains().as_dict() == {**expected, "gamma": 0.6, "kappa1": 20.0, "kappa2": 6.0, "l1": 200.0,
-                                        "l2": 4000.0}
+    paper = {**expected, "gamma": 0.6, "kappa1": 20.0, "kappa2": 6.0, "l1": 200.0, "l2": 4000.0}
+    gains = shipbs.Gains().as_dict()
+    assert {k: gains[k] for k in paper} == paper
+    # the noise options (docs/noise.md) default to the paper's law: no linear zone, Levant's z
+    assert (gains["filter_kind"], gains["derivative"], gains["linear_zone1"], gains["adaptive_zone_gain"]) == (
+        "levant", "sliding", 0.0, 0.0)
     c = shipbs.SimulationConfig()
     assert (c.dt, c.substeps, c.integrator, c.duration, c.decimation) == (1e-3, 1, "rk4", 300.0, 1)
     assert shipbs.Scenario().duration == c.duration
@@ -94,7 +98,9 @@ def test_a_gain_of_the_cpp_struct_is_a_gain_a_sweep_field_and_a_toml_key():
     assert gains == numeric
     assert gains <= set(SWEEP_FIELDS)
     from shipbs.sweep.config import parse
-    kwargs, _ = parse({"base": {name: 1.0 for name in gains if name != "gamma"}})
+    defaults = shipbs.Gains().as_dict()
+    kwargs, _ = parse({"base": {name: (defaults[name] if isinstance(defaults[name], str) else 1.0)
+                                for name in gains if name != "gamma"}})
     assert set(kwargs["base"]) == gains - {"gamma"}
 
 

@@ -38,11 +38,12 @@ def _plain_gain(value: Any) -> Any:
 
 
 def _gain_defaults() -> dict[str, Any]:
-    """The numeric fields of ControllerParams, limits aside (simulate(limits=...) sets those)."""
+    """The numeric fields of ControllerParams and its named filter options (filter_kind,
+    derivative), limits and discretizations aside (simulate(limits=..., discretization=...) set those)."""
     paths = _core.ControllerParams.FLAT_FIELDS
     return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
-            if paths[name][0] != "limits" and not isinstance(v, (bool, str))
-            and isinstance(v, (float, np.ndarray))}
+            if paths[name][0] != "limits" and not name.endswith("discretization")
+            and isinstance(v, (float, np.ndarray, str))}
 
 
 GAIN_DEFAULTS = _gain_defaults()
@@ -95,10 +96,27 @@ class Gains:
     def __reduce__(self) -> tuple:
         return (_gains_from_values, (self._values,))
 
+    @classmethod
+    def robust(cls, noise_std: Any = 1e-3, dt: float = 1e-3, *, alpha_ddot_bound: float = 4.0,
+               disturbance_rate_bound: float = 6.0 / 1.1) -> "Gains":
+        """The "robust" preset of the nonsingular law for measurement noise ``noise_std`` (what
+        shipbs.simulate takes: a float, {"eta": ..., "nu": ...} or {"position", "heading",
+        "velocity", "yaw_rate"}) at sample period ``dt``: the C++ robust_gains (docs/noise.md).
+        alpha_ddot_bound is the command filter's Lipschitz bound L, disturbance_rate_bound a
+        bound of |d'| (the FTDO's). The paper's gains with a noise-proof filter and observer."""
+        from .simulation import noise_per_signal
+
+        sigma = noise_per_signal(noise_std)
+        params = _core.robust_gains(
+            sigma_position=max(sigma["position"]), sigma_heading=sigma["heading"],
+            sigma_velocity=max(sigma["velocity"]), sigma_yaw_rate=sigma["yaw_rate"], h=dt,
+            alpha_ddot_bound=alpha_ddot_bound, disturbance_rate_bound=disturbance_rate_bound)
+        values = flat_values(params)
+        return cls(**{k: _plain_gain(values[k]) for k in GAIN_DEFAULTS})
+
 
 def _gains_from_values(values: dict[str, Any]) -> Gains:
     return Gains(**values)
-
 
 ReferenceSpec = Union[str, Callable[[float], Any], _core.Reference, dict]
 DisturbanceSpec = Union[str, None, "np.typing.ArrayLike", Callable[[float], Any], _core.Disturbance, dict]

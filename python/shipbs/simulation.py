@@ -1,6 +1,7 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
 from __future__ import annotations
 
+import math
 from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -22,7 +23,7 @@ def _bytes_per_row(fields: Sequence[str]) -> int:
     return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
 
 
-def controller_params(gains: Union[None, Gains, Mapping[str, Any]] = None,
+def controller_params(gains: Union[None, str, Gains, Mapping[str, Any]] = None,
                       discretization: Union[str, Mapping[str, str]] = "implicit",
                       limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                       **gain_values: Any) -> _core.ControllerParams:
@@ -42,7 +43,7 @@ def controller_params(gains: Union[None, Gains, Mapping[str, Any]] = None,
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
-                    gains: Union[None, Gains, Mapping[str, Any]] = None,
+                    gains: Union[None, str, Gains, Mapping[str, Any]] = None,
                     discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                     **gain_values: Any) -> _core.Controller:
@@ -74,19 +75,25 @@ def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
     return tuple(f for f in VECTOR_FIELDS if f in spec)
 
 
-def _gains(gains: Any) -> Gains:
-    """A Gains from None (the paper's), a Gains, or a dict of gain values."""
-    if gains is None:
+def _gains(gains: Any, noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
+    """A Gains from None (the paper's), a Gains, a preset name ("paper"; "robust": Gains.robust
+    for ``noise_std`` and ``dt``, docs/noise.md), or a dict of gain values."""
+    if gains is None or (isinstance(gains, str) and gains == "paper"):
         return Gains()
     if isinstance(gains, Gains):
         return gains
+    if isinstance(gains, str):
+        if gains == "robust":
+            return Gains.robust(noise_std if noise_std is not None else 0.0, dt)
+        raise ValueError(f"gains must be a Gains, a dict, 'paper' or 'robust', got {gains!r}")
     if isinstance(gains, Mapping):
         known = Gains().as_dict()
         unknown = sorted(set(gains) - set(known), key=str)
         if unknown:
             raise TypeError(f"gains has unknown gain(s) {', '.join(map(str, unknown))}; known: {', '.join(known)}")
         return Gains(**gains)
-    raise TypeError(f"gains must be a shipbs.Gains or a dict of gain values, got {type(gains).__name__}")
+    raise TypeError(f"gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', "
+                    f"got {type(gains).__name__}")
 
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
@@ -114,15 +121,42 @@ def _limits(spec: Optional[Mapping[str, Any]]) -> dict[str, Any]:
     return dict(spec)
 
 
+NOISE_SIGNALS = ("position", "heading", "velocity", "yaw_rate")
+
+
 def _noise(spec: Any) -> tuple[Any, Any]:
+    """noise_std as the (eta, nu) std vectors of the simulator. A float is every signal; a dict
+    has "eta" and/or "nu" (each a float or length 3), or per signal "position" (x, y),
+    "heading" (psi), "velocity" (u, v), "yaw_rate" (r); a missing key is 0."""
     if spec is None:
         return 0.0, 0.0
     if isinstance(spec, Mapping):
-        unknown = sorted(set(spec) - {"eta", "nu"})
-        if unknown:
-            raise ValueError(f"noise_std has unknown key(s) {unknown}; known: ['eta', 'nu']")
+        per_signal = set(spec) & set(NOISE_SIGNALS)
+        unknown = sorted(set(spec) - {"eta", "nu"} - set(NOISE_SIGNALS))
+        if unknown or (per_signal and set(spec) & {"eta", "nu"}):
+            raise ValueError(f"noise_std has unknown or mixed key(s) {sorted(spec)}; known: either "
+                             f"['eta', 'nu'] or {list(NOISE_SIGNALS)}")
+        if per_signal:
+            s = {k: _noise_scalar(spec.get(k, 0.0), k) for k in NOISE_SIGNALS}
+            return ([s["position"], s["position"], s["heading"]], [s["velocity"], s["velocity"], s["yaw_rate"]])
         return spec.get("eta", 0.0), spec.get("nu", 0.0)
     return spec, spec
+
+
+def _noise_scalar(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"noise_std[{name!r}] must be a number, got {type(value).__name__}")
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"noise_std[{name!r}] must be >= 0 and finite, got {value!r}")
+    return float(value)
+
+
+def noise_per_signal(spec: Any) -> dict[str, Any]:
+    """noise_std (any form simulate takes) as the std of each signal: "position" and
+    "velocity" as pairs (x, y) and (u, v), "heading" and "yaw_rate" as floats."""
+    eta, nu = (np.broadcast_to(np.asarray(v, dtype=float), 3) for v in _noise(spec))
+    return {"position": (float(eta[0]), float(eta[1])), "heading": float(eta[2]),
+            "velocity": (float(nu[0]), float(nu[1])), "yaw_rate": float(nu[2])}
 
 
 def stage_grid(dt: float, substeps: int, duration: float) -> np.ndarray:
@@ -250,7 +284,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              use_true_disturbance: bool = False, wrap_heading: Optional[bool] = None,
              stop_on_error: Optional[bool] = None, fields: Optional[Sequence[str]] = None,
              divergence_bound: Optional[float] = None,
-             config: Optional[_core.SimulationConfig] = None) -> SimulationResult:
+             config: Optional[_core.SimulationConfig] = None,
+             gains: Union[None, str, Gains] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
@@ -267,6 +302,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     simulations in parallel; Ctrl-C stops it (KeyboardInterrupt). Python callables for the
     reference or disturbance are evaluated before the run, in bounded chunks, on all plant
     stage times (spacing dt / (2 substeps)).
+    ``gains`` overrides ``scenario.gains``: a Gains, "paper", or "robust" (Gains.robust sized
+    from this run's ``noise_std`` and ``dt``, docs/noise.md).
     """
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -293,12 +330,13 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if discretization != "implicit" or limits is not None or use_true_disturbance:
-            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
+        if discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None:
+            raise ValueError("discretization, limits, use_true_disturbance and gains configure a controller built by "
                              "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
-        ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
+        run_gains = sc.gains if gains is None else _gains(gains, noise_std, cfg.dt)
+        ctrl = make_controller(controller, sc.vessel, gains=run_gains, discretization=discretization,
                                limits=limits, use_true_disturbance=use_true_disturbance)
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \

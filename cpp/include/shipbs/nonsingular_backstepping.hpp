@@ -8,6 +8,7 @@
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
 #include "shipbs/levant_differentiator.hpp"
+#include "shipbs/noise_level.hpp"
 
 namespace shipbs {
 
@@ -27,6 +28,7 @@ public:
         // Compensator inputs of the last committed sample: they drive (S-3), (S-4) over the next period.
         Mat3 R{Mat3::Identity()};
         Vec3 filter_error{Vec3::Zero()};
+        NoiseLevelEstimator noise{};  // for the adaptive linear zone of sig^gamma(omega1)
     };
     const State& law_state() const noexcept { return law_; }
 
@@ -40,6 +42,7 @@ private:
     bool paper_literal_;
     LevantDifferentiator filter_;        // kernels: their states live in state_
     FilterErrorCompensator compensator_;
+    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
     State law_;
     State candidate_;  // of the sample being computed; commit() makes it law_
 };

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "shipbs/controller.hpp"
+#include "shipbs/noise_level.hpp"
 #include "shipbs/filter_compensator.hpp"
 #include "shipbs/simulator.hpp"
 #include "shipbs/vessel_model.hpp"
@@ -70,6 +71,26 @@ struct FieldsOf<LevantDifferentiatorParams> {
         f("l1", &P::l1, "command-filter gain l1, per axis (27)");
         f("l2", &P::l2, "command-filter gain l2, per axis (27)");
         f("discretization", &P::discretization, "'implicit' (default) or 'explicit' (SPEC §8)");
+        f("filter_kind", &P::kind,
+          "'levant' (S-2, the paper's), 'second_order', 'filtering' (S-6) or 'linear' (S-7) (docs/noise.md)");
+        f("derivative", &P::derivative, "Levant's beta': 'sliding' (z, the paper's) or 'integral' (w)");
+        f("l1_initial", &P::l1_initial, "Levant gain schedule: l1 at reset, per axis (docs/noise.md)");
+        f("l2_initial", &P::l2_initial, "Levant gain schedule: l2 at reset, per axis");
+        f("schedule_time", &P::schedule_time, "Levant gains go from the initial ones to l1, l2 over this [s] (0: off)");
+        f("lipschitz", &P::lipschitz, "L of 'second_order' and 'filtering' (S-6), per axis");
+        f("omega", &P::omega, "'linear' filter natural frequency [rad/s] (S-7), per axis");
+        f("zeta", &P::zeta, "'linear' filter damping ratio (S-7)");
+    }
+};
+
+template <>
+struct FieldsOf<AdaptiveZoneParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = AdaptiveZoneParams;
+        f("adaptive_zone_gain", &P::gain, "linear_zone1 widened to this * the measured noise (S-8); 0: off");
+        f("adaptive_zone_max_sigma", &P::max_sigma, "the declared noise std: the zone never opens wider than gain * this");
+        f("noise_time_constant", &P::time_constant, "time constant of the noise estimate [s] (S-8)");
     }
 };
 
@@ -115,6 +136,10 @@ struct FieldsOf<ControllerParams> {
         f("limits", &P::limits, "actuator magnitude and rate limits");
         f("use_true_disturbance", &P::use_true_disturbance,
           "diagnostic: feed forward the true d instead of d_hat");
+        f("linear_zone1", &P::linear_zone1, "linear zone of sig^gamma(omega1) in alpha, per axis (SPEC §11); 0: the paper's");
+        f("linear_zone2", &P::linear_zone2, "linear zone of sig^gamma(omega2) in tau, per axis (SPEC §11); 0: the paper's");
+        f("adaptive_zone", &P::adaptive_zone, "linear_zone1 sized online from the measured noise (S-8)");
+        f("max_period", &P::max_period, "largest accepted sample period h [s]; longer: TimeStepTooLarge");
     }
 };
 
