@@ -6,14 +6,23 @@ add_library(shipbs_core
   src/controller.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
+  src/environment.cpp
+  src/feedback_reference.cpp
   src/filter_compensator.cpp
   src/integrators.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
+  src/los_guidance.cpp
+  src/ocean_current.cpp
   src/parameter_error.cpp
   src/reference.cpp
+  src/reference_model.cpp
+  src/route.cpp
   src/simulator.cpp
   src/vessel_model.cpp
+  src/wave_drift.cpp
+  src/wave_motion.cpp
+  src/waypoint_trajectory.cpp
 )
 add_library(shipbs::core ALIAS shipbs_core)
 set_target_properties(shipbs_core PROPERTIES EXPORT_NAME core OUTPUT_NAME shipbs POSITION_INDEPENDENT_CODE ON)

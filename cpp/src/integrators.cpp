@@ -2,43 +2,83 @@
 
 namespace shipbs {
 
-static VesselState derivative(const VesselModel& model, const Vec3& d, const VesselState& x,
-                              const Vec3& tau) noexcept {
-    const StateDerivative dx = model.dynamics(x.eta, x.nu, tau, d);  // (1)
-    return {dx.eta_dot, dx.nu_dot};
-}
+namespace {
 
-static VesselState axpy(const VesselState& x, double a, const VesselState& k) noexcept {
+// (1) without current; the stage time is not needed.
+struct StillWater {
+    const VesselModel& model;
+    VesselState operator()(double, const Vec3& d, const VesselState& x, const Vec3& tau) const noexcept {
+        const StateDerivative dx = model.dynamics(x.eta, x.nu, tau, d);  // (1)
+        return {dx.eta_dot, dx.nu_dot};
+    }
+};
+
+// (1) in the relative velocity nu_r = nu - nu_c (SPEC §13).
+struct WithCurrent {
+    const VesselModel& model;
+    const OceanCurrent& current;
+    VesselState operator()(double t, const Vec3& d, const VesselState& x, const Vec3& tau) const noexcept {
+        const StateDerivative dx = current.dynamics(model, t, x.eta, x.nu, tau, d);
+        return {dx.eta_dot, dx.nu_dot};
+    }
+};
+
+VesselState axpy(const VesselState& x, double a, const VesselState& k) noexcept {
     return {x.eta + a * k.eta, x.nu + a * k.nu};
 }
 
-VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
-                       const VesselState& x, const Vec3& tau, double h) noexcept {
-    return axpy(x, h, derivative(model, disturbance.at(t), x, tau));
+template <class F>
+VesselState euler(const F& f, const Disturbance& disturbance, double t, const VesselState& x, const Vec3& tau,
+                  double h) noexcept {
+    return axpy(x, h, f(t, disturbance.at(t), x, tau));
 }
 
-VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
-                     const VesselState& x, const Vec3& tau, double h) noexcept {
+template <class F>
+VesselState rk4(const F& f, const Disturbance& disturbance, double t, const VesselState& x, const Vec3& tau,
+                double h) noexcept {
     // Stages 2 and 3 share the time t + h/2: evaluate d there once.
     const Vec3 d_mid = disturbance.at(t + 0.5 * h);
-    const VesselState k1 = derivative(model, disturbance.at(t), x, tau);
-    const VesselState k2 = derivative(model, d_mid, axpy(x, 0.5 * h, k1), tau);
-    const VesselState k3 = derivative(model, d_mid, axpy(x, 0.5 * h, k2), tau);
-    const VesselState k4 = derivative(model, disturbance.at(t + h), axpy(x, h, k3), tau);
+    const VesselState k1 = f(t, disturbance.at(t), x, tau);
+    const VesselState k2 = f(t + 0.5 * h, d_mid, axpy(x, 0.5 * h, k1), tau);
+    const VesselState k3 = f(t + 0.5 * h, d_mid, axpy(x, 0.5 * h, k2), tau);
+    const VesselState k4 = f(t + h, disturbance.at(t + h), axpy(x, h, k3), tau);
     return {x.eta + (h / 6.0) * (k1.eta + 2.0 * k2.eta + 2.0 * k3.eta + k4.eta),
             x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
 }
 
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+template <class F>
+VesselState substepped(Integrator method, const F& f, const Disturbance& disturbance, double t, const VesselState& x,
+                       const Vec3& tau, double h, int substeps) noexcept {
     const double hs = h / substeps;
     VesselState y = x;
     for (int i = 0; i < substeps; ++i) {
         const double ti = t + i * hs;
-        y = method == Integrator::RK4 ? rk4_step(model, disturbance, ti, y, tau, hs)
-                                      : euler_step(model, disturbance, ti, y, tau, hs);
+        y = method == Integrator::RK4 ? rk4(f, disturbance, ti, y, tau, hs) : euler(f, disturbance, ti, y, tau, hs);
     }
     return y;
+}
+
+}  // namespace
+
+VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                       const VesselState& x, const Vec3& tau, double h) noexcept {
+    return euler(StillWater{model}, disturbance, t, x, tau, h);
+}
+
+VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
+                     const VesselState& x, const Vec3& tau, double h) noexcept {
+    return rk4(StillWater{model}, disturbance, t, x, tau, h);
+}
+
+VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+    return substepped(method, StillWater{model}, disturbance, t, x, tau, h, substeps);
+}
+
+VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                      const OceanCurrent& current, double t, const VesselState& x, const Vec3& tau, double h,
+                      int substeps) noexcept {
+    return substepped(method, WithCurrent{model, current}, disturbance, t, x, tau, h, substeps);
 }
 
 }  // namespace shipbs

@@ -12,6 +12,7 @@ const char* status_message(Status s) noexcept {
         case Status::NonFiniteInput: return "non-finite measurement or reference: sample dropped";
         case Status::NonFiniteOutput: return "control law produced a non-finite value: output held";
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
+        case Status::ReferenceLimited: return "reference-model velocity or acceleration limit active";
     }
     return "unknown status";
 }

@@ -23,6 +23,10 @@ ParameterCheck check(const SimulationConfig& c) {
     detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
     detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
     detail::require_finite(r, "noise_nu_std", c.noise_nu_std);
+    if (r.ok()) {
+        r = check(c.environment);
+        if (!r.ok()) r.parameter = "environment." + r.parameter;
+    }
     if (r.ok() && !(c.duration / c.dt < 1e12)) {
         r.parameter = "duration";
         r.message = "duration / dt must be < 1e12, got " + detail::format_value(c.duration / c.dt);
@@ -38,12 +42,22 @@ std::size_t log_count(const SimulationConfig& c) noexcept {
     return (sample_count(c) - 1) / static_cast<std::size_t>(c.decimation) + 1;
 }
 
+// Validates before the members that need a valid config are built.
+static const SimulationConfig& checked(const SimulationConfig& c) {
+    check(c).throw_if_invalid();
+    return c;
+}
+
 ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant,
                                          const Reference& reference, const Disturbance& disturbance,
                                          const SimulationConfig& config)
-    : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
-    check(config).throw_if_invalid();
-}
+    : controller_(controller),
+      plant_(plant),
+      reference_(reference),
+      disturbance_(disturbance),
+      config_(checked(config)),
+      current_(config.environment.current),
+      waves_(config.environment.waves, config.dt) {}
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     x_ = x0;
@@ -51,6 +65,8 @@ void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
+    waves_.reset();
+    if (feedback_) feedback_->reset(x0.eta);
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
@@ -59,11 +75,19 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
         input_.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * normal_(rng_) : 0.0);
         input_.nu[i] = x_.nu[i] + (config_.noise_nu_std[i] > 0.0 ? config_.noise_nu_std[i] * normal_(rng_) : 0.0);
     }
+    if (waves_.active()) input_.eta += waves_.step();  // SPEC §13: wave motion is measured
+    if (config_.environment.velocity_through_water) input_.nu -= current_.body_velocity(t, x_.eta[2]);
     if (config_.wrap_measured_heading) input_.eta[2] = ssa(input_.eta[2]);
-    input_.reference = reference_.at(t);
+    if (feedback_)
+        feedback_->update(t, input_.eta, input_.reference);
+    else
+        input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    x_ = current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_, out.tau,
+                                       config_.dt, config_.substeps)
+                           : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt,
+                                       config_.substeps);
     ++k_;
     return s;
 }
@@ -98,6 +122,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
             case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+            default: break;  // statuses that controllers do not return
         }
         if (severity(s) > severity(window)) window = s;
         ++summary.samples;

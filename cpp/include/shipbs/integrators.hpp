@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shipbs/disturbance.hpp"
+#include "shipbs/ocean_current.hpp"
 #include "shipbs/types.hpp"
 #include "shipbs/vessel_model.hpp"
 
@@ -25,5 +26,10 @@ VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, d
 // `substeps` steps of h / substeps each (substeps >= 1).
 VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
                       double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
+
+// The same with an ocean current in the plant (SPEC §13, ocean_current.hpp).
+VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                      const OceanCurrent& current, double t, const VesselState& x, const Vec3& tau, double h,
+                      int substeps) noexcept;
 
 }  // namespace shipbs

@@ -10,6 +10,8 @@
 
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
+#include "shipbs/environment.hpp"
+#include "shipbs/feedback_reference.hpp"
 #include "shipbs/integrators.hpp"
 #include "shipbs/reference.hpp"
 
@@ -29,6 +31,7 @@ struct SimulationConfig {
     // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
     // non-finite): a state of 1e80 m is as useless as NaN and would otherwise run to the end.
     double divergence_bound = 1e9;
+    EnvironmentParams environment{};  // current and wave motion (SPEC §13); default: calm water
 };
 
 ParameterCheck check(const SimulationConfig& c);
@@ -79,6 +82,11 @@ public:
     // Plant to x0 at t = 0, controller reset, noise reseeded.
     void reset(const VesselState& x0) noexcept;
 
+    // Optional: a reference that needs the measured pose (guidance, a reference model
+    // run per sample); it replaces `reference` while set (nullptr: back to it). It must
+    // outlive the simulator; reset() resets it at the initial pose.
+    void set_feedback_reference(FeedbackReference* r) noexcept { feedback_ = r; }
+
     // One sample: measure (with noise), control, hold tau and integrate to the next sample.
     Status step(ControllerOutput& out) noexcept;
 
@@ -101,6 +109,9 @@ private:
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     ControlInput input_;
+    OceanCurrent current_;
+    WaveMotion waves_;
+    FeedbackReference* feedback_ = nullptr;
 };
 
 }  // namespace shipbs

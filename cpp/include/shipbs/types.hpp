@@ -17,6 +17,7 @@ enum class Status : std::int32_t {
     NonFiniteInput = -1,   // NaN/inf in a measurement or reference: sample dropped
     NonFiniteOutput = -2,  // the control law produced NaN/inf (singular law): held
     InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
+    ReferenceLimited = 20,  // a reference-model velocity or acceleration limit was active
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }

@@ -1,0 +1,19 @@
+#include "shipbs/environment.hpp"
+
+namespace shipbs {
+
+static ParameterCheck prefixed(ParameterCheck c, const std::string& prefix) {
+    if (!c.ok()) {
+        c.parameter = prefix + c.parameter;
+        c.message = prefix + c.message;
+    }
+    return c;
+}
+
+ParameterCheck check(const EnvironmentParams& p) {
+    ParameterCheck c = prefixed(check(p.current), "current.");
+    if (c.ok()) c = prefixed(check(p.waves), "waves.");
+    return c;
+}
+
+}  // namespace shipbs
