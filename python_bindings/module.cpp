@@ -367,6 +367,8 @@ py::tuple state_out(const VesselState& x) { return py::make_tuple(out(x.eta), ou
 
 }  // namespace
 
+void bind_missions(py::module_& m);  // missions.cpp
+
 PYBIND11_MODULE(_core, m) {
     m.doc() = "shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.";
 
@@ -386,6 +388,7 @@ PYBIND11_MODULE(_core, m) {
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
         .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .value("ReferenceLimited", Status::ReferenceLimited)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
@@ -745,5 +748,6 @@ PYBIND11_MODULE(_core, m) {
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"
           "thread meanwhile.");
 
+    bind_missions(m);
     m.attr("__version__") = "0.1.0";
 }

@@ -97,6 +97,8 @@ public:
     std::size_t sample_index() const noexcept { return k_; }
     const VesselState& state() const noexcept { return x_; }
     const SimulationConfig& config() const noexcept { return config_; }
+    // What the controller was given in the last step(): measured pose and velocity, reference.
+    const ControlInput& last_input() const noexcept { return input_; }
 
 private:
     Controller& controller_;

@@ -1,0 +1,326 @@
+// Bindings of the mission components (SPEC §13): reference model, waypoint trajectory,
+// LOS guidance, feedback references, environment, and the mission loop. Vectors go in
+// and out as NumPy arrays through pybind11's Eigen casters (copies).
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shipbs/shipbs.hpp"
+
+namespace py = pybind11;
+using namespace shipbs;
+
+namespace {
+
+std::vector<Waypoint> waypoints(const Eigen::MatrixXd& w) {
+    if (w.cols() != 3)
+        throw py::value_error("waypoints must have shape (N, 3) with columns x, y, speed, got " +
+                              std::to_string(w.rows()) + " x " + std::to_string(w.cols()));
+    std::vector<Waypoint> r(static_cast<std::size_t>(w.rows()));
+    for (Eigen::Index i = 0; i < w.rows(); ++i) r[i] = {w(i, 0), w(i, 1), w(i, 2)};
+    return r;
+}
+
+LosMethod los_method(const std::string& s) {
+    if (s == "los") return LosMethod::Los;
+    if (s == "ilos") return LosMethod::Ilos;
+    if (s == "alos") return LosMethod::Alos;
+    throw py::value_error("method must be 'los', 'ilos' or 'alos', got '" + s + "'");
+}
+
+WaveSpectrum spectrum(const std::string& s) {
+    if (s == "pierson_moskowitz") return WaveSpectrum::PiersonMoskowitz;
+    if (s == "jonswap") return WaveSpectrum::Jonswap;
+    throw py::value_error("spectrum must be 'pierson_moskowitz' or 'jonswap', got '" + s + "'");
+}
+
+ReferenceModelParams model_params(const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax,
+                                  bool shortest_turn) {
+    ReferenceModelParams p;
+    p.omega = omega;
+    p.zeta = zeta;
+    p.max_velocity = vmax;
+    p.max_acceleration = amax;
+    p.shortest_turn = shortest_turn;
+    return p;
+}
+
+WaveMotionParams wave_params(const std::string& spec, double Hs, double w0, double scale, double lambda,
+                             double gamma, const Vec3& rao, std::uint64_t seed) {
+    WaveMotionParams p;
+    p.spectrum = spectrum(spec);
+    p.significant_height = Hs;
+    p.peak_frequency = w0;
+    p.scale = scale;
+    p.lambda = lambda;
+    p.jonswap_gamma = gamma;
+    p.rao = rao;
+    p.seed = seed;
+    check(p).throw_if_invalid();
+    return p;
+}
+
+py::tuple sample_tuple(const ReferenceSample& s) { return py::make_tuple(Vec3(s.eta), Vec3(s.eta_dot), Vec3(s.eta_ddot)); }
+
+py::dict command_dict(const GuidanceCommand& c) {
+    py::dict d;
+    d["heading"] = c.heading;
+    d["speed"] = c.speed;
+    d["cross_track"] = c.cross_track;
+    d["along_track"] = c.along_track;
+    d["path_angle"] = c.path_angle;
+    d["leg"] = c.leg;
+    d["finished"] = c.finished;
+    return d;
+}
+
+const double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+void bind_missions(py::module_& m) {
+    py::class_<ThirdOrderReferenceModel>(m, "ReferenceModel",
+                                         "Fossen's third-order reference model (SPEC §13), exact for the period h.")
+        .def(py::init([](double h, const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax,
+                         bool shortest_turn) {
+                 return std::make_unique<ThirdOrderReferenceModel>(model_params(omega, zeta, vmax, amax, shortest_turn),
+                                                                   h);
+             }),
+             py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6), py::arg("zeta") = Vec3(1.0, 1.0, 1.0),
+             py::arg("max_velocity") = Vec3::Constant(kInf), py::arg("max_acceleration") = Vec3::Constant(kInf),
+             py::arg("shortest_turn") = true)
+        .def("reset", py::overload_cast<const Vec3&>(&ThirdOrderReferenceModel::reset), py::arg("eta0"),
+             "eta_d = eta0 at rest.")
+        .def(
+            "step", [](ThirdOrderReferenceModel& r, const Vec3& x) { return static_cast<int>(r.step(x)); },
+            py::arg("r"), "One period with r held; returns the status code (0 ok, 20 limited, -1 non-finite).")
+        .def_property_readonly("output", [](const ThirdOrderReferenceModel& r) { return sample_tuple(r.output()); },
+                               "(eta_d, eta_d_dot, eta_d_ddot).")
+        .def_property_readonly("period", &ThirdOrderReferenceModel::period);
+
+    py::class_<WaypointTrajectory, Reference>(m, "WaypointTrajectory",
+                                              "A route as a smooth time-parametrised reference (SPEC §13).")
+        .def(py::init([](const Eigen::MatrixXd& w, double turn_distance, double ramp_time) {
+                 WaypointTrajectoryParams p;
+                 p.waypoints = waypoints(w);
+                 p.turn_distance = turn_distance;
+                 p.ramp_time = ramp_time;
+                 return std::make_unique<WaypointTrajectory>(p);
+             }),
+             py::arg("waypoints"), py::arg("turn_distance") = 0.5, py::arg("ramp_time") = 10.0,
+             "waypoints: (N, 3) rows [x, y, speed of the leg that starts there].")
+        .def_property_readonly("duration", &WaypointTrajectory::duration);
+
+    py::class_<LosGuidance>(m, "LosGuidance", "LOS / ILOS / ALOS guidance along a route (SPEC §13).")
+        .def(py::init([](const Eigen::MatrixXd& w, const std::string& method, double lookahead, double kappa,
+                         double gamma, double acceptance_radius, bool along_track_switching) {
+                 LosGuidanceParams p;
+                 p.waypoints = waypoints(w);
+                 p.method = los_method(method);
+                 p.lookahead = lookahead;
+                 p.kappa = kappa;
+                 p.gamma = gamma;
+                 p.acceptance_radius = acceptance_radius;
+                 p.along_track_switching = along_track_switching;
+                 return std::make_unique<LosGuidance>(p);
+             }),
+             py::arg("waypoints"), py::arg("method") = "alos", py::arg("lookahead") = 1.0, py::arg("kappa") = 1.0,
+             py::arg("gamma") = 0.002, py::arg("acceptance_radius") = 0.5, py::arg("along_track_switching") = true)
+        .def("reset", &LosGuidance::reset)
+        .def(
+            "step",
+            [](LosGuidance& g, double x, double y, double h) {
+                GuidanceCommand c;
+                const Status s = g.step(x, y, h, c);
+                py::dict d = command_dict(c);
+                d["status"] = static_cast<int>(s);
+                return d;
+            },
+            py::arg("x"), py::arg("y"), py::arg("h"), "One sample at the measured position; a dict of the command.")
+        .def_property_readonly("integral_state", &LosGuidance::integral_state);
+
+    py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.");
+    py::class_<PathFollowingReference, FeedbackReference>(
+        m, "PathFollowingReference", "LOS guidance through the reference model: a heading-and-speed reference.")
+        .def(py::init([](const LosGuidance& g, double h, const Vec3& omega, const Vec3& zeta, const Vec3& vmax,
+                         const Vec3& amax) {
+                 return std::make_unique<PathFollowingReference>(g.params(),
+                                                                 model_params(omega, zeta, vmax, amax, true), h);
+             }),
+             py::arg("guidance"), py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6),
+             py::arg("zeta") = Vec3(1.0, 1.0, 1.0), py::arg("max_velocity") = Vec3::Constant(kInf),
+             py::arg("max_acceleration") = Vec3::Constant(kInf),
+             "Axis 0 of the model filters the speed, axis 2 the heading (axis 1 unused).")
+        .def("reset", &PathFollowingReference::reset, py::arg("eta0"))
+        .def(
+            "update",
+            [](PathFollowingReference& r, double t, const Vec3& eta) {
+                ReferenceSample s;
+                r.update(t, eta, s);
+                return sample_tuple(s);
+            },
+            py::arg("t"), py::arg("eta_measured"))
+        .def_property_readonly("command", [](const PathFollowingReference& r) { return command_dict(r.command()); });
+    py::class_<SetpointReference, FeedbackReference>(m, "SetpointReference",
+                                                     "Set-points from given times on, through the reference model.")
+        .def(py::init([](const std::vector<double>& times, const Eigen::MatrixXd& setpoints, double h,
+                         const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax) {
+                 if (setpoints.cols() != 3) throw py::value_error("setpoints must have shape (N, 3)");
+                 std::vector<Vec3> s(static_cast<std::size_t>(setpoints.rows()));
+                 for (Eigen::Index i = 0; i < setpoints.rows(); ++i) s[i] = setpoints.row(i).transpose();
+                 return std::make_unique<SetpointReference>(times, s, model_params(omega, zeta, vmax, amax, true), h);
+             }),
+             py::arg("times"), py::arg("setpoints"), py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6),
+             py::arg("zeta") = Vec3(1.0, 1.0, 1.0), py::arg("max_velocity") = Vec3::Constant(kInf),
+             py::arg("max_acceleration") = Vec3::Constant(kInf));
+
+    m.def(
+        "wave_spectrum",
+        [](const Eigen::VectorXd& omega, const std::string& spec, double Hs, double w0, double gamma) {
+            const WaveMotionParams p = wave_params(spec, Hs, w0, 1.0, 0.0, gamma, Vec3::Ones(), 1);
+            Eigen::VectorXd S(omega.size());
+            for (Eigen::Index i = 0; i < omega.size(); ++i) S[i] = wave_spectrum(p, omega[i]);
+            return S;
+        },
+        py::arg("omega"), py::arg("spectrum"), py::arg("significant_height"), py::arg("peak_frequency"),
+        py::arg("jonswap_gamma") = 3.3, "S(omega) [m^2 s] of the spectrum (full scale, no Froude scaling).");
+    py::class_<WaveMotion>(m, "WaveMotion", "First-order wave motion on the measured pose (SPEC §13).")
+        .def(py::init([](double h, const std::string& spec, double Hs, double w0, double scale, double lambda,
+                         double gamma, const Vec3& rao, std::uint64_t seed) {
+                 return std::make_unique<WaveMotion>(wave_params(spec, Hs, w0, scale, lambda, gamma, rao, seed), h);
+             }),
+             py::arg("h"), py::arg("spectrum") = "pierson_moskowitz", py::arg("significant_height") = 0.0,
+             py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0, py::arg("lambda_") = 0.0,
+             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0), py::arg("seed") = 1)
+        .def("reset", &WaveMotion::reset)
+        .def(
+            "sample",
+            [](WaveMotion& w, py::ssize_t n) {
+                if (n < 1) throw py::value_error("n must be >= 1, got " + std::to_string(n));
+                Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> y(n, 3);
+                for (py::ssize_t k = 0; k < n; ++k) y.row(k) = w.step().transpose();
+                return y;
+            },
+            py::arg("n"), "The next n samples, shape (n, 3).");
+    m.def(
+        "wave_model_scale",
+        [](const std::string& spec, double Hs, double w0, double scale, double lambda, double gamma) {
+            const WaveModelScale s = model_scale(wave_params(spec, Hs, w0, scale, lambda, gamma, Vec3::Ones(), 1));
+            py::dict d;
+            d["significant_height"] = s.significant_height;
+            d["peak_frequency"] = s.peak_frequency;
+            d["lambda"] = s.lambda;
+            d["sigma"] = s.sigma;
+            return d;
+        },
+        py::arg("spectrum"), py::arg("significant_height"), py::arg("peak_frequency"), py::arg("scale") = 70.0,
+        py::arg("lambda_") = 0.0, py::arg("jonswap_gamma") = 3.3, "Model-scale H_s, w0, lambda and sigma.");
+
+    py::class_<WaveDriftDisturbance, Disturbance>(m, "WaveDriftDisturbance",
+                                                  "Slowly varying wave-drift loads (SPEC §13), seeded.")
+        .def(py::init([](const Vec3& mean, const Vec3& std, double T, double duration, double grid_dt,
+                         std::uint64_t seed) {
+                 WaveDriftParams p{mean, std, T, duration, grid_dt, seed};
+                 return std::make_unique<WaveDriftDisturbance>(p);
+             }),
+             py::arg("mean") = Vec3::Zero(), py::arg("std") = Vec3::Zero(), py::arg("time_constant") = 60.0,
+             py::arg("duration") = 600.0, py::arg("grid_dt") = 0.5, py::arg("seed") = 1);
+    py::class_<SumDisturbance, Disturbance>(m, "SumDisturbance", "a + b (both kept alive).")
+        .def(py::init<const Disturbance&, const Disturbance&>(), py::arg("a"), py::arg("b"), py::keep_alive<1, 2>(),
+             py::keep_alive<1, 3>());
+
+    m.def(
+        "run_mission",
+        [](Controller& controller, const VesselModel& plant, const Disturbance& disturbance,
+           const Reference* reference, FeedbackReference* feedback, const Vec3& eta0, const Vec3& nu0, double dt,
+           double duration, int substeps, const Vec3& noise_eta_std, const Vec3& noise_nu_std, std::uint64_t seed,
+           double current_speed, double current_direction, double current_speed_amplitude,
+           double current_direction_amplitude, double current_period, bool velocity_through_water,
+           const std::string& wave_spectrum_name, double Hs, double w0, double scale, double lambda, double gamma,
+           const Vec3& rao, std::uint64_t wave_seed) {
+            if (!reference && !feedback) throw py::value_error("run_mission needs a reference or a feedback reference");
+            SimulationConfig c;
+            c.dt = dt;
+            c.duration = duration;
+            c.substeps = substeps;
+            c.noise_eta_std = noise_eta_std;
+            c.noise_nu_std = noise_nu_std;
+            c.seed = seed;
+            c.environment.current = {current_speed, current_direction, current_speed_amplitude,
+                                     current_direction_amplitude, current_period};
+            c.environment.velocity_through_water = velocity_through_water;
+            c.environment.waves = wave_params(wave_spectrum_name, Hs, w0, scale, lambda, gamma, rao, wave_seed);
+            const PaperReference unused;
+            ClosedLoopSimulator sim(controller, plant, reference ? *reference : unused, disturbance, c);
+            sim.set_feedback_reference(feedback);
+            auto* path = dynamic_cast<PathFollowingReference*>(feedback);
+            const auto n = static_cast<py::ssize_t>(sample_count(c));
+            const char* names[] = {"eta", "nu", "eta_measured", "eta_d", "eta_d_dot", "tau", "tau_demand", "d_hat"};
+            std::vector<py::array_t<double>> logs;
+            for (std::size_t i = 0; i < 8; ++i) logs.emplace_back(std::vector<py::ssize_t>{n, 3});
+            py::array_t<double> t(n), guidance({n, py::ssize_t(4)});  // cross-track, leg, heading cmd, state
+            py::array_t<std::int32_t> status(n);
+            std::vector<double*> p;
+            for (auto& a : logs) p.push_back(a.mutable_data());
+            double* tp = t.mutable_data();
+            double* gp = guidance.mutable_data();
+            std::int32_t* sp = status.mutable_data();
+            py::ssize_t rows = 0;
+            bool diverged = false;
+            {
+                py::gil_scoped_release release;
+                VesselState x0{eta0, nu0};
+                sim.reset(x0);
+                ControllerOutput out;
+                for (py::ssize_t k = 0; k < n; ++k) {
+                    const VesselState x = sim.state();
+                    tp[k] = sim.time();
+                    sp[k] = static_cast<std::int32_t>(sim.step(out));
+                    const ControlInput& in = sim.last_input();
+                    const Vec3* v[] = {&x.eta, &x.nu, &in.eta, &in.reference.eta, &in.reference.eta_dot,
+                                       &out.tau, &out.tau_demand, &out.d_hat};
+                    for (std::size_t i = 0; i < 8; ++i)
+                        for (int j = 0; j < 3; ++j) p[i][3 * k + j] = (*v[i])[j];
+                    const GuidanceCommand g = path ? path->command() : GuidanceCommand{};
+                    gp[4 * k + 0] = path ? g.cross_track : std::nan("");
+                    gp[4 * k + 1] = path ? g.leg : -1;
+                    gp[4 * k + 2] = path ? g.heading : std::nan("");
+                    gp[4 * k + 3] = path ? path->guidance().integral_state() : std::nan("");
+                    rows = k + 1;
+                    const VesselState& y = sim.state();
+                    if (!(y.eta.cwiseAbs().maxCoeff() <= c.divergence_bound &&
+                          y.nu.cwiseAbs().maxCoeff() <= c.divergence_bound)) {
+                        diverged = true;
+                        break;
+                    }
+                }
+            }
+            py::dict arrays;
+            arrays["t"] = t[py::slice(0, rows, 1)];
+            for (std::size_t i = 0; i < 8; ++i) arrays[names[i]] = logs[i][py::slice(0, rows, 1)];
+            arrays["guidance"] = guidance[py::slice(0, rows, 1)];
+            arrays["status"] = status[py::slice(0, rows, 1)];
+            arrays["plant_diverged"] = diverged;
+            return arrays;
+        },
+        py::arg("controller"), py::arg("plant"), py::arg("disturbance"), py::arg("reference").none(true),
+        py::arg("feedback").none(true), py::arg("eta0"), py::arg("nu0"), py::kw_only(), py::arg("dt") = 0.05,
+        py::arg("duration") = 100.0, py::arg("substeps") = 1, py::arg("noise_eta_std") = Vec3::Zero(),
+        py::arg("noise_nu_std") = Vec3::Zero(), py::arg("seed") = 0, py::arg("current_speed") = 0.0,
+        py::arg("current_direction") = 0.0, py::arg("current_speed_amplitude") = 0.0,
+        py::arg("current_direction_amplitude") = 0.0, py::arg("current_period") = 600.0,
+        py::arg("velocity_through_water") = false, py::arg("wave_spectrum") = "pierson_moskowitz",
+        py::arg("significant_height") = 0.0, py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0,
+        py::arg("lambda_") = 0.0, py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0),
+        py::arg("wave_seed") = 1,
+        "A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback\n"
+        "reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of\n"
+        "(N, 3) logs (eta, nu true; eta_measured, eta_d, eta_d_dot, tau, tau_demand, d_hat), t, status,\n"
+        "guidance (N, 4: cross-track, leg, heading command, integral state; NaN without guidance).");
+}
