@@ -264,7 +264,7 @@ void bind_missions(py::module_& m) {
             const char* names[] = {"eta", "nu", "eta_measured", "eta_d", "eta_d_dot", "tau", "tau_demand", "d_hat"};
             std::vector<py::array_t<double>> logs;
             for (std::size_t i = 0; i < 8; ++i) logs.emplace_back(std::vector<py::ssize_t>{n, 3});
-            py::array_t<double> t(n), guidance({n, py::ssize_t(4)});  // cross-track, leg, heading cmd, state
+            py::array_t<double> t(n), guidance({n, py::ssize_t(5)});  // cross-track, leg, heading cmd, state, finished
             py::array_t<std::int32_t> status(n);
             std::vector<double*> p;
             for (auto& a : logs) p.push_back(a.mutable_data());
@@ -288,10 +288,11 @@ void bind_missions(py::module_& m) {
                     for (std::size_t i = 0; i < 8; ++i)
                         for (int j = 0; j < 3; ++j) p[i][3 * k + j] = (*v[i])[j];
                     const GuidanceCommand g = path ? path->command() : GuidanceCommand{};
-                    gp[4 * k + 0] = path ? g.cross_track : std::nan("");
-                    gp[4 * k + 1] = path ? g.leg : -1;
-                    gp[4 * k + 2] = path ? g.heading : std::nan("");
-                    gp[4 * k + 3] = path ? path->guidance().integral_state() : std::nan("");
+                    gp[5 * k + 0] = path ? g.cross_track : std::nan("");
+                    gp[5 * k + 1] = path ? g.leg : -1;
+                    gp[5 * k + 2] = path ? g.heading : std::nan("");
+                    gp[5 * k + 3] = path ? path->guidance().integral_state() : std::nan("");
+                    gp[5 * k + 4] = path && g.finished ? 1.0 : 0.0;
                     rows = k + 1;
                     const VesselState& y = sim.state();
                     if (!(y.eta.cwiseAbs().maxCoeff() <= c.divergence_bound &&
@@ -322,5 +323,5 @@ void bind_missions(py::module_& m) {
         "A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback\n"
         "reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of\n"
         "(N, 3) logs (eta, nu true; eta_measured, eta_d, eta_d_dot, tau, tau_demand, d_hat), t, status,\n"
-        "guidance (N, 4: cross-track, leg, heading command, integral state; NaN without guidance).");
+        "guidance (N, 5: cross-track, leg, heading command, integral state, finished; NaN without guidance).");
 }

@@ -29,10 +29,16 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--noise", type=float, default=None, metavar="STD", help="measurement noise std on eta and nu")
     p.add_argument("--disturbance", default="paper", choices=["paper", "paper_tenth", "zero"])
     p.add_argument("--save", default=None, metavar="PATH", help="save the result (.npz, or .csv)")
+    p.add_argument("mission", nargs="?", default=None, metavar="MISSION.toml",
+                   help="run a mission file instead (shipbs.mission; the options above do not apply)")
+    p.add_argument("--out", default=None, metavar="DIR", help="mission output directory (default: next to the file)")
     p.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.mission:
+        from shipbs.mission.runner import main
+        return main(args.mission, args.out)
     import shipbs
 
     sc = shipbs.paper_scenario().replace(disturbance=args.disturbance)

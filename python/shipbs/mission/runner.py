@@ -1,0 +1,204 @@
+"""Running a mission: the C++ closed loop with the route, guidance and environment of a
+MissionConfig, its metrics, and the files it writes."""
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import tempfile
+from dataclasses import dataclass
+from typing import Any, Optional
+
+import numpy as np
+
+from .. import _core
+from ..simulation import make_controller
+from .config import MissionConfig, load
+
+
+def cross_track_error(positions: np.ndarray, waypoints: np.ndarray, legs: Optional[np.ndarray] = None) -> np.ndarray:
+    """Signed distance of each (x, y) to its leg's line (positive to starboard of the leg), a
+    plain NumPy computation independent of the C++ guidance. `legs` gives the leg index per
+    row; without it, the nearest leg segment is used."""
+    p = np.asarray(positions, dtype=float)[:, :2]
+    a, b = waypoints[:-1, :2], waypoints[1:, :2]
+    d = b - a
+    length = np.linalg.norm(d, axis=1)
+    t = d / length[:, None]
+    rel = p[:, None, :] - a[None, :, :]                       # (N, legs, 2)
+    along = np.einsum("nlk,lk->nl", rel, t)
+    signed = t[None, :, 0] * rel[..., 1] - t[None, :, 1] * rel[..., 0]
+    if legs is None:
+        clipped = np.clip(along, 0.0, length[None, :])
+        dist = np.linalg.norm(rel - clipped[..., None] * t[None], axis=2)
+        legs = np.argmin(dist, axis=1)
+    legs = np.clip(np.asarray(legs, dtype=int), 0, len(length) - 1)
+    return signed[np.arange(len(p)), legs]
+
+
+def _vessel(cfg: MissionConfig) -> _core.VesselModel:
+    v = cfg["vessel"]
+    if v["M"] is not None:
+        return _core.VesselModel(np.asarray(v["M"], dtype=float), v["damping"] or {})
+    return getattr(_core, v["preset"])()
+
+
+def _route_time(w: np.ndarray, ramp: float) -> float:
+    legs = np.linalg.norm(np.diff(w[:, :2], axis=0), axis=1)
+    return float(np.sum(legs / w[:-1, 2]) + ramp)
+
+
+@dataclass
+class MissionResult:
+    config: MissionConfig
+    arrays: dict[str, np.ndarray]
+    metrics: dict[str, Any]
+
+    def save(self, out_dir: "str | pathlib.Path") -> list[pathlib.Path]:
+        """Writes result.npz, metrics.json and (unless output.figure = false) mission.png into
+        out_dir, each whole or not at all (temporary name, then rename)."""
+        out = pathlib.Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        written = []
+
+        def atomic(name: str, write) -> None:
+            fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=pathlib.Path(name).suffix)
+            os.close(fd)
+            try:
+                write(tmp)
+                os.replace(tmp, out / name)
+            except BaseException:
+                pathlib.Path(tmp).unlink(missing_ok=True)
+                raise
+            written.append(out / name)
+
+        atomic("result.npz", lambda p: np.savez_compressed(p, **{k: v for k, v in self.arrays.items()
+                                                                  if isinstance(v, np.ndarray)}))
+        atomic("metrics.json", lambda p: pathlib.Path(p).write_text(json.dumps(self.metrics, indent=2) + "\n"))
+        if self.config["output"]["figure"]:
+            from .plot import mission_figure
+            atomic("mission.png", lambda p: mission_figure(self, p))
+        return written
+
+
+def run(cfg: MissionConfig, *, controller: Optional[str] = None, duration: Optional[float] = None,
+        method: Optional[str] = None) -> MissionResult:
+    """Runs a mission; `controller`, `duration` and `method` override the file's."""
+    m, g, rm, sens = cfg["mission"], cfg["guidance"], cfg["reference_model"], cfg["sensors"]
+    cur, waves, drift = cfg["current"], cfg["waves"], cfg["wave_drift"]
+    dt = float(m["dt"])
+    model = _vessel(cfg)
+    ctrl_name = controller or m["controller"]
+    c = make_controller(ctrl_name, model, limits=cfg["controller"]["limits"],
+                        discretization=cfg["controller"]["discretization"], **cfg["controller"]["gains"])
+    w = cfg.waypoints
+    reference, feedback = None, None
+    mode = m["mode"]
+    model_kw = dict(omega=np.array(rm["omega"]), zeta=np.array(rm["zeta"]),
+                    max_velocity=np.array(rm["max_velocity"]), max_acceleration=np.array(rm["max_acceleration"]))
+    if mode == "trajectory":
+        reference = _core.WaypointTrajectory(w, turn_distance=cfg["route"]["turn_distance"],
+                                             ramp_time=cfg["route"]["ramp_time"])
+        planned = reference.duration + 20.0
+    elif mode == "path_following":
+        guidance = _core.LosGuidance(w, method or g["method"], lookahead=g["lookahead"], kappa=g["kappa"],
+                                     gamma=g["gamma"], acceptance_radius=g["acceptance_radius"],
+                                     along_track_switching=g["along_track_switching"])
+        feedback = _core.PathFollowingReference(guidance, dt, **model_kw)
+        planned = _route_time(w, 40.0) * 1.2
+    else:
+        sp = cfg["setpoints"]
+        feedback = _core.SetpointReference(list(map(float, sp["times"])), np.asarray(sp["values"], dtype=float), dt,
+                                           **model_kw)
+        planned = float(sp["times"][-1]) + 60.0
+    T = float(duration or m["duration"] or planned)
+    disturbance = _core.ConstantDisturbance(0.0)
+    if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
+        disturbance = _core.WaveDriftDisturbance(np.array(_vec(drift["mean"])), np.array(_vec(drift["std"])),
+                                                 time_constant=drift["time_constant"], duration=T + 1.0,
+                                                 seed=drift["seed"])
+    arrays = _core.run_mission(
+        c, model, disturbance, reference, feedback, np.array(m["eta0"]), np.array(m["nu0"]), dt=dt, duration=T,
+        substeps=int(m["substeps"]), noise_eta_std=np.array(_vec(sens["noise_eta_std"])),
+        noise_nu_std=np.array(_vec(sens["noise_nu_std"])), seed=int(sens["seed"]), current_speed=cur["speed"],
+        current_direction=cur["direction"], current_speed_amplitude=cur["speed_amplitude"],
+        current_direction_amplitude=cur["direction_amplitude"], current_period=cur["period"],
+        velocity_through_water=bool(sens["velocity_through_water"]), wave_spectrum=waves["spectrum"],
+        significant_height=waves["significant_height"], peak_frequency=waves["peak_frequency"],
+        scale=waves["scale"], lambda_=waves["lambda"], jonswap_gamma=waves["jonswap_gamma"],
+        rao=np.array(_vec(waves["rao"])), wave_seed=int(waves["seed"]))
+    arrays = dict(arrays)
+    if mode == "path_following" and duration is None and m["duration"] is None:
+        done = np.flatnonzero(arrays["guidance"][:, 4] > 0)
+        if len(done):  # path following ends at the last waypoint: keep 10 s after it
+            end = min(len(arrays["t"]), done[0] + int(round(10.0 / dt)) + 1)
+            arrays = {k: (v[:end] if isinstance(v, np.ndarray) else v) for k, v in arrays.items()}
+    if w is not None:
+        legs = arrays["guidance"][:, 1] if mode == "path_following" else None
+        arrays["cross_track"] = cross_track_error(arrays["eta"], w, legs)
+    return MissionResult(cfg, arrays, _metrics(cfg, arrays, ctrl_name, method or g["method"]))
+
+
+def _vec(v: Any) -> list[float]:
+    a = np.asarray(v, dtype=float)
+    return (np.full(3, float(a)) if a.ndim == 0 else a).tolist()
+
+
+def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str) -> dict[str, Any]:
+    status = a["status"]
+    codes, counts = np.unique(status, return_counts=True)
+    mode = cfg["mission"]["mode"]
+    out: dict[str, Any] = {
+        "name": cfg["mission"]["name"], "mode": mode, "controller": controller,
+        "samples": int(len(status)), "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
+        "only_ok_or_saturated": bool(np.all((status == 0) | (status == 1))),
+        "plant_diverged": bool(a["plant_diverged"]),
+        "tau_abs_max": np.abs(a["tau"]).max(axis=0).tolist(),
+        "final_eta": a["eta"][-1].tolist(),
+    }
+    if mode == "path_following":
+        out["guidance"] = method
+        done = np.flatnonzero(a["guidance"][:, 4] > 0)
+        out["finished"] = bool(len(done))
+        out["finish_time"] = float(a["t"][done[0]]) if len(done) else None
+    if mode == "trajectory":
+        err = np.linalg.norm(a["eta"][:, :2] - a["eta_d"][:, :2], axis=1)
+        out["position_error_max"] = float(err.max())
+        out["position_error_rms"] = float(np.sqrt(np.mean(err ** 2)))
+    if "cross_track" in a:
+        out["steady_cross_track"] = steady_cross_track(a, cfg.waypoints, mode)
+    return out
+
+
+def steady_cross_track(a: dict[str, Any], w: np.ndarray, mode: str, settle: float = 0.7) -> list[float]:
+    """Largest |cross-track error| per leg over its steady part: from `settle` of its length to
+    1.5 m before its end (where turns begin: turn distance or acceptance radius), NaN if not sailed."""
+    out = []
+    a_, b_ = w[:-1, :2], w[1:, :2]
+    for k in range(len(w) - 1):
+        d = b_[k] - a_[k]
+        L = float(np.linalg.norm(d))
+        s = (a["eta"][:, :2] - a_[k]) @ (d / L)
+        on = (s > settle * L) & (s < L - 1.5)
+        if mode == "path_following":
+            on &= a["guidance"][:, 1] == k
+        else:  # a point near this leg
+            on &= np.abs(cross_track_error(a["eta"], w, np.full(len(s), k))) < 0.5
+        xte = np.abs(cross_track_error(a["eta"][on], w, np.full(int(on.sum()), k)))
+        out.append(float(xte.max()) if len(xte) else float("nan"))
+    return out
+
+
+def run_file(path: "str | pathlib.Path", **overrides: Any) -> MissionResult:
+    return run(load(path), **overrides)
+
+
+def main(path: str, out_dir: Optional[str] = None) -> int:
+    """`shipbs run FILE.toml`: runs the mission, writes its files, prints the metrics."""
+    r = run_file(path)
+    out = pathlib.Path(out_dir) if out_dir else pathlib.Path(path).with_suffix("")
+    files = r.save(out)
+    print(json.dumps(r.metrics, indent=2))
+    for f in files:
+        print(f"wrote {f}")
+    return 1 if r.metrics["plant_diverged"] else 0
