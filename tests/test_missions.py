@@ -1,0 +1,185 @@
+"""Missions (SPEC §13): the goals of docs/missions.md measured on the goal route, the wave
+spectrum of the wave-motion model, and the mission files."""
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from shipbs import _core, mission
+from shipbs.mission.config import from_dict
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples" / "missions"
+GOAL = EXAMPLES / "route_current_alos.toml"
+CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
+LIMITS = np.array([8.0, 2.5, 2.0])
+
+
+def goal(mode: str = "path_following", method: str = "alos") -> mission.MissionConfig:
+    cfg = mission.load(GOAL)
+    cfg["mission"]["mode"] = mode
+    cfg["guidance"]["method"] = method
+    cfg["mission"]["eta0"] = [-0.3, 0.2, 0.1]  # off the route: (47) is singular where z1 = 0
+    cfg["sensors"]["velocity_through_water"] = mode == "path_following"
+    return cfg
+
+
+def test_goal_route_is_cybership2_scale_with_right_angle_turns() -> None:
+    w = mission.load(GOAL).waypoints
+    legs = np.diff(w[:, :2], axis=0)
+    headings = np.arctan2(legs[:, 1], legs[:, 0])
+    assert len(w) >= 4 and np.all((w[:-1, 2] >= 0.1) & (w[:-1, 2] <= 0.2))
+    assert np.allclose(np.abs(np.angle(np.exp(1j * np.diff(headings)))), np.pi / 2)
+    cur = mission.load(GOAL)["current"]
+    assert cur["speed"] == 0.05 and abs(np.sin(cur["direction"] - headings[0])) == pytest.approx(1.0)
+
+
+def test_los_shows_the_crab_offset_that_ilos_and_alos_remove() -> None:
+    steady = {m: mission.run(goal(method=m)).metrics["steady_cross_track"] for m in ("los", "ilos", "alos")}
+    # Plain LOS: in steady state U sin(psi - pi_h) cancels the cross current V, so
+    # y_e / sqrt(Delta^2 + y_e^2) = V / U: y_e = Delta (V/U) / sqrt(1 - (V/U)^2) (by hand).
+    V, U, delta = 0.05, 0.15, 1.0
+    crab = delta * (V / U) / math.sqrt(1.0 - (V / U) ** 2)
+    for leg in (0, 2):  # the legs across the current
+        assert steady["los"][leg] == pytest.approx(crab, rel=0.02)
+    for m in ("ilos", "alos"):
+        assert max(steady[m]) < 0.01, (m, steady[m])
+    assert min(steady["los"][0], steady["los"][2]) > 30 * max(steady["ilos"] + steady["alos"])
+
+
+@pytest.mark.parametrize("controller", CONTROLLERS)
+def test_every_controller_completes_the_trajectory_mission(controller: str) -> None:
+    r = mission.run(goal("trajectory"), controller=controller)
+    m = r.metrics
+    assert m["only_ok_or_saturated"], m["status_counts"]
+    assert not m["plant_diverged"]
+    assert np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12)
+    assert np.linalg.norm(r.arrays["eta"][-1, :2] - r.config.waypoints[-1, :2]) < 0.01
+    assert max(m["steady_cross_track"]) < 0.01
+
+
+@pytest.mark.parametrize("controller", ("traditional", "nonsingular", "paper_literal"))
+def test_path_following_completes_with_every_nonsingular_law(controller: str) -> None:
+    r = mission.run(goal(), controller=controller)
+    assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
+    assert r.metrics["finished"]
+    assert np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12)
+
+
+def test_singular_law_cannot_follow_a_heading_and_speed_reference() -> None:
+    # The path-following reference holds z1 = 0 in x, y; (47)'s alpha' has |z1|^(gamma - 1).
+    r = mission.run(goal(), controller="singular", duration=5.0)
+    assert set(r.metrics["status_counts"]) == {"NonFiniteOutput"}
+
+
+def _spectrum_by_hand(w: np.ndarray, kind: str, Hs: float, w0: float, gamma: float = 3.3) -> np.ndarray:
+    pm = 5.0 / 16.0 * Hs**2 * w0**4 / w**5 * np.exp(-1.25 * (w0 / w) ** 4)
+    if kind == "pierson_moskowitz":
+        return pm
+    s = np.where(w <= w0, 0.07, 0.09)
+    return (1 - 0.287 * np.log(gamma)) * pm * gamma ** np.exp(-((w - w0) ** 2) / (2 * s**2 * w0**2))
+
+
+@pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
+def test_wave_spectra_match_the_formulas_and_hold_hs(kind: str) -> None:
+    w = np.linspace(0.05, 6.0, 20000)
+    S = _core.wave_spectrum(w, kind, 3.0, 0.7)
+    assert np.allclose(S, _spectrum_by_hand(w, kind, 3.0, 0.7), rtol=1e-12, atol=0)
+    assert 4 * math.sqrt(np.trapezoid(S, w)) == pytest.approx(3.0, rel=0.02)  # H_s = 4 sqrt(m0)
+    assert w[np.argmax(S)] == pytest.approx(0.7, rel=1e-3)
+
+
+@pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
+def test_wave_motion_spectrum_peaks_at_w0_with_the_chosen_height(kind: str) -> None:
+    Hs, w0, scale, h = 2.5, 0.6, 70.0, 0.02
+    ms = _core.wave_model_scale(kind, Hs, w0, scale)
+    wave = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11)
+    y = wave.sample(2**20)[:, 0]
+    f, P = signal.welch(y, fs=1.0 / h, nperseg=2**13)
+    omega, S = 2 * np.pi * f, P / (2 * np.pi)  # one-sided, per rad/s
+    w0_model = w0 * math.sqrt(scale)
+    assert ms["peak_frequency"] == pytest.approx(w0_model)
+    assert omega[np.argmax(S)] == pytest.approx(w0_model, rel=0.04)
+    # The lambda-model's spectrum equals S_max = sigma^2 at w0 (Froude-scaled by hand).
+    s_max = _spectrum_by_hand(np.array([w0]), kind, Hs, w0)[0] / scale**2.5
+    assert ms["sigma"] ** 2 == pytest.approx(s_max)
+    assert S.max() == pytest.approx(s_max, rel=0.15)
+    # Its variance is pi lambda w0 sigma^2 (integral of |h(jw)|^2): H_s = 4 std.
+    hs_model = 4 * math.sqrt(math.pi * ms["lambda"] * w0_model * s_max)
+    assert 4 * y.std() == pytest.approx(hs_model, rel=0.03)
+    # Against the chosen H_s: JONSWAP (lambda = 0.1) within 2 %; PM with lambda = 0.26 is
+    # 8 % high (the variance-matching lambda would be e^(5/4) / (5 pi) = 0.222).
+    expected = 0.988 if kind == "jonswap" else 1.082
+    assert 4 * y.std() / (Hs / scale) == pytest.approx(expected, rel=0.03)
+
+
+def test_wave_motion_is_seeded_and_reproducible() -> None:
+    a = _core.WaveMotion(0.02, significant_height=2.0, seed=5).sample(500)
+    b = _core.WaveMotion(0.02, significant_height=2.0, seed=5).sample(500)
+    c = _core.WaveMotion(0.02, significant_height=2.0, seed=6).sample(500)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.stem)
+def test_every_example_mission_runs(path: pathlib.Path) -> None:
+    r = mission.run_file(path)
+    assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
+    assert not r.metrics["plant_diverged"]
+    if "steady_cross_track" in r.metrics:
+        assert max(r.metrics["steady_cross_track"]) < 0.01
+
+
+def test_shipbs_run_writes_result_metrics_and_figure(tmp_path: pathlib.Path) -> None:
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "shipbs", "run", str(EXAMPLES / "setpoints_reference_model.toml"),
+                        "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert {f.name for f in out.iterdir()} == {"result.npz", "metrics.json", "mission.png"}
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["mode"] == "setpoints"
+    with np.load(out / "result.npz") as z:
+        assert z["eta"].shape == (metrics["samples"], 3)
+    assert (out / "mission.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_custom_vessel_from_the_file() -> None:
+    cfg = mission.load(EXAMPLES / "custom_vessel.toml")
+    r = mission.run(cfg, duration=2.0)
+    from shipbs.mission.runner import _vessel
+    v = _vessel(cfg)
+    assert np.array_equal(v.M, np.array(cfg["vessel"]["M"]))
+    assert v.damping[1, 3] == 20.0  # d22's |v| coefficient
+    assert r.metrics["samples"] == 101
+
+
+@pytest.mark.parametrize("raw,match", [
+    ({"mission": {"mode": "fly"}}, "mission.mode"),
+    ({"mission": {"mode": "trajectory"}}, "route.waypoints"),
+    ({"guidance": {"method": "x"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.method"),
+    ({"guidance": {"lookahed": 1}}, "lookahed"),
+    ({"environment": {"waves": {"spectrum": "bretschneider"}}}, "environment.waves.spectrum"),
+    ({"mission": {"eta0": [0, 0]}}, "mission.eta0"),
+    ({"sea": {}}, "unknown section"),
+])
+def test_bad_mission_files_name_the_field(raw: dict, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        cfg = from_dict(raw)
+        mission.run(cfg)
+
+
+def test_bad_component_values_raise_value_error_naming_them() -> None:
+    w = np.array([[0, 0, 0.1], [5, 0, 0.1], [5, 5, 0.1]])
+    with pytest.raises(ValueError, match="lookahead"):
+        _core.LosGuidance(w, "alos", lookahead=-1.0)
+    with pytest.raises(ValueError, match=r"waypoints\[1\].speed"):
+        _core.WaypointTrajectory(np.array([[0, 0, 0.1], [5, 0, 0.0], [5, 5, 0.1]]))
+    with pytest.raises(ValueError, match="omega"):
+        _core.ReferenceModel(0.1, omega=np.array([0.1, -1.0, 0.1]))
+    with pytest.raises(ValueError, match="significant_height"):
+        _core.WaveMotion(0.1, significant_height=-1.0)
