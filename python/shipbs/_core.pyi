@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FeedbackReference', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'LosGuidance', 'PaperDisturbance', 'PaperReference', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'SampledDisturbance', 'SampledReference', 'SetpointReference', 'SinusoidalDisturbance', 'Status', 'SumDisturbance', 'VesselModel', 'WaveDriftDisturbance', 'WaveMotion', 'WaypointTrajectory', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -16,6 +16,7 @@ class Status(enum.IntEnum):
     NonFiniteInput: typing.ClassVar[Status]
     NonFiniteOutput: typing.ClassVar[Status]
     Ok: typing.ClassVar[Status]
+    ReferenceLimited: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
     @classmethod
     def __new__(cls, value):
@@ -272,6 +273,103 @@ class Controller:
         """
         The parameters as a dict of read-only arrays.
         """
+class ReferenceModel:
+    """
+    Fossen's third-order reference model (SPEC §13), exact for the period h.
+    """
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., shortest_turn: bool = True) -> None:
+        ...
+    def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        """
+        eta_d = eta0 at rest.
+        """
+    def step(self, r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> int:
+        """
+        One period with r held; returns the status code (0 ok, 20 limited, -1 non-finite).
+        """
+    @property
+    def output(self) -> tuple:
+        """
+        (eta_d, eta_d_dot, eta_d_ddot).
+        """
+    @property
+    def period(self) -> float:
+        ...
+class WaypointTrajectory(Reference):
+    """
+    A route as a smooth time-parametrised reference (SPEC §13).
+    """
+    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], turn_distance: typing.SupportsFloat | typing.SupportsIndex = 0.5, ramp_time: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+        """
+        waypoints: (N, 3) rows [x, y, speed of the leg that starts there].
+        """
+    @property
+    def duration(self) -> float:
+        ...
+class LosGuidance:
+    """
+    LOS / ILOS / ALOS guidance along a route (SPEC §13).
+    """
+    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], method: str = 'alos', lookahead: typing.SupportsFloat | typing.SupportsIndex = 1.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 1.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.002, acceptance_radius: typing.SupportsFloat | typing.SupportsIndex = 0.5, along_track_switching: bool = True) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def step(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        One sample at the measured position; a dict of the command.
+        """
+    @property
+    def integral_state(self) -> float:
+        ...
+class FeedbackReference:
+    """
+    A reference that needs the measured pose each sample.
+    """
+class PathFollowingReference(FeedbackReference):
+    """
+    LOS guidance through the reference model: a heading-and-speed reference.
+    """
+    def __init__(self, guidance: LosGuidance, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
+        """
+        Axis 0 of the model filters the speed, axis 2 the heading (axis 1 unused).
+        """
+    def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    def update(self, t: typing.SupportsFloat | typing.SupportsIndex, eta_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple:
+        ...
+    @property
+    def command(self) -> dict:
+        ...
+class SetpointReference(FeedbackReference):
+    """
+    Set-points from given times on, through the reference model.
+    """
+    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], setpoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
+        ...
+class WaveMotion:
+    """
+    First-order wave motion on the measured pose (SPEC §13).
+    """
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def sample(self, n: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        The next n samples, shape (n, 3).
+        """
+class WaveDriftDisturbance(Disturbance):
+    """
+    Slowly varying wave-drift loads (SPEC §13), seeded.
+    """
+    def __init__(self, mean: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., time_constant: typing.SupportsFloat | typing.SupportsIndex = 60.0, duration: typing.SupportsFloat | typing.SupportsIndex = 600.0, grid_dt: typing.SupportsFloat | typing.SupportsIndex = 0.5, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        ...
+class SumDisturbance(Disturbance):
+    """
+    a + b (both kept alive).
+    """
+    def __init__(self, a: Disturbance, b: Disturbance) -> None:
+        ...
 def cybership2() -> VesselModel:
     """
     The paper's CyberShip II (m23 = 1.0115).
@@ -300,6 +398,13 @@ def run_closed_loop(controller: Controller, plant: VesselModel, reference: Refer
     the first summary['rows'] rows are written). Do not step the same controller from another
     thread meanwhile.
     """
+def run_mission(controller: Controller, plant: VesselModel, disturbance: Disturbance, reference: Reference, feedback: FeedbackReference, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.05, duration: typing.SupportsFloat | typing.SupportsIndex = 100.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, noise_eta_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., noise_nu_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 0, current_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_speed_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_period: typing.SupportsFloat | typing.SupportsIndex = 600.0, velocity_through_water: bool = False, wave_spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., wave_seed: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
+    """
+    A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback
+    reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of
+    (N, 3) logs (eta, nu true; eta_measured, eta_d, eta_d_dot, tau, tau_demand, d_hat), t, status,
+    guidance (N, 5: cross-track, leg, heading command, integral state, finished; NaN without guidance).
+    """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Smallest signed angle, wrapped to [-pi, pi).
@@ -307,5 +412,13 @@ def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
 def status_message(status: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
     Human-readable text of a status code.
+    """
+def wave_model_scale(spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> dict:
+    """
+    Model-scale H_s, w0, lambda and sigma.
+    """
+def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    """
+    S(omega) [m^2 s] of the spectrum (full scale, no Froude scaling).
     """
 __version__: str = '0.1.0'
