@@ -125,3 +125,42 @@ TEST_CASE("zero allocations in run() with caller buffers, and in steps with faul
         CHECK(s.rows == n);
     }
 }
+
+TEST_CASE("zero allocations in a mission: guidance, reference models, current and waves per sample") {
+    const VesselModel model(cybership2());
+    const PaperReference unused;
+    WaveDriftParams drift_params;
+    drift_params.mean = Vec3(0.2, 0.1, 0.0);
+    drift_params.std = Vec3(0.05, 0.05, 0.01);
+    const WaveDriftDisturbance drift(drift_params);  // set-up: allocates its samples
+    SimulationConfig config;
+    config.dt = 0.02;
+    config.environment.current.speed = 0.05;
+    config.environment.current.direction_amplitude = 0.3;
+    config.environment.waves.significant_height = 2.0;
+    config.environment.velocity_through_water = true;
+    LosGuidanceParams g;
+    g.waypoints = {{0, 0, 0.15}, {20, 0, 0.15}, {20, 20, 0.15}, {0, 20, 0.15}};
+    const WaypointTrajectory trajectory({g.waypoints, 1.0, 10.0});
+    for (LosMethod method : {LosMethod::Los, LosMethod::Ilos, LosMethod::Alos}) {
+        g.method = method;
+        PathFollowingReference path(g, ReferenceModelParams{}, config.dt);
+        SetpointReference setpoints({1.0, 50.0}, {Vec3(1, 1, 0), Vec3(0, 2, 1)}, ReferenceModelParams{}, config.dt);
+        for (FeedbackReference* feedback : {static_cast<FeedbackReference*>(&path),
+                                            static_cast<FeedbackReference*>(&setpoints),
+                                            static_cast<FeedbackReference*>(nullptr)}) {
+            auto controller = make_controller(ControllerKind::Nonsingular, model);
+            ClosedLoopSimulator sim(*controller, model, feedback ? static_cast<const Reference&>(unused) : trajectory,
+                                    drift, config);
+            sim.set_feedback_reference(feedback);
+            ControllerOutput out;
+            VesselState x0;
+            x0.eta = Vec3(-0.3, 0.2, 0.1);
+            const long before = g_allocations.load();
+            sim.reset(x0);
+            for (int k = 0; k < 20000; ++k) sim.step(out);
+            CHECK(g_allocations.load() - before == 0);
+            CHECK(std::isfinite(sim.state().eta[0]));
+        }
+    }
+}
