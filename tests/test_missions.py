@@ -2,6 +2,7 @@
 spectrum of the wave-motion model, and the mission files."""
 from __future__ import annotations
 
+import copy
 import json
 import math
 import pathlib
@@ -14,6 +15,7 @@ from scipy import signal
 
 from shipbs import _core, mission
 from shipbs.mission.config import from_dict
+from shipbs.studies import missions as study
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples" / "missions"
 GOAL = EXAMPLES / "route_current_alos.toml"
@@ -22,12 +24,12 @@ LIMITS = np.array([8.0, 2.5, 2.0])
 
 
 def goal(mode: str = "path_following", method: str = "alos") -> mission.MissionConfig:
-    cfg = mission.load(GOAL)
-    cfg["mission"]["mode"] = mode
-    cfg["guidance"]["method"] = method
-    cfg["mission"]["eta0"] = [-0.3, 0.2, 0.1]  # off the route: (47) is singular where z1 = 0
-    cfg["sensors"]["velocity_through_water"] = mode == "path_following"
-    return cfg
+    # Starts off the route: (47) is singular where z1 = 0.
+    return study.goal_config(mode, method)
+
+
+def test_the_study_goal_is_the_example_file() -> None:
+    assert from_dict(copy.deepcopy(study.GOAL)).sections == mission.load(GOAL).sections
 
 
 def test_goal_route_is_cybership2_scale_with_right_angle_turns() -> None:
@@ -133,6 +135,13 @@ def test_every_example_mission_runs(path: pathlib.Path) -> None:
     assert not r.metrics["plant_diverged"]
     if "steady_cross_track" in r.metrics:
         assert max(r.metrics["steady_cross_track"]) < 0.01
+
+
+def test_study_quick_returns_its_tables_and_figures(tmp_path: pathlib.Path) -> None:
+    md = study.run(tmp_path, quick=True)
+    assert "| ALOS |" in md and "| singular | path_following | NonFiniteOutput" in md
+    for name in ("missions_guidance.png", "missions_waves.png", "goal_alos/mission.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
 
 
 def test_shipbs_run_writes_result_metrics_and_figure(tmp_path: pathlib.Path) -> None:
