@@ -12,7 +12,6 @@ import sys
 import numpy as np
 import pytest
 from scipy import signal
-
 from shipbs import _core, mission
 from shipbs.mission.config import from_dict
 from shipbs.studies import missions as study

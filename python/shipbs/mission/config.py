@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 import pathlib
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Optional
+from typing import Any
 
 import numpy as np
 
@@ -42,14 +43,14 @@ ENVIRONMENT = ("current", "waves", "wave_drift")
 class MissionConfig:
     """A validated mission: one dict per section, defaults filled in."""
     sections: dict[str, dict[str, Any]]
-    source: Optional[pathlib.Path] = None
+    source: pathlib.Path | None = None
     extra: dict[str, Any] = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> dict[str, Any]:
         return self.sections[name]
 
     @property
-    def waypoints(self) -> Optional[np.ndarray]:
+    def waypoints(self) -> np.ndarray | None:
         w = self.sections["route"]["waypoints"]
         return None if w is None else np.asarray(w, dtype=float)
 
@@ -81,7 +82,7 @@ def _choice(value: Any, options: tuple[str, ...], name: str) -> str:
     return value
 
 
-def from_dict(raw: Mapping[str, Any], source: Optional[pathlib.Path] = None) -> MissionConfig:
+def from_dict(raw: Mapping[str, Any], source: pathlib.Path | None = None) -> MissionConfig:
     env = raw.get("environment", {})
     if not isinstance(env, Mapping):
         raise ValueError("environment must be a table")
@@ -121,7 +122,7 @@ def from_dict(raw: Mapping[str, Any], source: Optional[pathlib.Path] = None) -> 
     return MissionConfig(s, source)
 
 
-def load(path: "str | pathlib.Path") -> MissionConfig:
+def load(path: str | pathlib.Path) -> MissionConfig:
     """Reads and validates a mission file."""
     p = pathlib.Path(path)
     try:

@@ -7,7 +7,7 @@ import os
 import pathlib
 import tempfile
 from dataclasses import dataclass
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
@@ -16,7 +16,7 @@ from ..simulation import make_controller
 from .config import MissionConfig, load
 
 
-def cross_track_error(positions: np.ndarray, waypoints: np.ndarray, legs: Optional[np.ndarray] = None) -> np.ndarray:
+def cross_track_error(positions: np.ndarray, waypoints: np.ndarray, legs: np.ndarray | None = None) -> np.ndarray:
     """Signed distance of each (x, y) to its leg's line (positive to starboard of the leg), a
     plain NumPy computation independent of the C++ guidance. `legs` gives the leg index per
     row; without it, the nearest leg segment is used."""
@@ -54,7 +54,7 @@ class MissionResult:
     arrays: dict[str, np.ndarray]
     metrics: dict[str, Any]
 
-    def save(self, out_dir: "str | pathlib.Path") -> list[pathlib.Path]:
+    def save(self, out_dir: str | pathlib.Path) -> list[pathlib.Path]:
         """Writes result.npz, metrics.json and (unless output.figure = false) mission.png into
         out_dir, each whole or not at all (temporary name, then rename)."""
         out = pathlib.Path(out_dir)
@@ -81,8 +81,8 @@ class MissionResult:
         return written
 
 
-def run(cfg: MissionConfig, *, controller: Optional[str] = None, duration: Optional[float] = None,
-        method: Optional[str] = None) -> MissionResult:
+def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | None = None,
+        method: str | None = None) -> MissionResult:
     """Runs a mission; `controller`, `duration` and `method` override the file's."""
     m, g, rm, sens = cfg["mission"], cfg["guidance"], cfg["reference_model"], cfg["sensors"]
     cur, waves, drift = cfg["current"], cfg["waves"], cfg["wave_drift"]
@@ -150,7 +150,7 @@ def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str
     mode = cfg["mission"]["mode"]
     out: dict[str, Any] = {
         "name": cfg["mission"]["name"], "mode": mode, "controller": controller,
-        "samples": int(len(status)), "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
+        "samples": len(status), "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
         "only_ok_or_saturated": bool(np.all((status == 0) | (status == 1))),
         "plant_diverged": bool(a["plant_diverged"]),
         "tau_abs_max": np.abs(a["tau"]).max(axis=0).tolist(),
@@ -189,11 +189,11 @@ def steady_cross_track(a: dict[str, Any], w: np.ndarray, mode: str, settle: floa
     return out
 
 
-def run_file(path: "str | pathlib.Path", **overrides: Any) -> MissionResult:
+def run_file(path: str | pathlib.Path, **overrides: Any) -> MissionResult:
     return run(load(path), **overrides)
 
 
-def main(path: str, out_dir: Optional[str] = None) -> int:
+def main(path: str, out_dir: str | None = None) -> int:
     """`shipbs run FILE.toml`: runs the mission, writes its files, prints the metrics."""
     r = run_file(path)
     out = pathlib.Path(out_dir) if out_dir else pathlib.Path(path).with_suffix("")
