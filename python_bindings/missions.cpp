@@ -235,15 +235,42 @@ void bind_missions(py::module_& m) {
         .def(py::init<const Disturbance&, const Disturbance&>(), py::arg("a"), py::arg("b"), py::keep_alive<1, 2>(),
              py::keep_alive<1, 3>());
 
+    py::class_<EnvironmentParams>(m, "Environment",
+                                  "The sea of a simulation (SPEC §13): current in the plant, wave motion on the\n"
+                                  "measured pose, velocity measured through the water or over ground.")
+        .def(py::init([](double current_speed, double current_direction, double current_speed_amplitude,
+                         double current_direction_amplitude, double current_period, bool velocity_through_water,
+                         const std::string& wave_spectrum_name, double Hs, double w0, double scale, double lambda,
+                         double gamma, const Vec3& rao, std::uint64_t wave_seed) {
+                 EnvironmentParams e;
+                 e.current = {current_speed, current_direction, current_speed_amplitude, current_direction_amplitude,
+                              current_period};
+                 e.velocity_through_water = velocity_through_water;
+                 e.waves = wave_params(wave_spectrum_name, Hs, w0, scale, lambda, gamma, rao, wave_seed);
+                 check(e).throw_if_invalid();
+                 return e;
+             }),
+             py::kw_only(), py::arg("current_speed") = 0.0, py::arg("current_direction") = 0.0,
+             py::arg("current_speed_amplitude") = 0.0, py::arg("current_direction_amplitude") = 0.0,
+             py::arg("current_period") = 600.0, py::arg("velocity_through_water") = false,
+             py::arg("wave_spectrum") = "pierson_moskowitz", py::arg("significant_height") = 0.0,
+             py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0, py::arg("lambda_") = 0.0,
+             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0),
+             py::arg("wave_seed") = 1,
+             "Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters\n"
+             "are full scale, Froude-scaled by `scale`.")
+        .def_property_readonly("current_speed", [](const EnvironmentParams& e) { return e.current.speed; })
+        .def_property_readonly("significant_height",
+                               [](const EnvironmentParams& e) { return e.waves.significant_height; })
+        .def_property_readonly("velocity_through_water",
+                               [](const EnvironmentParams& e) { return e.velocity_through_water; });
+
     m.def(
         "run_mission",
         [](Controller& controller, const VesselModel& plant, const Disturbance& disturbance,
            const Reference* reference, FeedbackReference* feedback, const Vec3& eta0, const Vec3& nu0, double dt,
            double duration, int substeps, const Vec3& noise_eta_std, const Vec3& noise_nu_std, std::uint64_t seed,
-           double current_speed, double current_direction, double current_speed_amplitude,
-           double current_direction_amplitude, double current_period, bool velocity_through_water,
-           const std::string& wave_spectrum_name, double Hs, double w0, double scale, double lambda, double gamma,
-           const Vec3& rao, std::uint64_t wave_seed) {
+           const EnvironmentParams* environment) {
             if (!reference && !feedback) throw py::value_error("run_mission needs a reference or a feedback reference");
             SimulationConfig c;
             c.dt = dt;
@@ -252,10 +279,7 @@ void bind_missions(py::module_& m) {
             c.noise_eta_std = noise_eta_std;
             c.noise_nu_std = noise_nu_std;
             c.seed = seed;
-            c.environment.current = {current_speed, current_direction, current_speed_amplitude,
-                                     current_direction_amplitude, current_period};
-            c.environment.velocity_through_water = velocity_through_water;
-            c.environment.waves = wave_params(wave_spectrum_name, Hs, w0, scale, lambda, gamma, rao, wave_seed);
+            if (environment) c.environment = *environment;
             const PaperReference unused;
             ClosedLoopSimulator sim(controller, plant, reference ? *reference : unused, disturbance, c);
             sim.set_feedback_reference(feedback);
@@ -313,13 +337,7 @@ void bind_missions(py::module_& m) {
         py::arg("controller"), py::arg("plant"), py::arg("disturbance"), py::arg("reference").none(true),
         py::arg("feedback").none(true), py::arg("eta0"), py::arg("nu0"), py::kw_only(), py::arg("dt") = 0.05,
         py::arg("duration") = 100.0, py::arg("substeps") = 1, py::arg("noise_eta_std") = Vec3::Zero(),
-        py::arg("noise_nu_std") = Vec3::Zero(), py::arg("seed") = 0, py::arg("current_speed") = 0.0,
-        py::arg("current_direction") = 0.0, py::arg("current_speed_amplitude") = 0.0,
-        py::arg("current_direction_amplitude") = 0.0, py::arg("current_period") = 600.0,
-        py::arg("velocity_through_water") = false, py::arg("wave_spectrum") = "pierson_moskowitz",
-        py::arg("significant_height") = 0.0, py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0,
-        py::arg("lambda_") = 0.0, py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0),
-        py::arg("wave_seed") = 1,
+        py::arg("noise_nu_std") = Vec3::Zero(), py::arg("seed") = 0, py::arg("environment") = py::none(),
         "A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback\n"
         "reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of\n"
         "(N, 3) logs (eta, nu true; eta_measured, eta_d, eta_d_dot, tau, tau_demand, d_hat), t, status,\n"

@@ -12,8 +12,8 @@ void bind_references(py::module_& m);
 void bind_disturbances(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
+void bind_missions(py::module_& m);  // before simulation: it takes an Environment
 void bind_simulation(py::module_& m);
-void bind_missions(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.";
@@ -23,7 +23,7 @@ PYBIND11_MODULE(_core, m) {
     bind_disturbances(m);
     bind_components(m);
     bind_controllers(m);
-    bind_simulation(m);
     bind_missions(m);
+    bind_simulation(m);
     m.attr("__version__") = "0.1.0";
 }

@@ -26,8 +26,9 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound) {
+                          double divergence_bound, const EnvironmentParams* environment) {
     SimulationConfig c;
+    if (environment) c.environment = *environment;
     c.dt = dt;
     c.substeps = substeps;
     c.integrator = integrator(integrator_name);
@@ -121,6 +122,7 @@ void bind_simulation(py::module_& m) {
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
           py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
+          py::arg("environment") = py::none(),
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
           "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"

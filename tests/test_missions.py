@@ -191,3 +191,27 @@ def test_bad_component_values_raise_value_error_naming_them() -> None:
         _core.ReferenceModel(0.1, omega=np.array([0.1, -1.0, 0.1]))
     with pytest.raises(ValueError, match="significant_height"):
         _core.WaveMotion(0.1, significant_height=-1.0)
+
+
+def test_simulate_takes_an_environment_and_calm_water_changes_nothing() -> None:
+    import shipbs
+    sc = shipbs.paper_scenario()
+    kw = dict(dt=0.01, duration=20.0, fields=["eta"])
+    plain = shipbs.simulate(sc, **kw)
+    calm = shipbs.simulate(sc, environment=shipbs.Environment(current_direction=1.0, wave_seed=9), **kw)
+    assert np.array_equal(plain.eta, calm.eta)
+    wet = shipbs.simulate(sc, environment=shipbs.Environment(current_speed=0.05), **kw)
+    assert not np.array_equal(plain.eta, wet.eta)
+    with pytest.raises(ValueError, match="current.speed"):
+        shipbs.Environment(current_speed=-0.1)
+    with pytest.raises(TypeError, match="environment"):
+        shipbs.simulate(sc, environment={"current_speed": 0.1}, **kw)
+
+
+def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:
+    import shipbs
+    w = np.array([[0, 0, 0.15], [6, 0, 0.15], [6, 6, 0.15]])
+    traj = shipbs.WaypointTrajectory(w, turn_distance=1.0, ramp_time=8.0)
+    sc = shipbs.Scenario(reference=traj, disturbance="zero", eta0=[-0.2, 0.1, 0.0], duration=traj.duration + 10)
+    r = shipbs.simulate(sc, dt=0.01)
+    assert np.linalg.norm(r.eta[-1, :2] - w[-1, :2]) < 0.01

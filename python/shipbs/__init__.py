@@ -13,6 +13,7 @@ from ._core import (
     Controller,
     ControllerOutput,
     Disturbance,
+    Environment,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
@@ -24,6 +25,8 @@ from ._core import (
     SampledReference,
     SinusoidalDisturbance,
     VesselModel,
+    WaveDriftDisturbance,
+    WaypointTrajectory,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -46,10 +49,10 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
+    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance", "Environment",
     "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
-    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
+    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
     "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
 ]

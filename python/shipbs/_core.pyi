@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FeedbackReference', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'LosGuidance', 'PaperDisturbance', 'PaperReference', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'SampledDisturbance', 'SampledReference', 'SetpointReference', 'SinusoidalDisturbance', 'Status', 'SumDisturbance', 'VesselModel', 'WaveDriftDisturbance', 'WaveMotion', 'WaypointTrajectory', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
+__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'Environment', 'FeedbackReference', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'LosGuidance', 'PaperDisturbance', 'PaperReference', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'SampledDisturbance', 'SampledReference', 'SetpointReference', 'SinusoidalDisturbance', 'Status', 'SumDisturbance', 'VesselModel', 'WaveDriftDisturbance', 'WaveMotion', 'WaypointTrajectory', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -370,6 +370,25 @@ class SumDisturbance(Disturbance):
     """
     def __init__(self, a: Disturbance, b: Disturbance) -> None:
         ...
+class Environment:
+    """
+    The sea of a simulation (SPEC §13): current in the plant, wave motion on the
+    measured pose, velocity measured through the water or over ground.
+    """
+    def __init__(self, *, current_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_speed_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_period: typing.SupportsFloat | typing.SupportsIndex = 600.0, velocity_through_water: bool = False, wave_spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., wave_seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters
+        are full scale, Froude-scaled by `scale`.
+        """
+    @property
+    def current_speed(self) -> float:
+        ...
+    @property
+    def significant_height(self) -> float:
+        ...
+    @property
+    def velocity_through_water(self) -> bool:
+        ...
 def cybership2() -> VesselModel:
     """
     The paper's CyberShip II (m23 = 1.0115).
@@ -391,14 +410,14 @@ def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.N
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, environment: Environment = None) -> tuple:
     """
     Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
     of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
     the first summary['rows'] rows are written). Do not step the same controller from another
     thread meanwhile.
     """
-def run_mission(controller: Controller, plant: VesselModel, disturbance: Disturbance, reference: Reference, feedback: FeedbackReference, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.05, duration: typing.SupportsFloat | typing.SupportsIndex = 100.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, noise_eta_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., noise_nu_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 0, current_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_speed_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_period: typing.SupportsFloat | typing.SupportsIndex = 600.0, velocity_through_water: bool = False, wave_spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., wave_seed: typing.SupportsInt | typing.SupportsIndex = 1) -> dict:
+def run_mission(controller: Controller, plant: VesselModel, disturbance: Disturbance, reference: Reference, feedback: FeedbackReference, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.05, duration: typing.SupportsFloat | typing.SupportsIndex = 100.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, noise_eta_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., noise_nu_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 0, environment: Environment = None) -> dict:
     """
     A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback
     reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of

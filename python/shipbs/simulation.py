@@ -188,7 +188,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             environment: Optional[_core.Environment] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -203,7 +204,10 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
+    ``environment`` (a shipbs.Environment: current, wave motion; docs/missions.md) adds a sea.
     """
+    if environment is not None and not isinstance(environment, _core.Environment):
+        raise TypeError(f"environment must be a shipbs.Environment, got {type(environment).__name__}")
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
         raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
@@ -261,7 +265,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
             dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
             noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
             wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
-            divergence_bound=float(divergence_bound))
+            divergence_bound=float(divergence_bound), environment=environment)
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(id(ctrl))
@@ -275,6 +279,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
         "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
         "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
+        "environment": environment is not None,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
                   if k not in ("discretization", "limits", "use_true_disturbance")},
     }

@@ -85,7 +85,7 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
         method: str | None = None) -> MissionResult:
     """Runs a mission; `controller`, `duration` and `method` override the file's."""
     m, g, rm, sens = cfg["mission"], cfg["guidance"], cfg["reference_model"], cfg["sensors"]
-    cur, waves, drift = cfg["current"], cfg["waves"], cfg["wave_drift"]
+    drift = cfg["wave_drift"]
     dt = float(m["dt"])
     model = _vessel(cfg)
     ctrl_name = controller or m["controller"]
@@ -120,13 +120,7 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
     arrays = _core.run_mission(
         c, model, disturbance, reference, feedback, np.array(m["eta0"]), np.array(m["nu0"]), dt=dt, duration=T,
         substeps=int(m["substeps"]), noise_eta_std=np.array(_vec(sens["noise_eta_std"])),
-        noise_nu_std=np.array(_vec(sens["noise_nu_std"])), seed=int(sens["seed"]), current_speed=cur["speed"],
-        current_direction=cur["direction"], current_speed_amplitude=cur["speed_amplitude"],
-        current_direction_amplitude=cur["direction_amplitude"], current_period=cur["period"],
-        velocity_through_water=bool(sens["velocity_through_water"]), wave_spectrum=waves["spectrum"],
-        significant_height=waves["significant_height"], peak_frequency=waves["peak_frequency"],
-        scale=waves["scale"], lambda_=waves["lambda"], jonswap_gamma=waves["jonswap_gamma"],
-        rao=np.array(_vec(waves["rao"])), wave_seed=int(waves["seed"]))
+        noise_nu_std=np.array(_vec(sens["noise_nu_std"])), seed=int(sens["seed"]), environment=environment(cfg))
     arrays = dict(arrays)
     if mode == "path_following" and duration is None and m["duration"] is None:
         done = np.flatnonzero(arrays["guidance"][:, 4] > 0)
@@ -137,6 +131,18 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
         legs = arrays["guidance"][:, 1] if mode == "path_following" else None
         arrays["cross_track"] = cross_track_error(arrays["eta"], w, legs)
     return MissionResult(cfg, arrays, _metrics(cfg, arrays, ctrl_name, method or g["method"]))
+
+
+def environment(cfg: MissionConfig) -> _core.Environment:
+    """The mission's current, waves and velocity sensor as a shipbs.Environment."""
+    cur, waves = cfg["current"], cfg["waves"]
+    return _core.Environment(
+        current_speed=cur["speed"], current_direction=cur["direction"], current_speed_amplitude=cur["speed_amplitude"],
+        current_direction_amplitude=cur["direction_amplitude"], current_period=cur["period"],
+        velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]), wave_spectrum=waves["spectrum"],
+        significant_height=waves["significant_height"], peak_frequency=waves["peak_frequency"], scale=waves["scale"],
+        lambda_=waves["lambda"], jonswap_gamma=waves["jonswap_gamma"], rao=np.array(_vec(waves["rao"])),
+        wave_seed=int(waves["seed"]))
 
 
 def _vec(v: Any) -> list[float]:
