@@ -215,3 +215,13 @@ def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:
     sc = shipbs.Scenario(reference=traj, disturbance="zero", eta0=[-0.2, 0.1, 0.0], duration=traj.duration + 10)
     r = shipbs.simulate(sc, dt=0.01)
     assert np.linalg.norm(r.eta[-1, :2] - w[-1, :2]) < 0.01
+
+
+def test_mission_benchmark_smoke() -> None:
+    bench = pathlib.Path(__file__).resolve().parents[1] / "bench" / "bench_missions.py"
+    p = subprocess.run([sys.executable, str(bench), "--quick", "--repeats", "1", "--json"], capture_output=True,
+                       text=True, timeout=120, check=False)
+    assert p.returncode == 0, p.stderr
+    rows = {r["case"]: r for r in map(json.loads, p.stdout.splitlines())}
+    assert set(rows) == {"machine", "mission", "plain_closed_loop", "ratio"}
+    assert rows["mission"]["samples"] == 3001 and rows["ratio"]["mission_over_plain"] > 0
