@@ -184,6 +184,12 @@ PUBLIC = {
         shipbs.Scenario(eta0=eta0, nu0=nu0, disturbance=dist, duration=0.05), dt=_short(dt, 5e-14, 1e-4, 1e-4)), 4),
     "simulate options": (lambda dur, noise, seed, integ: shipbs.simulate(
         duration=_short(dur, 0.0, 1e9, 0.05), noise_std=noise, seed=seed, integrator=integ), 4),
+    "WaypointTrajectory": (shipbs.WaypointTrajectory, 3),
+    "Environment": (lambda a, b, c, d: shipbs.Environment(current_speed=a, current_direction=b, significant_height=c,
+                                                          peak_frequency=d), 4),
+    "WaveDriftDisturbance": (lambda m, s, T: shipbs.WaveDriftDisturbance(m, s, T, duration=10.0), 3),
+    "simulate environment": (lambda speed, hs: shipbs.simulate(
+        duration=0.05, environment=shipbs.Environment(current_speed=speed, significant_height=hs)), 2),
     "Gains + make_controller": (lambda a, b: shipbs.make_controller("singular", gains=shipbs.Gains(kappa1=a,
                                                                                                    rho2=b)), 2),
 }

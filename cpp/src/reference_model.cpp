@@ -44,6 +44,10 @@ ThirdOrderReferenceModel::ThirdOrderReferenceModel(const ReferenceModelParams& p
         const Eigen::Matrix<double, 4, 4> e = detail::matrix_exponential<4>(aug * h);
         phi_[i] = e.topLeftCorner<3, 3>();
         gamma_[i] = e.topRightCorner<3, 1>();
+        if (!phi_[i].allFinite() || !gamma_[i].allFinite())
+            throw InvalidParameter("omega[" + std::to_string(i) + "]",
+                                   "omega[" + std::to_string(i) + "] * h is too large for the exact discretization, got " +
+                                       detail::format_value(w * h));
     }
 }
 

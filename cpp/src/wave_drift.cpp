@@ -13,9 +13,9 @@ ParameterCheck check(const WaveDriftParams& p) {
     detail::require_positive(c, "time_constant", p.time_constant);
     detail::require_positive(c, "duration", p.duration);
     detail::require_positive(c, "grid_dt", p.grid_dt);
-    if (c.ok() && !(p.duration / p.grid_dt <= 1e7)) {
+    if (c.ok() && !(p.duration / p.grid_dt <= 1e6)) {
         c.parameter = "grid_dt";
-        c.message = "duration / grid_dt must be <= 1e7, got " + detail::format_value(p.duration / p.grid_dt);
+        c.message = "duration / grid_dt must be <= 1e6, got " + detail::format_value(p.duration / p.grid_dt);
     }
     return c;
 }

@@ -71,6 +71,9 @@ WaveMotion::WaveMotion(const WaveMotionParams& params, double h) : params_(param
     Qd = 0.5 * (Qd + Qd.transpose());
     noise_chol_ = Qd.llt().matrixL();
     output_ << 0.0, 2.0 * l * w0 * m.sigma;
+    if (!phi_.allFinite() || !noise_chol_.allFinite() || !output_.allFinite())
+        throw InvalidParameter("peak_frequency", "peak_frequency * sqrt(scale) * h is outside the range of the exact "
+                                                 "discretization, got " + detail::format_value(w0 * h));
     reset();
 }
 

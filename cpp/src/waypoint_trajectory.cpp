@@ -98,6 +98,10 @@ WaypointTrajectory::WaypointTrajectory(const WaypointTrajectoryParams& params) {
     for (std::size_t j = 0; j + 1 < knots.size(); ++j) {
         Piece piece{knots[j].t, knots[j + 1].t - knots[j].t, quintic(knots[j], knots[j + 1]), piece_heading[j],
                     straight[j]};
+        if (!piece.c.allFinite() || !(piece.T > 0.0))
+            throw InvalidParameter("ramp_time", "a piece of the route is degenerate (duration " +
+                                                    detail::format_value(piece.T) +
+                                                    " s): ramp_time or turn_distance too small");
         if (!piece.straight) {
             // The heading needs a nonzero speed through the turn.
             for (int s = 0; s <= 200; ++s) {
