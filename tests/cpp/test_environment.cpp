@@ -75,6 +75,17 @@ TEST_CASE("wave drift: seeded, reproducible, with the stationary mean and std as
     CHECK(WaveDriftDisturbance(p).at(1234.5) != a.at(1234.5));
 }
 
+TEST_CASE("wave motion and trajectories reject what they cannot discretize") {
+    WaveMotionParams w;
+    w.significant_height = 2.0;
+    w.peak_frequency = 1e200;
+    CHECK_THROWS_AS(WaveMotion(w, 0.02), InvalidParameter);
+    WaypointTrajectoryParams p;
+    p.waypoints = {{0, 0, 0.1}, {5, 0, 0.1}, {5, 5, 0.1}};
+    p.ramp_time = 1e-300;
+    CHECK_THROWS_AS(WaypointTrajectory{p}, InvalidParameter);
+}
+
 TEST_CASE("simulator: calm-water environment fields leave a run bit-identical; a current changes it") {
     const VesselModel model(cybership2());
     const PaperReference reference;

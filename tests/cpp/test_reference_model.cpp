@@ -129,6 +129,9 @@ TEST_CASE("reference model: shortest turn, non-finite input, parameter checks") 
     CHECK(check(p, 0.1).parameter == "omega[1]");
     CHECK_THROWS_AS(ThirdOrderReferenceModel(p, 0.1), InvalidParameter);
     CHECK(check(ReferenceModelParams{}, 0.0).parameter == "h");
+    ReferenceModelParams huge;
+    huge.omega[0] = 1e200;  // valid alone, but no finite discretization at h = 0.1
+    CHECK_THROWS_AS(ThirdOrderReferenceModel(huge, 0.1), InvalidParameter);
     ReferenceModelParams q;
     q.max_velocity[2] = 0.0;
     CHECK(check(q, 0.1).parameter == "max_velocity[2]");
