@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -270,7 +271,7 @@ void bind_missions(py::module_& m) {
         [](Controller& controller, const VesselModel& plant, const Disturbance& disturbance,
            const Reference* reference, FeedbackReference* feedback, const Vec3& eta0, const Vec3& nu0, double dt,
            double duration, int substeps, const Vec3& noise_eta_std, const Vec3& noise_nu_std, std::uint64_t seed,
-           const EnvironmentParams* environment) {
+           const std::optional<EnvironmentParams>& environment) {
             if (!reference && !feedback) throw py::value_error("run_mission needs a reference or a feedback reference");
             SimulationConfig c;
             c.dt = dt;

@@ -26,7 +26,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound, const EnvironmentParams* environment) {
+                          double divergence_bound, const std::optional<EnvironmentParams>& environment) {
     SimulationConfig c;
     if (environment) c.environment = *environment;
     c.dt = dt;

@@ -72,8 +72,8 @@ class MissionResult:
                 raise
             written.append(out / name)
 
-        atomic("result.npz", lambda p: np.savez_compressed(p, **{k: v for k, v in self.arrays.items()
-                                                                  if isinstance(v, np.ndarray)}))
+        logs = {k: v for k, v in self.arrays.items() if isinstance(v, np.ndarray)}
+        atomic("result.npz", lambda p: np.savez_compressed(p, **logs))  # type: ignore[arg-type]
         atomic("metrics.json", lambda p: pathlib.Path(p).write_text(json.dumps(self.metrics, indent=2) + "\n"))
         if self.config["output"]["figure"]:
             from .plot import mission_figure
@@ -91,8 +91,10 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
     ctrl_name = controller or m["controller"]
     c = make_controller(ctrl_name, model, limits=cfg["controller"]["limits"],
                         discretization=cfg["controller"]["discretization"], **cfg["controller"]["gains"])
-    w = cfg.waypoints
-    reference, feedback = None, None
+    # config.from_dict requires a route in the modes that read it.
+    w = cfg.waypoints if cfg.waypoints is not None else np.zeros((0, 3))
+    reference: _core.Reference | None = None
+    feedback: _core.FeedbackReference | None = None
     mode = m["mode"]
     model_kw = dict(omega=np.array(rm["omega"]), zeta=np.array(rm["zeta"]),
                     max_velocity=np.array(rm["max_velocity"]), max_acceleration=np.array(rm["max_acceleration"]))
@@ -112,13 +114,14 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
                                            **model_kw)
         planned = float(sp["times"][-1]) + 60.0
     T = float(duration or m["duration"] or planned)
-    disturbance = _core.ConstantDisturbance(0.0)
+    disturbance: _core.Disturbance = _core.ConstantDisturbance(0.0)
     if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
         disturbance = _core.WaveDriftDisturbance(np.array(_vec(drift["mean"])), np.array(_vec(drift["std"])),
                                                  time_constant=drift["time_constant"], duration=T + 1.0,
                                                  seed=drift["seed"])
     arrays = _core.run_mission(
-        c, model, disturbance, reference, feedback, np.array(m["eta0"]), np.array(m["nu0"]), dt=dt, duration=T,
+        c, model, disturbance, reference, feedback,  # type: ignore[arg-type]  # either may be None
+        np.array(m["eta0"]), np.array(m["nu0"]), dt=dt, duration=T,
         substeps=int(m["substeps"]), noise_eta_std=np.array(_vec(sens["noise_eta_std"])),
         noise_nu_std=np.array(_vec(sens["noise_nu_std"])), seed=int(sens["seed"]), environment=environment(cfg))
     arrays = dict(arrays)
@@ -127,7 +130,7 @@ def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | 
         if len(done):  # path following ends at the last waypoint: keep 10 s after it
             end = min(len(arrays["t"]), done[0] + int(round(10.0 / dt)) + 1)
             arrays = {k: (v[:end] if isinstance(v, np.ndarray) else v) for k, v in arrays.items()}
-    if w is not None:
+    if len(w):
         legs = arrays["guidance"][:, 1] if mode == "path_following" else None
         arrays["cross_track"] = cross_track_error(arrays["eta"], w, legs)
     return MissionResult(cfg, arrays, _metrics(cfg, arrays, ctrl_name, method or g["method"]))
@@ -171,7 +174,7 @@ def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str
         err = np.linalg.norm(a["eta"][:, :2] - a["eta_d"][:, :2], axis=1)
         out["position_error_max"] = float(err.max())
         out["position_error_rms"] = float(np.sqrt(np.mean(err ** 2)))
-    if "cross_track" in a:
+    if "cross_track" in a and cfg.waypoints is not None:
         out["steady_cross_track"] = steady_cross_track(a, cfg.waypoints, mode)
     return out
 

@@ -51,6 +51,7 @@ def _guidance_comparison(out: pathlib.Path) -> tuple[str, dict]:
                     f"{', '.join(f'{x:.2f}' for x in r.metrics['tau_abs_max'])} |")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
     w = results["los"].config.waypoints
+    assert w is not None
     axes[0].plot(w[:, 1], w[:, 0], "o--", color="0.6", label="route")
     for m, r in results.items():
         axes[0].plot(r.arrays["eta"][:, 1], r.arrays["eta"][:, 0], lw=1.2, label=m.upper())
