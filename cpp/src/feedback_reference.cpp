@@ -1,5 +1,6 @@
 #include "shipbs/feedback_reference.hpp"
 
+#include "parameter_checks.hpp"
 #include <algorithm>
 #include <cmath>
 

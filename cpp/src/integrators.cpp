@@ -1,5 +1,7 @@
 #include "shipbs/integrators.hpp"
 
+#include <cmath>
+
 namespace shipbs {
 
 namespace {
@@ -46,16 +48,23 @@ VesselState rk4(const F& f, const Disturbance& disturbance, double t, const Vess
             x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
 }
 
+// The checked loop: errors leave x unchanged.
 template <class F>
-VesselState substepped(Integrator method, const F& f, const Disturbance& disturbance, double t, const VesselState& x,
-                       const Vec3& tau, double h, int substeps) noexcept {
+Status substepped(Integrator method, const F& f, const Disturbance& disturbance, double t, VesselState& x,
+                  const Vec3& tau, double h, int substeps) noexcept {
+    if (substeps < 1) return Status::InvalidArgument;
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!std::isfinite(t) || !x.eta.allFinite() || !x.nu.allFinite() || !tau.allFinite())
+        return Status::NonFiniteInput;
     const double hs = h / substeps;
     VesselState y = x;
     for (int i = 0; i < substeps; ++i) {
         const double ti = t + i * hs;
         y = method == Integrator::RK4 ? rk4(f, disturbance, ti, y, tau, hs) : euler(f, disturbance, ti, y, tau, hs);
     }
-    return y;
+    if (!y.eta.allFinite() || !y.nu.allFinite()) return Status::NonFiniteOutput;
+    x = y;
+    return Status::Ok;
 }
 
 }  // namespace
@@ -70,14 +79,14 @@ VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, d
     return rk4(StillWater{model}, disturbance, t, x, tau, h);
 }
 
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
+                 VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
     return substepped(method, StillWater{model}, disturbance, t, x, tau, h, substeps);
 }
 
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      const OceanCurrent& current, double t, const VesselState& x, const Vec3& tau, double h,
-                      int substeps) noexcept {
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                 const OceanCurrent& current, double t, VesselState& x, const Vec3& tau, double h,
+                 int substeps) noexcept {
     return substepped(method, WithCurrent{model, current}, disturbance, t, x, tau, h, substeps);
 }
 

@@ -1,5 +1,6 @@
 #include "shipbs/los_guidance.hpp"
 
+#include "parameter_checks.hpp"
 #include <cmath>
 
 #include "shipbs/math.hpp"

@@ -1,5 +1,6 @@
 #include "shipbs/ocean_current.hpp"
 
+#include "parameter_checks.hpp"
 #include <cmath>
 
 #include "shipbs/math.hpp"

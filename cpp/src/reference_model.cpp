@@ -1,5 +1,6 @@
 #include "shipbs/reference_model.hpp"
 
+#include "parameter_checks.hpp"
 #include <cmath>
 
 #include "shipbs/math.hpp"

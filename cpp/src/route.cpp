@@ -1,5 +1,6 @@
 #include "shipbs/route.hpp"
 
+#include "parameter_checks.hpp"
 #include <cmath>
 
 namespace shipbs {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {
@@ -57,11 +58,17 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
       disturbance_(disturbance),
       config_(checked(config)),
       current_(config.environment.current),
-      waves_(config.environment.waves, config.dt) {}
+      waves_(config.environment.waves, config.dt) {
+    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
+        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
+                                         detail::format_value(controller.params().max_period) + ", got " +
+                                         detail::format_value(config.dt));
+}
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     x_ = x0;
     k_ = 0;
+    plant_failed_ = false;
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
@@ -84,10 +91,10 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
         input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    x_ = current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_, out.tau,
-                                       config_.dt, config_.substeps)
-                           : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt,
-                                       config_.substeps);
+    plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
+                                                   out.tau, config_.dt, config_.substeps)
+                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau,
+                                                   config_.dt, config_.substeps)) != Status::Ok;
     ++k_;
     return s;
 }
@@ -121,8 +128,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::Saturated: ++summary.saturated; break;
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
-            case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
-            default: break;  // statuses that controllers do not return
+            case Status::InvalidTimeStep:
+            case Status::TimeStepTooLarge:  // cannot occur: dt <= max_period is checked at construction
+            case Status::InvalidArgument: ++summary.invalid_time_step; break;
+            default: break;  // statuses that controllers do not return (ReferenceLimited)
         }
         if (severity(s) > severity(window)) window = s;
         ++summary.samples;
@@ -154,7 +163,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             ++summary.rows;
         }
         const double bound = config_.divergence_bound;  // the negated test also catches NaN
-        if (!(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
+        if (plant_failed_ || !(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
             summary.plant_diverged = summary.stopped_early = true;
             break;
         }
@@ -163,6 +172,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             break;
         }
     }
+    // Samples after the last row (the tail of a decimated run, or the sample that stopped
+    // it) fold into that row's status, so no error is lost from the log.
+    if (log.status && summary.rows > 0 && severity(window) > severity(static_cast<Status>(log.status[summary.rows - 1])))
+        log.status[summary.rows - 1] = static_cast<std::int32_t>(window);
     return summary;
 }
 

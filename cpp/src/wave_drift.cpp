@@ -1,5 +1,6 @@
 #include "shipbs/wave_drift.hpp"
 
+#include "parameter_checks.hpp"
 #include <cmath>
 #include <random>
 

@@ -1,5 +1,6 @@
 #include "shipbs/wave_motion.hpp"
 
+#include "parameter_checks.hpp"
 #include <Eigen/Cholesky>
 #include <cmath>
 

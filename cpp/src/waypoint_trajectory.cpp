@@ -1,5 +1,6 @@
 #include "shipbs/waypoint_trajectory.hpp"
 
+#include "parameter_checks.hpp"
 #include <algorithm>
 #include <cmath>
 

@@ -18,7 +18,8 @@ TEST_CASE("current: a vessel at rest in the water drifts with the current, unfor
     VesselState x;
     x.eta = Vec3(1.0, 2.0, 0.3);
     x.nu = current.body_velocity(0.0, x.eta[2]);  // nu_r = 0
-    for (int k = 0; k < 1000; ++k) x = integrate(Integrator::RK4, model, none, current, 0.1 * k, x, Vec3::Zero(), 0.1, 1);
+    for (int k = 0; k < 1000; ++k)
+        REQUIRE(integrate(Integrator::RK4, model, none, current, 0.1 * k, x, Vec3::Zero(), 0.1, 1) == Status::Ok);
     CHECK(x.eta[0] == doctest::Approx(1.0 + 100.0 * 0.05 * std::cos(0.7)).epsilon(1e-9));
     CHECK(x.eta[1] == doctest::Approx(2.0 + 100.0 * 0.05 * std::sin(0.7)).epsilon(1e-9));
     CHECK(x.eta[2] == doctest::Approx(0.3));

@@ -18,7 +18,8 @@ exception. The ``shipbs sweep CONFIG.toml --out DIR`` command runs a sweep from 
 Modules (each imports only those above it):
 
     fields   the fields a run can vary, their value kinds, apply_fields()
-    plan     grid x random draws (DISTRIBUTIONS) -> the list of runs
+    plan     grid x random draws (DISTRIBUTIONS) -> the list of runs, counted and checked first
+    journal  finished runs appended to a JSON-lines file as they finish (resume)
     run      run_task(): one run, simulated and reduced to its metrics
     table    SweepResult and how its table is built
     runner   sweep(): the runs on an executor
@@ -30,9 +31,9 @@ from __future__ import annotations
 
 from .command import add_arguments, main
 from .fields import FIELDS
-from .plan import DISTRIBUTIONS
+from .plan import DISTRIBUTIONS, MAX_RUNS
 from .run import OUTCOMES
 from .runner import sweep
 from .table import SweepResult
 
-__all__ = ["DISTRIBUTIONS", "FIELDS", "OUTCOMES", "SweepResult", "sweep", "add_arguments", "main"]
+__all__ = ["DISTRIBUTIONS", "FIELDS", "MAX_RUNS", "OUTCOMES", "SweepResult", "sweep", "add_arguments", "main"]

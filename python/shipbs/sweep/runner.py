@@ -7,15 +7,18 @@ import math
 import os
 import sys
 import time
+from pathlib import Path
 from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
+from ..results import SimulationResult
 from ..scenario import Scenario, paper_scenario
 from .fields import plain
-from .plan import plan
+from .journal import Journal, fingerprint
+from .plan import MAX_RUNS, check_rows, plan
 from .run import metric_names, run_task
-from .table import SweepResult, build_table
+from .table import PathLike, SweepResult, build_table
 
 
 def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, Any]] = None,
@@ -24,7 +27,8 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
           keep: Union[Iterable[int], str] = (), after: float = 20.0, success_pos: float = 0.1,
           success_psi: float = 0.1, executor: Union[None, str, cf.Executor] = None,
           workers: Optional[int] = None, max_pending: Optional[int] = None,
-          progress: Optional[bool] = None) -> SweepResult:
+          progress: Optional[bool] = None, journal: Optional[PathLike] = None, resume: bool = False,
+          max_runs: int = MAX_RUNS) -> SweepResult:
     """Run every combination of ``grid`` values times ``samples`` draws of the ``random`` fields
     on ``scenario`` (default: the paper's) with ``base`` field values; or the explicit ``runs``.
 
@@ -45,6 +49,13 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     max_pending: futures in flight at once (default 4 per worker), so that Ctrl-C stops
     promptly: pending runs are cancelled and KeyboardInterrupt is raised again.
     progress: a progress bar on stderr (tqdm if installed); None = only on a terminal.
+    journal: a file (JSON lines, started afresh unless ``resume``) to which every finished run
+    is appended and flushed as it finishes, so that a crash, a kill or Ctrl-C keeps it; kept
+    traces go to ``traces/run_<i>.npz`` beside it. resume: read the journal first and run only
+    the runs it does not hold (it must be this sweep's: same runs, same criteria); the table is
+    the uninterrupted sweep's.
+    max_runs: a sweep of more runs is refused before anything is built (ValueError with the
+    count); raise it to run a bigger one.
     """
     sc = scenario if scenario is not None else paper_scenario()
     if not isinstance(sc, Scenario):
@@ -52,34 +63,68 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     for name, value in (("after", after), ("success_pos", success_pos), ("success_psi", success_psi)):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
             raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    rows, fields, sample_index = plan(base, grid, random, samples, seed, runs)
+    if not isinstance(resume, bool):
+        raise TypeError(f"resume must be True or False, got {resume!r}")
+    if resume and journal is None:
+        raise ValueError("resume=True needs the journal file of the interrupted sweep (journal=...)")
+    rows, fields, sample_index = plan(base, grid, random, samples, seed, runs,
+                                      max_runs=_positive_int(max_runs, "max_runs"))
+    check_rows(rows)
+    # Runs that end before `after` have no sample to score: summary() says why they fail.
+    short = sum(1 for r in rows if _number_or(r.get("duration"), sc.duration) < after)
     keep_flags = _keep_flags(keep, len(rows))
     names = metric_names(after)
+    pending = _positive_int(max_pending, "max_pending") if max_pending is not None else None
+    book = None
+    results: list = [None] * len(rows)
+    if journal is not None:
+        settings = {"after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
+                    "scenario": _scenario_key(sc)}
+        book = Journal(journal, len(rows), fingerprint(rows, settings), resume)
+        traces_dir = Path(journal).parent / "traces"
+        for i, r in book.done.items():
+            trace = traces_dir / f"run_{i}.npz"
+            results[i] = {**r, "trace": SimulationResult.load(trace) if keep_flags[i] and trace.exists() else None}
+    todo = [i for i in range(len(rows)) if results[i] is None]
 
     own = executor is None or isinstance(executor, str)
-    ex, description, capacity = _executor(executor, workers)
-    pending_limit = _positive_int(max_pending, "max_pending") if max_pending is not None else 4 * capacity
-    results: list = [None] * len(rows)
+    try:
+        ex, description, capacity = _executor(executor, workers)
+    except BaseException:
+        if book is not None:
+            book.close()
+        raise
+    pending_limit = pending if pending is not None else 4 * capacity
     bar = _progress_bar(len(rows), progress)
+    if bar is not None and len(todo) < len(rows):
+        bar.update(len(rows) - len(todo))
     start = time.perf_counter()
     futures: dict = {}
     try:
-        next_run = 0
-        while next_run < len(rows) or futures:
-            while next_run < len(rows) and len(futures) < pending_limit:
+        queue = iter(todo)
+        next_run = next(queue, None)
+        while next_run is not None or futures:
+            while next_run is not None and len(futures) < pending_limit:
                 f = ex.submit(run_task, sc, rows[next_run], keep_flags[next_run], float(after),
                               float(success_pos), float(success_psi))
                 futures[f] = next_run
-                next_run += 1
+                next_run = next(queue, None)
             # A timeout keeps the main thread responsive to Ctrl-C whatever the executor.
             done, _ = cf.wait(futures, timeout=0.2, return_when=cf.FIRST_COMPLETED)
             for f in done:
                 i = futures.pop(f)
+                failed = False
                 try:
                     results[i] = f.result()
                 except Exception as e:  # the executor failed the run (pickling, a lost worker)
+                    failed = True
                     results[i] = {"outcome": "error", "error": f"{type(e).__name__}: {e}", "success": False,
                                   "steps": 0, "metrics": None, "trace": None, "wall_s": math.nan}
+                if book is not None:
+                    if results[i]["trace"] is not None:
+                        traces_dir.mkdir(exist_ok=True)
+                        results[i]["trace"].save(traces_dir / f"run_{i}.npz")
+                    book.append(i, results[i], executor_error=failed)
                 if bar is not None:
                     bar.update(1)
     except KeyboardInterrupt:
@@ -94,11 +139,14 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
             bar.close()
         if own:
             ex.shutdown(wait=True)
+        if book is not None:
+            book.close()
     wall = time.perf_counter() - start
 
     table = build_table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {"n_runs": len(rows), "seed": int(seed), "samples": samples, "base": plain(dict(base or {})),
+    info = {"n_runs": len(rows), "short_runs": short, "resumed": len(rows) - len(todo), "seed": int(seed),
+            "samples": samples, "base": plain(dict(base or {})),
             "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
             "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
             "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
@@ -106,6 +154,20 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
 
 # -- helpers ---------------------------------------------------------------------------------
+
+def _number_or(value: Any, default: float) -> float:
+    """A run's duration field, or the scenario's when absent or not a number (the run reports it)."""
+    ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+    return float(value) if ok else float(default)
+
+
+def _scenario_key(sc: Scenario) -> str:
+    """What identifies the base scenario in a journal's fingerprint: its fields as text, with
+    arrays in full (a callable is named by its qualified name only)."""
+    with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
+        return repr([sc.vessel.M, sc.vessel.damping, sc.eta0, sc.nu0, sc.reference, sc.disturbance,
+                     sc.gains, sc.duration])
+
 
 def _positive_int(value: Any, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:

@@ -10,7 +10,8 @@ from typing import Any, Optional, Sequence, Union
 
 import numpy as np
 
-from ..results import jsonable
+from ..files import atomic_open
+from ..results import jsonable, npz_path
 from .fields import plain
 from .run import OUTCOMES
 
@@ -77,6 +78,10 @@ class SweepResult:
             if e.size:
                 text += f"; {key} median {np.median(e):.3g}, 95th pct {np.percentile(e, 95):.3g}, max {e.max():.3g}"
             lines.append(text)
+        if self.info.get("short_runs"):
+            lines.append(f"  note: {self.info['short_runs']} of {len(t)} runs end before after = "
+                         f"{self.info.get('after', 0):g} s: they have no sample to score and cannot succeed; "
+                         f"lower after (TOML: sweep.after)")
         errors = sorted({str(e) for e in t["error"][t["outcome"] == "error"]})
         for e in errors[:5]:
             lines.append(f"  error: {e}")
@@ -94,7 +99,7 @@ class SweepResult:
     def to_csv(self, path: PathLike) -> Path:
         """One line per run, header first; floats written exactly (repr)."""
         path = Path(path)
-        with open(path, "w", newline="") as f:
+        with atomic_open(path, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(self.columns)
             for row in self.table.tolist():
@@ -103,10 +108,11 @@ class SweepResult:
 
     def save(self, path: PathLike) -> Path:
         """The table and its description in a compressed .npz (no pickle); see load()."""
-        path = Path(path)
+        path = npz_path(path)
         meta = {"fields": self.fields, "metrics": self.metrics, "info": self.info}
-        np.savez_compressed(path, table=self.table, meta=np.array(json.dumps(meta, default=jsonable)))
-        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+        with atomic_open(path, "wb") as f:
+            np.savez_compressed(f, table=self.table, meta=np.array(json.dumps(meta, default=jsonable)))
+        return path
 
     @classmethod
     def load(cls, path: PathLike) -> "SweepResult":
