@@ -5,7 +5,6 @@ import os
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import files
 from shipbs.sweep import SweepResult, sweep
@@ -113,7 +112,6 @@ def test_an_exception_in_the_block_leaves_no_file(tmp_path):
 
 def test_figures_are_written_whole(tmp_path, full_disk):
     from matplotlib.figure import Figure
-
     from shipbs.paper import figures
     path = tmp_path / "fig.png"
     path.write_bytes(b"old figure")

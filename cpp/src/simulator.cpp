@@ -35,6 +35,16 @@ ParameterCheck check(const SimulationConfig& c) {
     return r;
 }
 
+ParameterCheck check(const SimulationConfig& c, const Controller& controller) {
+    ParameterCheck r = check(c);
+    if (r.ok() && c.dt > controller.params().max_period) {  // every sample would be TimeStepTooLarge
+        r.parameter = "dt";
+        r.message = "dt must be <= the controller's max_period " +
+                    detail::format_value(controller.params().max_period) + ", got " + detail::format_value(c.dt);
+    }
+    return r;
+}
+
 std::size_t sample_count(const SimulationConfig& c) noexcept {
     return static_cast<std::size_t>(std::llround(c.duration / c.dt)) + 1;
 }
@@ -44,8 +54,8 @@ std::size_t log_count(const SimulationConfig& c) noexcept {
 }
 
 // Validates before the members that need a valid config are built.
-static const SimulationConfig& checked(const SimulationConfig& c) {
-    check(c).throw_if_invalid();
+static const SimulationConfig& checked(const SimulationConfig& c, const Controller& controller) {
+    check(c, controller).throw_if_invalid();
     return c;
 }
 
@@ -56,13 +66,9 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
       plant_(plant),
       reference_(reference),
       disturbance_(disturbance),
-      config_(checked(config)),
+      config_(checked(config, controller)),
       current_(config.environment.current),
       waves_(config.environment.waves, config.dt) {
-    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
-        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
-                                         detail::format_value(controller.params().max_period) + ", got " +
-                                         detail::format_value(config.dt));
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
@@ -112,7 +118,8 @@ static int severity(Status s) noexcept {
     return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
 }
 
-SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log) noexcept {
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
+                                           std::size_t poll_every) noexcept {
     SimulationSummary summary;
     reset(x0);
     const std::size_t n = sample_count(config_);
@@ -169,6 +176,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
         }
         if (config_.stop_on_error && is_error(s)) {
             summary.stopped_early = true;
+            break;
+        }
+        if (monitor && poll_every > 0 && (k + 1) % poll_every == 0 && !monitor->keep_going()) {
+            summary.interrupted = summary.stopped_early = true;
             break;
         }
     }

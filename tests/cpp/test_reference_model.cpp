@@ -71,7 +71,7 @@ static Vec3 difference_mismatch(const ReferenceModelParams& p, double h, bool* l
     for (std::size_t k = 1; k + 1 < s.size(); ++k) {
         // Where r steps, the third derivative jumps: the central difference of eta_d' is
         // first order there. Those samples are left out (the state after step k is at (k + 1) h).
-        const double t = (k + 1) * h;
+        const double t = static_cast<double>(k + 1) * h;
         if (t < 0.5 || std::abs(t - 40.0) < 0.5) continue;  // the same window for every h
         const Vec3 fd1 = (s[k + 1].eta - s[k - 1].eta) / (2.0 * h);
         const Vec3 fd2 = (s[k + 1].eta_dot - s[k - 1].eta_dot) / (2.0 * h);
