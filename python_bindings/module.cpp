@@ -13,6 +13,7 @@ void bind_disturbances(py::module_& m);
 void bind_params(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
+void bind_missions(py::module_& m);  // before simulation: it takes an Environment
 void bind_simulation(py::module_& m);
 void bind_noise(py::module_& m);
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
@@ -26,6 +27,7 @@ PYBIND11_MODULE(_core, m) {
     bind_params(m);
     bind_components(m);
     bind_controllers(m);
+    bind_missions(m);
     bind_simulation(m);
     bind_noise(m);
     refuse_use_before_init(m);

@@ -29,6 +29,7 @@ void bind_status(py::module_& m) {
         .value("InvalidTimeStep", Status::InvalidTimeStep)
         .value("TimeStepTooLarge", Status::TimeStepTooLarge)
         .value("InvalidArgument", Status::InvalidArgument)
+        .value("ReferenceLimited", Status::ReferenceLimited)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");

@@ -185,6 +185,10 @@ PUBLIC = {
         shipbs.Scenario(eta0=eta0, nu0=nu0, disturbance=dist, duration=0.05), dt=_short(dt, 5e-14, 1e-4, 1e-4)), 4),
     "simulate options": (lambda dur, noise, seed, integ: shipbs.simulate(
         duration=_short(dur, 0.0, 1e9, 0.05), noise_std=noise, seed=seed, integrator=integ), 4),
+    "WaypointTrajectory": (shipbs.WaypointTrajectory, 3),
+    "Environment": (lambda a, b, c, d: shipbs.Environment(current_speed=a, current_direction=b, significant_height=c,
+                                                          peak_frequency=d), 4),
+    "WaveDriftDisturbance": (lambda m, s, T: shipbs.WaveDriftDisturbance(m, s, T, duration=10.0), 3),
     "ControllerParams": (lambda a, b, c: shipbs.ControllerParams(k1=a, gamma=b, use_true_disturbance=c).check(), 3),
     "ControllerParams.replace": (lambda a, b: shipbs.ControllerParams().replace(kappa1=a, rate=b).check(), 2),
     "DisturbanceObserverParams": (lambda a, b: shipbs.DisturbanceObserverParams(kappa1=a, discretization=b).check(),

@@ -16,6 +16,7 @@ const char* status_message(Status s) noexcept {
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
         case Status::TimeStepTooLarge: return "sample period above max_period: sample dropped";
         case Status::InvalidArgument: return "argument outside its valid range: nothing done";
+        case Status::ReferenceLimited: return "reference-model velocity or acceleration limit active";
     }
     return "unknown status";
 }

@@ -17,6 +17,7 @@ from ._core import (
     Disturbance,
     DisturbanceObserverParams,
     FilterCompensatorParams,
+    Environment,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
@@ -31,6 +32,8 @@ from ._core import (
     SinusoidalDisturbance,
     VesselModel,
     VesselParams,
+    WaveDriftDisturbance,
+    WaypointTrajectory,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -54,10 +57,10 @@ Status = _core.Status
 
 __all__ = [
     "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
-    "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
+    "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS",
     "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
-    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
+    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
     "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
 ]

@@ -100,6 +100,9 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="the disturbance: (50), (50)/10 or none")
     p.add_argument("--save", default=None, metavar="PATH",
                    help="save the result: PATH ending in .npz (all arrays, SimulationResult.load) or .csv")
+    p.add_argument("mission", nargs="?", default=None, metavar="MISSION.toml",
+                   help="run a mission file instead (shipbs.mission; the options above do not apply)")
+    p.add_argument("--out", default=None, metavar="DIR", help="mission output directory (default: next to the file)")
     p.set_defaults(func=_run)
 
 
@@ -114,6 +117,9 @@ def _check_save(path: Optional[str]) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.mission:
+        from shipbs.mission.runner import main
+        return main(args.mission, args.out)
     try:
         _check_save(args.save)
     except ValueError as e:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shipbs/disturbance.hpp"
+#include "shipbs/ocean_current.hpp"
 #include "shipbs/types.hpp"
 #include "shipbs/vessel_model.hpp"
 
@@ -28,5 +29,10 @@ VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, d
 // NonFiniteInput (t, x or tau not finite), NonFiniteOutput (the result is not finite).
 Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
                  VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
+
+// The same with an ocean current in the plant (SPEC §13, ocean_current.hpp).
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
+                 const OceanCurrent& current, double t, VesselState& x, const Vec3& tau, double h,
+                 int substeps) noexcept;
 
 }  // namespace shipbs

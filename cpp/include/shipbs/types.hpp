@@ -20,6 +20,7 @@ enum class Status : std::int32_t {
     InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
     TimeStepTooLarge = -4,  // h > ControllerParams::max_period: sample dropped
     InvalidArgument = -5,   // an argument outside its documented range (e.g. substeps < 1): nothing done
+    ReferenceLimited = 20,  // a reference-model velocity or acceleration limit was active
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }
