@@ -3,16 +3,21 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/autopilot.cpp
   src/controller.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
   src/filter_compensator.cpp
   src/integrators.cpp
+  src/kalman_filter.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
   src/parameter_error.cpp
+  src/passive_observer.cpp
   src/reference.cpp
+  src/sensor.cpp
   src/simulator.cpp
+  src/state_estimator.cpp
   src/vessel_model.cpp
 )
 add_library(shipbs::core ALIAS shipbs_core)

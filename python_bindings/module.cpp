@@ -24,6 +24,8 @@
 namespace py = pybind11;
 using namespace shipbs;
 
+void bind_sensing(py::module_& m);  // sensing.cpp
+
 // A parameter that takes anything NumPy converts (a float, a sequence, an array): the
 // conversion and its error messages are ours (vec3, mat3, ...). Typed for the stubs.
 namespace shipbs_py {
@@ -286,15 +288,17 @@ void require_finite(const Vec3& v, const std::string& name) {
 // ---- simulation -------------------------------------------------------------------------
 
 const char* const kLogNames[] = {"eta",   "nu",       "eta_d", "tau", "tau_demand", "d",      "d_hat", "z1",
-                                 "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2"};
+                                 "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2",
+                                 "eta_hat", "nu_hat", "d_est"};
 
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound) {
+                          double divergence_bound, const std::optional<SensingConfig>& sensing) {
     SimulationConfig c;
+    if (sensing) c.sensing = *sensing;
     c.dt = dt;
     c.substeps = substeps;
     c.integrator = integrator(integrator_name);
@@ -323,7 +327,8 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     log.status = status.mutable_data();
     double** slots[] = {&log.eta, &log.nu,    &log.eta_d, &log.tau,      &log.tau_demand, &log.d,
                         &log.d_hat, &log.z1,  &log.z2,    &log.alpha,    &log.beta,       &log.beta_dot,
-                        &log.xi1, &log.xi2,   &log.omega1, &log.omega2};
+                        &log.xi1, &log.xi2,   &log.omega1, &log.omega2,
+                        &log.eta_hat, &log.nu_hat, &log.d_est};
     arrays["t"] = t;
     const std::size_t n_logs = sizeof(slots) / sizeof(slots[0]);
     if (fields) {  // unknown names are an error, not silently nothing
@@ -355,6 +360,8 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     summary["non_finite_input"] = s.non_finite_input;
     summary["non_finite_output"] = s.non_finite_output;
     summary["invalid_time_step"] = s.invalid_time_step;
+    summary["pose_dropout"] = s.pose_dropout;
+    summary["estimator_error"] = s.estimator_error;
     summary["stopped_early"] = s.stopped_early;
     summary["plant_diverged"] = s.plant_diverged;
     return py::make_tuple(arrays, summary);
@@ -386,6 +393,9 @@ PYBIND11_MODULE(_core, m) {
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
         .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .value("PoseDropout", Status::PoseDropout)
+        .value("EstimatorNonFinite", Status::EstimatorNonFinite)
+        .value("EstimatorNoPose", Status::EstimatorNoPose)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
@@ -740,10 +750,12 @@ PYBIND11_MODULE(_core, m) {
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
           py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
+          py::arg("sensing") = py::none(),
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
           "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"
           "thread meanwhile.");
 
+    bind_sensing(m);
     m.attr("__version__") = "0.1.0";
 }

@@ -12,6 +12,9 @@ const char* status_message(Status s) noexcept {
         case Status::NonFiniteInput: return "non-finite measurement or reference: sample dropped";
         case Status::NonFiniteOutput: return "control law produced a non-finite value: output held";
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
+        case Status::PoseDropout: return "pose sample missing (sensor dropout): estimate predicted";
+        case Status::EstimatorNonFinite: return "state estimate would become non-finite: sample dropped";
+        case Status::EstimatorNoPose: return "no pose received since reset: tau held";
     }
     return "unknown status";
 }

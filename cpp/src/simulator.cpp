@@ -23,6 +23,10 @@ ParameterCheck check(const SimulationConfig& c) {
     detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
     detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
     detail::require_finite(r, "noise_nu_std", c.noise_nu_std);
+    if (r.ok() && c.sensing.enabled) {
+        const ParameterCheck sensor = check(c.sensing.sensor, c.dt);
+        if (!sensor.ok()) r = sensor;
+    }
     if (r.ok() && !(c.duration / c.dt < 1e12)) {
         r.parameter = "duration";
         r.message = "duration / dt must be < 1e12, got " + detail::format_value(c.duration / c.dt);
@@ -43,6 +47,11 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
                                          const SimulationConfig& config)
     : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
     check(config).throw_if_invalid();
+    if (config.sensing.enabled) {
+        sensor_ = std::make_unique<Sensor>(config.sensing.sensor, config.dt);
+        estimator_ = make_estimator(config.sensing.estimator, controller.model());
+        autopilot_ = std::make_unique<Autopilot>(*estimator_, controller_);
+    }
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
@@ -51,9 +60,14 @@ void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
+    if (autopilot_) {
+        sensor_->reset();
+        autopilot_->reset();
+    }
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
+    if (autopilot_) return sensing_step(out);
     const double t = time();
     for (int i = 0; i < 3; ++i) {
         input_.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * normal_(rng_) : 0.0);
@@ -65,6 +79,21 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     const Status s = controller_.step(input_, config_.dt, out);
     x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
     ++k_;
+    return s;
+}
+
+Status ClosedLoopSimulator::sensing_step(ControllerOutput& out) noexcept {
+    const double t = time();
+    const Status sensed = sensor_->sample(k_, x_, measurement_);
+    input_.reference = reference_.at(t);
+    const Vec3 d_true = controller_.params().use_true_disturbance ? disturbance_.at(t) : Vec3::Zero();
+    Status s = autopilot_->step(measurement_, input_.reference, config_.dt, autopilot_out_, d_true);
+    out = autopilot_out_.control;
+    input_.eta = autopilot_out_.estimate.eta_hat;
+    input_.nu = autopilot_out_.estimate.nu_hat;
+    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    ++k_;
+    if (s == Status::Ok && sensed == Status::PoseDropout) s = Status::PoseDropout;
     return s;
 }
 
@@ -98,6 +127,9 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
             case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+            case Status::PoseDropout: ++summary.pose_dropout; break;
+            case Status::EstimatorNonFinite:
+            case Status::EstimatorNoPose: ++summary.estimator_error; break;
         }
         if (severity(s) > severity(window)) window = s;
         ++summary.samples;
@@ -124,6 +156,9 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             put(log.xi2, row, out.xi2);
             put(log.omega1, row, out.omega1);
             put(log.omega2, row, out.omega2);
+            put(log.eta_hat, row, input_.eta);
+            put(log.nu_hat, row, input_.nu);
+            if (log.d_est) put(log.d_est, row, autopilot_ ? autopilot_out_.estimate.d_hat : Vec3::Zero());
             if (log.status) log.status[row] = static_cast<std::int32_t>(window);
             window = Status::Ok;
             ++summary.rows;

@@ -13,6 +13,7 @@ import numpy as np
 VECTOR_FIELDS = (
     "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
     "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
+    "eta_hat", "nu_hat", "d_est",
 )
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
 
@@ -59,6 +60,9 @@ class SimulationResult:
     xi2: np.ndarray
     omega1: np.ndarray
     omega2: np.ndarray
+    eta_hat: np.ndarray
+    nu_hat: np.ndarray
+    d_est: np.ndarray
     status: np.ndarray
 
     def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,

@@ -7,7 +7,7 @@ from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _core
+from . import _core, sensing
 from .results import VECTOR_FIELDS, SimulationResult
 from .scenario import Gains, Scenario
 
@@ -188,7 +188,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             sensor: Optional[Mapping[str, Any]] = None,
+             estimator: Union[str, Mapping[str, Any], None] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -203,6 +205,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
+    ``sensor`` and/or ``estimator`` put a sensor model and a state estimator in front of the
+    controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
+    be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
     """
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -249,6 +254,12 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
     noise_eta, noise_nu = _noise(noise_std)
+    sensing_cfg = None
+    if sensor is not None or estimator is not None:
+        if noise_std is not None or wrap_heading:
+            raise ValueError("noise_std and wrap_heading configure the full-state measurement; with a sensor, "
+                             "give its noise_std and wrap_heading in sensor=...")
+        sensing_cfg = sensing.sensing_config(sensor, estimator, float(dt), sc.vessel)
 
     with _RUNNING_LOCK:
         if id(ctrl) in _RUNNING:
@@ -261,7 +272,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
             dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
             noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
             wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
-            divergence_bound=float(divergence_bound))
+            divergence_bound=float(divergence_bound), sensing=sensing_cfg)
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(id(ctrl))
@@ -275,6 +286,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
         "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
         "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
+        "sensing": sensing.describe(sensor, estimator) if sensing_cfg is not None else None,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
                   if k not in ("discretization", "limits", "use_true_disturbance")},
     }

@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <random>
 
+#include <memory>
+
+#include "shipbs/autopilot.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/integrators.hpp"
@@ -29,6 +32,9 @@ struct SimulationConfig {
     // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
     // non-finite): a state of 1e80 m is as useless as NaN and would otherwise run to the end.
     double divergence_bound = 1e9;
+    // Sensor + state estimator in front of the controller (docs/sensing.md); when enabled,
+    // noise_*_std and wrap_measured_heading are not used (the sensor has its own).
+    SensingConfig sensing{};
 };
 
 ParameterCheck check(const SimulationConfig& c);
@@ -58,6 +64,9 @@ struct SimulationLog {
     double* xi2 = nullptr;
     double* omega1 = nullptr;
     double* omega2 = nullptr;
+    double* eta_hat = nullptr;  // what the controller used: the estimate, or the measurement
+    double* nu_hat = nullptr;
+    double* d_est = nullptr;    // the state estimator's own disturbance estimate (0 without one)
     std::int32_t* status = nullptr;
 };
 
@@ -65,6 +74,7 @@ struct SimulationSummary {
     std::size_t samples = 0;  // samples run
     std::size_t rows = 0;     // rows written
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
+    std::size_t pose_dropout = 0, estimator_error = 0;
     bool stopped_early = false;  // stop_on_error, a full log, or a diverged plant
     bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
 };
@@ -101,6 +111,13 @@ private:
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     ControlInput input_;
+    // Sensing (SimulationConfig::sensing.enabled): null otherwise.
+    std::unique_ptr<Sensor> sensor_;
+    std::unique_ptr<StateEstimator> estimator_;
+    std::unique_ptr<Autopilot> autopilot_;
+    Measurement measurement_{};
+    AutopilotOutput autopilot_out_{};
+    Status sensing_step(ControllerOutput& out) noexcept;
 };
 
 }  // namespace shipbs

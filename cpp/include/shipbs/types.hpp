@@ -17,6 +17,10 @@ enum class Status : std::int32_t {
     NonFiniteInput = -1,   // NaN/inf in a measurement or reference: sample dropped
     NonFiniteOutput = -2,  // the control law produced NaN/inf (singular law): held
     InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
+    // Sensing (sensor.hpp, state_estimator.hpp, autopilot.hpp):
+    PoseDropout = 10,          // a pose sample was due but missing: the estimator predicted over it
+    EstimatorNonFinite = -10,  // the state estimate would become non-finite: sample dropped, estimate held
+    EstimatorNoPose = -11,     // no pose received since reset: nothing to estimate from, tau held
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }

@@ -1,0 +1,124 @@
+"""Position-only sensing for simulate(): a sensor (rate, noise, bias, delay, dropouts) and a
+state estimator ("ekf" or "passive_observer") in front of the controller (docs/sensing.md).
+
+    simulate(sc, "nonsingular", sensor={"pose": {"rate": 50, "noise_std": 1e-3}}, estimator="ekf")
+
+``sensor`` is a dict {"pose": channel, "velocity": channel or None, "wrap_heading": bool,
+"seed": int}; a channel is {"rate": Hz (0: every control sample), "noise_std", "bias"
+(scalars or length 3), "delay": control samples, "dropout": {"period", "start", "duration",
+"rate"}}. ``estimator`` is a name or {"kind": name, **parameters}: the EKF's q_eta, q_nu,
+q_b, r_eta, r_nu, p0_eta, p0_nu, p0_b, or the passive observer's bandwidth and
+bias_time_constant (scalars or length 3).
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Mapping, Optional, Union
+
+import numpy as np
+
+from . import _core
+
+ESTIMATORS = ("ekf", "passive_observer")
+EKF_DEFAULTS: dict[str, float] = {"q_eta": 1e-8, "q_nu": 1e-4, "q_b": 10.0, "r_eta": 1e-6, "r_nu": 1e-4,
+                                  "p0_eta": 1e-6, "p0_nu": 1e-2, "p0_b": 1e3}
+PASSIVE_DEFAULTS: dict[str, float] = {"bandwidth": 3.0, "bias_time_constant": 1e300}
+_CHANNEL_KEYS = ("rate", "noise_std", "bias", "delay", "dropout")
+_DROPOUT_KEYS = ("period", "start", "duration", "rate")
+
+
+def _vec(value: Any, name: str) -> np.ndarray:
+    if isinstance(value, (bool, str)) or value is None:
+        raise TypeError(f"{name} must be a number or a length-3 sequence, got {type(value).__name__}")
+    a = np.asarray(value, dtype=float)
+    if a.shape not in ((), (3,)):
+        raise ValueError(f"{name} must be a scalar or have shape (3,), got shape {a.shape}")
+    a = np.broadcast_to(a, (3,)).astype(float)
+    if not np.all(np.isfinite(a)) and not name.endswith("bias_time_constant"):
+        raise ValueError(f"{name} must be finite, got {a.tolist()}")
+    return a
+
+
+def _number(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    return float(value)
+
+
+def _keys(spec: Any, known: tuple[str, ...], name: str) -> Mapping[str, Any]:
+    if not isinstance(spec, Mapping):
+        raise TypeError(f"{name} must be a dict, got {type(spec).__name__}")
+    unknown = sorted(set(spec) - set(known))
+    if unknown:
+        raise ValueError(f"{name} has unknown key(s) {unknown}; known: {list(known)}")
+    return spec
+
+
+def _channel(spec: Optional[Mapping[str, Any]], name: str) -> dict[str, Any]:
+    enabled = spec is not None
+    c = _keys(spec if enabled else {}, _CHANNEL_KEYS, f"sensor[{name!r}]")
+    d = _keys(c.get("dropout", {}), _DROPOUT_KEYS, f"sensor[{name!r}]['dropout']")
+    delay = c.get("delay", 0)
+    if isinstance(delay, bool) or not isinstance(delay, (int, np.integer)):
+        raise TypeError(f"sensor[{name!r}]['delay'] must be an int (control samples), got {type(delay).__name__}")
+    return {
+        f"{name}_rate": _number(c.get("rate", 0.0), f"sensor[{name!r}]['rate']"),
+        f"{name}_noise_std": _vec(c.get("noise_std", 0.0), f"sensor[{name!r}]['noise_std']"),
+        f"{name}_bias": _vec(c.get("bias", 0.0), f"sensor[{name!r}]['bias']"),
+        f"{name}_delay": int(delay),
+        f"{name}_dropout": np.array([_number(d.get(k, 0.0), f"sensor[{name!r}]['dropout'][{k!r}]")
+                                     for k in ("period", "start", "duration")]),
+        f"{name}_dropout_rate": _number(d.get("rate", 0.0), f"sensor[{name!r}]['dropout']['rate']"),
+    }
+
+
+def estimator_parameters(estimator: Union[str, Mapping[str, Any]]) -> tuple[str, dict[str, Any]]:
+    """(kind, every parameter of both estimators) with the defaults filled in."""
+    if isinstance(estimator, str):
+        kind, values = estimator, {}
+    elif isinstance(estimator, Mapping):
+        if "kind" not in estimator:
+            raise ValueError(f"estimator dict needs a 'kind': one of {list(ESTIMATORS)}")
+        kind, values = estimator["kind"], {k: v for k, v in estimator.items() if k != "kind"}
+    else:
+        raise TypeError(f"estimator must be a str or a dict, got {type(estimator).__name__}")
+    if kind not in ESTIMATORS:
+        raise ValueError(f"estimator must be one of {list(ESTIMATORS)}, got {kind!r}")
+    known = EKF_DEFAULTS if kind == "ekf" else PASSIVE_DEFAULTS
+    unknown = sorted(set(values) - set(known))
+    if unknown:
+        raise ValueError(f"estimator {kind!r} has unknown parameter(s) {unknown}; known: {list(known)}")
+    params = {**EKF_DEFAULTS, **PASSIVE_DEFAULTS, **values}
+    return kind, {k: _vec(v, f"estimator[{k!r}]") for k, v in params.items()}
+
+
+def sensing_config(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Mapping[str, Any], None],
+                   dt: float, model: _core.VesselModel) -> _core.SensingConfig:
+    """The checked C++ SensingConfig of a run (ValueError naming a bad field)."""
+    spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"),
+                 "sensor")
+    seed = spec.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"sensor['seed'] must be an int >= 0, got {seed!r}")
+    kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
+    if not math.isfinite(dt) or dt <= 0:
+        raise ValueError(f"dt must be > 0 and finite, got {dt!r}")
+    velocity = spec.get("velocity")
+    return _core.SensingConfig(
+        dt=float(dt), **_channel(spec.get("pose", {}), "pose"), velocity_enabled=velocity is not None,
+        **{k: v for k, v in _channel(velocity, "velocity").items()},
+        wrap_heading=bool(spec.get("wrap_heading", True)), seed=int(seed), estimator=kind, **params, model=model)
+
+
+def describe(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Mapping[str, Any], None]) -> dict[str, Any]:
+    """A JSON-able record of the sensing setup, for a result's config."""
+    def plain(v: Any) -> Any:
+        if isinstance(v, Mapping):
+            return {k: plain(x) for k, x in v.items()}
+        if isinstance(v, np.ndarray):
+            return v.tolist()
+        return v
+    kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
+    keep = EKF_DEFAULTS if kind == "ekf" else PASSIVE_DEFAULTS
+    return {"sensor": plain(sensor if sensor is not None else {"pose": {}}),
+            "estimator": {"kind": kind, **{k: params[k].tolist() for k in keep}}}
