@@ -151,6 +151,24 @@ void bind_sensing(py::module_& m) {
         [](const SensingConfig& c, const VesselModel& model) { return make_estimator(c.estimator, model); },
         py::arg("config"), py::arg("model"), "The estimator of a SensingConfig on the given model.");
     m.def(
+        "estimator_defaults",
+        []() {
+            const ExtendedKalmanFilterParams e{};
+            const PassiveObserverParams o{};
+            py::dict ekf, passive;
+            const std::pair<const char*, const Vec3*> fields[] = {{"q_eta", &e.q_eta}, {"q_nu", &e.q_nu},
+                {"q_b", &e.q_b}, {"r_eta", &e.r_eta}, {"r_nu", &e.r_nu}, {"p0_eta", &e.p0_eta},
+                {"p0_nu", &e.p0_nu}, {"p0_b", &e.p0_b}};
+            for (const auto& [name, v] : fields) ekf[name] = copy_out(*v);
+            passive["bandwidth"] = copy_out(o.bandwidth);
+            passive["bias_time_constant"] = copy_out(o.bias_time_constant);
+            py::dict d;
+            d["ekf"] = ekf;
+            d["passive_observer"] = passive;
+            return d;
+        },
+        "The C++ defaults of each estimator's parameters: {kind: {name: array}}.");
+    m.def(
         "coriolis_damping_jacobian",
         [](const VesselModel& model, const Arr& nu) { return copy_out(coriolis_damping_jacobian(model, nu)); },
         py::arg("model"), py::arg("nu"), "d/dnu of (C(nu) + D(nu)) nu, analytic.");

@@ -20,9 +20,8 @@ import numpy as np
 from . import _core
 
 ESTIMATORS = ("ekf", "passive_observer")
-EKF_DEFAULTS: dict[str, float] = {"q_eta": 1e-8, "q_nu": 1e-4, "q_b": 10.0, "r_eta": 1e-6, "r_nu": 1e-4,
-                                  "p0_eta": 1e-6, "p0_nu": 1e-2, "p0_b": 1e3}
-PASSIVE_DEFAULTS: dict[str, float] = {"bandwidth": 3.0, "bias_time_constant": 1e300}
+# The C++ defaults (ExtendedKalmanFilterParams, PassiveObserverParams), one source of truth.
+DEFAULTS: dict[str, dict[str, np.ndarray]] = _core.estimator_defaults()
 _CHANNEL_KEYS = ("rate", "noise_std", "bias", "delay", "dropout")
 _DROPOUT_KEYS = ("period", "start", "duration", "rate")
 
@@ -84,11 +83,11 @@ def estimator_parameters(estimator: Union[str, Mapping[str, Any]]) -> tuple[str,
         raise TypeError(f"estimator must be a str or a dict, got {type(estimator).__name__}")
     if kind not in ESTIMATORS:
         raise ValueError(f"estimator must be one of {list(ESTIMATORS)}, got {kind!r}")
-    known = EKF_DEFAULTS if kind == "ekf" else PASSIVE_DEFAULTS
+    known = DEFAULTS[kind]
     unknown = sorted(set(values) - set(known))
     if unknown:
         raise ValueError(f"estimator {kind!r} has unknown parameter(s) {unknown}; known: {list(known)}")
-    params = {**EKF_DEFAULTS, **PASSIVE_DEFAULTS, **values}
+    params = {**DEFAULTS["ekf"], **DEFAULTS["passive_observer"], **values}
     return kind, {k: _vec(v, f"estimator[{k!r}]") for k, v in params.items()}
 
 
@@ -119,6 +118,6 @@ def describe(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Mapping[
             return v.tolist()
         return v
     kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
-    keep = EKF_DEFAULTS if kind == "ekf" else PASSIVE_DEFAULTS
+    keep = DEFAULTS[kind]
     return {"sensor": plain(sensor if sensor is not None else {"pose": {}}),
             "estimator": {"kind": kind, **{k: params[k].tolist() for k in keep}}}

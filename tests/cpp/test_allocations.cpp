@@ -125,3 +125,34 @@ TEST_CASE("zero allocations in run() with caller buffers, and in steps with faul
         CHECK(s.rows == n);
     }
 }
+
+TEST_CASE("zero allocations across 1e5 samples with a sensor and each state estimator") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    for (EstimatorKind kind : {EstimatorKind::ExtendedKalmanFilter, EstimatorKind::PassiveObserver}) {
+        CAPTURE(std::string(to_string(kind)));
+        SimulationConfig config;
+        config.sensing.enabled = true;
+        config.sensing.sensor.pose.rate = 50.0;
+        config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
+        config.sensing.sensor.pose.delay = 5;
+        config.sensing.sensor.pose.dropout = {30.0, 20.0, 0.5, 0.05};
+        config.sensing.sensor.velocity.enabled = true;
+        config.sensing.sensor.velocity.rate = 10.0;
+        config.sensing.sensor.velocity.noise_std = Vec3::Constant(1e-2);
+        config.sensing.estimator.kind = kind;
+        auto controller = make_controller(ControllerKind::Nonsingular, model);
+        ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);  // set-up: may allocate
+        VesselState x0;
+        x0.eta = Vec3(-0.5, 0.6, kPi / 4.0);
+        ControllerOutput out;
+        const long before = g_allocations.load();
+        sim.reset(x0);
+        long errors = 0;
+        for (int k = 0; k < 100000; ++k) errors += is_error(sim.step(out));
+        CHECK(g_allocations.load() - before == 0);
+        CHECK(errors == 0);
+        CHECK(std::isfinite(sim.state().eta[0]));
+    }
+}

@@ -37,9 +37,15 @@ struct SensorChannelParams {
     DropoutParams dropout{};
 };
 
+inline SensorChannelParams disabled_channel() {
+    SensorChannelParams c;
+    c.enabled = false;
+    return c;
+}
+
 struct SensorParams {
-    SensorChannelParams pose{};                        // [x, y, psi]
-    SensorChannelParams velocity{false, 0.0, {}, {}, 0, {}};  // [u, v, r]; off by default
+    SensorChannelParams pose{};                            // [x, y, psi]
+    SensorChannelParams velocity = disabled_channel();     // [u, v, r]; off by default
     bool wrap_heading = true;  // report ssa(psi), as a compass does
     std::uint64_t seed = 0;
 };
