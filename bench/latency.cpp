@@ -189,6 +189,28 @@ int main(int argc, char** argv) {
             return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
         };
     };
+    // Sample i+1's pose every `period` samples (noise-free; the cost does not depend on it),
+    // tau held over the period before it.
+    auto estimator_case = [&](EstimatorKind kind, std::size_t period) {
+        return [&, kind, period]() -> Timed {
+            const Sample* r = ns_rec().data();
+            EstimatorConfig cfg;
+            cfg.kind = kind;
+            std::shared_ptr<StateEstimator> e = make_estimator(cfg, model);
+            auto out = std::make_shared<EstimatorOutput>();
+            Measurement first;
+            first.has_pose = true;
+            first.eta = r[0].in.eta;
+            e->step(first, Vec3::Zero(), kH, *out);
+            auto m = std::make_shared<Measurement>();
+            return {[e, out, m, r](std::size_t i) { keep(e->step(*m, r[i].out.tau, kH, *out)); },
+                    [m, r, period](std::size_t i) {
+                        touch(r + i, 2 * sizeof(Sample));
+                        m->has_pose = (i + 1) % period == 0;
+                        m->eta = r[i + 1].x.eta;
+                    }};
+        };
+    };
     auto closed_loop_case = [&](ControllerKind kind) {
         return [&, kind]() -> Timed {
             std::shared_ptr<Controller> c = make_controller(kind, model, params);
@@ -226,6 +248,14 @@ int main(int argc, char** argv) {
         {"controller_nonsingular", "Controller::step, nonsingular (S-5)", controller_case(ControllerKind::Nonsingular)},
         {"controller_paper_literal", "Controller::step, nonsingular paper_literal",
          controller_case(ControllerKind::NonsingularPaperLiteral)},
+        {"ekf_step_pose_1khz", "ExtendedKalmanFilter::step, a pose every sample",
+         estimator_case(EstimatorKind::ExtendedKalmanFilter, 1)},
+        {"ekf_step_pose_50hz", "ExtendedKalmanFilter::step, a pose every 20th sample",
+         estimator_case(EstimatorKind::ExtendedKalmanFilter, 20)},
+        {"passive_observer_step_1khz", "PassiveObserver::step, a pose every sample",
+         estimator_case(EstimatorKind::PassiveObserver, 1)},
+        {"passive_observer_step_50hz", "PassiveObserver::step, a pose every 20th sample",
+         estimator_case(EstimatorKind::PassiveObserver, 20)},
         {"rk4_step", "rk4_step of (1) with PaperDisturbance",
          [&]() -> Timed {
              const Sample* r = ns_rec().data();

@@ -1,6 +1,5 @@
 #include "shipbs/kalman_filter.hpp"
 
-#include <Eigen/LU>
 
 #include "shipbs/math.hpp"
 
@@ -71,15 +70,16 @@ void ExtendedKalmanFilter::initialize(const Measurement& m) noexcept {
     P_.diagonal() << params_.p0_eta, params_.p0_nu, params_.p0_b;
 }
 
-// One Kalman correction with a 3-component sample of the block at `offset` (H = [0 I 0]).
-static void correct(Vec9& x, Mat9& P, int offset, const Vec3& innovation, const Vec3& variance) noexcept {
-    Mat3 S = P.block<3, 3>(offset, offset);
-    S.diagonal() += variance;
-    const Eigen::Matrix<double, 9, 3> PHt = P.middleCols<3>(offset);
-    const Eigen::Matrix<double, 9, 3> K = PHt * S.inverse();  // 3x3 inverse: closed form in Eigen
-    x.noalias() += K * innovation;
-    P.noalias() -= K * PHt.transpose();
-    P = 0.5 * (P + P.transpose()).eval();  // keep it symmetric against rounding
+// Kalman correction with one scalar sample y of state component i (variance r):
+// k = P e_i / (P_ii + r), x += k (y - x_i), P -= k P_i. With a diagonal R, three of these in
+// turn equal the batch update with H = [0 I 0] (Brown & Hwang 2012, §7.1, sequential
+// processing) at a third of its work and without a matrix inverse. `wrap`: heading innovation.
+static void correct_scalar(Vec9& x, Mat9& P, int i, double y, double r, bool wrap) noexcept {
+    const double innovation = wrap ? ssa(y - x[i]) : y - x[i];
+    const Vec9 Pi = P.col(i);  // a copy: P changes below
+    const Vec9 k = Pi / (Pi[i] + r);
+    x.noalias() += k * innovation;
+    P.noalias() -= k * Pi.transpose();
 }
 
 bool ExtendedKalmanFilter::update(const Measurement& m, const Vec3& tau, double h, double) noexcept {
@@ -91,25 +91,44 @@ bool ExtendedKalmanFilter::update(const Measurement& m, const Vec3& tau, double 
     x.segment<3>(0) = eta + h * (R * nu);
     x.segment<3>(3) = nu + h * (M_inv * (tau + b - model_.coriolis_damping_force(nu)));
     x.segment<3>(6) = b;
-    // F = I + h A:  A = [[0, dR/dpsi nu e3', R], [0, -M^-1 J, M^-1], [0, 0, 0]].
-    Mat9 F = Mat9::Identity();
-    const Vec3 dR_nu(-std::sin(eta[2]) * nu[0] - std::cos(eta[2]) * nu[1],
-                     std::cos(eta[2]) * nu[0] - std::sin(eta[2]) * nu[1], 0.0);
-    F.block<3, 1>(0, 2) += h * dR_nu;
-    F.block<3, 3>(0, 3) = h * R;
-    F.block<3, 3>(3, 3) -= h * (M_inv * coriolis_damping_jacobian(model_, nu));
-    F.block<3, 3>(3, 6) = h * M_inv;
-    Mat9 P;
-    P.noalias() = F * P_ * F.transpose();
+    // F = I + h A = [[F11, F12, 0], [0, F22, F23], [0, 0, I]] with F11 = I + h a e3' (a = dR/dpsi nu),
+    // F12 = h R, F22 = I - h M^-1 J(nu), F23 = h M^-1. P <- F P F' is formed block by block
+    // (about a quarter of the dense 9x9 products' work; the tests check it against the dense form).
+    const Vec3 a = h * Vec3(-std::sin(eta[2]) * nu[0] - std::cos(eta[2]) * nu[1],
+                            std::cos(eta[2]) * nu[0] - std::sin(eta[2]) * nu[1], 0.0);
+    const Mat3 F12 = h * R;
+    const Mat3 F22 = Mat3::Identity() - h * (M_inv * coriolis_damping_jacobian(model_, nu));
+    const Mat3 F23 = h * M_inv;
+    using Rows = Eigen::Matrix<double, 3, 9>;
+    Rows G1 = P_.middleRows<3>(0);                        // G = F P, by row blocks
+    G1 += a * P_.row(2);
+    G1.noalias() += F12 * P_.middleRows<3>(3);
+    Rows G2;
+    G2.noalias() = F22 * P_.middleRows<3>(3);
+    G2.noalias() += F23 * P_.middleRows<3>(6);
+    Mat9 P;                                               // P = G F', upper blocks, then mirrored
+    Mat3 P11 = G1.leftCols<3>() + G1.col(2) * a.transpose();
+    P11.noalias() += G1.middleCols<3>(3) * F12.transpose();
+    Mat3 P12, P22;
+    P12.noalias() = G1.middleCols<3>(3) * F22.transpose();
+    P12.noalias() += G1.rightCols<3>() * F23.transpose();
+    P22.noalias() = G2.middleCols<3>(3) * F22.transpose();
+    P22.noalias() += G2.rightCols<3>() * F23.transpose();
+    P.block<3, 3>(0, 0) = P11;
+    P.block<3, 3>(0, 3) = P12;
+    P.block<3, 3>(0, 6) = G1.rightCols<3>();
+    P.block<3, 3>(3, 3) = P22;
+    P.block<3, 3>(3, 6) = G2.rightCols<3>();
+    P.block<3, 3>(6, 6) = P_.block<3, 3>(6, 6);
+    P.block<3, 3>(3, 0) = P12.transpose();
+    P.block<3, 3>(6, 0) = P.block<3, 3>(0, 6).transpose();
+    P.block<3, 3>(6, 3) = P.block<3, 3>(3, 6).transpose();
     P.diagonal().segment<3>(0) += h * params_.q_eta;
     P.diagonal().segment<3>(3) += h * params_.q_nu;
     P.diagonal().segment<3>(6) += h * params_.q_b;
-    if (m.has_pose) {
-        Vec3 e = m.eta - x.segment<3>(0);
-        e[2] = ssa(e[2]);  // a compass's wrapped heading against the continuous estimate
-        correct(x, P, 0, e, params_.r_eta);
-    }
-    if (m.has_velocity) correct(x, P, 3, m.nu - x.segment<3>(3), params_.r_nu);
+    // A compass's wrapped heading is compared with the continuous estimate through ssa.
+    for (int i = 0; i < 3 && m.has_pose; ++i) correct_scalar(x, P, i, m.eta[i], params_.r_eta[i], i == 2);
+    for (int i = 0; i < 3 && m.has_velocity; ++i) correct_scalar(x, P, 3 + i, m.nu[i], params_.r_nu[i], false);
     if (!x.allFinite() || !P.allFinite()) return false;
     x_ = x;
     P_ = P;
