@@ -341,6 +341,8 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     for (std::size_t i = 0; i < n_logs; ++i) {
         // A field not asked for stays a null pointer: the C++ loop skips it, and no memory is touched.
         if (fields && std::find(fields->begin(), fields->end(), kLogNames[i]) == fields->end()) continue;
+        // Without fields, the sensing logs (the last three names) only when there is a sensor.
+        if (!fields && !sensing && i + 3 >= n_logs) continue;
         py::array_t<double> a({n, py::ssize_t(3)});
         *slots[i] = a.mutable_data();
         arrays[kLogNames[i]] = a;

@@ -210,8 +210,9 @@ def test_simulate_with_a_sensor_logs_the_estimate_beside_the_truth():
 
 
 def test_simulate_without_a_sensor_is_unchanged_and_logs_what_the_controller_saw():
-    r = shipbs.simulate(duration=1.0, noise_std=1e-3, seed=4)
+    r = shipbs.simulate(duration=1.0, noise_std=1e-3, seed=4, fields=["eta", "eta_hat", "d_est"])
     assert r.config["sensing"] is None
+    assert "eta_hat" not in shipbs.simulate(duration=0.01).fields  # not logged by default without a sensor
     noise = r.eta_hat - r.eta
     assert 5e-4 < noise.std() < 2e-3  # eta_hat is the noisy measurement here
     assert np.all(r.d_est == 0.0)

@@ -13,9 +13,12 @@ import numpy as np
 VECTOR_FIELDS = (
     "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
     "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
-    "eta_hat", "nu_hat", "d_est",
 )
+# (N, 3) logs of a run with a sensor and a state estimator (simulate(sensor=..., estimator=...)):
+# what the controller used (eta_hat, nu_hat) and the estimator's own disturbance estimate.
+SENSING_FIELDS = ("eta_hat", "nu_hat", "d_est")
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
+_ALL_FIELDS = ("t",) + VECTOR_FIELDS + SENSING_FIELDS + ("status",)
 
 PathLike = Union[str, Path]
 
@@ -71,7 +74,7 @@ class SimulationResult:
         if missing:
             raise ValueError(f"arrays is missing {missing}")
         # The fields this run logged (simulate(fields=...) may keep fewer).
-        self.fields = tuple(k for k in ARRAY_FIELDS if k in arrays)
+        self.fields = tuple(k for k in _ALL_FIELDS if k in arrays)
         for k in self.fields:
             a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64)
             setattr(self, k, a)
@@ -85,7 +88,7 @@ class SimulationResult:
         self.summary = RunSummary(counts, functools.partial(_summary_text, self.controller, self.dt, logged, counts))
 
     def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
-        if name in ARRAY_FIELDS:
+        if name in _ALL_FIELDS:
             raise AttributeError(f"{name} was not logged in this run: simulate(..., fields=[...]) "
                                  f"kept {', '.join(self.__dict__.get('fields', ()))}")
         raise AttributeError(name)
@@ -124,13 +127,13 @@ class SimulationResult:
         """Read a file written by save()."""
         with np.load(Path(path), allow_pickle=False) as f:
             meta = json.loads(str(f["_meta"]))
-            arrays = {k: f[k] for k in ARRAY_FIELDS if k in f.files}
+            arrays = {k: f[k] for k in _ALL_FIELDS if k in f.files}
         return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
 
     def to_csv(self, path: PathLike) -> Path:
         """One row per sample: t, eta_x, eta_y, eta_psi, nu_u, ... , status (header line first)."""
         path = Path(path)
-        logged = [k for k in VECTOR_FIELDS if k in self.fields]
+        logged = [k for k in VECTOR_FIELDS + SENSING_FIELDS if k in self.fields]
         header = ["t"] + [f"{k}_{i}" for k in logged for i in range(3)] + ["status"]
         table = np.column_stack([self.t] + [getattr(self, k) for k in logged] + [self.status])
         fmt = ["%.17g"] * (table.shape[1] - 1) + ["%d"]

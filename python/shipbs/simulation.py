@@ -8,7 +8,7 @@ from typing import Any, Callable, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core, sensing
-from .results import VECTOR_FIELDS, SimulationResult
+from .results import SENSING_FIELDS, VECTOR_FIELDS, SimulationResult
 from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
@@ -53,18 +53,20 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
         rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
 
 
-def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
-    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all."""
+def _fields(spec: Optional[Sequence[str]], sensing: bool = False) -> tuple[str, ...]:
+    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all (with the
+    SENSING_FIELDS when a run has a sensor)."""
+    known = VECTOR_FIELDS + SENSING_FIELDS
     if spec is None:
-        return VECTOR_FIELDS
+        return VECTOR_FIELDS + (SENSING_FIELDS if sensing else ())
     if isinstance(spec, str) or not isinstance(spec, (list, tuple, set, frozenset)):
         raise TypeError(f"fields must be a list of field names, got {type(spec).__name__}")
     for f in spec:
         if not isinstance(f, str):
             raise TypeError(f"fields must hold str names, got {type(f).__name__}")
-        if f not in VECTOR_FIELDS and f not in ("t", "status"):
-            raise ValueError(f"fields: unknown field {f!r}; known: {', '.join(VECTOR_FIELDS)}")
-    return tuple(f for f in VECTOR_FIELDS if f in spec)
+        if f not in known and f not in ("t", "status"):
+            raise ValueError(f"fields: unknown field {f!r}; known: {', '.join(known)}")
+    return tuple(f for f in known if f in spec)
 
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
@@ -227,7 +229,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise ValueError(f"decimation must be >= 1, got {decimation}")
     if seed < 0:
         raise ValueError(f"seed must be >= 0, got {seed}")
-    logged = _fields(fields)
+    logged = _fields(fields, sensor is not None or estimator is not None)
     if dur / dt < 1e12:  # larger ratios: the core's own check names duration / dt
         rows = int(round(dur / dt)) // decimation + 1
         if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
