@@ -237,3 +237,33 @@ def test_bad_sensing_input_names_the_field(sensor, estimator, match):
 def test_sensor_and_full_state_noise_are_exclusive():
     with pytest.raises(ValueError, match="noise_std"):
         shipbs.simulate(duration=0.1, noise_std=1e-3, sensor={"pose": {}})
+
+
+def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
+    from shipbs import metrics
+    from shipbs.sweep import sweep
+    fields = {"estimator": "passive_observer", "pose_rate": 50.0, "pose_noise_std": 1e-3, "pose_delay": 3,
+              "observer_bandwidth": [5.0, 5.0, 9.0], "duration": 2.0}
+    res = sweep(runs=[fields], after=1.0, progress=False, keep=[0])
+    r = shipbs.simulate(duration=2.0, sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 3}},
+                        estimator={"kind": "passive_observer", "bandwidth": [5.0, 5.0, 9.0]})
+    expected = metrics.summarize(r, after=1.0)
+    for k, value in expected.items():
+        assert res.table[0][k] == value, k
+    np.testing.assert_array_equal(res.traces[0].nu_hat, r.nu_hat)
+
+
+def test_sweep_rejects_a_parameter_of_the_other_estimator():
+    from shipbs._sweep_run import apply_fields
+    with pytest.raises(ValueError, match="ekf_q_b configures the 'ekf' estimator"):
+        apply_fields(shipbs.paper_scenario(), {"estimator": "passive_observer", "ekf_q_b": 1.0})
+
+
+def test_study_quick_writes_its_figures_and_a_goal_table(tmp_path):
+    from shipbs.studies import sensing as study
+    text = study.run(tmp_path, quick=True)
+    assert (tmp_path / "sensing_estimates.png").stat().st_size > 10000
+    assert (tmp_path / "sensing_dropout.png").stat().st_size > 10000
+    assert "| goal | estimator | measured | met |" in text
+    assert text.count("| EKF |") >= 10 and text.count("| passive observer |") >= 10
+    assert "(sensing_estimates.png)" in text

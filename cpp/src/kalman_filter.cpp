@@ -72,7 +72,7 @@ void ExtendedKalmanFilter::initialize(const Measurement& m) noexcept {
 
 // Kalman correction with one scalar sample y of state component i (variance r):
 // k = P e_i / (P_ii + r), x += k (y - x_i), P -= k P_i. With a diagonal R, three of these in
-// turn equal the batch update with H = [0 I 0] (Brown & Hwang 2012, §7.1, sequential
+// turn equal the batch update with H = [0 I 0] (Brown & Hwang 2012, sequential
 // processing) at a third of its work and without a matrix inverse. `wrap`: heading innovation.
 static void correct_scalar(Vec9& x, Mat9& P, int i, double y, double r, bool wrap) noexcept {
     const double innovation = wrap ? ssa(y - x[i]) : y - x[i];

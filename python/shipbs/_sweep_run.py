@@ -35,6 +35,20 @@ OTHER_FIELDS = {
     "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
 }
+# Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
+# front of the controller.
+SENSING_FIELDS = {
+    "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
+    "pose_rate": "pose sensor rate [Hz]; 0: every control sample",
+    "pose_noise_std": "pose noise std [m, m, rad]",
+    "pose_delay": "pose delay [control samples]",
+    "pose_dropout_period": "a pose dropout burst every ... [s]",
+    "pose_dropout_duration": "length of each dropout burst [s]",
+    "pose_dropout_start": "first dropout burst [s]",
+    "ekf_q_b": "EKF disturbance random-walk density [N^2/s]",
+    "observer_bandwidth": "passive observer bandwidth per axis [rad/s]",
+}
+OTHER_FIELDS.update(SENSING_FIELDS)
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
@@ -42,11 +56,13 @@ OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 _CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
-            "discretization": ("implicit", "explicit"),
+            "discretization": ("implicit", "explicit"), "estimator": ("ekf", "passive_observer"),
             **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
-_INTS = ("substeps", "seed", "decimation")
+_INTS = ("substeps", "seed", "decimation", "pose_delay")
 _VECTORS = ("eta0", "nu0")
-_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit")
+_NUMBER_OR_VECTOR = tuple(g for g in GAIN_FIELDS if g != "gamma") + ("noise_std", "magnitude_limit", "rate_limit",
+                                                                        "pose_noise_std", "ekf_q_b",
+                                                                        "observer_bandwidth")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -123,7 +139,26 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
             raise ValueError(f"plant_D_scale must be finite, got {sd!r}")
         v = scenario.vessel
         kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
+    if any(k in fields for k in SENSING_FIELDS):
+        kwargs.update(_sensing(fields))
     return scenario.replace(**changes), kwargs
+
+
+def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
+    """simulate()'s sensor and estimator from the flat sweep fields."""
+    pose: dict[str, Any] = {k[5:]: fields[k] for k in ("pose_rate", "pose_noise_std", "pose_delay") if k in fields}
+    dropout = {k[13:]: fields[k] for k in ("pose_dropout_period", "pose_dropout_duration", "pose_dropout_start")
+               if k in fields}
+    if dropout:
+        pose["dropout"] = dropout
+    kind = fields.get("estimator", "ekf")
+    estimator: dict[str, Any] = {"kind": kind}
+    for name, param, owner in (("ekf_q_b", "q_b", "ekf"), ("observer_bandwidth", "bandwidth", "passive_observer")):
+        if name in fields:
+            if kind != owner:
+                raise ValueError(f"{name} configures the {owner!r} estimator, but estimator is {kind!r}")
+            estimator[param] = fields[name]
+    return {"sensor": {"pose": pose}, "estimator": estimator}
 
 
 def _number(value: Any, name: str) -> float:

@@ -1,6 +1,7 @@
 // Extended Kalman filter on x = [eta, nu, b] with the vessel model (1) and the known tau
 // (docs/sensing.md; Fossen 2021, Handbook of Marine Craft Hydrodynamics and Motion Control,
-// 2nd ed., §13.3; Brown & Hwang 2012, §7):
+// 2nd ed., ch. 13; Brown & Hwang 2012, Introduction to Random Signals and Applied Kalman
+// Filtering, 4th ed.):
 //   eta' = R(psi) nu,  M nu' = tau + b - (C(nu) + D(nu)) nu + w_nu,  b' = w_b,
 // b the lumped disturbance d of (1) as a random walk. Discrete: forward Euler of the mean,
 // P <- F P F' + h Q with F = I + h A(x), A the Jacobian; corrections with the pose (and

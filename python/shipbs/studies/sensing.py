@@ -182,10 +182,10 @@ def _table(header: tuple[str, ...], rows: list[tuple[str, ...]]) -> str:
 def plot_estimates(res: dict[str, Any], path: pathlib.Path, window: tuple[float, float]) -> None:
     fig = Figure(figsize=(9, 6))
     fig.subplots_adjust(left=0.09, right=0.98, bottom=0.08, top=0.93, hspace=0.3, wspace=0.25)
-    axes = fig.subplots(3, 2, sharex=True)
+    axes = fig.subplots(3, 2)
     for col, est in enumerate(ESTIMATORS):
         r = res["runs"][(est, "pose_50hz")]
-        m = (r.t >= window[0]) & (r.t <= window[1])
+        m = (r.t >= window[0]) & (r.t <= window[0] + 4.0)  # velocities: 4 s, to see the samples
         for row, (i, name, unit) in enumerate(((1, "sway v", "m/s"), (2, "yaw r", "rad/s"))):
             ax = axes[row, col]
             ax.plot(r.t[m], r.nu[m, i], lw=1.2, color="k", label="true")
@@ -195,6 +195,7 @@ def plot_estimates(res: dict[str, Any], path: pathlib.Path, window: tuple[float,
                 ax.set_title(f"{LABELS[est]}, pose at 50 Hz, sigma = 1e-3")
                 ax.legend(loc="upper right", fontsize=8)
         ax = axes[2, col]
+        m = (r.t >= window[0]) & (r.t <= window[1])
         ax.plot(r.t[m], r.d[m, 1], lw=1.2, color="k", label="d2 true")
         ax.plot(r.t[m], r.d_est[m, 1], lw=0.8, color="C2", label="estimator's d_est")
         ax.plot(r.t[m], r.d_hat[m, 1], lw=0.8, color="C1", label="FTDO d_hat on nu_hat")
