@@ -254,7 +254,7 @@ def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
 
 
 def test_sweep_rejects_a_parameter_of_the_other_estimator():
-    from shipbs._sweep_run import apply_fields
+    from shipbs.sweep.fields import apply_fields
     with pytest.raises(ValueError, match="ekf_q_b configures the 'ekf' estimator"):
         apply_fields(shipbs.paper_scenario(), {"estimator": "passive_observer", "ekf_q_b": 1.0})
 

@@ -1,6 +1,7 @@
 #include "shipbs/kalman_filter.hpp"
 
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {

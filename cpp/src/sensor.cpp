@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {

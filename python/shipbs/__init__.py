@@ -5,8 +5,6 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
-from __future__ import annotations
-
 from . import _core
 from ._core import (
     ConstantDisturbance,
@@ -35,8 +33,8 @@ from .results import RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
 from . import metrics
-# The function shadows its module as an attribute of the package (shipbs.sweep(...));
-# `from shipbs.sweep import ...` still reaches the module.
+# The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
+# `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
 
 __version__ = _core.__version__

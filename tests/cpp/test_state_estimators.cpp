@@ -45,7 +45,7 @@ Errors track(StateEstimator& est, int period, double duration, const Vec3& d_con
             e.eta = std::max(e.eta, pose_error(out.eta_hat, x.eta).cwiseAbs().maxCoeff());
         }
         tau_prev = known_tau(t);
-        x = integrate(Integrator::RK4, model, ConstantDisturbance(d_body), t, x, tau_prev, h, 1);
+        REQUIRE(integrate(Integrator::RK4, model, ConstantDisturbance(d_body), t, x, tau_prev, h, 1) == Status::Ok);
     }
     return e;
 }

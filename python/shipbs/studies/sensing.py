@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 
 from .. import metrics
 from .._core import VesselModel
-from ..plots import _save
+from ..paper.figures import _save
 from ..scenario import Gains, Scenario
 from ..simulation import simulate
 
