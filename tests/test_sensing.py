@@ -243,14 +243,19 @@ def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
     from shipbs import metrics
     from shipbs.sweep import sweep
     fields = {"estimator": "passive_observer", "pose_rate": 50.0, "pose_noise_std": 1e-3, "pose_delay": 3,
+              "pose_dropout_period": 1.0, "pose_dropout_duration": 0.2, "pose_dropout_start": 0.5,
               "observer_bandwidth": [5.0, 5.0, 9.0], "duration": 2.0}
     res = sweep(runs=[fields], after=1.0, progress=False, keep=[0])
-    r = shipbs.simulate(duration=2.0, sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 3}},
+    dropout = {"period": 1.0, "duration": 0.2, "start": 0.5}
+    r = shipbs.simulate(duration=2.0, sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 3, "dropout": dropout}},
                         estimator={"kind": "passive_observer", "bandwidth": [5.0, 5.0, 9.0]})
+    assert r.summary["pose_dropout"] == 2 * 10  # two bursts of 0.2 s at 50 Hz
     expected = metrics.summarize(r, after=1.0)
     for k, value in expected.items():
         assert res.table[0][k] == value, k
     np.testing.assert_array_equal(res.traces[0].nu_hat, r.nu_hat)
+    ekf = sweep(runs=[{"ekf_q_b": 0.5, "pose_noise_std": 1e-3, "duration": 0.5}], progress=False, keep=[0])
+    assert ekf["outcome"][0] == "ok" and ekf.traces[0].config["sensing"]["estimator"]["q_b"] == [0.5] * 3
 
 
 def test_sweep_rejects_a_parameter_of_the_other_estimator():

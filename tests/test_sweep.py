@@ -13,7 +13,7 @@ import pytest
 
 import shipbs
 from shipbs import metrics
-from shipbs.sweep.fields import apply_fields
+from shipbs.sweep.fields import SENSING_FIELDS, apply_fields
 from shipbs.sweep import FIELDS, SweepResult, sweep
 
 SHORT = {"duration": 1.0}
@@ -142,7 +142,7 @@ def test_every_field_is_accepted_by_a_run():
     values.update({f: 0.0 for f in FIELDS if f.startswith(("eta0_", "nu0_")) and f not in values})
     missing = set(FIELDS) - set(values) - {"controller", "duration", "noise_std", "seed", "observer_discretization",
                                            "compensator_discretization", "disturbance_scale", "plant_M_scale",
-                                           "plant_D_scale"}
+                                           "plant_D_scale"} - set(SENSING_FIELDS)  # tests/test_sensing.py
     assert not missing
     res = sweep(base={**values, "duration": 0.5}, progress=False)
     assert res["outcome"][0] == "ok", res["error"][0]

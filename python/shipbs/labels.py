@@ -29,9 +29,13 @@ LOG_FIELDS = {
     "xi2": (r"\xi", "2", ("m/s", "m/s", "rad/s")),
     "omega1": (r"\omega", "1", ("m/s", "m/s", "rad/s")),
     "omega2": (r"\omega", "2", ("m/s²", "m/s²", "rad/s²")),
+    "eta_hat": (r"\hat\eta", "", ("m", "m", "rad")),
+    "nu_hat": (r"\hat\nu", "", ("m/s", "m/s", "rad/s")),
+    "d_est": (r"\hat d", r"\rm est", ("N", "N", "N·m")),
 }
 # Component names in the subscript: x, y, psi for positions, u, v, r for velocities, else 1-3.
-COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r")}
+COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r"),
+              "eta_hat": ("x", "y", r"\psi"), "nu_hat": ("u", "v", "r")}
 
 
 def _tex(symbol: str, sub: str) -> str:
@@ -51,6 +55,11 @@ FIELDS = {
     "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
+    "estimator": "state estimator", "pose_rate": "pose sensor rate [Hz]",
+    "pose_noise_std": "pose noise std [m, rad]", "pose_delay": "pose delay [samples]",
+    "pose_dropout_period": "dropout period [s]", "pose_dropout_duration": "dropout length [s]",
+    "pose_dropout_start": "first dropout [s]", "ekf_q_b": r"EKF $q_b$ [N²/s]",
+    "observer_bandwidth": r"observer bandwidth $\omega$ [rad/s]",
 }
 _VECTOR_FIELDS = {"eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
                   "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]"))}

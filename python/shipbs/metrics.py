@@ -46,9 +46,6 @@ STATUS_NAMES = {
     -1: "non_finite_input",
     -2: "non_finite_output",
     -3: "invalid_time_step",
-    10: "pose_dropout",
-    -10: "estimator_non_finite",
-    -11: "estimator_no_pose",
 }
 
 
