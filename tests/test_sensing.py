@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import _core
 
@@ -89,7 +88,7 @@ def test_ekf_equals_a_plain_numpy_ekf_step_by_step():
     params = {"q_eta": [1e-8, 2e-8, 1e-9], "q_nu": [1e-5, 2e-5, 1e-4], "q_b": [1.0, 2.0, 0.5],
               "r_eta": [1e-6, 2e-6, 1e-7], "p0_eta": 1e-6, "p0_nu": 1e-2, "p0_b": 10.0}
     est = _core.make_estimator(ekf_config(**params), MODEL)
-    kind, full = shipbs.sensing.estimator_parameters({"kind": "ekf", **params})
+    _, full = shipbs.sensing.estimator_parameters({"kind": "ekf", **params})
     ref = NumpyEkf(full)
     rng = np.random.default_rng(5)
     eta0 = np.array([0.3, -0.2, 3.0])  # near pi: the wrapped heading is exercised

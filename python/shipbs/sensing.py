@@ -13,7 +13,8 @@ bias_time_constant (scalars or length 3).
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, Optional, Union
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -53,7 +54,7 @@ def _keys(spec: Any, known: tuple[str, ...], name: str) -> Mapping[str, Any]:
     return spec
 
 
-def _channel(spec: Optional[Mapping[str, Any]], name: str) -> dict[str, Any]:
+def _channel(spec: Mapping[str, Any] | None, name: str) -> dict[str, Any]:
     enabled = spec is not None
     c = _keys(spec if enabled else {}, _CHANNEL_KEYS, f"sensor[{name!r}]")
     d = _keys(c.get("dropout", {}), _DROPOUT_KEYS, f"sensor[{name!r}]['dropout']")
@@ -71,7 +72,7 @@ def _channel(spec: Optional[Mapping[str, Any]], name: str) -> dict[str, Any]:
     }
 
 
-def estimator_parameters(estimator: Union[str, Mapping[str, Any]]) -> tuple[str, dict[str, Any]]:
+def estimator_parameters(estimator: str | Mapping[str, Any]) -> tuple[str, dict[str, Any]]:
     """(kind, every parameter of both estimators) with the defaults filled in."""
     if isinstance(estimator, str):
         kind, values = estimator, {}
@@ -91,7 +92,7 @@ def estimator_parameters(estimator: Union[str, Mapping[str, Any]]) -> tuple[str,
     return kind, {k: _vec(v, f"estimator[{k!r}]") for k, v in params.items()}
 
 
-def sensing_config(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Mapping[str, Any], None],
+def sensing_config(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None,
                    dt: float, model: _core.VesselModel) -> _core.SensingConfig:
     """The checked C++ SensingConfig of a run (ValueError naming a bad field)."""
     spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"),
@@ -109,7 +110,7 @@ def sensing_config(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Ma
         wrap_heading=bool(spec.get("wrap_heading", True)), seed=int(seed), estimator=kind, **params, model=model)
 
 
-def describe(sensor: Optional[Mapping[str, Any]], estimator: Union[str, Mapping[str, Any], None]) -> dict[str, Any]:
+def describe(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None) -> dict[str, Any]:
     """A JSON-able record of the sensing setup, for a result's config."""
     def plain(v: Any) -> Any:
         if isinstance(v, Mapping):

@@ -10,7 +10,7 @@ run(out_dir, quick) writes the figures and returns the Markdown section.
 from __future__ import annotations
 
 import pathlib
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -76,25 +76,25 @@ def _pose(**extra: Any) -> dict[str, Any]:
     return {"pose": {"noise_std": SIGMA, **extra}}
 
 
-def run_all(duration: float) -> dict[str, Any]:
+def run_all(duration: float) -> dict[Any, Any]:
     sc = robust_scenario()
-    kw = dict(duration=duration, decimation=1)
-    out: dict[str, Any] = {
+    kw: dict[str, Any] = {"duration": duration, "decimation": 1}
+    out: dict[Any, Any] = {
         "clean": figures_of(simulate(sc, "nonsingular", **kw)),
         "traditional_noise": figures_of(simulate(sc, "traditional", noise_std=SIGMA, **kw)),
         "full_state_noise": figures_of(simulate(sc, "nonsingular", noise_std=SIGMA, **kw)),
     }
-    cases = {
-        "pose_1khz": dict(sensor=_pose()),
-        "pose_50hz": dict(sensor=_pose(rate=50.0)),
-        "delay_5": dict(sensor=_pose(delay=5)),
-        "delay_5_50hz": dict(sensor=_pose(rate=50.0, delay=5)),
-        "dropout": dict(sensor=_pose(dropout=DROPOUT)),
-        "dropout_50hz": dict(sensor=_pose(rate=50.0, dropout=DROPOUT)),
-        "plant_plus20": dict(sensor=_pose(), plant=scaled_plant(sc.vessel, 1.2)),
-        "plant_minus20": dict(sensor=_pose(), plant=scaled_plant(sc.vessel, 0.8)),
+    cases: dict[str, dict[str, Any]] = {
+        "pose_1khz": {"sensor": _pose()},
+        "pose_50hz": {"sensor": _pose(rate=50.0)},
+        "delay_5": {"sensor": _pose(delay=5)},
+        "delay_5_50hz": {"sensor": _pose(rate=50.0, delay=5)},
+        "dropout": {"sensor": _pose(dropout=DROPOUT)},
+        "dropout_50hz": {"sensor": _pose(rate=50.0, dropout=DROPOUT)},
+        "plant_plus20": {"sensor": _pose(), "plant": scaled_plant(sc.vessel, 1.2)},
+        "plant_minus20": {"sensor": _pose(), "plant": scaled_plant(sc.vessel, 0.8)},
     }
-    runs: dict[str, Any] = {}
+    runs: dict[Any, Any] = {}
     for est in ESTIMATORS:
         for name, case in cases.items():
             r = simulate(sc, "nonsingular", estimator=est, **kw, **case)
@@ -116,11 +116,11 @@ def _fmt(x: Any, digits: int = 3) -> str:
     return f"{x:.{digits}g}"
 
 
-def goal_rows(res: dict[str, Any]) -> list[tuple[str, str, str, str]]:
+def goal_rows(res: dict[Any, Any]) -> list[tuple[str, str, str, str]]:
     """(goal, estimator, measured, met?) rows."""
     clean, trad = res["clean"], res["traditional_noise"]
     rows = []
-    ok = lambda b: "yes" if b else "**no**"  # noqa: E731
+    ok = lambda b: "yes" if b else "**no**"
     for est in ESTIMATORS:
         L = LABELS[est]
         g = res[(est, "pose_1khz")]
@@ -158,8 +158,8 @@ def goal_rows(res: dict[str, Any]) -> list[tuple[str, str, str, str]]:
     return rows
 
 
-def detail_rows(res: dict[str, Any]) -> list[tuple[str, ...]]:
-    rows = []
+def detail_rows(res: dict[Any, Any]) -> list[tuple[str, ...]]:
+    rows: list[tuple[str, ...]] = []
     for name in ("clean", "full_state_noise", "traditional_noise"):
         g = res[name]
         rows.append((name.replace("_", " "), "-", f"{g['pos_rms']:.3g}", _fmt(g["tau_rms"]), f"{g['dtau']:.4g}",
@@ -173,13 +173,13 @@ def detail_rows(res: dict[str, Any]) -> list[tuple[str, ...]]:
     return rows
 
 
-def _table(header: tuple[str, ...], rows: list[tuple[str, ...]]) -> str:
+def _table(header: tuple[str, ...], rows: Sequence[tuple[str, ...]]) -> str:
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     return "\n".join(lines)
 
 
-def plot_estimates(res: dict[str, Any], path: pathlib.Path, window: tuple[float, float]) -> None:
+def plot_estimates(res: dict[Any, Any], path: pathlib.Path, window: tuple[float, float]) -> None:
     fig = Figure(figsize=(9, 6))
     fig.subplots_adjust(left=0.09, right=0.98, bottom=0.08, top=0.93, hspace=0.3, wspace=0.25)
     axes = fig.subplots(3, 2)
@@ -205,7 +205,7 @@ def plot_estimates(res: dict[str, Any], path: pathlib.Path, window: tuple[float,
     _save(fig, str(path))
 
 
-def plot_dropout(res: dict[str, Any], path: pathlib.Path) -> None:
+def plot_dropout(res: dict[Any, Any], path: pathlib.Path) -> None:
     fig = Figure(figsize=(9, 3.2))
     fig.subplots_adjust(left=0.09, right=0.98, bottom=0.15, top=0.88)
     ax = fig.subplots()
@@ -254,7 +254,7 @@ All runs:
 """
 
 
-def main(argv: Optional[list[str]] = None) -> None:
+def main(argv: list[str] | None = None) -> None:
     import sys
     args = sys.argv[1:] if argv is None else argv
     out = pathlib.Path(args[0]) if args else pathlib.Path("docs/figures")
