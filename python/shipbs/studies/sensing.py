@@ -10,6 +10,7 @@ run(out_dir, quick) writes the figures and returns the Markdown section.
 from __future__ import annotations
 
 import pathlib
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
