@@ -12,10 +12,13 @@ add_library(shipbs_core
   src/kalman_filter.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
+  src/noise_level.cpp
   src/parameter_error.cpp
   src/passive_observer.cpp
   src/reference.cpp
   src/sensor.cpp
+  src/robust_gains.cpp
+  src/second_order_differentiator.cpp
   src/simulator.cpp
   src/state_estimator.cpp
   src/vessel_model.cpp

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "conversions.hpp"
+#include "noise.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -42,6 +43,9 @@ ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, Arr
     return p;
 }
 
+}  // namespace
+
+// Declared in noise.hpp: the robust preset reports its gains the same way.
 py::dict params_dict(const ControllerParams& p) {
     py::dict d;
     d["k1"] = out(p.k1);
@@ -65,10 +69,9 @@ py::dict params_dict(const ControllerParams& p) {
     limits["rate"] = out(p.limits.rate);
     d["limits"] = limits;
     d["use_true_disturbance"] = p.use_true_disturbance;
+    add_noise_options(d, p);
     return d;
 }
-
-}  // namespace
 
 void bind_controllers(py::module_& m) {
     // -- controllers
@@ -138,11 +141,13 @@ void bind_controllers(py::module_& m) {
            ArrayLike s2, ArrayLike gamma, ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
            ArrayLike l1, ArrayLike l2, const std::string& observer_d, const std::string& filter_d,
            const std::string& compensator_d, OptionalArrayLike magnitude, OptionalArrayLike rate,
-           bool use_true_disturbance) {
+           bool use_true_disturbance, const py::dict& options) {
             const ControllerKind k = controller_kind(kind);
-            const ControllerParams p =
+            ControllerParams p =
                 controller_params(k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2, observer_d, filter_d,
                                   compensator_d, magnitude, rate, use_true_disturbance);
+            apply_noise_options(p, options);
+            check(p).throw_if_invalid();
             return make_controller(k, model, p);
         },
         py::arg("kind"), py::arg("model"), py::kw_only(), py::arg("k1") = 0.05, py::arg("k2") = 120.0,
@@ -151,7 +156,8 @@ void bind_controllers(py::module_& m) {
         py::arg("l2") = 4000.0, py::arg("observer_discretization") = "implicit",
         py::arg("filter_discretization") = "implicit", py::arg("compensator_discretization") = "implicit",
         py::arg("magnitude_limit") = py::none(), py::arg("rate_limit") = py::none(),
-        py::arg("use_true_disturbance") = false,
+        py::arg("use_true_disturbance") = false, py::arg("options") = py::dict(),
         "Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.\n"
-        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.");
+        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.\n"
+        "options: the noise options of docs/noise.md (filter, derivative, lipschitz, linear_zone1, ...).");
 }

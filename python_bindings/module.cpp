@@ -14,6 +14,7 @@ void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
+void bind_noise(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.";
@@ -25,5 +26,6 @@ PYBIND11_MODULE(_core, m) {
     bind_controllers(m);
     bind_simulation(m);
     bind_sensing(m);
+    bind_noise(m);
     m.attr("__version__") = "0.1.0";
 }

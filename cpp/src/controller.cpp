@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "parameter_checks.hpp"
+#include "shipbs/linear_zone.hpp"
 #include "shipbs/math.hpp"
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/singular_backstepping.hpp"
@@ -30,7 +31,9 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_positive(c, "rho1", p.rho1);
     detail::require_positive(c, "rho2", p.rho2);
     detail::require_positive(c, "max_period", p.max_period);
-    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
+    detail::require_nonnegative(c, "linear_zone1", p.linear_zone1);
+    detail::require_nonnegative(c, "linear_zone2", p.linear_zone2);
+    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
     return c;
@@ -168,10 +171,13 @@ NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const Vesse
     : Controller(model, params),
       paper_literal_(paper_literal),
       filter_(params.filter),
-      compensator_(model, compensator_params(params)) {}
+      compensator_(model, compensator_params(params)) {
+    reset_law();
+}
 
 void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     law_ = State{};  // xi(0) = 0; the filter starts from alpha(0) at the first step
+    law_.noise = NoiseLevelEstimator(params_.adaptive_zone.time_constant);
 }
 
 Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
@@ -190,10 +196,15 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     out.xi1 = next.compensator.xi1;
     out.xi2 = next.compensator.xi2;
     out.omega1 = out.z1 - out.xi1;                                                            // (28)
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig(out.omega1, p.gamma)));  // (26)
+    Vec3 zone1 = p.linear_zone1;
+    if (adaptive_zone_) {  // (S-8): the zone follows the measured noise, capped by the declared one
+        const Vec3& sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h);
+        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
+    }
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
-        if (LevantDifferentiator::initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
+        if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
         out.beta = out.alpha;
         out.beta_dot.setZero();
     } else {
@@ -207,7 +218,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     out.omega2 = out.z2 - out.xi2;
     const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
-                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
+                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.R = R;
     return next.filter_error.allFinite() ? Status::Ok : Status::NonFiniteOutput;

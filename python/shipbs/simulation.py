@@ -13,6 +13,10 @@ from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
 _COMPONENTS = ("observer", "filter", "compensator")
+# The nonsingular law's noise options (docs/noise.md), passed to the core as one dict.
+NOISE_OPTIONS = ("filter", "derivative", "l1_initial", "l2_initial", "schedule_time", "lipschitz", "omega",
+                 "zeta", "linear_zone1", "linear_zone2", "adaptive_zone_gain", "adaptive_zone_max_sigma",
+                 "noise_time_constant")
 _DISCRETIZATIONS = ("implicit", "explicit")
 # What the core's int parameters hold (C++ int, uint64 seed).
 _INT_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**64 - 1)}
@@ -28,7 +32,7 @@ _RUNNING_LOCK = threading.Lock()
 
 
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
-                    gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
+                    gains: Union[None, str, Gains, Mapping[str, Any]] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
                     **gain_values: Any) -> _core.Controller:
     """A controller by name: "traditional" (46), "singular" (47), "nonsingular" (S-5) or
@@ -43,17 +47,18 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
     if name not in CONTROLLERS:
         raise ValueError(f"controller must be one of {', '.join(map(repr, CONTROLLERS))}, got {name!r}")
     values = _gains(gains).as_dict()
-    unknown = sorted(set(gain_values) - set(values))
+    unknown = sorted(set(gain_values) - set(values) - set(NOISE_OPTIONS))
     if unknown:
-        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(values)}")
+        raise TypeError(f"unknown gain(s) {', '.join(unknown)}; known: {', '.join(list(values) + list(NOISE_OPTIONS))}")
     values.update(gain_values)
+    options = {k: values.pop(k) for k in NOISE_OPTIONS if k in values}
     disc = _discretization(discretization)
     lim = _limits(limits)
     return _core.make_controller(
         name, model if model is not None else _core.cybership2(), **values,
         observer_discretization=disc["observer"], filter_discretization=disc["filter"],
         compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
-        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
+        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance), options=options)
 
 
 def _fields(spec: Optional[Sequence[str]], sensing: bool = False) -> tuple[str, ...]:
@@ -72,19 +77,25 @@ def _fields(spec: Optional[Sequence[str]], sensing: bool = False) -> tuple[str, 
     return tuple(f for f in known if f in spec)
 
 
-def _gains(gains: Any) -> Gains:
-    """A Gains from None (the paper's), a Gains, or a dict of gain values."""
-    if gains is None:
+def _gains(gains: Any, noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
+    """A Gains from None (the paper's), a Gains, a preset name ("paper"; "robust": Gains.robust
+    for ``noise_std`` and ``dt``, docs/noise.md), or a dict of gain values."""
+    if gains is None or (isinstance(gains, str) and gains == "paper"):
         return Gains()
     if isinstance(gains, Gains):
         return gains
+    if isinstance(gains, str):
+        if gains == "robust":
+            return Gains.robust(noise_std if noise_std is not None else 0.0, dt)
+        raise ValueError(f"gains must be a Gains, a dict, 'paper' or 'robust', got {gains!r}")
     if isinstance(gains, Mapping):
         known = Gains().as_dict()
         unknown = sorted(set(gains) - set(known), key=str)
         if unknown:
             raise TypeError(f"gains has unknown gain(s) {', '.join(map(str, unknown))}; known: {', '.join(known)}")
         return Gains(**gains)
-    raise TypeError(f"gains must be a shipbs.Gains or a dict of gain values, got {type(gains).__name__}")
+    raise TypeError(f"gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', "
+                    f"got {type(gains).__name__}")
 
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
@@ -111,15 +122,42 @@ def _limits(spec: Optional[Mapping[str, Any]]) -> dict[str, Any]:
     return dict(spec)
 
 
+NOISE_SIGNALS = ("position", "heading", "velocity", "yaw_rate")
+
+
 def _noise(spec: Any) -> tuple[Any, Any]:
+    """noise_std as the (eta, nu) std vectors of the simulator. A float is every signal; a dict
+    has "eta" and/or "nu" (each a float or length 3), or per signal "position" (x, y),
+    "heading" (psi), "velocity" (u, v), "yaw_rate" (r); a missing key is 0."""
     if spec is None:
         return 0.0, 0.0
     if isinstance(spec, Mapping):
-        unknown = sorted(set(spec) - {"eta", "nu"})
-        if unknown:
-            raise ValueError(f"noise_std has unknown key(s) {unknown}; known: ['eta', 'nu']")
+        per_signal = set(spec) & set(NOISE_SIGNALS)
+        unknown = sorted(set(spec) - {"eta", "nu"} - set(NOISE_SIGNALS))
+        if unknown or (per_signal and set(spec) & {"eta", "nu"}):
+            raise ValueError(f"noise_std has unknown or mixed key(s) {sorted(spec)}; known: either "
+                             f"['eta', 'nu'] or {list(NOISE_SIGNALS)}")
+        if per_signal:
+            s = {k: _noise_scalar(spec.get(k, 0.0), k) for k in NOISE_SIGNALS}
+            return ([s["position"], s["position"], s["heading"]], [s["velocity"], s["velocity"], s["yaw_rate"]])
         return spec.get("eta", 0.0), spec.get("nu", 0.0)
     return spec, spec
+
+
+def _noise_scalar(value: Any, name: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"noise_std[{name!r}] must be a number, got {type(value).__name__}")
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"noise_std[{name!r}] must be >= 0 and finite, got {value!r}")
+    return float(value)
+
+
+def noise_per_signal(spec: Any) -> dict[str, Any]:
+    """noise_std (any form simulate takes) as the std of each signal: "position" and
+    "velocity" as pairs (x, y) and (u, v), "heading" and "yaw_rate" as floats."""
+    eta, nu = (np.broadcast_to(np.asarray(v, dtype=float), 3) for v in _noise(spec))
+    return {"position": (float(eta[0]), float(eta[1])), "heading": float(eta[2]),
+            "velocity": (float(nu[0]), float(nu[1])), "yaw_rate": float(nu[2])}
 
 
 def stage_grid(dt: float, substeps: int, duration: float) -> np.ndarray:
@@ -211,6 +249,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
              fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             gains: Union[None, str, Gains] = None,
              sensor: Optional[Mapping[str, Any]] = None,
              estimator: Union[str, Mapping[str, Any], None] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
@@ -227,6 +266,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
+    ``gains`` overrides ``scenario.gains``: a Gains, "paper", or "robust" (Gains.robust sized
+    from this run's ``noise_std`` and ``dt``, docs/noise.md).
     ``sensor`` and/or ``estimator`` put a sensor model and a state estimator in front of the
     controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
     be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
@@ -261,12 +302,13 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if discretization != "implicit" or limits is not None or use_true_disturbance:
-            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
+        if discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None:
+            raise ValueError("discretization, limits, use_true_disturbance and gains configure a controller built by "
                              "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
-        ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
+        run_gains = sc.gains if gains is None else _gains(gains, noise_std, float(dt))
+        ctrl = make_controller(controller, sc.vessel, gains=run_gains, discretization=discretization,
                                limits=limits, use_true_disturbance=use_true_disturbance)
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \

@@ -1,1 +1,1 @@
-"""Beyond-the-paper studies: each module has run(out_dir, quick=False) -> Markdown."""
+"""Studies beyond the paper: each module has run(out_dir, quick) -> Markdown (HELPERS.md)."""

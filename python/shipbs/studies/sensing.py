@@ -26,13 +26,12 @@ AFTER = 20.0
 SIGMA = 1e-3
 ESTIMATORS = ("ekf", "passive_observer")
 LABELS = {"ekf": "EKF", "passive_observer": "passive observer"}
-# The noise issue's robust preset is not merged yet: SPEC §11's quick measurement stands in.
-STAND_IN = {"l1": 6.0, "l2": 4.0}
 DROPOUT = {"period": 30.0, "start": 30.0, "duration": 0.5}
 
 
 def robust_scenario() -> Scenario:
-    return Scenario(gains=Gains(**STAND_IN))
+    """The paper scenario with the noise-robust preset (docs/noise.md) sized for sigma at 1 kHz."""
+    return Scenario(gains=Gains.robust(SIGMA, 1e-3))
 
 
 def scaled_plant(vessel: VesselModel, factor: float) -> VesselModel:
@@ -239,8 +238,8 @@ def run(out_dir: pathlib.Path, quick: bool = False) -> str:
     return f"""## Position-only sensing
 
 Paper scenario, nonsingular law, {duration:g} s, metrics after {AFTER:g} s; pose noise sigma =
-{SIGMA:g} m / rad. Controller gains: the paper's with the command filter detuned to l1 = 6,
-l2 = 4 (SPEC §11's quick measurement), standing in for the noise issue's robust preset.
+{SIGMA:g} m / rad. Controller gains: the noise-robust preset, Gains.robust({SIGMA:g}, 1e-3)
+(docs/noise.md), for every run including the baselines.
 Dropouts: {DROPOUT['duration']:g} s every {DROPOUT['period']:g} s from t = {DROPOUT['start']:g} s.
 
 {goals}

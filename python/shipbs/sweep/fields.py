@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import _core
 from ..scenario import Gains, Scenario
-from ..simulation import CONTROLLERS
+from ..simulation import CONTROLLERS, noise_per_signal
 
 GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
 # Scalar components of the initial state, for sampling one of them.
@@ -29,6 +29,8 @@ OTHER_FIELDS = {
     "plant_D_scale": "factor on every damping coefficient in the plant only",
     "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
+    **{f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
+       for k in ("position", "heading", "velocity", "yaw_rate")},
 }
 # Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
 # front of the controller.
@@ -50,14 +52,17 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
            "discretization": ("implicit", "explicit"), "estimator": ("ekf", "passive_observer"),
+           "filter": ("levant", "second_order", "filtering", "linear"), "derivative": ("sliding", "integral"),
            **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")
 # What the C++ side and the table's int64 columns hold.
 INTEGER_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1),
                   "pose_delay": (0, 255)}
 VECTOR_FIELDS = ("eta0", "nu0")
-NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g != "gamma") + (
-    "noise_std", "magnitude_limit", "rate_limit", "pose_noise_std", "ekf_q_b", "observer_bandwidth")
+NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g not in ("gamma", "filter", "derivative", "schedule_time",
+                                                                     "zeta", "noise_time_constant")) + ("noise_std", "magnitude_limit",
+                                                                                 "rate_limit", "pose_noise_std", "ekf_q_b",
+                                                                                 "observer_bandwidth")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -125,6 +130,13 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         if name in fields:
             disc[name.split("_")[0]] = fields[name]
     kwargs["discretization"] = disc
+    per_signal = {k[len("noise_"):]: fields[k] for k in ("noise_position", "noise_heading", "noise_velocity",
+                                                          "noise_yaw_rate") if k in fields}
+    if per_signal:  # each signal's std: its own field, else noise_std's value for it
+        base = noise_per_signal(kwargs.get("noise_std"))
+        merged = {k: _number(per_signal[k], f"noise_{k}") if k in per_signal else max(np.atleast_1d(v))
+                  for k, v in base.items()}
+        kwargs["noise_std"] = merged
     limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
     if limits:
         kwargs["limits"] = limits
