@@ -7,16 +7,19 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'robust_gains', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'ExtendedKalmanFilter', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'Reference', 'SampledDisturbance', 'SampledReference', 'SensingConfig', 'Sensor', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'VesselModel', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'passive_observer_gains', 'robust_gains', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
+    EstimatorNoPose: typing.ClassVar[Status]
+    EstimatorNonFinite: typing.ClassVar[Status]
     InvalidArgument: typing.ClassVar[Status]
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
     NonFiniteOutput: typing.ClassVar[Status]
     Ok: typing.ClassVar[Status]
+    PoseDropout: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
     TimeStepTooLarge: typing.ClassVar[Status]
     @classmethod
@@ -274,6 +277,71 @@ class Controller:
         """
         The parameters as a dict of read-only arrays.
         """
+class SensingConfig:
+    """
+    Sensor + state estimator of a closed-loop run (built by shipbs.sensing).
+    """
+    def __init__(self, *, dt: typing.SupportsFloat | typing.SupportsIndex, pose_rate: typing.SupportsFloat | typing.SupportsIndex, pose_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_delay: typing.SupportsInt | typing.SupportsIndex, pose_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_enabled: bool, velocity_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_delay: typing.SupportsInt | typing.SupportsIndex, velocity_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, wrap_heading: bool, seed: typing.SupportsInt | typing.SupportsIndex, estimator: str, q_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bandwidth: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bias_time_constant: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], model: VesselModel) -> None:
+        """
+        Checked against dt (sensor rates must divide 1/dt) and the estimator's model.
+        """
+    @property
+    def estimator(self) -> str:
+        ...
+    @property
+    def pose_period(self) -> float:
+        ...
+class Sensor:
+    """
+    Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).
+    """
+    def __init__(self, config: SensingConfig, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Forget the history and reseed.
+        """
+    def sample(self, k: typing.SupportsInt | typing.SupportsIndex, eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[typing.Any, typing.Any, int]:
+        """
+        Samples at control step k of the true state: (eta or None, nu or None, status).
+        """
+    @property
+    def pose_period(self) -> int:
+        ...
+    @property
+    def velocity_period(self) -> int:
+        ...
+class StateEstimator:
+    """
+    EKF or passive observer (see make_estimator).
+    """
+    def reset(self) -> None:
+        """
+        The next step initializes from its pose.
+        """
+    def step(self, eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Predict over h with tau held, correct with the samples given (None: no sample).
+        Returns {eta_hat, nu_hat, d_hat, corrected, status}.
+        """
+    @property
+    def kind(self) -> str:
+        ...
+class ExtendedKalmanFilter(StateEstimator):
+    @property
+    def covariance(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def state(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class PassiveObserver(StateEstimator):
+    @property
+    def gains(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        ...
+def coriolis_damping_jacobian(model: VesselModel, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    d/dnu of (C(nu) + D(nu)) nu, analytic.
+    """
 def cybership2() -> VesselModel:
     """
     The paper's CyberShip II (m23 = 1.0115).
@@ -281,6 +349,10 @@ def cybership2() -> VesselModel:
 def cybership2_skjetne2004() -> VesselModel:
     """
     CyberShip II with m23 = m xg = 1.0948 (Skjetne et al. 2004).
+    """
+def estimator_defaults() -> dict:
+    """
+    The C++ defaults of each estimator's parameters: {kind: {name: array}}.
     """
 def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
     """
@@ -292,6 +364,14 @@ def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike
     Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.
     options: the noise options of docs/noise.md (filter, derivative, lipschitz, linear_zone1, ...).
     """
+def make_estimator(config: SensingConfig, model: VesselModel) -> StateEstimator:
+    """
+    The estimator of a SensingConfig on the given model.
+    """
+def passive_observer_gains(model: VesselModel, bandwidth: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    (k2, k3, k4) of the triple-pole tuning rule.
+    """
 def robust_gains(*, sigma_position: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_heading: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_velocity: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.001, h: typing.SupportsFloat | typing.SupportsIndex = 0.001, alpha_ddot_bound: typing.SupportsFloat | typing.SupportsIndex = 4.0, disturbance_rate_bound: typing.SupportsFloat | typing.SupportsIndex = 5.454545454545454) -> dict:
     """
     The 'robust' parameters of the nonsingular law (C++ robust_gains, docs/noise.md), as
@@ -301,7 +381,7 @@ def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.N
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, sensing: ... | None = None) -> tuple:
     """
     Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
     of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
