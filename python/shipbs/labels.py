@@ -60,6 +60,16 @@ FIELDS = {
     "pose_dropout_period": "dropout period [s]", "pose_dropout_duration": "dropout length [s]",
     "pose_dropout_start": "first dropout [s]", "ekf_q_b": r"EKF $q_b$ [N²/s]",
     "observer_bandwidth": r"observer bandwidth $\omega$ [rad/s]",
+    # the noise options (docs/noise.md)
+    "filter": "command filter", "derivative": r"filter output for $\dot\beta$",
+    "linear_zone1": r"linear zone of sig$^\gamma(\omega_1)$", "linear_zone2": r"linear zone of sig$^\gamma(\omega_2)$",
+    "adaptive_zone_gain": "zone / measured noise", "adaptive_zone_max_sigma": "declared noise std (zone cap)",
+    "noise_time_constant": "noise estimate time constant [s]", "schedule_time": "filter gain schedule time [s]",
+    "l1_initial": r"initial filter gain $l_1$", "l2_initial": r"initial filter gain $l_2$",
+    "lipschitz": r"filter Lipschitz bound $L$", "omega": r"linear filter $\omega$ [rad/s]",
+    "zeta": r"linear filter $\zeta$", "noise_position": "position noise std [m]",
+    "noise_heading": "heading noise std [rad]", "noise_velocity": "velocity noise std [m/s]",
+    "noise_yaw_rate": "yaw-rate noise std [rad/s]",
 }
 _VECTOR_FIELDS = {"eta0": ("initial", ("x [m]", "y [m]", r"$\psi$ [rad]")),
                   "nu0": ("initial", ("u [m/s]", "v [m/s]", "r [rad/s]"))}
