@@ -139,6 +139,7 @@ class NumpyPassiveObserver:
     def initialize(self, eta):
         self.eta, self.nu, self.b = eta.copy(), np.zeros(3), np.zeros(3)
         self.since = 0.0
+        self.previous = math.inf  # interval between the last two pose samples
 
     def step(self, y, tau, h):
         Rh = rot(self.eta[2])
@@ -149,11 +150,11 @@ class NumpyPassiveObserver:
         if y is not None:
             e = y - eta
             e[2] = ssa(e[2])
-            hold = min(self.since, self.max_hold)
+            hold = min(self.since, self.previous, self.max_hold)
             eta = eta + hold * self.k2 * e
             nu = nu + hold * M_INV @ rot(y[2]).T @ (self.k4 * e)
             b = b + hold * self.k3 * e
-            self.since = 0.0
+            self.previous, self.since = self.since, 0.0
         self.eta, self.nu, self.b = eta, nu, b
 
 

@@ -1,5 +1,6 @@
 #include "shipbs/passive_observer.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "parameter_checks.hpp"
@@ -53,6 +54,7 @@ void PassiveObserver::initialize(const Measurement& m) noexcept {
     eta_ = m.eta;
     nu_ = m.has_velocity ? m.nu : Vec3::Zero();
     b_.setZero();
+    previous_interval_ = 1e300;
 }
 
 bool PassiveObserver::update(const Measurement& m, const Vec3& tau, double h, double since_correction) noexcept {
@@ -64,7 +66,9 @@ bool PassiveObserver::update(const Measurement& m, const Vec3& tau, double h, do
     if (m.has_pose) {
         Vec3 y_err = m.eta - eta;
         y_err[2] = ssa(y_err[2]);
-        const double hold = std::min(since_correction, max_hold_);
+        // After a gap the first sample corrects as much as a usual one, not as if y~ had been
+        // known throughout the gap.
+        const double hold = std::min({since_correction, previous_interval_, max_hold_});
         const Mat3 Ry_t = rotation(m.eta[2]).transpose();
         eta += hold * gains_.k2.cwiseProduct(y_err);
         nu += hold * (model_.M_inv() * (Ry_t * gains_.k4.cwiseProduct(y_err)));
@@ -75,6 +79,7 @@ bool PassiveObserver::update(const Measurement& m, const Vec3& tau, double h, do
     eta_ = eta;
     nu_ = nu;
     b_ = b;
+    if (m.has_pose) previous_interval_ = since_correction;
     return true;
 }
 

@@ -5,7 +5,8 @@
 //   M nu_hat' = tau - (C + D)(nu_hat) nu_hat + R(y)' b_hat + R(y)' K4 y~.
 // (The paper has the linear D; the full (C + D)(nu_hat) of SPEC §2 is used here.) Between
 // pose samples the injection is off and R(y) is R(psi_hat); at a sample the injection acts
-// over the time since the previous one (capped, see below): a zero-order hold of y~.
+// over the time since the previous one: a zero-order hold of y~, capped at the interval
+// before that one (after a dropout, the usual sensor period, not the gap) and at 1/max(K2).
 #pragma once
 
 #include "shipbs/state_estimator.hpp"
@@ -48,6 +49,7 @@ private:
     PassiveObserverParams params_;
     PassiveObserverGains gains_;
     double max_hold_;  // [s] the injection's hold time is capped at 1 / max(k2): no overshoot after a gap
+    double previous_interval_ = 1e300;  // [s] between the last two pose samples (none yet: no cap)
     Vec3 eta_{Vec3::Zero()}, nu_{Vec3::Zero()}, b_{Vec3::Zero()};
 };
 
