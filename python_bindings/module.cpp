@@ -14,6 +14,7 @@ void bind_params(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulation(py::module_& m);
+void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
 void bind_noise(py::module_& m);
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
 
@@ -27,6 +28,7 @@ PYBIND11_MODULE(_core, m) {
     bind_components(m);
     bind_controllers(m);
     bind_simulation(m);
+    bind_sensing(m);
     bind_noise(m);
     refuse_use_before_init(m);
     m.attr("__version__") = "0.1.0";

@@ -42,9 +42,11 @@ private:
 
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, const py::object& config,
-                          const std::optional<std::vector<std::string>>& fields, const py::kwargs& changes) {
+                          const std::optional<std::vector<std::string>>& fields,
+                          const std::optional<SensingConfig>& sensing, const py::kwargs& changes) {
     SimulationConfig c = config.is_none() ? SimulationConfig{} : from_python<SimulationConfig>(config, "config");
     assign(c, changes);
+    if (sensing) c.sensing = *sensing;
     VesselState x0;
     x0.eta = vec3(eta0, "eta0");
     x0.nu = vec3(nu0, "nu0");
@@ -54,9 +56,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
 
     if (fields) {  // unknown names are an error, not silently nothing
         for (const std::string& f : *fields) {
+            const auto named = [&](const LogField& l) { return f == l.name; };
             const bool known = f == "t" || f == "status" ||
-                               std::any_of(std::begin(kLogFields), std::end(kLogFields),
-                                           [&](const LogField& l) { return f == l.name; });
+                               std::any_of(std::begin(kLogFields), std::end(kLogFields), named) ||
+                               std::any_of(std::begin(kSensingLogFields), std::end(kSensingLogFields), named);
             if (!known) throw py::value_error("fields: unknown field '" + f + "'");
         }
     }
@@ -72,6 +75,13 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     for (const LogField& f : kLogFields) {
         // A field not asked for stays a null pointer: the C++ loop skips it, and no memory is touched.
         if (fields && std::find(fields->begin(), fields->end(), f.name) == fields->end()) continue;
+        py::array_t<double> a({n, py::ssize_t(3)});
+        log.*f.buffer = a.mutable_data();
+        arrays[f.name] = a;
+    }
+    for (const LogField& f : kSensingLogFields) {
+        // Named in fields, or (without fields) when the run has a sensor.
+        if (fields ? std::find(fields->begin(), fields->end(), f.name) == fields->end() : !c.sensing.enabled) continue;
         py::array_t<double> a({n, py::ssize_t(3)});
         log.*f.buffer = a.mutable_data();
         arrays[f.name] = a;
@@ -94,6 +104,8 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     summary["non_finite_input"] = s.non_finite_input;
     summary["non_finite_output"] = s.non_finite_output;
     summary["invalid_time_step"] = s.invalid_time_step;
+    summary["pose_dropout"] = s.pose_dropout;
+    summary["estimator_error"] = s.estimator_error;
     summary["stopped_early"] = s.stopped_early;
     summary["plant_diverged"] = s.plant_diverged;
     return py::make_tuple(arrays, summary);
@@ -127,12 +139,18 @@ void bind_simulation(py::module_& m) {
     py::list log_fields;
     for (const LogField& f : kLogFields) log_fields.append(py::make_tuple(f.name, f.unit, f.description));
     m.attr("LOG_FIELDS") = py::tuple(log_fields);
+    py::list sensing_log_fields;
+    for (const LogField& f : kSensingLogFields)
+        sensing_log_fields.append(py::make_tuple(f.name, f.unit, f.description));
+    m.attr("SENSING_LOG_FIELDS") = py::tuple(sensing_log_fields);
     m.def("run_closed_loop", &run_closed_loop, py::arg("controller"), py::arg("plant"), py::arg("reference"),
           py::arg("disturbance"), py::arg("eta0"), py::arg("nu0"), py::arg("config") = py::none(), py::kw_only(),
-          py::arg("fields") = py::none(),
+          py::arg("fields") = py::none(), py::arg("sensing") = py::none(),
           "Run the closed loop in C++ with the GIL released. config: a SimulationConfig (default: its\n"
           "C++ defaults), changed by keyword (dt=..., duration=...). Returns (arrays, summary): arrays is a\n"
           "dict of full-length buffers (t, status and the (N, 3) logs of LOG_FIELDS named in `fields`, all\n"
           "when None; only the first summary['rows'] rows are written). Ctrl-C stops it (KeyboardInterrupt);\n"
-          "a second user of the same controller meanwhile is refused (RuntimeError).");
+          "a second user of the same controller meanwhile is refused (RuntimeError). sensing: a\n"
+          "SensingConfig (sensor and state estimator, docs/sensing.md); its logs (SENSING_LOG_FIELDS) are\n"
+          "kept by default only with it.");
 }

@@ -29,6 +29,9 @@ void bind_status(py::module_& m) {
         .value("InvalidTimeStep", Status::InvalidTimeStep)
         .value("TimeStepTooLarge", Status::TimeStepTooLarge)
         .value("InvalidArgument", Status::InvalidArgument)
+        .value("PoseDropout", Status::PoseDropout)
+        .value("EstimatorNonFinite", Status::EstimatorNonFinite)
+        .value("EstimatorNoPose", Status::EstimatorNoPose)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");

@@ -16,6 +16,9 @@ const char* status_message(Status s) noexcept {
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
         case Status::TimeStepTooLarge: return "sample period above max_period: sample dropped";
         case Status::InvalidArgument: return "argument outside its valid range: nothing done";
+        case Status::PoseDropout: return "pose sample missing (sensor dropout): estimate predicted";
+        case Status::EstimatorNonFinite: return "state estimate would become non-finite: sample dropped";
+        case Status::EstimatorNoPose: return "no pose received since reset: tau held";
     }
     return "unknown status";
 }

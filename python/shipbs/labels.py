@@ -19,6 +19,7 @@ SYMBOLS = {
     "z1": ("z", "1"), "z2": ("z", "2"), "alpha": (r"\alpha", ""), "beta": (r"\beta", ""),
     "beta_dot": (r"\dot\beta", ""), "xi1": (r"\xi", "1"), "xi2": (r"\xi", "2"),
     "omega1": (r"\omega", "1"), "omega2": (r"\omega", "2"),
+    "eta_hat": (r"\hat\eta", ""), "nu_hat": (r"\hat\nu", ""), "d_est": (r"\hat d", r"\rm est"),
 }
 # Not in the table: the time and status columns.
 _OTHER = {"t": ("t", "", ("s",) * 3), "status": (r"\rm status", "", ("code",) * 3)}
@@ -39,7 +40,8 @@ def _log_field(name: str) -> tuple[str, str, tuple[str, ...]]:
 
 LOG_FIELDS = tuple(LOG_TABLE) + tuple(_OTHER)
 # Component names in the subscript: x, y, psi for positions, u, v, r for velocities, else 1-3.
-COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r")}
+COMPONENTS = {"eta": ("x", "y", r"\psi"), "eta_d": ("x", "y", r"\psi"), "nu": ("u", "v", "r"),
+              "eta_hat": ("x", "y", r"\psi"), "nu_hat": ("u", "v", "r")}
 
 
 def _tex(symbol: str, sub: str) -> str:
@@ -59,6 +61,11 @@ FIELDS = {
     "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
+    "estimator": "state estimator", "pose_rate": "pose sensor rate [Hz]",
+    "pose_noise_std": "pose noise std [m, rad]", "pose_delay": "pose delay [samples]",
+    "pose_dropout_period": "dropout period [s]", "pose_dropout_duration": "dropout length [s]",
+    "pose_dropout_start": "first dropout [s]", "ekf_q_b": r"EKF $q_b$ [N²/s]",
+    "observer_bandwidth": r"observer bandwidth $\omega$ [rad/s]",
     # the noise options (docs/noise.md)
     "filter_kind": "command filter", "derivative": r"filter output for $\dot\beta$",
     "linear_zone1": r"linear zone of sig$^\gamma(\omega_1)$", "linear_zone2": r"linear zone of sig$^\gamma(\omega_2)$",

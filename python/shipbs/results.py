@@ -15,7 +15,12 @@ from .files import atomic_open
 # The (N, 3) logs: name -> (unit, description), from the one C++ table (shipbs/log_fields.hpp).
 LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.LOG_FIELDS}
 VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
+# (N, 3) logs of a run with a sensor and a state estimator (simulate(sensor=..., estimator=...)):
+# what the controller used (eta_hat, nu_hat) and the estimator's own disturbance estimate.
+SENSING_LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.SENSING_LOG_FIELDS}
+SENSING_FIELDS: tuple[str, ...] = tuple(SENSING_LOG_FIELDS)
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
+_ALL_FIELDS = ("t",) + VECTOR_FIELDS + SENSING_FIELDS + ("status",)
 # What metrics() and plot() read.
 SCORED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
 PLOTTED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
@@ -55,7 +60,7 @@ class SimulationResult:
         if missing:
             raise ValueError(f"arrays is missing {missing}")
         # The fields this run logged (simulate(fields=...) may keep fewer).
-        self.fields = tuple(k for k in ARRAY_FIELDS if k in arrays)
+        self.fields = tuple(k for k in _ALL_FIELDS if k in arrays)
         for k in self.fields:
             # A read-only view: the caller's array keeps its own flags.
             a = np.asarray(arrays[k], dtype=np.int32 if k == "status" else np.float64).view()
@@ -71,7 +76,7 @@ class SimulationResult:
         self.summary = RunSummary(counts, functools.partial(_summary_text, self.controller, self.dt, logged, counts))
 
     def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
-        if name in ARRAY_FIELDS:
+        if name in _ALL_FIELDS:
             raise AttributeError(f"{name} was not logged in this run: simulate(..., fields=[...]) "
                                  f"kept {', '.join(self.__dict__.get('fields', ()))}")
         raise AttributeError(name)
@@ -150,7 +155,7 @@ class SimulationResult:
                 raise ValueError(f"{path} was not written by SimulationResult.save (it holds "
                                  f"{', '.join(f.files) or 'nothing'}; expected _meta, t, status, ...)")
             meta = json.loads(str(f["_meta"]))
-            arrays = {k: f[k] for k in ARRAY_FIELDS if k in f.files}
+            arrays = {k: f[k] for k in _ALL_FIELDS if k in f.files}
         return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
 
     def to_csv(self, path: PathLike) -> Path:
@@ -167,7 +172,7 @@ class SimulationResult:
 def csv_columns(r: SimulationResult) -> tuple[list[str], list[np.ndarray]]:
     """Column names and 1-D columns of a result: t, eta_0 .. eta_2, nu_0 .., status."""
     names, columns = ["t"], [r.t]
-    for k in VECTOR_FIELDS:
+    for k in VECTOR_FIELDS + SENSING_FIELDS:
         if k in r.fields:
             a = getattr(r, k)
             names += [f"{k}_{i}" for i in range(3)]

@@ -6,8 +6,8 @@ from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _core
-from .results import VECTOR_FIELDS, SimulationResult
+from . import _core, sensing
+from .results import SENSING_FIELDS, VECTOR_FIELDS, SimulationResult
 from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
 # The laws' names, from the C++ ControllerKind (to_string): the one list of them.
@@ -61,18 +61,20 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
     return _core.make_controller(name, model if model is not None else _core.cybership2(), params)
 
 
-def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
-    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all."""
+def _fields(spec: Optional[Sequence[str]], sensing: bool = False) -> tuple[str, ...]:
+    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all (with the
+    SENSING_FIELDS when a run has a sensor)."""
+    known = VECTOR_FIELDS + SENSING_FIELDS
     if spec is None:
-        return VECTOR_FIELDS
+        return VECTOR_FIELDS + (SENSING_FIELDS if sensing else ())
     if isinstance(spec, str) or not isinstance(spec, (list, tuple, set, frozenset)):
         raise TypeError(f"fields must be a list of field names, got {type(spec).__name__}")
     for f in spec:
         if not isinstance(f, str):
             raise TypeError(f"fields must hold str names, got {type(f).__name__}")
-        if f not in VECTOR_FIELDS and f not in ("t", "status"):
-            raise ValueError(f"fields: unknown field {f!r}; known: {', '.join(VECTOR_FIELDS)}")
-    return tuple(f for f in VECTOR_FIELDS if f in spec)
+        if f not in known and f not in ("t", "status"):
+            raise ValueError(f"fields: unknown field {f!r}; known: {', '.join(known)}")
+    return tuple(f for f in known if f in spec)
 
 
 def _gains(gains: Any, noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
@@ -285,7 +287,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              stop_on_error: Optional[bool] = None, fields: Optional[Sequence[str]] = None,
              divergence_bound: Optional[float] = None,
              config: Optional[_core.SimulationConfig] = None,
-             gains: Union[None, str, Gains] = None) -> SimulationResult:
+             gains: Union[None, str, Gains] = None,
+             sensor: Optional[Mapping[str, Any]] = None,
+             estimator: Union[str, Mapping[str, Any], None] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
@@ -304,6 +308,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     stage times (spacing dt / (2 substeps)).
     ``gains`` overrides ``scenario.gains``: a Gains, "paper", or "robust" (Gains.robust sized
     from this run's ``noise_std`` and ``dt``, docs/noise.md).
+    ``sensor`` and/or ``estimator`` put a sensor model and a state estimator in front of the
+    controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
+    be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
     """
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -318,7 +325,13 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         duration=sc.duration if duration is None else duration,
         **{k: v for k, v in changes.items() if v is not None})
     cfg.check()  # the C++ check(): ValueError naming the field and its value
-    logged = _fields(fields)
+    logged = _fields(fields, sensor is not None or estimator is not None)
+    sensing_cfg = None
+    if sensor is not None or estimator is not None:
+        if noise_std is not None or wrap_heading:
+            raise ValueError("noise_std and wrap_heading configure the full-state measurement; with a sensor, "
+                             "give its noise_std and wrap_heading in sensor=...")
+        sensing_cfg = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
     rows = int(round(cfg.duration / cfg.dt)) // cfg.decimation + 1
     if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
         raise ValueError(f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
@@ -347,7 +360,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
 
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
     arrays, counts = _core.run_closed_loop(ctrl, plant if plant is not None else sc.vessel, reference,
-                                           disturbance, sc.eta0, sc.nu0, cfg, fields=list(logged))
+                                           disturbance, sc.eta0, sc.nu0, cfg, fields=list(logged),
+                                           sensing=sensing_cfg)
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
@@ -363,5 +377,6 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         "wrap_heading": cfg.wrap_measured_heading, "stop_on_error": cfg.stop_on_error,
         "divergence_bound": cfg.divergence_bound,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
+        "sensing": sensing.describe(sensor, estimator) if sensing_cfg is not None else None,
     }
     return SimulationResult(arrays, name, cfg.dt, config_out, counts)

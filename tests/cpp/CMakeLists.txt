@@ -25,7 +25,9 @@ add_executable(shipbs_tests
   test_edge_cases.cpp
   test_simulator_monitor.cpp
   test_checked.cpp
-  no_exceptions_user.cpp)
+  no_exceptions_user.cpp
+  test_sensor.cpp
+  test_state_estimators.cpp)
 # A user translation unit built without exceptions: the public headers must compile so.
 set_source_files_properties(no_exceptions_user.cpp PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread

@@ -20,6 +20,10 @@ enum class Status : std::int32_t {
     InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
     TimeStepTooLarge = -4,  // h > ControllerParams::max_period: sample dropped
     InvalidArgument = -5,   // an argument outside its documented range (e.g. substeps < 1): nothing done
+    // Sensing (sensor.hpp, state_estimator.hpp, autopilot.hpp):
+    PoseDropout = 10,          // a pose sample was due but missing: the estimator predicted over it
+    EstimatorNonFinite = -10,  // the state estimate would become non-finite: sample dropped, estimate held
+    EstimatorNoPose = -11,     // no pose received since reset: nothing to estimate from, tau held
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }

@@ -9,6 +9,7 @@ import numpy as np
 
 from .. import _core
 from ..scenario import GAIN_DEFAULTS, Scenario
+from ..sensing import ESTIMATORS
 from ..simulation import CONTROLLERS, noise_per_signal
 
 # Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
@@ -32,21 +33,36 @@ OTHER_FIELDS = {
     **{f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
        for k in ("position", "heading", "velocity", "yaw_rate")},
 }
+# Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
+# front of the controller.
+SENSING_FIELDS = {
+    "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
+    "pose_rate": "pose sensor rate [Hz]; 0: every control sample",
+    "pose_noise_std": "pose noise std [m, m, rad]",
+    "pose_delay": "pose delay [control samples]",
+    "pose_dropout_period": "a pose dropout burst every ... [s]",
+    "pose_dropout_duration": "length of each dropout burst [s]",
+    "pose_dropout_start": "first dropout burst [s]",
+    "ekf_q_b": "EKF disturbance random-walk density [N^2/s]",
+    "observer_bandwidth": "passive observer bandwidth per axis [rad/s]",
+}
+OTHER_FIELDS.update(SENSING_FIELDS)
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 # The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
 CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS,
-           "discretization": _core.DISCRETIZATIONS,
+           "discretization": _core.DISCRETIZATIONS, "estimator": ESTIMATORS,
            "filter_kind": _core.FILTER_KINDS, "derivative": _core.DERIVATIVES, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS)}
-INTEGER_FIELDS = ("substeps", "seed", "decimation")
+INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")
 # What the C++ side and the table's int64 columns hold.
-INTEGER_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1)}
+INTEGER_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1),
+                  "pose_delay": (0, 255)}
 VECTOR_FIELDS = ("eta0", "nu0")
 NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g not in ("gamma", "filter_kind", "derivative", "schedule_time",
                                                                      "zeta", "noise_time_constant", "max_period")) + ("noise_std", "magnitude_limit",
-                                                                                 "rate_limit")
+                                                                                 "rate_limit", "pose_noise_std", "ekf_q_b", "observer_bandwidth")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -133,7 +149,26 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
             raise ValueError(f"plant_D_scale must be finite, got {sd!r}")
         v = scenario.vessel
         kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
+    if any(k in fields for k in SENSING_FIELDS):
+        kwargs.update(_sensing(fields))
     return scenario.replace(**changes), kwargs
+
+
+def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
+    """simulate()'s sensor and estimator from the flat sweep fields."""
+    pose: dict[str, Any] = {k[5:]: fields[k] for k in ("pose_rate", "pose_noise_std", "pose_delay") if k in fields}
+    dropout = {k[13:]: fields[k] for k in ("pose_dropout_period", "pose_dropout_duration", "pose_dropout_start")
+               if k in fields}
+    if dropout:
+        pose["dropout"] = dropout
+    kind = fields.get("estimator", "ekf")
+    estimator: dict[str, Any] = {"kind": kind}
+    for name, param, owner in (("ekf_q_b", "q_b", "ekf"), ("observer_bandwidth", "bandwidth", "passive_observer")):
+        if name in fields:
+            if kind != owner:
+                raise ValueError(f"{name} configures the {owner!r} estimator, but estimator is {kind!r}")
+            estimator[param] = fields[name]
+    return {"sensor": {"pose": pose}, "estimator": estimator}
 
 
 def _number(value: Any, name: str) -> float:
