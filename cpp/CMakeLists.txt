@@ -3,6 +3,7 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/autopilot.cpp
   src/checked.cpp
   src/controller.cpp
   src/disturbance.cpp
@@ -11,18 +12,22 @@ add_library(shipbs_core
   src/feedback_reference.cpp
   src/filter_compensator.cpp
   src/integrators.cpp
+  src/kalman_filter.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
   src/los_guidance.cpp
   src/noise_level.cpp
   src/ocean_current.cpp
   src/parameter_error.cpp
+  src/passive_observer.cpp
   src/reference.cpp
   src/reference_model.cpp
+  src/sensor.cpp
   src/robust_gains.cpp
   src/route.cpp
   src/second_order_differentiator.cpp
   src/simulator.cpp
+  src/state_estimator.cpp
   src/vessel_model.cpp
   src/wave_drift.cpp
   src/wave_motion.cpp

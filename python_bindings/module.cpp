@@ -15,6 +15,7 @@ void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_missions(py::module_& m);  // before simulation: it takes an Environment
 void bind_simulation(py::module_& m);
+void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
 void bind_noise(py::module_& m);
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
 
@@ -28,6 +29,7 @@ PYBIND11_MODULE(_core, m) {
     bind_components(m);
     bind_controllers(m);
     bind_missions(m);
+    bind_sensing(m);  // before bind_simulation: run_closed_loop takes a SensingConfig
     bind_simulation(m);
     bind_noise(m);
     refuse_use_before_init(m);

@@ -7,17 +7,19 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'Environment', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'PaperDisturbance', 'PaperReference', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'SampledDisturbance', 'SampledReference', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'SumDisturbance', 'VesselModel', 'VesselParams', 'WaveDriftDisturbance', 'WaveMotion', 'WaypointTrajectory', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
+__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'ExtendedKalmanFilter', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'Reference', 'SampledDisturbance', 'SampledReference', 'SensingConfig', 'Sensor', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'VesselModel', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'passive_observer_gains', 'robust_gains', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
+    EstimatorNoPose: typing.ClassVar[Status]
+    EstimatorNonFinite: typing.ClassVar[Status]
     InvalidArgument: typing.ClassVar[Status]
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
     NonFiniteOutput: typing.ClassVar[Status]
     Ok: typing.ClassVar[Status]
-    ReferenceLimited: typing.ClassVar[Status]
+    PoseDropout: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
     TimeStepTooLarge: typing.ClassVar[Status]
     @classmethod
@@ -25,205 +27,10 @@ class Status(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
-class DampingEntry:
-    """
-    One damping entry: c0 + abs_u|u| + u2 u^2 + abs_v|v| + abs_r|r|.
-    """
-    FIELDS: typing.ClassVar[tuple] = ('c0', 'abs_u', 'u2', 'abs_v', 'abs_r')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'c0': ('c0'), 'abs_u': ('abs_u'), 'u2': ('u2'), 'abs_v': ('abs_v'), 'abs_r': ('abs_r')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> DampingEntry:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> DampingEntry:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> DampingEntry:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def abs_r(self) -> typing.Any:
-        """
-        coefficient of |r|
-        """
-    @abs_r.setter
-    def abs_r(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def abs_u(self) -> typing.Any:
-        """
-        coefficient of |u|
-        """
-    @abs_u.setter
-    def abs_u(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def abs_v(self) -> typing.Any:
-        """
-        coefficient of |v|
-        """
-    @abs_v.setter
-    def abs_v(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def c0(self) -> typing.Any:
-        """
-        constant (linear) damping coefficient
-        """
-    @c0.setter
-    def c0(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def u2(self) -> typing.Any:
-        """
-        coefficient of u^2
-        """
-    @u2.setter
-    def u2(self, arg1: typing.Any) -> None:
-        ...
-class DampingCoefficients:
-    """
-    The entries of D(nu) (SPEC §2).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('d11', 'd22', 'd23', 'd32', 'd33')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'d11_c0': ('d11', 'c0'), 'd11_abs_u': ('d11', 'abs_u'), 'd11_u2': ('d11', 'u2'), 'd11_abs_v': ('d11', 'abs_v'), 'd11_abs_r': ('d11', 'abs_r'), 'd22_c0': ('d22', 'c0'), 'd22_abs_u': ('d22', 'abs_u'), 'd22_u2': ('d22', 'u2'), 'd22_abs_v': ('d22', 'abs_v'), 'd22_abs_r': ('d22', 'abs_r'), 'd23_c0': ('d23', 'c0'), 'd23_abs_u': ('d23', 'abs_u'), 'd23_u2': ('d23', 'u2'), 'd23_abs_v': ('d23', 'abs_v'), 'd23_abs_r': ('d23', 'abs_r'), 'd32_c0': ('d32', 'c0'), 'd32_abs_u': ('d32', 'abs_u'), 'd32_u2': ('d32', 'u2'), 'd32_abs_v': ('d32', 'abs_v'), 'd32_abs_r': ('d32', 'abs_r'), 'd33_c0': ('d33', 'c0'), 'd33_abs_u': ('d33', 'abs_u'), 'd33_u2': ('d33', 'u2'), 'd33_abs_v': ('d33', 'abs_v'), 'd33_abs_r': ('d33', 'abs_r')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> DampingCoefficients:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> DampingCoefficients:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> DampingCoefficients:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def d11(self) -> DampingEntry:
-        """
-        D(nu)[0, 0]
-        """
-    @d11.setter
-    def d11(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def d22(self) -> DampingEntry:
-        """
-        D(nu)[1, 1]
-        """
-    @d22.setter
-    def d22(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def d23(self) -> DampingEntry:
-        """
-        D(nu)[1, 2]
-        """
-    @d23.setter
-    def d23(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def d32(self) -> DampingEntry:
-        """
-        D(nu)[2, 1]
-        """
-    @d32.setter
-    def d32(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def d33(self) -> DampingEntry:
-        """
-        D(nu)[2, 2]
-        """
-    @d33.setter
-    def d33(self, arg1: typing.Any) -> None:
-        ...
-class VesselParams:
-    """
-    Inertia and damping of a vessel (SPEC §2); see cybership2().params.
-    """
-    FIELDS: typing.ClassVar[tuple] = ('M', 'damping')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'M': ('M'), 'd11_c0': ('damping', 'd11', 'c0'), 'd11_abs_u': ('damping', 'd11', 'abs_u'), 'd11_u2': ('damping', 'd11', 'u2'), 'd11_abs_v': ('damping', 'd11', 'abs_v'), 'd11_abs_r': ('damping', 'd11', 'abs_r'), 'd22_c0': ('damping', 'd22', 'c0'), 'd22_abs_u': ('damping', 'd22', 'abs_u'), 'd22_u2': ('damping', 'd22', 'u2'), 'd22_abs_v': ('damping', 'd22', 'abs_v'), 'd22_abs_r': ('damping', 'd22', 'abs_r'), 'd23_c0': ('damping', 'd23', 'c0'), 'd23_abs_u': ('damping', 'd23', 'abs_u'), 'd23_u2': ('damping', 'd23', 'u2'), 'd23_abs_v': ('damping', 'd23', 'abs_v'), 'd23_abs_r': ('damping', 'd23', 'abs_r'), 'd32_c0': ('damping', 'd32', 'c0'), 'd32_abs_u': ('damping', 'd32', 'abs_u'), 'd32_u2': ('damping', 'd32', 'u2'), 'd32_abs_v': ('damping', 'd32', 'abs_v'), 'd32_abs_r': ('damping', 'd32', 'abs_r'), 'd33_c0': ('damping', 'd33', 'c0'), 'd33_abs_u': ('damping', 'd33', 'abs_u'), 'd33_u2': ('damping', 'd33', 'u2'), 'd33_abs_v': ('damping', 'd33', 'abs_v'), 'd33_abs_r': ('damping', 'd33', 'abs_r')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> VesselParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> VesselParams:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> VesselParams:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def M(self) -> typing.Any:
-        """
-        inertia matrix, symmetric positive definite (rigid body + added mass)
-        """
-    @M.setter
-    def M(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def damping(self) -> DampingCoefficients:
-        """
-        the damping entries of D(nu) (SPEC §2)
-        """
-    @damping.setter
-    def damping(self, arg1: typing.Any) -> None:
-        ...
 class VesselModel:
     """
     The 3-DOF surface-vessel model (1), SPEC §2.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def C(self, nu: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Coriolis-centripetal matrix C(nu), skew-symmetric.
@@ -232,21 +39,17 @@ class VesselModel:
         """
         Damping matrix D(nu).
         """
-    @typing.overload
-    def __init__(self, params: VesselParams) -> None:
-        """
-        From a VesselParams (checked: M symmetric positive definite, coefficients finite).
-        """
-    @typing.overload
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        ...
     def __init__(self, M: numpy.typing.ArrayLike, damping: typing.Any = {}) -> None:
         """
         M: (3, 3) symmetric positive definite inertia (rigid body + added mass).
         damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}
         (missing entries are zero) or a (5, 5) array with those rows.
         """
-    def __reduce__(self) -> tuple[type, tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]]:
-        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def coriolis_damping_force(self, nu: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -271,18 +74,10 @@ class VesselModel:
         """
         (5, 5): rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|.
         """
-    @property
-    def params(self) -> VesselParams:
-        """
-        A copy of its VesselParams.
-        """
 class Reference:
     """
     A desired trajectory: eta_d, eta_d', eta_d'' at time t.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         """
         (eta_d, eta_d_dot, eta_d_ddot) at time t.
@@ -291,27 +86,18 @@ class PaperReference(Reference):
     """
     (49) with analytic derivatives.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, amplitude_x: typing.SupportsFloat | typing.SupportsIndex = 4.0, amplitude_y: typing.SupportsFloat | typing.SupportsIndex = 2.5, omega: typing.SupportsFloat | typing.SupportsIndex = 0.02) -> None:
         ...
 class SampledReference(Reference):
     """
     Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, eta_dot: numpy.typing.ArrayLike, eta_ddot: numpy.typing.ArrayLike) -> None:
         ...
 class Disturbance:
     """
     A lumped body-frame disturbance d(t).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
         d at time t.
@@ -324,526 +110,29 @@ class PaperDisturbance(Disturbance):
     """
     (50) times scale (0.1: the literature form).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, scale: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
 class ConstantDisturbance(Disturbance):
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, d: numpy.typing.ArrayLike) -> None:
         ...
 class SinusoidalDisturbance(Disturbance):
     """
     offset + amplitude sin(omega t + phase), per axis.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, offset: numpy.typing.ArrayLike, amplitude: numpy.typing.ArrayLike, omega: numpy.typing.ArrayLike, phase: numpy.typing.ArrayLike = 0.0) -> None:
         ...
 class SampledDisturbance(Disturbance):
     """
     Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, t0: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, d: numpy.typing.ArrayLike) -> None:
-        ...
-class DisturbanceObserverParams:
-    """
-    Gains of the finite-time disturbance observer (9)-(11).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('kappa1', 'kappa2', 'discretization')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'kappa1': ('kappa1'), 'kappa2': ('kappa2'), 'discretization': ('discretization')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> DisturbanceObserverParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> DisturbanceObserverParams:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> DisturbanceObserverParams:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def discretization(self) -> typing.Any:
-        """
-        'implicit' (default) or 'explicit' (SPEC §8)
-        """
-    @discretization.setter
-    def discretization(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def kappa1(self) -> typing.Any:
-        """
-        FTDO gain on sig^(1/2) of the momentum error, per axis (9)-(11)
-        """
-    @kappa1.setter
-    def kappa1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def kappa2(self) -> typing.Any:
-        """
-        FTDO gain on sign of the momentum error, per axis (9)-(11)
-        """
-    @kappa2.setter
-    def kappa2(self, arg1: typing.Any) -> None:
-        ...
-class LevantDifferentiatorParams:
-    """
-    Gains of the command filter (27).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('l1', 'l2', 'discretization')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'l1': ('l1'), 'l2': ('l2'), 'discretization': ('discretization')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> LevantDifferentiatorParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> LevantDifferentiatorParams:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> LevantDifferentiatorParams:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def discretization(self) -> typing.Any:
-        """
-        'implicit' (default) or 'explicit' (SPEC §8)
-        """
-    @discretization.setter
-    def discretization(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def l1(self) -> typing.Any:
-        """
-        command-filter gain l1, per axis (27)
-        """
-    @l1.setter
-    def l1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def l2(self) -> typing.Any:
-        """
-        command-filter gain l2, per axis (27)
-        """
-    @l2.setter
-    def l2(self, arg1: typing.Any) -> None:
-        ...
-class ActuatorLimits:
-    """
-    Actuator magnitude and rate limits (inf: none).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('magnitude', 'rate')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'magnitude': ('magnitude'), 'rate': ('rate')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> ActuatorLimits:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> ActuatorLimits:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> ActuatorLimits:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def magnitude(self) -> typing.Any:
-        """
-        |tau_i| limit [N, N, N m] (inf: none)
-        """
-    @magnitude.setter
-    def magnitude(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def rate(self) -> typing.Any:
-        """
-        |dtau_i/dt| limit [N/s, N/s, N m/s] (inf: none)
-        """
-    @rate.setter
-    def rate(self, arg1: typing.Any) -> None:
-        ...
-class FilterCompensatorParams:
-    """
-    Gains of the filter-error compensator (S-3), (S-4).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 'rho1', 'rho2', 'discretization')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'discretization': ('discretization')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> FilterCompensatorParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> FilterCompensatorParams:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> FilterCompensatorParams:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def discretization(self) -> typing.Any:
-        """
-        'implicit' (default) or 'explicit' (SPEC §8)
-        """
-    @discretization.setter
-    def discretization(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def k1(self) -> typing.Any:
-        """
-        compensator gain k1, per axis (S-3)
-        """
-    @k1.setter
-    def k1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def k2(self) -> typing.Any:
-        """
-        compensator gain k2, per axis (S-4)
-        """
-    @k2.setter
-    def k2(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def rho1(self) -> typing.Any:
-        """
-        compensator sign gain rho1, per axis (S-3)
-        """
-    @rho1.setter
-    def rho1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def rho2(self) -> typing.Any:
-        """
-        compensator sign gain rho2, per axis (S-4)
-        """
-    @rho2.setter
-    def rho2(self, arg1: typing.Any) -> None:
-        ...
-class ControllerParams:
-    """
-    Every parameter of a controller (SPEC §7); defaults are the paper's, s1 = s2 = 1.
-    """
-    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'use_true_disturbance')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> ControllerParams:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> ControllerParams:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> ControllerParams:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def compensator_discretization(self) -> typing.Any:
-        """
-        'implicit' (default) or 'explicit' for the compensator (SPEC §8)
-        """
-    @compensator_discretization.setter
-    def compensator_discretization(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def filter(self) -> LevantDifferentiatorParams:
-        """
-        the Levant command filter (27)
-        """
-    @filter.setter
-    def filter(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def gamma(self) -> typing.Any:
-        """
-        finite-time exponent, 0 < gamma < 1 (26), (38)
-        """
-    @gamma.setter
-    def gamma(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def k1(self) -> typing.Any:
-        """
-        position-error gain k1, per axis (26), (S-3)
-        """
-    @k1.setter
-    def k1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def k2(self) -> typing.Any:
-        """
-        velocity-error gain k2, per axis (38), (S-4)
-        """
-    @k2.setter
-    def k2(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def limits(self) -> ActuatorLimits:
-        """
-        actuator magnitude and rate limits
-        """
-    @limits.setter
-    def limits(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def observer(self) -> DisturbanceObserverParams:
-        """
-        the finite-time disturbance observer (9)-(11)
-        """
-    @observer.setter
-    def observer(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def rho1(self) -> typing.Any:
-        """
-        compensator sign gain rho1, per axis (S-3)
-        """
-    @rho1.setter
-    def rho1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def rho2(self) -> typing.Any:
-        """
-        compensator sign gain rho2, per axis (S-4)
-        """
-    @rho2.setter
-    def rho2(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def s1(self) -> typing.Any:
-        """
-        nonsingular term gain s1 on sig^gamma(omega1), per axis (26)
-        """
-    @s1.setter
-    def s1(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def s2(self) -> typing.Any:
-        """
-        nonsingular term gain s2 on sig^gamma(omega2), per axis (38)
-        """
-    @s2.setter
-    def s2(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def use_true_disturbance(self) -> typing.Any:
-        """
-        diagnostic: feed forward the true d instead of d_hat
-        """
-    @use_true_disturbance.setter
-    def use_true_disturbance(self, arg1: typing.Any) -> None:
-        ...
-class SimulationConfig:
-    """
-    How a closed loop is simulated (SPEC §8).
-    """
-    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound')}
-    __hash__: typing.ClassVar[None] = None
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __copy__(self) -> SimulationConfig:
-        ...
-    def __deepcopy__(self, memo: typing.Any) -> SimulationConfig:
-        ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
-        """
-    def __reduce__(self) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def check(self) -> None:
-        """
-        ValueError naming the field and value if the C++ check() rejects these values.
-        """
-    def replace(self, **kwargs) -> SimulationConfig:
-        """
-        A copy with the given fields (or flat names) changed.
-        """
-    @property
-    def decimation(self) -> typing.Any:
-        """
-        log every decimation-th sample
-        """
-    @decimation.setter
-    def decimation(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def divergence_bound(self) -> typing.Any:
-        """
-        stop as diverged once any |eta_i| or |nu_i| exceeds this
-        """
-    @divergence_bound.setter
-    def divergence_bound(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def dt(self) -> typing.Any:
-        """
-        controller sample period h [s]
-        """
-    @dt.setter
-    def dt(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def duration(self) -> typing.Any:
-        """
-        simulated time [s]; samples at t = k dt, k = 0 .. round(duration / dt)
-        """
-    @duration.setter
-    def duration(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def integrator(self) -> typing.Any:
-        """
-        'rk4' (default) or 'euler'
-        """
-    @integrator.setter
-    def integrator(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def noise_eta_std(self) -> typing.Any:
-        """
-        measurement noise std on [x, y, psi]
-        """
-    @noise_eta_std.setter
-    def noise_eta_std(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def noise_nu_std(self) -> typing.Any:
-        """
-        measurement noise std on [u, v, r]
-        """
-    @noise_nu_std.setter
-    def noise_nu_std(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def seed(self) -> typing.Any:
-        """
-        seed of the measurement noise
-        """
-    @seed.setter
-    def seed(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def stop_on_error(self) -> typing.Any:
-        """
-        stop at the first error status
-        """
-    @stop_on_error.setter
-    def stop_on_error(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def substeps(self) -> typing.Any:
-        """
-        plant integration steps per sample
-        """
-    @substeps.setter
-    def substeps(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def wrap_measured_heading(self) -> typing.Any:
-        """
-        feed the controller ssa(psi), as a compass does
-        """
-    @wrap_measured_heading.setter
-    def wrap_measured_heading(self, arg1: typing.Any) -> None:
         ...
 class FiniteTimeDisturbanceObserver:
     """
     FTDO (9)-(11), (S-1): a super-twisting observer on the momentum.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
+    def __init__(self, model: VesselModel | None = None, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, discretization: str = 'implicit') -> None:
         ...
-    def __init__(self, model: VesselModel | None = None, params: typing.Any = None, **kwargs) -> None:
-        """
-        params: DisturbanceObserverParams (default: the paper's), changed by keyword (kappa1=...).
-        """
     def reset(self, nu0: numpy.typing.ArrayLike, d_hat0: numpy.typing.ArrayLike | None = None) -> None:
         """
         p(0) = M nu0, d_hat(0) = d_hat0 (default 0).
@@ -865,13 +154,8 @@ class LevantDifferentiator:
     """
     Finite-time command filter (27), (S-2).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
+    def __init__(self, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, discretization: str = 'implicit') -> None:
         ...
-    def __init__(self, params: typing.Any = None, **kwargs) -> None:
-        """
-        params: LevantDifferentiatorParams (default: the paper's), changed by keyword (l1=...).
-        """
     def reset(self, alpha0: numpy.typing.ArrayLike) -> None:
         """
         beta(0) = alpha0, w(0) = 0.
@@ -890,13 +174,8 @@ class FilterErrorCompensator:
     """
     Filter-error compensation (S-3), (S-4).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
+    def __init__(self, model: VesselModel | None = None, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, discretization: str = 'implicit') -> None:
         ...
-    def __init__(self, model: VesselModel | None = None, params: typing.Any = None, **kwargs) -> None:
-        """
-        params: FilterCompensatorParams (default: the paper's), changed by keyword (k1=...).
-        """
     def reset(self) -> None:
         """
         xi(0) = 0.
@@ -915,9 +194,6 @@ class L1QuadraticSolver3:
     """
     Exact minimizer of 1/2 x'Ax - c'x + sum lambda_i |x_i| (A SPD, 3 variables).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __init__(self, A: numpy.typing.ArrayLike) -> None:
         ...
     def cost(self, x: numpy.typing.ArrayLike, c: numpy.typing.ArrayLike, lam: numpy.typing.ArrayLike) -> float:
@@ -933,9 +209,6 @@ class ControllerOutput:
     """
     tau and the internals of one sample (read-only copies).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def __repr__(self) -> str:
         ...
     @property
@@ -981,9 +254,6 @@ class Controller:
     """
     A trajectory-tracking controller (SPEC §7); see make_controller.
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
     def reset(self, d_hat0: numpy.typing.ArrayLike | None = None, tau0: numpy.typing.ArrayLike | None = None) -> None:
         """
         Back to the initial conditions; the next step() initializes the states from its sample.
@@ -995,9 +265,7 @@ class Controller:
         """
     @property
     def kind(self) -> str:
-        """
-        The law's name (one of CONTROLLERS).
-        """
+        ...
     @property
     def last_tau(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
@@ -1005,159 +273,74 @@ class Controller:
     def model(self) -> VesselModel:
         ...
     @property
-    def params(self) -> ControllerParams:
+    def params(self) -> dict:
         """
-        A copy of the ControllerParams it was built with.
+        The parameters as a dict of read-only arrays.
         """
-class ReferenceModel:
+class SensingConfig:
     """
-    Fossen's third-order reference model (SPEC §13), exact for the period h.
+    Sensor + state estimator of a closed-loop run (built by shipbs.sensing).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., shortest_turn: bool = True) -> None:
-        ...
-    def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+    def __init__(self, *, dt: typing.SupportsFloat | typing.SupportsIndex, pose_rate: typing.SupportsFloat | typing.SupportsIndex, pose_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_delay: typing.SupportsInt | typing.SupportsIndex, pose_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_enabled: bool, velocity_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_delay: typing.SupportsInt | typing.SupportsIndex, velocity_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, wrap_heading: bool, seed: typing.SupportsInt | typing.SupportsIndex, estimator: str, q_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bandwidth: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bias_time_constant: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], model: VesselModel) -> None:
         """
-        eta_d = eta0 at rest.
-        """
-    def step(self, r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> int:
-        """
-        One period with r held; returns the status code (0 ok, 20 limited, -1 non-finite).
+        Checked against dt (sensor rates must divide 1/dt) and the estimator's model.
         """
     @property
-    def output(self) -> tuple:
-        """
-        (eta_d, eta_d_dot, eta_d_ddot).
-        """
+    def estimator(self) -> str:
+        ...
     @property
-    def period(self) -> float:
+    def pose_period(self) -> float:
         ...
-class WaypointTrajectory(Reference):
+class Sensor:
     """
-    A route as a smooth time-parametrised reference (SPEC §13).
+    Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], turn_distance: typing.SupportsFloat | typing.SupportsIndex = 0.5, ramp_time: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
-        """
-        waypoints: (N, 3) rows [x, y, speed of the leg that starts there].
-        """
-    @property
-    def duration(self) -> float:
-        ...
-class LosGuidance:
-    """
-    LOS / ILOS / ALOS guidance along a route (SPEC §13).
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], method: str = 'alos', lookahead: typing.SupportsFloat | typing.SupportsIndex = 1.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 1.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.002, acceptance_radius: typing.SupportsFloat | typing.SupportsIndex = 0.5, along_track_switching: bool = True) -> None:
+    def __init__(self, config: SensingConfig, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def reset(self) -> None:
-        ...
-    def step(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
-        One sample at the measured position; a dict of the command.
+        Forget the history and reseed.
+        """
+    def sample(self, k: typing.SupportsInt | typing.SupportsIndex, eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[typing.Any, typing.Any, int]:
+        """
+        Samples at control step k of the true state: (eta or None, nu or None, status).
         """
     @property
-    def integral_state(self) -> float:
-        ...
-class FeedbackReference:
-    """
-    A reference that needs the measured pose each sample.
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-class PathFollowingReference(FeedbackReference):
-    """
-    LOS guidance through the reference model: a heading-and-speed reference.
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, guidance: LosGuidance, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
-        """
-        Axis 0 of the model filters the speed, axis 2 the heading (axis 1 unused).
-        """
-    def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
-        ...
-    def update(self, t: typing.SupportsFloat | typing.SupportsIndex, eta_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple:
+    def pose_period(self) -> int:
         ...
     @property
-    def command(self) -> dict:
+    def velocity_period(self) -> int:
         ...
-class SetpointReference(FeedbackReference):
+class StateEstimator:
     """
-    Set-points from given times on, through the reference model.
+    EKF or passive observer (see make_estimator).
     """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], setpoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
-        ...
-class WaveMotion:
-    """
-    First-order wave motion on the measured pose (SPEC §13).
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
     def reset(self) -> None:
-        ...
-    def sample(self, n: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
-        The next n samples, shape (n, 3).
+        The next step initializes from its pose.
         """
-class WaveDriftDisturbance(Disturbance):
-    """
-    Slowly varying wave-drift loads (SPEC §13), seeded.
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, mean: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., time_constant: typing.SupportsFloat | typing.SupportsIndex = 60.0, duration: typing.SupportsFloat | typing.SupportsIndex = 600.0, grid_dt: typing.SupportsFloat | typing.SupportsIndex = 0.5, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
-class SumDisturbance(Disturbance):
-    """
-    a + b (both kept alive).
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, a: Disturbance, b: Disturbance) -> None:
-        ...
-class Environment:
-    """
-    The sea of a simulation (SPEC §13): current in the plant, wave motion on the
-    measured pose, velocity measured through the water or over ground.
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, *, current_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_speed_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_period: typing.SupportsFloat | typing.SupportsIndex = 600.0, velocity_through_water: bool = False, wave_spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., wave_seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+    def step(self, eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
         """
-        Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters
-        are full scale, Froude-scaled by `scale`.
+        Predict over h with tau held, correct with the samples given (None: no sample).
+        Returns {eta_hat, nu_hat, d_hat, corrected, status}.
         """
     @property
-    def current_speed(self) -> float:
+    def kind(self) -> str:
+        ...
+class ExtendedKalmanFilter(StateEstimator):
+    @property
+    def covariance(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def significant_height(self) -> float:
+    def state(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+class PassiveObserver(StateEstimator):
     @property
-    def velocity_through_water(self) -> bool:
+    def gains(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
         ...
-def _struct_from_fields(arg0: typing.Any, arg1: dict) -> typing.Any:
+def coriolis_damping_jacobian(model: VesselModel, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> numpy.typing.NDArray[numpy.float64]:
     """
-    Unpickling helper: type(**fields).
+    d/dnu of (C(nu) + D(nu)) nu, analytic.
     """
 def cybership2() -> VesselModel:
     """
@@ -1167,34 +350,43 @@ def cybership2_skjetne2004() -> VesselModel:
     """
     CyberShip II with m23 = m xg = 1.0948 (Skjetne et al. 2004).
     """
+def estimator_defaults() -> dict:
+    """
+    The C++ defaults of each estimator's parameters: {kind: {name: array}}.
+    """
 def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
     """
-def make_controller(kind: str, model: VesselModel, params: typing.Any = None, **kwargs) -> Controller:
+def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike | None = None, rate_limit: numpy.typing.ArrayLike | None = None, use_true_disturbance: bool = False, options: dict = {}) -> Controller:
     """
-    Checked factory: kind is one of CONTROLLERS; params a ControllerParams (default: the paper's,
-    s1 = s2 = 1), changed by keyword (field or flat names: k1=0.1, kappa1=30, limits_rate=50, ...).
-    ValueError names a rejected field and its value.
+    Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.
+    Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.
+    options: the noise options of docs/noise.md (filter, derivative, lipschitz, linear_zone1, ...).
+    """
+def make_estimator(config: SensingConfig, model: VesselModel) -> StateEstimator:
+    """
+    The estimator of a SensingConfig on the given model.
+    """
+def passive_observer_gains(model: VesselModel, bandwidth: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    (k2, k3, k4) of the triple-pole tuning rule.
+    """
+def robust_gains(*, sigma_position: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_heading: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_velocity: typing.SupportsFloat | typing.SupportsIndex = 0.001, sigma_yaw_rate: typing.SupportsFloat | typing.SupportsIndex = 0.001, h: typing.SupportsFloat | typing.SupportsIndex = 0.001, alpha_ddot_bound: typing.SupportsFloat | typing.SupportsIndex = 4.0, disturbance_rate_bound: typing.SupportsFloat | typing.SupportsIndex = 5.454545454545454) -> dict:
+    """
+    The 'robust' parameters of the nonsingular law (C++ robust_gains, docs/noise.md), as
+    Controller.params gives them. Raises ValueError naming a bad input.
     """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, config: typing.Any = None, *, fields: collections.abc.Sequence[str] | None = None, **kwargs) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, sensing: ... | None = None) -> tuple:
     """
-    Run the closed loop in C++ with the GIL released. config: a SimulationConfig (default: its
-    C++ defaults), changed by keyword (dt=..., duration=...). Returns (arrays, summary): arrays is a
-    dict of full-length buffers (t, status and the (N, 3) logs of LOG_FIELDS named in `fields`, all
-    when None; only the first summary['rows'] rows are written). Ctrl-C stops it (KeyboardInterrupt);
-    a second user of the same controller meanwhile is refused (RuntimeError).
-    """
-def run_mission(controller: Controller, plant: VesselModel, disturbance: Disturbance, reference: Reference, feedback: FeedbackReference, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.05, duration: typing.SupportsFloat | typing.SupportsIndex = 100.0, substeps: typing.SupportsInt | typing.SupportsIndex = 1, noise_eta_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., noise_nu_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 0, environment: Environment | None = None) -> dict:
-    """
-    A whole mission in C++ with the GIL released: the closed loop with a reference (or a feedback
-    reference: guidance), a current in the plant and wave motion on the measurement. Returns a dict of
-    (N, 3) logs (eta, nu true; eta_measured, eta_d, eta_d_dot, tau, tau_demand, d_hat), t, status,
-    guidance (N, 5: cross-track, leg, heading command, integral state, finished; NaN without guidance).
+    Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
+    of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
+    the first summary['rows'] rows are written). Do not step the same controller from another
+    thread meanwhile.
     """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -1204,16 +396,4 @@ def status_message(status: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
     Human-readable text of a status code.
     """
-def wave_model_scale(spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> dict:
-    """
-    Model-scale H_s, w0, lambda and sigma.
-    """
-def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-    """
-    S(omega) [m^2 s] of the spectrum (full scale, no Froude scaling).
-    """
-CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
-DISCRETIZATIONS: tuple = ('implicit', 'explicit')
-INTEGRATORS: tuple = ('rk4', 'euler')
-LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'))
 __version__: str = '0.1.0'

@@ -38,9 +38,21 @@ inline constexpr LogField kLogFields[] = {
 };
 inline constexpr std::size_t kLogFieldCount = sizeof(kLogFields) / sizeof(kLogFields[0]);
 
-// SimulationLog is capacity, t, one buffer per row of kLogFields, and status.
-static_assert(sizeof(SimulationLog) ==
-                  sizeof(std::size_t) + (kLogFieldCount + 1) * sizeof(double*) + sizeof(std::int32_t*),
-              "a SimulationLog buffer has no row in kLogFields (log_fields.hpp)");
+// The logs of a run with a sensor and a state estimator (SimulationConfig::sensing): what the
+// controller used and the estimator's own disturbance estimate. Python logs them by default
+// only in such runs (or when named in `fields`).
+inline constexpr LogField kSensingLogFields[] = {
+    {"eta_hat", "m, m, rad", "pose the controller used: the estimate, or the measurement", &SimulationLog::eta_hat},
+    {"nu_hat", "m/s, m/s, rad/s", "velocity the controller used: the estimate, or the measurement",
+     &SimulationLog::nu_hat},
+    {"d_est", "N, N, N m", "the state estimator's own disturbance estimate (0 without one)", &SimulationLog::d_est},
+};
+inline constexpr std::size_t kSensingLogFieldCount = sizeof(kSensingLogFields) / sizeof(kSensingLogFields[0]);
+
+// SimulationLog is capacity, t, one buffer per row of kLogFields and kSensingLogFields, and status.
+static_assert(sizeof(SimulationLog) == sizeof(std::size_t) +
+                                           (kLogFieldCount + kSensingLogFieldCount + 1) * sizeof(double*) +
+                                           sizeof(std::int32_t*),
+              "a SimulationLog buffer has no row in kLogFields or kSensingLogFields (log_fields.hpp)");
 
 }  // namespace shipbs
