@@ -10,8 +10,10 @@ add_library(shipbs_core
   src/integrators.cpp
   src/l1_quadratic.cpp
   src/levant_differentiator.cpp
+  src/normal_generator.cpp
   src/parameter_error.cpp
   src/reference.cpp
+  src/run_metrics.cpp
   src/simulator.cpp
   src/vessel_model.cpp
 )

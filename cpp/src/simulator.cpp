@@ -50,14 +50,17 @@ void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     k_ = 0;
     rng_.seed(config_.seed);
     normal_.reset();
+    fast_rng_.seed(config_.seed);
     controller_.reset();
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     const double t = time();
-    for (int i = 0; i < 3; ++i) {
-        input_.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * normal_(rng_) : 0.0);
-        input_.nu[i] = x_.nu[i] + (config_.noise_nu_std[i] > 0.0 ? config_.noise_nu_std[i] * normal_(rng_) : 0.0);
+    const bool fast = config_.noise_generator == NoiseGenerator::Ziggurat;
+    const auto draw = [&]() noexcept { return fast ? ziggurat_(fast_rng_) : normal_(rng_); };
+    for (int i = 0; i < 3; ++i) {  // draw order eta_i, nu_i per axis: fixed, seeds stay reproducible
+        input_.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * draw() : 0.0);
+        input_.nu[i] = x_.nu[i] + (config_.noise_nu_std[i] > 0.0 ? config_.noise_nu_std[i] * draw() : 0.0);
     }
     if (config_.wrap_measured_heading) input_.eta[2] = ssa(input_.eta[2]);
     input_.reference = reference_.at(t);
@@ -76,17 +79,29 @@ static void put(double* buffer, std::size_t row, const Vec3& v) noexcept {
     }
 }
 
+// A log without any buffer (a metrics-only run) has no capacity to run out of.
+static bool has_buffers(const SimulationLog& l) noexcept {
+    const void* const buffers[] = {l.t,    l.eta,     l.nu,  l.eta_d, l.tau,    l.tau_demand, l.d,      l.d_hat, l.z1,
+                                   l.z2,   l.alpha,   l.beta, l.beta_dot, l.xi1, l.xi2,        l.omega1, l.omega2, l.status};
+    for (const void* b : buffers)
+        if (b) return true;
+    return false;
+}
+
 // Error beats warning beats ok.
 static int severity(Status s) noexcept {
     return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
 }
 
-SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log) noexcept {
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log,
+                                           RunMetrics* metrics) noexcept {
     SimulationSummary summary;
     reset(x0);
+    if (metrics) metrics->reset();
     const std::size_t n = sample_count(config_);
     const std::size_t dec = static_cast<std::size_t>(config_.decimation);
     Status window = Status::Ok;  // most severe status since the last logged row
+    const bool bounded = has_buffers(log);
     ControllerOutput out;
     for (std::size_t k = 0; k < n; ++k) {
         const VesselState x = x_;
@@ -103,7 +118,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
         ++summary.samples;
         if (k % dec == 0) {
             const std::size_t row = summary.rows;
-            if (row >= log.capacity) {
+            if (bounded && row >= log.capacity) {
                 summary.stopped_early = true;
                 break;
             }
@@ -113,7 +128,11 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             put(log.eta_d, row, input_.reference.eta);
             put(log.tau, row, out.tau);
             put(log.tau_demand, row, out.tau_demand);
-            if (log.d) put(log.d, row, disturbance_.at(t));
+            if (log.d || metrics) {
+                const Vec3 d = disturbance_.at(t);
+                put(log.d, row, d);
+                if (metrics) metrics->add(t, x.eta, input_.reference.eta, out.tau, d, out.d_hat, window);
+            }
             put(log.d_hat, row, out.d_hat);
             put(log.z1, row, out.z1);
             put(log.z2, row, out.z2);

@@ -11,9 +11,17 @@
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/integrators.hpp"
+#include "shipbs/normal_generator.hpp"
 #include "shipbs/reference.hpp"
+#include "shipbs/run_metrics.hpp"
 
 namespace shipbs {
+
+// Where the measurement noise comes from; both draw N(0, 1), from different streams.
+enum class NoiseGenerator : std::int32_t {
+    Standard = 0,  // std::normal_distribution on std::mt19937_64 (the default: reproduces earlier runs)
+    Ziggurat = 1,  // ZigguratNormal on Xoshiro256pp: about 10x faster (docs/benchmarks.md)
+};
 
 struct SimulationConfig {
     double dt = 1e-3;        // controller sample period h [s]
@@ -23,6 +31,7 @@ struct SimulationConfig {
     Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
     Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
     std::uint64_t seed = 0;
+    NoiseGenerator noise_generator = NoiseGenerator::Standard;
     int decimation = 1;                // log every decimation-th sample
     bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
     bool stop_on_error = false;          // stop at the first error status
@@ -37,8 +46,8 @@ std::size_t sample_count(const SimulationConfig& c) noexcept;  // samples in a r
 std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full log needs
 
 // Row-major n x 3 buffers of at least `capacity` rows (n x 1 for t and status).
-// A null pointer means "not logged". The logged status of a row is the most
-// severe status since the previous row.
+// A null pointer means "not logged"; a log without any buffer never stops a run. The
+// logged status of a row is the most severe status since the previous row.
 struct SimulationLog {
     std::size_t capacity = 0;
     double* t = nullptr;
@@ -82,8 +91,9 @@ public:
     // One sample: measure (with noise), control, hold tau and integrate to the next sample.
     Status step(ControllerOutput& out) noexcept;
 
-    // reset(x0) then every sample of the configured duration, logged into `log`.
-    SimulationSummary run(const VesselState& x0, const SimulationLog& log) noexcept;
+    // reset(x0) then every sample of the configured duration, logged into `log`; every
+    // logged row is also added to `metrics` when given (reset first).
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics = nullptr) noexcept;
 
     double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
     std::size_t sample_index() const noexcept { return k_; }
@@ -100,6 +110,8 @@ private:
     std::size_t k_ = 0;
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
+    Xoshiro256pp fast_rng_;
+    ZigguratNormal ziggurat_;
     ControlInput input_;
 };
 
