@@ -3,6 +3,7 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/batch.cpp
   src/controller.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
@@ -23,7 +24,8 @@ target_compile_features(shipbs_core PUBLIC cxx_std_17)
 target_include_directories(shipbs_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)  # run_batch's worker threads
+target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(shipbs_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # Install tree with a package config: find_package(shipbs) pulls in Eigen3.

@@ -21,7 +21,8 @@ add_executable(shipbs_tests
   test_reliability.cpp
   test_scenario.cpp
   test_run_metrics.cpp
-  test_normal_generator.cpp)
+  test_normal_generator.cpp
+  test_batch.cpp)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
 target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
 target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "shipbs/actuator_limits.hpp"
+#include "shipbs/batch.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/disturbance_observer.hpp"

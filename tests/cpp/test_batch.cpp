@@ -1,0 +1,102 @@
+// run_batch: every run's result equals the same run alone, for any thread count; bad
+// batches are rejected before anything runs, naming the run.
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <vector>
+
+#include "test_support.hpp"
+
+using namespace shipbs;
+
+namespace {
+
+struct Runs {
+    VesselModel model{cybership2()};
+    PaperReference reference;
+    PaperDisturbance disturbance;
+    std::vector<std::unique_ptr<Controller>> controllers;
+    std::vector<BatchRun> runs;
+
+    explicit Runs(int n) {
+        for (int i = 0; i < n; ++i) {
+            ControllerParams p;
+            p.k1 = Vec3::Constant(0.05 * (1.0 + 0.2 * i));
+            controllers.push_back(make_controller(i % 3 == 2 ? ControllerKind::Traditional : ControllerKind::Nonsingular,
+                                                  model, p));
+            BatchRun r;
+            r.controller = controllers.back().get();
+            r.plant = &model;
+            r.reference = &reference;
+            r.disturbance = &disturbance;
+            r.x0 = test::paper_initial_state();
+            r.config.duration = 5.0;
+            r.config.noise_eta_std = Vec3::Constant(1e-4 * i);
+            r.config.noise_generator = i % 2 ? NoiseGenerator::Ziggurat : NoiseGenerator::Standard;
+            r.config.seed = static_cast<std::uint64_t>(i);
+            runs.push_back(r);
+        }
+    }
+};
+
+RunMetricsParams after_2s() {
+    RunMetricsParams p;
+    p.after = 2.0;  // inside the 5 s runs
+    return p;
+}
+
+void check_same(const BatchResult& a, const BatchResult& b) {
+    CHECK(a.summary.samples == b.summary.samples);
+    CHECK(a.summary.saturated == b.summary.saturated);
+    CHECK(a.scores.rows == b.scores.rows);
+    CHECK(a.scores.pos.rms == b.scores.pos.rms);  // bit-identical
+    CHECK(a.scores.psi.max == b.scores.psi.max);
+    CHECK(a.scores.pos.settle[0] == b.scores.pos.settle[0]);
+    CHECK(a.scores.energy == b.scores.energy);
+    CHECK(a.scores.tv_tau_per_s == b.scores.tv_tau_per_s);
+    CHECK(a.scores.rms_d_err_after == b.scores.rms_d_err_after);
+    CHECK(std::isfinite(a.scores.rms_d_err_after[0]));
+}
+
+}  // namespace
+
+TEST_CASE("run_batch: results equal each run alone, on 1, 2 and 5 threads" * doctest::test_suite("closed_loop")) {
+    Runs batch(5);
+    std::vector<BatchResult> alone;
+    for (const BatchRun& r : batch.runs) {
+        ClosedLoopSimulator sim(*r.controller, *r.plant, *r.reference, *r.disturbance, r.config);
+        RunMetrics m(after_2s());
+        BatchResult res;
+        res.summary = sim.run(r.x0, SimulationLog{}, &m);
+        res.scores = m.scores();
+        alone.push_back(res);
+    }
+    for (int threads : {1, 2, 5}) {
+        const std::vector<BatchResult> results = run_batch(batch.runs, after_2s(), threads);
+        REQUIRE(results.size() == alone.size());
+        for (std::size_t i = 0; i < results.size(); ++i) check_same(results[i], alone[i]);
+    }
+    // the runs differ from each other (not one run copied five times)
+    CHECK(alone[0].scores.pos.rms != alone[1].scores.pos.rms);
+    CHECK(run_batch({}).empty());
+}
+
+TEST_CASE("run_batch: a shared controller, a null object or a bad config is rejected, naming the run") {
+    Runs batch(3);
+    std::vector<BatchRun> runs = batch.runs;
+    runs[2].controller = runs[0].controller;
+    CHECK(check(runs).parameter == "runs[2].controller");
+    CHECK_THROWS_AS(run_batch(runs), InvalidParameter);
+    runs = batch.runs;
+    runs[1].config.dt = -1.0;
+    CHECK(check(runs).parameter == "runs[1].dt");
+    runs = batch.runs;
+    runs[0].plant = nullptr;
+    CHECK(check(runs).parameter == "runs[0]");
+    runs = batch.runs;
+    runs[1].x0.nu[0] = std::nan("");
+    CHECK(check(runs).parameter == "runs[1].x0");
+    RunMetricsParams bad;
+    bad.thresholds[0] = 0.0;
+    CHECK_THROWS_AS(run_batch(batch.runs, bad), InvalidParameter);
+}
