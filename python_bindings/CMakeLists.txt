@@ -11,7 +11,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 pybind11_add_module(_core MODULE
   module.cpp conversions.cpp status.cpp model.cpp references.cpp disturbances.cpp
-  components.cpp controllers.cpp simulation.cpp)
+  components.cpp controllers.cpp simulation.cpp batch.cpp noise.cpp)
 target_link_libraries(_core PRIVATE shipbs::core)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 

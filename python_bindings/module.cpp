@@ -13,6 +13,8 @@ void bind_disturbances(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulation(py::module_& m);
+void bind_batch(py::module_& m);
+void bind_noise(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
     m.doc() = "shipbs C++ core: vessel model, FTDO, Levant filter, compensator, controllers, simulator.";
@@ -23,5 +25,7 @@ PYBIND11_MODULE(_core, m) {
     bind_components(m);
     bind_controllers(m);
     bind_simulation(m);
+    bind_batch(m);
+    bind_noise(m);
     m.attr("__version__") = "0.1.0";
 }

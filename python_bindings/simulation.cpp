@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "conversions.hpp"
+#include "simulation.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -21,12 +22,41 @@ namespace {
 const char* const kLogNames[] = {"eta",   "nu",       "eta_d", "tau", "tau_demand", "d",      "d_hat", "z1",
                                  "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2"};
 
+NoiseGenerator noise_generator(const std::string& s) {
+    if (s == "standard") return NoiseGenerator::Standard;
+    if (s == "ziggurat") return NoiseGenerator::Ziggurat;
+    throw py::value_error("noise_generator must be 'standard' or 'ziggurat', got '" + s + "'");
+}
+
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound) {
+                          double divergence_bound, const std::string& noise_gen) {
+    const SimulationConfig c = simulation_config(dt, substeps, integrator_name, duration, noise_eta_std, noise_nu_std,
+                                                 seed, decimation, wrap_heading, stop_on_error, divergence_bound,
+                                                 noise_gen);
+    const VesselState x0 = initial_state(eta0, nu0);
+    ClosedLoopSimulator sim(controller, plant, reference, disturbance, c);  // checks c
+    SimulationLog log;
+    py::dict arrays = allocate_log(c, fields, log);
+    SimulationSummary s;
+    {
+        py::gil_scoped_release release;  // the run touches only C++ objects and the buffers above
+        s = sim.run(x0, log);
+    }
+    return py::make_tuple(arrays, summary_dict(s));
+}
+
+}  // namespace
+
+namespace shipbs_py {
+
+SimulationConfig simulation_config(double dt, int substeps, const std::string& integrator_name, double duration,
+                                   py::handle noise_eta_std, py::handle noise_nu_std, std::uint64_t seed,
+                                   int decimation, bool wrap_heading, bool stop_on_error, double divergence_bound,
+                                   const std::string& noise_gen) {
     SimulationConfig c;
     c.dt = dt;
     c.substeps = substeps;
@@ -35,22 +65,30 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     c.noise_eta_std = vec3(noise_eta_std, "noise_std['eta']", true);
     c.noise_nu_std = vec3(noise_nu_std, "noise_std['nu']", true);
     c.seed = seed;
+    c.noise_generator = noise_generator(noise_gen);
     c.decimation = decimation;
     c.wrap_measured_heading = wrap_heading;
     c.stop_on_error = stop_on_error;
     c.divergence_bound = divergence_bound;
+    return c;
+}
+
+VesselState initial_state(py::handle eta0, py::handle nu0) {
     VesselState x0;
     x0.eta = vec3(eta0, "eta0");
     x0.nu = vec3(nu0, "nu0");
     require_finite(x0.eta, "eta0");
     require_finite(x0.nu, "nu0");
-    ClosedLoopSimulator sim(controller, plant, reference, disturbance, c);  // checks c
+    return x0;
+}
 
+py::dict allocate_log(const SimulationConfig& c, const std::optional<std::vector<std::string>>& fields,
+                      SimulationLog& log) {
     const auto n = static_cast<py::ssize_t>(log_count(c));
     py::dict arrays;
     py::array_t<double> t(n);
     py::array_t<std::int32_t> status(n);
-    SimulationLog log;
+    log = SimulationLog{};
     log.capacity = static_cast<std::size_t>(n);
     log.t = t.mutable_data();
     log.status = status.mutable_data();
@@ -74,12 +112,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
         arrays[kLogNames[i]] = a;
     }
     arrays["status"] = status;
+    return arrays;
+}
 
-    SimulationSummary s;
-    {
-        py::gil_scoped_release release;  // the run touches only C++ objects and the buffers above
-        s = sim.run(x0, log);
-    }
+py::dict summary_dict(const SimulationSummary& s) {
     py::dict summary;
     summary["samples"] = s.samples;
     summary["rows"] = s.rows;
@@ -90,10 +126,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     summary["invalid_time_step"] = s.invalid_time_step;
     summary["stopped_early"] = s.stopped_early;
     summary["plant_diverged"] = s.plant_diverged;
-    return py::make_tuple(arrays, summary);
+    return summary;
 }
 
-}  // namespace
+}  // namespace shipbs_py
 
 void bind_simulation(py::module_& m) {
     // -- integrators and simulation
@@ -121,8 +157,10 @@ void bind_simulation(py::module_& m) {
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
           py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
+          py::arg("noise_generator") = "standard",
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
           "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"
-          "thread meanwhile.");
+          "thread meanwhile. noise_generator: 'standard' (std::normal_distribution on mt19937_64) or\n"
+          "'ziggurat' (xoshiro256++ with a ziggurat: same N(0, 1), another stream, ~10x faster).");
 }

@@ -33,7 +33,7 @@ from ._core import (
 )
 from .results import RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
-from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
+from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, make_controller, simulate, simulate_many, stage_grid
 from . import metrics
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
@@ -46,10 +46,10 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
+    "CONTROLLERS", "NOISE_GENERATORS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
     "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
-    "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
+    "SampledDisturbance", "SampledReference", "Scenario", "ScoredRun", "SimulationResult", "SinusoidalDisturbance",
     "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
-    "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
+    "paper_scenario", "rotation", "simulate", "simulate_many", "ssa", "stage_grid", "status_message",
 ]

@@ -18,7 +18,7 @@ Conventions, chosen so that each number means one thing:
 from __future__ import annotations
 
 import math
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 
@@ -36,6 +36,7 @@ __all__ = [
     "control_energy",
     "status_counts",
     "summarize",
+    "from_scores",
 ]
 
 # The C++ Status codes (cpp/include/shipbs/types.hpp).
@@ -178,4 +179,34 @@ def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> D
     for code, name in STATUS_NAMES.items():
         if code != 0:
             out[f"n_{name}"] = counts.get(name, 0)
+    return out
+
+
+def from_scores(scores: Mapping[str, Any], *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
+    """The :func:`summarize` dict (same keys, same order) from the scores the C++ core
+    computed while simulating (``shipbs.simulate_many``; cpp/include/shipbs/run_metrics.hpp
+    implements the definitions above in one pass). ``after`` and ``thresholds`` must be the
+    ones the scores were computed with.
+    """
+    settle = {name: tuple(scores[f"settle_{name}"]) for name in ("pos", "psi")}
+    if any(len(v) != len(thresholds) for v in settle.values()):
+        raise ValueError(f"the scores have {len(settle['pos'])} settling thresholds, thresholds has {len(thresholds)}")
+    out: Dict[str, float] = {}
+    for name, unit in (("pos", "m"), ("psi", "rad")):
+        out[f"rms_{name}_{unit}"] = float(scores[f"rms_{name}"])
+        out[f"max_{name}_{unit}"] = float(scores[f"max_{name}"])
+        out[f"rms_{name}_after{after:g}s_{unit}"] = float(scores[f"rms_{name}_after"])
+        out[f"max_{name}_after{after:g}s_{unit}"] = float(scores[f"max_{name}_after"])
+        for thr, value in zip(thresholds, settle[name]):
+            out[f"settle_{name}_{thr:g}_s"] = float(value)
+    for key, prefix, suffix in (("peak_tau", "peak_tau", ""), ("tv_tau_per_s", "tv_tau", "_per_s")):
+        for i, v in enumerate(scores[key]):
+            out[f"{prefix}{i + 1}{suffix}"] = float(v)
+    out["energy_N2s"] = float(scores["energy"])
+    for i, v in enumerate(scores["rms_d_err_after"]):
+        out[f"rms_d_err{i + 1}_after{after:g}s"] = float(v)
+    rows = scores["status_rows"]
+    for code, name in STATUS_NAMES.items():
+        if code != 0:
+            out[f"n_{name}"] = int(rows.get(code, 0))
     return out

@@ -1,17 +1,19 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
 from __future__ import annotations
 
+import inspect
 import math
 import threading
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _core
-from .results import VECTOR_FIELDS, SimulationResult
+from . import _core, metrics
+from .results import VECTOR_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario
 
 CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
+NOISE_GENERATORS = ("standard", "ziggurat")
 _COMPONENTS = ("observer", "filter", "compensator")
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
@@ -188,12 +190,15 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             noise_generator: str = "standard") -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
     ``substeps`` RK4 (or "euler") steps per sample. ``noise_std`` is a float for every
-    measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it. ``plant`` is a
+    measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it; ``noise_generator`` "standard" (std::normal_distribution,
+    the default) or "ziggurat" (the same N(0, 1) law from another stream, about 10x faster:
+    docs/benchmarks.md). ``plant`` is a
     VesselModel for the plant only (model-error studies; the controller keeps
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
@@ -204,6 +209,50 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
     """
+    run = _prepare(scenario, controller, dt=dt, substeps=substeps, integrator=integrator,
+                   discretization=discretization, noise_std=noise_std, seed=seed, decimation=decimation,
+                   duration=duration, plant=plant, limits=limits, use_true_disturbance=use_true_disturbance,
+                   wrap_heading=wrap_heading, stop_on_error=stop_on_error, fields=fields,
+                   divergence_bound=divergence_bound, noise_generator=noise_generator)
+    with _running(run):
+        arrays, counts = _core.run_closed_loop(*run.core_args, **run.options, fields=list(run.logged))
+    return _result(run, arrays, counts)
+
+
+class _PreparedRun:
+    """The checked inputs of one core run and what its SimulationResult records."""
+
+    def __init__(self, core_args: tuple, options: dict, logged: tuple, ctrl: _core.Controller, name: str,
+                 config: dict) -> None:
+        self.core_args, self.options, self.logged = core_args, options, logged
+        self.ctrl, self.name, self.config = ctrl, name, config
+
+
+class _running:
+    """Marks the controllers of the runs as running for the duration of a with block."""
+
+    def __init__(self, *runs: _PreparedRun) -> None:
+        self.ids = [id(r.ctrl) for r in runs]
+
+    def __enter__(self) -> None:
+        with _RUNNING_LOCK:
+            if any(i in _RUNNING for i in self.ids) or len(set(self.ids)) < len(self.ids):
+                raise RuntimeError("this Controller is already running in another simulate() call; it holds the "
+                                   "loop's state: give each thread its own (or pass the controller's name)")
+            _RUNNING.update(self.ids)
+
+    def __exit__(self, *exc: Any) -> None:
+        with _RUNNING_LOCK:
+            _RUNNING.difference_update(self.ids)
+
+
+def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controller], *, dt: float, substeps: int,
+             integrator: str, discretization: Union[str, Mapping[str, str]], noise_std: Any, seed: int,
+             decimation: int, duration: Optional[float], plant: Optional[_core.VesselModel],
+             limits: Optional[Mapping[str, Any]], use_true_disturbance: bool, wrap_heading: bool,
+             stop_on_error: bool, fields: Optional[Sequence[str]], divergence_bound: float,
+             noise_generator: str) -> _PreparedRun:
+    """Checks simulate()'s arguments and builds the core objects of the run."""
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
         raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
@@ -249,33 +298,92 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
     noise_eta, noise_nu = _noise(noise_std)
+    if noise_generator not in NOISE_GENERATORS:
+        raise ValueError(f"noise_generator must be one of {', '.join(map(repr, NOISE_GENERATORS))}, "
+                         f"got {noise_generator!r}")
+    options = dict(dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
+                   noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
+                   wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error),
+                   divergence_bound=float(divergence_bound), noise_generator=noise_generator)
 
-    with _RUNNING_LOCK:
-        if id(ctrl) in _RUNNING:
-            raise RuntimeError("this Controller is already running in another simulate() call; it holds the "
-                               "loop's state: give each thread its own (or pass the controller's name)")
-        _RUNNING.add(id(ctrl))
-    try:
-        arrays, counts = _core.run_closed_loop(
-            ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0,
-            dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
-            noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
-            wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
-            divergence_bound=float(divergence_bound))
-    finally:
-        with _RUNNING_LOCK:
-            _RUNNING.discard(id(ctrl))
-    rows = counts["rows"]
-    if rows < len(arrays["t"]):
-        arrays = {k: v[:rows].copy() for k, v in arrays.items()}
     config = {
         "dt": float(dt), "substeps": int(substeps), "integrator": integrator, "duration": float(dur),
         "discretization": ctrl.params["discretization"], "noise_std": {"eta": np.broadcast_to(noise_eta, 3).tolist(),
                                                                        "nu": np.broadcast_to(noise_nu, 3).tolist()},
-        "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
+        "seed": int(seed), "noise_generator": noise_generator, "decimation": int(decimation), "limits": limits,
+        "plant_differs": plant is not None,
         "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
         "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
                   if k not in ("discretization", "limits", "use_true_disturbance")},
     }
-    return SimulationResult(arrays, name, float(dt), config, counts)
+    core_args = (ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0)
+    return _PreparedRun(core_args, options, logged, ctrl, name, config)
+
+
+def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
+    rows = counts["rows"]
+    if rows < len(arrays["t"]):
+        arrays = {k: v[:rows].copy() for k, v in arrays.items()}
+    return SimulationResult(arrays, run.name, run.options["dt"], run.config, counts)
+
+
+class ScoredRun:
+    """One run of :func:`simulate_many`: ``metrics`` (the :func:`shipbs.metrics.summarize`
+    dict, computed in C++ while simulating), ``summary`` (the status counts, as
+    SimulationResult.summary) and ``trace`` (the SimulationResult when traces were asked for,
+    else None)."""
+
+    __slots__ = ("metrics", "summary", "trace", "last_t")
+
+    def __init__(self, metrics: dict, summary: RunSummary, trace: Optional[SimulationResult], last_t: float) -> None:
+        self.metrics, self.summary, self.trace, self.last_t = metrics, summary, trace, last_t
+
+    def __repr__(self) -> str:
+        key = next((k for k in self.metrics if k.startswith("max_pos_after")), "max_pos_m")
+        return f"ScoredRun({key}={self.metrics[key]:.3g}, samples={self.summary['samples']})"
+
+
+def simulate_many(runs: Iterable[Any], *, threads: Optional[int] = None, traces: bool = False,
+                  after: float = 20.0, thresholds: Sequence[float] = (1e-2, 1e-3), **common: Any) -> list[ScoredRun]:
+    """Many closed loops in one call, on C++ worker threads with the GIL released.
+
+    Each item of ``runs`` is a Scenario or a ``(Scenario, kwargs)`` pair; the kwargs are
+    simulate()'s keyword arguments for that run, on top of ``common`` (shared by every run;
+    ``controller`` may be among them, as a name: each run gets its own Controller). Returns a
+    ScoredRun per run, in order, whose metrics equal ``shipbs.metrics.summarize(simulate(...),
+    after=after, thresholds=thresholds)`` of the same run alone (to round-off; the
+    simulation itself is bit-identical). Without ``traces`` no log is kept: a run costs its
+    C++ loop and nothing else. ``threads``: worker threads (default: one per core).
+    """
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1):
+        raise ValueError(f"threads must be an int >= 1, got {threads!r}")
+    thresholds = tuple(float(x) for x in thresholds)
+    prepared = []
+    for i, item in enumerate(runs):
+        scenario, kwargs = (item, {}) if not isinstance(item, tuple) else item
+        if not isinstance(kwargs, Mapping):
+            raise TypeError(f"runs[{i}] must be a Scenario or a (Scenario, dict) pair, got a {type(kwargs).__name__}")
+        options = {**common, **kwargs}
+        controller = options.pop("controller", "nonsingular")
+        try:
+            prepared.append(_prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options}))
+        except TypeError as e:
+            raise TypeError(f"runs[{i}]: {e}") from e
+        except ValueError as e:
+            raise ValueError(f"runs[{i}]: {e}") from e
+    core_runs = [(*r.core_args, r.options, list(r.logged) if traces else None) for r in prepared]
+    with _running(*prepared):
+        outcomes = _core.run_batch(core_runs, after=float(after), thresholds=list(thresholds),
+                                   threads=int(threads or 0))
+    results = []
+    for run, (arrays, counts, scores) in zip(prepared, outcomes):
+        trace = _result(run, arrays, counts) if arrays is not None else None
+        summary = trace.summary if trace is not None else RunSummary(counts)
+        results.append(ScoredRun(metrics.from_scores(scores, after=after, thresholds=thresholds), summary, trace,
+                                 float(scores["t_last"])))
+    return results
+
+
+_SIMULATE_DEFAULTS = {name: p.default for name, p in inspect.signature(simulate).parameters.items()
+                      if p.kind is inspect.Parameter.KEYWORD_ONLY}
