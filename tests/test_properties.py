@@ -184,6 +184,9 @@ PUBLIC = {
         shipbs.Scenario(eta0=eta0, nu0=nu0, disturbance=dist, duration=0.05), dt=_short(dt, 5e-14, 1e-4, 1e-4)), 4),
     "simulate options": (lambda dur, noise, seed, integ: shipbs.simulate(
         duration=_short(dur, 0.0, 1e9, 0.05), noise_std=noise, seed=seed, integrator=integ), 4),
+    "simulate_many": (lambda dur, noise, gen, after: shipbs.simulate_many(
+        [(shipbs.paper_scenario(), dict(duration=_short(dur, 0.0, 1e9, 0.05), noise_std=noise, noise_generator=gen))],
+        after=after), 4),
     "Gains + make_controller": (lambda a, b: shipbs.make_controller("singular", gains=shipbs.Gains(kappa1=a,
                                                                                                    rho2=b)), 2),
 }
@@ -222,10 +225,10 @@ def test_garbage_work_amounts(substeps, decimation, integ):
 
 def test_every_public_callable_is_fuzzed():
     """A new public function or class must join PUBLIC (or be listed here with the reason)."""
-    not_callables = {"CONTROLLERS", "Status", "__version__"}
+    not_callables = {"CONTROLLERS", "NOISE_GENERATORS", "Status", "__version__"}
     no_arguments = {"cybership2", "cybership2_skjetne2004", "paper_scenario"}
     base_or_result_types = {"Controller", "ControllerOutput", "Reference", "Disturbance", "SimulationResult",
-                            "RunSummary"}  # instances come from the functions above; their methods are in PUBLIC
+                            "RunSummary", "ScoredRun"}  # instances come from the functions above; their methods are in PUBLIC
     unvalidated_helper = {"stage_grid"}  # simulate's grid; simulate validates its arguments first
     modules = {"metrics"}  # pure NumPy scores, tested in tests/test_metrics.py
     sweep_api = {"sweep", "SweepResult"}  # bad sweep descriptions: tests/test_sweep.py, _cli.py

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'normal_draws', 'rotation', 'run_batch', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -289,16 +289,29 @@ def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike
     Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.
     Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.
     """
+def normal_draws(n: typing.SupportsInt | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex = 0, generator: str = 'ziggurat') -> numpy.typing.NDArray[numpy.float64]:
+    """
+    n N(0, 1) draws of the simulator's noise generator 'standard' or 'ziggurat', from `seed`.
+    """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> tuple:
+def run_batch(runs: list, *, after: typing.SupportsFloat | typing.SupportsIndex = 20.0, thresholds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.01, 0.001], threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
+    """
+    Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.
+    runs: (controller, plant, reference, disturbance, eta0, nu0, options, fields) tuples; options
+    holds run_closed_loop's keyword arguments, fields None (scores only) or the logged fields
+    ([] for all). Returns per run (arrays or None, summary, scores), scores computed on the
+    logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
+    """
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, noise_generator: str = 'standard') -> tuple:
     """
     Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
     of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
     the first summary['rows'] rows are written). Do not step the same controller from another
-    thread meanwhile.
+    thread meanwhile. noise_generator: 'standard' (std::normal_distribution on mt19937_64) or
+    'ziggurat' (xoshiro256++ with a ziggurat: same N(0, 1), another stream, ~10x faster).
     """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

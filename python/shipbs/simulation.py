@@ -306,17 +306,8 @@ def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controll
                    wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error),
                    divergence_bound=float(divergence_bound), noise_generator=noise_generator)
 
-    config = {
-        "dt": float(dt), "substeps": int(substeps), "integrator": integrator, "duration": float(dur),
-        "discretization": ctrl.params["discretization"], "noise_std": {"eta": np.broadcast_to(noise_eta, 3).tolist(),
-                                                                       "nu": np.broadcast_to(noise_nu, 3).tolist()},
-        "seed": int(seed), "noise_generator": noise_generator, "decimation": int(decimation), "limits": limits,
-        "plant_differs": plant is not None,
-        "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
-        "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
-        "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
-                  if k not in ("discretization", "limits", "use_true_disturbance")},
-    }
+    # the result's config is built after the run: the core checks noise_std's shape first
+    config = dict(limits=limits, plant_differs=plant is not None)
     core_args = (ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0)
     return _PreparedRun(core_args, options, logged, ctrl, name, config)
 
@@ -325,7 +316,20 @@ def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
-    return SimulationResult(arrays, run.name, run.options["dt"], run.config, counts)
+    o, ctrl = run.options, run.ctrl
+    config = {
+        "dt": o["dt"], "substeps": o["substeps"], "integrator": o["integrator"], "duration": o["duration"],
+        "discretization": ctrl.params["discretization"],
+        "noise_std": {"eta": np.broadcast_to(o["noise_eta_std"], 3).tolist(),
+                      "nu": np.broadcast_to(o["noise_nu_std"], 3).tolist()},
+        "seed": o["seed"], "noise_generator": o["noise_generator"], "decimation": o["decimation"],
+        "limits": run.config["limits"], "plant_differs": run.config["plant_differs"],
+        "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": o["wrap_heading"],
+        "stop_on_error": o["stop_on_error"], "divergence_bound": o["divergence_bound"],
+        "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
+                  if k not in ("discretization", "limits", "use_true_disturbance")},
+    }
+    return SimulationResult(arrays, run.name, o["dt"], config, counts)
 
 
 class ScoredRun:
