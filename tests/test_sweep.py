@@ -105,8 +105,9 @@ def test_a_row_equals_metrics_of_a_direct_simulate():
     expected = metrics.summarize(r, after=1.0)
     row = res.table[0]
     assert row["outcome"] == "ok" and row["steps"] == 2001
+    # the sweep scores while simulating (C++, one pass): equal to round-off, the run bit-identical
     for k, value in expected.items():
-        assert row[k] == value, k
+        assert row[k] == pytest.approx(value, rel=1e-12, abs=0.0, nan_ok=True), k
     np.testing.assert_array_equal(res.traces[0].eta, r.eta)
     # the disturbance factor scales (50) itself: d at t = 0 by hand, times 0.5
     np.testing.assert_allclose(r.d[0], 0.5 * np.array([13.0, -9.0 - 10.0, -10 * math.sin(math.pi / 3)]))

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import _core
 from ..scenario import Gains, Scenario
-from ..simulation import CONTROLLERS
+from ..simulation import CONTROLLERS, NOISE_GENERATORS
 
 GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(Gains))
 # Scalar components of the initial state, for sampling one of them.
@@ -18,7 +18,8 @@ STATE_COMPONENTS = {f"eta0_{c}": ("eta0", i) for i, c in enumerate(("x", "y", "p
 STATE_COMPONENTS.update({f"nu0_{c}": ("nu0", i) for i, c in enumerate(("u", "v", "r"))})
 DISCRETIZATION_FIELDS = ("observer_discretization", "filter_discretization", "compensator_discretization")
 # Passed to shipbs.simulate under the same name.
-SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation")
+SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation",
+                   "noise_generator")
 OTHER_FIELDS = {
     "discretization": "'implicit' or 'explicit' for observer, filter and compensator",
     "disturbance": "'paper', 'paper_tenth', 'zero' or a constant length-3 vector",
@@ -34,7 +35,7 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
-CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
+CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"), "noise_generator": NOISE_GENERATORS,
            "discretization": ("implicit", "explicit"),
            **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 INTEGER_FIELDS = ("substeps", "seed", "decimation")

@@ -13,7 +13,7 @@ import numpy as np
 
 from .. import metrics
 from ..scenario import Scenario
-from ..simulation import simulate
+from ..simulation import ScoredRun, simulate_many
 from .fields import apply_fields
 
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
@@ -25,6 +25,24 @@ def metric_names(after: float) -> list[str]:
     dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
                                    status=np.zeros(2, dtype=np.int32)))
     return list(metrics.summarize(dummy, after=after))
+
+
+def _diverged(summary: Any) -> bool:
+    # The logged plant state is finite up to a divergence (x0 is checked finite, and the run
+    # stops at the first state past divergence_bound), so the flag says it all.
+    return bool(summary["plant_diverged"])
+
+
+def simulate_scored(scenario: Scenario, kwargs: dict[str, Any], keep_trace: Any, after: float) -> ScoredRun:
+    """One run scored in C++ while it runs (shipbs.simulate_many, no log kept) unless its
+    trace is kept: keep_trace True, or "failed" and the run failed, which runs it once more
+    with logs (the run is deterministic: the same trace)."""
+    [scored] = simulate_many([(scenario, kwargs)], traces=keep_trace is True, after=after, threads=1)
+    s = scored.summary
+    failed = _diverged(s) or s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]
+    if keep_trace == "failed" and failed:
+        [scored] = simulate_many([(scenario, kwargs)], traces=True, after=after, threads=1)
+    return scored
 
 
 def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
@@ -40,17 +58,17 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after:
                            "metrics": None, "trace": None}
     try:
         sc, kwargs = apply_fields(scenario, fields)
-        result = simulate(sc, **kwargs)
-        m = metrics.summarize(result, after=after)
+        scored = simulate_scored(sc, kwargs, keep_trace, after)
+        m = scored.metrics
     except Exception as e:  # a bad run is data, not a reason to stop the sweep
         out["error"] = f"{type(e).__name__}: {e}"
         out["wall_s"] = time.perf_counter() - start
         return out
-    s = result.summary
+    s = scored.summary
     key_pos, key_psi = f"max_pos_after{after:g}s_m", f"max_psi_after{after:g}s_rad"
-    if s["plant_diverged"] or not (np.isfinite(result.eta).all() and np.isfinite(result.nu).all()):
+    if _diverged(s):
         out["outcome"] = "diverged"
-        out["error"] = f"plant diverged at t = {result.t[-1]:.6g} s" if len(result.t) else "plant diverged"
+        out["error"] = f"plant diverged at t = {scored.last_t:.6g} s" if s["rows"] else "plant diverged"
     elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
         n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
         out["outcome"] = "non_finite"
@@ -61,7 +79,6 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after:
     out["success"] = bool(out["outcome"] == "ok" and m[key_pos] <= success_pos and m[key_psi] <= success_psi)
     out["steps"] = int(s["samples"])
     out["metrics"] = m
-    keep = keep_trace is True or (keep_trace == "failed" and out["outcome"] != "ok")
-    out["trace"] = result if keep else None
+    out["trace"] = scored.trace
     out["wall_s"] = time.perf_counter() - start
     return out

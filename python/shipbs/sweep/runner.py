@@ -30,7 +30,7 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
     Fields (FIELDS): any gain (k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2),
     controller, dt, substeps, integrator, duration, discretization (or observer_/filter_/
-    compensator_discretization), noise_std, seed (the noise seed), decimation, disturbance,
+    compensator_discretization), noise_std, seed (the noise seed), noise_generator, decimation, disturbance,
     disturbance_scale, eta0, nu0 (or eta0_x, eta0_y, eta0_psi, nu0_u, nu0_v, nu0_r),
     plant_M_scale, plant_D_scale (the plant only), magnitude_limit, rate_limit. Random fields
     take a distribution: ("uniform", low, high), ("loguniform", low, high), ("normal", mean,
