@@ -31,12 +31,52 @@ SinusoidalDisturbance::SinusoidalDisturbance(const Vec3& offset, const Vec3& amp
     c.throw_if_invalid();
 }
 
+namespace {
+
+// The six sine terms of (50), stray labels removed (SPEC §10): sin(omega_j t + phase_j).
+constexpr double kOmega[6] = {0.02, 0.1, 0.02, 0.3, 0.09, 0.01};
+constexpr double kPhase[6] = {0.0, 0.0, -kPi / 6.0, 0.0, kPi / 3.0, 0.0};
+
+Vec3 paper_disturbance(const double (&s)[6], double scale) noexcept {  // (50) from its sine terms
+    const Vec3 d(13.0 + 20.0 * s[0] + 15.0 * s[1], -9.0 + 20.0 * s[2] + 15.0 * s[3], -10.0 * s[4] - 40.0 * s[5]);
+    return scale * d;
+}
+
+// sin and cos of a small angle: the Taylor series is exact to round-off below 1e-3.
+void small_sincos(double x, double& s, double& c) noexcept {
+    if (std::abs(x) < 1e-3) {
+        const double x2 = x * x;
+        s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0));
+        c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0);
+    } else {
+        s = std::sin(x);
+        c = std::cos(x);
+    }
+}
+
+}  // namespace
+
 Vec3 PaperDisturbance::at(double t) const noexcept {
-    // (50), stray labels removed (SPEC §10).
-    const Vec3 d(13.0 + 20.0 * std::sin(0.02 * t) + 15.0 * std::sin(0.1 * t),
-                 -9.0 + 20.0 * std::sin(0.02 * t - kPi / 6.0) + 15.0 * std::sin(0.3 * t),
-                 -10.0 * std::sin(0.09 * t + kPi / 3.0) - 40.0 * std::sin(0.01 * t));
-    return scale_ * d;
+    double s[6];
+    for (int j = 0; j < 6; ++j) s[j] = std::sin(kOmega[j] * t + kPhase[j]);
+    return paper_disturbance(s, scale_);
+}
+
+void PaperDisturbance::at_rk4(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
+    double s0[6], s_mid[6], s1[6];
+    for (int j = 0; j < 6; ++j) {
+        const double a = kOmega[j] * t + kPhase[j];
+        const double s = std::sin(a), c = std::cos(a);
+        double sd, cd;  // of the half-step angle omega h / 2
+        small_sincos(0.5 * kOmega[j] * h, sd, cd);
+        s0[j] = s;
+        s_mid[j] = s * cd + c * sd;  // sin(a + delta)
+        const double c_mid = c * cd - s * sd;
+        s1[j] = s_mid[j] * cd + c_mid * sd;  // sin(a + 2 delta)
+    }
+    d0 = paper_disturbance(s0, scale_);
+    d_mid = paper_disturbance(s_mid, scale_);
+    d1 = paper_disturbance(s1, scale_);
 }
 
 Vec3 SinusoidalDisturbance::at(double t) const noexcept {

@@ -66,7 +66,7 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps, &d_t_);
     ++k_;
     return s;
 }
@@ -128,11 +128,8 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             put(log.eta_d, row, input_.reference.eta);
             put(log.tau, row, out.tau);
             put(log.tau_demand, row, out.tau_demand);
-            if (log.d || metrics) {
-                const Vec3 d = disturbance_.at(t);
-                put(log.d, row, d);
-                if (metrics) metrics->add(t, x.eta, input_.reference.eta, out.tau, d, out.d_hat, window);
-            }
+            put(log.d, row, d_t_);  // d(t), as the plant's first stage read it
+            if (metrics) metrics->add(t, x.eta, input_.reference.eta, out.tau, d_t_, out.d_hat, window);
             put(log.d_hat, row, out.d_hat);
             put(log.z1, row, out.z1);
             put(log.z2, row, out.z2);

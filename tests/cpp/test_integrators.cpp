@@ -85,3 +85,19 @@ TEST_CASE("Euler step is x + h f(t, x)") {
     CHECK((x1.eta - (x0.eta + h * f.eta_dot)).cwiseAbs().maxCoeff() <= 1e-15);
     CHECK((x1.nu - (x0.nu + h * f.nu_dot)).cwiseAbs().maxCoeff() <= 1e-15);
 }
+
+TEST_CASE("PaperDisturbance::at_rk4: d(t) is at(t) exactly, d(t + h/2) and d(t + h) agree with at() to round-off") {
+    std::mt19937_64 rng(5);
+    for (double scale : {1.0, 0.1}) {
+        const PaperDisturbance d(scale);
+        for (int i = 0; i < 2000; ++i) {
+            const double t = shipbs::test::uniform(rng, 0.0, 1000.0);
+            const double h = i % 2 ? 1e-3 : shipbs::test::log_uniform(rng, 1e-6, 1.0);  // past the Taylor range too
+            Vec3 d0, dm, d1;
+            d.at_rk4(t, h, d0, dm, d1);
+            CHECK(d0 == d.at(t));
+            CHECK((dm - d.at(t + 0.5 * h)).cwiseAbs().maxCoeff() < 1e-12 * scale * 100.0);
+            CHECK((d1 - d.at(t + h)).cwiseAbs().maxCoeff() < 1e-12 * scale * 100.0);
+        }
+    }
+}

@@ -11,6 +11,13 @@ class Disturbance {
 public:
     virtual ~Disturbance() = default;
     virtual Vec3 at(double t) const noexcept = 0;
+    // d at the times one RK4 step reads: t, t + h/2 and t + h. By default three at() calls;
+    // an analytic disturbance may share work between them (PaperDisturbance does).
+    virtual void at_rk4(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
+        d0 = at(t);
+        d_mid = at(t + 0.5 * h);
+        d1 = at(t + h);
+    }
 };
 
 // (50) multiplied by `scale`: scale = 1 is the paper's, 0.1 the common
@@ -20,6 +27,9 @@ class PaperDisturbance final : public Disturbance {
 public:
     explicit PaperDisturbance(double scale = 1.0);
     Vec3 at(double t) const noexcept override;
+    // Six sincos at t, then the angle-addition formulas for t + h/2 and t + h (in place of
+    // 18 sin calls): d(t) is at(t) exactly, the other two agree with at() to round-off.
+    void at_rk4(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept override;
 
 private:
     double scale_;

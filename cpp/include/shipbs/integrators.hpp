@@ -22,8 +22,10 @@ VesselState euler_step(const VesselModel& model, const Disturbance& disturbance,
 VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
                      const VesselState& x, const Vec3& tau, double h) noexcept;
 
-// `substeps` steps of h / substeps each (substeps >= 1).
+// `substeps` steps of h / substeps each (substeps >= 1); d(t) into *d_at_t when given
+// (the first stage reads it: a logging caller need not evaluate it again).
 VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps) noexcept;
+                      double t, const VesselState& x, const Vec3& tau, double h, int substeps,
+                      Vec3* d_at_t = nullptr) noexcept;
 
 }  // namespace shipbs

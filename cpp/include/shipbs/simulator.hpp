@@ -108,6 +108,7 @@ private:
     SimulationConfig config_;
     VesselState x_;
     std::size_t k_ = 0;
+    Vec3 d_t_{Vec3::Zero()};  // d at the time of the last step, from the integrator
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     Xoshiro256pp fast_rng_;
