@@ -4,3 +4,8 @@
 add_executable(shipbs_latency latency.cpp)
 target_link_libraries(shipbs_latency PRIVATE shipbs::core)
 target_compile_options(shipbs_latency PRIVATE -Wall -Wextra -Wpedantic)
+
+# Whole-run throughput of the raw C++ loop (the baseline of bench/bench_batch.py).
+add_executable(shipbs_throughput throughput.cpp)
+target_link_libraries(shipbs_throughput PRIVATE shipbs::core)
+target_compile_options(shipbs_throughput PRIVATE -Wall -Wextra -Wpedantic)

@@ -42,18 +42,6 @@ Vec3 paper_disturbance(const double (&s)[6], double scale) noexcept {  // (50) f
     return scale * d;
 }
 
-// sin and cos of a small angle: the Taylor series is exact to round-off below 1e-3.
-void small_sincos(double x, double& s, double& c) noexcept {
-    if (std::abs(x) < 1e-3) {
-        const double x2 = x * x;
-        s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0));
-        c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0);
-    } else {
-        s = std::sin(x);
-        c = std::cos(x);
-    }
-}
-
 }  // namespace
 
 Vec3 PaperDisturbance::at(double t) const noexcept {

@@ -1,11 +1,27 @@
 #include "shipbs/integrators.hpp"
 
+#include <cmath>
+
+#include "shipbs/math.hpp"
+
 namespace shipbs {
 
-static VesselState derivative(const VesselModel& model, const Vec3& d, const VesselState& x,
-                              const Vec3& tau) noexcept {
-    const StateDerivative dx = model.dynamics(x.eta, x.nu, tau, d);  // (1)
-    return {dx.eta_dot, dx.nu_dot};
+// (1) with R(psi) given by c = cos(psi), s = sin(psi): VesselModel::dynamics term for term.
+static VesselState derivative(const VesselModel& model, const Vec3& d, const VesselState& x, const Vec3& tau,
+                              double c, double s) noexcept {
+    const Vec3& nu = x.nu;
+    return {Vec3(c * nu[0] - s * nu[1], s * nu[0] + c * nu[1], nu[2]),
+            model.M_inv() * (tau + d - model.coriolis_damping_force(nu))};
+}
+
+// cos and sin of psi + delta from those of psi, for the small heading increments of the RK4
+// stages (|delta| = h |r| / 2 or h |r|): the angle-addition formulas in place of a sincos.
+static void advance(double& c, double& s, double delta) noexcept {
+    double sd, cd;
+    small_sincos(delta, sd, cd);
+    const double c_new = c * cd - s * sd;
+    s = s * cd + c * sd;
+    c = c_new;
 }
 
 static VesselState axpy(const VesselState& x, double a, const VesselState& k) noexcept {
@@ -15,7 +31,7 @@ static VesselState axpy(const VesselState& x, double a, const VesselState& k) no
 static VesselState euler(const VesselModel& model, const Disturbance& disturbance, double t, const VesselState& x,
                          const Vec3& tau, double h, Vec3& d0) noexcept {
     d0 = disturbance.at(t);
-    return axpy(x, h, derivative(model, d0, x, tau));
+    return axpy(x, h, derivative(model, d0, x, tau, std::cos(x.eta[2]), std::sin(x.eta[2])));
 }
 
 static VesselState rk4(const VesselModel& model, const Disturbance& disturbance, double t, const VesselState& x,
@@ -23,10 +39,17 @@ static VesselState rk4(const VesselModel& model, const Disturbance& disturbance,
     // Stages 2 and 3 share the time t + h/2; the disturbance gives all three times at once.
     Vec3 d_mid, d1;
     disturbance.at_rk4(t, h, d0, d_mid, d1);
-    const VesselState k1 = derivative(model, d0, x, tau);
-    const VesselState k2 = derivative(model, d_mid, axpy(x, 0.5 * h, k1), tau);
-    const VesselState k3 = derivative(model, d_mid, axpy(x, 0.5 * h, k2), tau);
-    const VesselState k4 = derivative(model, d1, axpy(x, h, k3), tau);
+    // One sincos of the heading per step: the later stages' headings are psi plus a small
+    // increment (round-off-level difference from evaluating cos/sin at each stage).
+    const double c = std::cos(x.eta[2]), s = std::sin(x.eta[2]);
+    double c2 = c, s2 = s, c3 = c, s3 = s, c4 = c, s4 = s;
+    const VesselState k1 = derivative(model, d0, x, tau, c, s);
+    advance(c2, s2, 0.5 * h * k1.eta[2]);
+    const VesselState k2 = derivative(model, d_mid, axpy(x, 0.5 * h, k1), tau, c2, s2);
+    advance(c3, s3, 0.5 * h * k2.eta[2]);
+    const VesselState k3 = derivative(model, d_mid, axpy(x, 0.5 * h, k2), tau, c3, s3);
+    advance(c4, s4, h * k3.eta[2]);
+    const VesselState k4 = derivative(model, d1, axpy(x, h, k3), tau, c4, s4);
     return {x.eta + (h / 6.0) * (k1.eta + 2.0 * k2.eta + 2.0 * k3.eta + k4.eta),
             x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
 }

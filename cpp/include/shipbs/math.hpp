@@ -32,6 +32,19 @@ inline double ssa(double angle) noexcept {
     return a - kPi;
 }
 
+// sin and cos of x; below |x| = 1e-3 by their Taylor series (exact to round-off there:
+// the first omitted terms are below 1e-21), which is several times cheaper than libm.
+inline void small_sincos(double x, double& s, double& c) noexcept {
+    if (std::abs(x) < 1e-3) {
+        const double x2 = x * x;
+        s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0));
+        c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0);
+    } else {
+        s = std::sin(x);
+        c = std::cos(x);
+    }
+}
+
 // R(psi) of (1): body -> earth.
 inline Mat3 rotation(double psi) noexcept {
     const double c = std::cos(psi), s = std::sin(psi);

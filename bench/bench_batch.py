@@ -1,0 +1,168 @@
+"""Monte Carlo throughput: samples per second per core of shipbs.simulate, simulate_many and
+sweep against the raw C++ closed loop (bench/throughput.cpp) measured in the same session.
+
+Cases (runs of the paper scenario shortened to --duration s, nonsingular, dt = 1 ms, RK4,
+measurement noise 1e-4 on every component, k2 varied per run):
+  raw C++            shipbs_throughput: one loop after another, scored while running
+  simulate+summarize a Python loop of shipbs.simulate (full logs) + metrics.summarize: the
+                     path a sweep took before it scored in C++
+  simulate_many      one call, no logs, 1 and 2 C++ threads
+  sweep              shipbs.sweep on its thread pool, 1 and 2 workers
+each for the standard and the ziggurat noise generator. Then: three 300 s runs with default
+(full) logs from Python against the same in C++, and the 1002-run robustness study
+(examples/sweep_robustness.toml, 2 workers).
+
+The machine is shared: every case is timed --repeat times, interleaved with the raw C++
+loop, and reported as the median of its CPU time per sample (process CPU time of all
+threads, which other jobs' load inflates much less than wall time) and the median of its
+per-round ratio to the raw loop of the same round. Wall times and the load average are
+reported alongside.
+
+    python bench/bench_batch.py [--runs 20] [--duration 30] [--repeat 3] [--json] [--smoke]
+                                [--throughput build/release/bench/shipbs_throughput]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import time
+from pathlib import Path
+
+import shipbs
+from shipbs import metrics
+from shipbs.sweep import sweep
+from shipbs.sweep.config import load
+
+ROOT = Path(__file__).resolve().parents[1]
+NOISE = 1e-4
+
+
+def raw(binary: str, runs: int, duration: float, noise: str, threads: int = 1, logs: str = "metrics") -> dict:
+    out = subprocess.run([binary, "--runs", str(runs), "--duration", str(duration), "--noise", noise,
+                          "--std", str(NOISE), "--threads", str(threads), "--logs", logs, "--json"],
+                         check=True, capture_output=True, text=True).stdout
+    r = json.loads(out.strip().splitlines()[-1])
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "samples": r["samples"]}
+
+
+def timed(fn) -> dict:
+    w0, c0 = time.perf_counter(), time.process_time()
+    samples = fn()
+    return {"wall_s": time.perf_counter() - w0, "cpu_s": time.process_time() - c0, "samples": samples}
+
+
+def scenarios(n: int, duration: float, generator: str) -> list:
+    sc = shipbs.paper_scenario()
+    return [(sc.replace(gains=sc.gains.replace(k2=100.0 + 40.0 * i / n)),
+             dict(duration=duration, noise_std=NOISE, seed=i, noise_generator=generator)) for i in range(n)]
+
+
+def simulate_loop(runs: list) -> int:
+    samples = 0
+    for sc, kw in runs:
+        r = shipbs.simulate(sc, **kw)
+        metrics.summarize(r)
+        samples += r.summary["samples"]
+    return samples
+
+
+def simulate_many(runs: list, threads: int) -> int:
+    return sum(r.summary["samples"] for r in shipbs.simulate_many(runs, threads=threads))
+
+
+def sweep_case(n: int, duration: float, generator: str, workers: int) -> int:
+    res = sweep(base={"duration": duration, "controller": "nonsingular", "noise_std": NOISE,
+                      "noise_generator": generator},
+                random={"k2": ("uniform", 100, 140), "seed": ("integers", 0, 10**6)},
+                samples=n, seed=1, workers=workers, progress=False)
+    assert (res["outcome"] == "ok").all()
+    return int(res["steps"].sum())
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=20)
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--smoke", action="store_true", help="tiny counts: checks that every case works")
+    ap.add_argument("--throughput", default=str(ROOT / "build/release/bench/shipbs_throughput"))
+    ap.add_argument("--no-study", action="store_true", help="skip the 1002-run robustness study")
+    a = ap.parse_args()
+    n, dur = (2, 0.2) if a.smoke else (a.runs, a.duration)
+    repeat = 1 if a.smoke else a.repeat
+    rows: list[dict] = []
+
+    def emit(case: str, **values) -> None:
+        row = {"case": case, **values}
+        rows.append(row)
+        if a.json:
+            print(json.dumps(row), flush=True)
+        else:
+            text = "  ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}" for k, v in values.items())
+            print(f"{case:<28} {text}", flush=True)
+
+    emit("machine", cpus=os.cpu_count(), load_avg_1min=os.getloadavg()[0], runs=n, duration_s=dur)
+    shipbs.simulate(duration=0.1)  # lazy imports, first-call costs
+    for gen in ("standard", "ziggurat"):
+        runs = scenarios(n, dur, gen)
+        cases = {
+            "simulate+summarize": lambda: timed(lambda: simulate_loop(runs)),
+            "simulate_many_1": lambda: timed(lambda: simulate_many(runs, 1)),
+            "simulate_many_2": lambda: timed(lambda: simulate_many(runs, 2)),
+            "sweep_1": lambda: timed(lambda: sweep_case(n, dur, gen, 1)),
+            "sweep_2": lambda: timed(lambda: sweep_case(n, dur, gen, 2)),
+            "raw_cpp_2": lambda: raw(a.throughput, n, dur, gen, threads=2),
+        }
+        per: dict[str, list] = {c: [] for c in ["raw_cpp_1", *cases]}
+        for _ in range(repeat):
+            for case, fn in cases.items():
+                base = raw(a.throughput, n, dur, gen)  # the raw loop of this round
+                per["raw_cpp_1"].append((base, base))
+                per[case].append((fn(), base))
+        for case, pairs in per.items():
+            ns = [1e9 * r["cpu_s"] / r["samples"] for r, _ in pairs]
+            ratio = [(b["cpu_s"] / b["samples"]) / (r["cpu_s"] / r["samples"]) for r, b in pairs]
+            emit(f"{gen}/{case}", cpu_ns_per_sample=statistics.median(ns),
+                 rate_vs_raw_cpp=statistics.median(ratio),
+                 samples_per_s_per_core=1e9 / statistics.median(ns),
+                 wall_s=statistics.median(r["wall_s"] for r, _ in pairs))
+        two = [r for r, _ in per["simulate_many_2"]]
+        one = [r for r, _ in per["simulate_many_1"]]
+        emit(f"{gen}/scaling_1_to_2_threads", simulate_many_wall_speedup=statistics.median(
+            o["wall_s"] / t["wall_s"] for o, t in zip(one, two)),
+            sweep_wall_speedup=statistics.median(o["wall_s"] / t["wall_s"] for (o, _), (t, _) in
+                                                 zip(per["sweep_1"], per["sweep_2"])),
+            raw_cpp_wall_speedup=statistics.median(b["wall_s"] / r["wall_s"] for r, b in per["raw_cpp_2"]))
+
+    # three 300 s runs with the default (full) logs
+    long_dur = 3.0 if a.smoke else 300.0
+    py, cpp = [], []
+    for _ in range(repeat):
+        cpp.append(raw(a.throughput, 3, long_dur, "none", logs="full"))
+        py.append(timed(lambda: sum(shipbs.simulate(duration=long_dur).summary["samples"] for _ in range(3))))
+    emit("three_300s_runs_full_logs", python_wall_s=statistics.median(r["wall_s"] for r in py),
+         python_cpu_s=statistics.median(r["cpu_s"] for r in py),
+         cpp_wall_s=statistics.median(r["wall_s"] for r in cpp), cpp_cpu_s=statistics.median(r["cpu_s"] for r in cpp),
+         python_over_cpp_cpu=statistics.median(p["cpu_s"] / c["cpu_s"] for p, c in zip(py, cpp)),
+         python_over_cpp_wall=statistics.median(p["wall_s"] / c["wall_s"] for p, c in zip(py, cpp)))
+
+    if not a.no_study:
+        kwargs, _ = load(ROOT / "examples/sweep_robustness.toml")
+        for gen in ("standard", "ziggurat"):
+            kw = dict(kwargs, base={**kwargs.get("base", {}), "noise_generator": gen})
+            if a.smoke:
+                kw.update(samples=2, base={**kw["base"], "duration": 0.2})
+            load0 = os.getloadavg()[0]
+            r = timed(lambda: int(sweep(**kw, workers=2, progress=False)["steps"].sum()))
+            emit(f"robustness_study_{gen}", wall_s=r["wall_s"], cpu_s=r["cpu_s"], samples=r["samples"],
+                 cpu_ns_per_sample=1e9 * r["cpu_s"] / r["samples"], load_before=load0,
+                 load_after=os.getloadavg()[0])
+    emit("machine_end", load_avg_1min=os.getloadavg()[0])
+
+
+if __name__ == "__main__":
+    main()
