@@ -93,7 +93,8 @@ const char* to_text(Discretization d) { return d == Discretization::Implicit ? "
 Integrator integrator(const std::string& s) {
     if (s == "rk4") return Integrator::RK4;
     if (s == "euler") return Integrator::Euler;
-    throw py::value_error("integrator must be 'rk4' or 'euler', got '" + s + "'");
+    if (s == "rk4_shared_trig") return Integrator::RK4SharedTrig;
+    throw py::value_error("integrator must be 'rk4', 'euler' or 'rk4_shared_trig', got '" + s + "'");
 }
 
 ControllerKind controller_kind(const std::string& s) {

@@ -34,9 +34,29 @@ static VesselState euler(const VesselModel& model, const Disturbance& disturbanc
     return axpy(x, h, derivative(model, d0, x, tau, std::cos(x.eta[2]), std::sin(x.eta[2])));
 }
 
+// Classical RK4, every stage on its own: d and R(psi) evaluated at each stage time.
 static VesselState rk4(const VesselModel& model, const Disturbance& disturbance, double t, const VesselState& x,
                        const Vec3& tau, double h, Vec3& d0) noexcept {
-    // Stages 2 and 3 share the time t + h/2; the disturbance gives all three times at once.
+    // Stages 2 and 3 share the time t + h/2: evaluate d there once.
+    d0 = disturbance.at(t);
+    const Vec3 d_mid = disturbance.at(t + 0.5 * h);
+    const auto f = [&](const Vec3& d, const VesselState& y) {
+        return derivative(model, d, y, tau, std::cos(y.eta[2]), std::sin(y.eta[2]));
+    };
+    const VesselState k1 = f(d0, x);
+    const VesselState k2 = f(d_mid, axpy(x, 0.5 * h, k1));
+    const VesselState k3 = f(d_mid, axpy(x, 0.5 * h, k2));
+    const VesselState k4 = f(disturbance.at(t + h), axpy(x, h, k3));
+    return {x.eta + (h / 6.0) * (k1.eta + 2.0 * k2.eta + 2.0 * k3.eta + k4.eta),
+            x.nu + (h / 6.0) * (k1.nu + 2.0 * k2.nu + 2.0 * k3.nu + k4.nu)};
+}
+
+// The same RK4 with the stages sharing trigonometric work: the disturbance gives its three
+// stage times at once (Disturbance::at_rk4), and R(psi) is one sincos per step, the later
+// stages' headings (psi plus a small increment) by angle addition. Round-off-level
+// differences from rk4(); about 8 % faster closed loop (docs/benchmarks.md).
+static VesselState rk4_shared_trig(const VesselModel& model, const Disturbance& disturbance, double t,
+                                   const VesselState& x, const Vec3& tau, double h, Vec3& d0) noexcept {
     Vec3 d_mid, d1;
     disturbance.at_rk4(t, h, d0, d_mid, d1);
     // One sincos of the heading per step: the later stages' headings are psi plus a small
@@ -74,8 +94,11 @@ VesselState integrate(Integrator method, const VesselModel& model, const Disturb
     for (int i = 0; i < substeps; ++i) {
         const double ti = t + i * hs;
         Vec3 d0;
-        y = method == Integrator::RK4 ? rk4(model, disturbance, ti, y, tau, hs, d0)
-                                      : euler(model, disturbance, ti, y, tau, hs, d0);
+        switch (method) {
+            case Integrator::RK4: y = rk4(model, disturbance, ti, y, tau, hs, d0); break;
+            case Integrator::Euler: y = euler(model, disturbance, ti, y, tau, hs, d0); break;
+            case Integrator::RK4SharedTrig: y = rk4_shared_trig(model, disturbance, ti, y, tau, hs, d0); break;
+        }
         if (i == 0 && d_at_t) *d_at_t = d0;
     }
     return y;

@@ -101,3 +101,33 @@ TEST_CASE("PaperDisturbance::at_rk4: d(t) is at(t) exactly, d(t + h/2) and d(t +
         }
     }
 }
+
+TEST_CASE("RK4SharedTrig: RK4 to round-off, open loop and in the closed loop of the paper scenario") {
+    const VesselModel model(cybership2());
+    const PaperDisturbance d;
+    VesselState a, b;
+    a.eta = b.eta = Vec3(-0.5, 0.6, kPi / 4.0);
+    a.nu = b.nu = Vec3(0.3, -0.1, 0.5);  // turning: the heading increments matter
+    const Vec3 tau(2.0, -1.0, 0.5);
+    for (int k = 0; k < 2000; ++k) {
+        a = integrate(Integrator::RK4, model, d, k * 1e-2, a, tau, 1e-2, 1);
+        b = integrate(Integrator::RK4SharedTrig, model, d, k * 1e-2, b, tau, 1e-2, 1);
+    }
+    CHECK((a.eta - b.eta).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + a.eta.cwiseAbs().maxCoeff()));
+    CHECK((a.nu - b.nu).cwiseAbs().maxCoeff() < 1e-10);
+    CHECK(a.eta != b.eta);  // a different evaluation, not the same code
+
+    SimulationConfig c;
+    c.duration = 40.0;
+    RunMetrics ma, mb;
+    for (auto [method, m] : {std::pair{Integrator::RK4, &ma}, std::pair{Integrator::RK4SharedTrig, &mb}}) {
+        c.integrator = method;
+        auto controller = make_controller(ControllerKind::Nonsingular, model);
+        const PaperReference reference;
+        ClosedLoopSimulator sim(*controller, model, reference, d, c);
+        sim.run(shipbs::test::paper_initial_state(), SimulationLog{}, m);
+    }
+    CHECK(mb.scores().pos.rms == doctest::Approx(ma.scores().pos.rms).epsilon(1e-9));
+    CHECK(mb.scores().pos.max_after == doctest::Approx(ma.scores().pos.max_after).epsilon(1e-3));
+    CHECK(mb.scores().energy == doctest::Approx(ma.scores().energy).epsilon(1e-9));
+}

@@ -13,7 +13,13 @@ struct VesselState {
     Vec3 nu{Vec3::Zero()};   // [u, v, r], body frame
 };
 
-enum class Integrator : std::int32_t { RK4 = 0, Euler = 1 };
+enum class Integrator : std::int32_t {
+    RK4 = 0,
+    Euler = 1,
+    // RK4 with the stages sharing sin/cos work (angle addition): the same method, results
+    // equal to RK4's to round-off (not bit for bit), ~8 % faster closed loop.
+    RK4SharedTrig = 2,
+};
 
 VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
                        const VesselState& x, const Vec3& tau, double h) noexcept;

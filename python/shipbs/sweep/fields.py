@@ -35,8 +35,8 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
-CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"), "noise_generator": NOISE_GENERATORS,
-           "discretization": ("implicit", "explicit"),
+CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler", "rk4_shared_trig"),
+           "noise_generator": NOISE_GENERATORS, "discretization": ("implicit", "explicit"),
            **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 INTEGER_FIELDS = ("substeps", "seed", "decimation")
 VECTOR_FIELDS = ("eta0", "nu0")
