@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -189,13 +191,17 @@ int main(int argc, char** argv) {
             return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
         };
     };
-    auto closed_loop_case = [&](ControllerKind kind) {
-        return [&, kind]() -> Timed {
+    // noise: 0 for none, else std 1e-4 on all six measured components from `gen`
+    auto closed_loop_case = [&](ControllerKind kind, Integrator integrator = Integrator::RK4, double noise = 0.0,
+                                NoiseGenerator gen = NoiseGenerator::Standard) {
+        return [&, kind, integrator, noise, gen]() -> Timed {
             std::shared_ptr<Controller> c = make_controller(kind, model, params);
             SimulationConfig config;
             config.dt = kH;
             config.substeps = 1;
-            config.integrator = Integrator::RK4;
+            config.integrator = integrator;
+            config.noise_eta_std = config.noise_nu_std = Vec3::Constant(noise);
+            config.noise_generator = gen;
             config.duration = static_cast<double>(total + 1) * kH;
             auto sim = std::make_shared<ClosedLoopSimulator>(*c, model, reference, disturbance, config);
             sim->reset(paper_initial_state());
@@ -240,6 +246,38 @@ int main(int argc, char** argv) {
          closed_loop_case(ControllerKind::Singular)},
         {"closed_loop_sample_nonsingular", "ClosedLoopSimulator::step, 1 RK4 substep, nonsingular",
          closed_loop_case(ControllerKind::Nonsingular)},
+        {"closed_loop_sample_nonsingular_shared_trig",
+         "ClosedLoopSimulator::step, 1 rk4_shared_trig substep, nonsingular",
+         closed_loop_case(ControllerKind::Nonsingular, Integrator::RK4SharedTrig)},
+        {"closed_loop_sample_nonsingular_noise_standard",
+         "ClosedLoopSimulator::step, nonsingular, noise 1e-4 (standard generator)",
+         closed_loop_case(ControllerKind::Nonsingular, Integrator::RK4, 1e-4, NoiseGenerator::Standard)},
+        {"closed_loop_sample_nonsingular_noise_ziggurat",
+         "ClosedLoopSimulator::step, nonsingular, noise 1e-4 (ziggurat generator)",
+         closed_loop_case(ControllerKind::Nonsingular, Integrator::RK4, 1e-4, NoiseGenerator::Ziggurat)},
+        {"closed_loop_sample_nonsingular_fast",
+         "ClosedLoopSimulator::step, nonsingular, noise 1e-4, ziggurat + rk4_shared_trig",
+         closed_loop_case(ControllerKind::Nonsingular, Integrator::RK4SharedTrig, 1e-4, NoiseGenerator::Ziggurat)},
+        {"noise_6_draws_standard", "6 draws of std::normal_distribution on mt19937_64",
+         []() -> Timed {
+             auto g = std::make_shared<std::mt19937_64>(1);
+             auto n = std::make_shared<std::normal_distribution<double>>(0.0, 1.0);
+             return {[g, n](std::size_t) {
+                 double s = 0.0;
+                 for (int j = 0; j < 6; ++j) s += (*n)(*g);
+                 keep(s);
+             }};
+         }},
+        {"noise_6_draws_ziggurat", "6 draws of ZigguratNormal on Xoshiro256pp",
+         []() -> Timed {
+             auto g = std::make_shared<Xoshiro256pp>(1);
+             auto n = std::make_shared<ZigguratNormal>();
+             return {[g, n](std::size_t) {
+                 double s = 0.0;
+                 for (int j = 0; j < 6; ++j) s += (*n)(*g);
+                 keep(s);
+             }};
+         }},
     };
 
     const double per_ns = tsc_per_ns(opt.calibrate_ms);
