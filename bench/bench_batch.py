@@ -8,7 +8,8 @@ measurement noise 1e-4 on every component, k2 varied per run):
                      path a sweep took before it scored in C++
   simulate_many      one call, no logs, 1 and 2 C++ threads
   sweep              shipbs.sweep on its thread pool, 1 and 2 workers
-each for the standard and the ziggurat noise generator. Then: three 300 s runs with default
+each for the standard and the ziggurat noise generator, and for "fast" (ziggurat noise and the
+rk4_shared_trig integrator). Then: three 300 s runs with default
 (full) logs from Python against the same in C++, and the 1002-run robustness study
 (examples/sweep_robustness.toml, 2 workers).
 
@@ -40,9 +41,15 @@ ROOT = Path(__file__).resolve().parents[1]
 NOISE = 1e-4
 
 
-def raw(binary: str, runs: int, duration: float, noise: str, threads: int = 1, logs: str = "metrics") -> dict:
+# The noise generator and integrator of each configuration ("fast": both opt-in speed-ups).
+CONFIGS = {"standard": ("standard", "rk4"), "ziggurat": ("ziggurat", "rk4"), "fast": ("ziggurat", "rk4_shared_trig")}
+
+
+def raw(binary: str, runs: int, duration: float, config: str, threads: int = 1, logs: str = "metrics") -> dict:
+    noise, integrator = CONFIGS.get(config, (config, "rk4"))
     out = subprocess.run([binary, "--runs", str(runs), "--duration", str(duration), "--noise", noise,
-                          "--std", str(NOISE), "--threads", str(threads), "--logs", logs, "--json"],
+                          "--std", str(NOISE), "--threads", str(threads), "--logs", logs,
+                          "--integrator", integrator, "--json"],
                          check=True, capture_output=True, text=True).stdout
     r = json.loads(out.strip().splitlines()[-1])
     return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "samples": r["samples"]}
@@ -54,10 +61,12 @@ def timed(fn) -> dict:
     return {"wall_s": time.perf_counter() - w0, "cpu_s": time.process_time() - c0, "samples": samples}
 
 
-def scenarios(n: int, duration: float, generator: str) -> list:
+def scenarios(n: int, duration: float, config: str) -> list:
     sc = shipbs.paper_scenario()
+    gen, integrator = CONFIGS[config]
     return [(sc.replace(gains=sc.gains.replace(k2=100.0 + 40.0 * i / n)),
-             dict(duration=duration, noise_std=NOISE, seed=i, noise_generator=generator)) for i in range(n)]
+             dict(duration=duration, noise_std=NOISE, seed=i, noise_generator=gen, integrator=integrator))
+            for i in range(n)]
 
 
 def simulate_loop(runs: list) -> int:
@@ -73,9 +82,10 @@ def simulate_many(runs: list, threads: int) -> int:
     return sum(r.summary["samples"] for r in shipbs.simulate_many(runs, threads=threads))
 
 
-def sweep_case(n: int, duration: float, generator: str, workers: int) -> int:
+def sweep_case(n: int, duration: float, config: str, workers: int) -> int:
+    gen, integrator = CONFIGS[config]
     res = sweep(base={"duration": duration, "controller": "nonsingular", "noise_std": NOISE,
-                      "noise_generator": generator},
+                      "noise_generator": gen, "integrator": integrator},
                 random={"k2": ("uniform", 100, 140), "seed": ("integers", 0, 10**6)},
                 samples=n, seed=1, workers=workers, progress=False)
     assert (res["outcome"] == "ok").all()
@@ -107,7 +117,7 @@ def main() -> None:
 
     emit("machine", cpus=os.cpu_count(), load_avg_1min=os.getloadavg()[0], runs=n, duration_s=dur)
     shipbs.simulate(duration=0.1)  # lazy imports, first-call costs
-    for gen in ("standard", "ziggurat"):
+    for gen in CONFIGS:
         runs = scenarios(n, dur, gen)
         cases = {
             "simulate+summarize": lambda: timed(lambda: simulate_loop(runs)),
@@ -152,10 +162,10 @@ def main() -> None:
 
     if not a.no_study:
         kwargs, _ = load(ROOT / "examples/sweep_robustness.toml")
-        for gen in ("standard", "ziggurat"):
-            kw = dict(kwargs, base={**kwargs.get("base", {}), "noise_generator": gen})
+        for gen, (noise, integrator) in CONFIGS.items():
+            kw = dict(kwargs, base={**kwargs.get("base", {}), "noise_generator": noise, "integrator": integrator})
             if a.smoke:
-                kw.update(samples=2, base={**kw["base"], "duration": 0.2})
+                kw.update(samples=2, keep=[0], base={**kw["base"], "duration": 0.2})
             load0 = os.getloadavg()[0]
             r = timed(lambda: int(sweep(**kw, workers=2, progress=False)["steps"].sum()))
             emit(f"robustness_study_{gen}", wall_s=r["wall_s"], cpu_s=r["cpu_s"], samples=r["samples"],

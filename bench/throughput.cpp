@@ -2,7 +2,8 @@
 // measured against (bench/bench_batch.py runs this binary in the same session).
 //
 //   shipbs_throughput [--runs N] [--duration S] [--noise none|standard|ziggurat]
-//                     [--std X] [--threads K] [--logs none|metrics|full] [--json]
+//                     [--std X] [--threads K] [--logs none|metrics|full]
+//                     [--integrator rk4|rk4_shared_trig] [--json]
 //
 // Each run is the paper scenario (SPEC §9) with the nonsingular controller, dt = 1 ms, RK4,
 // k2 varied per run, measurement noise of std X on every measured component. --logs none:
@@ -32,6 +33,7 @@ struct Options {
     double std_dev = 1e-4;
     int threads = 1;
     std::string logs = "metrics";
+    std::string integrator = "rk4";
     bool json = false;
 };
 
@@ -52,6 +54,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--std") o.std_dev = std::atof(value());
         else if (a == "--threads") o.threads = std::atoi(value());
         else if (a == "--logs") o.logs = value();
+        else if (a == "--integrator") o.integrator = value();
         else if (a == "--json") o.json = true;
         else {
             std::fprintf(stderr, "shipbs_throughput: unknown option %s\n", a.c_str());
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
     const PaperDisturbance disturbance;
     SimulationConfig config;
     config.duration = o.duration;
+    config.integrator = o.integrator == "rk4_shared_trig" ? Integrator::RK4SharedTrig : Integrator::RK4;
     if (o.noise != "none") {
         config.noise_eta_std = config.noise_nu_std = Vec3::Constant(o.std_dev);
         config.noise_generator = o.noise == "ziggurat" ? NoiseGenerator::Ziggurat : NoiseGenerator::Standard;
