@@ -92,6 +92,21 @@ def sweep_case(n: int, duration: float, config: str, workers: int) -> int:
     return int(res["steps"].sum())
 
 
+class _OldScored:
+    """simulate + metrics.summarize on the full log: a sweep run before simulate_many."""
+
+    def __init__(self, result, after: float) -> None:
+        self.metrics, self.summary = metrics.summarize(result, after=after), result.summary
+        self.last_t, self.trace = float(result.t[-1]), result
+
+
+def _old_simulate_scored(scenario, kwargs, keep_trace, after):
+    r = _OldScored(shipbs.simulate(scenario, **kwargs), after)
+    if keep_trace is not True:
+        r.trace = None  # (only timed: "failed" traces are not kept here)
+    return r
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=20)
@@ -101,6 +116,9 @@ def main() -> None:
     ap.add_argument("--smoke", action="store_true", help="tiny counts: checks that every case works")
     ap.add_argument("--throughput", default=str(ROOT / "build/release/bench/shipbs_throughput"))
     ap.add_argument("--no-study", action="store_true", help="skip the 1002-run robustness study")
+    ap.add_argument("--study-only", action="store_true", help="only the robustness study")
+    ap.add_argument("--old-path", action="store_true",
+                    help="also the study on the previous sweep path (full logs + metrics.summarize per run)")
     a = ap.parse_args()
     n, dur = (2, 0.2) if a.smoke else (a.runs, a.duration)
     repeat = 1 if a.smoke else a.repeat
@@ -117,7 +135,7 @@ def main() -> None:
 
     emit("machine", cpus=os.cpu_count(), load_avg_1min=os.getloadavg()[0], runs=n, duration_s=dur)
     shipbs.simulate(duration=0.1)  # lazy imports, first-call costs
-    for gen in CONFIGS:
+    for gen in ([] if a.study_only else CONFIGS):
         runs = scenarios(n, dur, gen)
         cases = {
             "simulate+summarize": lambda: timed(lambda: simulate_loop(runs)),
@@ -151,23 +169,31 @@ def main() -> None:
     # three 300 s runs with the default (full) logs
     long_dur = 3.0 if a.smoke else 300.0
     py, cpp = [], []
-    for _ in range(repeat):
+    for _ in range(0 if a.study_only else repeat):
         cpp.append(raw(a.throughput, 3, long_dur, "none", logs="full"))
         py.append(timed(lambda: sum(shipbs.simulate(duration=long_dur).summary["samples"] for _ in range(3))))
-    emit("three_300s_runs_full_logs", python_wall_s=statistics.median(r["wall_s"] for r in py),
-         python_cpu_s=statistics.median(r["cpu_s"] for r in py),
-         cpp_wall_s=statistics.median(r["wall_s"] for r in cpp), cpp_cpu_s=statistics.median(r["cpu_s"] for r in cpp),
-         python_over_cpp_cpu=statistics.median(p["cpu_s"] / c["cpu_s"] for p, c in zip(py, cpp)),
-         python_over_cpp_wall=statistics.median(p["wall_s"] / c["wall_s"] for p, c in zip(py, cpp)))
+    if py:
+        emit("three_300s_runs_full_logs", python_wall_s=statistics.median(r["wall_s"] for r in py),
+             python_cpu_s=statistics.median(r["cpu_s"] for r in py),
+             cpp_wall_s=statistics.median(r["wall_s"] for r in cpp),
+             cpp_cpu_s=statistics.median(r["cpu_s"] for r in cpp),
+             python_over_cpp_cpu=statistics.median(p["cpu_s"] / c["cpu_s"] for p, c in zip(py, cpp)),
+             python_over_cpp_wall=statistics.median(p["wall_s"] / c["wall_s"] for p, c in zip(py, cpp)))
 
     if not a.no_study:
         kwargs, _ = load(ROOT / "examples/sweep_robustness.toml")
-        for gen, (noise, integrator) in CONFIGS.items():
+        configs = dict(CONFIGS, old_path=("standard", "rk4")) if a.old_path else CONFIGS
+        for gen, (noise, integrator) in configs.items():
             kw = dict(kwargs, base={**kwargs.get("base", {}), "noise_generator": noise, "integrator": integrator})
             if a.smoke:
                 kw.update(samples=2, keep=[0], base={**kw["base"], "duration": 0.2})
             load0 = os.getloadavg()[0]
+            if gen == "old_path":  # what a sweep run did before it was scored in C++
+                from shipbs.sweep import run as sweep_run
+                kept, sweep_run.simulate_scored = sweep_run.simulate_scored, _old_simulate_scored
             r = timed(lambda: int(sweep(**kw, workers=2, progress=False)["steps"].sum()))
+            if gen == "old_path":
+                sweep_run.simulate_scored = kept
             emit(f"robustness_study_{gen}", wall_s=r["wall_s"], cpu_s=r["cpu_s"], samples=r["samples"],
                  cpu_ns_per_sample=1e9 * r["cpu_s"] / r["samples"], load_before=load0,
                  load_after=os.getloadavg()[0])

@@ -125,3 +125,24 @@ TEST_CASE("zero allocations in run() with caller buffers, and in steps with faul
         CHECK(s.rows == n);
     }
 }
+
+TEST_CASE("a scored run without a log, ziggurat noise and rk4_shared_trig allocate nothing") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.duration = 5.0;
+    config.integrator = Integrator::RK4SharedTrig;
+    config.noise_eta_std = config.noise_nu_std = Vec3::Constant(1e-4);
+    config.noise_generator = NoiseGenerator::Ziggurat;
+    auto controller = make_controller(ControllerKind::Nonsingular, model);
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    RunMetrics metrics;
+    ZigguratNormal::tables();  // the tables are built once, on first use
+    const long before = g_allocations.load();
+    const SimulationSummary s = sim.run(VesselState{}, SimulationLog{}, &metrics);
+    const RunScores scores = metrics.scores();
+    CHECK(g_allocations.load() - before == 0);
+    CHECK(s.samples == sample_count(config));
+    CHECK(scores.rows == s.samples);
+}
