@@ -86,9 +86,14 @@ VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, d
     return rk4(model, disturbance, t, x, tau, h, d0);
 }
 
-VesselState integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance,
-                      double t, const VesselState& x, const Vec3& tau, double h, int substeps,
-                      Vec3* d_at_t) noexcept {
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
+                 VesselState& x, const Vec3& tau, double h, int substeps, Vec3* d_at_t) noexcept {
+    const bool valid_input = std::isfinite(t) && x.eta.allFinite() && x.nu.allFinite() && tau.allFinite();
+    if (d_at_t && !(substeps >= 1 && std::isfinite(h) && h > 0.0 && valid_input))
+        *d_at_t = disturbance.at(t);  // no stage ran: a logging caller still gets d(t)
+    if (substeps < 1) return Status::InvalidArgument;
+    if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
+    if (!valid_input) return Status::NonFiniteInput;
     const double hs = h / substeps;
     VesselState y = x;
     for (int i = 0; i < substeps; ++i) {
@@ -101,7 +106,9 @@ VesselState integrate(Integrator method, const VesselModel& model, const Disturb
         }
         if (i == 0 && d_at_t) *d_at_t = d0;
     }
-    return y;
+    if (!y.eta.allFinite() || !y.nu.allFinite()) return Status::NonFiniteOutput;
+    x = y;
+    return Status::Ok;
 }
 
 }  // namespace shipbs

@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {

@@ -31,7 +31,7 @@ VesselState solve(Integrator method, double h, double T, const Disturbance& d) {
     VesselState x = start();
     const long n = std::lround(T / h);
     for (long k = 0; k < n; ++k) {
-        x = integrate(method, model, d, k * h, x, kTau, h, 1);
+        REQUIRE(integrate(method, model, d, k * h, x, kTau, h, 1) == Status::Ok);
     }
     return x;
 }
@@ -70,7 +70,8 @@ TEST_CASE("integrate with n substeps equals n single steps of h/n") {
         for (int i = 0; i < 5; ++i)
             manual = method == Integrator::RK4 ? rk4_step(model, d, t0 + i * h / 5, manual, kTau, h / 5)
                                                : euler_step(model, d, t0 + i * h / 5, manual, kTau, h / 5);
-        const VesselState sub = integrate(method, model, d, t0, x0, kTau, h, 5);
+        VesselState sub = x0;
+        REQUIRE(integrate(method, model, d, t0, sub, kTau, h, 5) == Status::Ok);
         CHECK(error(manual, sub) <= 1e-15);
     }
 }
@@ -110,8 +111,8 @@ TEST_CASE("RK4SharedTrig: RK4 to round-off, open loop and in the closed loop of 
     a.nu = b.nu = Vec3(0.3, -0.1, 0.5);  // turning: the heading increments matter
     const Vec3 tau(2.0, -1.0, 0.5);
     for (int k = 0; k < 2000; ++k) {
-        a = integrate(Integrator::RK4, model, d, k * 1e-2, a, tau, 1e-2, 1);
-        b = integrate(Integrator::RK4SharedTrig, model, d, k * 1e-2, b, tau, 1e-2, 1);
+        REQUIRE(integrate(Integrator::RK4, model, d, k * 1e-2, a, tau, 1e-2, 1) == Status::Ok);
+        REQUIRE(integrate(Integrator::RK4SharedTrig, model, d, k * 1e-2, b, tau, 1e-2, 1) == Status::Ok);
     }
     CHECK((a.eta - b.eta).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + a.eta.cwiseAbs().maxCoeff()));
     CHECK((a.nu - b.nu).cwiseAbs().maxCoeff() < 1e-10);
