@@ -124,8 +124,8 @@ void bind_batch(py::module_& m) {
                 r.x0 = initial_state(item[4], item[5]);
                 r.config = config_from(item[6].cast<py::dict>(), where);
                 if (!item[7].is_none()) {  // logged: the arrays stay alive in `arrays`
-                    const auto fields = item[7].cast<std::optional<std::vector<std::string>>>();
-                    arrays[i] = allocate_log(r.config, fields->empty() ? std::nullopt : fields, r.log);
+                    const auto fields = item[7].cast<std::vector<std::string>>();
+                    arrays[i] = allocate_log(r.config, fields, r.log);
                 }
             }
             check(batch).throw_if_invalid();  // before the GIL goes: errors name the run
@@ -144,7 +144,7 @@ void bind_batch(py::module_& m) {
         py::arg("thresholds") = std::vector<double>{1e-2, 1e-3}, py::arg("threads") = 0,
         "Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.\n"
         "runs: (controller, plant, reference, disturbance, eta0, nu0, options, fields) tuples; options\n"
-        "holds run_closed_loop's keyword arguments, fields None (scores only) or the logged fields\n"
-        "([] for all). Returns per run (arrays or None, summary, scores), scores computed on the\n"
-        "logged rows with shipbs.metrics' definitions. A controller may appear in one run only.");
+        "holds run_closed_loop's keyword arguments, fields None (scores only) or the logged (N, 3)\n"
+        "fields (t and status always). Returns per run (arrays or None, summary, scores), scores\n"
+        "computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.");
 }

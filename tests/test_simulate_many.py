@@ -116,3 +116,9 @@ def test_standard_noise_stays_the_default_and_bit_identical():
     # the measurement of sample 0 is x0 + noise: the controller's z1 shows it
     eta_measured = SC.eta0 + z[[0, 2, 4]]
     np.testing.assert_allclose(r.z1[0][:2], (eta_measured - r.eta_d[0])[:2], rtol=1e-12)
+
+
+def test_traces_keep_exactly_the_fields_asked_for():
+    [none] = shipbs.simulate_many([(SC, {"duration": 0.5, "fields": []})], traces=True)
+    assert none.trace.fields == ("t", "status")
+    assert none.trace.fields == shipbs.simulate(SC, duration=0.5, fields=[]).fields
