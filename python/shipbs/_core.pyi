@@ -303,9 +303,9 @@ def run_batch(runs: list, *, after: typing.SupportsFloat | typing.SupportsIndex 
     """
     Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.
     runs: (controller, plant, reference, disturbance, eta0, nu0, options, fields) tuples; options
-    holds run_closed_loop's keyword arguments, fields None (scores only) or the logged fields
-    ([] for all). Returns per run (arrays or None, summary, scores), scores computed on the
-    logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
+    holds run_closed_loop's keyword arguments, fields None (scores only) or the logged (N, 3)
+    fields (t and status always). Returns per run (arrays or None, summary, scores), scores
+    computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
     """
 def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, noise_generator: str = 'standard') -> tuple:
     """
