@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
                 checksum += log.v[0][3 * (log.t.size() - 1)];
             } else if (o.logs == "metrics") {
                 RunMetrics m;
-                sim.run(r.x0, SimulationLog{}, &m);
+                sim.run(r.x0, SimulationLog{}, m);
                 checksum += m.scores().pos.rms;
             } else {
                 sim.run(r.x0, SimulationLog{});

@@ -4,6 +4,7 @@ include(GNUInstallDirs)
 add_library(shipbs_core
   src/actuator_limits.cpp
   src/batch.cpp
+  src/checked.cpp
   src/controller.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
@@ -27,6 +28,8 @@ target_include_directories(shipbs_core PUBLIC
 find_package(Threads REQUIRED)  # run_batch's worker threads
 target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(shipbs_core PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen)
+target_compile_options(shipbs_core PRIVATE ${SHIPBS_WARNINGS})
 
 # Install tree with a package config: find_package(shipbs) pulls in Eigen3.
 # The Python wheel does not install these (component "dev").

@@ -10,48 +10,15 @@
 #include <vector>
 
 #include "conversions.hpp"
+#include "in_use.hpp"
 #include "simulation.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
 using namespace shipbs_py;
 
 namespace {
-
-template <class T>
-T option(const py::dict& d, const char* key, T fallback) {
-    return d.contains(key) ? d[key].cast<T>() : fallback;
-}
-
-py::object option_object(const py::dict& d, const char* key, py::object fallback) {
-    return d.contains(key) ? py::reinterpret_borrow<py::object>(d[key]) : fallback;
-}
-
-const char* const kOptions[] = {"dt", "substeps", "integrator", "duration", "noise_eta_std", "noise_nu_std", "seed",
-                                "decimation", "wrap_heading", "stop_on_error", "divergence_bound",
-                                "noise_generator"};
-
-// run_closed_loop's keyword arguments (except fields) from a dict; unknown keys are an error.
-SimulationConfig config_from(const py::dict& d, const std::string& where) {
-    for (auto item : d) {
-        const std::string key = py::str(item.first);
-        if (std::find(std::begin(kOptions), std::end(kOptions), key) == std::end(kOptions))
-            throw py::value_error(where + ": unknown option '" + key + "'");
-    }
-    const SimulationConfig defaults;
-    try {
-        return simulation_config(option(d, "dt", defaults.dt), option(d, "substeps", defaults.substeps),
-                                 option<std::string>(d, "integrator", "rk4"), option(d, "duration", defaults.duration),
-                                 option_object(d, "noise_eta_std", py::float_(0.0)),
-                                 option_object(d, "noise_nu_std", py::float_(0.0)),
-                                 option<std::uint64_t>(d, "seed", 0), option(d, "decimation", defaults.decimation),
-                                 option(d, "wrap_heading", false), option(d, "stop_on_error", false),
-                                 option(d, "divergence_bound", defaults.divergence_bound),
-                                 option<std::string>(d, "noise_generator", "standard"));
-    } catch (const py::cast_error& e) {
-        throw py::type_error(where + ": " + e.what());
-    }
-}
 
 py::tuple settle_tuple(const ErrorScores& e, int n) {
     py::tuple t(static_cast<std::size_t>(n));
@@ -115,20 +82,23 @@ void bind_batch(py::module_& m) {
                 const auto item = runs[i].cast<py::tuple>();
                 if (item.size() != 8)
                     throw py::value_error(where + " must be (controller, plant, reference, disturbance, eta0, nu0, "
-                                          "options, fields), got " + std::to_string(item.size()) + " items");
+                                          "config, fields), got " + std::to_string(item.size()) + " items");
                 BatchRun& r = batch[i];
                 r.controller = &item[0].cast<Controller&>();
                 r.plant = &item[1].cast<const VesselModel&>();
                 r.reference = &item[2].cast<const Reference&>();
                 r.disturbance = &item[3].cast<const Disturbance&>();
-                r.x0 = initial_state(item[4], item[5]);
-                r.config = config_from(item[6].cast<py::dict>(), where);
+                r.x0.eta = vec3(item[4], where + ".eta0");
+                r.x0.nu = vec3(item[5], where + ".nu0");
+                r.config = from_python<SimulationConfig>(item[6], where + ".config");
                 if (!item[7].is_none()) {  // logged: the arrays stay alive in `arrays`
                     const auto fields = item[7].cast<std::vector<std::string>>();
                     arrays[i] = allocate_log(r.config, fields, r.log);
                 }
             }
             check(batch).throw_if_invalid();  // before the GIL goes: errors name the run
+            std::vector<std::unique_ptr<InUse>> in_use;  // RuntimeError for a controller already running
+            for (const BatchRun& r : batch) in_use.push_back(std::make_unique<InUse>(r.controller, "run_batch"));
             std::vector<BatchResult> results;
             {
                 py::gil_scoped_release release;  // only C++ objects, held alive by `runs`, and the buffers
@@ -143,8 +113,8 @@ void bind_batch(py::module_& m) {
         py::arg("runs"), py::kw_only(), py::arg("after") = 20.0,
         py::arg("thresholds") = std::vector<double>{1e-2, 1e-3}, py::arg("threads") = 0,
         "Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.\n"
-        "runs: (controller, plant, reference, disturbance, eta0, nu0, options, fields) tuples; options\n"
-        "holds run_closed_loop's keyword arguments, fields None (scores only) or the logged (N, 3)\n"
+        "runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config\n"
+        "a SimulationConfig, fields None (scores only) or the logged (N, 3)\n"
         "fields (t and status always). Returns per run (arrays or None, summary, scores), scores\n"
         "computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.");
 }

@@ -4,7 +4,6 @@ import sys
 
 import numpy as np
 import pytest
-
 import shipbs
 
 
@@ -102,11 +101,14 @@ def test_a_foreign_npz_is_refused_naming_its_contents(tmp_path):
         shipbs.SimulationResult.load(path)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(seed=2**64), r"seed must be at most 18446744073709551615"),
-    (dict(substeps=2**31), r"substeps must be at most 2147483647"),
-    (dict(decimation=2**31), r"decimation must be at most 2147483647"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(seed=2**64), r"^seed must be >= 0 and < 2\*\*64, got 18446744073709551616$"),
+        (dict(substeps=2**31), r"^substeps must be an int in \[-2147483648, 2147483647\], got 2147483648$"),
+        (dict(decimation=2**31), r"^decimation must be an int in \[-2147483648, 2147483647\], got 2147483648$"),
+    ],
+)
 def test_out_of_range_integers_name_the_parameter(kwargs, message):
     with pytest.raises(ValueError, match=message):
         shipbs.simulate(duration=0.1, **kwargs)

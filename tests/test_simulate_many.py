@@ -80,14 +80,14 @@ def test_a_diverging_run_stops_and_is_reported():
 def test_bad_input_names_the_run():
     with pytest.raises(ValueError, match=r"runs\[1\]: substeps must be >= 1"):
         shipbs.simulate_many([SC, (SC, {"substeps": 0})])
-    with pytest.raises(ValueError, match=r"runs\[0\]: noise_generator must be one of"):
+    with pytest.raises(ValueError, match=r"runs\[0\]: noise_generator must be 'standard' or 'ziggurat'"):
         shipbs.simulate_many([(SC, {"noise_generator": "fast"})])
     with pytest.raises(TypeError, match=r"runs\[0\]"):
         shipbs.simulate_many([(SC, ["not a dict"])])
     with pytest.raises(ValueError, match="threads must be an int >= 1"):
         shipbs.simulate_many([SC], threads=0)
     ctrl = shipbs.make_controller()
-    with pytest.raises(RuntimeError, match="already running"):
+    with pytest.raises(ValueError, match="controller of an earlier run"):
         shipbs.simulate_many([SC, SC], controller=ctrl, duration=1.0)
     assert shipbs.simulate_many([]) == []
 
@@ -112,7 +112,7 @@ def test_standard_noise_stays_the_default_and_bit_identical():
     mt19937_64, the draws the simulator makes in the order eta_i, nu_i per axis."""
     r = shipbs.simulate(SC, duration=0.002, noise_std=1.0, seed=7)
     z = shipbs._core.normal_draws(6, seed=7, generator="standard")
-    assert r.config["noise_generator"] == "standard"
+    assert r.config["noise_generator"] == "standard" == shipbs.SimulationConfig().noise_generator
     # the measurement of sample 0 is x0 + noise: the controller's z1 shows it
     eta_measured = SC.eta0 + z[[0, 2, 4]]
     np.testing.assert_allclose(r.z1[0][:2], (eta_measured - r.eta_d[0])[:2], rtol=1e-12)

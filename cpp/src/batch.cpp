@@ -44,7 +44,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchRun>& runs, const RunM
         for (std::size_t i = next++; i < runs.size(); i = next++) {
             const BatchRun& run = runs[i];
             ClosedLoopSimulator sim(*run.controller, *run.plant, *run.reference, *run.disturbance, run.config);
-            results[i].summary = sim.run(run.x0, run.log, &scores);
+            results[i].summary = sim.run(run.x0, run.log, scores);
             results[i].scores = scores.scores();
         }
     };

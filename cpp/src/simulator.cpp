@@ -31,6 +31,16 @@ ParameterCheck check(const SimulationConfig& c) {
     return r;
 }
 
+ParameterCheck check(const SimulationConfig& c, const Controller& controller) {
+    ParameterCheck r = check(c);
+    if (r.ok() && c.dt > controller.params().max_period) {  // every sample would be TimeStepTooLarge
+        r.parameter = "dt";
+        r.message = "dt must be <= the controller's max_period " +
+                    detail::format_value(controller.params().max_period) + ", got " + detail::format_value(c.dt);
+    }
+    return r;
+}
+
 std::size_t sample_count(const SimulationConfig& c) noexcept {
     return static_cast<std::size_t>(std::llround(c.duration / c.dt)) + 1;
 }
@@ -43,11 +53,7 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
                                          const Reference& reference, const Disturbance& disturbance,
                                          const SimulationConfig& config)
     : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
-    check(config).throw_if_invalid();
-    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
-        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
-                                         detail::format_value(controller.params().max_period) + ", got " +
-                                         detail::format_value(config.dt));
+    check(config, controller).throw_if_invalid();
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
@@ -100,8 +106,18 @@ static int severity(Status s) noexcept {
     return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
 }
 
-SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log,
-                                           RunMetrics* metrics) noexcept {
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
+                                           std::size_t poll_every) noexcept {
+    return run_impl(x0, log, nullptr, monitor, poll_every);
+}
+
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMetrics& metrics,
+                                           RunMonitor* monitor, std::size_t poll_every) noexcept {
+    return run_impl(x0, log, &metrics, monitor, poll_every);
+}
+
+SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics,
+                                                RunMonitor* monitor, std::size_t poll_every) noexcept {
     SimulationSummary summary;
     reset(x0);
     if (metrics) metrics->reset();
@@ -160,6 +176,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
         }
         if (config_.stop_on_error && is_error(s)) {
             summary.stopped_early = true;
+            break;
+        }
+        if (monitor && poll_every > 0 && (k + 1) % poll_every == 0 && !monitor->keep_going()) {
+            summary.interrupted = summary.stopped_early = true;
             break;
         }
     }

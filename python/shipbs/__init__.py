@@ -5,23 +5,32 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
-from . import _core
+from . import _core, metrics
 from ._core import (
+    ActuatorLimits,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
+    ControllerParams,
+    DampingCoefficients,
+    DampingEntry,
     Disturbance,
+    DisturbanceObserverParams,
+    FilterCompensatorParams,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
     LevantDifferentiator,
+    LevantDifferentiatorParams,
     PaperDisturbance,
     PaperReference,
     Reference,
     SampledDisturbance,
     SampledReference,
+    SimulationConfig,
     SinusoidalDisturbance,
     VesselModel,
+    VesselParams,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -29,10 +38,10 @@ from ._core import (
     ssa,
     status_message,
 )
-from .results import RunSummary, SimulationResult
+from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
-from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, make_controller, simulate, simulate_many, stage_grid
-from . import metrics
+from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, controller_params, make_controller, simulate, simulate_many, stage_grid
+
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
@@ -44,8 +53,9 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "CONTROLLERS", "NOISE_GENERATORS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
-    "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "NOISE_GENERATORS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
+    "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
+    "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "ScoredRun", "SimulationResult", "SinusoidalDisturbance",
     "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",

@@ -77,6 +77,9 @@ def positive_int(text: str) -> int:
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
+    from . import _core
+    from .simulation import CONTROLLERS
+
     p = sub.add_parser(
         "run", help="simulate the paper scenario once and print a metrics summary",
         description="Simulate the paper scenario (SPEC §9) with one controller and print a short "
@@ -84,11 +87,11 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
         epilog="example: shipbs run --controller singular --s 10 --duration 60 --save run.npz",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--controller", default="nonsingular",
-                   choices=["traditional", "singular", "nonsingular", "paper_literal"], help="the control law")
+                   choices=CONTROLLERS, help="the control law")
     p.add_argument("--duration", type=positive_float, default=300.0, help="simulated time [s]")
     p.add_argument("--dt", type=positive_float, default=1e-3, help="controller sample period h [s]")
     p.add_argument("--substeps", type=positive_int, default=1, help="plant RK4 steps per sample")
-    p.add_argument("--discretization", default="implicit", choices=["implicit", "explicit"],
+    p.add_argument("--discretization", default="implicit", choices=_core.DISCRETIZATIONS,
                    help="of the observer, command filter and compensator")
     p.add_argument("--s", type=positive_float, default=1.0, metavar="S", help="the gains s1 = s2 = S")
     p.add_argument("--noise", type=nonnegative_float, default=0.0, metavar="STD",

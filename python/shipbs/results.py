@@ -9,13 +9,12 @@ from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
+from . import _core, metrics
 from .files import atomic_open
 
-# (N, 3) logs, in the order of the C++ SimulationLog.
-VECTOR_FIELDS = (
-    "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
-    "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
-)
+# The (N, 3) logs: name -> (unit, description), from the one C++ table (shipbs/log_fields.hpp).
+LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.LOG_FIELDS}
+VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
 # What metrics() and plot() read.
 SCORED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
@@ -48,24 +47,7 @@ class SimulationResult:
     The arrays are read-only (a result is a record of a run; ``.copy()`` one to change it).
     """
 
-    t: np.ndarray
-    eta: np.ndarray
-    nu: np.ndarray
-    eta_d: np.ndarray
-    tau: np.ndarray
-    tau_demand: np.ndarray
-    d: np.ndarray
-    d_hat: np.ndarray
-    z1: np.ndarray
-    z2: np.ndarray
-    alpha: np.ndarray
-    beta: np.ndarray
-    beta_dot: np.ndarray
-    xi1: np.ndarray
-    xi2: np.ndarray
-    omega1: np.ndarray
-    omega2: np.ndarray
-    status: np.ndarray
+    # t (N,), status (N,) int32 and each logged field of VECTOR_FIELDS (N, 3) are attributes.
 
     def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
                  config: dict[str, Any], counts: dict[str, Any]) -> None:
@@ -104,7 +86,7 @@ class SimulationResult:
         if not end >= after:
             raise ValueError(f"metrics(after={after!r}): the run ends at t = {end:g} s, so no sample has "
                              f"t >= {after!r}; give after <= {end:g}")
-        return _scores({k: getattr(self, k) for k in self.fields}, after)
+        return metrics.headline({k: getattr(self, k) for k in self.fields}, after)
 
     def _require(self, names: Sequence[str], what: str) -> None:
         missing = [k for k in names if k not in self.fields]
@@ -137,8 +119,12 @@ class SimulationResult:
         end = self.t[-1] if len(self.t) else 0.0
         flag = " diverged" if s.get("plant_diverged") else ""
         return (f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
-                f"errors={s.get('non_finite_input', 0) + s.get('non_finite_output', 0) + s.get('invalid_time_step', 0)}"
+                f"errors={self.error_count()}"
                 f"{flag}>")
+
+    def error_count(self) -> int:
+        """Samples with an error status (every negative Status of the bound enum)."""
+        return sum(int(self.summary.get(name, 0)) for code, name in metrics.STATUS_NAMES.items() if code < 0)
 
     def __str__(self) -> str:
         return self.summary()
@@ -195,37 +181,17 @@ def npz_path(path: PathLike) -> Path:
     return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
 
 
-def _scores(a: dict[str, np.ndarray], after: float) -> dict[str, float]:
-    """SimulationResult.metrics on a dict of its arrays."""
-    m = a["t"] >= after
-    e = a["eta"][m] - a["eta_d"][m]
-    e[:, 2] = (e[:, 2] + math.pi) % (2 * math.pi) - math.pi
-    de = a["d"][m] - a["d_hat"][m]
-    tau_window = a["tau"][a["t"] >= 5.0]  # past the initial transient, whatever `after`
-
-    def mx(x: np.ndarray) -> float:
-        return float(np.max(x)) if x.size else math.nan
-
-    return {
-        "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
-        "max_heading_error": mx(np.abs(e[:, 2])),
-        "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
-        "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
-    }
-
-
 def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[str, Any]) -> str:
     t = a["t"]
     lines = [f"{controller}: {len(t)} rows, t = 0 .. {t[-1] if len(t) else 0:g} s, dt = {dt:g} s"]
-    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in
-                                        ("ok", "saturated", "non_finite_input", "non_finite_output",
-                                         "invalid_time_step") if k in s))
+    # the status counts, named as the bound Status enum
+    lines.append("status: " + ", ".join(f"{k} {s[k]}" for k in metrics.STATUS_NAMES.values() if k in s))
     if s.get("plant_diverged"):
         lines.append("PLANT DIVERGED")
     elif s.get("stopped_early"):
         lines.append("stopped early")
     if len(t) and t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(a):
-        m = _scores(a, 20.0)
+        m = metrics.headline(a, 20.0)
         lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
                      f"max heading error {m['max_heading_error']:.3g} rad, "
                      f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")

@@ -140,7 +140,7 @@ TEST_CASE("a scored run without a log, ziggurat noise and rk4_shared_trig alloca
     RunMetrics metrics;
     ZigguratNormal::tables();  // the tables are built once, on first use
     const long before = g_allocations.load();
-    const SimulationSummary s = sim.run(VesselState{}, SimulationLog{}, &metrics);
+    const SimulationSummary s = sim.run(VesselState{}, SimulationLog{}, metrics);
     const RunScores scores = metrics.scores();
     CHECK(g_allocations.load() - before == 0);
     CHECK(s.samples == sample_count(config));

@@ -67,7 +67,7 @@ TEST_CASE("run_batch: results equal each run alone, on 1, 2 and 5 threads" * doc
         ClosedLoopSimulator sim(*r.controller, *r.plant, *r.reference, *r.disturbance, r.config);
         RunMetrics m(after_2s());
         BatchResult res;
-        res.summary = sim.run(r.x0, SimulationLog{}, &m);
+        res.summary = sim.run(r.x0, SimulationLog{}, m);
         res.scores = m.scores();
         alone.push_back(res);
     }

@@ -31,7 +31,7 @@ VesselState solve(Integrator method, double h, double T, const Disturbance& d) {
     VesselState x = start();
     const long n = std::lround(T / h);
     for (long k = 0; k < n; ++k) {
-        REQUIRE(integrate(method, model, d, k * h, x, kTau, h, 1) == Status::Ok);
+        REQUIRE(integrate(method, model, d, static_cast<double>(k) * h, x, kTau, h, 1) == Status::Ok);
     }
     return x;
 }
@@ -126,7 +126,7 @@ TEST_CASE("RK4SharedTrig: RK4 to round-off, open loop and in the closed loop of 
         auto controller = make_controller(ControllerKind::Nonsingular, model);
         const PaperReference reference;
         ClosedLoopSimulator sim(*controller, model, reference, d, c);
-        sim.run(shipbs::test::paper_initial_state(), SimulationLog{}, m);
+        sim.run(shipbs::test::paper_initial_state(), SimulationLog{}, *m);
     }
     CHECK(mb.scores().pos.rms == doctest::Approx(ma.scores().pos.rms).epsilon(1e-9));
     CHECK(mb.scores().pos.max_after == doctest::Approx(ma.scores().pos.max_after).epsilon(1e-3));

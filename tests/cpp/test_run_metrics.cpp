@@ -129,8 +129,8 @@ TEST_CASE("run metrics in the simulator: a metrics-only run scores the rows a fu
     log.d_hat = d_hat.data();
     log.status = status.data();
     RunMetrics with_log, without_log;
-    const SimulationSummary a = sim.run(test::paper_initial_state(), log, &with_log);
-    const SimulationSummary b = sim.run(test::paper_initial_state(), SimulationLog{}, &without_log);
+    const SimulationSummary a = sim.run(test::paper_initial_state(), log, with_log);
+    const SimulationSummary b = sim.run(test::paper_initial_state(), SimulationLog{}, without_log);
     CHECK(a.rows == n);
     CHECK(b.rows == a.rows);
     CHECK(b.samples == a.samples);

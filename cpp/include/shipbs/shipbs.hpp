@@ -4,6 +4,7 @@
 
 #include "shipbs/actuator_limits.hpp"
 #include "shipbs/batch.hpp"
+#include "shipbs/checked.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/disturbance_observer.hpp"

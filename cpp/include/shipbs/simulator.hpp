@@ -41,6 +41,8 @@ struct SimulationConfig {
 };
 
 ParameterCheck check(const SimulationConfig& c);
+// check(c), and c.dt within the controller's max_period.
+ParameterCheck check(const SimulationConfig& c, const Controller& controller);
 
 std::size_t sample_count(const SimulationConfig& c) noexcept;  // samples in a run
 std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full log needs
@@ -78,6 +80,15 @@ struct SimulationSummary {
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
     bool stopped_early = false;  // stop_on_error, a full log, or a diverged plant
     bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
+    bool interrupted = false;     // a RunMonitor asked to stop
+};
+
+// Polled by run() every `poll_every` samples, never inside a sample: returning false stops
+// the run (stopped_early and interrupted). The Python bindings check for Ctrl-C here.
+class RunMonitor {
+public:
+    virtual ~RunMonitor() = default;
+    virtual bool keep_going() noexcept = 0;
 };
 
 class ClosedLoopSimulator {
@@ -94,9 +105,13 @@ public:
     // One sample: measure (with noise), control, hold tau and integrate to the next sample.
     Status step(ControllerOutput& out) noexcept;
 
-    // reset(x0) then every sample of the configured duration, logged into `log`; every
-    // logged row is also added to `metrics` when given (reset first).
-    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics = nullptr) noexcept;
+    // reset(x0) then every sample of the configured duration, logged into `log`.
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor = nullptr,
+                          std::size_t poll_every = 256) noexcept;
+    // The same, every logged row also added to `metrics` (reset first): a log without any
+    // buffer gives a scored run with no memory per sample.
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMetrics& metrics,
+                          RunMonitor* monitor = nullptr, std::size_t poll_every = 256) noexcept;
 
     double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
     std::size_t sample_index() const noexcept { return k_; }
@@ -106,6 +121,9 @@ public:
     const SimulationConfig& config() const noexcept { return config_; }
 
 private:
+    SimulationSummary run_impl(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics,
+                               RunMonitor* monitor, std::size_t poll_every) noexcept;
+
     Controller& controller_;
     VesselModel plant_;
     const Reference& reference_;

@@ -22,10 +22,10 @@ from pathlib import Path
 from typing import Any, Optional
 
 from .. import _core
+from ..metrics import metric_names
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
 from .plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
-from .run import metric_names
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",

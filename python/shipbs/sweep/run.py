@@ -9,7 +9,6 @@ from __future__ import annotations
 import time
 from typing import Any
 
-import numpy as np
 
 from .. import metrics
 from ..scenario import Scenario
@@ -19,18 +18,15 @@ from .fields import apply_fields
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 
-def metric_names(after: float) -> list[str]:
-    """The keys shipbs.metrics.summarize gives, in its order (from a 2-sample dummy run)."""
-    z = np.zeros((2, 3))
-    dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
-                                   status=np.zeros(2, dtype=np.int32)))
-    return list(metrics.summarize(dummy, after=after))
-
-
 def _diverged(summary: Any) -> bool:
     # The logged plant state is finite up to a divergence (x0 is checked finite, and the run
     # stops at the first state past divergence_bound), so the flag says it all.
     return bool(summary["plant_diverged"])
+
+
+def _error_count(summary: Any) -> int:
+    """Samples with an error status, as SimulationResult.error_count."""
+    return sum(int(summary.get(name, 0)) for code, name in metrics.STATUS_NAMES.items() if code < 0)
 
 
 def simulate_scored(scenario: Scenario, kwargs: dict[str, Any], keep_trace: Any, after: float) -> ScoredRun:
@@ -39,7 +35,7 @@ def simulate_scored(scenario: Scenario, kwargs: dict[str, Any], keep_trace: Any,
     with logs (the run is deterministic: the same trace)."""
     [scored] = simulate_many([(scenario, kwargs)], traces=keep_trace is True, after=after, threads=1)
     s = scored.summary
-    failed = _diverged(s) or s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]
+    failed = _diverged(s) or _error_count(s) > 0
     if keep_trace == "failed" and failed:
         [scored] = simulate_many([(scenario, kwargs)], traces=True, after=after, threads=1)
     return scored
@@ -69,8 +65,8 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after:
     if _diverged(s):
         out["outcome"] = "diverged"
         out["error"] = f"plant diverged at t = {scored.last_t:.6g} s" if s["rows"] else "plant diverged"
-    elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
-        n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
+    elif _error_count(s):
+        n_bad = _error_count(s)
         out["outcome"] = "non_finite"
         out["error"] = f"controller error status at {n_bad} samples"
     else:
