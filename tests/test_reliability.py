@@ -125,7 +125,7 @@ BAD_INPUTS = [
     ("integrate substeps 0", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 0), ValueError, "substeps must be >= 1"),
     ("integrate substeps float", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 2.5), TypeError, "substeps"),
     ("integrate unknown method", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 1, "rk45"), ValueError,
-     "integrator must be 'rk4', 'euler' or 'rk4_shared_trig'"),
+     "integrator must be 'rk4' or 'euler' or 'rk4_shared_trig'"),
     ("integrate tau NaN", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, [NAN, 0, 0], H), ValueError, "tau must be finite"),
     ("integrate eta inf", lambda: shipbs.integrate(VM, DIST, 0, [INF, 0, 0], Z, Z, H), ValueError, "eta must be finite"),
     ("integrate t NaN", lambda: shipbs.integrate(VM, DIST, NAN, Z, Z, Z, H), ValueError, "t must be finite"),
