@@ -4,6 +4,7 @@ include(GNUInstallDirs)
 add_library(shipbs_core
   src/actuator_limits.cpp
   src/autopilot.cpp
+  src/batch.cpp
   src/checked.cpp
   src/controller.cpp
   src/disturbance.cpp
@@ -17,15 +18,17 @@ add_library(shipbs_core
   src/levant_differentiator.cpp
   src/los_guidance.cpp
   src/noise_level.cpp
+  src/normal_generator.cpp
   src/ocean_current.cpp
   src/parameter_error.cpp
   src/passive_observer.cpp
   src/reference.cpp
   src/reference_model.cpp
-  src/sensor.cpp
   src/robust_gains.cpp
   src/route.cpp
+  src/run_metrics.cpp
   src/second_order_differentiator.cpp
+  src/sensor.cpp
   src/simulator.cpp
   src/state_estimator.cpp
   src/vessel_model.cpp
@@ -39,6 +42,9 @@ target_compile_features(shipbs_core PUBLIC cxx_std_17)
 target_include_directories(shipbs_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+find_package(Threads REQUIRED)  # run_batch's worker threads
+target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_compile_options(shipbs_core PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(shipbs_core PUBLIC Eigen3::Eigen)
 target_compile_options(shipbs_core PRIVATE ${SHIPBS_WARNINGS})
 

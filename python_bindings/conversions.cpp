@@ -100,6 +100,12 @@ const std::vector<std::pair<const char*, Integrator>>& integrator_names() {
     return names;
 }
 
+const std::vector<std::pair<const char*, NoiseGenerator>>& noise_generator_names() {
+    static const std::vector<std::pair<const char*, NoiseGenerator>> names{{"standard", NoiseGenerator::Standard},
+                                                                           {"ziggurat", NoiseGenerator::Ziggurat}};
+    return names;
+}
+
 template <class E>
 static E parse(const std::vector<std::pair<const char*, E>>& names, const std::string& s, const std::string& name) {
     std::string known;
@@ -123,6 +129,10 @@ Discretization discretization(const std::string& s, const std::string& name) {
 const char* to_text(Discretization d) { return text_of(discretization_names(), d); }
 Integrator integrator(const std::string& s, const std::string& name) { return parse(integrator_names(), s, name); }
 const char* to_text(Integrator i) { return text_of(integrator_names(), i); }
+NoiseGenerator noise_generator(const std::string& s, const std::string& name) {
+    return parse(noise_generator_names(), s, name);
+}
+const char* to_text(NoiseGenerator g) { return text_of(noise_generator_names(), g); }
 
 const std::vector<std::pair<const char*, CommandFilterKind>>& filter_kind_names() {
     static const std::vector<std::pair<const char*, CommandFilterKind>> names{
@@ -150,6 +160,9 @@ CommandFilterKind from_text(const std::string& s, const std::string& name, Comma
 }
 DerivativeEstimate from_text(const std::string& s, const std::string& name, DerivativeEstimate*) {
     return parse(derivative_names(), s, name);
+}
+NoiseGenerator from_text(const std::string& s, const std::string& name, NoiseGenerator*) {
+    return noise_generator(s, name);
 }
 
 const std::vector<ControllerKind>& controller_kinds() {

@@ -59,6 +59,9 @@ shipbs::Discretization discretization(const std::string& s, const std::string& n
 const char* to_text(shipbs::Discretization d);
 const char* to_text(shipbs::Integrator i);
 shipbs::Integrator integrator(const std::string& s, const std::string& name = "integrator");
+const std::vector<std::pair<const char*, shipbs::NoiseGenerator>>& noise_generator_names();
+const char* to_text(shipbs::NoiseGenerator g);
+shipbs::NoiseGenerator noise_generator(const std::string& s, const std::string& name = "noise_generator");
 const std::vector<std::pair<const char*, shipbs::CommandFilterKind>>& filter_kind_names();
 const std::vector<std::pair<const char*, shipbs::DerivativeEstimate>>& derivative_names();
 const char* to_text(shipbs::CommandFilterKind k);
@@ -68,10 +71,12 @@ shipbs::Discretization from_text(const std::string& s, const std::string& name, 
 shipbs::Integrator from_text(const std::string& s, const std::string& name, shipbs::Integrator*);
 shipbs::CommandFilterKind from_text(const std::string& s, const std::string& name, shipbs::CommandFilterKind*);
 shipbs::DerivativeEstimate from_text(const std::string& s, const std::string& name, shipbs::DerivativeEstimate*);
+shipbs::NoiseGenerator from_text(const std::string& s, const std::string& name, shipbs::NoiseGenerator*);
 template <class V>
 inline constexpr bool is_named_enum =
     std::is_same_v<V, shipbs::Discretization> || std::is_same_v<V, shipbs::Integrator> ||
-    std::is_same_v<V, shipbs::CommandFilterKind> || std::is_same_v<V, shipbs::DerivativeEstimate>;
+    std::is_same_v<V, shipbs::CommandFilterKind> || std::is_same_v<V, shipbs::DerivativeEstimate> ||
+    std::is_same_v<V, shipbs::NoiseGenerator>;
 const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 

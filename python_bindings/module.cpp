@@ -16,6 +16,8 @@ void bind_controllers(py::module_& m);
 void bind_missions(py::module_& m);  // before simulation: it takes an Environment
 void bind_simulation(py::module_& m);
 void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
+void bind_batch(py::module_& m);
+void bind_noise_generators(py::module_& m);
 void bind_noise(py::module_& m);
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
 
@@ -31,6 +33,8 @@ PYBIND11_MODULE(_core, m) {
     bind_missions(m);
     bind_sensing(m);  // before bind_simulation: run_closed_loop takes a SensingConfig
     bind_simulation(m);
+    bind_batch(m);
+    bind_noise_generators(m);
     bind_noise(m);
     refuse_use_before_init(m);
     m.attr("__version__") = "0.1.0";

@@ -9,7 +9,7 @@ using namespace shipbs;
 using namespace shipbs_py;
 
 void bind_params(py::module_& m) {
-    py::list discretizations, integrators;
+    py::list discretizations, integrators, noise_generators;
     for (const auto& d : discretization_names()) discretizations.append(d.first);
     for (const auto& i : integrator_names()) integrators.append(i.first);
     m.attr("DISCRETIZATIONS") = py::tuple(discretizations);
@@ -19,6 +19,8 @@ void bind_params(py::module_& m) {
     for (const auto& d : derivative_names()) derivatives.append(d.first);
     m.attr("FILTER_KINDS") = py::tuple(filter_kinds);
     m.attr("DERIVATIVES") = py::tuple(derivatives);
+    for (const auto& g : noise_generator_names()) noise_generators.append(g.first);
+    m.attr("NOISE_GENERATORS") = py::tuple(noise_generators);
     m.def(
         "_struct_from_fields", [](const py::object& type, const py::dict& fields) { return type(**fields); },
         "Unpickling helper: type(**fields).");

@@ -14,6 +14,7 @@
 #include "conversions.hpp"
 #include "in_use.hpp"
 #include "shipbs/log_fields.hpp"
+#include "simulation.hpp"
 #include "structs.hpp"
 
 namespace py = pybind11;
@@ -54,6 +55,26 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     require_finite(x0.nu, "nu0");
     ClosedLoopSimulator sim(controller, plant, reference, disturbance, c);  // checks c
 
+    SimulationLog log;
+    py::dict arrays = allocate_log(c, fields, log);
+
+    const InUse use(&controller, "run_closed_loop");
+    SignalCheck signals;
+    SimulationSummary s;
+    {
+        py::gil_scoped_release release;  // the run touches only C++ objects and the buffers above
+        s = sim.run(x0, log, &signals);
+    }
+    if (s.interrupted) throw py::error_already_set();  // KeyboardInterrupt (or a signal handler's error)
+    return py::make_tuple(arrays, summary_dict(s));
+}
+
+}  // namespace
+
+namespace shipbs_py {
+
+py::dict allocate_log(const SimulationConfig& c, const std::optional<std::vector<std::string>>& fields,
+                      SimulationLog& log) {
     if (fields) {  // unknown names are an error, not silently nothing
         for (const std::string& f : *fields) {
             const auto named = [&](const LogField& l) { return f == l.name; };
@@ -67,7 +88,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     py::dict arrays;
     py::array_t<double> t(n);
     py::array_t<std::int32_t> status(n);
-    SimulationLog log;
+    log = SimulationLog{};
     log.capacity = static_cast<std::size_t>(n);
     log.t = t.mutable_data();
     log.status = status.mutable_data();
@@ -87,15 +108,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
         arrays[f.name] = a;
     }
     arrays["status"] = status;
+    return arrays;
+}
 
-    const InUse use(&controller, "run_closed_loop");
-    SignalCheck signals;
-    SimulationSummary s;
-    {
-        py::gil_scoped_release release;  // the run touches only C++ objects and the buffers above
-        s = sim.run(x0, log, &signals);
-    }
-    if (s.interrupted) throw py::error_already_set();  // KeyboardInterrupt (or a signal handler's error)
+py::dict summary_dict(const SimulationSummary& s) {
     py::dict summary;
     summary["samples"] = s.samples;
     summary["rows"] = s.rows;
@@ -108,10 +124,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     summary["estimator_error"] = s.estimator_error;
     summary["stopped_early"] = s.stopped_early;
     summary["plant_diverged"] = s.plant_diverged;
-    return py::make_tuple(arrays, summary);
+    return summary;
 }
 
-}  // namespace
+}  // namespace shipbs_py
 
 void bind_simulation(py::module_& m) {
     // -- integrators and simulation

@@ -26,6 +26,8 @@ CPP_CASES = {
     "rk4_step", "closed_loop_sample_traditional", "closed_loop_sample_singular",
     "closed_loop_sample_nonsingular", "ekf_step_pose_1khz", "ekf_step_pose_50hz", "passive_observer_step_1khz",
     "passive_observer_step_50hz",
+    "closed_loop_sample_nonsingular_noise_standard", "closed_loop_sample_nonsingular_noise_ziggurat",
+    "noise_6_draws_standard", "noise_6_draws_ziggurat",
 }
 PY_CASES = {"machine", "simulate", "simulate_all_three", "numpy_loop", "scipy_solve_ivp", "python_step",
             "python_call_floor", "duration_scaling", "decimation", "machine_end"}

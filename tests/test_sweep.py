@@ -104,8 +104,9 @@ def test_a_row_equals_metrics_of_a_direct_simulate():
     expected = metrics.summarize(r, after=1.0)
     row = res.table[0]
     assert row["outcome"] == "ok" and row["steps"] == 2001
+    # the sweep scores while simulating (C++, one pass): equal to round-off, the run bit-identical
     for k, value in expected.items():
-        assert row[k] == value, k
+        assert row[k] == pytest.approx(value, rel=1e-12, abs=0.0, nan_ok=True), k
     np.testing.assert_array_equal(res.traces[0].eta, r.eta)
     # the disturbance factor scales (50) itself: d at t = 0 by hand, times 0.5
     np.testing.assert_allclose(r.d[0], 0.5 * np.array([13.0, -9.0 - 10.0, -10 * math.sin(math.pi / 3)]))
@@ -137,7 +138,7 @@ def test_every_field_is_accepted_by_a_run():
               "substeps": 2, "integrator": "euler", "discretization": "implicit",
               "filter_discretization": "explicit", "decimation": 2, "disturbance": "paper_tenth",
               "magnitude_limit": 500.0, "rate_limit": 1e5, "noise_position": 1e-4, "noise_heading": 1e-4,
-              "noise_velocity": 1e-4, "noise_yaw_rate": 1e-4}
+              "noise_velocity": 1e-4, "noise_yaw_rate": 1e-4, "noise_generator": "ziggurat"}
     values.update({g: getattr(shipbs.Gains(), g) for g in shipbs.Gains().as_dict() if g not in values})
     values.update({f: 0.0 for f in FIELDS if f.startswith(("eta0_", "nu0_")) and f not in values})
     missing = set(FIELDS) - set(values) - {"controller", "duration", "noise_std", "seed", "observer_discretization",

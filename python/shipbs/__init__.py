@@ -43,7 +43,7 @@ from ._core import (
 )
 from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
-from .simulation import CONTROLLERS, controller_params, make_controller, simulate, stage_grid
+from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, controller_params, make_controller, simulate, simulate_many, stage_grid
 
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
@@ -56,11 +56,5 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
-    "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS",
-    "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
-    "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
-    "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
-    "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",
-    "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams", "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS", "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3", "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary", "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance", "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller", "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message", "NOISE_GENERATORS", "ScoredRun", "simulate_many",
 ]

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 
@@ -42,6 +42,7 @@ __all__ = [
     "summarize",
     "metric_names",
     "headline",
+    "from_scores",
 ]
 
 def _snake(name: str) -> str:
@@ -245,3 +246,33 @@ def headline(arrays: Dict[str, np.ndarray], after: float) -> Dict[str, float]:
         "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
         "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
     }
+
+
+def from_scores(scores: Mapping[str, Any], *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
+    """The :func:`summarize` dict (same keys, same order) from the scores the C++ core
+    computed while simulating (``shipbs.simulate_many``; cpp/include/shipbs/run_metrics.hpp
+    implements the definitions above in one pass). ``after`` and ``thresholds`` must be the
+    ones the scores were computed with.
+    """
+    settle = {name: tuple(scores[f"settle_{name}"]) for name in ("pos", "psi")}
+    if any(len(v) != len(thresholds) for v in settle.values()):
+        raise ValueError(f"the scores have {len(settle['pos'])} settling thresholds, thresholds has {len(thresholds)}")
+    out: Dict[str, float] = {}
+    for name, unit in (("pos", "m"), ("psi", "rad")):
+        out[f"rms_{name}_{unit}"] = float(scores[f"rms_{name}"])
+        out[f"max_{name}_{unit}"] = float(scores[f"max_{name}"])
+        out[f"rms_{name}_after{after:g}s_{unit}"] = float(scores[f"rms_{name}_after"])
+        out[f"max_{name}_after{after:g}s_{unit}"] = float(scores[f"max_{name}_after"])
+        for thr, value in zip(thresholds, settle[name]):
+            out[f"settle_{name}_{thr:g}_s"] = float(value)
+    for key, prefix, suffix in (("peak_tau", "peak_tau", ""), ("tv_tau_per_s", "tv_tau", "_per_s")):
+        for i, v in enumerate(scores[key]):
+            out[f"{prefix}{i + 1}{suffix}"] = float(v)
+    out["energy_N2s"] = float(scores["energy"])
+    for i, v in enumerate(scores["rms_d_err_after"]):
+        out[f"rms_d_err{i + 1}_after{after:g}s"] = float(v)
+    rows = scores["status_rows"]
+    for code, name in STATUS_NAMES.items():
+        if code != 0:
+            out[f"n_{name}"] = int(rows.get(code, 0))
+    return out

@@ -1,17 +1,20 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
 from __future__ import annotations
 
+import inspect
 import math
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _core, sensing
-from .results import SENSING_FIELDS, VECTOR_FIELDS, SimulationResult
+from . import _core, metrics, sensing
+from .results import SENSING_FIELDS, VECTOR_FIELDS, RunSummary, SimulationResult
 from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
 # The laws' names, from the C++ ControllerKind (to_string): the one list of them.
 CONTROLLERS: tuple[str, ...] = _core.CONTROLLERS
+# The measurement-noise generators (SimulationConfig.noise_generator): docs/monte_carlo.md.
+NOISE_GENERATORS: tuple[str, ...] = _core.NOISE_GENERATORS
 _COMPONENTS = {"observer": "observer_discretization", "filter": "filter_discretization",
                "compensator": "compensator_discretization"}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
@@ -289,12 +292,15 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              config: Optional[_core.SimulationConfig] = None,
              gains: Union[None, str, Gains] = None,
              sensor: Optional[Mapping[str, Any]] = None,
-             estimator: Union[str, Mapping[str, Any], None] = None) -> SimulationResult:
+             estimator: Union[str, Mapping[str, Any], None] = None,
+             noise_generator: Optional[str] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
     integrated with ``substeps`` RK4 (or "euler") steps per sample. ``noise_std`` is a float
-    for every measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it. ``plant``
+    for every measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it; ``noise_generator`` "standard" (default:
+    std::normal_distribution) or "ziggurat" (the same N(0, 1) law from another stream,
+    6x cheaper; docs/monte_carlo.md). ``plant``
     is a VesselModel for the plant only (model-error studies; the controller keeps
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
@@ -312,6 +318,37 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
     be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
     """
+    run = _prepare(scenario, controller, dt=dt, substeps=substeps, integrator=integrator,
+                   discretization=discretization, noise_std=noise_std, seed=seed, decimation=decimation,
+                   duration=duration, plant=plant, limits=limits, use_true_disturbance=use_true_disturbance,
+                   wrap_heading=wrap_heading, stop_on_error=stop_on_error, fields=fields,
+                   divergence_bound=divergence_bound, config=config, gains=gains, sensor=sensor,
+                   estimator=estimator, noise_generator=noise_generator)
+    # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
+    arrays, counts = _core.run_closed_loop(*run.core_args, run.cfg, fields=list(run.logged),
+                                           sensing=run.sensing_cfg)
+    return _result(run, arrays, counts)
+
+
+class _PreparedRun:
+    """The checked inputs of one core run and what its SimulationResult records."""
+
+    def __init__(self, core_args: tuple, cfg: Any, logged: tuple, ctrl: Any, name: str, limits: Any,
+                 plant_differs: bool, sensing_cfg: Any = None, sensing_described: Any = None) -> None:
+        self.core_args, self.cfg, self.logged, self.ctrl, self.name = core_args, cfg, logged, ctrl, name
+        self.limits, self.plant_differs = limits, plant_differs
+        self.sensing_cfg, self.sensing_described = sensing_cfg, sensing_described
+
+
+def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controller], *, dt: Optional[float],
+             substeps: Optional[int], integrator: Optional[str], discretization: Union[str, Mapping[str, str]],
+             noise_std: Any, seed: Optional[int], decimation: Optional[int], duration: Optional[float],
+             plant: Optional[_core.VesselModel], limits: Optional[Mapping[str, Any]], use_true_disturbance: bool,
+             wrap_heading: Optional[bool], stop_on_error: Optional[bool], fields: Optional[Sequence[str]],
+             divergence_bound: Optional[float], config: Optional[_core.SimulationConfig],
+             gains: Union[None, str, Gains], sensor: Optional[Mapping[str, Any]],
+             estimator: Union[str, Mapping[str, Any], None], noise_generator: Optional[str]) -> _PreparedRun:
+    """Checks simulate()'s arguments and builds the core objects of the run."""
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
         raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
@@ -320,7 +357,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     noise_eta, noise_nu = _noise(noise_std)
     changes = {"dt": dt, "substeps": substeps, "integrator": integrator, "seed": seed, "decimation": decimation,
                "wrap_measured_heading": wrap_heading, "stop_on_error": stop_on_error,
-               "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu}
+               "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu,
+               "noise_generator": noise_generator}
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
         duration=sc.duration if duration is None else duration,
         **{k: v for k, v in changes.items() if v is not None})
@@ -358,10 +396,13 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
 
-    # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
-    arrays, counts = _core.run_closed_loop(ctrl, plant if plant is not None else sc.vessel, reference,
-                                           disturbance, sc.eta0, sc.nu0, cfg, fields=list(logged),
-                                           sensing=sensing_cfg)
+    core_args = (ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0)
+    described = sensing.describe(sensor, estimator) if sensing_cfg is not None else None
+    return _PreparedRun(core_args, cfg, logged, ctrl, name, limits, plant is not None, sensing_cfg, described)
+
+
+def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
+    cfg, ctrl, name, limits = run.cfg, run.ctrl, run.name, run.limits
     rows = counts["rows"]
     if rows < len(arrays["t"]):
         arrays = {k: v[:rows].copy() for k, v in arrays.items()}
@@ -371,12 +412,74 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         "dt": cfg.dt, "substeps": cfg.substeps, "integrator": cfg.integrator, "duration": cfg.duration,
         "discretization": {c: flat[k] for c, k in _COMPONENTS.items()},
         "noise_std": {"eta": cfg.noise_eta_std.tolist(), "nu": cfg.noise_nu_std.tolist()},
-        "seed": cfg.seed, "decimation": cfg.decimation,
+        "seed": cfg.seed, "noise_generator": cfg.noise_generator, "decimation": cfg.decimation,
         "limits": limits,
-        "plant_differs": plant is not None, "use_true_disturbance": params.use_true_disturbance,
+        "plant_differs": run.plant_differs, "use_true_disturbance": params.use_true_disturbance,
         "wrap_heading": cfg.wrap_measured_heading, "stop_on_error": cfg.stop_on_error,
         "divergence_bound": cfg.divergence_bound,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
-        "sensing": sensing.describe(sensor, estimator) if sensing_cfg is not None else None,
+        "sensing": run.sensing_described,
     }
     return SimulationResult(arrays, name, cfg.dt, config_out, counts)
+
+
+class ScoredRun:
+    """One run of :func:`simulate_many`: ``metrics`` (the :func:`shipbs.metrics.summarize`
+    dict, computed in C++ while simulating), ``summary`` (the status counts, as
+    SimulationResult.summary), ``last_t`` (the time of the last row) and ``trace`` (the
+    SimulationResult when traces were asked for, else None)."""
+
+    __slots__ = ("metrics", "summary", "trace", "last_t")
+
+    def __init__(self, metrics: dict, summary: RunSummary, trace: Optional[SimulationResult], last_t: float) -> None:
+        self.metrics, self.summary, self.trace, self.last_t = metrics, summary, trace, last_t
+
+    def __repr__(self) -> str:
+        key = next((k for k in self.metrics if k.startswith("max_pos_after")), "max_pos_m")
+        return f"ScoredRun({key}={self.metrics[key]:.3g}, samples={self.summary['samples']})"
+
+
+def simulate_many(runs: Iterable[Any], *, threads: Optional[int] = None, traces: bool = False,
+                  after: float = 20.0, thresholds: Sequence[float] = (1e-2, 1e-3), **common: Any) -> list[ScoredRun]:
+    """Many closed loops in one call, on C++ worker threads with the GIL released.
+
+    Each item of ``runs`` is a Scenario or a ``(Scenario, kwargs)`` pair; the kwargs are
+    simulate()'s keyword arguments for that run, on top of ``common`` (shared by every run;
+    ``controller`` may be among them, as a name: each run gets its own Controller). Returns a
+    ScoredRun per run, in order, whose metrics equal ``shipbs.metrics.summarize(simulate(...),
+    after=after, thresholds=thresholds)`` of the same run alone (to round-off; the
+    simulation itself is bit-identical). Without ``traces`` no log is kept: a run costs its
+    C++ loop and nothing else. ``threads``: worker threads (default: one per core).
+    """
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1):
+        raise ValueError(f"threads must be an int >= 1, got {threads!r}")
+    thresholds = tuple(float(x) for x in thresholds)
+    prepared = []
+    for i, item in enumerate(runs):
+        scenario, kwargs = (item, {}) if not isinstance(item, tuple) else item
+        if not isinstance(kwargs, Mapping):
+            raise TypeError(f"runs[{i}] must be a Scenario or a (Scenario, dict) pair, got a {type(kwargs).__name__}")
+        options = {**common, **kwargs}
+        controller = options.pop("controller", "nonsingular")
+        if options.get("sensor") is not None or options.get("estimator") is not None:
+            raise ValueError(f"runs[{i}]: simulate_many runs full-state measurement only; "
+                             "use simulate(..., sensor=..., estimator=...) for a run with a sensor")
+        try:
+            prepared.append(_prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options}))
+        except TypeError as e:
+            raise TypeError(f"runs[{i}]: {e}") from e
+        except ValueError as e:
+            raise ValueError(f"runs[{i}]: {e}") from e
+    core_runs = [(*r.core_args, r.cfg, list(r.logged) if traces else None) for r in prepared]
+    outcomes = _core.run_batch(core_runs, after=float(after), thresholds=list(thresholds), threads=int(threads or 0))
+    results = []
+    for run, (arrays, counts, scores) in zip(prepared, outcomes):
+        trace = _result(run, arrays, counts) if arrays is not None else None
+        summary = trace.summary if trace is not None else RunSummary(counts)
+        results.append(ScoredRun(metrics.from_scores(scores, after=after, thresholds=thresholds), summary, trace,
+                                 float(scores["t_last"])))
+    return results
+
+
+_SIMULATE_DEFAULTS = {name: p.default for name, p in inspect.signature(simulate).parameters.items()
+                      if p.kind is inspect.Parameter.KEYWORD_ONLY}

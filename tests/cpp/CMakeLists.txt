@@ -23,6 +23,10 @@ add_executable(shipbs_tests
   test_scenario.cpp
   test_rejected_samples.cpp
   test_edge_cases.cpp
+  test_run_metrics.cpp
+  test_normal_generator.cpp
+  test_batch.cpp
+
   test_simulator_monitor.cpp
   test_checked.cpp
   no_exceptions_user.cpp

@@ -191,4 +191,22 @@ TEST_CASE("zero allocations across 1e5 samples with a sensor and each state esti
         CHECK(errors == 0);
         CHECK(std::isfinite(sim.state().eta[0]));
     }
+TEST_CASE("a scored run without a log and with ziggurat noise allocates nothing") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.duration = 5.0;
+    config.noise_eta_std = config.noise_nu_std = Vec3::Constant(1e-4);
+    config.noise_generator = NoiseGenerator::Ziggurat;
+    auto controller = make_controller(ControllerKind::Nonsingular, model);
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    RunMetrics metrics;
+    ZigguratNormal::tables();  // the tables are built once, on first use
+    const long before = g_allocations.load();
+    const SimulationSummary s = sim.run(VesselState{}, SimulationLog{}, metrics);
+    const RunScores scores = metrics.scores();
+    CHECK(g_allocations.load() - before == 0);
+    CHECK(s.samples == sample_count(config));
+    CHECK(scores.rows == s.samples);
 }

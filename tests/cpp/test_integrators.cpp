@@ -86,3 +86,4 @@ TEST_CASE("Euler step is x + h f(t, x)") {
     CHECK((x1.eta - (x0.eta + h * f.eta_dot)).cwiseAbs().maxCoeff() <= 1e-15);
     CHECK((x1.nu - (x0.nu + h * f.nu_dot)).cwiseAbs().maxCoeff() <= 1e-15);
 }
+

@@ -16,9 +16,17 @@
 #include "shipbs/environment.hpp"
 #include "shipbs/feedback_reference.hpp"
 #include "shipbs/integrators.hpp"
+#include "shipbs/normal_generator.hpp"
 #include "shipbs/reference.hpp"
+#include "shipbs/run_metrics.hpp"
 
 namespace shipbs {
+
+// Where the measurement noise comes from; both draw N(0, 1), from different streams.
+enum class NoiseGenerator : std::int32_t {
+    Standard = 0,  // std::normal_distribution on std::mt19937_64 (the default: reproduces earlier runs)
+    Ziggurat = 1,  // ZigguratNormal on Xoshiro256pp: about 10x faster (docs/benchmarks.md)
+};
 
 struct SimulationConfig {
     double dt = 1e-3;        // controller sample period h [s]
@@ -28,6 +36,7 @@ struct SimulationConfig {
     Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
     Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
     std::uint64_t seed = 0;
+    NoiseGenerator noise_generator = NoiseGenerator::Standard;
     int decimation = 1;                // log every decimation-th sample
     bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
     bool stop_on_error = false;          // stop at the first error status
@@ -48,9 +57,10 @@ std::size_t sample_count(const SimulationConfig& c) noexcept;  // samples in a r
 std::size_t log_count(const SimulationConfig& c) noexcept;     // rows a full log needs
 
 // Row-major n x 3 buffers of at least `capacity` rows (n x 1 for t and status).
-// A null pointer means "not logged". The logged status of a row is the most
-// severe status since the previous row (error > warning > ok; the first of equal
-// severity); the last row's status also covers every sample run after it.
+// A null pointer means "not logged"; a log without any buffer never stops a run. The
+// logged status of a row is the most severe status since the previous row (error > warning
+// > ok; the first of equal severity); the last row's status also covers every sample run
+// after it.
 struct SimulationLog {
     std::size_t capacity = 0;
     double* t = nullptr;
@@ -116,6 +126,10 @@ public:
     // reset(x0) then every sample of the configured duration, logged into `log`.
     SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor = nullptr,
                           std::size_t poll_every = 256) noexcept;
+    // The same, every logged row also added to `metrics` (reset first): a log without any
+    // buffer gives a scored run with no memory per sample.
+    SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMetrics& metrics,
+                          RunMonitor* monitor = nullptr, std::size_t poll_every = 256) noexcept;
 
     double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
     std::size_t sample_index() const noexcept { return k_; }
@@ -127,6 +141,9 @@ public:
     const ControlInput& last_input() const noexcept { return input_; }
 
 private:
+    SimulationSummary run_impl(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics,
+                               RunMonitor* monitor, std::size_t poll_every) noexcept;
+
     Controller& controller_;
     VesselModel plant_;
     const Reference& reference_;
@@ -137,6 +154,8 @@ private:
     bool plant_failed_ = false;  // the last integration was rejected (non-finite plant)
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
+    Xoshiro256pp fast_rng_;
+    ZigguratNormal ziggurat_;
     ControlInput input_;
     OceanCurrent current_;
     WaveMotion waves_;

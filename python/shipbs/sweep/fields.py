@@ -10,7 +10,7 @@ import numpy as np
 from .. import _core
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
-from ..simulation import CONTROLLERS, noise_per_signal
+from ..simulation import CONTROLLERS, NOISE_GENERATORS, noise_per_signal
 
 # Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
 GAIN_FIELDS = tuple(GAIN_DEFAULTS)
@@ -19,7 +19,8 @@ STATE_COMPONENTS = {f"eta0_{c}": ("eta0", i) for i, c in enumerate(("x", "y", "p
 STATE_COMPONENTS.update({f"nu0_{c}": ("nu0", i) for i, c in enumerate(("u", "v", "r"))})
 DISCRETIZATION_FIELDS = ("observer_discretization", "filter_discretization", "compensator_discretization")
 # Passed to shipbs.simulate under the same name.
-SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation")
+SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation",
+                   "noise_generator")
 OTHER_FIELDS = {
     "discretization": "'implicit' or 'explicit' for observer, filter and compensator",
     "disturbance": "'paper', 'paper_tenth', 'zero' or a constant length-3 vector",
@@ -52,7 +53,7 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 # The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
-CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS,
+CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS, "noise_generator": NOISE_GENERATORS,
            "discretization": _core.DISCRETIZATIONS, "estimator": ESTIMATORS,
            "filter_kind": _core.FILTER_KINDS, "derivative": _core.DERIVATIVES, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS)}
 INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")

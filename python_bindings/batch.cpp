@@ -1,0 +1,120 @@
+// Bindings: run_batch (many closed loops on C++ worker threads, the GIL released, each
+// scored while it runs and logged only when asked) and the scores of one run as a dict.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "conversions.hpp"
+#include "in_use.hpp"
+#include "simulation.hpp"
+#include "structs.hpp"
+
+namespace py = pybind11;
+using namespace shipbs;
+using namespace shipbs_py;
+
+namespace {
+
+py::tuple settle_tuple(const ErrorScores& e, int n) {
+    py::tuple t(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = e.settle[static_cast<std::size_t>(i)];
+    return t;
+}
+
+void put_error(py::dict& d, const char* name, const ErrorScores& e, int n_thresholds) {
+    const std::string n = name;
+    d[py::str("rms_" + n)] = e.rms;
+    d[py::str("max_" + n)] = e.max;
+    d[py::str("rms_" + n + "_after")] = e.rms_after;
+    d[py::str("max_" + n + "_after")] = e.max_after;
+    d[py::str("settle_" + n)] = settle_tuple(e, n_thresholds);
+}
+
+}  // namespace
+
+namespace shipbs_py {
+
+py::dict scores_dict(const RunScores& s, const RunMetricsParams& p) {
+    py::dict d;
+    d["rows"] = s.rows;
+    d["t_first"] = s.t_first;
+    d["t_last"] = s.t_last;
+    put_error(d, "pos", s.pos, p.n_thresholds);
+    put_error(d, "psi", s.psi, p.n_thresholds);
+    d["peak_tau"] = out(s.peak_tau);
+    d["tv_tau_per_s"] = out(s.tv_tau_per_s);
+    d["energy"] = s.energy;
+    d["rms_d_err_after"] = out(s.rms_d_err_after);
+    py::dict status;
+    for (int code = -RunScores::kStatusSpan; code <= RunScores::kStatusSpan; ++code) {
+        const std::size_t n = s.status_rows[static_cast<std::size_t>(code + RunScores::kStatusSpan)];
+        if (n) status[py::int_(code)] = n;
+    }
+    d["status_rows"] = status;
+    d["other_status_rows"] = s.other_status;
+    return d;
+}
+
+}  // namespace shipbs_py
+
+void bind_batch(py::module_& m) {
+    m.def(
+        "run_batch",
+        [](const py::list& runs, double after, const std::vector<double>& thresholds, int threads) {
+            RunMetricsParams mp;
+            mp.after = after;
+            if (thresholds.size() > static_cast<std::size_t>(RunMetricsParams::kMaxThresholds))
+                throw py::value_error("thresholds: at most " + std::to_string(RunMetricsParams::kMaxThresholds) +
+                                      " values, got " + std::to_string(thresholds.size()));
+            mp.n_thresholds = static_cast<int>(thresholds.size());
+            std::copy(thresholds.begin(), thresholds.end(), mp.thresholds.begin());
+            check(mp).throw_if_invalid();
+
+            std::vector<BatchRun> batch(runs.size());
+            std::vector<py::object> arrays(runs.size(), py::none());
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+                const std::string where = "runs[" + std::to_string(i) + "]";
+                const auto item = runs[i].cast<py::tuple>();
+                if (item.size() != 8)
+                    throw py::value_error(where + " must be (controller, plant, reference, disturbance, eta0, nu0, "
+                                          "config, fields), got " + std::to_string(item.size()) + " items");
+                BatchRun& r = batch[i];
+                r.controller = &item[0].cast<Controller&>();
+                r.plant = &item[1].cast<const VesselModel&>();
+                r.reference = &item[2].cast<const Reference&>();
+                r.disturbance = &item[3].cast<const Disturbance&>();
+                r.x0.eta = vec3(item[4], where + ".eta0");
+                r.x0.nu = vec3(item[5], where + ".nu0");
+                r.config = from_python<SimulationConfig>(item[6], where + ".config");
+                if (!item[7].is_none()) {  // logged: the arrays stay alive in `arrays`
+                    const auto fields = item[7].cast<std::vector<std::string>>();
+                    arrays[i] = allocate_log(r.config, fields, r.log);
+                }
+            }
+            check(batch).throw_if_invalid();  // before the GIL goes: errors name the run
+            std::vector<std::unique_ptr<InUse>> in_use;  // RuntimeError for a controller already running
+            for (const BatchRun& r : batch) in_use.push_back(std::make_unique<InUse>(r.controller, "run_batch"));
+            std::vector<BatchResult> results;
+            {
+                py::gil_scoped_release release;  // only C++ objects, held alive by `runs`, and the buffers
+                results = run_batch(batch, mp, threads);
+            }
+            py::list outcome;
+            for (std::size_t i = 0; i < results.size(); ++i)
+                outcome.append(py::make_tuple(arrays[i], summary_dict(results[i].summary),
+                                              scores_dict(results[i].scores, mp)));
+            return outcome;
+        },
+        py::arg("runs"), py::kw_only(), py::arg("after") = 20.0,
+        py::arg("thresholds") = std::vector<double>{1e-2, 1e-3}, py::arg("threads") = 0,
+        "Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.\n"
+        "runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config\n"
+        "a SimulationConfig, fields None (scores only) or the logged (N, 3)\n"
+        "fields (t and status always). Returns per run (arrays or None, summary, scores), scores\n"
+        "computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.");
+}
