@@ -3,7 +3,9 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/actuator_system.cpp
   src/controller.cpp
+  src/cybership2_actuators.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
   src/filter_compensator.cpp
@@ -12,7 +14,9 @@ add_library(shipbs_core
   src/levant_differentiator.cpp
   src/parameter_error.cpp
   src/reference.cpp
+  src/saturation_aware.cpp
   src/simulator.cpp
+  src/thrust_allocation.cpp
   src/vessel_model.cpp
 )
 add_library(shipbs::core ALIAS shipbs_core)

@@ -28,7 +28,7 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_open_unit(c, "gamma", p.gamma);
     detail::require_positive(c, "rho1", p.rho1);
     detail::require_positive(c, "rho2", p.rho2);
-    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits)}) {
+    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.saturation)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
     return c;
@@ -152,6 +152,8 @@ NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const Vesse
 
 void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     compensator_.reset();  // xi(0) = 0; the filter is reset from alpha(0) at the first step
+    tau_demand_.setZero();
+    beta_limited_.setZero();
 }
 
 void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
@@ -159,7 +161,13 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     const ControllerParams& p = params_;
     const ReferenceSample& ref = in.reference;
     // (S-3), (S-4) over the elapsed period, driven by the last committed sample.
-    if (!first) compensator_.step(R_, filter_error_, h);
+    const SaturationAwareParams& sat = p.saturation;
+    if (!first) {
+        if (sat.enabled)
+            compensator_.step(R_, filter_error_, h, last_tau() - tau_demand_);  // SPEC §12: deficit
+        else
+            compensator_.step(R_, filter_error_, h);
+    }
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
     out.z1 = pose_error(in.eta, ref.eta);
@@ -170,10 +178,11 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     filter_staged_ = filter_;
     if (first) {
         filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
-        out.beta = out.alpha;
+        out.beta = sat.enabled ? out.alpha.cwiseMax(-sat.beta_max).cwiseMin(sat.beta_max) : out.alpha;
         out.beta_dot.setZero();
     } else {
-        const FilterOutput f = filter_staged_.step(out.alpha, h);                           // (S-2)
+        FilterOutput f = filter_staged_.step(out.alpha, h);                                  // (S-2)
+        if (sat.enabled) f = limit_command(sat, beta_limited_, filter_.beta(), f, h);        // SPEC §12
         out.beta = f.beta;
         out.beta_dot = f.beta_dot;
     }
@@ -184,12 +193,16 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
                      p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
     staged_filter_error_ = out.beta - out.alpha;
     staged_R_ = R;
+    staged_beta_limited_ = out.beta;
+    staged_tau_demand_ = out.tau_demand;
 }
 
 void NonsingularFiniteTimeBackstepping::commit() noexcept {
     filter_ = filter_staged_;
     R_ = staged_R_;
     filter_error_ = staged_filter_error_;
+    beta_limited_ = staged_beta_limited_;
+    tau_demand_ = staged_tau_demand_;
 }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,

@@ -24,13 +24,15 @@ void FilterErrorCompensator::reset() noexcept {
     xi2_.setZero();
 }
 
-void FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, double h) noexcept {
+void FilterErrorCompensator::advance(const Mat3& R, const Vec3& filter_error, double h,
+                                     const Vec3* tau_deficit) noexcept {
     const FilterCompensatorParams& p = params_;
     if (p.discretization == Discretization::Explicit) {
         const Vec3 xi1_dot = -p.k1.cwiseProduct(xi1_) + R * filter_error + R * xi2_ -
                              p.rho1.cwiseProduct(sign(xi1_));                        // (S-3)
-        const Vec3 xi2_dot = M_inv_ * (-p.k2.cwiseProduct(xi2_) - R.transpose() * xi1_ -
-                                       p.rho2.cwiseProduct(sign(xi2_)));             // (S-4)
+        Vec3 force = -p.k2.cwiseProduct(xi2_) - R.transpose() * xi1_ - p.rho2.cwiseProduct(sign(xi2_));  // (S-4)
+        if (tau_deficit) force += *tau_deficit;  // SPEC §12
+        const Vec3 xi2_dot = M_inv_ * force;
         xi1_ += h * xi1_dot;
         xi2_ += h * xi2_dot;
         return;
@@ -43,7 +45,9 @@ void FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, doubl
         solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
         solver_h_ = h;
     }
-    xi2_ = solver_.solve(M_ * xi2_ - h * (R.transpose() * xi1_), h * p.rho2);
+    Vec3 c2 = M_ * xi2_ - h * (R.transpose() * xi1_);
+    if (tau_deficit) c2 += h * *tau_deficit;  // SPEC §12: what the actuators could not deliver
+    xi2_ = solver_.solve(c2, h * p.rho2);
 }
 
 }  // namespace shipbs

@@ -12,6 +12,9 @@ const char* status_message(Status s) noexcept {
         case Status::NonFiniteInput: return "non-finite measurement or reference: sample dropped";
         case Status::NonFiniteOutput: return "control law produced a non-finite value: output held";
         case Status::InvalidTimeStep: return "sample period must be finite and > 0: sample dropped";
+        case Status::Unattainable: return "demand beyond the actuators: least-squares allocation";
+        case Status::AllocationNotConverged: return "allocation iteration bound hit: feasible, not optimal";
+        case Status::InvalidActuatorBounds: return "actuator bounds non-finite or lower > upper";
     }
     return "unknown status";
 }

@@ -19,6 +19,7 @@ ParameterCheck check(const SimulationConfig& c) {
         r.message = "decimation must be >= 1, got " + std::to_string(c.decimation);
     }
     detail::require_positive(r, "divergence_bound", c.divergence_bound);
+    if (r.ok()) r = check(c.actuators);
     detail::require_nonnegative(r, "noise_eta_std", c.noise_eta_std);
     detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
     detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
@@ -41,9 +42,12 @@ std::size_t log_count(const SimulationConfig& c) noexcept {
 ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant,
                                          const Reference& reference, const Disturbance& disturbance,
                                          const SimulationConfig& config)
-    : controller_(controller), plant_(plant), reference_(reference), disturbance_(disturbance), config_(config) {
-    check(config).throw_if_invalid();
-}
+    : controller_(controller),
+      plant_(plant),
+      reference_(reference),
+      disturbance_(disturbance),
+      config_((check(config).throw_if_invalid(), config)),
+      actuators_(config.actuators) {}
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     x_ = x0;
@@ -51,6 +55,8 @@ void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
+    actuators_.reset();
+    tau_applied_.setZero();
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
@@ -63,7 +69,12 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt, config_.substeps);
+    tau_applied_ = out.tau;
+    if (config_.drive_through_actuators) {  // SPEC §12: the plant gets what the actuators deliver
+        actuators_.step(out.tau, input_.nu, config_.dt, actuator_output_);
+        tau_applied_ = actuator_output_.tau;
+    }
+    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_, config_.dt, config_.substeps);
     ++k_;
     return s;
 }
@@ -98,6 +109,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
             case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+            default: break;  // allocation statuses: not returned by a controller
         }
         if (severity(s) > severity(window)) window = s;
         ++summary.samples;
@@ -124,6 +136,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             put(log.xi2, row, out.xi2);
             put(log.omega1, row, out.omega1);
             put(log.omega2, row, out.omega2);
+            put(log.tau_applied, row, tau_applied_);
             if (log.status) log.status[row] = static_cast<std::int32_t>(window);
             window = Status::Ok;
             ++summary.rows;

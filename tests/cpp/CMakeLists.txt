@@ -19,7 +19,10 @@ add_executable(shipbs_tests
   test_status.cpp
   test_property.cpp
   test_reliability.cpp
-  test_scenario.cpp)
+  test_scenario.cpp
+  test_thrust_allocation.cpp
+  test_cybership2_actuators.cpp
+  test_saturation_aware.cpp)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread
 target_link_libraries(shipbs_tests PRIVATE shipbs::core doctest::doctest Threads::Threads)
 target_compile_options(shipbs_tests PRIVATE -Wall -Wextra)

@@ -11,6 +11,7 @@
 #include "shipbs/levant_differentiator.hpp"
 #include "shipbs/parameter_error.hpp"
 #include "shipbs/reference.hpp"
+#include "shipbs/saturation_aware.hpp"
 #include "shipbs/types.hpp"
 #include "shipbs/vessel_model.hpp"
 
@@ -38,6 +39,8 @@ struct ControllerParams {
     LevantDifferentiatorParams filter{};
     Discretization compensator_discretization = Discretization::Implicit;
     ActuatorLimits limits{};
+    // Saturation-aware command filter and compensator (nonsingular laws); off: clip only.
+    SaturationAwareParams saturation{};
     // Diagnostic only: feed forward the true d (ControlInput::d_true) instead of d_hat.
     bool use_true_disturbance = false;
 };

@@ -31,13 +31,21 @@ public:
     // Implicit: (S-3) as a componentwise soft-threshold by h rho1 with xi2 from the
     // previous sample, then (S-4) as the l1-regularized problem
     //   (M + h K2) xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+   solved exactly.
-    void step(const Mat3& R, const Vec3& filter_error, double h) noexcept;
+    void step(const Mat3& R, const Vec3& filter_error, double h) noexcept { advance(R, filter_error, h, nullptr); }
+
+    // The same with the actuator deficit tau - tau_demand of the period added to (S-4)
+    // (Farrell et al. 2009; SPEC §12):  M xi2' = -k2 xi2 - R' xi1 - rho2 sign(xi2) + (tau - tau_demand).
+    void step(const Mat3& R, const Vec3& filter_error, double h, const Vec3& tau_deficit) noexcept {
+        advance(R, filter_error, h, &tau_deficit);
+    }
 
     const Vec3& xi1() const noexcept { return xi1_; }
     const Vec3& xi2() const noexcept { return xi2_; }
     const FilterCompensatorParams& params() const noexcept { return params_; }
 
 private:
+    void advance(const Mat3& R, const Vec3& filter_error, double h, const Vec3* tau_deficit) noexcept;
+
     Mat3 M_, M_inv_;
     FilterCompensatorParams params_;
     Vec3 xi1_{Vec3::Zero()}, xi2_{Vec3::Zero()};

@@ -36,6 +36,10 @@ private:
     // the next period) and of the current one, applied by commit().
     Mat3 R_{Mat3::Identity()}, staged_R_{Mat3::Identity()};
     Vec3 filter_error_{Vec3::Zero()}, staged_filter_error_{Vec3::Zero()};
+    // Saturation-aware mode: the limited filter output and the law's demand of the last
+    // committed sample (the deficit tau - tau_demand drives (S-4) over the next period).
+    Vec3 beta_limited_{Vec3::Zero()}, staged_beta_limited_{Vec3::Zero()};
+    Vec3 tau_demand_{Vec3::Zero()}, staged_tau_demand_{Vec3::Zero()};
 };
 
 }  // namespace shipbs

@@ -2,7 +2,9 @@
 #pragma once
 
 #include "shipbs/actuator_limits.hpp"
+#include "shipbs/actuator_system.hpp"
 #include "shipbs/controller.hpp"
+#include "shipbs/cybership2_actuators.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/disturbance_observer.hpp"
 #include "shipbs/filter_compensator.hpp"
@@ -13,7 +15,9 @@
 #include "shipbs/nonsingular_backstepping.hpp"
 #include "shipbs/parameter_error.hpp"
 #include "shipbs/reference.hpp"
+#include "shipbs/saturation_aware.hpp"
 #include "shipbs/simulator.hpp"
+#include "shipbs/thrust_allocation.hpp"
 #include "shipbs/singular_backstepping.hpp"
 #include "shipbs/traditional_backstepping.hpp"
 #include "shipbs/types.hpp"

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 
+#include "shipbs/actuator_system.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/integrators.hpp"
@@ -29,6 +30,11 @@ struct SimulationConfig {
     // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
     // non-finite): a state of 1e80 m is as useless as NaN and would otherwise run to the end.
     double divergence_bound = 1e9;
+    // Drive the plant through CyberShip II's actuators (SPEC §12): the controller's tau is
+    // allocated, and the plant receives the tau the actuator commands deliver (held over
+    // the sample). Off (default): the plant receives the controller's tau.
+    bool drive_through_actuators = false;
+    ActuatorSystemParams actuators{};
 };
 
 ParameterCheck check(const SimulationConfig& c);
@@ -58,6 +64,7 @@ struct SimulationLog {
     double* xi2 = nullptr;
     double* omega1 = nullptr;
     double* omega2 = nullptr;
+    double* tau_applied = nullptr;  // what the plant received (tau unless drive_through_actuators)
     std::int32_t* status = nullptr;
 };
 
@@ -89,6 +96,8 @@ public:
     std::size_t sample_index() const noexcept { return k_; }
     const VesselState& state() const noexcept { return x_; }
     const SimulationConfig& config() const noexcept { return config_; }
+    const Vec3& tau_applied() const noexcept { return tau_applied_; }  // of the last step
+    const ActuatorSystem& actuators() const noexcept { return actuators_; }
 
 private:
     Controller& controller_;
@@ -101,6 +110,9 @@ private:
     std::mt19937_64 rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     ControlInput input_;
+    ActuatorSystem actuators_;
+    ActuatorSystemOutput actuator_output_;
+    Vec3 tau_applied_{Vec3::Zero()};
 };
 
 }  // namespace shipbs

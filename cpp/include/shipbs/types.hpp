@@ -17,6 +17,10 @@ enum class Status : std::int32_t {
     NonFiniteInput = -1,   // NaN/inf in a measurement or reference: sample dropped
     NonFiniteOutput = -2,  // the control law produced NaN/inf (singular law): held
     InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
+    // Actuators (thrust allocation, SPEC §12):
+    Unattainable = 15,            // tau outside what the actuators can deliver: least-squares optimum
+    AllocationNotConverged = 16,  // active-set iteration bound hit: feasible, not optimal
+    InvalidActuatorBounds = -15,  // lower > upper or non-finite actuator bounds: nothing solved
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }

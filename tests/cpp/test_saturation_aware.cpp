@@ -1,0 +1,66 @@
+// Saturation-aware command filter and compensator (SPEC §12).
+#include <doctest/doctest.h>
+
+#include "test_support.hpp"
+
+using namespace shipbs;
+
+TEST_CASE("limited command filter: limits hold, unlimited output passes through unchanged") {
+    SaturationAwareParams p;
+    p.enabled = true;
+    p.beta_max = Vec3(0.3, 0.2, 0.1);
+    p.beta_rate_max = Vec3(1.0, 0.5, 2.0);
+    FilterOutput f;
+    f.beta = Vec3(0.1, -0.05, 0.05);
+    f.beta_dot = Vec3(0.2, -0.1, 0.5);
+    const Vec3 prev(0.0998, -0.0499, 0.0495);
+    const FilterOutput same = limit_command(p, prev, prev, f, 1e-3);
+    CHECK(same.beta == f.beta);
+    CHECK(same.beta_dot == f.beta_dot);
+    // Far away: rate-limited towards the target, then magnitude-limited.
+    f.beta = Vec3(1.0, -1.0, 0.2);
+    const FilterOutput lim = limit_command(p, Vec3(0.29, 0.0, 0.0), prev, f, 0.1);
+    CHECK(lim.beta[0] == doctest::Approx(0.3));                   // magnitude
+    CHECK(lim.beta[1] == doctest::Approx(-0.05));                 // rate 0.5 over 0.1 s
+    CHECK(lim.beta[2] == doctest::Approx(0.1));                   // magnitude (rate allows 0.2)
+    CHECK(lim.beta_dot[0] == doctest::Approx((0.3 - 0.29) / 0.1));
+    CHECK(check(SaturationAwareParams{}).ok());
+    p.beta_rate_max[1] = -1.0;
+    CHECK(check(p).parameter == "saturation.beta_rate_max[1]");
+}
+
+TEST_CASE("saturation-aware with no limit active equals the clip-only law") {
+    const VesselModel model(cybership2());
+    ControllerParams clip, aware;
+    aware.saturation.enabled = true;
+    const PaperReference ref;
+    const PaperDisturbance dist(0.1);
+    SimulationConfig c;
+    c.duration = 20.0;
+    ControllerOutput o1, o2;
+    NonsingularFiniteTimeBackstepping a(model, clip), b(model, aware);
+    ClosedLoopSimulator s1(a, model, ref, dist, c), s2(b, model, ref, dist, c);
+    s1.reset(test::paper_initial_state());
+    s2.reset(test::paper_initial_state());
+    double worst = 0.0;
+    for (int k = 0; k < 20000; ++k) {
+        s1.step(o1);
+        s2.step(o2);
+        worst = std::max(worst, (o1.tau - o2.tau).cwiseAbs().maxCoeff());
+    }
+    CHECK(worst == 0.0);
+}
+
+TEST_CASE("deficit in the compensator: xi2 absorbs what the actuators did not deliver") {
+    // One implicit step from xi = 0 with R = I and no filter error: (M + h K2) xi2 + h rho2 Sign(xi2)
+    // = h deficit, so a deficit below rho2 leaves xi2 = 0 and a large one gives xi2 > 0 in surge.
+    const VesselModel model(cybership2());
+    FilterErrorCompensator c(model);
+    c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3(5.0, 0.0, 0.0));
+    CHECK(c.xi2().isZero());
+    c.reset();
+    c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3(110.0, 0.0, 0.0));
+    // surge decoupled in M: (25.8 + 0.12) xi = 1e-3 (110 - 10)
+    CHECK(c.xi2()[0] == doctest::Approx(0.1 / (25.8 + 0.12)));
+    CHECK(c.xi2()[1] == 0.0);
+}
