@@ -204,6 +204,27 @@ int main(int argc, char** argv) {
         };
     };
 
+    // Allocation: demands from the paper scenario's tau scaled into CyberShip II's envelope
+    // (`scale` 0.05: mostly attainable; 1: far beyond), the bounds of a cruising state.
+    const CyberShip2Actuators cs2;
+    auto allocation_case = [&](double scale, bool constrained) {
+        return [&, scale, constrained]() -> Timed {
+            const Sample* r = ns_rec().data();
+            auto alloc = std::make_shared<ThrustAllocator>(allocation_params(cs2));
+            ActuatorCommand u;
+            u << 20.0, 20.0, 0.0, 0.0, 0.0;
+            const ForceBounds b = cs2.force_bounds(u, Vec3(0.1, 0.0, 0.0), 1.0);
+            auto out = std::make_shared<AllocationResult>();
+            if (!constrained)
+                return {[alloc, r, scale](std::size_t i) { keep(alloc->pseudo_inverse(scale * r[i].out.tau)); },
+                        touch_samples(r)};
+            return {[alloc, out, r, scale, b](std::size_t i) {
+                        keep(alloc->allocate(scale * r[i].out.tau, b.lower, b.upper, *out));
+                    },
+                    touch_samples(r)};
+        };
+    };
+
     const std::vector<Case> cases = {
         {"vessel_dynamics", "VesselModel::dynamics (1)",
          [&]() -> Timed {
@@ -240,6 +261,19 @@ int main(int argc, char** argv) {
          closed_loop_case(ControllerKind::Singular)},
         {"closed_loop_sample_nonsingular", "ClosedLoopSimulator::step, 1 RK4 substep, nonsingular",
          closed_loop_case(ControllerKind::Nonsingular)},
+        {"allocation_pseudo_inverse", "ThrustAllocator::pseudo_inverse", allocation_case(0.05, false)},
+        {"allocation_box_small_tau", "ThrustAllocator::allocate, tau x 0.05 (mostly attainable)",
+         allocation_case(0.05, true)},
+        {"allocation_box_large_tau", "ThrustAllocator::allocate, tau x 1 (unattainable: active set)",
+         allocation_case(1.0, true)},
+        {"actuator_system_step", "ActuatorSystem::step (bounds, allocation, commands, delivered tau)",
+         [&]() -> Timed {
+             const Sample* r = ns_rec().data();
+             auto sys = std::make_shared<ActuatorSystem>();
+             auto out = std::make_shared<ActuatorSystemOutput>();
+             return {[sys, out, r](std::size_t i) { keep(sys->step(0.05 * r[i].out.tau, r[i].in.nu, kH, *out)); },
+                     touch_samples(r)};
+         }},
     };
 
     const double per_ns = tsc_per_ns(opt.calibrate_ms);

@@ -9,7 +9,7 @@ if(NOT SKBUILD)
 endif()
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(_core MODULE module.cpp)
+pybind11_add_module(_core MODULE module.cpp actuators.cpp)
 target_link_libraries(_core PRIVATE shipbs::core)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 

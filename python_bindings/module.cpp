@@ -51,6 +51,8 @@ struct handle_type_name<shipbs_py::OptionalArrayLike> {
 using shipbs_py::ArrayLike;
 using shipbs_py::OptionalArrayLike;
 
+void bind_actuators(py::module_& m);  // actuators.cpp
+
 namespace {
 
 // ---- conversions --------------------------------------------------------------------
@@ -223,7 +225,8 @@ ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, Arr
                                    ArrayLike l1, ArrayLike l2, const std::string& observer_d,
                                    const std::string& filter_d, const std::string& compensator_d,
                                    OptionalArrayLike magnitude, OptionalArrayLike rate,
-                                   bool use_true_disturbance) {
+                                   bool use_true_disturbance, bool saturation_aware, OptionalArrayLike beta_max,
+                                   OptionalArrayLike beta_rate_max) {
     ControllerParams p;
     p.k1 = vec3(k1, "k1", true);
     p.k2 = vec3(k2, "k2", true);
@@ -242,6 +245,9 @@ ControllerParams controller_params(ArrayLike k1, ArrayLike k2, ArrayLike s1, Arr
     if (!magnitude.is_none()) p.limits.magnitude = vec3(magnitude, "limits['magnitude']", true);
     if (!rate.is_none()) p.limits.rate = vec3(rate, "limits['rate']", true);
     p.use_true_disturbance = use_true_disturbance;
+    p.saturation.enabled = saturation_aware;
+    if (!beta_max.is_none()) p.saturation.beta_max = vec3(beta_max, "saturation['beta_max']", true);
+    if (!beta_rate_max.is_none()) p.saturation.beta_rate_max = vec3(beta_rate_max, "saturation['beta_rate_max']", true);
     check(p).throw_if_invalid();
     return p;
 }
@@ -269,6 +275,11 @@ py::dict params_dict(const ControllerParams& p) {
     limits["rate"] = out(p.limits.rate);
     d["limits"] = limits;
     d["use_true_disturbance"] = p.use_true_disturbance;
+    py::dict saturation;
+    saturation["enabled"] = p.saturation.enabled;
+    saturation["beta_max"] = out(p.saturation.beta_max);
+    saturation["beta_rate_max"] = out(p.saturation.beta_rate_max);
+    d["saturation"] = saturation;
     return d;
 }
 
@@ -286,14 +297,14 @@ void require_finite(const Vec3& v, const std::string& name) {
 // ---- simulation -------------------------------------------------------------------------
 
 const char* const kLogNames[] = {"eta",   "nu",       "eta_d", "tau", "tau_demand", "d",      "d_hat", "z1",
-                                 "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2"};
+                                 "z2",    "alpha",    "beta",  "beta_dot", "xi1",   "xi2",    "omega1", "omega2", "tau_applied"};
 
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, double dt, int substeps,
                           const std::string& integrator_name, double duration, ArrayLike noise_eta_std,
                           ArrayLike noise_nu_std, std::uint64_t seed, int decimation, bool wrap_heading,
                           bool stop_on_error, const std::optional<std::vector<std::string>>& fields,
-                          double divergence_bound) {
+                          double divergence_bound, const ActuatorSystem* actuators) {
     SimulationConfig c;
     c.dt = dt;
     c.substeps = substeps;
@@ -306,6 +317,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     c.wrap_measured_heading = wrap_heading;
     c.stop_on_error = stop_on_error;
     c.divergence_bound = divergence_bound;
+    if (actuators) {
+        c.drive_through_actuators = true;
+        c.actuators = actuators->params();
+    }
     VesselState x0;
     x0.eta = vec3(eta0, "eta0");
     x0.nu = vec3(nu0, "nu0");
@@ -323,7 +338,7 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     log.status = status.mutable_data();
     double** slots[] = {&log.eta, &log.nu,    &log.eta_d, &log.tau,      &log.tau_demand, &log.d,
                         &log.d_hat, &log.z1,  &log.z2,    &log.alpha,    &log.beta,       &log.beta_dot,
-                        &log.xi1, &log.xi2,   &log.omega1, &log.omega2};
+                        &log.xi1, &log.xi2,   &log.omega1, &log.omega2, &log.tau_applied};
     arrays["t"] = t;
     const std::size_t n_logs = sizeof(slots) / sizeof(slots[0]);
     if (fields) {  // unknown names are an error, not silently nothing
@@ -386,6 +401,9 @@ PYBIND11_MODULE(_core, m) {
         .value("NonFiniteInput", Status::NonFiniteInput)
         .value("NonFiniteOutput", Status::NonFiniteOutput)
         .value("InvalidTimeStep", Status::InvalidTimeStep)
+        .value("Unattainable", Status::Unattainable)
+        .value("AllocationNotConverged", Status::AllocationNotConverged)
+        .value("InvalidActuatorBounds", Status::InvalidActuatorBounds)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");
@@ -698,11 +716,13 @@ PYBIND11_MODULE(_core, m) {
            ArrayLike s2, ArrayLike gamma, ArrayLike rho1, ArrayLike rho2, ArrayLike kappa1, ArrayLike kappa2,
            ArrayLike l1, ArrayLike l2, const std::string& observer_d, const std::string& filter_d,
            const std::string& compensator_d, OptionalArrayLike magnitude, OptionalArrayLike rate,
-           bool use_true_disturbance) {
+           bool use_true_disturbance, bool saturation_aware, OptionalArrayLike beta_max,
+           OptionalArrayLike beta_rate_max) {
             const ControllerKind k = controller_kind(kind);
             const ControllerParams p =
                 controller_params(k1, k2, s1, s2, gamma, rho1, rho2, kappa1, kappa2, l1, l2, observer_d, filter_d,
-                                  compensator_d, magnitude, rate, use_true_disturbance);
+                                  compensator_d, magnitude, rate, use_true_disturbance, saturation_aware, beta_max,
+                                  beta_rate_max);
             return make_controller(k, model, p);
         },
         py::arg("kind"), py::arg("model"), py::kw_only(), py::arg("k1") = 0.05, py::arg("k2") = 120.0,
@@ -711,9 +731,12 @@ PYBIND11_MODULE(_core, m) {
         py::arg("l2") = 4000.0, py::arg("observer_discretization") = "implicit",
         py::arg("filter_discretization") = "implicit", py::arg("compensator_discretization") = "implicit",
         py::arg("magnitude_limit") = py::none(), py::arg("rate_limit") = py::none(),
-        py::arg("use_true_disturbance") = false,
+        py::arg("use_true_disturbance") = false, py::arg("saturation_aware") = false,
+        py::arg("beta_max") = py::none(), py::arg("beta_rate_max") = py::none(),
         "Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.\n"
-        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.");
+        "Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.\n"
+        "saturation_aware: the limited command filter (beta_max, beta_rate_max) and the deficit\n"
+        "tau - tau_demand in the compensator (nonsingular laws; SPEC §12).");
 
     // -- integrators and simulation
     m.def(
@@ -740,10 +763,14 @@ PYBIND11_MODULE(_core, m) {
           py::arg("noise_eta_std") = 0.0, py::arg("noise_nu_std") = 0.0, py::arg("seed") = 0,
           py::arg("decimation") = 1, py::arg("wrap_heading") = false, py::arg("stop_on_error") = false,
           py::arg("fields") = py::none(), py::arg("divergence_bound") = SimulationConfig{}.divergence_bound,
+          py::arg("actuators") = py::none(),
           "Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict\n"
           "of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only\n"
           "the first summary['rows'] rows are written). Do not step the same controller from another\n"
-          "thread meanwhile.");
+          "thread meanwhile. actuators: an ActuatorSystem (its parameters) drives the plant through\n"
+          "CyberShip II's actuators; tau_applied logs what the plant received.");
+
+    bind_actuators(m);
 
     m.attr("__version__") = "0.1.0";
 }

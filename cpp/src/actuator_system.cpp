@@ -19,7 +19,8 @@ ParameterCheck check(const ActuatorSystemParams& p) {
 }
 
 ActuatorSystem::ActuatorSystem(const ActuatorSystemParams& params)
-    : model_((check(params).throw_if_invalid(), params.actuators)),
+    : params_(params),
+      model_((check(params).throw_if_invalid(), params.actuators)),
       allocator_(allocation_params(model_, params.effort_weight, params.error_weight)) {}
 
 Status ActuatorSystem::step(const Vec3& tau_command, const Vec3& nu, double h, ActuatorSystemOutput& out) noexcept {

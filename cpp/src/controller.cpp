@@ -178,7 +178,8 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     filter_staged_ = filter_;
     if (first) {
         filter_staged_.reset(out.alpha);  // beta(0) = alpha(0), w(0) = 0: beta' = 0
-        out.beta = sat.enabled ? out.alpha.cwiseMax(-sat.beta_max).cwiseMin(sat.beta_max) : out.alpha;
+        // Saturation-aware: beta(0) = nu(0) (z2(0) = 0), then rate-limited towards the filter.
+        out.beta = sat.enabled ? in.nu.cwiseMax(-sat.beta_max).cwiseMin(sat.beta_max) : out.alpha;
         out.beta_dot.setZero();
     } else {
         FilterOutput f = filter_staged_.step(out.alpha, h);                                  // (S-2)
@@ -189,8 +190,10 @@ void NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h
     out.z2 = in.nu - out.beta;
     out.omega2 = out.z2 - out.xi2;
     const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
+    // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
+    const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
-                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));  // (S-5)
+                     p.k2.cwiseProduct(velocity_error) - d - p.s2.cwiseProduct(sig(out.omega2, p.gamma));
     staged_filter_error_ = out.beta - out.alpha;
     staged_R_ = R;
     staged_beta_limited_ = out.beta;

@@ -17,6 +17,7 @@ FilterErrorCompensator::FilterErrorCompensator(const VesselModel& model,
                                                const FilterCompensatorParams& params)
     : M_(model.M()), M_inv_(model.M_inv()), params_(params) {
     check(params).throw_if_invalid();
+    deficit_solver_.set_matrix(M_);
 }
 
 void FilterErrorCompensator::reset() noexcept {
@@ -30,8 +31,10 @@ void FilterErrorCompensator::advance(const Mat3& R, const Vec3& filter_error, do
     if (p.discretization == Discretization::Explicit) {
         const Vec3 xi1_dot = -p.k1.cwiseProduct(xi1_) + R * filter_error + R * xi2_ -
                              p.rho1.cwiseProduct(sign(xi1_));                        // (S-3)
-        Vec3 force = -p.k2.cwiseProduct(xi2_) - R.transpose() * xi1_ - p.rho2.cwiseProduct(sign(xi2_));  // (S-4)
-        if (tau_deficit) force += *tau_deficit;  // SPEC §12
+        const Vec3 force = tau_deficit ? Vec3(-R.transpose() * xi1_ - p.rho2.cwiseProduct(sign(xi2_)) +
+                                              *tau_deficit)  // (S-4'), SPEC §12
+                                       : Vec3(-p.k2.cwiseProduct(xi2_) - R.transpose() * xi1_ -
+                                              p.rho2.cwiseProduct(sign(xi2_)));  // (S-4)
         const Vec3 xi2_dot = M_inv_ * force;
         xi1_ += h * xi1_dot;
         xi2_ += h * xi2_dot;
@@ -40,14 +43,17 @@ void FilterErrorCompensator::advance(const Mat3& R, const Vec3& filter_error, do
     // (S-3) implicit: (1 + h k1) xi1+ + h rho1 Sign(xi1+) ∋ xi1 + h R (beta - alpha + xi2).
     const Vec3 c1 = xi1_ + h * (R * (filter_error + xi2_));
     xi1_ = soft_threshold(c1, h * p.rho1).cwiseQuotient(Vec3::Ones() + h * p.k1);
+    // (S-4') implicit: M xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+ + h (tau - tau_demand).
+    if (tau_deficit) {
+        xi2_ = deficit_solver_.solve(M_ * xi2_ - h * (R.transpose() * xi1_) + h * *tau_deficit, h * p.rho2);
+        return;
+    }
     // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
     if (h != solver_h_) {
         solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
         solver_h_ = h;
     }
-    Vec3 c2 = M_ * xi2_ - h * (R.transpose() * xi1_);
-    if (tau_deficit) c2 += h * *tau_deficit;  // SPEC §12: what the actuators could not deliver
-    xi2_ = solver_.solve(c2, h * p.rho2);
+    xi2_ = solver_.solve(M_ * xi2_ - h * (R.transpose() * xi1_), h * p.rho2);
 }
 
 }  // namespace shipbs

@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from . import _core
 from ._core import (
+    ActuatorSystem,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
+    CyberShip2Actuators,
     Disturbance,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
@@ -23,6 +25,7 @@ from ._core import (
     SampledDisturbance,
     SampledReference,
     SinusoidalDisturbance,
+    ThrustAllocator,
     VesselModel,
     cybership2,
     cybership2_skjetne2004,
@@ -33,6 +36,7 @@ from ._core import (
 )
 from .results import RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
+from .actuators import lab_scenario
 from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
 from . import metrics
 # The function shadows its module as an attribute of the package (shipbs.sweep(...));
@@ -46,6 +50,7 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
+    "ActuatorSystem", "CyberShip2Actuators", "ThrustAllocator", "lab_scenario",
     "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
     "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",

@@ -27,6 +27,7 @@ from typing import Any
 from . import _core
 from ._sweep_plan import check_fields, parse_distribution, plan
 from ._sweep_run import _CHOICES, _INTS, check_value, metric_names
+from .actuators import lab_scenario
 from .scenario import paper_scenario
 
 SWEEP_KEYS = {
@@ -39,6 +40,7 @@ SWEEP_KEYS = {
     "executor": "'threads' (default) or 'processes'",
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
+    "scenario": "'paper' (default) or 'lab' (shipbs.actuators.lab_scenario: limits, saturation-aware, (50)/30)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
 TABLES = ("sweep", "base", "grid", "random", "runs", "plots")
@@ -98,7 +100,11 @@ def parse(doc: dict) -> tuple[dict, dict]:
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
-    kwargs["scenario"] = paper_scenario().replace(vessel=getattr(_core, vessel)())
+    preset = opts.get("scenario", "paper")
+    if preset not in ("paper", "lab"):
+        raise ConfigError(f"sweep.scenario must be 'paper' or 'lab', got {preset!r}")
+    base_scenario = paper_scenario() if preset == "paper" else lab_scenario()
+    kwargs["scenario"] = base_scenario.replace(vessel=getattr(_core, vessel)())
 
     try:
         base = check_fields(_table(doc, "base"), "base")

@@ -34,6 +34,8 @@ OTHER_FIELDS = {
     "plant_D_scale": "factor on every damping coefficient in the plant only",
     "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
+    "saturation_aware": "true: the saturation-aware filter and compensator (SPEC §12)",
+    "actuators": "true: drive the plant through CyberShip II's actuators",
 }
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
@@ -42,7 +44,8 @@ OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 _CHOICES = {"controller": CONTROLLERS, "integrator": ("rk4", "euler"),
-            "discretization": ("implicit", "explicit"),
+            "discretization": ("implicit", "explicit"), "saturation_aware": (True, False),
+            "actuators": (True, False),
             **{k: ("implicit", "explicit") for k in DISCRETIZATION_FIELDS}}
 _INTS = ("substeps", "seed", "decimation")
 _VECTORS = ("eta0", "nu0")
@@ -61,8 +64,9 @@ def check_value(name: str, value: Any, where: str) -> None:
         if value not in _CHOICES[name]:
             raise ValueError(f"{where} must be one of {', '.join(map(repr, _CHOICES[name]))}, got {value!r}")
     elif name == "disturbance":
-        if value not in ("paper", "paper_tenth", "zero") and not is_vector(value):
-            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'zero' or a length-3 list, got {value!r}")
+        if value not in ("paper", "paper_tenth", "paper_lab", "zero") and not is_vector(value):
+            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'paper_lab', 'zero' or a length-3 list, "
+                             f"got {value!r}")
     elif name in _INTS:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{where} must be an integer, got {value!r}")
@@ -114,6 +118,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
     limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
     if limits:
         kwargs["limits"] = limits
+    for flag in ("saturation_aware", "actuators"):
+        if flag in fields:
+            kwargs[flag] = bool(fields[flag])
     if "plant_M_scale" in fields or "plant_D_scale" in fields:
         sm = _number(fields.get("plant_M_scale", 1.0), "plant_M_scale")
         sd = _number(fields.get("plant_D_scale", 1.0), "plant_D_scale")
@@ -135,7 +142,7 @@ def _number(value: Any, name: str) -> float:
 def _scaled_disturbance(spec: Any, scale: float) -> Any:
     if not math.isfinite(scale):
         raise ValueError(f"disturbance_scale must be finite, got {scale!r}")
-    presets = {"paper": 1.0, "paper_tenth": 0.1}
+    presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
     if isinstance(spec, str) and spec in presets:
         return _core.PaperDisturbance(presets[spec] * scale)  # (50) times the factor
     if spec is None or (isinstance(spec, str) and spec == "zero"):

@@ -12,7 +12,7 @@ import numpy as np
 # (N, 3) logs, in the order of the C++ SimulationLog.
 VECTOR_FIELDS = (
     "eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
-    "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
+    "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2", "tau_applied",
 )
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
 

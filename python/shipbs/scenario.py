@@ -56,6 +56,9 @@ class Scenario:
                  a constant length-3 vector, a callable t -> d, a shipbs.Disturbance, or a dict
                  {"t": (N,), "d": (N, 3)} of uniform samples.
     Callables are evaluated in Python before the run (see shipbs.simulate).
+    limits, saturation_aware, actuators: the defaults of the simulate() arguments of the same
+    names (actuator limits, the saturation-aware law, driving the plant through CyberShip II's
+    actuators); shipbs.actuators.lab_scenario() sets all three.
     """
 
     vessel: _core.VesselModel = field(default_factory=_core.cybership2)
@@ -65,6 +68,9 @@ class Scenario:
     disturbance: DisturbanceSpec = "paper"
     gains: Gains = field(default_factory=Gains)
     duration: float = 300.0
+    limits: Any = None
+    saturation_aware: Any = False
+    actuators: Any = False
 
     def replace(self, **changes: Any) -> "Scenario":
         """A copy with the given fields changed (dataclasses.replace)."""

@@ -27,13 +27,17 @@ _RUNNING_LOCK = threading.Lock()
 def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
                     gains: Optional[Gains] = None, discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                    saturation_aware: Union[bool, Mapping[str, Any]] = False,
                     **gain_values: Any) -> _core.Controller:
     """A controller by name: "traditional" (46), "singular" (47), "nonsingular" (S-5) or
     "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains) updated by keyword
     values (k1=..., l2=..., scalars or length-3); defaults are the paper's. ``model``
     defaults to cybership2(). ``discretization`` is "implicit", "explicit" or a dict per
     component ("observer", "filter", "compensator"); ``limits`` a dict with "magnitude"
-    and/or "rate" (scalars or length-3). Raises ValueError naming a bad parameter.
+    and/or "rate" (scalars or length-3). ``saturation_aware`` (True or a dict with "beta_max"
+    and/or "beta_rate_max") turns on the saturation-aware filter and compensator of the
+    nonsingular laws (SPEC §12; defaults in shipbs.actuators.saturation_defaults). Raises
+    ValueError naming a bad parameter.
     """
     if not isinstance(name, str):
         raise TypeError(f"controller must be a str, got {type(name).__name__}")
@@ -46,11 +50,14 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
     values.update(gain_values)
     disc = _discretization(discretization)
     lim = _limits(limits)
+    vessel = model if model is not None else _core.cybership2()
+    from .actuators import saturation_options  # the saturation-aware defaults live there
+    sat = saturation_options(saturation_aware, lim, vessel)
     return _core.make_controller(
-        name, model if model is not None else _core.cybership2(), **values,
+        name, vessel, **values,
         observer_discretization=disc["observer"], filter_discretization=disc["filter"],
         compensator_discretization=disc["compensator"], magnitude_limit=lim.get("magnitude"),
-        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance))
+        rate_limit=lim.get("rate"), use_true_disturbance=bool(use_true_disturbance), **sat)
 
 
 def _fields(spec: Optional[Sequence[str]]) -> tuple[str, ...]:
@@ -153,12 +160,12 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
     if spec is None:
         return _core.ConstantDisturbance(0.0)
     if isinstance(spec, str):
-        presets = {"paper": 1.0, "paper_tenth": 0.1}
+        presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
         if spec in presets:
             return _core.PaperDisturbance(presets[spec])
         if spec == "zero":
             return _core.ConstantDisturbance(0.0)
-        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'zero', a length-3 constant, "
+        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'paper_lab', 'zero', a length-3 constant, "
                          f"a callable, a Disturbance or a dict of samples, got {spec!r}")
     if isinstance(spec, _core.Disturbance):
         return spec
@@ -188,7 +195,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              decimation: int = 1, duration: Optional[float] = None, plant: Optional[_core.VesselModel] = None,
              limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
              wrap_heading: bool = False, stop_on_error: bool = False,
-             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9) -> SimulationResult:
+             fields: Optional[Sequence[str]] = None, divergence_bound: float = 1e9,
+             saturation_aware: Union[None, bool, Mapping[str, Any]] = None,
+             actuators: Union[None, bool, _core.ActuatorSystem] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` with tau held; the plant is integrated with
@@ -199,7 +208,10 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default
     all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
     for long runs. The run stops with ``summary["plant_diverged"]`` once a plant state
-    component exceeds ``divergence_bound`` in magnitude (or is non-finite). The loop runs in
+    component exceeds ``divergence_bound`` in magnitude (or is non-finite). ``limits``,
+    ``saturation_aware`` (see make_controller) and ``actuators`` (True or an ActuatorSystem:
+    the plant receives what CyberShip II's actuators deliver, logged as ``tau_applied``)
+    default to the scenario's. The loop runs in
     C++ without the GIL, so threads
     run simulations in parallel. Python callables for the reference or disturbance are
     evaluated once, before the run, on all plant stage times (spacing dt / (2 substeps)).
@@ -235,13 +247,22 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if discretization != "implicit" or limits is not None or use_true_disturbance:
+        if discretization != "implicit" or limits is not None or use_true_disturbance or saturation_aware is not None:
             raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
                              "simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
+        limits = sc.limits if limits is None else limits
         ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
-                               limits=limits, use_true_disturbance=use_true_disturbance)
+                               limits=limits, use_true_disturbance=use_true_disturbance,
+                               saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware)
+    act = sc.actuators if actuators is None else actuators
+    if act is True:
+        act = _core.ActuatorSystem()
+    elif act is False:
+        act = None
+    elif not isinstance(act, _core.ActuatorSystem):
+        raise TypeError(f"actuators must be a bool or a shipbs.ActuatorSystem, got {type(act).__name__}")
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
         callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)
@@ -261,7 +282,7 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
             dt=float(dt), substeps=int(substeps), integrator=integrator, duration=float(dur),
             noise_eta_std=noise_eta, noise_nu_std=noise_nu, seed=int(seed), decimation=int(decimation),
             wrap_heading=bool(wrap_heading), stop_on_error=bool(stop_on_error), fields=list(logged),
-            divergence_bound=float(divergence_bound))
+            divergence_bound=float(divergence_bound), actuators=act)
     finally:
         with _RUNNING_LOCK:
             _RUNNING.discard(id(ctrl))
@@ -275,7 +296,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         "seed": int(seed), "decimation": int(decimation), "limits": limits, "plant_differs": plant is not None,
         "use_true_disturbance": bool(ctrl.params["use_true_disturbance"]), "wrap_heading": bool(wrap_heading),
         "stop_on_error": bool(stop_on_error), "divergence_bound": float(divergence_bound),
+        "saturation_aware": bool(ctrl.params["saturation"]["enabled"]), "actuators": act is not None,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in ctrl.params.items()
-                  if k not in ("discretization", "limits", "use_true_disturbance")},
+                  if k not in ("discretization", "limits", "use_true_disturbance", "saturation")},
     }
     return SimulationResult(arrays, name, float(dt), config, counts)

@@ -29,38 +29,49 @@ TEST_CASE("limited command filter: limits hold, unlimited output passes through 
     CHECK(check(p).parameter == "saturation.beta_rate_max[1]");
 }
 
-TEST_CASE("saturation-aware with no limit active equals the clip-only law") {
+TEST_CASE("saturation-aware with no limit active: the clip-only law after the transient") {
     const VesselModel model(cybership2());
     ControllerParams clip, aware;
     aware.saturation.enabled = true;
     const PaperReference ref;
     const PaperDisturbance dist(0.1);
     SimulationConfig c;
-    c.duration = 20.0;
+    c.duration = 30.0;
     ControllerOutput o1, o2;
     NonsingularFiniteTimeBackstepping a(model, clip), b(model, aware);
     ClosedLoopSimulator s1(a, model, ref, dist, c), s2(b, model, ref, dist, c);
     s1.reset(test::paper_initial_state());
     s2.reset(test::paper_initial_state());
-    double worst = 0.0;
-    for (int k = 0; k < 20000; ++k) {
+    // Only beta(0) differs (nu(0) for alpha(0)); from the second sample the limited filter
+    // passes the unlimited one through, and the deficit is zero.
+    double worst = 0.0, worst_late = 0.0;
+    for (int k = 0; k <= 30000; ++k) {
         s1.step(o1);
         s2.step(o2);
-        worst = std::max(worst, (o1.tau - o2.tau).cwiseAbs().maxCoeff());
+        const double dz = (o1.z1 - o2.z1).cwiseAbs().maxCoeff();
+        worst = std::max(worst, dz);
+        if (k >= 20000) worst_late = std::max(worst_late, dz);
+        if (k > 0) CHECK(o2.xi2.isZero());
     }
-    CHECK(worst == 0.0);
+    CHECK(worst > 0.0);
+    CHECK(worst_late <= 1e-7);
 }
 
 TEST_CASE("deficit in the compensator: xi2 absorbs what the actuators did not deliver") {
-    // One implicit step from xi = 0 with R = I and no filter error: (M + h K2) xi2 + h rho2 Sign(xi2)
-    // = h deficit, so a deficit below rho2 leaves xi2 = 0 and a large one gives xi2 > 0 in surge.
+    // One implicit step of (S-4') from xi = 0 with R = I and no filter error:
+    // M xi2 + h rho2 Sign(xi2) ∋ h deficit, so a deficit below rho2 leaves xi2 = 0 and a
+    // large one gives xi2 > 0 in surge; it integrates (no -k2 xi2 decay) until the deficit ends.
     const VesselModel model(cybership2());
     FilterErrorCompensator c(model);
     c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3(5.0, 0.0, 0.0));
     CHECK(c.xi2().isZero());
     c.reset();
     c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3(110.0, 0.0, 0.0));
-    // surge decoupled in M: (25.8 + 0.12) xi = 1e-3 (110 - 10)
-    CHECK(c.xi2()[0] == doctest::Approx(0.1 / (25.8 + 0.12)));
+    // surge decoupled in M: 25.8 xi = 1e-3 (110 - 10)
+    CHECK(c.xi2()[0] == doctest::Approx(0.1 / 25.8));
     CHECK(c.xi2()[1] == 0.0);
+    c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3(110.0, 0.0, 0.0));
+    CHECK(c.xi2()[0] == doctest::Approx(0.2 / 25.8));  // integrates
+    for (int k = 0; k < 300; ++k) c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3::Zero());
+    CHECK(c.xi2()[0] == 0.0);  // back to zero in finite time: rho2 / m11 = 0.39 m/s^2 from 0.0078 m/s
 }

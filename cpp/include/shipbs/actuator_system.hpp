@@ -34,10 +34,12 @@ public:
     Status step(const Vec3& tau_command, const Vec3& nu, double h, ActuatorSystemOutput& out) noexcept;
 
     const ActuatorCommand& command() const noexcept { return u_; }
+    const ActuatorSystemParams& params() const noexcept { return params_; }
     const CyberShip2Actuators& actuators() const noexcept { return model_; }
     const ThrustAllocator& allocator() const noexcept { return allocator_; }
 
 private:
+    ActuatorSystemParams params_;
     CyberShip2Actuators model_;
     ThrustAllocator allocator_;
     ActuatorCommand u_{ActuatorCommand::Zero()};

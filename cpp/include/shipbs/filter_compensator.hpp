@@ -33,8 +33,11 @@ public:
     //   (M + h K2) xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+   solved exactly.
     void step(const Mat3& R, const Vec3& filter_error, double h) noexcept { advance(R, filter_error, h, nullptr); }
 
-    // The same with the actuator deficit tau - tau_demand of the period added to (S-4)
-    // (Farrell et al. 2009; SPEC §12):  M xi2' = -k2 xi2 - R' xi1 - rho2 sign(xi2) + (tau - tau_demand).
+    // Saturation-aware (S-4'), with the actuator deficit tau - tau_demand of the period
+    // (Farrell et al. 2009; SPEC §12):  M xi2' = -R' xi1 - rho2 sign(xi2) + (tau - tau_demand).
+    // Its -k2 xi2 moves into the law as -k2 omega2 (same omega dynamics as (S-4) with
+    // -k2 z2), so xi2 integrates the deficit until the demand is what the actuators
+    // deliver, and decays in finite time (rho2) once they deliver it.
     void step(const Mat3& R, const Vec3& filter_error, double h, const Vec3& tau_deficit) noexcept {
         advance(R, filter_error, h, &tau_deficit);
     }
@@ -50,6 +53,7 @@ private:
     FilterCompensatorParams params_;
     Vec3 xi1_{Vec3::Zero()}, xi2_{Vec3::Zero()};
     L1QuadraticSolver3 solver_;
+    L1QuadraticSolver3 deficit_solver_;  // for M: the implicit step of (S-4')
     double solver_h_ = 0.0;  // h for which solver_ holds M + h K2
 };
 

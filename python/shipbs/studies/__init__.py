@@ -1,0 +1,1 @@
+"""Studies beyond the paper: each module has run(out_dir, quick) -> Markdown (HELPERS.md)."""

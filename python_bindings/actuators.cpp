@@ -1,0 +1,200 @@
+// Bindings of CyberShip II's actuators, the thrust allocator and the actuator loop
+// (SPEC §12). Vectors in and out as NumPy arrays of shape (3,) or (5,); returned
+// arrays are fresh read-only copies. Bad input raises ValueError naming the argument.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <string>
+
+#include "shipbs/shipbs.hpp"
+
+namespace py = pybind11;
+using namespace shipbs;
+
+namespace {
+
+template <int N>
+Eigen::Matrix<double, N, 1> vector_arg(const py::object& obj, const std::string& name, bool finite = true) {
+    if (obj.is_none() || py::isinstance<py::str>(obj))
+        throw py::type_error(name + " must be an array of " + std::to_string(N) + " numbers");
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+    if (!a) {
+        PyErr_Clear();
+        throw py::type_error(name + " must be an array of " + std::to_string(N) + " numbers");
+    }
+    Eigen::Matrix<double, N, 1> v;
+    if (a.ndim() == 0) {
+        v.setConstant(*a.data());
+    } else if (a.ndim() == 1 && a.shape(0) == N) {
+        for (int i = 0; i < N; ++i) v[i] = a.data()[i];
+    } else {
+        throw py::value_error(name + " must have shape (" + std::to_string(N) + ",) or be a scalar");
+    }
+    if (finite && !v.allFinite()) throw py::value_error(name + " must be finite");
+    return v;
+}
+
+template <typename Derived>
+py::array_t<double> array_out(const Eigen::MatrixBase<Derived>& m) {
+    py::array_t<double> a = m.cols() == 1 ? py::array_t<double>(m.rows())
+                                          : py::array_t<double>({m.rows(), m.cols()});
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index j = 0; j < m.cols(); ++j) a.mutable_data()[i * m.cols() + j] = m(i, j);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return a;
+}
+
+double period(double h) {
+    if (!(std::isfinite(h) && h > 0.0)) throw py::value_error("h must be > 0 and finite, got " + detail::format_value(h));
+    return h;
+}
+
+// Keyword arguments of CyberShip2ActuatorParams, by field name.
+#define SHIPBS_ACTUATOR_FIELDS(X)                                                                                     \
+    X(propeller_x) X(propeller_y) X(rudder_x) X(tunnel_x) X(thrust_forward) X(thrust_reverse) X(tunnel_coefficient) \
+        X(lift_forward) X(lift_forward_quadratic) X(lift_reverse) X(lift_reverse_quadratic) X(propeller_speed_max)   \
+            X(tunnel_speed_max) X(rudder_angle_max) X(propeller_acceleration_max) X(tunnel_acceleration_max)         \
+                X(rudder_rate_max) X(wash_coefficient)
+
+CyberShip2ActuatorParams actuator_params(const py::kwargs& kw) {
+    CyberShip2ActuatorParams p;
+    for (auto item : kw) {
+        const std::string key = py::str(item.first);
+        const double v = item.second.cast<double>();
+        bool known = false;
+#define SHIPBS_SET(name)      \
+    if (key == #name) {       \
+        p.name = v;           \
+        known = true;         \
+    }
+        SHIPBS_ACTUATOR_FIELDS(SHIPBS_SET)
+#undef SHIPBS_SET
+        if (!known) throw py::type_error("unknown actuator parameter '" + key + "'");
+    }
+    check(p).throw_if_invalid();
+    return p;
+}
+
+py::dict actuator_dict(const CyberShip2ActuatorParams& p) {
+    py::dict d;
+#define SHIPBS_GET(name) d[#name] = p.name;
+    SHIPBS_ACTUATOR_FIELDS(SHIPBS_GET)
+#undef SHIPBS_GET
+    return d;
+}
+
+py::dict allocation_dict(const AllocationResult& r) {
+    py::dict d;
+    d["f"] = array_out(r.f);
+    d["tau"] = array_out(r.tau);
+    d["iterations"] = r.iterations;
+    d["status"] = r.status;
+    return d;
+}
+
+}  // namespace
+
+void bind_actuators(py::module_& m) {
+    py::class_<CyberShip2Actuators>(m, "CyberShip2Actuators",
+                                    "CyberShip II's propellers, rudders and tunnel thruster (SPEC §12).\n"
+                                    "Commands u = [n1, n2, delta1, delta2, n3] (rev/s, rad); generalised forces\n"
+                                    "f = [T1, T2, L1, L2, T3] (N) with tau = B f. Keyword arguments override the\n"
+                                    "published / derived / chosen defaults (see .params and docs/actuators.md).")
+        .def(py::init([](const py::kwargs& kw) { return CyberShip2Actuators(actuator_params(kw)); }))
+        .def_property_readonly("params", [](const CyberShip2Actuators& a) { return actuator_dict(a.params()); })
+        .def_property_readonly("B", [](const CyberShip2Actuators& a) { return array_out(a.configuration()); },
+                               "(3, 5) configuration matrix: tau = B f.")
+        .def_property_readonly("rudder_angle_effective_max", &CyberShip2Actuators::rudder_angle_effective_max)
+        .def(
+            "forces",
+            [](const CyberShip2Actuators& a, py::object u, py::object nu) {
+                return array_out(a.forces(vector_arg<5>(u, "u"), vector_arg<3>(nu, "nu")));
+            },
+            py::arg("u"), py::arg("nu"), "Generalised forces f of commands u at body velocity nu.")
+        .def(
+            "tau",
+            [](const CyberShip2Actuators& a, py::object u, py::object nu) {
+                return array_out(a.tau(vector_arg<5>(u, "u"), vector_arg<3>(nu, "nu")));
+            },
+            py::arg("u"), py::arg("nu"), "tau delivered by commands u at body velocity nu.")
+        .def(
+            "force_bounds",
+            [](const CyberShip2Actuators& a, py::object u, py::object nu, double h) {
+                const ForceBounds b = a.force_bounds(vector_arg<5>(u, "u"), vector_arg<3>(nu, "nu"), period(h));
+                return py::make_tuple(array_out(b.lower), array_out(b.upper));
+            },
+            py::arg("u"), py::arg("nu"), py::arg("h"), "(lower, upper) of f reachable within h from commands u.")
+        .def(
+            "commands",
+            [](const CyberShip2Actuators& a, py::object f, py::object nu, py::object u_prev, double h) {
+                return array_out(a.commands(vector_arg<5>(f, "f"), vector_arg<3>(nu, "nu"),
+                                            vector_arg<5>(u_prev, "u_prev"), period(h)));
+            },
+            py::arg("f"), py::arg("nu"), py::arg("u_prev"), py::arg("h"),
+            "Commands producing f, limited to what is reachable from u_prev within h.");
+
+    py::class_<ThrustAllocator>(m, "ThrustAllocator",
+                                "Weighted pseudo-inverse and exact box-constrained allocation (SPEC §12).\n"
+                                "Optimum: attainable tau -> min f'Wf/2 s.t. B f = tau within the box;\n"
+                                "otherwise min |B f - tau|_Q^2/2 + tie_break f'Wf/2 within the box.")
+        .def(py::init([](py::object B, py::object effort_weight, py::object error_weight, double tie_break) {
+                 AllocationParams p;
+                 const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(B);
+                 if (!a || a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 5) {
+                     PyErr_Clear();
+                     throw py::value_error("B must have shape (3, 5)");
+                 }
+                 for (int i = 0; i < 3; ++i)
+                     for (int j = 0; j < 5; ++j) p.B(i, j) = a.data()[5 * i + j];
+                 p.effort_weight = vector_arg<5>(effort_weight, "effort_weight", false);
+                 p.error_weight = vector_arg<3>(error_weight, "error_weight", false);
+                 p.tie_break = tie_break;
+                 return ThrustAllocator(p);
+             }),
+             py::arg("B"), py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0,
+             py::arg("tie_break") = AllocationParams{}.tie_break)
+        .def_property_readonly("B", [](const ThrustAllocator& t) { return array_out(t.params().B); })
+        .def_property_readonly("null_space", [](const ThrustAllocator& t) { return array_out(t.null_space()); })
+        .def(
+            "pseudo_inverse",
+            [](const ThrustAllocator& t, py::object tau) { return array_out(t.pseudo_inverse(vector_arg<3>(tau, "tau"))); },
+            py::arg("tau"), "f = W^-1 B' (B W^-1 B')^-1 tau (no limits).")
+        .def(
+            "allocate",
+            [](const ThrustAllocator& t, py::object tau, py::object lower, py::object upper) {
+                AllocationResult r;
+                t.allocate(vector_arg<3>(tau, "tau", false), vector_arg<5>(lower, "lower", false),
+                           vector_arg<5>(upper, "upper", false), r);
+                return allocation_dict(r);
+            },
+            py::arg("tau"), py::arg("lower"), py::arg("upper"),
+            "The documented optimum within lower <= f <= upper: dict f, tau (= B f), iterations, status.");
+
+    py::class_<ActuatorSystem>(m, "ActuatorSystem",
+                               "The actuator loop: allocate tau within one period's reach, command the actuators,\n"
+                               "deliver their tau. Pass to run_closed_loop(actuators=...) to drive the plant.")
+        .def(py::init([](py::object effort_weight, py::object error_weight, const py::kwargs& kw) {
+                 ActuatorSystemParams p;
+                 p.actuators = actuator_params(kw);
+                 p.effort_weight = vector_arg<5>(effort_weight, "effort_weight", false);
+                 p.error_weight = vector_arg<3>(error_weight, "error_weight", false);
+                 return ActuatorSystem(p);
+             }),
+             py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0)
+        .def_property_readonly("actuators", [](const ActuatorSystem& s) { return s.actuators(); })
+        .def_property_readonly("command", [](const ActuatorSystem& s) { return array_out(s.command()); })
+        .def("reset", [](ActuatorSystem& s) { s.reset(); }, "Commands back to zero.")
+        .def(
+            "step",
+            [](ActuatorSystem& s, py::object tau, py::object nu, double h) {
+                ActuatorSystemOutput o;
+                s.step(vector_arg<3>(tau, "tau", false), vector_arg<3>(nu, "nu", false), period(h), o);
+                py::dict d = allocation_dict(o.allocation);
+                d["command"] = array_out(o.command);
+                d["tau_delivered"] = array_out(o.tau);
+                return d;
+            },
+            py::arg("tau"), py::arg("nu"), py::arg("h"),
+            "One period: returns dict f, tau (allocated), command, tau_delivered, iterations, status.");
+}

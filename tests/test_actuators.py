@@ -1,0 +1,171 @@
+"""CyberShip II's actuators, the thrust allocation against independent solvers (SciPy's
+lsq_linear and OSQP), and the saturation-aware law against clip-only limits (SPEC §12)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import osqp
+import pytest
+import scipy.sparse as sp
+from scipy.optimize import lsq_linear
+
+import shipbs
+from shipbs import _core
+from shipbs.actuators import lab_scenario
+
+ACT = shipbs.CyberShip2Actuators()
+B = np.asarray(ACT.B)
+
+
+def test_configuration_matrix_from_the_published_positions():
+    # Independent: force (X, Y) at (x, y) gives N = x Y - y X; port propeller at y = -0.078.
+    cols = [(1, 0, -(-0.078)), (1, 0, -0.078), (0, 1, -0.549), (0, 1, -0.549), (0, 1, 0.466)]
+    np.testing.assert_allclose(B, np.array(cols).T, rtol=0, atol=1e-15)
+
+
+def numpy_forces(u, nu, p):
+    """Plain re-implementation of the forward map from docs/actuators.md."""
+    thrust = [(p["thrust_forward"] if n >= 0 else p["thrust_reverse"]) * abs(n) * n for n in u[:2]]
+    f = list(thrust)
+    for i in range(2):
+        q = abs(nu[0]) * nu[0] + p["wash_coefficient"] * max(thrust[i], 0.0)
+        a, b = ((p["lift_forward"], p["lift_forward_quadratic"]) if q >= 0 else
+                (p["lift_reverse"], p["lift_reverse_quadratic"]))
+        d = u[2 + i]
+        f.append((a * d - b * abs(d) * d) * q)
+    f.append(p["tunnel_coefficient"] * abs(u[4]) * u[4])
+    return np.array(f)
+
+
+def test_forward_map_matches_numpy():
+    rng = np.random.default_rng(1)
+    for _ in range(200):
+        u = rng.uniform([-33, -33, -0.6, -0.6, -100], [33, 33, 0.6, 0.6, 100])
+        nu = rng.uniform(-0.3, 0.5, 3)
+        f = numpy_forces(u, nu, ACT.params)
+        np.testing.assert_allclose(ACT.forces(u, nu), f, rtol=1e-13, atol=1e-15)
+        np.testing.assert_allclose(ACT.tau(u, nu), B @ f, rtol=1e-12, atol=1e-14)
+
+
+def osqp_min_effort(w, tau, lo, hi):
+    """min 1/2 f'Wf s.t. B f = tau, lo <= f <= hi with OSQP (polished)."""
+    prob = osqp.OSQP()
+    A = sp.csc_matrix(np.vstack([B, np.eye(5)]))
+    prob.setup(P=sp.csc_matrix(np.diag(w)), q=np.zeros(5), A=A, l=np.concatenate([tau, lo]),
+               u=np.concatenate([tau, hi]), eps_abs=1e-12, eps_rel=1e-12, polishing=True, max_iter=200000,
+               verbose=False)
+    return prob.solve(raise_error=True).x
+
+
+def random_case(rng):
+    w = rng.uniform(0.2, 3.0, 5)
+    q = rng.uniform(0.2, 3.0, 3)
+    lo = -rng.uniform(0.0, 4.0, 5)
+    hi = rng.uniform(0.0, 4.0, 5)
+    tau = rng.uniform([-6, -4, -2], [6, 4, 2])
+    return w, q, lo, hi, tau
+
+
+def test_allocation_matches_independent_solvers_on_random_demands():
+    rng = np.random.default_rng(2026)
+    seen = {"attainable": 0, "unattainable": 0}
+    for _ in range(400):
+        w, q, lo, hi, tau = random_case(rng)
+        alloc = shipbs.ThrustAllocator(B, effort_weight=w, error_weight=q)
+        r = alloc.allocate(tau, lo, hi)
+        assert np.all(r["f"] >= lo) and np.all(r["f"] <= hi)
+        # Attainable? decided independently by the unregularised box least squares.
+        ls = lsq_linear(B, tau, bounds=(lo, hi), method="bvls", tol=1e-14)
+        residual = np.abs(B @ ls.x - tau).max()
+        if residual < 1e-10:
+            seen["attainable"] += 1
+            assert r["status"] == shipbs.Status.Ok
+            assert np.abs(r["tau"] - tau).max() <= 1e-9
+            np.testing.assert_allclose(r["f"], osqp_min_effort(w, tau, lo, hi), rtol=0, atol=1e-6)
+        elif residual > 1e-6:
+            seen["unattainable"] += 1
+            assert r["status"] == shipbs.Status.Unattainable
+            mu = 1e-6
+            A = np.vstack([np.sqrt(q)[:, None] * B, np.sqrt(mu * w)[:, None] * np.eye(5)])
+            b = np.concatenate([np.sqrt(q) * tau, np.zeros(5)])
+            ref = lsq_linear(A, b, bounds=(lo, hi), method="bvls", tol=1e-15).x
+            np.testing.assert_allclose(r["f"], ref, rtol=0, atol=1e-6)
+    assert seen["attainable"] > 50 and seen["unattainable"] > 50
+
+
+def test_pseudo_inverse_is_the_minimum_effort_solution():
+    w = np.array([1.0, 2.0, 0.5, 1.0, 3.0])
+    alloc = shipbs.ThrustAllocator(B, effort_weight=w)
+    tau = np.array([1.0, -0.4, 0.2])
+    f = alloc.pseudo_inverse(tau)
+    Wi = np.diag(1 / w)
+    np.testing.assert_allclose(f, Wi @ B.T @ np.linalg.solve(B @ Wi @ B.T, tau), rtol=1e-12)
+
+
+def test_allocator_rejects_bad_parameters():
+    with pytest.raises(ValueError, match="effort_weight"):
+        shipbs.ThrustAllocator(B, effort_weight=[1, 1, 0, 1, 1])
+    with pytest.raises(ValueError, match="rank"):
+        shipbs.ThrustAllocator(np.vstack([B[:2], B[1]]))
+    with pytest.raises(ValueError, match="tunnel_speed_max"):
+        shipbs.CyberShip2Actuators(tunnel_speed_max=-1.0)
+    with pytest.raises(TypeError, match="unknown actuator parameter"):
+        shipbs.CyberShip2Actuators(tunnel_speed=1.0)
+    r = shipbs.ThrustAllocator(B).allocate([0, 0, 0], [1, 0, 0, 0, 0], [0, 1, 1, 1, 1])
+    assert r["status"] == shipbs.Status.InvalidActuatorBounds
+
+
+def test_default_run_is_unchanged_by_the_new_options():
+    sc = shipbs.Scenario(disturbance="paper_tenth")
+    a = shipbs.simulate(sc, duration=5.0, limits={"magnitude": [8, 3, 2]})
+    b = shipbs.simulate(sc, duration=5.0, limits={"magnitude": [8, 3, 2]}, saturation_aware=False, actuators=False)
+    for f in ("tau", "tau_demand", "eta", "xi2"):
+        assert np.array_equal(getattr(a, f), getattr(b, f))
+    np.testing.assert_array_equal(a.tau_applied, a.tau)  # no actuators: the plant gets tau
+
+
+def test_plant_driven_through_the_actuators_gets_what_they_deliver():
+    # Replay the actuator loop step by step on the logged commands and velocities: the plant's
+    # tau_applied is what those actuator commands deliver, not the controller's tau.
+    r = shipbs.simulate(lab_scenario(actuators=True), duration=2.0)
+    system = shipbs.ActuatorSystem()
+    for k in range(len(r.t)):
+        out = system.step(r.tau[k], r.nu[k], 1e-3)
+        np.testing.assert_array_equal(out["tau_delivered"], r.tau_applied[k])
+        np.testing.assert_allclose(ACT.tau(out["command"], r.nu[k]), r.tau_applied[k], rtol=1e-12, atol=1e-15)
+    assert np.abs(r.tau_applied - r.tau).max() > 0.1  # the actuators do not deliver everything
+    assert np.all(np.abs(system.command[:2]) <= ACT.params["propeller_speed_max"])
+
+
+def test_clip_only_winds_up_and_the_saturation_aware_law_does_not():
+    sc = shipbs.Scenario(disturbance="paper_tenth")
+    limits = np.array([8.0, 3.0, 2.0])
+    clip = shipbs.simulate(sc, duration=60.0, decimation=10, limits={"magnitude": limits}, fields=["tau_demand"])
+    aware = shipbs.simulate(sc, duration=60.0, decimation=10, limits={"magnitude": limits}, saturation_aware=True,
+                            fields=["tau_demand", "xi2"])
+    clip_ratio = (np.abs(clip.tau_demand) / limits).max()
+    aware_ratio = (np.abs(aware.tau_demand) / limits).max()
+    assert clip_ratio > 50.0           # measured: ~430
+    assert aware_ratio < 15.0          # measured: ~9
+    assert np.abs(aware.xi2).max() > 0.01  # the deficit went into the compensator
+
+
+def test_saturation_aware_with_feasible_limits_matches_the_unconstrained_run_after_the_transient():
+    sc = shipbs.Scenario(disturbance="paper_tenth")
+    free = shipbs.simulate(sc, duration=40.0, decimation=10, fields=["z1"])
+    aware = shipbs.simulate(sc, duration=40.0, decimation=10, limits={"magnitude": [8, 6, 6]}, saturation_aware=True,
+                            fields=["z1"])
+    late = free.t >= 20.0
+    assert np.abs(aware.z1[late]).max() <= 1e-7
+    assert np.abs(aware.z1 - free.z1)[late].max() <= 1e-7
+
+
+def test_saturation_aware_options_are_checked():
+    with pytest.raises(ValueError, match="unknown key"):
+        shipbs.make_controller("nonsingular", saturation_aware={"beta_maximum": 1.0})
+    with pytest.raises(ValueError, match="beta_rate_max"):
+        shipbs.make_controller("nonsingular", saturation_aware={"beta_rate_max": -1.0})
+    c = shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}, saturation_aware=True)
+    np.testing.assert_allclose(c.params["saturation"]["beta_rate_max"],
+                               3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M))
