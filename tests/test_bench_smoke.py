@@ -23,7 +23,8 @@ CPP_CASES = {
     "levant_step_explicit", "compensator_step_implicit", "compensator_step_explicit",
     "controller_traditional", "controller_singular", "controller_nonsingular", "controller_paper_literal",
     "rk4_step", "closed_loop_sample_traditional", "closed_loop_sample_singular",
-    "closed_loop_sample_nonsingular",
+    "closed_loop_sample_nonsingular", "allocation_pseudo_inverse", "allocation_box_small_tau",
+    "allocation_box_large_tau", "actuator_system_step",
 }
 PY_CASES = {"machine", "simulate", "simulate_all_three", "numpy_loop", "scipy_solve_ivp", "python_step",
             "python_call_floor", "duration_scaling", "decimation", "machine_end"}

@@ -169,6 +169,17 @@ PUBLIC = {
     "FilterErrorCompensator": (lambda *a: shipbs.FilterErrorCompensator(None, *a), 5),
     "FilterErrorCompensator.step": (lambda *a: shipbs.FilterErrorCompensator().step(*a), 3),
     "L1QuadraticSolver3": (shipbs.L1QuadraticSolver3, 1),
+    "CyberShip2Actuators.forces": (lambda *a: shipbs.CyberShip2Actuators().forces(*a), 2),
+    "CyberShip2Actuators.tau": (lambda *a: shipbs.CyberShip2Actuators().tau(*a), 2),
+    "CyberShip2Actuators.force_bounds": (lambda *a: shipbs.CyberShip2Actuators().force_bounds(*a), 3),
+    "CyberShip2Actuators.commands": (lambda *a: shipbs.CyberShip2Actuators().commands(*a), 4),
+    "ThrustAllocator": (shipbs.ThrustAllocator, 4),
+    "ThrustAllocator.allocate": (lambda *a: shipbs.ThrustAllocator(shipbs.CyberShip2Actuators().B).allocate(*a), 3),
+    "ThrustAllocator.pseudo_inverse":
+        (lambda *a: shipbs.ThrustAllocator(shipbs.CyberShip2Actuators().B).pseudo_inverse(*a), 1),
+    "ActuatorSystem": (shipbs.ActuatorSystem, 2),
+    "ActuatorSystem.step": (lambda *a: shipbs.ActuatorSystem().step(*a), 3),
+    "lab_scenario": (lambda *a: shipbs.simulate(shipbs.lab_scenario(eta0=a[0]), duration=0.01), 1),
     "L1QuadraticSolver3.solve": (lambda *a: shipbs.L1QuadraticSolver3(np.eye(3)).solve(*a), 2),
     "L1QuadraticSolver3.cost": (lambda *a: shipbs.L1QuadraticSolver3(np.eye(3)).cost(*a), 3),
     "L1QuadraticSolver3.optimality_residual":

@@ -172,7 +172,7 @@ BAD_INPUTS = [
     ("simulate duration / dt too large", lambda: shipbs.simulate(dt=1e-9, duration=1e4), ValueError,
      "duration / dt must be < 1e12"),
     ("simulate log beyond the memory limit", lambda: shipbs.simulate(duration=1e5), ValueError,
-     "duration=100000.0 s at dt=0.001 s with decimation=1 needs 39600000396 bytes"),
+     "duration=100000.0 s at dt=0.001 s with decimation=1 needs 42000000420 bytes"),
 ]
 
 
@@ -200,7 +200,7 @@ def test_memory_limit_uses_the_real_row_size(monkeypatch):
     assert sum(a.nbytes for a in arrays.values()) == 10 * simulation._bytes_per_row(["tau"])
     monkeypatch.setattr(simulation, "MAX_LOG_BYTES", 10 * row)
     assert len(shipbs.simulate(duration=0.009).t) == 10  # exactly at the limit: runs
-    with pytest.raises(ValueError, match=r"needs 4356 bytes of log, more than MAX_LOG_BYTES = 3960"):
+    with pytest.raises(ValueError, match=r"needs 4620 bytes of log, more than MAX_LOG_BYTES = 4200"):
         shipbs.simulate(duration=0.010)
     assert len(shipbs.simulate(duration=0.019, decimation=2).t) == 10  # decimation brings it back
     assert len(shipbs.simulate(duration=0.010, fields=["tau"]).t) == 11  # so do fewer fields

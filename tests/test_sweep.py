@@ -137,7 +137,7 @@ def test_every_field_is_accepted_by_a_run():
     values = {"gamma": 0.7, "eta0": [0.1, 0.2, 0.3], "nu0": [0.0, 0.0, 0.0], "nu0_u": 0.1, "dt": 0.002,
               "substeps": 2, "integrator": "euler", "discretization": "implicit",
               "filter_discretization": "explicit", "decimation": 2, "disturbance": "paper_tenth",
-              "magnitude_limit": 500.0, "rate_limit": 1e5}
+              "magnitude_limit": 500.0, "rate_limit": 1e5, "saturation_aware": True, "actuators": True}
     values.update({g: getattr(shipbs.Gains(), g) for g in shipbs.Gains().as_dict() if g not in values})
     values.update({f: 0.0 for f in FIELDS if f.startswith(("eta0_", "nu0_")) and f not in values})
     missing = set(FIELDS) - set(values) - {"controller", "duration", "noise_std", "seed", "observer_discretization",

@@ -248,14 +248,15 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
 
     if isinstance(controller, _core.Controller):
         if discretization != "implicit" or limits is not None or use_true_disturbance or saturation_aware is not None:
-            raise ValueError("discretization, limits and use_true_disturbance configure a controller built by "
-                             "simulate; pass them to make_controller when giving a Controller")
+            raise ValueError("discretization, limits, use_true_disturbance and saturation_aware configure a "
+                             "controller built by simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
         limits = sc.limits if limits is None else limits
         ctrl = make_controller(controller, sc.vessel, gains=sc.gains, discretization=discretization,
                                limits=limits, use_true_disturbance=use_true_disturbance,
                                saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware)
+        name = controller
     act = sc.actuators if actuators is None else actuators
     if act is True:
         act = _core.ActuatorSystem()
@@ -263,7 +264,6 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
         act = None
     elif not isinstance(act, _core.ActuatorSystem):
         raise TypeError(f"actuators must be a bool or a shipbs.ActuatorSystem, got {type(act).__name__}")
-        name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
         callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)
     grid = stage_grid(float(dt), int(substeps), float(dur)) if needs_grid else np.zeros(2)
