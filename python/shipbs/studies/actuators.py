@@ -44,10 +44,10 @@ def _row(label: str, r: Any, limits: Optional[List[float]]) -> Dict[str, Any]:
     lim = np.asarray(limits if limits is not None else [np.inf] * 3)
     return {
         "run": label,
-        "max |z1| after 20 s": float(np.abs(r.z1[after]).max()),
+        "max abs(z1) after 20 s [m]": float(np.abs(r.z1[after]).max()),
         "RMS position error after 20 s [m]": float(np.sqrt(np.mean(pos[after] ** 2))),
         "max position error after 20 s [m]": float(pos[after].max()),
-        "max |tau_demand| / limit": float((np.abs(r.tau_demand) / lim).max()) if limits else float("nan"),
+        "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / lim).max()) if limits else float("nan"),
         "saturated samples [%]": 100.0 * float(np.mean(r.status == int(_core.Status.Saturated))),
     }
 
@@ -162,7 +162,7 @@ def run(out_dir: Path, quick: bool = False) -> str:
         during = (r.t >= pulse[0]) & (r.t < pulse[1])
         rec_rows.append({"run": f"lab + pulse, {label}",
                          "max position error in the pulse [m]": float(_position_error(r)[during].max()),
-                         "max |tau_demand| / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
+                         "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
                          "back below 1 cm after the pulse [s]": recovery_time(r, pulse[1])})
     _figure_recovery(recovery, out_dir / "actuators_recovery.png", pulse)
 
@@ -171,7 +171,7 @@ def run(out_dir: Path, quick: bool = False) -> str:
     for act in (False, True):
         r = _run(lab_scenario(), LAB_LIMITS["magnitude"], True, duration, actuators=act)
         row = _row(f"lab preset{' through the actuators' if act else ''}", r, LAB_LIMITS["magnitude"])
-        row["max |tau_applied - tau| after 20 s"] = float(np.abs(r.tau_applied - r.tau)[r.t >= AFTER].max())
+        row["max abs(τ_applied − τ) after 20 s"] = float(np.abs(r.tau_applied - r.tau)[r.t >= AFTER].max())
         lab_rows.append(row)
 
     _figure_infeasible(infeasible, INFEASIBLE, out_dir / "actuators_infeasible.png")
