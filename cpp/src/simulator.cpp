@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {
@@ -47,11 +48,17 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
       reference_(reference),
       disturbance_(disturbance),
       config_((check(config).throw_if_invalid(), config)),
-      actuators_(config.actuators) {}
+      actuators_(config.actuators) {
+    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
+        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
+                                         detail::format_value(controller.params().max_period) + ", got " +
+                                         detail::format_value(config.dt));
+}
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
     x_ = x0;
     k_ = 0;
+    plant_failed_ = false;
     rng_.seed(config_.seed);
     normal_.reset();
     controller_.reset();
@@ -74,7 +81,8 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
         actuators_.step(out.tau, input_.nu, config_.dt, actuator_output_);
         tau_applied_ = actuator_output_.tau;
     }
-    x_ = integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_, config_.dt, config_.substeps);
+    plant_failed_ = integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_, config_.dt,
+                              config_.substeps) != Status::Ok;
     ++k_;
     return s;
 }
@@ -108,7 +116,9 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             case Status::Saturated: ++summary.saturated; break;
             case Status::NonFiniteInput: ++summary.non_finite_input; break;
             case Status::NonFiniteOutput: ++summary.non_finite_output; break;
-            case Status::InvalidTimeStep: ++summary.invalid_time_step; break;
+            case Status::InvalidTimeStep:
+            case Status::TimeStepTooLarge:  // cannot occur: dt <= max_period is checked at construction
+            case Status::InvalidArgument: ++summary.invalid_time_step; break;
             default: break;  // allocation statuses: not returned by a controller
         }
         if (severity(s) > severity(window)) window = s;
@@ -142,7 +152,7 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             ++summary.rows;
         }
         const double bound = config_.divergence_bound;  // the negated test also catches NaN
-        if (!(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
+        if (plant_failed_ || !(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
             summary.plant_diverged = summary.stopped_early = true;
             break;
         }
@@ -151,6 +161,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
             break;
         }
     }
+    // Samples after the last row (the tail of a decimated run, or the sample that stopped
+    // it) fold into that row's status, so no error is lost from the log.
+    if (log.status && summary.rows > 0 && severity(window) > severity(static_cast<Status>(log.status[summary.rows - 1])))
+        log.status[summary.rows - 1] = static_cast<std::int32_t>(window);
     return summary;
 }
 

@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+
+#include "parameter_checks.hpp"
 #include <limits>
 
 namespace shipbs {

@@ -1,4 +1,4 @@
-// Reliability (issue 6, docs/reliability.md): measurement-fault bursts in the paper
+// Reliability (docs/reliability.md): measurement-fault bursts in the paper
 // scenario against a twin controller that simply never saw the bad samples, the
 // singular law's non-finite output kept out of the plant, determinism, several
 // threads = one after another, and the analytic signals' parameter checks.
@@ -86,7 +86,7 @@ FaultRun run_with_bursts(ControllerKind kind, const std::vector<Burst>& bursts, 
             r.max_pos_error_after = std::max(r.max_pos_error_after, std::hypot(e[0], e[1]));
             r.max_heading_error_after = std::max(r.max_heading_error_after, std::abs(e[2]));
         }
-        x = integrate(Integrator::RK4, model, disturbance, t, x, out.tau, h, 1);
+        REQUIRE(integrate(Integrator::RK4, model, disturbance, t, x, out.tau, h, 1) == Status::Ok);
     }
     return r;
 }

@@ -17,18 +17,16 @@ Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors nam
 """
 from __future__ import annotations
 
-import argparse
-import logging
-import sys
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
-from . import _core
-from ._sweep_plan import check_fields, parse_distribution, plan
-from ._sweep_run import _CHOICES, _INTS, check_value, metric_names
-from .actuators import lab_scenario
-from .scenario import paper_scenario
+from .. import _core
+from ..scenario import paper_scenario
+from .fields import CHOICES, INTEGER_FIELDS, check_value
+from .plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
+from .run import metric_names
+from ..actuators import lab_scenario
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",
@@ -40,6 +38,7 @@ SWEEP_KEYS = {
     "executor": "'threads' (default) or 'processes'",
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
+    "max_runs": "refuse a sweep of more runs than this before building it (default 100000)",
     "scenario": "'paper' (default) or 'lab' (shipbs.actuators.lab_scenario: limits, saturation-aware, (50)/30)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
@@ -69,8 +68,9 @@ def _number(value: Any, where: str) -> float:
     return float(value)
 
 
-def parse(doc: dict) -> tuple[dict, dict]:
-    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document."""
+def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
+    """(keyword arguments of shipbs.sweep.sweep, plot options) from a parsed TOML document;
+    ``max_runs`` (the command line's) overrides sweep.max_runs."""
     unknown = sorted(set(doc) - set(TABLES))
     if unknown:
         raise ConfigError(f"unknown table(s) {unknown}; known: {list(TABLES)}")
@@ -97,6 +97,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
+    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS),
+                                                                     "sweep.max_runs", 1)
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
@@ -127,7 +129,8 @@ def parse(doc: dict) -> tuple[dict, dict]:
                 for name, value in check_fields(r, f"runs[{i}]").items():
                     check_value(name, value, f"runs[{i}].{name}")
         kwargs.update(base=base, grid=grid, random=random, runs=runs)
-        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs)
+        rows, _, _ = plan(base, grid, random, kwargs.get("samples"), kwargs["seed"], runs, kwargs["max_runs"])
+        check_rows(rows)
     except ConfigError:
         raise
     except (TypeError, ValueError) as e:
@@ -156,13 +159,13 @@ def _check_random(name: str, spec: Any) -> None:
     if kind == "choice":
         for i, v in enumerate(args[0]):
             check_value(name, v, f"{where}.choice[{i}]")
-    elif name in _CHOICES or name == "disturbance":
+    elif name in CHOICES or name == "disturbance":
         raise ConfigError(f"{where}: a text field takes only a choice distribution, got {kind}")
-    elif name in _INTS and kind != "integers":
+    elif name in INTEGER_FIELDS and kind != "integers":
         raise ConfigError(f"{where}: an integer field takes an integers or choice distribution, got {kind}")
 
 
-def load(path: Any) -> tuple[dict, dict]:
+def load(path: Any, max_runs: Optional[int] = None) -> tuple[dict, dict]:
     """parse() of a TOML file; ConfigError names the file."""
     path = Path(path)
     try:
@@ -170,72 +173,13 @@ def load(path: Any) -> tuple[dict, dict]:
             doc = tomllib.load(f)
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
-    except tomllib.TOMLDecodeError as e:
+    except IsADirectoryError:
+        raise ConfigError(f"{path} is a directory, not a TOML file") from None
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot be read ({e.strerror or e})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise ConfigError(f"{path}: not valid TOML: {e}") from None
     try:
-        return parse(doc)
+        return parse(doc, max_runs)
     except ConfigError as e:
         raise ConfigError(f"{path}: {e}") from None
-
-
-def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.description = "Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots."
-    p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=int, default=None, help="workers (overrides sweep.workers)")
-    p.add_argument("--executor", choices=["threads", "processes"], default=None,
-                   help="overrides sweep.executor (default threads)")
-    p.add_argument("--dask", metavar="ADDRESS", default=None,
-                   help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bar (default: only on a terminal)")
-    p.add_argument("--no-plots", action="store_true", help="write only the table and the summary")
-
-
-def main(args: argparse.Namespace) -> int:
-    from .sweep import sweep
-
-    try:
-        kwargs, plot_opts = load(args.config)
-    except ConfigError as e:
-        print(f"shipbs sweep: {e}", file=sys.stderr)
-        return 2
-    if args.workers is not None:
-        kwargs["workers"] = args.workers
-    if args.executor is not None:
-        kwargs["executor"] = args.executor
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    client = cluster = None
-    try:
-        if args.dask:
-            from distributed import Client, LocalCluster
-            if args.dask == "local":
-                cluster = LocalCluster(n_workers=kwargs.get("workers"), dashboard_address=":0",
-                                       silence_logs=logging.ERROR)
-                client = Client(cluster)
-            else:
-                client = Client(args.dask)
-            kwargs["executor"] = client.get_executor()
-            kwargs.pop("workers", None)
-        res = sweep(progress=args.progress, **kwargs)
-    except KeyboardInterrupt:
-        print("shipbs sweep: interrupted; pending runs cancelled", file=sys.stderr)
-        return 130
-    finally:
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
-    written = [res.to_csv(out / "table.csv"), res.save(out / "table.npz")]
-    (out / "summary.txt").write_text(res.summary() + "\n")
-    written.append(out / "summary.txt")
-    if res.traces:
-        (out / "traces").mkdir(exist_ok=True)
-        written += [t.save(out / "traces" / f"run_{i}.npz") for i, t in sorted(res.traces.items())]
-    if not args.no_plots:
-        from ._sweep_plots import summary_plots
-        written += summary_plots(res, out, **plot_opts)
-    print(res.summary())
-    print("wrote " + ", ".join(str(p) for p in written[:8]) + (" ..." if len(written) > 8 else ""))
-    return 0
