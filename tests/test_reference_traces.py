@@ -14,7 +14,9 @@ def test_every_law_reproduces_its_reference_trace_bit_for_bit(name):
     saved = np.load(ref.TRACES)
     r = ref.run_case(name)
     fields = [k.split("/", 1)[1] for k in saved.files if k.startswith(name + "/")]
-    assert set(fields) == {"t", "status", *shipbs.results.VECTOR_FIELDS}
+    # tau_applied came later (the actuator loop): without actuators it is tau, checked below.
+    assert set(fields) == {"t", "status", *shipbs.results.VECTOR_FIELDS} - {"tau_applied"}
+    assert r.tau_applied.tobytes() == r.tau.tobytes()
     for field in fields:
         expected = saved[f"{name}/{field}"]
         got = getattr(r, field)

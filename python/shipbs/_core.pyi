@@ -7,11 +7,13 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantDisturbance', 'Controller', 'ControllerOutput', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ActuatorSystem', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'CyberShip2Actuators', 'Disturbance', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'L1QuadraticSolver3', 'LevantDifferentiator', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SinusoidalDisturbance', 'Status', 'ThrustAllocator', 'VesselModel', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
+    AllocationNotConverged: typing.ClassVar[Status]
+    InvalidActuatorBounds: typing.ClassVar[Status]
     InvalidArgument: typing.ClassVar[Status]
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
@@ -19,6 +21,7 @@ class Status(enum.IntEnum):
     Ok: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
     TimeStepTooLarge: typing.ClassVar[Status]
+    Unattainable: typing.ClassVar[Status]
     @classmethod
     def __new__(cls, value):
         ...
@@ -274,6 +277,85 @@ class Controller:
         """
         The parameters as a dict of read-only arrays.
         """
+class CyberShip2Actuators:
+    """
+    CyberShip II's propellers, rudders and tunnel thruster (SPEC §12).
+    Commands u = [n1, n2, delta1, delta2, n3] (rev/s, rad); generalised forces
+    f = [T1, T2, L1, L2, T3] (N) with tau = B f. Keyword arguments override the
+    published / derived / chosen defaults (see .params and docs/actuators.md).
+    """
+    def __init__(self, **kwargs) -> None:
+        ...
+    def commands(self, f: typing.Any, nu: typing.Any, u_prev: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Commands producing f, limited to what is reachable from u_prev within h.
+        """
+    def force_bounds(self, u: typing.Any, nu: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        """
+        (lower, upper) of f reachable within h from commands u.
+        """
+    def forces(self, u: typing.Any, nu: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Generalised forces f of commands u at body velocity nu.
+        """
+    def tau(self, u: typing.Any, nu: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        tau delivered by commands u at body velocity nu.
+        """
+    @property
+    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (3, 5) configuration matrix: tau = B f.
+        """
+    @property
+    def params(self) -> dict:
+        ...
+    @property
+    def rudder_angle_effective_max(self) -> float:
+        ...
+class ThrustAllocator:
+    """
+    Weighted pseudo-inverse and exact box-constrained allocation (SPEC §12).
+    Optimum: attainable tau -> min f'Wf/2 s.t. B f = tau within the box;
+    otherwise min |B f - tau|_Q^2/2 + tie_break f'Wf/2 within the box.
+    """
+    def __init__(self, B: typing.Any, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, tie_break: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> None:
+        ...
+    def allocate(self, tau: typing.Any, lower: typing.Any, upper: typing.Any) -> dict:
+        """
+        The documented optimum within lower <= f <= upper: dict f, tau (= B f), iterations, status.
+        """
+    def pseudo_inverse(self, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f = W^-1 B' (B W^-1 B')^-1 tau (no limits).
+        """
+    @property
+    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def null_space(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class ActuatorSystem:
+    """
+    The actuator loop: allocate tau within one period's reach, command the actuators,
+    deliver their tau. Pass to run_closed_loop(actuators=...) to drive the plant.
+    """
+    def __init__(self, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, **kwargs) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Commands back to zero.
+        """
+    def step(self, tau: typing.Any, nu: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        One period: returns dict f, tau (allocated), command, tau_delivered, iterations, status.
+        """
+    @property
+    def actuators(self) -> CyberShip2Actuators:
+        ...
+    @property
+    def command(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
 def cybership2() -> VesselModel:
     """
     The paper's CyberShip II (m23 = 1.0115).
@@ -286,21 +368,24 @@ def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFl
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
     """
-def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike | None = None, rate_limit: numpy.typing.ArrayLike | None = None, use_true_disturbance: bool = False) -> Controller:
+def make_controller(kind: str, model: VesselModel, *, k1: numpy.typing.ArrayLike = 0.05, k2: numpy.typing.ArrayLike = 120.0, s1: numpy.typing.ArrayLike = 1.0, s2: numpy.typing.ArrayLike = 1.0, gamma: numpy.typing.ArrayLike = 0.6, rho1: numpy.typing.ArrayLike = 10.0, rho2: numpy.typing.ArrayLike = 10.0, kappa1: numpy.typing.ArrayLike = 20.0, kappa2: numpy.typing.ArrayLike = 6.0, l1: numpy.typing.ArrayLike = 200.0, l2: numpy.typing.ArrayLike = 4000.0, observer_discretization: str = 'implicit', filter_discretization: str = 'implicit', compensator_discretization: str = 'implicit', magnitude_limit: numpy.typing.ArrayLike | None = None, rate_limit: numpy.typing.ArrayLike | None = None, use_true_disturbance: bool = False, saturation_aware: bool = False, beta_max: numpy.typing.ArrayLike | None = None, beta_rate_max: numpy.typing.ArrayLike | None = None) -> Controller:
     """
     Checked factory: kind is 'traditional', 'singular', 'nonsingular' or 'paper_literal'.
     Gains are scalars or length-3 (per axis); defaults are the paper's, s1 = s2 = 1.
+    saturation_aware: the limited command filter (beta_max, beta_rate_max) and the deficit
+    tau - tau_demand in the compensator (nonsingular laws; SPEC §12).
     """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(psi) of (1), body -> earth.
     """
-def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0) -> tuple:
+def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, *, dt: typing.SupportsFloat | typing.SupportsIndex = 0.001, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4', duration: typing.SupportsFloat | typing.SupportsIndex = 300.0, noise_eta_std: numpy.typing.ArrayLike = 0.0, noise_nu_std: numpy.typing.ArrayLike = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 0, decimation: typing.SupportsInt | typing.SupportsIndex = 1, wrap_heading: bool = False, stop_on_error: bool = False, fields: collections.abc.Sequence[str] | None = None, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, actuators: ActuatorSystem = None) -> tuple:
     """
     Run the closed loop in C++ with the GIL released. Returns (arrays, summary): arrays is a dict
     of full-length buffers (t, status and the (N, 3) logs named in `fields`, all when None; only
     the first summary['rows'] rows are written). Do not step the same controller from another
-    thread meanwhile.
+    thread meanwhile. actuators: an ActuatorSystem (its parameters) drives the plant through
+    CyberShip II's actuators; tau_applied logs what the plant received.
     """
 def ssa(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

@@ -18,6 +18,7 @@ LOG_FIELDS = {
     "eta_d": (r"\eta", "d", ("m", "m", "rad")),
     "tau": (r"\tau", "", ("N", "N", "N·m")),
     "tau_demand": (r"\tau", r"\rm demand", ("N", "N", "N·m")),
+    "tau_applied": (r"\tau", r"\rm applied", ("N", "N", "N·m")),
     "d": ("d", "", ("N", "N", "N·m")),
     "d_hat": (r"\hat d", "", ("N", "N", "N·m")),
     "z1": ("z", "1", ("m", "m", "rad")),
@@ -48,7 +49,8 @@ FIELDS = {
     "noise_std": "measurement noise std", "seed": "noise seed", "decimation": "log decimation",
     "disturbance_scale": "disturbance scale factor", "plant_M_scale": r"plant $M$ scale factor",
     "plant_D_scale": r"plant damping scale factor", "magnitude_limit": "actuator limit [N, N·m]",
-    "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
+    "rate_limit": "actuator rate limit [N/s, N·m/s]", "saturation_aware": "saturation-aware law",
+    "actuators": "through CyberShip II's actuators", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
 }
