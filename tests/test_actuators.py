@@ -169,3 +169,34 @@ def test_saturation_aware_options_are_checked():
     c = shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}, saturation_aware=True)
     np.testing.assert_allclose(c.params["saturation"]["beta_rate_max"],
                                3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M))
+
+
+def test_study_quick_writes_its_tables_and_figures(tmp_path):
+    from shipbs.studies import actuators as study
+    md = study.run(tmp_path, quick=True)
+    assert (tmp_path / "actuators_infeasible.png").stat().st_size > 10_000
+    assert (tmp_path / "actuators_recovery.png").stat().st_size > 10_000
+    assert "| [8.0, 3.0, 2.0] saturation-aware |" in md and "![recovery](actuators_recovery.png)" in md
+
+
+def test_recovery_time_by_hand():
+    from shipbs.studies.actuators import recovery_time
+    t = np.arange(0.0, 10.0, 1.0)
+    z1 = np.zeros((10, 3))
+    z1[:6, 1] = 0.5  # above 1 cm until t = 5 s, below from t = 6 s
+    run = type("Run", (), {"t": t, "z1": z1})
+    assert recovery_time(run, 2.0) == 4.0
+    z1[-1, 1] = 0.5
+    assert recovery_time(run, 2.0) == math.inf
+
+
+def test_lab_preset_in_a_toml_sweep():
+    from shipbs.sweep.config import parse
+    kwargs, _ = parse({"sweep": {"scenario": "lab"}, "base": {"duration": 0.05},
+                       "grid": {"saturation_aware": [True, False]}})
+    sc = kwargs["scenario"]
+    assert sc.limits == {"magnitude": [8.0, 3.0, 2.0]} and sc.saturation_aware is True
+    assert sc.disturbance == "paper_lab"
+    from shipbs.sweep.config import ConfigError
+    with pytest.raises(ConfigError, match="sweep.scenario"):
+        parse({"sweep": {"scenario": "harbour"}})
