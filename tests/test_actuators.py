@@ -8,10 +8,8 @@ import numpy as np
 import osqp
 import pytest
 import scipy.sparse as sp
-from scipy.optimize import lsq_linear
-
 import shipbs
-from shipbs import _core
+from scipy.optimize import lsq_linear
 from shipbs.actuators import lab_scenario
 
 ACT = shipbs.CyberShip2Actuators()
@@ -19,8 +17,8 @@ B = np.asarray(ACT.B)
 
 
 def test_configuration_matrix_from_the_published_positions():
-    # Independent: force (X, Y) at (x, y) gives N = x Y - y X; port propeller at y = -0.078.
-    cols = [(1, 0, -(-0.078)), (1, 0, -0.078), (0, 1, -0.549), (0, 1, -0.549), (0, 1, 0.466)]
+    # Independent: force (X, Y) at (x, y) gives N = x Y - y X; port propeller at y = -0.078: N = +0.078 X.
+    cols = [(1, 0, 0.078), (1, 0, -0.078), (0, 1, -0.549), (0, 1, -0.549), (0, 1, 0.466)]
     np.testing.assert_allclose(B, np.array(cols).T, rtol=0, atol=1e-15)
 
 

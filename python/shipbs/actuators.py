@@ -7,7 +7,8 @@ scenario preset (docs/actuators.md).
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, Union
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -42,7 +43,7 @@ def saturation_defaults(limits: Mapping[str, Any], vessel: _core.VesselModel) ->
             "beta_rate_max": ACCELERATION_FACTOR * magnitude / np.diag(np.asarray(vessel.M))}
 
 
-def saturation_options(spec: Union[bool, Mapping[str, Any], None], limits: Mapping[str, Any],
+def saturation_options(spec: bool | Mapping[str, Any] | None, limits: Mapping[str, Any],
                        vessel: _core.VesselModel) -> dict[str, Any]:
     """Keyword arguments of _core.make_controller for ``saturation_aware``."""
     if spec is None or spec is False:

@@ -10,7 +10,7 @@ in the lab preset; and the lab preset driven through the actuator model and allo
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -31,14 +31,14 @@ def _position_error(r: Any) -> np.ndarray:
     return np.hypot(r.z1[:, 0], r.z1[:, 1])
 
 
-def _run(scenario: Scenario, limits: Optional[List[float]], aware: bool, duration: float,
+def _run(scenario: Scenario, limits: list[float] | None, aware: bool, duration: float,
          controller: str = "nonsingular", actuators: bool = False) -> Any:
     return simulate(scenario, controller, duration=duration, decimation=10, fields=LOGGED,
                     limits=None if limits is None else {"magnitude": limits}, saturation_aware=aware,
                     actuators=actuators)
 
 
-def _row(label: str, r: Any, limits: Optional[List[float]]) -> Dict[str, Any]:
+def _row(label: str, r: Any, limits: list[float] | None) -> dict[str, Any]:
     after = r.t >= AFTER
     pos = _position_error(r)
     lim = np.asarray(limits if limits is not None else [np.inf] * 3)
@@ -52,7 +52,7 @@ def _row(label: str, r: Any, limits: Optional[List[float]]) -> Dict[str, Any]:
     }
 
 
-def pulse_disturbance(pulse: Tuple[float, float, np.ndarray] = PULSE, scale: float = 1.0 / 30.0):
+def pulse_disturbance(pulse: tuple[float, float, np.ndarray] = PULSE, scale: float = 1.0 / 30.0):
     """(50) x scale plus the pulse's body force between its start and end (vectorised)."""
     base = _core.PaperDisturbance(scale)
     t0, t1, extra = pulse
@@ -85,14 +85,14 @@ def _fmt(v: Any) -> str:
     return f"{v:.3g}" if abs(v) >= 1e-3 or v == 0 else f"{v:.2e}"
 
 
-def _table(rows: List[Dict[str, Any]]) -> str:
+def _table(rows: list[dict[str, Any]]) -> str:
     keys = list(rows[0])
     lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
     lines += ["| " + " | ".join(_fmt(r[k]) for k in keys) + " |" for r in rows]
     return "\n".join(lines)
 
 
-def _figure_infeasible(runs: Dict[str, Any], limits: List[float], path: Path) -> None:
+def _figure_infeasible(runs: dict[str, Any], limits: list[float], path: Path) -> None:
     fig = Figure(figsize=(9, 7.5))
     axes = fig.subplots(4, 1, sharex=True)
     for label, r in runs.items():
@@ -114,7 +114,7 @@ def _figure_infeasible(runs: Dict[str, Any], limits: List[float], path: Path) ->
     fig.savefig(path, dpi=110)
 
 
-def _figure_recovery(runs: Dict[str, Any], path: Path, pulse: Tuple[float, float, np.ndarray]) -> None:
+def _figure_recovery(runs: dict[str, Any], path: Path, pulse: tuple[float, float, np.ndarray]) -> None:
     fig = Figure(figsize=(9, 4))
     ax = fig.subplots()
     for label, r in runs.items():
@@ -133,10 +133,10 @@ def run(out_dir: Path, quick: bool = False) -> str:
     out_dir.mkdir(parents=True, exist_ok=True)
     duration = 60.0 if quick else 300.0
     tenth = Scenario(disturbance="paper_tenth")
-    rows: List[Dict[str, Any]] = []
+    rows: list[dict[str, Any]] = []
     free = _run(tenth, None, False, duration)
     rows.append(_row("no limits", free, None))
-    infeasible: Dict[str, Any] = {}
+    infeasible: dict[str, Any] = {}
     for limits in (FEASIBLE, INFEASIBLE):
         for aware in (False, True):
             label = f"{limits} {'saturation-aware' if aware else 'clip-only'}"
@@ -152,7 +152,7 @@ def run(out_dir: Path, quick: bool = False) -> str:
     # Recovery: the lab preset with a pulse beyond the actuators.
     pulse_duration = min(duration, 160.0) if not quick else 60.0
     pulse = PULSE if not quick else (20.0, 35.0, PULSE[2])
-    recovery: Dict[str, Any] = {}
+    recovery: dict[str, Any] = {}
     rec_rows = []
     sc = lab_scenario(disturbance=pulse_disturbance(pulse))
     for aware in (False, True):
@@ -178,18 +178,18 @@ def run(out_dir: Path, quick: bool = False) -> str:
     return "\n".join([
         "## Actuator saturation without windup",
         "",
-        f"Nonsingular law (paper gains), {duration:g} s, dt = 1 ms, one-tenth disturbance unless named. "
-        "Clip-only: today's ActuatorLimits; saturation-aware: limited command filter and the deficit "
-        "τ − τ_demand in (S-4) (SPEC §12).",
+        (f"Nonsingular law (paper gains), {duration:g} s, dt = 1 ms, one-tenth disturbance unless named. "
+         "Clip-only: today's ActuatorLimits; saturation-aware: limited command filter and the deficit "
+         "τ − τ_demand in (S-4') (SPEC §12; docs/actuators.md)."),
         "",
         _table(rows),
         "",
-        f"Feasible limits, saturation-aware against no limits: max |Δz1| after 20 s = {same:.2e} m.",
+        f"Feasible limits, saturation-aware against no limits: max abs(Δz1) after 20 s = {same:.2e} m.",
         "",
         "![infeasible limits](actuators_infeasible.png)",
         "",
-        "Recovery: lab preset ((50)/30, limits [8, 3, 2]) with an extra body force "
-        f"{pulse[2].tolist()} from {pulse[0]:g} s to {pulse[1]:g} s (beyond the sway and yaw authority).",
+        ("Recovery: lab preset ((50)/30, limits [8, 3, 2]) with an extra body force "
+         f"{pulse[2].tolist()} from {pulse[0]:g} s to {pulse[1]:g} s (beyond the sway and yaw authority)."),
         "",
         _table(rec_rows),
         "",
