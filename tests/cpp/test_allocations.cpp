@@ -91,6 +91,32 @@ TEST_CASE("zero allocations across 1e5 samples of ClosedLoopSimulator::step, per
     }
 }
 
+TEST_CASE("zero allocations: saturation-aware law driving the plant through the actuator loop") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance(1.0 / 30.0);
+    SimulationConfig config;
+    config.drive_through_actuators = true;  // allocation, commands, delivered tau every sample
+    ControllerParams p;
+    p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+    p.saturation.enabled = true;
+    p.saturation.beta_max = Vec3(0.5, 0.25, 0.5);
+    p.saturation.beta_rate_max = Vec3(0.9, 0.27, 2.2);
+    auto controller = make_controller(ControllerKind::Nonsingular, model, p);
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    VesselState x0;
+    x0.eta = Vec3(-0.5, 0.6, kPi / 4.0);
+    ControllerOutput out;
+    const long before = g_allocations.load();
+    sim.reset(x0);
+    for (int k = 0; k < 100000; ++k) sim.step(out);
+    CHECK(g_allocations.load() - before == 0);
+    CHECK(sim.state().eta.allFinite());
+    const ActuatorCommand& u = sim.actuators().command();
+    CHECK(std::abs(u[0]) <= sim.actuators().actuators().params().propeller_speed_max);
+    CHECK(std::abs(u[4]) <= sim.actuators().actuators().params().tunnel_speed_max);
+}
+
 TEST_CASE("zero allocations in run() with caller buffers, and in steps with faulty input") {
     const VesselModel model(cybership2());
     const PaperReference reference;
