@@ -165,7 +165,7 @@ def test_saturation_aware_options_are_checked():
     with pytest.raises(ValueError, match="beta_rate_max"):
         shipbs.make_controller("nonsingular", saturation_aware={"beta_rate_max": -1.0})
     c = shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}, saturation_aware=True)
-    np.testing.assert_allclose(c.params["saturation"]["beta_rate_max"],
+    np.testing.assert_allclose(c.params.saturation.beta_rate_max,
                                3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M))
 
 

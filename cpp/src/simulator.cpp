@@ -32,6 +32,16 @@ ParameterCheck check(const SimulationConfig& c) {
     return r;
 }
 
+ParameterCheck check(const SimulationConfig& c, const Controller& controller) {
+    ParameterCheck r = check(c);
+    if (r.ok() && c.dt > controller.params().max_period) {  // every sample would be TimeStepTooLarge
+        r.parameter = "dt";
+        r.message = "dt must be <= the controller's max_period " +
+                    detail::format_value(controller.params().max_period) + ", got " + detail::format_value(c.dt);
+    }
+    return r;
+}
+
 std::size_t sample_count(const SimulationConfig& c) noexcept {
     return static_cast<std::size_t>(std::llround(c.duration / c.dt)) + 1;
 }
@@ -47,12 +57,8 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
       plant_(plant),
       reference_(reference),
       disturbance_(disturbance),
-      config_((check(config).throw_if_invalid(), config)),
+      config_((check(config, controller).throw_if_invalid(), config)),
       actuators_(config.actuators) {
-    if (config.dt > controller.params().max_period)  // every sample would be TimeStepTooLarge
-        throw InvalidParameter("dt", "dt must be <= the controller's max_period " +
-                                         detail::format_value(controller.params().max_period) + ", got " +
-                                         detail::format_value(config.dt));
 }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
@@ -100,7 +106,8 @@ static int severity(Status s) noexcept {
     return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
 }
 
-SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log) noexcept {
+SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
+                                           std::size_t poll_every) noexcept {
     SimulationSummary summary;
     reset(x0);
     const std::size_t n = sample_count(config_);
@@ -158,6 +165,10 @@ SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const Simulati
         }
         if (config_.stop_on_error && is_error(s)) {
             summary.stopped_early = true;
+            break;
+        }
+        if (monitor && poll_every > 0 && (k + 1) % poll_every == 0 && !monitor->keep_going()) {
+            summary.interrupted = summary.stopped_early = true;
             break;
         }
     }

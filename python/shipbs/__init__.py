@@ -5,26 +5,36 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
-from . import _core
+from . import _core, metrics
 from ._core import (
     ActuatorSystem,
+    ActuatorLimits,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
+    ControllerParams,
     CyberShip2Actuators,
+    DampingCoefficients,
+    DampingEntry,
     Disturbance,
+    DisturbanceObserverParams,
+    FilterCompensatorParams,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
     LevantDifferentiator,
+    LevantDifferentiatorParams,
     PaperDisturbance,
     PaperReference,
     Reference,
     SampledDisturbance,
     SampledReference,
+    SimulationConfig,
     SinusoidalDisturbance,
+    SaturationAwareParams,
     ThrustAllocator,
     VesselModel,
+    VesselParams,
     cybership2,
     cybership2_skjetne2004,
     integrate,
@@ -32,11 +42,11 @@ from ._core import (
     ssa,
     status_message,
 )
-from .results import RunSummary, SimulationResult
+from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
+from .simulation import CONTROLLERS, controller_params, make_controller, simulate, stage_grid
+
 from .actuators import lab_scenario
-from .simulation import CONTROLLERS, make_controller, simulate, stage_grid
-from . import metrics
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
@@ -48,9 +58,10 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorSystem", "CyberShip2Actuators", "ThrustAllocator", "lab_scenario",
-    "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "Disturbance",
-    "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
+    "ActuatorSystem", "CyberShip2Actuators", "ThrustAllocator", "lab_scenario", "SaturationAwareParams",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams",
+    "Disturbance", "DisturbanceObserverParams", "FilterCompensatorParams", "LOG_FIELDS",
+    "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3",
     "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary",
     "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance",
     "Status", "SweepResult", "metrics", "sweep", "VesselModel", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller",

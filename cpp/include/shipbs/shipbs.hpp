@@ -4,6 +4,7 @@
 
 #include "shipbs/actuator_limits.hpp"
 #include "shipbs/actuator_system.hpp"
+#include "shipbs/checked.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/cybership2_actuators.hpp"
 #include "shipbs/disturbance.hpp"

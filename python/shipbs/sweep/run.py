@@ -19,14 +19,6 @@ from .fields import apply_fields
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
 
-def metric_names(after: float) -> list[str]:
-    """The keys shipbs.metrics.summarize gives, in its order (from a 2-sample dummy run)."""
-    z = np.zeros((2, 3))
-    dummy = type("Dummy", (), dict(t=np.array([0.0, 1.0]), eta=z, eta_d=z, tau=z, d=z, d_hat=z,
-                                   status=np.zeros(2, dtype=np.int32)))
-    return list(metrics.summarize(dummy, after=after))
-
-
 def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
              success_pos: float, success_psi: float) -> dict[str, Any]:
     """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
@@ -51,8 +43,8 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after:
     if s["plant_diverged"] or not (np.isfinite(result.eta).all() and np.isfinite(result.nu).all()):
         out["outcome"] = "diverged"
         out["error"] = f"plant diverged at t = {result.t[-1]:.6g} s" if len(result.t) else "plant diverged"
-    elif s["non_finite_output"] or s["non_finite_input"] or s["invalid_time_step"]:
-        n_bad = s["non_finite_output"] + s["non_finite_input"] + s["invalid_time_step"]
+    elif result.error_count():
+        n_bad = result.error_count()
         out["outcome"] = "non_finite"
         out["error"] = f"controller error status at {n_bad} samples"
     else:
