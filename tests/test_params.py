@@ -89,7 +89,7 @@ def test_make_controller_takes_the_struct_or_keyword_changes():
 def test_a_gain_of_the_cpp_struct_is_a_gain_a_sweep_field_and_a_toml_key():
     gains = set(shipbs.Gains().as_dict())
     flat = shipbs.ControllerParams.FLAT_FIELDS
-    numeric = {n for n, path in flat.items() if path[0] != "limits" and n not in (
+    numeric = {n for n, path in flat.items() if path[0] not in ("limits", "saturation") and n not in (
         "compensator_discretization", "observer_discretization", "filter_discretization", "use_true_disturbance")}
     assert gains == numeric
     assert gains <= set(SWEEP_FIELDS)
@@ -102,7 +102,7 @@ def test_a_gain_of_the_cpp_struct_is_a_gain_a_sweep_field_and_a_toml_key():
 
 def test_log_fields_are_one_table_read_by_results_csv_and_docs(tmp_path):
     names = [f[0] for f in _core.LOG_FIELDS]
-    assert len(names) == len(set(names)) == 16
+    assert len(names) == len(set(names)) == 17
     assert shipbs.results.VECTOR_FIELDS == tuple(names)
     r = shipbs.simulate(duration=0.01)
     assert r.fields == ("t", *names, "status")

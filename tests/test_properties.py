@@ -170,6 +170,7 @@ PUBLIC = {
         None, k1=a, k2=b, rho1=c, rho2=d, discretization=e), 5),
     "FilterErrorCompensator.step": (lambda *a: shipbs.FilterErrorCompensator().step(*a), 3),
     "L1QuadraticSolver3": (shipbs.L1QuadraticSolver3, 1),
+    "SaturationAwareParams": (lambda a, b: shipbs.SaturationAwareParams(beta_max=a, beta_rate_max=b), 2),
     "CyberShip2Actuators.forces": (lambda *a: shipbs.CyberShip2Actuators().forces(*a), 2),
     "CyberShip2Actuators.tau": (lambda *a: shipbs.CyberShip2Actuators().tau(*a), 2),
     "CyberShip2Actuators.force_bounds": (lambda *a: shipbs.CyberShip2Actuators().force_bounds(*a), 3),

@@ -57,6 +57,7 @@ FIELDS = {
     "disturbance_scale": "disturbance scale factor", "plant_M_scale": r"plant $M$ scale factor",
     "plant_D_scale": r"plant damping scale factor", "magnitude_limit": "actuator limit [N, N·m]",
     "rate_limit": "actuator rate limit [N/s, N·m/s]", "saturation_aware": "saturation-aware law",
+    "beta_max": r"command-filter limit $|\beta|$", "beta_rate_max": r"command-filter limit $|\dot\beta|$",
     "actuators": "through CyberShip II's actuators", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",

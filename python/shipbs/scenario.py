@@ -38,10 +38,11 @@ def _plain_gain(value: Any) -> Any:
 
 
 def _gain_defaults() -> dict[str, Any]:
-    """The numeric fields of ControllerParams, limits aside (simulate(limits=...) sets those)."""
+    """The numeric fields of ControllerParams, limits and saturation aside (simulate(limits=...,
+    saturation_aware=...) sets those)."""
     paths = _core.ControllerParams.FLAT_FIELDS
     return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
-            if paths[name][0] != "limits" and not isinstance(v, (bool, str))
+            if paths[name][0] not in ("limits", "saturation") and not isinstance(v, (bool, str))
             and isinstance(v, (float, np.ndarray))}
 
 
