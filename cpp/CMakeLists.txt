@@ -3,10 +3,12 @@ include(GNUInstallDirs)
 
 add_library(shipbs_core
   src/actuator_limits.cpp
+  src/actuator_system.cpp
   src/autopilot.cpp
   src/batch.cpp
   src/checked.cpp
   src/controller.cpp
+  src/cybership2_actuators.cpp
   src/disturbance.cpp
   src/disturbance_observer.cpp
   src/environment.cpp
@@ -27,10 +29,12 @@ add_library(shipbs_core
   src/robust_gains.cpp
   src/route.cpp
   src/run_metrics.cpp
+  src/saturation_aware.cpp
   src/second_order_differentiator.cpp
   src/sensor.cpp
   src/simulator.cpp
   src/state_estimator.cpp
+  src/thrust_allocation.cpp
   src/vessel_model.cpp
   src/wave_drift.cpp
   src/wave_motion.cpp

@@ -14,6 +14,7 @@ void bind_params(py::module_& m);
 void bind_components(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_missions(py::module_& m);  // before simulation: it takes an Environment
+void bind_actuators(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
 void bind_batch(py::module_& m);
@@ -32,6 +33,7 @@ PYBIND11_MODULE(_core, m) {
     bind_controllers(m);
     bind_missions(m);
     bind_sensing(m);  // before bind_simulation: run_closed_loop takes a SensingConfig
+    bind_actuators(m);
     bind_simulation(m);
     bind_batch(m);
     bind_noise_generators(m);

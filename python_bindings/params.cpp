@@ -30,6 +30,8 @@ void bind_params(py::module_& m) {
     bind_struct<AdaptiveZoneParams>(m, "AdaptiveZoneParams",
                                     "The nonsingular law's linear zone sized online from the measured noise (S-8).");
     bind_struct<ActuatorLimits>(m, "ActuatorLimits", "Actuator magnitude and rate limits (inf: none).");
+    bind_struct<SaturationAwareParams>(m, "SaturationAwareParams",
+                                       "Saturation-aware command filter and compensator (S-4') (SPEC §12).");
     bind_struct<FilterCompensatorParams>(m, "FilterCompensatorParams",
                                          "Gains of the filter-error compensator (S-3), (S-4).");
     bind_struct<ControllerParams>(m, "ControllerParams",

@@ -33,6 +33,9 @@ void bind_status(py::module_& m) {
         .value("PoseDropout", Status::PoseDropout)
         .value("EstimatorNonFinite", Status::EstimatorNonFinite)
         .value("EstimatorNoPose", Status::EstimatorNoPose)
+        .value("Unattainable", Status::Unattainable)
+        .value("AllocationNotConverged", Status::AllocationNotConverged)
+        .value("InvalidActuatorBounds", Status::InvalidActuatorBounds)
         .finalize();
     m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
           py::arg("status"), "Human-readable text of a status code.");

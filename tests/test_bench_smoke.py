@@ -28,6 +28,7 @@ CPP_CASES = {
     "passive_observer_step_50hz",
     "closed_loop_sample_nonsingular_noise_standard", "closed_loop_sample_nonsingular_noise_ziggurat",
     "noise_6_draws_standard", "noise_6_draws_ziggurat",
+    "allocation_pseudo_inverse", "allocation_box_small_tau", "allocation_box_large_tau", "actuator_system_step",
 }
 PY_CASES = {"machine", "simulate", "simulate_all_three", "numpy_loop", "scipy_solve_ivp", "python_step",
             "python_call_floor", "duration_scaling", "decimation", "machine_end"}

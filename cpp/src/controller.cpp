@@ -34,7 +34,7 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_positive(c, "max_period", p.max_period);
     detail::require_nonnegative(c, "linear_zone1", p.linear_zone1);
     detail::require_nonnegative(c, "linear_zone2", p.linear_zone2);
-    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone)}) {
+    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone), check(p.saturation)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
     return c;
@@ -184,12 +184,15 @@ void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
 Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
                                                   bool first, ControllerOutput& out) noexcept {
     const ControllerParams& p = params_;
+    const SaturationAwareParams& sat = p.saturation;
     const ReferenceSample& ref = in.reference;
     State& next = candidate_;
     next = law_;
-    // (S-3), (S-4) over the elapsed period, driven by the last committed sample.
-    if (!first && compensator_.advance(law_.compensator, law_.R, law_.filter_error, h, next.compensator) !=
-                      Status::Ok)
+    // (S-3), (S-4) over the elapsed period, driven by the last committed sample; saturation-aware:
+    // (S-4') with the deficit tau - tau_demand of that sample (SPEC §12).
+    const Vec3 deficit = last_tau() - law_.tau_demand;
+    if (!first && compensator_.advance(law_.compensator, law_.R, law_.filter_error, h, next.compensator,
+                                       sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
@@ -206,22 +209,28 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
-        out.beta = out.alpha;
+        // Saturation-aware: beta(0) = nu(0) (z2(0) = 0), then rate-limited towards the filter.
+        out.beta = sat.enabled ? Vec3(in.nu.cwiseMax(-sat.beta_max).cwiseMin(sat.beta_max)) : out.alpha;
         out.beta_dot.setZero();
     } else {
         FilterOutput f;
         if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)     // (S-2)
             return Status::NonFiniteOutput;
+        if (sat.enabled) f = limit_command(sat, law_.beta_limited, law_.filter.beta, f, h);  // SPEC §12
         out.beta = f.beta;
         out.beta_dot = f.beta_dot;
     }
     out.z2 = in.nu - out.beta;
     out.omega2 = out.z2 - out.xi2;
     const Vec3 position_coupling = Rt * (paper_literal_ ? out.omega1 : out.z1);
+    // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
+    const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
-                     p.k2.cwiseProduct(out.z2) - d - p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
+                     p.k2.cwiseProduct(velocity_error) - d - p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.R = R;
+    next.beta_limited = out.beta;
+    next.tau_demand = out.tau_demand;
     return next.filter_error.allFinite() ? Status::Ok : Status::NonFiniteOutput;
 }
 

@@ -20,6 +20,9 @@ const char* status_message(Status s) noexcept {
         case Status::PoseDropout: return "pose sample missing (sensor dropout): estimate predicted";
         case Status::EstimatorNonFinite: return "state estimate would become non-finite: sample dropped";
         case Status::EstimatorNoPose: return "no pose received since reset: tau held";
+        case Status::Unattainable: return "demand beyond the actuators: least-squares allocation";
+        case Status::AllocationNotConverged: return "allocation iteration bound hit: feasible, not optimal";
+        case Status::InvalidActuatorBounds: return "actuator bounds non-finite or lower > upper";
     }
     return "unknown status";
 }

@@ -20,6 +20,7 @@ ParameterCheck check(const SimulationConfig& c) {
         r.message = "decimation must be >= 1, got " + std::to_string(c.decimation);
     }
     detail::require_positive(r, "divergence_bound", c.divergence_bound);
+    if (r.ok()) r = check(c.actuators);
     detail::require_nonnegative(r, "noise_eta_std", c.noise_eta_std);
     detail::require_finite(r, "noise_eta_std", c.noise_eta_std);
     detail::require_nonnegative(r, "noise_nu_std", c.noise_nu_std);
@@ -72,7 +73,8 @@ ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselMod
       disturbance_(disturbance),
       config_(checked(config, controller)),
       current_(config.environment.current),
-      waves_(config.environment.waves, config.dt) {
+      waves_(config.environment.waves, config.dt),
+      actuators_(config.actuators) {
     if (config.sensing.enabled) {
         sensor_ = std::make_unique<Sensor>(config.sensing.sensor, config.dt);
         estimator_ = make_estimator(config.sensing.estimator, controller.model());
@@ -94,6 +96,8 @@ void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
         sensor_->reset();
         autopilot_->reset();
     }
+    actuators_.reset();
+    tau_applied_.setZero();
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
@@ -114,9 +118,14 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
         input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
+    tau_applied_ = out.tau;
+    if (config_.drive_through_actuators) {  // SPEC §12: the plant gets what the actuators deliver
+        actuators_.step(out.tau, input_.nu, config_.dt, actuator_output_);
+        tau_applied_ = actuator_output_.tau;
+    }
     plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
-                                                   out.tau, config_.dt, config_.substeps)
-                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau,
+                                                   tau_applied_, config_.dt, config_.substeps)
+                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_,
                                                    config_.dt, config_.substeps)) != Status::Ok;
     ++k_;
     return s;
@@ -131,6 +140,7 @@ Status ClosedLoopSimulator::sensing_step(ControllerOutput& out) noexcept {
     out = autopilot_out_.control;
     input_.eta = autopilot_out_.estimate.eta_hat;
     input_.nu = autopilot_out_.estimate.nu_hat;
+    tau_applied_ = out.tau;  // the sensing path drives the plant with tau (no actuator model yet)
     plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
                                                    out.tau, config_.dt, config_.substeps)
                                        : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau,
@@ -231,6 +241,7 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             put(log.eta_hat, row, input_.eta);
             put(log.nu_hat, row, input_.nu);
             if (log.d_est) put(log.d_est, row, autopilot_ ? autopilot_out_.estimate.d_hat : Vec3::Zero());
+            put(log.tau_applied, row, tau_applied_);
             if (log.status) log.status[row] = static_cast<std::int32_t>(window);
             window = Status::Ok;
             ++summary.rows;

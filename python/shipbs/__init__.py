@@ -7,11 +7,13 @@ simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_s
 """
 from . import _core, metrics
 from ._core import (
+    ActuatorSystem,
     ActuatorLimits,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
     ControllerParams,
+    CyberShip2Actuators,
     DampingCoefficients,
     DampingEntry,
     Disturbance,
@@ -30,6 +32,8 @@ from ._core import (
     SampledReference,
     SimulationConfig,
     SinusoidalDisturbance,
+    SaturationAwareParams,
+    ThrustAllocator,
     VesselModel,
     VesselParams,
     WaveDriftDisturbance,
@@ -45,6 +49,7 @@ from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, controller_params, make_controller, simulate, simulate_many, stage_grid
 
+from .actuators import lab_scenario
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
@@ -56,5 +61,5 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams", "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS", "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3", "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary", "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance", "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller", "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message", "NOISE_GENERATORS", "ScoredRun", "simulate_many",
+    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams", "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS", "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3", "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary", "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance", "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller", "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message", "NOISE_GENERATORS", "ScoredRun", "simulate_many", "ActuatorSystem", "CyberShip2Actuators", "ThrustAllocator", "lab_scenario", "SaturationAwareParams",
 ]

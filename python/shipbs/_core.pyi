@@ -7,11 +7,13 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'NOISE_GENERATORS', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'VesselModel', 'VesselParams', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'normal_draws', 'rotation', 'run_batch', 'run_closed_loop', 'ssa', 'status_message']
+__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2Actuators', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'PaperDisturbance', 'PaperReference', 'Reference', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SimulationConfig', 'SinusoidalDisturbance', 'Status', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'cybership2', 'cybership2_skjetne2004', 'integrate', 'make_controller', 'rotation', 'run_closed_loop', 'ssa', 'status_message']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
     """
+    AllocationNotConverged: typing.ClassVar[Status]
+    InvalidActuatorBounds: typing.ClassVar[Status]
     InvalidArgument: typing.ClassVar[Status]
     InvalidTimeStep: typing.ClassVar[Status]
     NonFiniteInput: typing.ClassVar[Status]
@@ -19,6 +21,7 @@ class Status(enum.IntEnum):
     Ok: typing.ClassVar[Status]
     Saturated: typing.ClassVar[Status]
     TimeStepTooLarge: typing.ClassVar[Status]
+    Unattainable: typing.ClassVar[Status]
     @classmethod
     def __new__(cls, value):
         ...
@@ -512,6 +515,62 @@ class ActuatorLimits:
     @rate.setter
     def rate(self, arg1: typing.Any) -> None:
         ...
+class SaturationAwareParams:
+    """
+    Saturation-aware command filter and compensator (S-4') (SPEC §12).
+    """
+    FIELDS: typing.ClassVar[tuple] = ('enabled', 'beta_max', 'beta_rate_max')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'enabled': ('enabled'), 'beta_max': ('beta_max'), 'beta_rate_max': ('beta_rate_max')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> SaturationAwareParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> SaturationAwareParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> SaturationAwareParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def beta_max(self) -> typing.Any:
+        """
+        |beta_i| limit of the command filter [m/s, m/s, rad/s] (inf: none)
+        """
+    @beta_max.setter
+    def beta_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def beta_rate_max(self) -> typing.Any:
+        """
+        |beta_i'| limit of the command filter [m/s2, m/s2, rad/s2] (inf: none)
+        """
+    @beta_rate_max.setter
+    def beta_rate_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def enabled(self) -> typing.Any:
+        """
+        saturation-aware filter and compensator (S-4') of the nonsingular laws (SPEC §12)
+        """
+    @enabled.setter
+    def enabled(self, arg1: typing.Any) -> None:
+        ...
 class FilterCompensatorParams:
     """
     Gains of the filter-error compensator (S-3), (S-4).
@@ -588,8 +647,8 @@ class ControllerParams:
     """
     Every parameter of a controller (SPEC §7); defaults are the paper's, s1 = s2 = 1.
     """
-    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'use_true_disturbance')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate')}
+    FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'saturation', 'use_true_disturbance')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate'), 'enabled': ('saturation', 'enabled'), 'beta_max': ('saturation', 'beta_max'), 'beta_rate_max': ('saturation', 'beta_rate_max')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -705,6 +764,14 @@ class ControllerParams:
     def s2(self, arg1: typing.Any) -> None:
         ...
     @property
+    def saturation(self) -> SaturationAwareParams:
+        """
+        saturation-aware command filter and compensator (SPEC §12)
+        """
+    @saturation.setter
+    def saturation(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def use_true_disturbance(self) -> typing.Any:
         """
         diagnostic: feed forward the true d instead of d_hat
@@ -716,8 +783,8 @@ class SimulationConfig:
     """
     How a closed loop is simulated (SPEC §8).
     """
-    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'noise_generator', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound')}
+    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound', 'drive_through_actuators')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -761,6 +828,14 @@ class SimulationConfig:
     def divergence_bound(self, arg1: typing.Any) -> None:
         ...
     @property
+    def drive_through_actuators(self) -> typing.Any:
+        """
+        the plant receives what CyberShip II's actuators deliver (default actuator parameters; SPEC §12)
+        """
+    @drive_through_actuators.setter
+    def drive_through_actuators(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def dt(self) -> typing.Any:
         """
         controller sample period h [s]
@@ -779,7 +854,7 @@ class SimulationConfig:
     @property
     def integrator(self) -> typing.Any:
         """
-        'rk4' (default), 'euler' or 'rk4_shared_trig' (RK4 sharing sin/cos work)
+        'rk4' (default) or 'euler'
         """
     @integrator.setter
     def integrator(self, arg1: typing.Any) -> None:
@@ -791,14 +866,6 @@ class SimulationConfig:
         """
     @noise_eta_std.setter
     def noise_eta_std(self, arg1: typing.Any) -> None:
-        ...
-    @property
-    def noise_generator(self) -> typing.Any:
-        """
-        'standard' (default, std::normal_distribution) or 'ziggurat'
-        """
-    @noise_generator.setter
-    def noise_generator(self, arg1: typing.Any) -> None:
         ...
     @property
     def noise_nu_std(self) -> typing.Any:
@@ -1016,6 +1083,94 @@ class Controller:
         """
         A copy of the ControllerParams it was built with.
         """
+class CyberShip2Actuators:
+    """
+    CyberShip II's propellers, rudders and tunnel thruster (SPEC §12).
+    Commands u = [n1, n2, delta1, delta2, n3] (rev/s, rad); generalised forces
+    f = [T1, T2, L1, L2, T3] (N) with tau = B f. Keyword arguments override the
+    published / derived / chosen defaults (see .params and docs/actuators.md).
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        ...
+    def commands(self, f: typing.Any, nu: typing.Any, u_prev: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Commands producing f, limited to what is reachable from u_prev within h.
+        """
+    def force_bounds(self, u: typing.Any, nu: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        """
+        (lower, upper) of f reachable within h from commands u.
+        """
+    def forces(self, u: typing.Any, nu: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Generalised forces f of commands u at body velocity nu.
+        """
+    def tau(self, u: typing.Any, nu: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        tau delivered by commands u at body velocity nu.
+        """
+    @property
+    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (3, 5) configuration matrix: tau = B f.
+        """
+    @property
+    def params(self) -> dict:
+        ...
+    @property
+    def rudder_angle_effective_max(self) -> float:
+        ...
+class ThrustAllocator:
+    """
+    Weighted pseudo-inverse and exact box-constrained allocation (SPEC §12).
+    Optimum: attainable tau -> min f'Wf/2 s.t. B f = tau within the box;
+    otherwise min |B f - tau|_Q^2/2 + tie_break f'Wf/2 within the box.
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, B: typing.Any, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, tie_break: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> None:
+        ...
+    def allocate(self, tau: typing.Any, lower: typing.Any, upper: typing.Any) -> dict:
+        """
+        The documented optimum within lower <= f <= upper: dict f, tau (= B f), iterations, status.
+        """
+    def pseudo_inverse(self, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f = W^-1 B' (B W^-1 B')^-1 tau (no limits).
+        """
+    @property
+    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def null_space(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+class ActuatorSystem:
+    """
+    The actuator loop: allocate tau within one period's reach, command the actuators,
+    deliver their tau. Pass to run_closed_loop(actuators=...) to drive the plant.
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, **kwargs) -> None:
+        ...
+    def reset(self) -> None:
+        """
+        Commands back to zero.
+        """
+    def step(self, tau: typing.Any, nu: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        One period: returns dict f, tau (allocated), command, tau_delivered, iterations, status.
+        """
+    @property
+    def actuators(self) -> CyberShip2Actuators:
+        ...
+    @property
+    def command(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
 def _struct_from_fields(arg0: typing.Any, arg1: dict) -> typing.Any:
     """
     Unpickling helper: type(**fields).
@@ -1038,21 +1193,9 @@ def make_controller(kind: str, model: VesselModel, params: typing.Any = None, **
     s1 = s2 = 1), changed by keyword (field or flat names: k1=0.1, kappa1=30, limits_rate=50, ...).
     ValueError names a rejected field and its value.
     """
-def normal_draws(n: typing.SupportsInt | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex = 0, generator: str = 'ziggurat') -> numpy.typing.NDArray[numpy.float64]:
-    """
-    n N(0, 1) draws of the simulator's noise generator 'standard' or 'ziggurat', from `seed`.
-    """
 def rotation(psi: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """
     R(psi) of (1), body -> earth.
-    """
-def run_batch(runs: list, *, after: typing.SupportsFloat | typing.SupportsIndex = 20.0, thresholds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.01, 0.001], threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
-    """
-    Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.
-    runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config
-    a SimulationConfig, fields None (scores only) or the logged (N, 3)
-    fields (t and status always). Returns per run (arrays or None, summary, scores), scores
-    computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
     """
 def run_closed_loop(controller: Controller, plant: VesselModel, reference: Reference, disturbance: Disturbance, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike, config: typing.Any = None, *, fields: collections.abc.Sequence[str] | None = None, **kwargs) -> tuple:
     """
@@ -1072,7 +1215,6 @@ def status_message(status: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
 CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
 DISCRETIZATIONS: tuple = ('implicit', 'explicit')
-INTEGRATORS: tuple = ('rk4', 'euler', 'rk4_shared_trig')
-LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'))
-NOISE_GENERATORS: tuple = ('standard', 'ziggurat')
+INTEGRATORS: tuple = ('rk4', 'euler')
+LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'), ('tau_applied', 'N, N, N m', 'what the plant received: tau, or what the actuators delivered (SPEC §12)'))
 __version__: str = '0.1.0'

@@ -15,7 +15,7 @@ from .results import LOG_FIELDS as LOG_TABLE
 # from the one log-field table (shipbs.results.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
 SYMBOLS = {
     "eta": (r"\eta", ""), "nu": (r"\nu", ""), "eta_d": (r"\eta", "d"), "tau": (r"\tau", ""),
-    "tau_demand": (r"\tau", r"\rm demand"), "d": ("d", ""), "d_hat": (r"\hat d", ""),
+    "tau_demand": (r"\tau", r"\rm demand"), "tau_applied": (r"\tau", r"\rm applied"), "d": ("d", ""), "d_hat": (r"\hat d", ""),
     "z1": ("z", "1"), "z2": ("z", "2"), "alpha": (r"\alpha", ""), "beta": (r"\beta", ""),
     "beta_dot": (r"\dot\beta", ""), "xi1": (r"\xi", "1"), "xi2": (r"\xi", "2"),
     "omega1": (r"\omega", "1"), "omega2": (r"\omega", "2"),
@@ -59,7 +59,9 @@ FIELDS = {
     "decimation": "log decimation",
     "disturbance_scale": "disturbance scale factor", "plant_M_scale": r"plant $M$ scale factor",
     "plant_D_scale": r"plant damping scale factor", "magnitude_limit": "actuator limit [N, N·m]",
-    "rate_limit": "actuator rate limit [N/s, N·m/s]", "wall_s": "wall time per run [s]",
+    "rate_limit": "actuator rate limit [N/s, N·m/s]", "saturation_aware": "saturation-aware law",
+    "beta_max": r"command-filter limit $|\beta|$", "beta_rate_max": r"command-filter limit $|\dot\beta|$",
+    "actuators": "through CyberShip II's actuators", "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]", "eta0_y": r"initial $y$ [m]", "eta0_psi": r"initial $\psi$ [rad]",
     "nu0_u": r"initial $u$ [m/s]", "nu0_v": r"initial $v$ [m/s]", "nu0_r": r"initial $r$ [rad/s]",
     "estimator": "state estimator", "pose_rate": "pose sensor rate [Hz]",

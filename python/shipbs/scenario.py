@@ -39,10 +39,11 @@ def _plain_gain(value: Any) -> Any:
 
 def _gain_defaults() -> dict[str, Any]:
     """The numeric fields of ControllerParams and its named filter options (filter_kind,
-    derivative), limits and discretizations aside (simulate(limits=..., discretization=...) set those)."""
+    derivative), limits, saturation and discretizations aside (simulate(limits=..., saturation_aware=...,
+    discretization=...) set those)."""
     paths = _core.ControllerParams.FLAT_FIELDS
     return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
-            if paths[name][0] != "limits" and not name.endswith("discretization")
+            if paths[name][0] not in ("limits", "saturation") and not name.endswith("discretization")
             and isinstance(v, (float, np.ndarray, str))}
 
 
@@ -134,6 +135,9 @@ class Scenario:
                  {"t": (N,), "d": (N, 3)} of uniform samples.
     duration:    default the C++ SimulationConfig's (300 s, the paper's).
     Callables are evaluated in Python before the run (see shipbs.simulate).
+    limits, saturation_aware, actuators: the defaults of the simulate() arguments of the same
+    names (actuator limits, the saturation-aware law, driving the plant through CyberShip II's
+    actuators); shipbs.actuators.lab_scenario() sets all three.
     """
 
     vessel: _core.VesselModel = field(default_factory=_core.cybership2)
@@ -143,6 +147,9 @@ class Scenario:
     disturbance: DisturbanceSpec = "paper"
     gains: Gains = field(default_factory=Gains)
     duration: float = field(default_factory=lambda: _core.SimulationConfig().duration)
+    limits: Any = None
+    saturation_aware: Any = False
+    actuators: Any = False
 
     def replace(self, **changes: Any) -> "Scenario":
         """A copy with the given fields changed (dataclasses.replace)."""

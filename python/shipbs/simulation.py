@@ -29,6 +29,7 @@ def _bytes_per_row(fields: Sequence[str]) -> int:
 def controller_params(gains: Union[None, str, Gains, Mapping[str, Any]] = None,
                       discretization: Union[str, Mapping[str, str]] = "implicit",
                       limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                      saturation_aware: Union[bool, Mapping[str, Any], None] = False,
                       **gain_values: Any) -> _core.ControllerParams:
     """The C++ ControllerParams of make_controller's arguments (types and shapes checked here,
     values by the C++ check() when the controller is built)."""
@@ -42,6 +43,12 @@ def controller_params(gains: Union[None, str, Gains, Mapping[str, Any]] = None,
     for key, value in _limits(limits).items():
         values[key] = value  # "magnitude" / "rate": the flat names of ControllerParams.limits
     values["use_true_disturbance"] = use_true_disturbance
+    from .actuators import saturation_options  # the saturation-aware defaults live there
+    # beta_rate_max defaults from tau_max / diag(M) of CyberShip II (pass a dict for another vessel)
+    sat = saturation_options(saturation_aware, _limits(limits), _core.cybership2())
+    if sat:
+        values["saturation"] = _core.SaturationAwareParams(enabled=True, beta_max=sat["beta_max"],
+                                                           beta_rate_max=sat["beta_rate_max"])
     return _core.ControllerParams(**values)
 
 
@@ -49,18 +56,21 @@ def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel
                     gains: Union[None, str, Gains, Mapping[str, Any]] = None,
                     discretization: Union[str, Mapping[str, str]] = "implicit",
                     limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
+                    saturation_aware: Union[bool, Mapping[str, Any], None] = False,
                     **gain_values: Any) -> _core.Controller:
     """A controller by name (one of CONTROLLERS): "traditional" (46), "singular" (47),
     "nonsingular" (S-5) or "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains)
     updated by keyword values (k1=..., l2=..., scalars or length-3); defaults are the paper's.
     ``model`` defaults to cybership2(). ``discretization`` is "implicit", "explicit" or a dict
     per component ("observer", "filter", "compensator"); ``limits`` a dict with "magnitude"
-    and/or "rate" (scalars or length-3). Raises ValueError naming a bad parameter.
-    For the C++ struct itself: shipbs.ControllerParams and _core.make_controller(name, model, params).
+    and/or "rate" (scalars or length-3). ``saturation_aware`` (True or a dict with "beta_max"
+    and/or "beta_rate_max") turns on the saturation-aware filter and compensator of the
+    nonsingular laws (SPEC §12; defaults: shipbs.actuators.saturation_defaults). Raises
+    ValueError naming a bad parameter. For the C++ struct itself: shipbs.ControllerParams and _core.make_controller(name, model, params).
     """
     if not isinstance(name, str):
         raise TypeError(f"controller must be a str, got {type(name).__name__}")
-    params = controller_params(gains, discretization, limits, use_true_disturbance, **gain_values)
+    params = controller_params(gains, discretization, limits, use_true_disturbance, saturation_aware, **gain_values)
     return _core.make_controller(name, model if model is not None else _core.cybership2(), params)
 
 
@@ -246,12 +256,12 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
     if spec is None:
         return _core.ConstantDisturbance(0.0)
     if isinstance(spec, str):
-        presets = {"paper": 1.0, "paper_tenth": 0.1}
+        presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
         if spec in presets:
             return _core.PaperDisturbance(presets[spec])
         if spec == "zero":
             return _core.ConstantDisturbance(0.0)
-        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'zero', a length-3 constant, "
+        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'paper_lab', 'zero', a length-3 constant, "
                          f"a callable, a Disturbance or a dict of samples, got {spec!r}")
     if isinstance(spec, _core.Disturbance):
         return spec
@@ -293,7 +303,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
              gains: Union[None, str, Gains] = None,
              sensor: Optional[Mapping[str, Any]] = None,
              estimator: Union[str, Mapping[str, Any], None] = None,
-             noise_generator: Optional[str] = None) -> SimulationResult:
+             noise_generator: Optional[str] = None,
+             saturation_aware: Union[None, bool, Mapping[str, Any]] = None,
+             actuators: Optional[bool] = None) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
@@ -307,6 +319,9 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
     for long runs. The run stops with ``summary["plant_diverged"]`` once a plant state
     component exceeds ``divergence_bound`` (default 1e9) in magnitude (or is non-finite).
+    ``limits``, ``saturation_aware`` (see make_controller) and ``actuators`` (True: the plant
+    receives what CyberShip II's actuators deliver, logged as ``tau_applied``) default to the
+    scenario's.
     ``config`` is a shipbs.SimulationConfig to start from (the keywords above change it;
     defaults are the C++ struct's). The loop runs in C++ without the GIL, so threads run
     simulations in parallel; Ctrl-C stops it (KeyboardInterrupt). Python callables for the
@@ -323,7 +338,8 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
                    duration=duration, plant=plant, limits=limits, use_true_disturbance=use_true_disturbance,
                    wrap_heading=wrap_heading, stop_on_error=stop_on_error, fields=fields,
                    divergence_bound=divergence_bound, config=config, gains=gains, sensor=sensor,
-                   estimator=estimator, noise_generator=noise_generator)
+                   estimator=estimator, noise_generator=noise_generator, saturation_aware=saturation_aware,
+                   actuators=actuators)
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
     arrays, counts = _core.run_closed_loop(*run.core_args, run.cfg, fields=list(run.logged),
                                            sensing=run.sensing_cfg)
@@ -347,7 +363,8 @@ def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controll
              wrap_heading: Optional[bool], stop_on_error: Optional[bool], fields: Optional[Sequence[str]],
              divergence_bound: Optional[float], config: Optional[_core.SimulationConfig],
              gains: Union[None, str, Gains], sensor: Optional[Mapping[str, Any]],
-             estimator: Union[str, Mapping[str, Any], None], noise_generator: Optional[str]) -> _PreparedRun:
+             estimator: Union[str, Mapping[str, Any], None], noise_generator: Optional[str],
+             saturation_aware: Union[None, bool, Mapping[str, Any]], actuators: Optional[bool]) -> _PreparedRun:
     """Checks simulate()'s arguments and builds the core objects of the run."""
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -359,6 +376,11 @@ def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controll
                "wrap_measured_heading": wrap_heading, "stop_on_error": stop_on_error,
                "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu,
                "noise_generator": noise_generator}
+    act = sc.actuators if actuators is None else actuators
+    if not isinstance(act, bool):
+        raise TypeError(f"actuators must be a bool, got {type(act).__name__}")
+    if act:
+        changes["drive_through_actuators"] = True  # SPEC §12: the plant gets what the actuators deliver
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
         duration=sc.duration if duration is None else duration,
         **{k: v for k, v in changes.items() if v is not None})
@@ -381,14 +403,17 @@ def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controll
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None:
-            raise ValueError("discretization, limits, use_true_disturbance and gains configure a controller built by "
-                             "simulate; pass them to make_controller when giving a Controller")
+        if (discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None
+                or saturation_aware is not None):
+            raise ValueError("discretization, limits, use_true_disturbance, gains and saturation_aware configure a "
+                             "controller built by simulate; pass them to make_controller when giving a Controller")
         ctrl, name = controller, controller.kind
     else:
         run_gains = sc.gains if gains is None else _gains(gains, noise_std, cfg.dt)
+        limits = sc.limits if limits is None else limits
         ctrl = make_controller(controller, sc.vessel, gains=run_gains, discretization=discretization,
-                               limits=limits, use_true_disturbance=use_true_disturbance)
+                               limits=limits, use_true_disturbance=use_true_disturbance,
+                               saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware)
         name = controller
     needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
         callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)

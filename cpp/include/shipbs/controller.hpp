@@ -12,6 +12,7 @@
 #include "shipbs/noise_level.hpp"
 #include "shipbs/parameter_error.hpp"
 #include "shipbs/reference.hpp"
+#include "shipbs/saturation_aware.hpp"
 #include "shipbs/types.hpp"
 #include "shipbs/vessel_model.hpp"
 
@@ -45,6 +46,8 @@ struct ControllerParams {
     LevantDifferentiatorParams filter{};
     Discretization compensator_discretization = Discretization::Implicit;
     ActuatorLimits limits{};
+    // Saturation-aware command filter and compensator (nonsingular laws); off: clip only.
+    SaturationAwareParams saturation{};
     // Diagnostic only: feed forward the true d (ControlInput::d_true) instead of d_hat.
     bool use_true_disturbance = false;
     // Largest accepted sample period h [s]; a longer one is TimeStepTooLarge. Far above

@@ -35,11 +35,18 @@ public:
     // Pure in the state (`s` is read only). Errors leave `next` as it was:
     // InvalidTimeStep (h not finite or <= 0), NonFiniteInput (R or the filter error),
     // NonFiniteOutput (the result would not be finite).
-    Status advance(const State& s, const Mat3& R, const Vec3& filter_error, double h, State& next) const noexcept;
+    // With tau_deficit (saturation-aware, Farrell et al. 2009; SPEC §12), (S-4) becomes
+    //   M xi2' = -R' xi1 - rho2 sign(xi2) + (tau - tau_demand)                 (S-4')
+    // whose -k2 xi2 the law takes as -k2 omega2 (the omega dynamics of (S-4), (S-5)):
+    // xi2 integrates the deficit until the demand is what the actuators deliver, and
+    // returns to 0 in finite time (rho2) once they deliver it.
+    Status advance(const State& s, const Mat3& R, const Vec3& filter_error, double h, State& next,
+                   const Vec3* tau_deficit = nullptr) const noexcept;
 
     // The held state: xi = 0, or advance() applied to it and committed only on Ok.
     void reset() noexcept { state_ = State{}; }
     Status step(const Mat3& R, const Vec3& filter_error, double h) noexcept;
+    Status step(const Mat3& R, const Vec3& filter_error, double h, const Vec3& tau_deficit) noexcept;  // (S-4')
 
     const State& state() const noexcept { return state_; }
     const Vec3& xi1() const noexcept { return state_.xi1; }
@@ -54,6 +61,7 @@ private:
     // pure function of h, so the result of advance() never depends on what was cached).
     mutable L1QuadraticSolver3 solver_;
     mutable double solver_h_ = 0.0;
+    L1QuadraticSolver3 deficit_solver_;  // for M: the implicit step of (S-4')
 };
 
 // Componentwise soft-threshold: sign(c) max(|c| - t, 0).

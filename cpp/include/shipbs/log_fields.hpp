@@ -35,6 +35,8 @@ inline constexpr LogField kLogFields[] = {
     {"xi2", "m/s, m/s, rad/s", "filter-error compensator state xi2", &SimulationLog::xi2},
     {"omega1", "m, m, rad", "compensated error z1 - xi1", &SimulationLog::omega1},
     {"omega2", "m/s, m/s, rad/s", "compensated error z2 - xi2", &SimulationLog::omega2},
+    {"tau_applied", "N, N, N m", "what the plant received: tau, or what the actuators delivered (SPEC §12)",
+     &SimulationLog::tau_applied},
 };
 inline constexpr std::size_t kLogFieldCount = sizeof(kLogFields) / sizeof(kLogFields[0]);
 

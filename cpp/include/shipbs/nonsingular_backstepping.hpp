@@ -29,6 +29,10 @@ public:
         Mat3 R{Mat3::Identity()};
         Vec3 filter_error{Vec3::Zero()};
         NoiseLevelEstimator noise{};  // for the adaptive linear zone of sig^gamma(omega1)
+        // Saturation-aware (SPEC §12): the limited filter output and the law's demand; the
+        // deficit tau - tau_demand drives (S-4') over the next period.
+        Vec3 beta_limited{Vec3::Zero()};
+        Vec3 tau_demand{Vec3::Zero()};
     };
     const State& law_state() const noexcept { return law_; }
 

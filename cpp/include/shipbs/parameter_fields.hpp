@@ -105,6 +105,17 @@ struct FieldsOf<ActuatorLimits> {
 };
 
 template <>
+struct FieldsOf<SaturationAwareParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = SaturationAwareParams;
+        f("enabled", &P::enabled, "saturation-aware filter and compensator (S-4') of the nonsingular laws (SPEC §12)");
+        f("beta_max", &P::beta_max, "|beta_i| limit of the command filter [m/s, m/s, rad/s] (inf: none)");
+        f("beta_rate_max", &P::beta_rate_max, "|beta_i'| limit of the command filter [m/s2, m/s2, rad/s2] (inf: none)");
+    }
+};
+
+template <>
 struct FieldsOf<FilterCompensatorParams> {
     template <class F>
     static void visit(F&& f) {
@@ -134,6 +145,7 @@ struct FieldsOf<ControllerParams> {
         f("compensator_discretization", &P::compensator_discretization,
           "'implicit' (default) or 'explicit' for the compensator (SPEC §8)");
         f("limits", &P::limits, "actuator magnitude and rate limits");
+        f("saturation", &P::saturation, "saturation-aware command filter and compensator (SPEC §12)");
         f("use_true_disturbance", &P::use_true_disturbance,
           "diagnostic: feed forward the true d instead of d_hat");
         f("linear_zone1", &P::linear_zone1, "linear zone of sig^gamma(omega1) in alpha, per axis (SPEC §11); 0: the paper's");
@@ -160,6 +172,8 @@ struct FieldsOf<SimulationConfig> {
         f("wrap_measured_heading", &P::wrap_measured_heading, "feed the controller ssa(psi), as a compass does");
         f("stop_on_error", &P::stop_on_error, "stop at the first error status");
         f("divergence_bound", &P::divergence_bound, "stop as diverged once any |eta_i| or |nu_i| exceeds this");
+        f("drive_through_actuators", &P::drive_through_actuators,
+          "the plant receives what CyberShip II's actuators deliver (default actuator parameters; SPEC §12)");
     }
 };
 

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "shipbs/autopilot.hpp"
+#include "shipbs/actuator_system.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/environment.hpp"
@@ -47,6 +48,11 @@ struct SimulationConfig {
     // Sensor + state estimator in front of the controller (docs/sensing.md); when enabled,
     // noise_*_std and wrap_measured_heading are not used (the sensor has its own).
     SensingConfig sensing{};
+    // Drive the plant through CyberShip II's actuators (SPEC §12): the controller's tau is
+    // allocated, and the plant receives the tau the actuator commands deliver (held over
+    // the sample). Off (default): the plant receives the controller's tau.
+    bool drive_through_actuators = false;
+    ActuatorSystemParams actuators{};
 };
 
 ParameterCheck check(const SimulationConfig& c);
@@ -83,6 +89,7 @@ struct SimulationLog {
     double* eta_hat = nullptr;  // what the controller used: the estimate, or the measurement
     double* nu_hat = nullptr;
     double* d_est = nullptr;    // the state estimator's own disturbance estimate (0 without one)
+    double* tau_applied = nullptr;  // what the plant received (tau unless drive_through_actuators)
     std::int32_t* status = nullptr;
 };
 
@@ -139,6 +146,8 @@ public:
     const SimulationConfig& config() const noexcept { return config_; }
     // What the controller was given in the last step(): measured pose and velocity, reference.
     const ControlInput& last_input() const noexcept { return input_; }
+    const Vec3& tau_applied() const noexcept { return tau_applied_; }  // of the last step
+    const ActuatorSystem& actuators() const noexcept { return actuators_; }
 
 private:
     SimulationSummary run_impl(const VesselState& x0, const SimulationLog& log, RunMetrics* metrics,
@@ -167,6 +176,9 @@ private:
     Measurement measurement_{};
     AutopilotOutput autopilot_out_{};
     Status sensing_step(ControllerOutput& out) noexcept;
+    ActuatorSystem actuators_;
+    ActuatorSystemOutput actuator_output_;
+    Vec3 tau_applied_{Vec3::Zero()};
 };
 
 }  // namespace shipbs

@@ -25,6 +25,10 @@ enum class Status : std::int32_t {
     PoseDropout = 10,          // a pose sample was due but missing: the estimator predicted over it
     EstimatorNonFinite = -10,  // the state estimate would become non-finite: sample dropped, estimate held
     EstimatorNoPose = -11,     // no pose received since reset: nothing to estimate from, tau held
+    // Actuators (thrust allocation, SPEC §12):
+    Unattainable = 15,            // tau outside what the actuators can deliver: least-squares optimum
+    AllocationNotConverged = 16,  // active-set iteration bound hit: feasible, not optimal
+    InvalidActuatorBounds = -15,  // lower > upper or non-finite actuator bounds: nothing solved
 };
 
 constexpr bool is_error(Status s) noexcept { return static_cast<std::int32_t>(s) < 0; }

@@ -26,6 +26,7 @@ from ..metrics import metric_names
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
 from .plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
+from ..actuators import lab_scenario
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",
@@ -38,6 +39,7 @@ SWEEP_KEYS = {
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
     "max_runs": "refuse a sweep of more runs than this before building it (default 100000)",
+    "scenario": "'paper' (default) or 'lab' (shipbs.actuators.lab_scenario: limits, saturation-aware, (50)/30)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
 TABLES = ("sweep", "base", "grid", "random", "runs", "plots")
@@ -100,7 +102,11 @@ def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")
-    kwargs["scenario"] = paper_scenario().replace(vessel=getattr(_core, vessel)())
+    preset = opts.get("scenario", "paper")
+    if preset not in ("paper", "lab"):
+        raise ConfigError(f"sweep.scenario must be 'paper' or 'lab', got {preset!r}")
+    base_scenario = paper_scenario() if preset == "paper" else lab_scenario()
+    kwargs["scenario"] = base_scenario.replace(vessel=getattr(_core, vessel)())
 
     try:
         base = check_fields(_table(doc, "base"), "base")

@@ -33,6 +33,8 @@ OTHER_FIELDS = {
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
     **{f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
        for k in ("position", "heading", "velocity", "yaw_rate")},
+    "saturation_aware": "true: the saturation-aware filter and compensator (SPEC §12)",
+    "actuators": "true: drive the plant through CyberShip II's actuators",
 }
 # Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
 # front of the controller.
@@ -55,7 +57,8 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 # The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
 CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS, "noise_generator": NOISE_GENERATORS,
            "discretization": _core.DISCRETIZATIONS, "estimator": ESTIMATORS,
-           "filter_kind": _core.FILTER_KINDS, "derivative": _core.DERIVATIVES, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS)}
+           "filter_kind": _core.FILTER_KINDS, "derivative": _core.DERIVATIVES, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
+           "saturation_aware": (True, False), "actuators": (True, False)}
 INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")
 # What the C++ side and the table's int64 columns hold.
 INTEGER_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1),
@@ -78,8 +81,9 @@ def check_value(name: str, value: Any, where: str) -> None:
         if value not in CHOICES[name]:
             raise ValueError(f"{where} must be one of {', '.join(map(repr, CHOICES[name]))}, got {value!r}")
     elif name == "disturbance":
-        if value not in ("paper", "paper_tenth", "zero") and not is_vector(value):
-            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'zero' or a length-3 list, got {value!r}")
+        if value not in ("paper", "paper_tenth", "paper_lab", "zero") and not is_vector(value):
+            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'paper_lab', 'zero' or a length-3 list, "
+                             f"got {value!r}")
     elif name in INTEGER_FIELDS:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{where} must be an integer, got {value!r}")
@@ -141,6 +145,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
     limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
     if limits:
         kwargs["limits"] = limits
+    for flag in ("saturation_aware", "actuators"):
+        if flag in fields:
+            kwargs[flag] = bool(fields[flag])
     if "plant_M_scale" in fields or "plant_D_scale" in fields:
         sm = _number(fields.get("plant_M_scale", 1.0), "plant_M_scale")
         sd = _number(fields.get("plant_D_scale", 1.0), "plant_D_scale")
@@ -181,7 +188,7 @@ def _number(value: Any, name: str) -> float:
 def _scaled_disturbance(spec: Any, scale: float) -> Any:
     if not math.isfinite(scale):
         raise ValueError(f"disturbance_scale must be finite, got {scale!r}")
-    presets = {"paper": 1.0, "paper_tenth": 0.1}
+    presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
     if isinstance(spec, str) and spec in presets:
         return _core.PaperDisturbance(presets[spec] * scale)  # (50) times the factor
     if spec is None or (isinstance(spec, str) and spec == "zero"):
