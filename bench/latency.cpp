@@ -223,8 +223,6 @@ int main(int argc, char** argv) {
         auto out = std::make_shared<ControllerOutput>();
         return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
     };
-    auto closed_loop_case = [&](ControllerKind kind) {
-        return [&, kind]() -> Timed {
     // noise: 0 for none, else std 1e-4 on all six measured components from `gen`
     auto closed_loop_case = [&](ControllerKind kind, Integrator integrator = Integrator::RK4, double noise = 0.0,
                                 NoiseGenerator gen = NoiseGenerator::Standard) {
@@ -335,6 +333,7 @@ int main(int argc, char** argv) {
                  for (int j = 0; j < 6; ++j) s += (*n)(*g);
                  keep(s);
              }};
+         }},
         {"allocation_pseudo_inverse", "ThrustAllocator::pseudo_inverse", allocation_case(0.05, false)},
         {"allocation_box_small_tau", "ThrustAllocator::allocate, tau x 0.05 (mostly attainable)",
          allocation_case(0.05, true)},

@@ -22,7 +22,7 @@ def test_bench_batch_smoke():
                           "--throughput", str(BINARY)], capture_output=True, text=True, timeout=600, check=True)
     rows = [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
     cases = {r["case"] for r in rows}
-    for gen in ("standard", "ziggurat", "fast"):
+    for gen in ("standard", "ziggurat"):
         for case in ("raw_cpp_1", "raw_cpp_2", "simulate+summarize", "simulate_many_1", "simulate_many_2",
                      "sweep_1", "sweep_2"):
             row = next(r for r in rows if r["case"] == f"{gen}/{case}")

@@ -188,6 +188,9 @@ TEST_CASE("zero allocations in a mission: guidance, reference models, current an
             CHECK(g_allocations.load() - before == 0);
             CHECK(std::isfinite(sim.state().eta[0]));
         }
+    }
+}
+
 TEST_CASE("zero allocations across 1e5 samples with a sensor and each state estimator") {
     const VesselModel model(cybership2());
     const PaperReference reference;
@@ -217,6 +220,8 @@ TEST_CASE("zero allocations across 1e5 samples with a sensor and each state esti
         CHECK(errors == 0);
         CHECK(std::isfinite(sim.state().eta[0]));
     }
+}
+
 TEST_CASE("a scored run without a log and with ziggurat noise allocates nothing") {
     const VesselModel model(cybership2());
     const PaperReference reference;

@@ -27,7 +27,7 @@ double derivative_error(LevantDifferentiatorParams p, double eps, double duratio
     double worst = 0.0;
     const bool filtering = p.kind == CommandFilterKind::Filtering;
     for (long k = 1; k <= std::lround(duration / h); ++k) {
-        const double t = k * h;
+        const double t = static_cast<double>(k) * h;
         FilterOutput out;
         REQUIRE(filter.step(Vec3::Constant(f(t) + u(rng)), h, out) == Status::Ok);
         // The filtering form's estimates lag the rectangle-rule integral by about h/2.
@@ -141,7 +141,7 @@ TEST_CASE("noise level estimate: sigma of white noise, ~0 on a smooth signal") {
         std::mt19937_64 rng(5);
         std::normal_distribution<double> n(0.0, 1.0);
         for (long k = 0; k <= 20000; ++k) {
-            const double t = k * h;
+            const double t = static_cast<double>(k) * h;
             const Vec3 smooth(0.3 * std::sin(0.5 * t), 0.1 * t * t, 2.0 * std::cos(t));
             const Vec3 rate(0.15 * std::cos(0.5 * t), 0.2 * t, -2.0 * std::sin(t));
             est.update(smooth + sigma * Vec3(n(rng), n(rng), n(rng)), rate, h);

@@ -72,6 +72,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="simulated time of each run of the h sweep in s (capped by --duration)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N", help="parallel runs")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    parser.add_argument("--beyond", choices=("quick", "full"), default=None,
+                        help="also run the beyond-the-paper studies (noise, sensing, actuators, missions) into "
+                             "DIR/beyond/ and DIR/beyond.md: 'quick' (about 2 min) or 'full' (their documented size)")
 
 
 # The shortest run whose metrics are all defined: 10 samples of the coarsest (10 ms) run.
@@ -138,7 +141,13 @@ def main(args: argparse.Namespace) -> int:
     verdicts = claims.evaluate(m, extra, sweep, after)
     write_summary(os.path.join(args.out, "summary.md"), verdicts, claims.findings(m, extra, sweep, after),
                   args, after)
-    html.write_index(args.out, FIGURES, REPORTS, "shipbs: reproduction of the paper's simulation study")
+    reports = list(REPORTS)
+    if args.beyond:
+        from . import beyond
+
+        beyond.run(args.out, args.beyond == "quick", say)
+        reports.append(beyond.REPORT)
+    html.write_index(args.out, FIGURES, reports, "shipbs: reproduction of the paper's simulation study")
     total = time.perf_counter() - t0
     say(f"shipbs paper: done in {total:.1f} s (runs and figures {t_sim:.1f} s) -> {args.out}")
     return 0
