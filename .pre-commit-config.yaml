@@ -1,6 +1,6 @@
 # The same gates as scripts/test.sh, as local hooks (no network): the tools are those the
 # tests install (pip install ".[test]" brings ruff and mypy; clang-format comes from the
-# distribution). Install with:  pre-commit install
+# distribution, Debian's clang-format 14). Install with:  pre-commit install
 repos:
   - repo: local
     hooks:
@@ -9,21 +9,19 @@ repos:
         entry: ruff check --force-exclude
         language: system
         types_or: [python, pyi]
-      # ruff format --check joins once the whole tree has been formatted (after the merges):
-      # - id: ruff-format
-      #   name: ruff format --check
-      #   entry: ruff format --check --force-exclude
-      #   language: system
-      #   types_or: [python, pyi]
+      - id: ruff-format
+        name: ruff format --check
+        entry: ruff format --check --force-exclude
+        language: system
+        types_or: [python, pyi]
       - id: mypy
         name: mypy (the package, with the committed stubs)
         entry: mypy
         language: system
         pass_filenames: false
         types_or: [python, pyi]
-      # clang-format joins with the committed .clang-format, after the whole-tree format pass:
-      # - id: clang-format
-      #   name: clang-format --dry-run --Werror
-      #   entry: clang-format --dry-run --Werror
-      #   language: system
-      #   types_or: [c++, c]
+      - id: clang-format
+        name: clang-format --dry-run --Werror
+        entry: clang-format --dry-run --Werror
+        language: system
+        types_or: [c++, c]

@@ -21,6 +21,7 @@ reported alongside.
     python bench/bench_batch.py [--runs 20] [--duration 30] [--repeat 3] [--json] [--smoke]
                                 [--throughput build/release/bench/shipbs_throughput]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,10 +47,29 @@ CONFIGS = {"standard": ("standard", "rk4"), "ziggurat": ("ziggurat", "rk4")}
 
 def raw(binary: str, runs: int, duration: float, config: str, threads: int = 1, logs: str = "metrics") -> dict:
     noise, integrator = CONFIGS.get(config, (config, "rk4"))
-    out = subprocess.run([binary, "--runs", str(runs), "--duration", str(duration), "--noise", noise,
-                          "--std", str(NOISE), "--threads", str(threads), "--logs", logs,
-                          "--integrator", integrator, "--json"],
-                         check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(
+        [
+            binary,
+            "--runs",
+            str(runs),
+            "--duration",
+            str(duration),
+            "--noise",
+            noise,
+            "--std",
+            str(NOISE),
+            "--threads",
+            str(threads),
+            "--logs",
+            logs,
+            "--integrator",
+            integrator,
+            "--json",
+        ],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
     r = json.loads(out.strip().splitlines()[-1])
     return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "samples": r["samples"]}
 
@@ -63,9 +83,13 @@ def timed(fn) -> dict:
 def scenarios(n: int, duration: float, config: str) -> list:
     sc = shipbs.paper_scenario()
     gen, integrator = CONFIGS[config]
-    return [(sc.replace(gains=sc.gains.replace(k2=100.0 + 40.0 * i / n)),
-             dict(duration=duration, noise_std=NOISE, seed=i, noise_generator=gen, integrator=integrator))
-            for i in range(n)]
+    return [
+        (
+            sc.replace(gains=sc.gains.replace(k2=100.0 + 40.0 * i / n)),
+            dict(duration=duration, noise_std=NOISE, seed=i, noise_generator=gen, integrator=integrator),
+        )
+        for i in range(n)
+    ]
 
 
 def simulate_loop(runs: list) -> int:
@@ -83,10 +107,20 @@ def simulate_many(runs: list, threads: int) -> int:
 
 def sweep_case(n: int, duration: float, config: str, workers: int) -> int:
     gen, integrator = CONFIGS[config]
-    res = sweep(base={"duration": duration, "controller": "nonsingular", "noise_std": NOISE,
-                      "noise_generator": gen, "integrator": integrator},
-                random={"k2": ("uniform", 100, 140), "seed": ("integers", 0, 10**6)},
-                samples=n, seed=1, workers=workers, progress=False)
+    res = sweep(
+        base={
+            "duration": duration,
+            "controller": "nonsingular",
+            "noise_std": NOISE,
+            "noise_generator": gen,
+            "integrator": integrator,
+        },
+        random={"k2": ("uniform", 100, 140), "seed": ("integers", 0, 10**6)},
+        samples=n,
+        seed=1,
+        workers=workers,
+        progress=False,
+    )
     assert (res["outcome"] == "ok").all()
     return int(res["steps"].sum())
 
@@ -116,8 +150,11 @@ def main() -> None:
     ap.add_argument("--throughput", default=str(ROOT / "build/release/bench/shipbs_throughput"))
     ap.add_argument("--no-study", action="store_true", help="skip the 1002-run robustness study")
     ap.add_argument("--study-only", action="store_true", help="only the robustness study")
-    ap.add_argument("--old-path", action="store_true",
-                    help="also the study on the previous sweep path (full logs + metrics.summarize per run)")
+    ap.add_argument(
+        "--old-path",
+        action="store_true",
+        help="also the study on the previous sweep path (full logs + metrics.summarize per run)",
+    )
     a = ap.parse_args()
     n, dur = (2, 0.2) if a.smoke else (a.runs, a.duration)
     repeat = 1 if a.smoke else a.repeat
@@ -134,7 +171,7 @@ def main() -> None:
 
     emit("machine", cpus=os.cpu_count(), load_avg_1min=os.getloadavg()[0], runs=n, duration_s=dur)
     shipbs.simulate(duration=0.1)  # lazy imports, first-call costs
-    for gen in ([] if a.study_only else CONFIGS):
+    for gen in [] if a.study_only else CONFIGS:
         runs = scenarios(n, dur, gen)
         cases = {
             "simulate+summarize": lambda: timed(lambda: simulate_loop(runs)),
@@ -153,17 +190,23 @@ def main() -> None:
         for case, pairs in per.items():
             ns = [1e9 * r["cpu_s"] / r["samples"] for r, _ in pairs]
             ratio = [(b["cpu_s"] / b["samples"]) / (r["cpu_s"] / r["samples"]) for r, b in pairs]
-            emit(f"{gen}/{case}", cpu_ns_per_sample=statistics.median(ns),
-                 rate_vs_raw_cpp=statistics.median(ratio),
-                 samples_per_s_per_core=1e9 / statistics.median(ns),
-                 wall_s=statistics.median(r["wall_s"] for r, _ in pairs))
+            emit(
+                f"{gen}/{case}",
+                cpu_ns_per_sample=statistics.median(ns),
+                rate_vs_raw_cpp=statistics.median(ratio),
+                samples_per_s_per_core=1e9 / statistics.median(ns),
+                wall_s=statistics.median(r["wall_s"] for r, _ in pairs),
+            )
         two = [r for r, _ in per["simulate_many_2"]]
         one = [r for r, _ in per["simulate_many_1"]]
-        emit(f"{gen}/scaling_1_to_2_threads", simulate_many_wall_speedup=statistics.median(
-            o["wall_s"] / t["wall_s"] for o, t in zip(one, two)),
-            sweep_wall_speedup=statistics.median(o["wall_s"] / t["wall_s"] for (o, _), (t, _) in
-                                                 zip(per["sweep_1"], per["sweep_2"])),
-            raw_cpp_wall_speedup=statistics.median(b["wall_s"] / r["wall_s"] for r, b in per["raw_cpp_2"]))
+        emit(
+            f"{gen}/scaling_1_to_2_threads",
+            simulate_many_wall_speedup=statistics.median(o["wall_s"] / t["wall_s"] for o, t in zip(one, two)),
+            sweep_wall_speedup=statistics.median(
+                o["wall_s"] / t["wall_s"] for (o, _), (t, _) in zip(per["sweep_1"], per["sweep_2"])
+            ),
+            raw_cpp_wall_speedup=statistics.median(b["wall_s"] / r["wall_s"] for r, b in per["raw_cpp_2"]),
+        )
 
     # three 300 s runs with the default (full) logs
     long_dur = 3.0 if a.smoke else 300.0
@@ -172,12 +215,15 @@ def main() -> None:
         cpp.append(raw(a.throughput, 3, long_dur, "none", logs="full"))
         py.append(timed(lambda: sum(shipbs.simulate(duration=long_dur).summary["samples"] for _ in range(3))))
     if py:
-        emit("three_300s_runs_full_logs", python_wall_s=statistics.median(r["wall_s"] for r in py),
-             python_cpu_s=statistics.median(r["cpu_s"] for r in py),
-             cpp_wall_s=statistics.median(r["wall_s"] for r in cpp),
-             cpp_cpu_s=statistics.median(r["cpu_s"] for r in cpp),
-             python_over_cpp_cpu=statistics.median(p["cpu_s"] / c["cpu_s"] for p, c in zip(py, cpp)),
-             python_over_cpp_wall=statistics.median(p["wall_s"] / c["wall_s"] for p, c in zip(py, cpp)))
+        emit(
+            "three_300s_runs_full_logs",
+            python_wall_s=statistics.median(r["wall_s"] for r in py),
+            python_cpu_s=statistics.median(r["cpu_s"] for r in py),
+            cpp_wall_s=statistics.median(r["wall_s"] for r in cpp),
+            cpp_cpu_s=statistics.median(r["cpu_s"] for r in cpp),
+            python_over_cpp_cpu=statistics.median(p["cpu_s"] / c["cpu_s"] for p, c in zip(py, cpp)),
+            python_over_cpp_wall=statistics.median(p["wall_s"] / c["wall_s"] for p, c in zip(py, cpp)),
+        )
 
     if not a.no_study:
         kwargs, _ = load(ROOT / "examples/sweep_robustness.toml")
@@ -189,13 +235,20 @@ def main() -> None:
             load0 = os.getloadavg()[0]
             if gen == "old_path":  # what a sweep run did before it was scored in C++
                 from shipbs.sweep import run as sweep_run
+
                 kept, sweep_run.simulate_scored = sweep_run.simulate_scored, _old_simulate_scored
             r = timed(lambda: int(sweep(**kw, workers=2, progress=False)["steps"].sum()))
             if gen == "old_path":
                 sweep_run.simulate_scored = kept
-            emit(f"robustness_study_{gen}", wall_s=r["wall_s"], cpu_s=r["cpu_s"], samples=r["samples"],
-                 cpu_ns_per_sample=1e9 * r["cpu_s"] / r["samples"], load_before=load0,
-                 load_after=os.getloadavg()[0])
+            emit(
+                f"robustness_study_{gen}",
+                wall_s=r["wall_s"],
+                cpu_s=r["cpu_s"],
+                samples=r["samples"],
+                cpu_ns_per_sample=1e9 * r["cpu_s"] / r["samples"],
+                load_before=load0,
+                load_after=os.getloadavg()[0],
+            )
     emit("machine_end", load_avg_1min=os.getloadavg()[0])
 
 

@@ -4,6 +4,7 @@ dt and sample count, in the same process. Median of --repeats runs; JSON lines w
 
     python bench/bench_missions.py [--repeats 7] [--quick] [--json]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -13,7 +14,6 @@ import statistics
 import time
 
 import numpy as np
-
 import shipbs
 from shipbs import _core
 from shipbs.studies.missions import goal_config
@@ -46,16 +46,35 @@ def main() -> int:
         c = shipbs.make_controller("nonsingular", model, s1=0.05, s2=0.05)
         g = _core.LosGuidance(w, "alos", lookahead=1.0, gamma=0.075)
         fb = _core.PathFollowingReference(g, dt, omega=np.array([0.25, 0.25, 1.0]))
-        env = _core.Environment(current_speed=0.05, current_direction=np.pi / 2, velocity_through_water=True,
-                                significant_height=2.0)
-        _core.run_mission(c, model, _core.ConstantDisturbance(0.0), None, fb, np.zeros(3), np.zeros(3), dt=dt,
-                          duration=duration, environment=env)
+        env = _core.Environment(
+            current_speed=0.05, current_direction=np.pi / 2, velocity_through_water=True, significant_height=2.0
+        )
+        _core.run_mission(
+            c,
+            model,
+            _core.ConstantDisturbance(0.0),
+            None,
+            fb,
+            np.zeros(3),
+            np.zeros(3),
+            dt=dt,
+            duration=duration,
+            environment=env,
+        )
 
     def plain() -> None:
         c = shipbs.make_controller("nonsingular", model, s1=0.05, s2=0.05)
-        _core.run_closed_loop(c, model, _core.PaperReference(), _core.ConstantDisturbance(0.0), np.zeros(3),
-                              np.zeros(3), dt=dt, duration=duration, fields=["eta", "nu", "eta_d", "tau",
-                                                                              "tau_demand", "d_hat"])
+        _core.run_closed_loop(
+            c,
+            model,
+            _core.PaperReference(),
+            _core.ConstantDisturbance(0.0),
+            np.zeros(3),
+            np.zeros(3),
+            dt=dt,
+            duration=duration,
+            fields=["eta", "nu", "eta_d", "tau", "tau_demand", "d_hat"],
+        )
 
     t_mission, t_plain = _time(mission, args.repeats), _time(plain, args.repeats)
     rows = [
@@ -65,8 +84,11 @@ def main() -> int:
         {"case": "ratio", "mission_over_plain": t_mission / t_plain},
     ]
     for r in rows:
-        print(json.dumps(r) if args.json else "  ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                                         for k, v in r.items()))
+        print(
+            json.dumps(r)
+            if args.json
+            else "  ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items())
+        )
     return 0
 
 

@@ -14,6 +14,7 @@ Prints tables and one JSON line per measurement (lines starting with '{').
     python bench/bench_python.py              # about 2-3 minutes on 2 cores
     python bench/bench_python.py --smoke      # seconds; tiny runs, the numbers mean nothing
 """
+
 from __future__ import annotations
 
 import argparse
@@ -74,11 +75,16 @@ class Report:
 
 
 def machine() -> dict[str, object]:
-    info: dict[str, object] = {"python": platform.python_version(), "numpy": np.__version__,
-                               "shipbs": shipbs.__version__, "cpus": os.cpu_count(),
-                               "load_average": [round(x, 2) for x in os.getloadavg()]}
+    info: dict[str, object] = {
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "shipbs": shipbs.__version__,
+        "cpus": os.cpu_count(),
+        "load_average": [round(x, 2) for x in os.getloadavg()],
+    }
     try:
         import scipy
+
         info["scipy"] = scipy.__version__
     except ImportError:
         pass
@@ -95,68 +101,129 @@ def bench_simulate(rep: Report, sc, duration: float, repeat: int) -> tuple[dict[
     n = int(round(duration / 1e-3)) + 1
     results = {}
     for decimation in (1, 10):
-        rep.text(f"## shipbs.simulate, paper scenario, {duration:g} s at h = 1 ms, RK4, every field logged "
-                 f"every {decimation} sample(s) (median of {repeat})")
+        rep.text(
+            f"## shipbs.simulate, paper scenario, {duration:g} s at h = 1 ms, RK4, every field logged "
+            f"every {decimation} sample(s) (median of {repeat})"
+        )
         rep.text(f"{'controller':<14} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
         medians, cpus = {}, {}
         for c in CONTROLLERS:
-            med, times, _, cpu = timed(lambda: shipbs.simulate(sc, c, duration=duration, decimation=decimation),
-                                       repeat)
+            med, times, _, cpu = timed(lambda: shipbs.simulate(sc, c, duration=duration, decimation=decimation), repeat)
             medians[c], cpus[c] = med, cpu
             rep.text(f"{c:<14} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
-            rep.record("simulate", controller=c, duration_s=duration, decimation=decimation, median_s=med,
-                       times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
+            rep.record(
+                "simulate",
+                controller=c,
+                duration_s=duration,
+                decimation=decimation,
+                median_s=med,
+                times_s=times,
+                cpu_s=cpu,
+                ns_per_sample=med / n * 1e9,
+            )
         total = sum(medians.values())
         rep.text(f"{'all three':<14} {total:>10.4f} {sum(cpus.values()):>10.4f}   (target <= 0.5 s for 300 s)")
-        rep.record("simulate_all_three", duration_s=duration, decimation=decimation, total_median_s=total,
-                   total_cpu_s=sum(cpus.values()))
+        rep.record(
+            "simulate_all_three",
+            duration_s=duration,
+            decimation=decimation,
+            total_median_s=total,
+            total_cpu_s=sum(cpus.values()),
+        )
         results[decimation] = (medians, cpus)
     return results[1]
 
 
-def bench_numpy(rep: Report, sc, np_duration: float, full_duration: float, repeat: int,
-                shipbs_full: dict[str, float], shipbs_cpu: dict[str, float]) -> None:
+def bench_numpy(
+    rep: Report,
+    sc,
+    np_duration: float,
+    full_duration: float,
+    repeat: int,
+    shipbs_full: dict[str, float],
+    shipbs_cpu: dict[str, float],
+) -> None:
     scale = full_duration / np_duration
-    rep.text(f"\n## plain NumPy loop (bench/numpy_loop.py) over {np_duration:g} s, scaled x{scale:g} "
-             f"to {full_duration:g} s (median of {repeat})")
-    rep.text(f"{'controller':<14} {'numpy s':>10} {'-> scaled':>10} {'shipbs s':>10} {'ratio':>8} "
-             f"{'cpu ratio':>10} {'same-run ratio':>15} {'max|d eta| m':>13}")
+    rep.text(
+        f"\n## plain NumPy loop (bench/numpy_loop.py) over {np_duration:g} s, scaled x{scale:g} "
+        f"to {full_duration:g} s (median of {repeat})"
+    )
+    rep.text(
+        f"{'controller':<14} {'numpy s':>10} {'-> scaled':>10} {'shipbs s':>10} {'ratio':>8} "
+        f"{'cpu ratio':>10} {'same-run ratio':>15} {'max|d eta| m':>13}"
+    )
     for c in CONTROLLERS:
         med, times, (_, eta_np, _, _), cpu = timed(lambda: numpy_loop.simulate(c, np_duration), repeat)
         short, _, res, _ = timed(lambda: shipbs.simulate(sc, c, duration=np_duration), max(repeat, 3))
         diff = float(np.max(np.abs(eta_np - res.eta)))
         ratio, cpu_ratio = med * scale / shipbs_full[c], cpu * scale / shipbs_cpu[c]
-        rep.text(f"{c:<14} {med:>10.3f} {med * scale:>10.1f} {shipbs_full[c]:>10.4f} {ratio:>7.0f}x "
-                 f"{cpu_ratio:>9.0f}x {med / short:>14.0f}x {diff:>13.1e}")
-        rep.record("numpy_loop", controller=c, duration_s=np_duration, median_s=med, times_s=times, cpu_s=cpu,
-                   scaled_to_s=full_duration, scaled_s=med * scale, shipbs_s=shipbs_full[c], ratio=ratio,
-                   shipbs_cpu_s=shipbs_cpu[c], cpu_ratio=cpu_ratio,
-                   shipbs_same_duration_s=short, same_duration_ratio=med / short, max_abs_eta_diff_m=diff)
-    rep.text("  (ratio: scaled NumPy wall time / shipbs 300 s wall time; cpu ratio: the same in process CPU"
-             " time; same-run ratio: both over the short run; target >= 200x)")
+        rep.text(
+            f"{c:<14} {med:>10.3f} {med * scale:>10.1f} {shipbs_full[c]:>10.4f} {ratio:>7.0f}x "
+            f"{cpu_ratio:>9.0f}x {med / short:>14.0f}x {diff:>13.1e}"
+        )
+        rep.record(
+            "numpy_loop",
+            controller=c,
+            duration_s=np_duration,
+            median_s=med,
+            times_s=times,
+            cpu_s=cpu,
+            scaled_to_s=full_duration,
+            scaled_s=med * scale,
+            shipbs_s=shipbs_full[c],
+            ratio=ratio,
+            shipbs_cpu_s=shipbs_cpu[c],
+            cpu_ratio=cpu_ratio,
+            shipbs_same_duration_s=short,
+            same_duration_ratio=med / short,
+            max_abs_eta_diff_m=diff,
+        )
+    rep.text(
+        "  (ratio: scaled NumPy wall time / shipbs 300 s wall time; cpu ratio: the same in process CPU"
+        " time; same-run ratio: both over the short run; target >= 200x)"
+    )
 
 
 def bench_scipy(rep: Report, sc, duration: float, repeat: int, observer_duration: float) -> None:
-    rep.text(f"\n## scipy.integrate.solve_ivp (RK45, rtol 1e-8, atol 1e-10, Python RHS), traditional (46), "
-             f"true d, {duration:g} s (median of {repeat})")
+    rep.text(
+        f"\n## scipy.integrate.solve_ivp (RK45, rtol 1e-8, atol 1e-10, Python RHS), traditional (46), "
+        f"true d, {duration:g} s (median of {repeat})"
+    )
     med, times, (_, eta_sp, sol), _ = timed(lambda: scipy_baseline.simulate(duration), repeat)
-    short, _, res, _ = timed(lambda: shipbs.simulate(sc, "traditional", duration=duration, use_true_disturbance=True),
-                          max(repeat, 3))
+    short, _, res, _ = timed(
+        lambda: shipbs.simulate(sc, "traditional", duration=duration, use_true_disturbance=True), max(repeat, 3)
+    )
     diff = float(np.max(np.abs(eta_sp - res.eta)))
-    rep.text(f"solve_ivp {med:.3f} s ({sol.nfev} RHS calls); shipbs.simulate (use_true_disturbance) "
-             f"{short:.4f} s; ratio {med / short:.0f}x; max |eta_scipy - eta_shipbs| = {diff:.1e} m "
-             "(continuous vs sampled-data loop)")
-    rep.record("scipy_solve_ivp", controller="traditional", duration_s=duration, median_s=med, times_s=times,
-               nfev=int(sol.nfev), shipbs_s=short, ratio=med / short, max_abs_eta_diff_m=diff,
-               with_observer=False)
+    rep.text(
+        f"solve_ivp {med:.3f} s ({sol.nfev} RHS calls); shipbs.simulate (use_true_disturbance) "
+        f"{short:.4f} s; ratio {med / short:.0f}x; max |eta_scipy - eta_shipbs| = {diff:.1e} m "
+        "(continuous vs sampled-data loop)"
+    )
+    rep.record(
+        "scipy_solve_ivp",
+        controller="traditional",
+        duration_s=duration,
+        median_s=med,
+        times_s=times,
+        nfev=int(sol.nfev),
+        shipbs_s=short,
+        ratio=med / short,
+        max_abs_eta_diff_m=diff,
+        with_observer=False,
+    )
     if observer_duration > 0:
         t0 = time.perf_counter()
         _, _, sol = scipy_baseline.simulate(observer_duration, with_observer=True)
         el = time.perf_counter() - t0
-        rep.text(f"with the FTDO's sign() in the RHS: {observer_duration:g} s took {el:.1f} s, "
-                 f"{sol.nfev} RHS calls")
-        rep.record("scipy_solve_ivp", controller="traditional", duration_s=observer_duration, median_s=el,
-                   nfev=int(sol.nfev), with_observer=True)
+        rep.text(f"with the FTDO's sign() in the RHS: {observer_duration:g} s took {el:.1f} s, {sol.nfev} RHS calls")
+        rep.record(
+            "scipy_solve_ivp",
+            controller="traditional",
+            duration_s=observer_duration,
+            median_s=el,
+            nfev=int(sol.nfev),
+            with_observer=True,
+        )
 
 
 def bench_step(rep: Report, sc, n_calls: int) -> None:
@@ -191,12 +258,14 @@ def bench_step(rep: Report, sc, n_calls: int) -> None:
     floor_med, floor_p99 = per_call(lambda i: shipbs.ssa(0.1))
     rep.text(f"{'shipbs.ssa(0.1) (floor: any call)':<34} {floor_med:>10.0f} {floor_p99:>10.0f}")
     rep.record("python_call_floor", function="shipbs.ssa", calls=n_calls, median_ns=floor_med, p99_ns=floor_p99)
-    rep.text(f"  (per-call times of batches of {batch}; compare the C++ latency of the same step, "
-             "bench/shipbs_latency)")
+    rep.text(
+        f"  (per-call times of batches of {batch}; compare the C++ latency of the same step, bench/shipbs_latency)"
+    )
 
 
-def bench_scaling(rep: Report, sc, durations: list[float], decimations: list[int], dec_duration: float,
-                  repeat: int) -> None:
+def bench_scaling(
+    rep: Report, sc, durations: list[float], decimations: list[int], dec_duration: float, repeat: int
+) -> None:
     rep.text(f"\n## simulate time against duration, nonsingular (median of {repeat}; 3000 s once)")
     rep.text(f"{'duration s':>10} {'decimation':>10} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
     for dec in (1, 100):
@@ -205,17 +274,34 @@ def bench_scaling(rep: Report, sc, durations: list[float], decimations: list[int
             med, times, _, cpu = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=d, decimation=dec), r)
             n = int(round(d / 1e-3)) + 1
             rep.text(f"{d:>10g} {dec:>10d} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
-            rep.record("duration_scaling", controller="nonsingular", duration_s=d, decimation=dec, median_s=med,
-                       times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
+            rep.record(
+                "duration_scaling",
+                controller="nonsingular",
+                duration_s=d,
+                decimation=dec,
+                median_s=med,
+                times_s=times,
+                cpu_s=cpu,
+                ns_per_sample=med / n * 1e9,
+            )
     rep.text(f"\n## simulate time against logging decimation, nonsingular, {dec_duration:g} s (median of {repeat})")
     rep.text(f"{'decimation':>10} {'median s':>10} {'cpu s':>10} {'ns/sample':>10}")
     n = int(round(dec_duration / 1e-3)) + 1
     for dec in decimations:
-        med, times, _, cpu = timed(lambda: shipbs.simulate(sc, "nonsingular", duration=dec_duration,
-                                                           decimation=dec), repeat)
+        med, times, _, cpu = timed(
+            lambda: shipbs.simulate(sc, "nonsingular", duration=dec_duration, decimation=dec), repeat
+        )
         rep.text(f"{dec:>10d} {med:>10.4f} {cpu:>10.4f} {med / n * 1e9:>10.0f}")
-        rep.record("decimation", controller="nonsingular", duration_s=dec_duration, decimation=dec, median_s=med,
-                   times_s=times, cpu_s=cpu, ns_per_sample=med / n * 1e9)
+        rep.record(
+            "decimation",
+            controller="nonsingular",
+            duration_s=dec_duration,
+            decimation=dec,
+            median_s=med,
+            times_s=times,
+            cpu_s=cpu,
+            ns_per_sample=med / n * 1e9,
+        )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -224,8 +310,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", action="store_true", help="JSON lines only")
     ap.add_argument("--repeat", type=int, default=5, help="runs per shipbs timing (median)")
     ap.add_argument("--numpy-duration", type=float, default=10.0, help="simulated seconds of the NumPy loop")
-    ap.add_argument("--scipy-observer-duration", type=float, default=0.0,
-                    help="also run solve_ivp with the FTDO in the RHS for this long (slow: minutes per second)")
+    ap.add_argument(
+        "--scipy-observer-duration",
+        type=float,
+        default=0.0,
+        help="also run solve_ivp with the FTDO in the RHS for this long (slow: minutes per second)",
+    )
     a = ap.parse_args(argv)
     for name in ("repeat",):
         if getattr(a, name) < 1:

@@ -11,6 +11,7 @@ bracketing 1-thread sweeps.
 
     python bench/bench_sweep.py [--runs 60] [--duration 30] [--repeat 3] [--json] [--smoke]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -34,8 +35,13 @@ def machine() -> dict:
             cpu = next((ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), cpu)
     except OSError:
         pass
-    return {"case": "machine", "cpus": os.cpu_count(), "cpu": cpu, "python": platform.python_version(),
-            "load_avg_1min": os.getloadavg()[0]}
+    return {
+        "case": "machine",
+        "cpus": os.cpu_count(),
+        "cpu": cpu,
+        "python": platform.python_version(),
+        "load_avg_1min": os.getloadavg()[0],
+    }
 
 
 def loop(n: int, duration: float) -> float:
@@ -50,8 +56,14 @@ def loop(n: int, duration: float) -> float:
 
 def timed_sweep(n: int, duration: float, **kwargs) -> tuple[float, object]:
     start = time.perf_counter()
-    res = sweep(base={"duration": duration, "controller": "nonsingular"}, random={"k2": ("uniform", 100, 140)},
-                samples=n, seed=1, progress=False, **kwargs)
+    res = sweep(
+        base={"duration": duration, "controller": "nonsingular"},
+        random={"k2": ("uniform", 100, 140)},
+        samples=n,
+        seed=1,
+        progress=False,
+        **kwargs,
+    )
     wall = time.perf_counter() - start
     bad = int((res["outcome"] != "ok").sum())
     if bad:
@@ -66,6 +78,7 @@ def warm(executor: cf.Executor, k: int) -> None:
 
 def _import_shipbs() -> str:
     import shipbs as s
+
     return s.__version__
 
 
@@ -89,8 +102,11 @@ def main() -> None:
         if a.json:
             print(json.dumps(row), flush=True)
         else:
-            more = "  ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in extra.items()
-                             if k != "speedup_per_round")
+            more = "  ".join(
+                f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
+                for k, v in extra.items()
+                if k != "speedup_per_round"
+            )
             print(f"{case:<22} {n / wall:8.2f} runs/s  ({wall:6.2f} s)  {more}", flush=True)
 
     if a.json:
@@ -123,8 +139,11 @@ def main() -> None:
     clusters = []
     if not a.no_dask:
         from distributed import Client, LocalCluster
-        for case, opts in (("dask_threads_2", dict(n_workers=1, threads_per_worker=2, processes=False)),
-                           ("dask_processes_2", dict(n_workers=2, threads_per_worker=1, processes=True))):
+
+        for case, opts in (
+            ("dask_threads_2", dict(n_workers=1, threads_per_worker=2, processes=False)),
+            ("dask_processes_2", dict(n_workers=2, threads_per_worker=1, processes=True)),
+        ):
             start = time.perf_counter()
             cluster = LocalCluster(dashboard_address=":0", silence_logs=logging.ERROR, **opts)
             client = Client(cluster)

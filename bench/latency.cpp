@@ -95,8 +95,10 @@ Options parse(int argc, char** argv) {
         } else if (a == "--cpu") {
             o.cpu = std::atoi(value("--cpu"));
         } else {
-            std::fprintf(stderr, "usage: shipbs_latency [--n N] [--warmup W] [--smoke] [--json] "
-                                 "[--case SUBSTRING] [--cpu K]\n  unknown argument: %s\n", a.c_str());
+            std::fprintf(stderr,
+                         "usage: shipbs_latency [--n N] [--warmup W] [--smoke] [--json] "
+                         "[--case SUBSTRING] [--cpu K]\n  unknown argument: %s\n",
+                         a.c_str());
             std::exit(2);
         }
     }
@@ -267,9 +269,7 @@ int main(int argc, char** argv) {
         {"vessel_dynamics", "VesselModel::dynamics (1)",
          [&]() -> Timed {
              const Sample* r = ns_rec().data();
-             return {[&model, r](std::size_t i) {
-                         keep(model.dynamics(r[i].x.eta, r[i].x.nu, r[i].out.tau, r[i].d));
-                     },
+             return {[&model, r](std::size_t i) { keep(model.dynamics(r[i].x.eta, r[i].x.nu, r[i].out.tau, r[i].d)); },
                      touch_samples(r)};
          }},
         {"ftdo_step_implicit", "FTDO step (S-1), implicit", observer_case(Discretization::Implicit)},
@@ -356,12 +356,12 @@ int main(int argc, char** argv) {
     const double overhead_ticks = overhead.median * per_ns;
 
     if (!opt.json_only) {
-        std::printf("shipbs C++ latency: n = %zu timed calls per case after %zu warm-up calls, h = 1 ms,\n"
-                    "inputs replayed from the paper scenario; TSC %.3f GHz; timer overhead %.1f ns "
-                    "(median, subtracted)\n\n",
-                    opt.n, opt.warmup, per_ns, overhead.median);
-        std::printf("%-32s %10s %10s %10s %10s %10s\n", "case", "median ns", "p99 ns", "p99.9 ns", "max ns",
-                    "mean ns");
+        std::printf(
+            "shipbs C++ latency: n = %zu timed calls per case after %zu warm-up calls, h = 1 ms,\n"
+            "inputs replayed from the paper scenario; TSC %.3f GHz; timer overhead %.1f ns "
+            "(median, subtracted)\n\n",
+            opt.n, opt.warmup, per_ns, overhead.median);
+        std::printf("%-32s %10s %10s %10s %10s %10s\n", "case", "median ns", "p99 ns", "p99.9 ns", "max ns", "mean ns");
     }
     std::vector<std::string> lines;
     for (const Case& c : cases) {
@@ -372,8 +372,7 @@ int main(int argc, char** argv) {
         if (opt.json_only) {
             std::printf("%s\n", lines.back().c_str());
         } else {
-            std::printf("%-32s %10.1f %10.1f %10.1f %10.1f %10.1f\n", c.name, s.median, s.p99, s.p999, s.max,
-                        s.mean);
+            std::printf("%-32s %10.1f %10.1f %10.1f %10.1f %10.1f\n", c.name, s.median, s.p99, s.p999, s.max, s.mean);
         }
         std::fflush(stdout);
     }

@@ -10,6 +10,7 @@ before reaching for shipbs.
 
     python bench/numpy_loop.py [--controller nonsingular] [--duration 10]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,13 +24,15 @@ import numpy as np
 M = np.array([[25.8, 0.0, 0.0], [0.0, 33.8, 1.0115], [0.0, 1.0115, 2.76]])
 M_INV = np.linalg.inv(M)
 # Rows d11, d22, d23, d32, d33; columns constant, |u|, u^2, |v|, |r|.
-DAMPING = np.array([
-    [0.72253, 1.32742, 5.86643, 0.0, 0.0],
-    [0.88965, 0.0, 0.0, 36.47287, 0.805],
-    [7.250, 0.0, 0.0, 0.845, 3.450],
-    [-0.03130, 0.0, 0.0, -3.95645, -0.130],
-    [1.900, 0.0, 0.0, -0.080, 0.750],
-])
+DAMPING = np.array(
+    [
+        [0.72253, 1.32742, 5.86643, 0.0, 0.0],
+        [0.88965, 0.0, 0.0, 36.47287, 0.805],
+        [7.250, 0.0, 0.0, 0.845, 3.450],
+        [-0.03130, 0.0, 0.0, -3.95645, -0.130],
+        [1.900, 0.0, 0.0, -0.080, 0.750],
+    ]
+)
 
 # --- paper gains, SPEC §4, §5, §7 ----------------------------------------------------------
 K1, K2, S1, S2, GAMMA = 0.05, 120.0, 1.0, 1.0, 0.6
@@ -57,15 +60,22 @@ def reference(t: float):
     """(49) and its analytic derivatives."""
     w = 0.02
     s, c = math.sin(w * t), math.cos(w * t)
-    return (np.array([4.0 * s, 2.5 * (1.0 - c), w * t]), np.array([4.0 * w * c, 2.5 * w * s, w]),
-            np.array([-4.0 * w * w * s, 2.5 * w * w * c, 0.0]))
+    return (
+        np.array([4.0 * s, 2.5 * (1.0 - c), w * t]),
+        np.array([4.0 * w * c, 2.5 * w * s, w]),
+        np.array([-4.0 * w * w * s, 2.5 * w * w * c, 0.0]),
+    )
 
 
 def disturbance(t: float) -> np.ndarray:
     """(50), body frame."""
-    return np.array([13.0 + 20.0 * math.sin(0.02 * t) + 15.0 * math.sin(0.1 * t),
-                     -9.0 + 20.0 * math.sin(0.02 * t - math.pi / 6.0) + 15.0 * math.sin(0.3 * t),
-                     -10.0 * math.sin(0.09 * t + math.pi / 3.0) - 40.0 * math.sin(0.01 * t)])
+    return np.array(
+        [
+            13.0 + 20.0 * math.sin(0.02 * t) + 15.0 * math.sin(0.1 * t),
+            -9.0 + 20.0 * math.sin(0.02 * t - math.pi / 6.0) + 15.0 * math.sin(0.3 * t),
+            -10.0 * math.sin(0.09 * t + math.pi / 3.0) - 40.0 * math.sin(0.01 * t),
+        ]
+    )
 
 
 def sig(x: np.ndarray, a: float) -> np.ndarray:
@@ -143,8 +153,9 @@ class Loop:
             else:  # (S-2)
                 self.beta, self.w, beta_dot = super_twisting_implicit(self.beta, self.w, alpha, 0.0, L1, L2, h)
             z2 = nu - self.beta
-            tau = (coriolis_damping(nu) + M @ beta_dot - R.T @ z1 - K2 * z2 - self.d_hat
-                   - S2 * sig(z2 - self.xi2, GAMMA))  # (S-5)
+            tau = (
+                coriolis_damping(nu) + M @ beta_dot - R.T @ z1 - K2 * z2 - self.d_hat - S2 * sig(z2 - self.xi2, GAMMA)
+            )  # (S-5)
             self.filter_error, self.R_prev = self.beta - alpha, R
         else:
             S = np.array([[0.0, -nu[2], 0.0], [nu[2], 0.0, 0.0], [0.0, 0.0, 0.0]])
@@ -178,8 +189,7 @@ def rk4(t, eta, nu, tau, h):
     k2e, k2n = plant_rhs(eta + 0.5 * h * k1e, nu + 0.5 * h * k1n, tau, d_mid)
     k3e, k3n = plant_rhs(eta + 0.5 * h * k2e, nu + 0.5 * h * k2n, tau, d_mid)
     k4e, k4n = plant_rhs(eta + h * k3e, nu + h * k3n, tau, d1)
-    return (eta + (h / 6.0) * (k1e + 2.0 * k2e + 2.0 * k3e + k4e),
-            nu + (h / 6.0) * (k1n + 2.0 * k2n + 2.0 * k3n + k4n))
+    return (eta + (h / 6.0) * (k1e + 2.0 * k2e + 2.0 * k3e + k4e), nu + (h / 6.0) * (k1n + 2.0 * k2n + 2.0 * k3n + k4n))
 
 
 def simulate(controller: str = "nonsingular", duration: float = 300.0, h: float = 1e-3):

@@ -10,6 +10,7 @@ cost. Model, reference and disturbance come from numpy_loop.py (independent of s
 
     python bench/scipy_baseline.py [--duration 300] [--with-observer]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,16 +52,29 @@ def rhs_observer(t: float, x: np.ndarray) -> np.ndarray:
     return np.concatenate([rotation(eta[2]) @ nu, nu_dot, p_dot, d_hat_dot])
 
 
-def simulate(duration: float = 300.0, h: float = 1e-3, with_observer: bool = False, rtol: float = 1e-8,
-             atol: float = 1e-10, method: str = "RK45"):
+def simulate(
+    duration: float = 300.0,
+    h: float = 1e-3,
+    with_observer: bool = False,
+    rtol: float = 1e-8,
+    atol: float = 1e-10,
+    method: str = "RK45",
+):
     """solve_ivp over [0, duration], dense output sampled every h; returns (t, eta, sol)."""
     n = int(round(duration / h)) + 1
     t_eval = np.arange(n) * h
     x0 = np.concatenate([ETA0, np.zeros(3)])
     if with_observer:
         x0 = np.concatenate([x0, np.zeros(3), np.zeros(3)])  # p(0) = M nu(0) = 0, d_hat(0) = 0
-    sol = solve_ivp(rhs_observer if with_observer else rhs_true_d, (0.0, t_eval[-1]), x0, method=method,
-                    t_eval=t_eval, rtol=rtol, atol=atol)
+    sol = solve_ivp(
+        rhs_observer if with_observer else rhs_true_d,
+        (0.0, t_eval[-1]),
+        x0,
+        method=method,
+        t_eval=t_eval,
+        rtol=rtol,
+        atol=atol,
+    )
     if not sol.success:
         raise RuntimeError(f"solve_ivp failed: {sol.message}")
     return sol.t, sol.y[:3].T, sol
@@ -73,8 +87,9 @@ def main() -> None:
     a = ap.parse_args()
     t0 = time.perf_counter()
     _, eta, sol = simulate(a.duration, with_observer=a.with_observer)
-    print(f"solve_ivp: {a.duration} s in {time.perf_counter() - t0:.2f} s wall, {sol.nfev} RHS calls; "
-          f"final eta {eta[-1]}")
+    print(
+        f"solve_ivp: {a.duration} s in {time.perf_counter() - t0:.2f} s wall, {sol.nfev} RHS calls; final eta {eta[-1]}"
+    )
 
 
 if __name__ == "__main__":

@@ -11,11 +11,11 @@
 // field into preallocated buffers (what shipbs.simulate writes by default) and no metrics.
 // --threads K > 1 runs the N runs with run_batch on K threads. Prints samples per second
 // (wall) and per core (samples / (wall * threads)) and the process CPU time.
-#include <ctime>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,14 +48,22 @@ Options parse(int argc, char** argv) {
             }
             return argv[++i];
         };
-        if (a == "--runs") o.runs = std::atoi(value());
-        else if (a == "--duration") o.duration = std::atof(value());
-        else if (a == "--noise") o.noise = value();
-        else if (a == "--std") o.std_dev = std::atof(value());
-        else if (a == "--threads") o.threads = std::atoi(value());
-        else if (a == "--logs") o.logs = value();
-        else if (a == "--integrator") o.integrator = value();
-        else if (a == "--json") o.json = true;
+        if (a == "--runs")
+            o.runs = std::atoi(value());
+        else if (a == "--duration")
+            o.duration = std::atof(value());
+        else if (a == "--noise")
+            o.noise = value();
+        else if (a == "--std")
+            o.std_dev = std::atof(value());
+        else if (a == "--threads")
+            o.threads = std::atoi(value());
+        else if (a == "--logs")
+            o.logs = value();
+        else if (a == "--integrator")
+            o.integrator = value();
+        else if (a == "--json")
+            o.json = true;
         else {
             std::fprintf(stderr, "shipbs_throughput: unknown option %s\n", a.c_str());
             std::exit(2);
@@ -77,9 +85,9 @@ struct FullLog {
     SimulationLog log;
     explicit FullLog(std::size_t n) : t(n), status(n) {
         for (auto& x : v) x.resize(3 * n);
-        double** slots[] = {&log.eta, &log.nu,    &log.eta_d, &log.tau,  &log.tau_demand, &log.d,
-                            &log.d_hat, &log.z1,  &log.z2,    &log.alpha, &log.beta,      &log.beta_dot,
-                            &log.xi1, &log.xi2,   &log.omega1, &log.omega2};
+        double** slots[] = {&log.eta,   &log.nu,  &log.eta_d,  &log.tau,   &log.tau_demand, &log.d,
+                            &log.d_hat, &log.z1,  &log.z2,     &log.alpha, &log.beta,       &log.beta_dot,
+                            &log.xi1,   &log.xi2, &log.omega1, &log.omega2};
         for (int i = 0; i < 16; ++i) *slots[i] = v[i].data();
         log.capacity = n;
         log.t = t.data();
@@ -140,15 +148,17 @@ int main(int argc, char** argv) {
     const double cpu = cpu_seconds() - cpu0;
     const double samples = static_cast<double>(samples_per_run) * o.runs;
     if (o.json)
-        std::printf("{\"bench\": \"shipbs_throughput\", \"runs\": %d, \"duration_s\": %g, \"noise\": \"%s\", "
-                    "\"threads\": %d, \"logs\": \"%s\", \"wall_s\": %.6f, \"cpu_s\": %.6f, \"samples\": %.0f, "
-                    "\"samples_per_s\": %.1f, \"samples_per_s_per_core\": %.1f, \"checksum\": %.17g}\n",
-                    o.runs, o.duration, o.noise.c_str(), o.threads, o.logs.c_str(), wall, cpu, samples,
-                    samples / wall, samples / (wall * o.threads), checksum);
+        std::printf(
+            "{\"bench\": \"shipbs_throughput\", \"runs\": %d, \"duration_s\": %g, \"noise\": \"%s\", "
+            "\"threads\": %d, \"logs\": \"%s\", \"wall_s\": %.6f, \"cpu_s\": %.6f, \"samples\": %.0f, "
+            "\"samples_per_s\": %.1f, \"samples_per_s_per_core\": %.1f, \"checksum\": %.17g}\n",
+            o.runs, o.duration, o.noise.c_str(), o.threads, o.logs.c_str(), wall, cpu, samples, samples / wall,
+            samples / (wall * o.threads), checksum);
     else
-        std::printf("%d runs x %g s, noise %s, %d thread(s), logs %s: %.3f s wall, %.3f s CPU, "
-                    "%.3g samples/s, %.3g per core (%.0f ns per sample per core)\n",
-                    o.runs, o.duration, o.noise.c_str(), o.threads, o.logs.c_str(), wall, cpu, samples / wall,
-                    samples / (wall * o.threads), 1e9 * wall * o.threads / samples);
+        std::printf(
+            "%d runs x %g s, noise %s, %d thread(s), logs %s: %.3f s wall, %.3f s CPU, "
+            "%.3g samples/s, %.3g per core (%.0f ns per sample per core)\n",
+            o.runs, o.duration, o.noise.c_str(), o.threads, o.logs.c_str(), wall, cpu, samples / wall,
+            samples / (wall * o.threads), 1e9 * wall * o.threads / samples);
     return 0;
 }

@@ -35,16 +35,16 @@ int main(int argc, char** argv) {
         return 2;
     }
     const VesselModel& model = vessel.value();
-    ControllerParams params;  // the paper's gains, s1 = s2 = 1, implicit discretizations
+    ControllerParams params;                              // the paper's gains, s1 = s2 = 1, implicit discretizations
     params.limits.magnitude = Vec3(200.0, 200.0, 100.0);  // thruster limits [N, N, N m]
-    params.max_period = std::max(params.max_period, h);  // accept this loop's period
+    params.max_period = std::max(params.max_period, h);   // accept this loop's period
     Checked<std::unique_ptr<Controller>> made = try_make_controller(ControllerKind::Nonsingular, model, params);
     if (!made) {
         std::fprintf(stderr, "controller: %s\n", made.check().message.c_str());
         return 2;
     }
     Controller* controller = made.value().get();
-    const PaperReference guidance;  // finite literal parameters: these constructors cannot throw
+    const PaperReference guidance;       // finite literal parameters: these constructors cannot throw
     const PaperDisturbance environment;  // (50): unknown to the controller
 
     // The real-time loop: no allocation, no exception.
@@ -62,15 +62,19 @@ int main(int argc, char** argv) {
         in.nu = ship.nu;
         in.reference = guidance.at(t);
         const Status s = controller->step(in, h, out);
-        if (s == Status::Ok) ++n_ok;
-        else if (s == Status::Saturated) ++n_saturated;
-        else ++n_error;  // out.tau holds the last finite command; a real autopilot would also alarm
+        if (s == Status::Ok)
+            ++n_ok;
+        else if (s == Status::Saturated)
+            ++n_saturated;
+        else
+            ++n_error;    // out.tau holds the last finite command; a real autopilot would also alarm
         if (t >= 20.0) {  // after the transient
             max_pos_err = std::max(max_pos_err, std::hypot(out.z1[0], out.z1[1]));
             max_yaw_err = std::max(max_yaw_err, std::abs(out.z1[2]));
             max_tau = std::max(max_tau, out.tau.cwiseAbs().maxCoeff());
         }
-        if (integrate(Integrator::RK4, model, environment, t, ship, out.tau, h, 10) != Status::Ok) {  // thrusters hold tau
+        if (integrate(Integrator::RK4, model, environment, t, ship, out.tau, h, 10) !=
+            Status::Ok) {  // thrusters hold tau
             std::printf("plant simulation failed at t = %.3f s\n", t);
             return 1;
         }
@@ -79,11 +83,10 @@ int main(int argc, char** argv) {
     std::printf("shipbs autopilot loop: %s controller at %.0f Hz for %.0f s (%ld ticks)\n",
                 to_string(controller->kind()), rate_hz, duration, ticks + 1);
     std::printf("  statuses: ok %ld, saturated %ld, errors %ld\n", n_ok, n_saturated, n_error);
-    std::printf("  after 20 s: max position error %.3g m, max heading error %.3g rad, max |tau| %.3g\n",
-                max_pos_err, max_yaw_err, max_tau);
-    std::printf("  final d_hat = [%.3f, %.3f, %.3f], true d = [%.3f, %.3f, %.3f]\n", out.d_hat[0],
-                out.d_hat[1], out.d_hat[2], environment.at(duration)[0], environment.at(duration)[1],
-                environment.at(duration)[2]);
+    std::printf("  after 20 s: max position error %.3g m, max heading error %.3g rad, max |tau| %.3g\n", max_pos_err,
+                max_yaw_err, max_tau);
+    std::printf("  final d_hat = [%.3f, %.3f, %.3f], true d = [%.3f, %.3f, %.3f]\n", out.d_hat[0], out.d_hat[1],
+                out.d_hat[2], environment.at(duration)[0], environment.at(duration)[1], environment.at(duration)[2]);
     const bool tracked = n_error == 0 && std::isfinite(max_pos_err) && max_pos_err < 0.05 && max_yaw_err < 0.05;
     return (duration <= 20.0 || tracked) ? 0 : 1;
 }

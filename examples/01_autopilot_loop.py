@@ -9,6 +9,7 @@ same loop in C++.
 Usage: python examples/01_autopilot_loop.py [rate_hz=100] [duration_s=60]
 Exit code 0 when the loop tracked the reference (a smoke test).
 """
+
 import math
 import sys
 
@@ -33,8 +34,9 @@ def main(rate_hz: float = 100.0, duration: float = 60.0) -> int:
         eta_d, eta_d_dot, eta_d_ddot = guidance.at(t)
         out = controller.step(eta, nu, eta_d, eta_d_dot, eta_d_ddot, h)
         status = shipbs.Status(int(out.status))
-        counts["ok" if status == shipbs.Status.Ok else "saturated" if status == shipbs.Status.Saturated
-               else "error"] += 1
+        counts[
+            "ok" if status == shipbs.Status.Ok else "saturated" if status == shipbs.Status.Saturated else "error"
+        ] += 1
         if t >= 20.0:
             max_pos_err = max(max_pos_err, math.hypot(out.z1[0], out.z1[1]))
             max_yaw_err = max(max_yaw_err, abs(out.z1[2]))

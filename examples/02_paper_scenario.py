@@ -3,6 +3,7 @@ shipbs.simulate, and a short comparison table; optionally a figure.
 
 Usage: python examples/02_paper_scenario.py [duration_s=300] [--plot out.png]
 """
+
 import sys
 import time
 
@@ -19,11 +20,14 @@ def main(argv: list) -> int:
         results[name] = r = shipbs.simulate(sc, name)
         wall = time.perf_counter() - start
         m = r.metrics(after=min(20.0, duration / 2))
-        print(f"{name:12s} max position error {m['max_position_error']:9.3g} m   "
-              f"max heading error {m['max_heading_error']:9.3g} rad   "
-              f"max RMS(d - d_hat) {m['rms_d_error']:8.3g}   ({wall:.2f} s)")
+        print(
+            f"{name:12s} max position error {m['max_position_error']:9.3g} m   "
+            f"max heading error {m['max_heading_error']:9.3g} rad   "
+            f"max RMS(d - d_hat) {m['rms_d_error']:8.3g}   ({wall:.2f} s)"
+        )
     if "--plot" in argv:
         import matplotlib
+
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
@@ -39,8 +43,10 @@ def main(argv: list) -> int:
         fig.legend(*ax[0].get_legend_handles_labels(), loc="lower center", ncol=4, frameon=False)
         fig.tight_layout(rect=(0, 0.08, 1, 1))
         fig.savefig(argv[argv.index("--plot") + 1])
-    ok = results["nonsingular"].metrics(min(20.0, duration / 2))["max_position_error"] < \
-        results["traditional"].metrics(min(20.0, duration / 2))["max_position_error"]
+    ok = (
+        results["nonsingular"].metrics(min(20.0, duration / 2))["max_position_error"]
+        < results["traditional"].metrics(min(20.0, duration / 2))["max_position_error"]
+    )
     return 0 if ok else 1
 
 

@@ -7,6 +7,7 @@ dt / (2 substeps)); a vectorized one (accepting a NumPy array of times) costs on
 
 Usage: python examples/03_custom_inputs.py [duration_s=120]
 """
+
 import math
 import sys
 
@@ -20,23 +21,37 @@ def figure_eight(t):
     w = 0.03
     t = np.asarray(t, dtype=float)
     s1, c1, s2, c2 = np.sin(w * t), np.cos(w * t), np.sin(2 * w * t), np.cos(2 * w * t)
-    return (np.array([3 * s1, 1.5 * s2, 0.3 * s1]),
-            np.array([3 * w * c1, 3 * w * c2, 0.3 * w * c1]),
-            np.array([-3 * w * w * s1, -6 * w * w * s2, -0.3 * w * w * s1]))
+    return (
+        np.array([3 * s1, 1.5 * s2, 0.3 * s1]),
+        np.array([3 * w * c1, 3 * w * c2, 0.3 * w * c1]),
+        np.array([-3 * w * w * s1, -6 * w * w * s2, -0.3 * w * w * s1]),
+    )
 
 
 def gusts(t):
     """Scalar-only (math module): evaluated point by point."""
-    return [2.0 + 3.0 * math.sin(0.5 * t) * math.exp(-((t % 40.0) - 20.0) ** 2 / 50.0),
-            -1.0 + math.cos(0.2 * t), 0.5 * math.sin(0.1 * t)]
+    return [
+        2.0 + 3.0 * math.sin(0.5 * t) * math.exp(-(((t % 40.0) - 20.0) ** 2) / 50.0),
+        -1.0 + math.cos(0.2 * t),
+        0.5 * math.sin(0.1 * t),
+    ]
 
 
 def main(duration: float = 120.0) -> int:
     eta_d0 = figure_eight(0.0)[0]
-    sc = shipbs.paper_scenario().replace(reference=figure_eight, disturbance=gusts,
-                                         eta0=eta_d0 + [0.3, -0.2, 0.1], duration=duration)
-    r = shipbs.simulate(sc, "nonsingular", dt=0.01, substeps=2, noise_std={"eta": [1e-3, 1e-3, 1e-3], "nu": 0.0},
-                        seed=1, limits={"magnitude": 150.0}, plant=shipbs.cybership2_skjetne2004())
+    sc = shipbs.paper_scenario().replace(
+        reference=figure_eight, disturbance=gusts, eta0=eta_d0 + [0.3, -0.2, 0.1], duration=duration
+    )
+    r = shipbs.simulate(
+        sc,
+        "nonsingular",
+        dt=0.01,
+        substeps=2,
+        noise_std={"eta": [1e-3, 1e-3, 1e-3], "nu": 0.0},
+        seed=1,
+        limits={"magnitude": 150.0},
+        plant=shipbs.cybership2_skjetne2004(),
+    )
     print(r.summary())
     m = r.metrics(after=30.0)
     print(f"figure eight, noisy sensors, model error: max position error after 30 s {m['max_position_error']:.3g} m")

@@ -37,8 +37,7 @@ Eigen::Matrix<double, N, 1> vector_arg(const py::object& obj, const std::string&
 
 template <typename Derived>
 py::array_t<double> array_out(const Eigen::MatrixBase<Derived>& m) {
-    py::array_t<double> a = m.cols() == 1 ? py::array_t<double>(m.rows())
-                                          : py::array_t<double>({m.rows(), m.cols()});
+    py::array_t<double> a = m.cols() == 1 ? py::array_t<double>(m.rows()) : py::array_t<double>({m.rows(), m.cols()});
     for (Eigen::Index i = 0; i < m.rows(); ++i)
         for (Eigen::Index j = 0; j < m.cols(); ++j) a.mutable_data()[i * m.cols() + j] = m(i, j);
     py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -46,16 +45,22 @@ py::array_t<double> array_out(const Eigen::MatrixBase<Derived>& m) {
 }
 
 double period(double h) {
-    if (!(std::isfinite(h) && h > 0.0)) throw py::value_error("h must be > 0 and finite, got " + detail::format_value(h));
+    if (!(std::isfinite(h) && h > 0.0))
+        throw py::value_error("h must be > 0 and finite, got " + detail::format_value(h));
     return h;
 }
 
 // Keyword arguments of CyberShip2ActuatorParams, by field name.
-#define SHIPBS_ACTUATOR_FIELDS(X)                                                                                     \
-    X(propeller_x) X(propeller_y) X(rudder_x) X(tunnel_x) X(thrust_forward) X(thrust_reverse) X(tunnel_coefficient) \
-        X(lift_forward) X(lift_forward_quadratic) X(lift_reverse) X(lift_reverse_quadratic) X(propeller_speed_max)   \
-            X(tunnel_speed_max) X(rudder_angle_max) X(propeller_acceleration_max) X(tunnel_acceleration_max)         \
-                X(rudder_rate_max) X(wash_coefficient)
+// The formatter does not settle on this macro:
+// clang-format off
+#define SHIPBS_ACTUATOR_FIELDS(X)                                                                                   \
+    X(propeller_x)                                                                                                  \
+    X(propeller_y)                                                                                                  \
+    X(rudder_x)                                                                                                     \
+    X(tunnel_x) X(thrust_forward) X(thrust_reverse) X(tunnel_coefficient) X(lift_forward) X(lift_forward_quadratic) \
+        X(lift_reverse) X(lift_reverse_quadratic) X(propeller_speed_max) X(tunnel_speed_max) X(rudder_angle_max)    \
+            X(propeller_acceleration_max) X(tunnel_acceleration_max) X(rudder_rate_max) X(wash_coefficient)
+// clang-format on
 
 CyberShip2ActuatorParams actuator_params(const py::kwargs& kw) {
     CyberShip2ActuatorParams p;
@@ -63,10 +68,10 @@ CyberShip2ActuatorParams actuator_params(const py::kwargs& kw) {
         const std::string key = py::str(item.first);
         const double v = item.second.cast<double>();
         bool known = false;
-#define SHIPBS_SET(name)      \
-    if (key == #name) {       \
-        p.name = v;           \
-        known = true;         \
+#define SHIPBS_SET(name) \
+    if (key == #name) {  \
+        p.name = v;      \
+        known = true;    \
     }
         SHIPBS_ACTUATOR_FIELDS(SHIPBS_SET)
 #undef SHIPBS_SET
@@ -103,8 +108,9 @@ void bind_actuators(py::module_& m) {
                                     "published / derived / chosen defaults (see .params and docs/actuators.md).")
         .def(py::init([](const py::kwargs& kw) { return CyberShip2Actuators(actuator_params(kw)); }))
         .def_property_readonly("params", [](const CyberShip2Actuators& a) { return actuator_dict(a.params()); })
-        .def_property_readonly("B", [](const CyberShip2Actuators& a) { return array_out(a.configuration()); },
-                               "(3, 5) configuration matrix: tau = B f.")
+        .def_property_readonly(
+            "B", [](const CyberShip2Actuators& a) { return array_out(a.configuration()); },
+            "(3, 5) configuration matrix: tau = B f.")
         .def_property_readonly("rudder_angle_effective_max", &CyberShip2Actuators::rudder_angle_effective_max)
         .def(
             "forces",
@@ -158,7 +164,9 @@ void bind_actuators(py::module_& m) {
         .def_property_readonly("null_space", [](const ThrustAllocator& t) { return array_out(t.null_space()); })
         .def(
             "pseudo_inverse",
-            [](const ThrustAllocator& t, py::object tau) { return array_out(t.pseudo_inverse(vector_arg<3>(tau, "tau"))); },
+            [](const ThrustAllocator& t, py::object tau) {
+                return array_out(t.pseudo_inverse(vector_arg<3>(tau, "tau")));
+            },
             py::arg("tau"), "f = W^-1 B' (B W^-1 B')^-1 tau (no limits).")
         .def(
             "allocate",
@@ -184,7 +192,8 @@ void bind_actuators(py::module_& m) {
              py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0)
         .def_property_readonly("actuators", [](const ActuatorSystem& s) { return s.actuators(); })
         .def_property_readonly("command", [](const ActuatorSystem& s) { return array_out(s.command()); })
-        .def("reset", [](ActuatorSystem& s) { s.reset(); }, "Commands back to zero.")
+        .def(
+            "reset", [](ActuatorSystem& s) { s.reset(); }, "Commands back to zero.")
         .def(
             "step",
             [](ActuatorSystem& s, py::object tau, py::object nu, double h) {

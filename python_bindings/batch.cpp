@@ -81,8 +81,10 @@ void bind_batch(py::module_& m) {
                 const std::string where = "runs[" + std::to_string(i) + "]";
                 const auto item = runs[i].cast<py::tuple>();
                 if (item.size() != 8)
-                    throw py::value_error(where + " must be (controller, plant, reference, disturbance, eta0, nu0, "
-                                          "config, fields), got " + std::to_string(item.size()) + " items");
+                    throw py::value_error(where +
+                                          " must be (controller, plant, reference, disturbance, eta0, nu0, "
+                                          "config, fields), got " +
+                                          std::to_string(item.size()) + " items");
                 BatchRun& r = batch[i];
                 r.controller = &item[0].cast<Controller&>();
                 r.plant = &item[1].cast<const VesselModel&>();
@@ -96,7 +98,7 @@ void bind_batch(py::module_& m) {
                     arrays[i] = allocate_log(r.config, fields, r.log);
                 }
             }
-            check(batch).throw_if_invalid();  // before the GIL goes: errors name the run
+            check(batch).throw_if_invalid();             // before the GIL goes: errors name the run
             std::vector<std::unique_ptr<InUse>> in_use;  // RuntimeError for a controller already running
             for (const BatchRun& r : batch) in_use.push_back(std::make_unique<InUse>(r.controller, "run_batch"));
             std::vector<BatchResult> results;
@@ -106,8 +108,8 @@ void bind_batch(py::module_& m) {
             }
             py::list outcome;
             for (std::size_t i = 0; i < results.size(); ++i)
-                outcome.append(py::make_tuple(arrays[i], summary_dict(results[i].summary),
-                                              scores_dict(results[i].scores, mp)));
+                outcome.append(
+                    py::make_tuple(arrays[i], summary_dict(results[i].summary), scores_dict(results[i].scores, mp)));
             return outcome;
         },
         py::arg("runs"), py::kw_only(), py::arg("after") = 20.0,

@@ -69,8 +69,7 @@ void bind_components(py::module_& m) {
                 require_finite(a0, "alpha0");
                 f.reset(a0);
             },
-            py::arg("alpha0"),
-             "beta(0) = alpha0, w(0) = 0.")
+            py::arg("alpha0"), "beta(0) = alpha0, w(0) = 0.")
         .def(
             "step",
             [](LevantDifferentiator& f, ArrayLike alpha, double h) {
@@ -127,8 +126,7 @@ void bind_components(py::module_& m) {
             "solve",
             [](const L1QuadraticSolver3& s, ArrayLike c, ArrayLike lam) {
                 const Vec3 l = vec3(lam, "lam", true);
-                if (!(l.array() >= 0.0).all() || !l.allFinite())
-                    throw py::value_error("lam must be >= 0 and finite");
+                if (!(l.array() >= 0.0).all() || !l.allFinite()) throw py::value_error("lam must be >= 0 and finite");
                 const Vec3 cv = vec3(c, "c");
                 require_finite(cv, "c");
                 return out(s.solve(cv, l));

@@ -37,11 +37,13 @@ void bind_controllers(py::module_& m) {
         });
 
     py::class_<Controller>(m, "Controller", "A trajectory-tracking controller (SPEC §7); see make_controller.")
-        .def_property_readonly("kind", [](const Controller& c) { return std::string(to_string(c.kind())); },
-                               "The law's name (one of CONTROLLERS).")
+        .def_property_readonly(
+            "kind", [](const Controller& c) { return std::string(to_string(c.kind())); },
+            "The law's name (one of CONTROLLERS).")
         .def_property_readonly("model", [](const Controller& c) { return c.model(); })
-        .def_property_readonly("params", [](const Controller& c) -> ControllerParams { return c.params(); },
-                               "A copy of the ControllerParams it was built with.")
+        .def_property_readonly(
+            "params", [](const Controller& c) -> ControllerParams { return c.params(); },
+            "A copy of the ControllerParams it was built with.")
         .def_property_readonly("last_tau", [](const Controller& c) { return out(c.last_tau()); })
         .def(
             "reset",
@@ -57,8 +59,8 @@ void bind_controllers(py::module_& m) {
             "Back to the initial conditions; the next step() initializes the states from its sample.")
         .def(
             "step",
-            [](Controller& c, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike eta_d_dot,
-               ArrayLike eta_d_ddot, Number dt_arg, OptionalArrayLike d_true) {
+            [](Controller& c, ArrayLike eta, ArrayLike nu, ArrayLike eta_d, ArrayLike eta_d_dot, ArrayLike eta_d_ddot,
+               Number dt_arg, OptionalArrayLike d_true) {
                 // A float is taken as is (the common case, no array made); anything else converts or
                 // raises TypeError naming dt.
                 const double dt = PyFloat_Check(dt_arg.ptr()) ? PyFloat_AS_DOUBLE(dt_arg.ptr()) : scalar(dt_arg, "dt");
@@ -74,8 +76,8 @@ void bind_controllers(py::module_& m) {
                 c.step(in, dt, o);
                 return o;
             },
-            py::arg("eta"), py::arg("nu"), py::arg("eta_d"), py::arg("eta_d_dot"), py::arg("eta_d_ddot"),
-            py::arg("dt"), py::arg("d_true") = py::none(),
+            py::arg("eta"), py::arg("nu"), py::arg("eta_d"), py::arg("eta_d_dot"), py::arg("eta_d_ddot"), py::arg("dt"),
+            py::arg("d_true") = py::none(),
             "One real-time sample (never raises for NaN input or dt <= 0: see .status).\n"
             "dt is the time since the previous step (ignored on the first after reset).");
 

@@ -21,12 +21,10 @@ py::array_t<double> as_double_array(py::handle obj, const std::string& name) {
                              std::string(py::str(py::type::of(obj).attr("__name__"))));
     // bool and complex would convert silently (True -> 1.0, the imaginary part dropped).
     const py::array raw = py::array::ensure(obj);
-    if (raw && raw.dtype().kind() == 'b' && raw.ndim() == 0)
-        throw py::type_error(name + " must be a number, got bool");
+    if (raw && raw.dtype().kind() == 'b' && raw.ndim() == 0) throw py::type_error(name + " must be a number, got bool");
     if (raw && (raw.dtype().kind() == 'b' || raw.dtype().kind() == 'c'))
-        throw py::type_error(name + " must be real numbers, got " +
-                             (raw.dtype().kind() == 'b' ? "bool" : "complex") + " (dtype " +
-                             std::string(py::str(raw.dtype())) + ")");
+        throw py::type_error(name + " must be real numbers, got " + (raw.dtype().kind() == 'b' ? "bool" : "complex") +
+                             " (dtype " + std::string(py::str(raw.dtype())) + ")");
     auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
     if (!a) {
         PyErr_Clear();
@@ -143,8 +141,8 @@ const std::vector<std::pair<const char*, CommandFilterKind>>& filter_kind_names(
     return names;
 }
 const std::vector<std::pair<const char*, DerivativeEstimate>>& derivative_names() {
-    static const std::vector<std::pair<const char*, DerivativeEstimate>> names{{"sliding", DerivativeEstimate::Sliding},
-                                                                               {"integral", DerivativeEstimate::Integral}};
+    static const std::vector<std::pair<const char*, DerivativeEstimate>> names{
+        {"sliding", DerivativeEstimate::Sliding}, {"integral", DerivativeEstimate::Integral}};
     return names;
 }
 const char* to_text(CommandFilterKind k) { return text_of(filter_kind_names(), k); }

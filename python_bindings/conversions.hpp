@@ -73,10 +73,11 @@ shipbs::CommandFilterKind from_text(const std::string& s, const std::string& nam
 shipbs::DerivativeEstimate from_text(const std::string& s, const std::string& name, shipbs::DerivativeEstimate*);
 shipbs::NoiseGenerator from_text(const std::string& s, const std::string& name, shipbs::NoiseGenerator*);
 template <class V>
-inline constexpr bool is_named_enum =
-    std::is_same_v<V, shipbs::Discretization> || std::is_same_v<V, shipbs::Integrator> ||
-    std::is_same_v<V, shipbs::CommandFilterKind> || std::is_same_v<V, shipbs::DerivativeEstimate> ||
-    std::is_same_v<V, shipbs::NoiseGenerator>;
+inline constexpr bool is_named_enum = std::is_same_v<V, shipbs::Discretization> ||
+                                      std::is_same_v<V, shipbs::Integrator> ||
+                                      std::is_same_v<V, shipbs::CommandFilterKind> ||
+                                      std::is_same_v<V, shipbs::DerivativeEstimate> ||
+                                      std::is_same_v<V, shipbs::NoiseGenerator>;
 const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 

@@ -13,7 +13,8 @@ using namespace shipbs_py;
 
 void bind_disturbances(py::module_& m) {
     py::class_<Disturbance>(m, "Disturbance", "A lumped body-frame disturbance d(t).")
-        .def("at", [](const Disturbance& d, double t) { return out(d.at(t)); }, py::arg("t"), "d at time t.")
+        .def(
+            "at", [](const Disturbance& d, double t) { return out(d.at(t)); }, py::arg("t"), "d at time t.")
         .def(
             "sample",
             [](const Disturbance& d, ArrayLike t) {
@@ -39,8 +40,8 @@ void bind_disturbances(py::module_& m) {
                                                                 vec3(w, "omega", true), vec3(p, "phase", true));
              }),
              py::arg("offset"), py::arg("amplitude"), py::arg("omega"), py::arg("phase") = 0.0);
-    py::class_<SampledDisturbance, Disturbance>(m, "SampledDisturbance",
-                                                "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
+    py::class_<SampledDisturbance, Disturbance>(
+        m, "SampledDisturbance", "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
         .def(py::init([](double t0, double dt, ArrayLike d) {
                  const auto a = rows3(d, "d");
                  std::vector<Vec3> s(static_cast<std::size_t>(a.shape(0)));

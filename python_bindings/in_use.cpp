@@ -17,8 +17,8 @@ InUse::InUse(const shipbs::Controller* controller, const char* what) : controlle
     const auto it = users().find(controller);
     if (it != users().end())
         throw std::runtime_error(std::string("this Controller is in use by ") + it->second +
-                                    " (another thread): a Controller holds the loop's state, so " + what +
-                                    " now would change both results; give each thread its own controller");
+                                 " (another thread): a Controller holds the loop's state, so " + what +
+                                 " now would change both results; give each thread its own controller");
     users()[controller] = what;
 }
 

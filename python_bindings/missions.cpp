@@ -52,8 +52,8 @@ ReferenceModelParams model_params(const Vec3& omega, const Vec3& zeta, const Vec
     return p;
 }
 
-WaveMotionParams wave_params(const std::string& spec, double Hs, double w0, double scale, double lambda,
-                             double gamma, const Vec3& rao, std::uint64_t seed) {
+WaveMotionParams wave_params(const std::string& spec, double Hs, double w0, double scale, double lambda, double gamma,
+                             const Vec3& rao, std::uint64_t seed) {
     WaveMotionParams p;
     p.spectrum = spectrum(spec);
     p.significant_height = Hs;
@@ -67,7 +67,9 @@ WaveMotionParams wave_params(const std::string& spec, double Hs, double w0, doub
     return p;
 }
 
-py::tuple sample_tuple(const ReferenceSample& s) { return py::make_tuple(Vec3(s.eta), Vec3(s.eta_dot), Vec3(s.eta_ddot)); }
+py::tuple sample_tuple(const ReferenceSample& s) {
+    return py::make_tuple(Vec3(s.eta), Vec3(s.eta_dot), Vec3(s.eta_ddot));
+}
 
 py::dict command_dict(const GuidanceCommand& c) {
     py::dict d;
@@ -101,8 +103,9 @@ void bind_missions(py::module_& m) {
         .def(
             "step", [](ThirdOrderReferenceModel& r, const Vec3& x) { return static_cast<int>(r.step(x)); },
             py::arg("r"), "One period with r held; returns the status code (0 ok, 20 limited, -1 non-finite).")
-        .def_property_readonly("output", [](const ThirdOrderReferenceModel& r) { return sample_tuple(r.output()); },
-                               "(eta_d, eta_d_dot, eta_d_ddot).")
+        .def_property_readonly(
+            "output", [](const ThirdOrderReferenceModel& r) { return sample_tuple(r.output()); },
+            "(eta_d, eta_d_dot, eta_d_ddot).")
         .def_property_readonly("period", &ThirdOrderReferenceModel::period);
 
     py::class_<WaypointTrajectory, Reference>(m, "WaypointTrajectory",
@@ -225,11 +228,11 @@ void bind_missions(py::module_& m) {
 
     py::class_<WaveDriftDisturbance, Disturbance>(m, "WaveDriftDisturbance",
                                                   "Slowly varying wave-drift loads (SPEC §13), seeded.")
-        .def(py::init([](const Vec3& mean, const Vec3& std, double T, double duration, double grid_dt,
-                         std::uint64_t seed) {
-                 WaveDriftParams p{mean, std, T, duration, grid_dt, seed};
-                 return std::make_unique<WaveDriftDisturbance>(p);
-             }),
+        .def(py::init(
+                 [](const Vec3& mean, const Vec3& std, double T, double duration, double grid_dt, std::uint64_t seed) {
+                     WaveDriftParams p{mean, std, T, duration, grid_dt, seed};
+                     return std::make_unique<WaveDriftDisturbance>(p);
+                 }),
              py::arg("mean") = Vec3::Zero(), py::arg("std") = Vec3::Zero(), py::arg("time_constant") = 60.0,
              py::arg("duration") = 600.0, py::arg("grid_dt") = 0.5, py::arg("seed") = 1);
     py::class_<SumDisturbance, Disturbance>(m, "SumDisturbance", "a + b (both kept alive).")
@@ -256,8 +259,7 @@ void bind_missions(py::module_& m) {
              py::arg("current_period") = 600.0, py::arg("velocity_through_water") = false,
              py::arg("wave_spectrum") = "pierson_moskowitz", py::arg("significant_height") = 0.0,
              py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0, py::arg("lambda_") = 0.0,
-             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0),
-             py::arg("wave_seed") = 1,
+             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0), py::arg("wave_seed") = 1,
              "Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters\n"
              "are full scale, Froude-scaled by `scale`.")
         .def_property_readonly("current_speed", [](const EnvironmentParams& e) { return e.current.speed; })
@@ -268,9 +270,9 @@ void bind_missions(py::module_& m) {
 
     m.def(
         "run_mission",
-        [](Controller& controller, const VesselModel& plant, const Disturbance& disturbance,
-           const Reference* reference, FeedbackReference* feedback, const Vec3& eta0, const Vec3& nu0, double dt,
-           double duration, int substeps, const Vec3& noise_eta_std, const Vec3& noise_nu_std, std::uint64_t seed,
+        [](Controller& controller, const VesselModel& plant, const Disturbance& disturbance, const Reference* reference,
+           FeedbackReference* feedback, const Vec3& eta0, const Vec3& nu0, double dt, double duration, int substeps,
+           const Vec3& noise_eta_std, const Vec3& noise_nu_std, std::uint64_t seed,
            const std::optional<EnvironmentParams>& environment) {
             if (!reference && !feedback) throw py::value_error("run_mission needs a reference or a feedback reference");
             SimulationConfig c;
@@ -308,7 +310,7 @@ void bind_missions(py::module_& m) {
                     tp[k] = sim.time();
                     sp[k] = static_cast<std::int32_t>(sim.step(out));
                     const ControlInput& in = sim.last_input();
-                    const Vec3* v[] = {&x.eta, &x.nu, &in.eta, &in.reference.eta, &in.reference.eta_dot,
+                    const Vec3* v[] = {&x.eta,   &x.nu,           &in.eta,   &in.reference.eta, &in.reference.eta_dot,
                                        &out.tau, &out.tau_demand, &out.d_hat};
                     for (std::size_t i = 0; i < 8; ++i)
                         for (int j = 0; j < 3; ++j) p[i][3 * k + j] = (*v[i])[j];

@@ -40,7 +40,8 @@ DampingCoefficients damping(py::handle obj) {
             const std::string key = py::str(item.first);
             int i = 0;
             while (i < 5 && key != kDampingNames[i]) ++i;
-            if (i == 5) throw py::value_error("damping has unknown entry '" + key + "'; expected d11, d22, d23, d32, d33");
+            if (i == 5)
+                throw py::value_error("damping has unknown entry '" + key + "'; expected d11, d22, d23, d32, d33");
             entry(d, i) = damping_entry(item.second, "damping['" + key + "']");
         }
         return d;
@@ -76,8 +77,10 @@ VesselModel make_vessel(ArrayLike M, py::object d) {
 }  // namespace
 
 void bind_model(py::module_& m) {
-    m.def("ssa", [](double a) { return ssa(a); }, py::arg("angle"), "Smallest signed angle, wrapped to [-pi, pi).");
-    m.def("rotation", [](double psi) { return out(rotation(psi)); }, py::arg("psi"), "R(psi) of (1), body -> earth.");
+    m.def(
+        "ssa", [](double a) { return ssa(a); }, py::arg("angle"), "Smallest signed angle, wrapped to [-pi, pi).");
+    m.def(
+        "rotation", [](double psi) { return out(rotation(psi)); }, py::arg("psi"), "R(psi) of (1), body -> earth.");
 
     // -- vessel model
     bind_struct<DampingEntry>(m, "DampingEntry", "One damping entry: c0 + abs_u|u| + u2 u^2 + abs_v|v| + abs_r|r|.");
@@ -91,19 +94,25 @@ void bind_model(py::module_& m) {
              "M: (3, 3) symmetric positive definite inertia (rigid body + added mass).\n"
              "damping: dict {'d11': [c0, abs_u, u2, abs_v, abs_r], 'd22', 'd23', 'd32', 'd33'}\n"
              "(missing entries are zero) or a (5, 5) array with those rows.")
-        .def_property_readonly("params", [](const VesselModel& v) -> VesselParams { return v.params(); },
-                               "A copy of its VesselParams.")
-        .def_property_readonly("M", [](const VesselModel& v) { return out(v.M()); }, "Inertia matrix M.")
-        .def_property_readonly("M_inv", [](const VesselModel& v) { return out(v.M_inv()); }, "M^-1.")
-        .def_property_readonly("damping", [](const VesselModel& v) { return damping_array(v.params().damping); },
-                               "(5, 5): rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|.")
-        .def("C", [](const VesselModel& v, ArrayLike nu) { return out(v.C(vec3(nu, "nu"))); }, py::arg("nu"),
-             "Coriolis-centripetal matrix C(nu), skew-symmetric.")
-        .def("D", [](const VesselModel& v, ArrayLike nu) { return out(v.D(vec3(nu, "nu"))); }, py::arg("nu"),
-             "Damping matrix D(nu).")
-        .def("coriolis_damping_force",
-             [](const VesselModel& v, ArrayLike nu) { return out(v.coriolis_damping_force(vec3(nu, "nu"))); },
-             py::arg("nu"), "(C(nu) + D(nu)) nu.")
+        .def_property_readonly(
+            "params", [](const VesselModel& v) -> VesselParams { return v.params(); }, "A copy of its VesselParams.")
+        .def_property_readonly(
+            "M", [](const VesselModel& v) { return out(v.M()); }, "Inertia matrix M.")
+        .def_property_readonly(
+            "M_inv", [](const VesselModel& v) { return out(v.M_inv()); }, "M^-1.")
+        .def_property_readonly(
+            "damping", [](const VesselModel& v) { return damping_array(v.params().damping); },
+            "(5, 5): rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|.")
+        .def(
+            "C", [](const VesselModel& v, ArrayLike nu) { return out(v.C(vec3(nu, "nu"))); }, py::arg("nu"),
+            "Coriolis-centripetal matrix C(nu), skew-symmetric.")
+        .def(
+            "D", [](const VesselModel& v, ArrayLike nu) { return out(v.D(vec3(nu, "nu"))); }, py::arg("nu"),
+            "Damping matrix D(nu).")
+        .def(
+            "coriolis_damping_force",
+            [](const VesselModel& v, ArrayLike nu) { return out(v.coriolis_damping_force(vec3(nu, "nu"))); },
+            py::arg("nu"), "(C(nu) + D(nu)) nu.")
         .def(
             "dynamics",
             [](const VesselModel& v, ArrayLike eta, ArrayLike nu, ArrayLike tau, OptionalArrayLike d) {
@@ -125,7 +134,9 @@ void bind_model(py::module_& m) {
                << "], m23 = " << v.M()(1, 2) << ")";
             return os.str();
         });
-    m.def("cybership2", []() { return VesselModel(cybership2()); }, "The paper's CyberShip II (m23 = 1.0115).");
-    m.def("cybership2_skjetne2004", []() { return VesselModel(cybership2_skjetne2004()); },
-          "CyberShip II with m23 = m xg = 1.0948 (Skjetne et al. 2004).");
+    m.def(
+        "cybership2", []() { return VesselModel(cybership2()); }, "The paper's CyberShip II (m23 = 1.0115).");
+    m.def(
+        "cybership2_skjetne2004", []() { return VesselModel(cybership2_skjetne2004()); },
+        "CyberShip II with m23 = m xg = 1.0948 (Skjetne et al. 2004).");
 }

@@ -24,8 +24,8 @@ void bind_references(py::module_& m) {
     py::class_<PaperReference, Reference>(m, "PaperReference", "(49) with analytic derivatives.")
         .def(py::init<double, double, double>(), py::arg("amplitude_x") = 4.0, py::arg("amplitude_y") = 2.5,
              py::arg("omega") = 0.02);
-    py::class_<SampledReference, Reference>(m, "SampledReference",
-                                            "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
+    py::class_<SampledReference, Reference>(
+        m, "SampledReference", "Uniform-grid samples t0 + i dt, linearly interpolated, held beyond the ends.")
         .def(py::init([](double t0, double dt, ArrayLike eta, ArrayLike eta_dot, ArrayLike eta_ddot) {
                  const auto a = rows3(eta, "eta"), b = rows3(eta_dot, "eta_dot"), c = rows3(eta_ddot, "eta_ddot");
                  if (b.shape(0) != a.shape(0) || c.shape(0) != a.shape(0))

@@ -72,12 +72,12 @@ void bind_sensing(py::module_& m) {
     py::class_<SensingConfig>(m, "SensingConfig",
                               "Sensor + state estimator of a closed-loop run (built by shipbs.sensing).")
         .def(py::init([](double dt, double pose_rate, const Arr& pose_noise_std, const Arr& pose_bias, int pose_delay,
-                         const Arr& pose_dropout, double pose_dropout_rate, bool velocity_enabled,
-                         double velocity_rate, const Arr& velocity_noise_std, const Arr& velocity_bias,
-                         int velocity_delay, const Arr& velocity_dropout, double velocity_dropout_rate,
-                         bool wrap_heading, std::uint64_t seed, const std::string& estimator, const Arr& q_eta,
-                         const Arr& q_nu, const Arr& q_b, const Arr& r_eta, const Arr& r_nu, const Arr& p0_eta,
-                         const Arr& p0_nu, const Arr& p0_b, const Arr& bandwidth, const Arr& bias_time_constant,
+                         const Arr& pose_dropout, double pose_dropout_rate, bool velocity_enabled, double velocity_rate,
+                         const Arr& velocity_noise_std, const Arr& velocity_bias, int velocity_delay,
+                         const Arr& velocity_dropout, double velocity_dropout_rate, bool wrap_heading,
+                         std::uint64_t seed, const std::string& estimator, const Arr& q_eta, const Arr& q_nu,
+                         const Arr& q_b, const Arr& r_eta, const Arr& r_nu, const Arr& p0_eta, const Arr& p0_nu,
+                         const Arr& p0_b, const Arr& bandwidth, const Arr& bias_time_constant,
                          const VesselModel& model) {
                  SensingConfig c;
                  c.enabled = true;
@@ -96,14 +96,15 @@ void bind_sensing(py::module_& m) {
                  return c;
              }),
              py::kw_only(), py::arg("dt"), py::arg("pose_rate"), py::arg("pose_noise_std"), py::arg("pose_bias"),
-             py::arg("pose_delay"), py::arg("pose_dropout"), py::arg("pose_dropout_rate"),
-             py::arg("velocity_enabled"), py::arg("velocity_rate"), py::arg("velocity_noise_std"),
-             py::arg("velocity_bias"), py::arg("velocity_delay"), py::arg("velocity_dropout"),
-             py::arg("velocity_dropout_rate"), py::arg("wrap_heading"), py::arg("seed"), py::arg("estimator"),
-             py::arg("q_eta"), py::arg("q_nu"), py::arg("q_b"), py::arg("r_eta"), py::arg("r_nu"), py::arg("p0_eta"),
-             py::arg("p0_nu"), py::arg("p0_b"), py::arg("bandwidth"), py::arg("bias_time_constant"), py::arg("model"),
+             py::arg("pose_delay"), py::arg("pose_dropout"), py::arg("pose_dropout_rate"), py::arg("velocity_enabled"),
+             py::arg("velocity_rate"), py::arg("velocity_noise_std"), py::arg("velocity_bias"),
+             py::arg("velocity_delay"), py::arg("velocity_dropout"), py::arg("velocity_dropout_rate"),
+             py::arg("wrap_heading"), py::arg("seed"), py::arg("estimator"), py::arg("q_eta"), py::arg("q_nu"),
+             py::arg("q_b"), py::arg("r_eta"), py::arg("r_nu"), py::arg("p0_eta"), py::arg("p0_nu"), py::arg("p0_b"),
+             py::arg("bandwidth"), py::arg("bias_time_constant"), py::arg("model"),
              "Checked against dt (sensor rates must divide 1/dt) and the estimator's model.")
-        .def_property_readonly("estimator", [](const SensingConfig& c) { return std::string(to_string(c.estimator.kind)); })
+        .def_property_readonly("estimator",
+                               [](const SensingConfig& c) { return std::string(to_string(c.estimator.kind)); })
         .def_property_readonly("pose_period", [](const SensingConfig& c) { return c.sensor.pose.rate; });
 
     py::class_<Sensor>(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).")
@@ -129,7 +130,8 @@ void bind_sensing(py::module_& m) {
         .def("reset", &StateEstimator::reset, "The next step initializes from its pose.")
         .def(
             "step",
-            [](StateEstimator& e, const std::optional<Arr>& eta, const std::optional<Arr>& nu, const Arr& tau, double h) {
+            [](StateEstimator& e, const std::optional<Arr>& eta, const std::optional<Arr>& nu, const Arr& tau,
+               double h) {
                 EstimatorOutput o;
                 e.step(measurement(eta, nu), tau, h, o);
                 return estimate_dict(o);
@@ -156,9 +158,9 @@ void bind_sensing(py::module_& m) {
             const ExtendedKalmanFilterParams e{};
             const PassiveObserverParams o{};
             py::dict ekf, passive;
-            const std::pair<const char*, const Vec3*> fields[] = {{"q_eta", &e.q_eta}, {"q_nu", &e.q_nu},
-                {"q_b", &e.q_b}, {"r_eta", &e.r_eta}, {"r_nu", &e.r_nu}, {"p0_eta", &e.p0_eta},
-                {"p0_nu", &e.p0_nu}, {"p0_b", &e.p0_b}};
+            const std::pair<const char*, const Vec3*> fields[] = {
+                {"q_eta", &e.q_eta}, {"q_nu", &e.q_nu},     {"q_b", &e.q_b},     {"r_eta", &e.r_eta},
+                {"r_nu", &e.r_nu},   {"p0_eta", &e.p0_eta}, {"p0_nu", &e.p0_nu}, {"p0_b", &e.p0_b}};
             for (const auto& [name, v] : fields) ekf[name] = copy_out(*v);
             passive["bandwidth"] = copy_out(o.bandwidth);
             passive["bias_time_constant"] = copy_out(o.bias_time_constant);

@@ -133,8 +133,8 @@ void bind_simulation(py::module_& m) {
     // -- integrators and simulation
     m.def(
         "integrate",
-        [](const VesselModel& model, const Disturbance& dist, double t, ArrayLike eta, ArrayLike nu,
-           ArrayLike tau, double h, int substeps, const std::string& method) {
+        [](const VesselModel& model, const Disturbance& dist, double t, ArrayLike eta, ArrayLike nu, ArrayLike tau,
+           double h, int substeps, const std::string& method) {
             require_positive_h(h);
             if (substeps < 1) throw py::value_error("substeps must be >= 1, got " + std::to_string(substeps));
             const VesselState x{vec3(eta, "eta"), vec3(nu, "nu")};

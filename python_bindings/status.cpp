@@ -20,8 +20,7 @@ void bind_status(py::module_& m) {
     });
 
     // A real enum.IntEnum, so that it compares with the int32 status arrays of a run.
-    py::native_enum<Status>(m, "Status", "enum.IntEnum",
-                            "Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.")
+    py::native_enum<Status>(m, "Status", "enum.IntEnum", "Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.")
         .value("Ok", Status::Ok)
         .value("Saturated", Status::Saturated)
         .value("NonFiniteInput", Status::NonFiniteInput)
@@ -37,6 +36,7 @@ void bind_status(py::module_& m) {
         .value("AllocationNotConverged", Status::AllocationNotConverged)
         .value("InvalidActuatorBounds", Status::InvalidActuatorBounds)
         .finalize();
-    m.def("status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); },
-          py::arg("status"), "Human-readable text of a status code.");
+    m.def(
+        "status_message", [](int s) { return std::string(status_message(static_cast<Status>(s))); }, py::arg("status"),
+        "Human-readable text of a status code.");
 }

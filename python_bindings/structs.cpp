@@ -11,8 +11,7 @@ std::string repr_double(double x) { return std::string(py::repr(py::float_(x)));
 bool as_bool(py::handle obj, const std::string& name) {
     // Only True and False: "no" or 0.0 would otherwise be truthy or falsy by accident.
     if (!PyBool_Check(obj.ptr()) && !py::isinstance(obj, py::module_::import("numpy").attr("bool_")))
-        throw py::type_error(name + " must be True or False, got " + type_name(obj) + " " +
-                             std::string(py::repr(obj)));
+        throw py::type_error(name + " must be True or False, got " + type_name(obj) + " " + std::string(py::repr(obj)));
     return PyObject_IsTrue(obj.ptr()) == 1;
 }
 

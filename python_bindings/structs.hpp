@@ -69,7 +69,8 @@ V from_python(py::handle obj, const std::string& name) {
     } else if constexpr (std::is_same_v<V, std::uint64_t>) {
         return as_uint64(obj, name);
     } else if constexpr (std::is_same_v<V, int>) {
-        return static_cast<int>(as_integer(obj, name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+        return static_cast<int>(
+            as_integer(obj, name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     } else if constexpr (is_named_enum<V>) {
         if (!py::isinstance<py::str>(obj)) throw py::type_error(name + " must be a str, got " + type_name(obj));
         return from_text(obj.cast<std::string>(), name, static_cast<V*>(nullptr));
@@ -252,11 +253,13 @@ py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
         auto set = [member, where](T& p, const py::object& v) { p.*member = from_python<V>(v, where); };
         if constexpr (has_fields<V>::value) {
             // A reference into the parent, so that params.observer.kappa1 = 30 changes params.
-            cls.def_property(fname, py::cpp_function([member](T& p) -> V& { return p.*member; },
-                                                     py::return_value_policy::reference_internal),
+            cls.def_property(fname,
+                             py::cpp_function([member](T& p) -> V& { return p.*member; },
+                                              py::return_value_policy::reference_internal),
                              set, fdoc);
         } else {
-            cls.def_property(fname, [member](const T& p) { return to_python(p.*member); }, set, fdoc);
+            cls.def_property(
+                fname, [member](const T& p) { return to_python(p.*member); }, set, fdoc);
         }
     });
     py::dict flat;  // flat name -> path of field names
@@ -281,7 +284,8 @@ py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
                  return py::bool_(equal(a, b.cast<const T&>()));
              })
         .def("__copy__", [](const T& p) { return p; })
-        .def("__deepcopy__", [](const T& p, const py::object&) { return p; }, py::arg("memo"))
+        .def(
+            "__deepcopy__", [](const T& p, const py::object&) { return p; }, py::arg("memo"))
         .def("__reduce__", [m](const py::object& self) -> py::tuple {
             // Type(**fields) rebuilds it (through a module function: pickle names it).
             const py::object rebuild = m.attr("_struct_from_fields");

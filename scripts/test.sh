@@ -15,8 +15,11 @@ step "Debian packages"
 if command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends libeigen3-dev doctest-dev valgrind ninja-build >/dev/null
+  apt-get install -y -qq --no-install-recommends libeigen3-dev doctest-dev valgrind ninja-build clang-format >/dev/null
 fi
+
+step "C++ format gate (clang-format, .clang-format)"
+if command -v clang-format >/dev/null; then bash scripts/check_format.sh; else echo "clang-format not installed: skipped"; fi
 
 step "C++ build and tests (Release)"
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
@@ -41,6 +44,7 @@ step "Python package and tests"
 python3 -m pip install --quiet ".[test]"
 python3 -m pytest
 
-step "Python gates: ruff check, mypy"
+step "Python gates: ruff check, ruff format --check, mypy"
 python3 -m ruff check .
+python3 -m ruff format --check .
 python3 -m mypy

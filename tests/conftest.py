@@ -1,4 +1,5 @@
 """Shared fixtures of the Python tests."""
+
 import pytest
 import shipbs
 

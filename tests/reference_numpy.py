@@ -14,6 +14,7 @@ The implicit steps are solved here by methods other than the core's closed forms
 - (S-4) by cyclic coordinate descent on the equivalent lasso problem
   min 1/2 x'(M + hK2)x - c'x + h rho2 |x|_1, not by active-set enumeration.
 """
+
 from __future__ import annotations
 
 import math
@@ -23,13 +24,15 @@ import numpy as np
 # ---- SPEC §2: CyberShip II -------------------------------------------------------------
 M_CS2 = np.array([[25.8, 0.0, 0.0], [0.0, 33.8, 1.0115], [0.0, 1.0115, 2.76]])
 # rows d11, d22, d23, d32, d33; columns c0, |u|, u^2, |v|, |r|  (SPEC §2 table)
-DAMPING_CS2 = np.array([
-    [0.72253, 1.32742, 5.86643, 0.0, 0.0],
-    [0.88965, 0.0, 0.0, 36.47287, 0.805],
-    [7.250, 0.0, 0.0, 0.845, 3.450],
-    [-0.03130, 0.0, 0.0, -3.95645, -0.130],
-    [1.900, 0.0, 0.0, -0.080, 0.750],
-])
+DAMPING_CS2 = np.array(
+    [
+        [0.72253, 1.32742, 5.86643, 0.0, 0.0],
+        [0.88965, 0.0, 0.0, 36.47287, 0.805],
+        [7.250, 0.0, 0.0, 0.845, 3.450],
+        [-0.03130, 0.0, 0.0, -3.95645, -0.130],
+        [1.900, 0.0, 0.0, -0.080, 0.750],
+    ]
+)
 
 
 def sig(x, a):
@@ -79,28 +82,34 @@ class Model:
 def paper_reference(t):
     w = 0.02
     s, c = math.sin(w * t), math.cos(w * t)
-    return (np.array([4 * s, 2.5 * (1 - c), w * t]), np.array([4 * w * c, 2.5 * w * s, w]),
-            np.array([-4 * w * w * s, 2.5 * w * w * c, 0.0]))
+    return (
+        np.array([4 * s, 2.5 * (1 - c), w * t]),
+        np.array([4 * w * c, 2.5 * w * s, w]),
+        np.array([-4 * w * w * s, 2.5 * w * w * c, 0.0]),
+    )
 
 
 def paper_disturbance(t, scale=1.0):
-    return scale * np.array([
-        13 + 20 * math.sin(0.02 * t) + 15 * math.sin(0.1 * t),
-        -9 + 20 * math.sin(0.02 * t - math.pi / 6) + 15 * math.sin(0.3 * t),
-        -10 * math.sin(0.09 * t + math.pi / 3) - 40 * math.sin(0.01 * t),
-    ])
+    return scale * np.array(
+        [
+            13 + 20 * math.sin(0.02 * t) + 15 * math.sin(0.1 * t),
+            -9 + 20 * math.sin(0.02 * t - math.pi / 6) + 15 * math.sin(0.3 * t),
+            -10 * math.sin(0.09 * t + math.pi / 3) - 40 * math.sin(0.01 * t),
+        ]
+    )
 
 
 def rk4(model, dist, t, eta, nu, tau, h):
     """Classical RK4 of (1) with tau held and d at the stage times (SPEC §8)."""
+
     def f(tt, e, n):
         return model.dynamics(e, n, tau, dist(tt))
+
     k1 = f(t, eta, nu)
     k2 = f(t + h / 2, eta + h / 2 * k1[0], nu + h / 2 * k1[1])
     k3 = f(t + h / 2, eta + h / 2 * k2[0], nu + h / 2 * k2[1])
     k4 = f(t + h, eta + h * k3[0], nu + h * k3[1])
-    return (eta + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]),
-            nu + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]))
+    return (eta + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]), nu + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]))
 
 
 # ---- the super-twisting step shared by (S-1) and (S-2) -----------------------------------
@@ -151,8 +160,9 @@ class FTDO:
         if self.disc == "implicit":
             self.p, self.d_hat, _ = st_implicit(self.p, self.d_hat, self.model.M @ nu, drift, self.k1, self.k2, h)
         else:
-            self.p, self.d_hat, _ = st_explicit(self.p, self.d_hat, self.model.M @ self.nu_prev, drift,
-                                                self.k1, self.k2, h)
+            self.p, self.d_hat, _ = st_explicit(
+                self.p, self.d_hat, self.model.M @ self.nu_prev, drift, self.k1, self.k2, h
+            )
         self.nu_prev = np.array(nu, dtype=float)
         return self.d_hat
 
@@ -224,10 +234,28 @@ class Compensator:
 class Controller:
     """The four laws of SPEC §7 with the FTDO; discretization per component."""
 
-    def __init__(self, kind, model, k1=0.05, k2=120.0, s1=1.0, s2=1.0, gamma=0.6, rho1=10.0, rho2=10.0,
-                 kappa1=20.0, kappa2=6.0, l1=200.0, l2=4000.0, discretization="implicit"):
-        disc = discretization if isinstance(discretization, dict) else dict.fromkeys(
-            ("observer", "filter", "compensator"), discretization)
+    def __init__(
+        self,
+        kind,
+        model,
+        k1=0.05,
+        k2=120.0,
+        s1=1.0,
+        s2=1.0,
+        gamma=0.6,
+        rho1=10.0,
+        rho2=10.0,
+        kappa1=20.0,
+        kappa2=6.0,
+        l1=200.0,
+        l2=4000.0,
+        discretization="implicit",
+    ):
+        disc = (
+            discretization
+            if isinstance(discretization, dict)
+            else dict.fromkeys(("observer", "filter", "compensator"), discretization)
+        )
         self.kind, self.model, self.gamma = kind, model, gamma
         self.k1, self.k2, self.s1, self.s2 = (np.broadcast_to(v, 3).astype(float) for v in (k1, k2, s1, s2))
         self.ftdo = FTDO(model, kappa1, kappa2, disc["observer"])
@@ -262,8 +290,16 @@ class Controller:
             if self.kind == "singular":
                 extra = self.s2 * sig(z2, g)
             tau = self.model.drift(nu) + M @ alpha_dot - Rm.T @ z1 - self.k2 * z2 - d_hat - extra
-            out.update(alpha=alpha, beta=alpha, beta_dot=alpha_dot, z2=z2, xi1=np.zeros(3), xi2=np.zeros(3),
-                       omega1=z1, omega2=z2)
+            out.update(
+                alpha=alpha,
+                beta=alpha,
+                beta_dot=alpha_dot,
+                z2=z2,
+                xi1=np.zeros(3),
+                xi2=np.zeros(3),
+                omega1=z1,
+                omega2=z2,
+            )
         else:  # nonsingular (26), (28), (S-2)...(S-5); paper_literal uses -R' omega1 in (38)
             if not self.first:
                 self.comp.step(self.R_prev, self.filter_error_prev, h)
@@ -281,21 +317,43 @@ class Controller:
             coupling = Rm.T @ (omega1 if self.kind == "paper_literal" else z1)
             tau = self.model.drift(nu) + M @ beta_dot - coupling - self.k2 * z2 - d_hat - self.s2 * sig(omega2, g)
             self.R_prev, self.filter_error_prev = Rm, beta - alpha
-            out.update(alpha=alpha, beta=beta, beta_dot=beta_dot, z2=z2, xi1=xi1, xi2=xi2, omega1=omega1,
-                       omega2=omega2)
+            out.update(alpha=alpha, beta=beta, beta_dot=beta_dot, z2=z2, xi1=xi1, xi2=xi2, omega1=omega1, omega2=omega2)
         self.first = False
         out["tau"] = tau
         return out
 
 
-def simulate(kind, duration, dt=1e-3, discretization="implicit", eta0=(-0.5, 0.6, math.pi / 4), nu0=(0, 0, 0),
-             model=None, **gains):
+def simulate(
+    kind,
+    duration,
+    dt=1e-3,
+    discretization="implicit",
+    eta0=(-0.5, 0.6, math.pi / 4),
+    nu0=(0, 0, 0),
+    model=None,
+    **gains,
+):
     """The paper scenario's closed loop (SPEC §9): sample every dt, hold tau, one RK4 step."""
     model = model or Model()
     ctrl = Controller(kind, model, discretization=discretization, **gains)
     n = int(round(duration / dt)) + 1
-    keys = ("eta", "nu", "eta_d", "tau", "d", "d_hat", "z1", "z2", "alpha", "beta", "beta_dot", "xi1", "xi2",
-            "omega1", "omega2")
+    keys = (
+        "eta",
+        "nu",
+        "eta_d",
+        "tau",
+        "d",
+        "d_hat",
+        "z1",
+        "z2",
+        "alpha",
+        "beta",
+        "beta_dot",
+        "xi1",
+        "xi2",
+        "omega1",
+        "omega2",
+    )
     log = {k: np.empty((n, 3)) for k in keys}
     log["t"] = np.arange(n) * dt
     eta, nu, tau = np.array(eta0, dtype=float), np.array(nu0, dtype=float), np.zeros(3)

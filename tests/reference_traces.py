@@ -4,6 +4,7 @@ tests/test_reference_traces.py can show that the refactor changed no result bit.
 
 Regenerate only when a change of results is intended:  python tests/reference_traces.py
 """
+
 from __future__ import annotations
 
 import csv
@@ -23,20 +24,32 @@ CASES = {
     "nonsingular": dict(controller="nonsingular"),
     "paper_literal": dict(controller="paper_literal"),
     "nonsingular_noise_limits_explicit": dict(
-        controller="nonsingular", noise_std=1e-3, seed=7, discretization="explicit",
-        limits={"magnitude": [3.0, 3.0, 1.0], "rate": 50.0}, substeps=2),
+        controller="nonsingular",
+        noise_std=1e-3,
+        seed=7,
+        discretization="explicit",
+        limits={"magnitude": [3.0, 3.0, 1.0], "rate": 50.0},
+        substeps=2,
+    ),
 }
 DURATION, DECIMATION = 10.0, 100
-SWEEP = dict(base={"duration": 3.0, "decimation": 10},
-             grid={"controller": ["traditional", "singular", "nonsingular"]},
-             random={"plant_M_scale": ("uniform", 0.8, 1.2), "s1": ("choice", [0.8, 1.0])},
-             samples=2, seed=3, after=1.0, workers=1, progress=False)
+SWEEP = dict(
+    base={"duration": 3.0, "decimation": 10},
+    grid={"controller": ["traditional", "singular", "nonsingular"]},
+    random={"plant_M_scale": ("uniform", 0.8, 1.2), "s1": ("choice", [0.8, 1.0])},
+    samples=2,
+    seed=3,
+    after=1.0,
+    workers=1,
+    progress=False,
+)
 
 
 def run_case(name: str) -> shipbs.SimulationResult:
     kwargs = dict(CASES[name])
-    return shipbs.simulate(shipbs.paper_scenario(), kwargs.pop("controller"), duration=DURATION,
-                           decimation=DECIMATION, **kwargs)
+    return shipbs.simulate(
+        shipbs.paper_scenario(), kwargs.pop("controller"), duration=DURATION, decimation=DECIMATION, **kwargs
+    )
 
 
 def sweep_rows() -> list[list[str]]:

@@ -1,5 +1,6 @@
 """CyberShip II's actuators, the thrust allocation against independent solvers (SciPy's
 lsq_linear and OSQP), and the saturation-aware law against clip-only limits (SPEC §12)."""
+
 from __future__ import annotations
 
 import math
@@ -28,8 +29,11 @@ def numpy_forces(u, nu, p):
     f = list(thrust)
     for i in range(2):
         q = abs(nu[0]) * nu[0] + p["wash_coefficient"] * max(thrust[i], 0.0)
-        a, b = ((p["lift_forward"], p["lift_forward_quadratic"]) if q >= 0 else
-                (p["lift_reverse"], p["lift_reverse_quadratic"]))
+        a, b = (
+            (p["lift_forward"], p["lift_forward_quadratic"])
+            if q >= 0
+            else (p["lift_reverse"], p["lift_reverse_quadratic"])
+        )
         d = u[2 + i]
         f.append((a * d - b * abs(d) * d) * q)
     f.append(p["tunnel_coefficient"] * abs(u[4]) * u[4])
@@ -50,9 +54,18 @@ def osqp_min_effort(w, tau, lo, hi):
     """min 1/2 f'Wf s.t. B f = tau, lo <= f <= hi with OSQP (polished)."""
     prob = osqp.OSQP()
     A = sp.csc_matrix(np.vstack([B, np.eye(5)]))
-    prob.setup(P=sp.csc_matrix(np.diag(w)), q=np.zeros(5), A=A, l=np.concatenate([tau, lo]),
-               u=np.concatenate([tau, hi]), eps_abs=1e-12, eps_rel=1e-12, polishing=True, max_iter=200000,
-               verbose=False)
+    prob.setup(
+        P=sp.csc_matrix(np.diag(w)),
+        q=np.zeros(5),
+        A=A,
+        l=np.concatenate([tau, lo]),
+        u=np.concatenate([tau, hi]),
+        eps_abs=1e-12,
+        eps_rel=1e-12,
+        polishing=True,
+        max_iter=200000,
+        verbose=False,
+    )
     return prob.solve(raise_error=True).x
 
 
@@ -140,20 +153,27 @@ def test_clip_only_winds_up_and_the_saturation_aware_law_does_not():
     sc = shipbs.Scenario(disturbance="paper_tenth")
     limits = np.array([8.0, 3.0, 2.0])
     clip = shipbs.simulate(sc, duration=60.0, decimation=10, limits={"magnitude": limits}, fields=["tau_demand"])
-    aware = shipbs.simulate(sc, duration=60.0, decimation=10, limits={"magnitude": limits}, saturation_aware=True,
-                            fields=["tau_demand", "xi2"])
+    aware = shipbs.simulate(
+        sc,
+        duration=60.0,
+        decimation=10,
+        limits={"magnitude": limits},
+        saturation_aware=True,
+        fields=["tau_demand", "xi2"],
+    )
     clip_ratio = (np.abs(clip.tau_demand) / limits).max()
     aware_ratio = (np.abs(aware.tau_demand) / limits).max()
-    assert clip_ratio > 50.0           # measured: ~430
-    assert aware_ratio < 15.0          # measured: ~9
+    assert clip_ratio > 50.0  # measured: ~430
+    assert aware_ratio < 15.0  # measured: ~9
     assert np.abs(aware.xi2).max() > 0.01  # the deficit went into the compensator
 
 
 def test_saturation_aware_with_feasible_limits_matches_the_unconstrained_run_after_the_transient():
     sc = shipbs.Scenario(disturbance="paper_tenth")
     free = shipbs.simulate(sc, duration=40.0, decimation=10, fields=["z1"])
-    aware = shipbs.simulate(sc, duration=40.0, decimation=10, limits={"magnitude": [8, 6, 6]}, saturation_aware=True,
-                            fields=["z1"])
+    aware = shipbs.simulate(
+        sc, duration=40.0, decimation=10, limits={"magnitude": [8, 6, 6]}, saturation_aware=True, fields=["z1"]
+    )
     late = free.t >= 20.0
     assert np.abs(aware.z1[late]).max() <= 1e-7
     assert np.abs(aware.z1 - free.z1)[late].max() <= 1e-7
@@ -165,12 +185,14 @@ def test_saturation_aware_options_are_checked():
     with pytest.raises(ValueError, match="beta_rate_max"):
         shipbs.make_controller("nonsingular", saturation_aware={"beta_rate_max": -1.0})
     c = shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}, saturation_aware=True)
-    np.testing.assert_allclose(c.params.saturation.beta_rate_max,
-                               3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M))
+    np.testing.assert_allclose(
+        c.params.saturation.beta_rate_max, 3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M)
+    )
 
 
 def test_study_quick_writes_its_tables_and_figures(tmp_path):
     from shipbs.studies import actuators as study
+
     md = study.run(tmp_path, quick=True)
     assert (tmp_path / "actuators_infeasible.png").stat().st_size > 10_000
     assert (tmp_path / "actuators_recovery.png").stat().st_size > 10_000
@@ -179,6 +201,7 @@ def test_study_quick_writes_its_tables_and_figures(tmp_path):
 
 def test_recovery_time_by_hand():
     from shipbs.studies.actuators import recovery_time
+
     t = np.arange(0.0, 10.0, 1.0)
     z1 = np.zeros((10, 3))
     z1[:6, 1] = 0.5  # above 1 cm until t = 5 s, below from t = 6 s
@@ -190,11 +213,14 @@ def test_recovery_time_by_hand():
 
 def test_lab_preset_in_a_toml_sweep():
     from shipbs.sweep.config import parse
-    kwargs, _ = parse({"sweep": {"scenario": "lab"}, "base": {"duration": 0.05},
-                       "grid": {"saturation_aware": [True, False]}})
+
+    kwargs, _ = parse(
+        {"sweep": {"scenario": "lab"}, "base": {"duration": 0.05}, "grid": {"saturation_aware": [True, False]}}
+    )
     sc = kwargs["scenario"]
     assert sc.limits == {"magnitude": [8.0, 3.0, 2.0]} and sc.saturation_aware is True
     assert sc.disturbance == "paper_lab"
     from shipbs.sweep.config import ConfigError
+
     with pytest.raises(ConfigError, match="sweep.scenario"):
         parse({"sweep": {"scenario": "harbour"}})

@@ -21,6 +21,7 @@ error is ~1e-9 rad, the two implementations' tau differ by > 1e-6 N although bot
 correct. It is compared sample by sample over the first 3 s and by its tracking
 accuracy afterwards.
 """
+
 import math
 
 import numpy as np
@@ -140,7 +141,9 @@ def test_paper_reference_and_disturbance_at_known_times():
     for got, want in zip(b, (eta, deta, ddeta)):
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
     t = np.linspace(0, 300, 31)
-    np.testing.assert_allclose(shipbs.PaperDisturbance().sample(t), [ref.paper_disturbance(x) for x in t],
-                               rtol=0, atol=1e-12)
-    np.testing.assert_allclose(shipbs.PaperDisturbance(0.1).sample(t), [ref.paper_disturbance(x, 0.1) for x in t],
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        shipbs.PaperDisturbance().sample(t), [ref.paper_disturbance(x) for x in t], rtol=0, atol=1e-12
+    )
+    np.testing.assert_allclose(
+        shipbs.PaperDisturbance(0.1).sample(t), [ref.paper_disturbance(x, 0.1) for x in t], rtol=0, atol=1e-12
+    )

@@ -1,4 +1,5 @@
 """The Python API contract of shipbs.simulate, Scenario and SimulationResult."""
+
 import math
 import threading
 
@@ -42,8 +43,19 @@ def test_paper_scenario_and_gains_defaults():
     np.testing.assert_array_equal(sc.nu0, 0.0)
     assert sc.duration == 300.0 and sc.reference == "paper" and sc.disturbance == "paper"
     g = sc.gains
-    assert (g.k1, g.k2, g.s1, g.s2, g.gamma, g.rho1, g.rho2, g.kappa1, g.kappa2, g.l1, g.l2) == \
-        (0.05, 120.0, 1.0, 1.0, 0.6, 10.0, 10.0, 20.0, 6.0, 200.0, 4000.0)
+    assert (g.k1, g.k2, g.s1, g.s2, g.gamma, g.rho1, g.rho2, g.kappa1, g.kappa2, g.l1, g.l2) == (
+        0.05,
+        120.0,
+        1.0,
+        1.0,
+        0.6,
+        10.0,
+        10.0,
+        20.0,
+        6.0,
+        200.0,
+        4000.0,
+    )
     sc2 = sc.replace(duration=10.0, gains=g.replace(s1=10.0))
     assert sc.duration == 300.0 and sc.gains.s1 == 1.0  # the original is unchanged
     assert sc2.duration == 10.0 and sc2.gains.s1 == 10.0
@@ -79,6 +91,7 @@ def test_two_threads_equal_sequential():
 
     def work(i):
         par[i] = shipbs.simulate(sc, jobs[i][0], duration=3.0, noise_std=jobs[i][1], seed=5)
+
     threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
     for t in threads:
         t.start()
@@ -89,46 +102,52 @@ def test_two_threads_equal_sequential():
             np.testing.assert_array_equal(getattr(a, k), getattr(b, k), err_msg=k)
 
 
-@pytest.mark.parametrize("kwargs, exc, words", [
-    (dict(dt=-1e-3), ValueError, "dt must be > 0"),
-    (dict(dt=math.nan), ValueError, "dt"),
-    (dict(dt="1ms"), TypeError, "dt must be a number"),
-    (dict(duration=0.0), ValueError, "duration"),
-    (dict(substeps=0), ValueError, "substeps"),
-    (dict(substeps=1.5), TypeError, "substeps"),
-    (dict(decimation=0), ValueError, "decimation"),
-    (dict(seed=-1), ValueError, "seed"),
-    (dict(controller="pid"), ValueError, "controller must be one of"),
-    (dict(controller=3), TypeError, "controller"),
-    (dict(integrator="rk45"), ValueError, "integrator"),
-    (dict(discretization="semi-implicit"), ValueError, "discretization"),
-    (dict(noise_std=-0.1), ValueError, "noise_eta_std"),
-    (dict(noise_std={"eta": [0.1, 0.1]}), ValueError, "noise_eta_std must have shape (3,)"),
-    (dict(noise_std={"psi": 0.1}), ValueError, "psi"),
-    (dict(limits={"magnitude": math.nan}), ValueError, "limits.magnitude"),
-    (dict(plant="cybership2"), TypeError, "plant"),
-])
+@pytest.mark.parametrize(
+    "kwargs, exc, words",
+    [
+        (dict(dt=-1e-3), ValueError, "dt must be > 0"),
+        (dict(dt=math.nan), ValueError, "dt"),
+        (dict(dt="1ms"), TypeError, "dt must be a number"),
+        (dict(duration=0.0), ValueError, "duration"),
+        (dict(substeps=0), ValueError, "substeps"),
+        (dict(substeps=1.5), TypeError, "substeps"),
+        (dict(decimation=0), ValueError, "decimation"),
+        (dict(seed=-1), ValueError, "seed"),
+        (dict(controller="pid"), ValueError, "controller must be one of"),
+        (dict(controller=3), TypeError, "controller"),
+        (dict(integrator="rk45"), ValueError, "integrator"),
+        (dict(discretization="semi-implicit"), ValueError, "discretization"),
+        (dict(noise_std=-0.1), ValueError, "noise_eta_std"),
+        (dict(noise_std={"eta": [0.1, 0.1]}), ValueError, "noise_eta_std must have shape (3,)"),
+        (dict(noise_std={"psi": 0.1}), ValueError, "psi"),
+        (dict(limits={"magnitude": math.nan}), ValueError, "limits.magnitude"),
+        (dict(plant="cybership2"), TypeError, "plant"),
+    ],
+)
 def test_simulate_bad_arguments(kwargs, exc, words):
     with pytest.raises(exc) as e:
         shipbs.simulate(shipbs.paper_scenario(), **{"duration": 0.01, **kwargs})
     assert words in str(e.value)
 
 
-@pytest.mark.parametrize("changes, exc, words", [
-    (dict(eta0=[0.0, 0.0]), ValueError, "eta0 must have shape (3,)"),
-    (dict(nu0=[0.0, math.nan, 0.0]), ValueError, "nu0 must be finite"),
-    (dict(eta0=None), TypeError, "eta0"),
-    (dict(gains=shipbs.Gains(k1=math.nan)), ValueError, "k1"),
-    (dict(gains=shipbs.Gains(gamma=0.0)), ValueError, "gamma"),
-    (dict(gains=shipbs.Gains(l2=[1.0, 2.0, -3.0])), ValueError, "l2[2]"),
-    (dict(reference="circle"), ValueError, "reference must be"),
-    (dict(reference=3.0), TypeError, "reference"),
-    (dict(disturbance="waves"), ValueError, "disturbance must be"),
-    (dict(disturbance=[1.0, 2.0]), ValueError, "d must have shape (3,)"),
-    (dict(disturbance=lambda t: [1.0, 2.0]), ValueError, "disturbance must return 3 numbers"),
-    (dict(disturbance={"t": [0.0, 1.0, 3.0], "d": np.zeros((3, 3))}), ValueError, "uniformly spaced"),
-    (dict(vessel="cs2"), TypeError, "scenario.vessel"),
-])
+@pytest.mark.parametrize(
+    "changes, exc, words",
+    [
+        (dict(eta0=[0.0, 0.0]), ValueError, "eta0 must have shape (3,)"),
+        (dict(nu0=[0.0, math.nan, 0.0]), ValueError, "nu0 must be finite"),
+        (dict(eta0=None), TypeError, "eta0"),
+        (dict(gains=shipbs.Gains(k1=math.nan)), ValueError, "k1"),
+        (dict(gains=shipbs.Gains(gamma=0.0)), ValueError, "gamma"),
+        (dict(gains=shipbs.Gains(l2=[1.0, 2.0, -3.0])), ValueError, "l2[2]"),
+        (dict(reference="circle"), ValueError, "reference must be"),
+        (dict(reference=3.0), TypeError, "reference"),
+        (dict(disturbance="waves"), ValueError, "disturbance must be"),
+        (dict(disturbance=[1.0, 2.0]), ValueError, "d must have shape (3,)"),
+        (dict(disturbance=lambda t: [1.0, 2.0]), ValueError, "disturbance must return 3 numbers"),
+        (dict(disturbance={"t": [0.0, 1.0, 3.0], "d": np.zeros((3, 3))}), ValueError, "uniformly spaced"),
+        (dict(vessel="cs2"), TypeError, "scenario.vessel"),
+    ],
+)
 def test_simulate_bad_scenario(changes, exc, words):
     with pytest.raises(exc) as e:
         shipbs.simulate(shipbs.paper_scenario().replace(**changes), duration=0.01)
@@ -143,15 +162,23 @@ def test_callable_and_sampled_inputs_equal_the_presets():
     w = 0.02
 
     def ref_scalar(t):
-        return ([4 * math.sin(w * t), 2.5 * (1 - math.cos(w * t)), w * t],
-                [4 * w * math.cos(w * t), 2.5 * w * math.sin(w * t), w],
-                [-4 * w * w * math.sin(w * t), 2.5 * w * w * math.cos(w * t), 0.0])
+        return (
+            [4 * math.sin(w * t), 2.5 * (1 - math.cos(w * t)), w * t],
+            [4 * w * math.cos(w * t), 2.5 * w * math.sin(w * t), w],
+            [-4 * w * w * math.sin(w * t), 2.5 * w * w * math.cos(w * t), 0.0],
+        )
 
     def dist_vectorized(t):
         t = np.asarray(t, dtype=float)
-        return np.stack([13 + 20 * np.sin(0.02 * t) + 15 * np.sin(0.1 * t),
-                         -9 + 20 * np.sin(0.02 * t - np.pi / 6) + 15 * np.sin(0.3 * t),
-                         -10 * np.sin(0.09 * t + np.pi / 3) - 40 * np.sin(0.01 * t)], axis=-1)
+        return np.stack(
+            [
+                13 + 20 * np.sin(0.02 * t) + 15 * np.sin(0.1 * t),
+                -9 + 20 * np.sin(0.02 * t - np.pi / 6) + 15 * np.sin(0.3 * t),
+                -10 * np.sin(0.09 * t + np.pi / 3) - 40 * np.sin(0.01 * t),
+            ],
+            axis=-1,
+        )
+
     r = shipbs.simulate(sc.replace(reference=ref_scalar, disturbance=dist_vectorized), duration=2.0, substeps=2)
     for k in ("eta", "nu", "tau", "d", "eta_d"):
         np.testing.assert_allclose(getattr(r, k), getattr(base, k), rtol=0, atol=1e-9, err_msg=k)
@@ -270,6 +297,7 @@ def test_singular_law_at_z1_zero_reports_and_stop_on_error():
 
 def test_scenario_and_result_pickle(short_run):
     import pickle
+
     sc = shipbs.paper_scenario().replace(vessel=shipbs.cybership2_skjetne2004(), gains=shipbs.Gains(k1=[0.1, 0.2, 0.3]))
     back = pickle.loads(pickle.dumps(sc))
     np.testing.assert_array_equal(back.vessel.M, sc.vessel.M)
@@ -304,6 +332,7 @@ def test_metrics_on_synthetic_arrays():
 
 # -- simulate(fields=...): keep only some logs ------------------------------------------
 
+
 def test_fields_keeps_only_the_named_logs_with_the_same_values():
     sc = shipbs.paper_scenario().replace(duration=2.0)
     full = shipbs.simulate(sc)
@@ -325,11 +354,14 @@ def test_fields_result_saves_loads_and_writes_csv(tmp_path):
     assert header == "t,z1_0,z1_1,z1_2,status"
 
 
-@pytest.mark.parametrize("fields, error, match", [
-    (["nope"], ValueError, "unknown field 'nope'"),
-    ("tau", TypeError, "fields must be a list"),
-    ([3], TypeError, "fields must hold str"),
-])
+@pytest.mark.parametrize(
+    "fields, error, match",
+    [
+        (["nope"], ValueError, "unknown field 'nope'"),
+        ("tau", TypeError, "fields must be a list"),
+        ([3], TypeError, "fields must hold str"),
+    ],
+)
 def test_fields_bad_input(fields, error, match):
     with pytest.raises(error, match=match):
         shipbs.simulate(shipbs.paper_scenario().replace(duration=0.1), fields=fields)
@@ -339,6 +371,7 @@ def test_a_discarded_result_is_freed_at_once():
     """No reference cycle: a 300 s result (115 MB) must not wait for the cyclic GC."""
     import gc
     import weakref
+
     r = shipbs.simulate(shipbs.paper_scenario().replace(duration=1.0))
     text = r.summary()
     alive = weakref.ref(r)

@@ -1,4 +1,5 @@
 """The Python examples run and succeed (smoke tests, shortened durations)."""
+
 import importlib.util
 from pathlib import Path
 
@@ -14,11 +15,14 @@ def load(name):
     return module
 
 
-@pytest.mark.parametrize("name, args", [
-    ("01_autopilot_loop.py", (100.0, 25.0)),
-    ("02_paper_scenario.py", (["30"],)),
-    ("03_custom_inputs.py", (40.0,)),
-])
+@pytest.mark.parametrize(
+    "name, args",
+    [
+        ("01_autopilot_loop.py", (100.0, 25.0)),
+        ("02_paper_scenario.py", (["30"],)),
+        ("03_custom_inputs.py", (40.0,)),
+    ],
+)
 def test_example_runs(name, args, capsys):
     assert load(name).main(*args) == 0
     assert capsys.readouterr().out.strip()

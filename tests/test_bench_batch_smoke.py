@@ -1,5 +1,6 @@
 """bench/bench_batch.py and shipbs_throughput in smoke mode: every case runs and reports
 well-formed numbers (no speed is asserted: docs/benchmarks.md has the measurements)."""
+
 import json
 import math
 import os
@@ -18,13 +19,25 @@ def test_bench_batch_smoke():
         if os.environ.get("CI"):
             pytest.fail(f"{BINARY} not built (scripts/test.sh builds it)")
         pytest.skip("shipbs_throughput not built: set SHIPBS_THROUGHPUT_BIN or build the bench targets")
-    out = subprocess.run([sys.executable, str(ROOT / "bench/bench_batch.py"), "--smoke", "--json",
-                          "--throughput", str(BINARY)], capture_output=True, text=True, timeout=600, check=True)
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "bench/bench_batch.py"), "--smoke", "--json", "--throughput", str(BINARY)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=True,
+    )
     rows = [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
     cases = {r["case"] for r in rows}
     for gen in ("standard", "ziggurat"):
-        for case in ("raw_cpp_1", "raw_cpp_2", "simulate+summarize", "simulate_many_1", "simulate_many_2",
-                     "sweep_1", "sweep_2"):
+        for case in (
+            "raw_cpp_1",
+            "raw_cpp_2",
+            "simulate+summarize",
+            "simulate_many_1",
+            "simulate_many_2",
+            "sweep_1",
+            "sweep_2",
+        ):
             row = next(r for r in rows if r["case"] == f"{gen}/{case}")
             assert row["cpu_ns_per_sample"] > 0 and math.isfinite(row["rate_vs_raw_cpp"]), row
         assert f"{gen}/scaling_1_to_2_threads" in cases

@@ -5,6 +5,7 @@ ordered) and that the plain-NumPy baseline computes the same closed loop as ship
 The C++ binary is found through $SHIPBS_LATENCY_BIN or build/release/bench/shipbs_latency
 (scripts/test.sh builds it there before running pytest).
 """
+
 from __future__ import annotations
 
 import json
@@ -19,19 +20,47 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 CPP_CASES = {
-    "vessel_dynamics", "ftdo_step_implicit", "ftdo_step_explicit", "levant_step_implicit",
-    "levant_step_explicit", "compensator_step_implicit", "compensator_step_explicit",
-    "controller_traditional", "controller_singular", "controller_nonsingular", "controller_nonsingular_robust",
+    "vessel_dynamics",
+    "ftdo_step_implicit",
+    "ftdo_step_explicit",
+    "levant_step_implicit",
+    "levant_step_explicit",
+    "compensator_step_implicit",
+    "compensator_step_explicit",
+    "controller_traditional",
+    "controller_singular",
+    "controller_nonsingular",
+    "controller_nonsingular_robust",
     "controller_paper_literal",
-    "rk4_step", "closed_loop_sample_traditional", "closed_loop_sample_singular",
-    "closed_loop_sample_nonsingular", "ekf_step_pose_1khz", "ekf_step_pose_50hz", "passive_observer_step_1khz",
+    "rk4_step",
+    "closed_loop_sample_traditional",
+    "closed_loop_sample_singular",
+    "closed_loop_sample_nonsingular",
+    "ekf_step_pose_1khz",
+    "ekf_step_pose_50hz",
+    "passive_observer_step_1khz",
     "passive_observer_step_50hz",
-    "closed_loop_sample_nonsingular_noise_standard", "closed_loop_sample_nonsingular_noise_ziggurat",
-    "noise_6_draws_standard", "noise_6_draws_ziggurat",
-    "allocation_pseudo_inverse", "allocation_box_small_tau", "allocation_box_large_tau", "actuator_system_step",
+    "closed_loop_sample_nonsingular_noise_standard",
+    "closed_loop_sample_nonsingular_noise_ziggurat",
+    "noise_6_draws_standard",
+    "noise_6_draws_ziggurat",
+    "allocation_pseudo_inverse",
+    "allocation_box_small_tau",
+    "allocation_box_large_tau",
+    "actuator_system_step",
 }
-PY_CASES = {"machine", "simulate", "simulate_all_three", "numpy_loop", "scipy_solve_ivp", "python_step",
-            "python_call_floor", "duration_scaling", "decimation", "machine_end"}
+PY_CASES = {
+    "machine",
+    "simulate",
+    "simulate_all_three",
+    "numpy_loop",
+    "scipy_solve_ivp",
+    "python_step",
+    "python_call_floor",
+    "duration_scaling",
+    "decimation",
+    "machine_end",
+}
 CONTROLLERS = {"traditional", "singular", "nonsingular"}
 
 
@@ -81,8 +110,13 @@ def test_cpp_latency_rejects_bad_arguments() -> None:
 
 
 def test_python_bench_smoke() -> None:
-    proc = subprocess.run([sys.executable, str(ROOT / "bench" / "bench_python.py"), "--smoke", "--json"],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "bench" / "bench_python.py"), "--smoke", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
     assert proc.returncode == 0, proc.stderr
     records = json_lines(proc.stdout)
     assert {r["case"] for r in records} == PY_CASES

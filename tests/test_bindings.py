@@ -1,4 +1,5 @@
 """The component bindings of shipbs._core, each against an independent computation."""
+
 import math
 import os
 import pickle
@@ -15,6 +16,7 @@ CASES = int(os.environ.get("SHIPBS_RANDOM_CASES", "60"))
 
 
 # ---- vessel model -------------------------------------------------------------------------
+
 
 def test_presets_match_spec():
     np.testing.assert_array_equal(shipbs.cybership2().M, M_CS2)
@@ -58,16 +60,19 @@ def test_vessel_pickles():
     np.testing.assert_array_equal(back.damping, vm.damping)
 
 
-@pytest.mark.parametrize("M, damping, exc, words", [
-    (np.eye(2), {}, ValueError, "M must have shape (3, 3), got shape (2,2)"),
-    ([[1, 2, 0], [0, 1, 0], [0, 0, 1]], {}, ValueError, "M must be symmetric"),
-    (-np.eye(3), {}, ValueError, "M must be positive definite"),
-    (np.eye(3), {"d12": [0] * 5}, ValueError, "d12"),
-    (np.eye(3), {"d11": [0] * 4}, ValueError, "damping['d11'] must have shape (5,)"),
-    (np.eye(3), {"d11": [math.nan] + [0] * 4}, ValueError, "damping.d11"),
-    (np.eye(3), np.zeros((5, 4)), ValueError, "damping must be a dict or have shape (5, 5)"),
-    ("eye", {}, TypeError, "M must be"),
-])
+@pytest.mark.parametrize(
+    "M, damping, exc, words",
+    [
+        (np.eye(2), {}, ValueError, "M must have shape (3, 3), got shape (2,2)"),
+        ([[1, 2, 0], [0, 1, 0], [0, 0, 1]], {}, ValueError, "M must be symmetric"),
+        (-np.eye(3), {}, ValueError, "M must be positive definite"),
+        (np.eye(3), {"d12": [0] * 5}, ValueError, "d12"),
+        (np.eye(3), {"d11": [0] * 4}, ValueError, "damping['d11'] must have shape (5,)"),
+        (np.eye(3), {"d11": [math.nan] + [0] * 4}, ValueError, "damping.d11"),
+        (np.eye(3), np.zeros((5, 4)), ValueError, "damping must be a dict or have shape (5, 5)"),
+        ("eye", {}, TypeError, "M must be"),
+    ],
+)
 def test_vessel_bad_input(M, damping, exc, words):
     with pytest.raises(exc) as e:
         shipbs.VesselModel(M=M, damping=damping)
@@ -79,22 +84,32 @@ def test_returned_arrays_are_read_only():
     M = vm.M
     with pytest.raises(ValueError):
         M[0, 0] = 1.0  # a copy that cannot be written: no silent no-op
-    out = shipbs.make_controller("nonsingular").step(np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3),
-                                                     np.zeros(3), 1e-3)
+    out = shipbs.make_controller("nonsingular").step(
+        np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), 1e-3
+    )
     with pytest.raises(ValueError):
         out.tau[0] = 1.0
 
 
 # ---- the l1-regularized quadratic solver (implicit (S-4)) -----------------------------------
 
+
 def scipy_lasso(A, c, lam):
     """x = xp - xn with xp, xn >= 0: a smooth bound-constrained QP for L-BFGS-B."""
+
     def f(z):
         x = z[:3] - z[3:]
         g = A @ x - c
         return 0.5 * x @ A @ x - c @ x + lam @ (z[:3] + z[3:]), np.concatenate([g + lam, -g + lam])
-    res = minimize(f, np.zeros(6), jac=True, method="L-BFGS-B", bounds=[(0, None)] * 6,
-                   options={"ftol": 1e-15, "gtol": 1e-13, "maxiter": 10000})
+
+    res = minimize(
+        f,
+        np.zeros(6),
+        jac=True,
+        method="L-BFGS-B",
+        bounds=[(0, None)] * 6,
+        options={"ftol": 1e-15, "gtol": 1e-13, "maxiter": 10000},
+    )
     return res.x[:3] - res.x[3:]
 
 
@@ -130,6 +145,7 @@ def test_l1_solver_bad_input():
 
 
 # ---- command filter (S-2) -----------------------------------------------------------------
+
 
 def test_levant_exact_on_a_ramp_and_tracks_a_sine():
     h = 1e-3
@@ -173,6 +189,7 @@ def test_levant_bad_gains():
 
 # ---- FTDO (S-1) ----------------------------------------------------------------------------
 
+
 def test_ftdo_converges_to_a_constant_disturbance():
     vm = shipbs.cybership2()
     d = np.array([5.0, -3.0, 1.0])
@@ -207,6 +224,7 @@ def test_ftdo_rejects_nan_and_bad_gains():
 
 # ---- compensator (S-3), (S-4) --------------------------------------------------------------
 
+
 def test_compensator_implicit_soft_threshold():
     c = shipbs.FilterErrorCompensator(shipbs.cybership2())
     h = 1e-3
@@ -217,8 +235,7 @@ def test_compensator_implicit_soft_threshold():
     # a large error: xi1 = soft(h R e, h rho1) / (1 + h k1) by hand
     e = np.array([30.0, 0.0, -20.0])
     xi1, _ = c.step(0.0, e, h)
-    np.testing.assert_allclose(xi1, np.sign(e) * np.maximum(np.abs(h * e) - h * 10.0, 0) / (1 + h * 0.05),
-                               rtol=1e-14)
+    np.testing.assert_allclose(xi1, np.sign(e) * np.maximum(np.abs(h * e) - h * 10.0, 0) / (1 + h * 0.05), rtol=1e-14)
 
 
 def test_compensator_explicit_matches_forward_euler():
@@ -237,6 +254,7 @@ def test_compensator_explicit_matches_forward_euler():
 
 
 # ---- controllers ----------------------------------------------------------------------------
+
 
 def zeros_step(c, dt=1e-3, **kw):
     z = np.zeros(3)
@@ -279,20 +297,23 @@ def test_limits_saturate():
     assert np.abs(out.tau).max() <= 5.0 and np.abs(out.tau_demand).max() > 5.0
 
 
-@pytest.mark.parametrize("kwargs, exc, words", [
-    (dict(k1=-1.0), ValueError, "k1"),
-    (dict(k2=math.nan), ValueError, "k2"),
-    (dict(gamma=1.5), ValueError, "gamma"),
-    (dict(s1=[1.0, 2.0]), ValueError, "s1 must have shape (3,)"),
-    (dict(kappa2="x"), TypeError, "kappa2"),
-    (dict(l1=None), TypeError, "l1"),
-    (dict(rho2=[[1, 2, 3]]), ValueError, "rho2"),
-    (dict(kappa3=1.0), TypeError, "kappa3"),
-    (dict(discretization="semi"), ValueError, "discretization"),
-    (dict(discretization={"obs": "implicit"}), ValueError, "obs"),
-    (dict(limits={"magnitude": -1.0}), ValueError, "limits.magnitude"),
-    (dict(limits={"size": 1.0}), ValueError, "size"),
-])
+@pytest.mark.parametrize(
+    "kwargs, exc, words",
+    [
+        (dict(k1=-1.0), ValueError, "k1"),
+        (dict(k2=math.nan), ValueError, "k2"),
+        (dict(gamma=1.5), ValueError, "gamma"),
+        (dict(s1=[1.0, 2.0]), ValueError, "s1 must have shape (3,)"),
+        (dict(kappa2="x"), TypeError, "kappa2"),
+        (dict(l1=None), TypeError, "l1"),
+        (dict(rho2=[[1, 2, 3]]), ValueError, "rho2"),
+        (dict(kappa3=1.0), TypeError, "kappa3"),
+        (dict(discretization="semi"), ValueError, "discretization"),
+        (dict(discretization={"obs": "implicit"}), ValueError, "obs"),
+        (dict(limits={"magnitude": -1.0}), ValueError, "limits.magnitude"),
+        (dict(limits={"size": 1.0}), ValueError, "size"),
+    ],
+)
 def test_make_controller_bad_parameters(kwargs, exc, words):
     with pytest.raises(exc) as e:
         shipbs.make_controller("nonsingular", **kwargs)
@@ -315,12 +336,18 @@ def test_make_controller_names_and_defaults():
 
 def test_status_is_an_int_enum():
     import enum
+
     assert issubclass(shipbs.Status, enum.IntEnum)
     out = zeros_step(shipbs.make_controller("traditional"), dt=1e-3)
     assert out.status is shipbs.Status.Ok and out.status == 0
     assert (np.array([0, 1, -3], dtype=np.int32) == shipbs.Status.Saturated).tolist() == [False, True, False]
-    assert (shipbs.Status.Ok, shipbs.Status.Saturated, shipbs.Status.NonFiniteInput, shipbs.Status.NonFiniteOutput,
-            shipbs.Status.InvalidTimeStep) == (0, 1, -1, -2, -3)
+    assert (
+        shipbs.Status.Ok,
+        shipbs.Status.Saturated,
+        shipbs.Status.NonFiniteInput,
+        shipbs.Status.NonFiniteOutput,
+        shipbs.Status.InvalidTimeStep,
+    ) == (0, 1, -1, -2, -3)
     assert "non-finite" in shipbs.status_message(-1)
 
 
@@ -340,10 +367,16 @@ def test_integrate_rk4_is_fourth_order():
         fine = shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, substeps=4096)
         coarse = shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, substeps=int(round(1 / h)))
         return np.abs(np.concatenate(coarse) - np.concatenate(fine)).max()
+
     ratio = err(1 / 8) / err(1 / 16)
     assert 12 < ratio < 20  # 2^4 = 16
-    euler = [np.abs(np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, n, "euler")) -
-                    np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, 4096))).max() for n in (64, 128)]
+    euler = [
+        np.abs(
+            np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, n, "euler"))
+            - np.concatenate(shipbs.integrate(vm, dist, 0.0, *x0, tau, 1.0, 4096))
+        ).max()
+        for n in (64, 128)
+    ]
     assert 1.7 < euler[0] / euler[1] < 2.3  # first order
 
 
@@ -364,8 +397,9 @@ def test_ssa_range_and_equivalence(a):
 
 
 @settings(max_examples=CASES * 3, deadline=None)
-@given(st.lists(finite, min_size=3, max_size=3), st.lists(st.floats(0, 1e2), min_size=3, max_size=3),
-       st.floats(1e-4, 1.0))
+@given(
+    st.lists(finite, min_size=3, max_size=3), st.lists(st.floats(0, 1e2), min_size=3, max_size=3), st.floats(1e-4, 1.0)
+)
 def test_l1_solver_optimal_for_the_s4_matrix(c, lam, h):
     A = M_CS2 + h * np.diag([120.0] * 3)
     s = shipbs.L1QuadraticSolver3(A)

@@ -1,6 +1,7 @@
 """The Python layer cannot crash, hang or silently mix runs: objects used before __init__,
 Ctrl-C during a long run, two users of one controller, user callables at high resolution,
 and options that accept only what they mean (docs/reliability.md)."""
+
 import inspect
 import math
 import signal
@@ -15,8 +16,11 @@ import pytest
 import shipbs
 from shipbs import _core, simulation
 
-BOUND_CLASSES = sorted(name for name, obj in vars(_core).items()
-                       if inspect.isclass(obj) and obj.__module__ == "shipbs._core" and name != "Status")
+BOUND_CLASSES = sorted(
+    name
+    for name, obj in vars(_core).items()
+    if inspect.isclass(obj) and obj.__module__ == "shipbs._core" and name != "Status"
+)
 
 
 @pytest.mark.parametrize("name", BOUND_CLASSES)
@@ -47,12 +51,14 @@ def test_the_calls_that_used_to_crash_raise_type_error():
 
 def test_construction_subclassing_and_pickling_still_work():
     import pickle
+
     assert pickle.loads(pickle.dumps(shipbs.cybership2())).M.tolist() == shipbs.cybership2().M.tolist()
     assert shipbs.Status(0) is shipbs.Status.Ok  # the enum is not a bound class: untouched
     assert isinstance(shipbs.PaperReference(), shipbs.Reference)
 
 
 # ---- Ctrl-C --------------------------------------------------------------------------------
+
 
 def test_ctrl_c_stops_a_long_simulate_within_200_ms():
     """A real SIGINT to a child running a 1000 s run at substeps=100 (about 20 s of work):
@@ -66,8 +72,9 @@ def test_ctrl_c_stops_a_long_simulate_within_200_ms():
         except KeyboardInterrupt:
             print(f"interrupted {time.monotonic()!r}", flush=True)
     """)
-    with subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          text=True) as child:
+    with subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    ) as child:
         try:
             assert child.stdout.readline().strip() == "ready"
             time.sleep(0.5)  # well inside the C++ loop
@@ -85,6 +92,7 @@ def test_ctrl_c_stops_a_long_simulate_within_200_ms():
 
 
 # ---- one user of a controller at a time ------------------------------------------------------
+
 
 def test_a_controller_in_a_running_simulation_refuses_a_second_user():
     c = shipbs.make_controller("nonsingular")
@@ -104,8 +112,9 @@ def test_a_controller_in_a_running_simulation_refuses_a_second_user():
     with pytest.raises(RuntimeError, match="in use by run_closed_loop"):
         shipbs.simulate(controller=c, duration=0.01)
     with pytest.raises(RuntimeError, match="in use by run_closed_loop"):
-        _core.run_closed_loop(c, shipbs.cybership2(), shipbs.PaperReference(), shipbs.PaperDisturbance(),
-                              zeros, zeros, duration=0.01)
+        _core.run_closed_loop(
+            c, shipbs.cybership2(), shipbs.PaperReference(), shipbs.PaperDisturbance(), zeros, zeros, duration=0.01
+        )
     with pytest.raises(RuntimeError, match="in use by run_closed_loop"):
         c.reset()
     first.join()
@@ -114,6 +123,7 @@ def test_a_controller_in_a_running_simulation_refuses_a_second_user():
 
 
 # ---- user callables ----------------------------------------------------------------------------
+
 
 def _scenario(**kw):
     return shipbs.paper_scenario().replace(duration=0.5, **kw)
@@ -173,19 +183,36 @@ def test_a_vectorized_callable_failing_late_names_the_times():
 
 # ---- small silent acceptances ---------------------------------------------------------------------
 
-@pytest.mark.parametrize("spec, name", [
-    ({"t": np.arange(5) * 0.1, "d": np.zeros((4, 3))}, "disturbance"),
-    ({"t": np.arange(5) * 0.1, "eta": np.zeros((5, 3)), "eta_dot": np.zeros((6, 3)), "eta_ddot": np.zeros((5, 3))},
-     "reference"),
-])
+
+@pytest.mark.parametrize(
+    "spec, name",
+    [
+        ({"t": np.arange(5) * 0.1, "d": np.zeros((4, 3))}, "disturbance"),
+        (
+            {
+                "t": np.arange(5) * 0.1,
+                "eta": np.zeros((5, 3)),
+                "eta_dot": np.zeros((6, 3)),
+                "eta_ddot": np.zeros((5, 3)),
+            },
+            "reference",
+        ),
+    ],
+)
 def test_sampled_times_and_values_of_different_lengths_are_refused(spec, name):
     with pytest.raises(ValueError, match="rows but .* times"):
         shipbs.simulate(_scenario(**{name: spec}))
 
 
-@pytest.mark.parametrize("option, value", [
-    (option, value) for option in ("use_true_disturbance", "wrap_heading")
-    for value in ("no", 0, 1.0, np.array([True, True]))] + [("use_true_disturbance", None)])
+@pytest.mark.parametrize(
+    "option, value",
+    [
+        (option, value)
+        for option in ("use_true_disturbance", "wrap_heading")
+        for value in ("no", 0, 1.0, np.array([True, True]))
+    ]
+    + [("use_true_disturbance", None)],
+)
 def test_boolean_options_accept_only_bools(option, value):
     with pytest.raises(TypeError, match="must be True or False"):
         shipbs.simulate(_scenario(), **{option: value})

@@ -1,5 +1,6 @@
 """The command line: every user mistake is one line naming the option and the value, exit
 status 2, before any work starts; the help is written for users."""
+
 import time
 
 import pytest
@@ -51,8 +52,10 @@ def mistakes(tmp_path, config):
         (["sweep", str(tmp_path / "missing.toml"), "--out", out], ["missing.toml", "no such file"]),
         (["sweep", str(config), "--out", out, "--workers", "0"], ["--workers", "'0'"]),
         (["sweep", str(config), "--out", out, "--max-runs", "-5"], ["--max-runs", "'-5'"]),
-        (["sweep", str(config), "--out", out, "--dask", "tcp://127.0.0.1:9", "--dask-timeout", "1"],
-         ["--dask", "tcp://127.0.0.1:9"]),
+        (
+            ["sweep", str(config), "--out", out, "--dask", "tcp://127.0.0.1:9", "--dask-timeout", "1"],
+            ["--dask", "tcp://127.0.0.1:9"],
+        ),
         (["sweep", str(config), "--out", out, "--resume", "--fresh"], ["--resume", "--fresh"]),
         (["paper", "--out", str(a_file)], ["--out", str(a_file), "not a directory"]),
         (["paper", "--duration", "0.001", "--out", out], ["--duration", "0.001"]),
@@ -86,8 +89,11 @@ def test_an_unwritable_out_directory_is_refused(tmp_path, config, capsys, monkey
         raise PermissionError(13, "Permission denied")
 
     monkeypatch.setattr(files.tempfile, "TemporaryFile", refuse)
-    for argv in (["sweep", str(config), "--out", str(tmp_path / "o")], ["paper", "--out", str(tmp_path / "o")],
-                 ["run", "--save", str(tmp_path / "r.npz")]):
+    for argv in (
+        ["sweep", str(config), "--out", str(tmp_path / "o")],
+        ["paper", "--out", str(tmp_path / "o")],
+        ["run", "--save", str(tmp_path / "r.npz")],
+    ):
         code, out, err = call(argv, capsys)
         assert code == 2 and "writable" in err and "Permission denied" in err and out == "", argv
 
@@ -106,9 +112,17 @@ def test_help_is_written_for_users_with_an_example_per_command(capsys):
 def test_run_help_shows_every_default(capsys):
     _, out, _ = call(["run", "--help"], capsys)
     text = " ".join(out.split())
-    for default in ("(default: nonsingular)", "(default: 300.0)", "(default: 0.001)", "(default: 1)",
-                    "(default: implicit)", "(default: 1.0)", "(default: 0.0)", "(default: paper)",
-                    "(default: None)"):
+    for default in (
+        "(default: nonsingular)",
+        "(default: 300.0)",
+        "(default: 0.001)",
+        "(default: 1)",
+        "(default: implicit)",
+        "(default: 1.0)",
+        "(default: 0.0)",
+        "(default: paper)",
+        "(default: None)",
+    ):
         assert default in text, default
 
 

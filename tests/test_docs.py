@@ -3,6 +3,7 @@ fresh interpreter and an empty directory; the C++ ones are compiled and run by c
 (examples/doc_snippets.cmake). A marker may shorten a long example for the test:
 ``<!-- runnable: samples=334 => samples=4 -->`` replaces the text before ``=>`` by the text
 after it."""
+
 import re
 import subprocess
 import sys
@@ -48,6 +49,5 @@ def test_every_marker_is_on_a_python_or_cpp_block():
 @pytest.mark.parametrize("name, index, lang, code", PYTHON, ids=[f"{b[0]}-{b[1]}" for b in PYTHON])
 def test_python_block_runs(tmp_path, name, index, lang, code):
     env_code = "import matplotlib\nmatplotlib.use('Agg')\n" + code
-    done = subprocess.run([sys.executable, "-c", env_code], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=300)
+    done = subprocess.run([sys.executable, "-c", env_code], cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, f"{name} block {index} failed:\n{done.stderr[-3000:]}"

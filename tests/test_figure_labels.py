@@ -1,6 +1,7 @@
 """Figure labels a reader understands: every table column and log field gets a human label
 with its unit in mathtext (no raw names, no literal underscores), and the sweep's success
 panels keep overlapping series visible."""
+
 import re
 
 import numpy as np
@@ -15,11 +16,28 @@ def outside_math(text):
     return re.sub(r"\$[^$]*\$", "", text)
 
 
-NAMES = (list(metric_names(20.0)) + [f for f in FIELDS if f not in ("controller", "integrator", "discretization",
-                                                                     "observer_discretization", "filter_discretization",
-                                                                     "compensator_discretization", "disturbance",
-                                                                     "eta0", "nu0")]
-         + list(ARRAY_FIELDS) + [f"{k}_{i}" for k in VECTOR_FIELDS for i in range(3)] + ["eta0_0", "nu0_2"])
+NAMES = (
+    list(metric_names(20.0))
+    + [
+        f
+        for f in FIELDS
+        if f
+        not in (
+            "controller",
+            "integrator",
+            "discretization",
+            "observer_discretization",
+            "filter_discretization",
+            "compensator_discretization",
+            "disturbance",
+            "eta0",
+            "nu0",
+        )
+    ]
+    + list(ARRAY_FIELDS)
+    + [f"{k}_{i}" for k in VECTOR_FIELDS for i in range(3)]
+    + ["eta0_0", "nu0_2"]
+)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -54,8 +72,14 @@ def test_sweep_plots_use_labels_and_keep_overlapping_series_visible(tmp_path, mo
 
     figures = []
     monkeypatch.setattr(plots, "_save", lambda fig, path: figures.append(fig) or path)
-    res = sweep(base={"duration": 1.0}, grid={"controller": ["singular", "nonsingular"], "k2": [100.0, 140.0]},
-                after=0.5, success_pos=1.0, success_psi=1.0, progress=False)
+    res = sweep(
+        base={"duration": 1.0},
+        grid={"controller": ["singular", "nonsingular"], "k2": [100.0, 140.0]},
+        after=0.5,
+        success_pos=1.0,
+        success_psi=1.0,
+        progress=False,
+    )
     assert np.all(res["success"])  # both laws at 100 %: their success lines lie on each other
     plots.summary_plots(res, tmp_path, metric="max_pos_after0.5s_m")
     overview, field = figures

@@ -1,5 +1,6 @@
 """Every file shipbs writes is replaced whole or left as it was: a full disk midway through
 a write (simulated) leaves the old file intact and no temporary file behind."""
+
 import errno
 import os
 
@@ -113,6 +114,7 @@ def test_an_exception_in_the_block_leaves_no_file(tmp_path):
 def test_figures_are_written_whole(tmp_path, full_disk):
     from matplotlib.figure import Figure
     from shipbs.paper import figures
+
     path = tmp_path / "fig.png"
     path.write_bytes(b"old figure")
     fig = Figure()
@@ -127,8 +129,11 @@ def test_writable_checks_name_the_option(tmp_path):
     f.write_text("")
     with pytest.raises(ValueError, match=r"--out '.*file' is a file, not a directory"):
         files.check_writable_dir(f, "--out")
-    with pytest.raises(ValueError, match=r"--save '/nonexistent/dir/x.npz': directory '/nonexistent/dir' "
-                                         r"does not exist"):
+    with pytest.raises(
+        ValueError,
+        match=r"--save '/nonexistent/dir/x.npz': directory '/nonexistent/dir' "
+        r"does not exist",
+    ):
         files.check_writable_file("/nonexistent/dir/x.npz", "--save")
     if os.geteuid() != 0:  # root writes anywhere
         ro = tmp_path / "ro"

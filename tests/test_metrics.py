@@ -1,4 +1,5 @@
 """shipbs.metrics against values computed by hand on tiny signals."""
+
 import math
 from types import SimpleNamespace
 

@@ -1,5 +1,6 @@
 """Missions (SPEC §13): the goals of docs/missions.md measured on the goal route, the wave
 spectrum of the wave-motion model, and the mission files."""
+
 from __future__ import annotations
 
 import copy
@@ -145,8 +146,12 @@ def test_study_quick_returns_its_tables_and_figures(tmp_path: pathlib.Path) -> N
 
 def test_shipbs_run_writes_result_metrics_and_figure(tmp_path: pathlib.Path) -> None:
     out = tmp_path / "out"
-    p = subprocess.run([sys.executable, "-m", "shipbs", "run", str(EXAMPLES / "setpoints_reference_model.toml"),
-                        "--out", str(out)], capture_output=True, text=True, timeout=120)
+    p = subprocess.run(
+        [sys.executable, "-m", "shipbs", "run", str(EXAMPLES / "setpoints_reference_model.toml"), "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert p.returncode == 0, p.stderr
     assert {f.name for f in out.iterdir()} == {"result.npz", "metrics.json", "mission.png"}
     metrics = json.loads((out / "metrics.json").read_text())
@@ -160,21 +165,25 @@ def test_custom_vessel_from_the_file() -> None:
     cfg = mission.load(EXAMPLES / "custom_vessel.toml")
     r = mission.run(cfg, duration=2.0)
     from shipbs.mission.runner import _vessel
+
     v = _vessel(cfg)
     assert np.array_equal(v.M, np.array(cfg["vessel"]["M"]))
     assert v.damping[1, 3] == 20.0  # d22's |v| coefficient
     assert r.metrics["samples"] == 101
 
 
-@pytest.mark.parametrize("raw,match", [
-    ({"mission": {"mode": "fly"}}, "mission.mode"),
-    ({"mission": {"mode": "trajectory"}}, "route.waypoints"),
-    ({"guidance": {"method": "x"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.method"),
-    ({"guidance": {"lookahed": 1}}, "lookahed"),
-    ({"environment": {"waves": {"spectrum": "bretschneider"}}}, "environment.waves.spectrum"),
-    ({"mission": {"eta0": [0, 0]}}, "mission.eta0"),
-    ({"sea": {}}, "unknown section"),
-])
+@pytest.mark.parametrize(
+    "raw,match",
+    [
+        ({"mission": {"mode": "fly"}}, "mission.mode"),
+        ({"mission": {"mode": "trajectory"}}, "route.waypoints"),
+        ({"guidance": {"method": "x"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.method"),
+        ({"guidance": {"lookahed": 1}}, "lookahed"),
+        ({"environment": {"waves": {"spectrum": "bretschneider"}}}, "environment.waves.spectrum"),
+        ({"mission": {"eta0": [0, 0]}}, "mission.eta0"),
+        ({"sea": {}}, "unknown section"),
+    ],
+)
 def test_bad_mission_files_name_the_field(raw: dict, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         cfg = from_dict(raw)
@@ -195,12 +204,14 @@ def test_bad_component_values_raise_value_error_naming_them() -> None:
 
 def test_environment_is_validated() -> None:
     import shipbs
+
     with pytest.raises(ValueError, match="current.speed"):
         shipbs.Environment(current_speed=-0.1)
 
 
 def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:
     import shipbs
+
     w = np.array([[0, 0, 0.15], [6, 0, 0.15], [6, 6, 0.15]])
     traj = shipbs.WaypointTrajectory(w, turn_distance=1.0, ramp_time=8.0)
     sc = shipbs.Scenario(reference=traj, disturbance="zero", eta0=[-0.2, 0.1, 0.0], duration=traj.duration + 10)
@@ -210,8 +221,13 @@ def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:
 
 def test_mission_benchmark_smoke() -> None:
     bench = pathlib.Path(__file__).resolve().parents[1] / "bench" / "bench_missions.py"
-    p = subprocess.run([sys.executable, str(bench), "--quick", "--repeats", "1", "--json"], capture_output=True,
-                       text=True, timeout=120, check=False)
+    p = subprocess.run(
+        [sys.executable, str(bench), "--quick", "--repeats", "1", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     assert p.returncode == 0, p.stderr
     rows = {r["case"]: r for r in map(json.loads, p.stdout.splitlines())}
     assert set(rows) == {"machine", "mission", "plain_closed_loop", "ratio"}

@@ -1,6 +1,7 @@
 """The noise options of the nonsingular law (docs/noise.md): the "robust" preset against its
 documented formula, per-signal measurement noise in simulate and sweeps, the option checks,
 the paper's defaults untouched, and the study module's quick run."""
+
 import math
 
 import numpy as np
@@ -11,8 +12,12 @@ from shipbs.sweep.fields import apply_fields
 
 
 def test_robust_preset_follows_the_documented_formula():
-    g = shipbs.Gains.robust({"position": 1e-3, "heading": 2e-3, "velocity": 1e-3, "yaw_rate": 1e-3}, dt=2e-3,
-                            alpha_ddot_bound=9.0, disturbance_rate_bound=4.0)
+    g = shipbs.Gains.robust(
+        {"position": 1e-3, "heading": 2e-3, "velocity": 1e-3, "yaw_rate": 1e-3},
+        dt=2e-3,
+        alpha_ddot_bound=9.0,
+        disturbance_rate_bound=4.0,
+    )
     np.testing.assert_allclose(g.l1, 1.5 * math.sqrt(9.0))
     np.testing.assert_allclose(g.l2, 1.1 * 9.0)
     np.testing.assert_allclose(g.kappa1, 1.5 * math.sqrt(4.0))
@@ -53,15 +58,19 @@ def test_robust_preset_calms_the_command_and_keeps_tracking():
     kw = {"duration": 25.0, "noise_std": 1e-3, "fields": ["eta", "eta_d", "tau"]}
     paper = shipbs.simulate(**kw)
     robust = shipbs.simulate(gains="robust", **kw)
-    rate = lambda r: np.mean(np.abs(np.diff(r.tau[r.t >= 20], axis=0)), axis=0) / r.dt
+
+    def rate(r):
+        return np.mean(np.abs(np.diff(r.tau[r.t >= 20], axis=0)), axis=0) / r.dt
+
     assert np.all(rate(robust) < 300) and np.all(rate(paper) > 3000)
     e = robust.eta - robust.eta_d
     assert np.sqrt(np.mean(np.sum(e[robust.t >= 20, :2] ** 2, axis=1))) < 1.5e-3
 
 
 def test_per_signal_noise_maps_to_eta_and_nu():
-    r = shipbs.simulate(duration=0.1, fields=["eta"], noise_std={"position": 1e-3, "heading": 2e-3,
-                                                                 "velocity": 3e-3, "yaw_rate": 4e-3})
+    r = shipbs.simulate(
+        duration=0.1, fields=["eta"], noise_std={"position": 1e-3, "heading": 2e-3, "velocity": 3e-3, "yaw_rate": 4e-3}
+    )
     assert r.config["noise_std"] == {"eta": [1e-3, 1e-3, 2e-3], "nu": [3e-3, 3e-3, 4e-3]}
     # A missing signal is noise-free; the scalar form still works.
     r = shipbs.simulate(duration=0.1, fields=["eta"], noise_std={"heading": 2e-3})
@@ -101,14 +110,18 @@ def test_noise_options_are_checked():
 
 @pytest.mark.parametrize("kind", ["second_order", "filtering", "linear"])
 def test_every_filter_kind_runs_the_paper_scenario(kind):
-    r = shipbs.simulate(duration=5.0, fields=["eta", "eta_d"], gains=shipbs.Gains().replace(
-        filter_kind=kind, lipschitz=10.0, omega=20.0, kappa1=3.5))
+    r = shipbs.simulate(
+        duration=5.0,
+        fields=["eta", "eta_d"],
+        gains=shipbs.Gains().replace(filter_kind=kind, lipschitz=10.0, omega=20.0, kappa1=3.5),
+    )
     e = r.eta - r.eta_d
     assert np.all(np.isfinite(e)) and np.hypot(e[-1, 0], e[-1, 1]) < 0.05
 
 
 def test_study_quick_run(tmp_path):
     from shipbs.studies import noise
+
     md = noise.run(tmp_path, quick=True)
     for png in ("noise_sweep.png", "noise_transient.png", "noise_pareto.png"):
         assert (tmp_path / png).stat().st_size > 1000

@@ -1,5 +1,6 @@
 """`shipbs paper` end to end on a short run: every promised file, valid PNGs, and
 summary verdicts that follow from the written metrics (re-derived here)."""
+
 import argparse
 import csv
 import math
@@ -94,8 +95,7 @@ def test_singularity_csv_covers_the_sweep(out):
 def _independent_compare(ns, other, keys, tol):
     """The rule of summary.md re-written: a metric counts if clearly lower (by 5 % and tol);
     any finite time is clearly lower than 'never' (inf)."""
-    lower = [ns[k] < other[k] and (other[k] == math.inf or other[k] - ns[k] > max(0.05 * other[k], tol))
-             for k in keys]
+    lower = [ns[k] < other[k] and (other[k] == math.inf or other[k] - ns[k] > max(0.05 * other[k], tol)) for k in keys]
     return "supported" if all(lower) else ("partly supported" if any(lower) else "not supported")
 
 
@@ -111,11 +111,13 @@ def test_summary_verdicts_follow_the_written_metrics(out):
         ns = rows[f"nonsingular_s{s}"]
         for other, name in ((rows["traditional"], "traditional"), (rows[f"singular_s{s}"], "singular")):
             assert got[(f"nonsingular tracks more accurately than {name}", s)] == _independent_compare(
-                ns, other, acc, 0.0)
-            assert got[(f"nonsingular tracks faster than {name}", s)] == _independent_compare(
-                ns, other, fast, 2e-3)
-        for law, claim in (("singular", "the singular controller's input has spikes (no limit as h -> 0)"),
-                           ("nonsingular", "the nonsingular controller's input has no spikes (a limit as h -> 0)")):
+                ns, other, acc, 0.0
+            )
+            assert got[(f"nonsingular tracks faster than {name}", s)] == _independent_compare(ns, other, fast, 2e-3)
+        for law, claim in (
+            ("singular", "the singular controller's input has spikes (no limit as h -> 0)"),
+            ("nonsingular", "the nonsingular controller's input has no spikes (a limit as h -> 0)"),
+        ):
             fine = sorted((r for r in sweep if r["controller"] == law and r["s"] == s), key=lambda r: r["h_s"])[:3]
             peaks = [r["peak_tau_norm_inf"] for r in fine]
             spread = max(peaks) / min(peaks)
@@ -167,8 +169,14 @@ def test_bad_arguments_name_the_option(tmp_path, capsys):
 
 def test_summary_reports_what_the_paper_does_not_say(out):
     text = (out / "summary.md").read_text(encoding="utf-8")
-    for topic in ("Singularity, s = 1", "Singularity, s = 10", "Discretization, h = 1 ms",
-                  "Discretization, h = 10 ms", "paper_literal", "s1 = s2 = 10 vs 1"):
+    for topic in (
+        "Singularity, s = 1",
+        "Singularity, s = 10",
+        "Discretization, h = 1 ms",
+        "Discretization, h = 10 ms",
+        "paper_literal",
+        "s1 = s2 = 10 vs 1",
+    ):
         assert topic in text, topic
 
 
@@ -183,6 +191,7 @@ def test_the_cli_dispatches_to_the_paper_command(capsys):
 
 
 # -- the reports as a reader sees them ---------------------------------------------------------
+
 
 def _gfm_tables(path):
     """Every table of a Markdown file as a GFM renderer sees it: [(header, rows)] of cell texts."""
@@ -278,7 +287,7 @@ def test_index_html_holds_every_figure_and_table(out):
     text = " ".join(page.text)
     for verdict in ("supported", "not supported", "the nonsingular controller's input does not chatter"):
         assert verdict in text
-    assert "src=\"http" not in (out / "index.html").read_text(encoding="utf-8")
+    assert 'src="http' not in (out / "index.html").read_text(encoding="utf-8")
 
 
 class _FakeRun:

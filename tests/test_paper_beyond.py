@@ -1,10 +1,10 @@
 """shipbs paper --beyond: every study of shipbs.studies is run and collected into beyond.md
 (the studies themselves are tested in their own files, each in its quick form)."""
+
 import importlib
 import types
 
 import pytest
-
 from shipbs.paper import beyond
 
 
@@ -22,6 +22,7 @@ def test_beyond_collects_each_study_with_its_figure_links_made_relative(tmp_path
             calls.append((area, out_dir, quick))
             (out_dir / "f.png").write_bytes(b"png")
             return f"table of {area}\n\n![a figure](f.png) and ![web](https://x/y.png)"
+
         return types.SimpleNamespace(run=run)
 
     monkeypatch.setattr(beyond.importlib, "import_module", lambda name: fake(name.rsplit(".", 1)[1]))

@@ -1,6 +1,7 @@
 """The C++ parameter and config structs are the Python API: bound field by field from their
 C++ field lists, defaults only in C++, values checked only by the C++ check(); and one table
 per vocabulary (log fields, statuses, controller names) that everything else reads."""
+
 import copy
 import pickle
 import re
@@ -12,8 +13,17 @@ import shipbs
 from shipbs import _core, metrics
 from shipbs.sweep.fields import FIELDS as SWEEP_FIELDS
 
-STRUCTS = [shipbs.VesselParams, shipbs.DampingCoefficients, shipbs.DampingEntry, shipbs.ControllerParams, shipbs.DisturbanceObserverParams, shipbs.LevantDifferentiatorParams,
-           shipbs.FilterCompensatorParams, shipbs.ActuatorLimits, shipbs.SimulationConfig]
+STRUCTS = [
+    shipbs.VesselParams,
+    shipbs.DampingCoefficients,
+    shipbs.DampingEntry,
+    shipbs.ControllerParams,
+    shipbs.DisturbanceObserverParams,
+    shipbs.LevantDifferentiatorParams,
+    shipbs.FilterCompensatorParams,
+    shipbs.ActuatorLimits,
+    shipbs.SimulationConfig,
+]
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
 
@@ -34,7 +44,11 @@ def test_paper_defaults_come_from_cpp():
     assert {k: gains[k] for k in paper} == paper
     # the noise options (docs/noise.md) default to the paper's law: no linear zone, Levant's z
     assert (gains["filter_kind"], gains["derivative"], gains["linear_zone1"], gains["adaptive_zone_gain"]) == (
-        "levant", "sliding", 0.0, 0.0)
+        "levant",
+        "sliding",
+        0.0,
+        0.0,
+    )
     c = shipbs.SimulationConfig()
     assert (c.dt, c.substeps, c.integrator, c.duration, c.decimation) == (1e-3, 1, "rk4", 300.0, 1)
     assert shipbs.Scenario().duration == c.duration
@@ -93,18 +107,35 @@ def test_make_controller_takes_the_struct_or_keyword_changes():
 def test_a_gain_of_the_cpp_struct_is_a_gain_a_sweep_field_and_a_toml_key():
     gains = set(shipbs.Gains().as_dict())
     flat = shipbs.ControllerParams.FLAT_FIELDS
-    numeric = {n for n, path in flat.items() if path[0] not in ("limits", "saturation") and n not in (
-        "compensator_discretization", "observer_discretization", "filter_discretization", "use_true_disturbance")}
+    numeric = {
+        n
+        for n, path in flat.items()
+        if path[0] not in ("limits", "saturation")
+        and n
+        not in (
+            "compensator_discretization",
+            "observer_discretization",
+            "filter_discretization",
+            "use_true_disturbance",
+        )
+    }
     assert gains == numeric
     assert gains <= set(SWEEP_FIELDS)
     from shipbs.sweep.config import parse
+
     defaults = shipbs.Gains().as_dict()
-    kwargs, _ = parse({"base": {name: (defaults[name] if isinstance(defaults[name], str) else 1.0)
-                                for name in gains if name != "gamma"}})
+    kwargs, _ = parse(
+        {
+            "base": {
+                name: (defaults[name] if isinstance(defaults[name], str) else 1.0) for name in gains if name != "gamma"
+            }
+        }
+    )
     assert set(kwargs["base"]) == gains - {"gamma"}
 
 
 # ---- one table per vocabulary -------------------------------------------------------------------
+
 
 def test_log_fields_are_one_table_read_by_results_csv_and_docs(tmp_path):
     names = [f[0] for f in _core.LOG_FIELDS]
@@ -115,14 +146,19 @@ def test_log_fields_are_one_table_read_by_results_csv_and_docs(tmp_path):
     header = r.to_csv(tmp_path / "r.csv").read_text().splitlines()[0].split(",")
     assert header == ["t"] + [f"{n}_{i}" for n in names for i in range(3)] + ["status"]
     rows = re.findall(r"^\| `(\w+)` \| ([^|]*) \| ([^|]*) \|$", (DOCS / "python.md").read_text(), re.M)
-    assert [(n, u.strip(), d.strip()) for n, u, d in rows] == list(_core.LOG_FIELDS), \
+    assert [(n, u.strip(), d.strip()) for n, u, d in rows] == list(_core.LOG_FIELDS), (
         "docs/python.md's log-field table differs from _core.LOG_FIELDS (cpp/include/shipbs/log_fields.hpp)"
+    )
 
 
 def test_status_names_come_from_the_bound_enum():
-    assert metrics.STATUS_NAMES == {0: "ok", 1: "saturated", -1: "non_finite_input", -2: "non_finite_output",
-                                    -3: "invalid_time_step"} | {int(s): metrics.STATUS_NAMES[int(s)]
-                                                                for s in shipbs.Status if int(s) not in range(-3, 2)}
+    assert metrics.STATUS_NAMES == {
+        0: "ok",
+        1: "saturated",
+        -1: "non_finite_input",
+        -2: "non_finite_output",
+        -3: "invalid_time_step",
+    } | {int(s): metrics.STATUS_NAMES[int(s)] for s in shipbs.Status if int(s) not in range(-3, 2)}
     keys = [k for k in metrics.summarize(shipbs.simulate(duration=0.01)) if k.startswith("n_")]
     assert keys == [f"n_{metrics.STATUS_NAMES[int(s)]}" for s in shipbs.Status if int(s) != 0]
 
@@ -131,6 +167,7 @@ def test_controller_names_come_from_the_cpp_enum():
     assert shipbs.CONTROLLERS == ("traditional", "singular", "nonsingular", "paper_literal")
     assert [shipbs.make_controller(n).kind for n in shipbs.CONTROLLERS] == list(shipbs.CONTROLLERS)
     from shipbs import cli
+
     run = cli.build_parser(["run"])._subparsers._group_actions[0].choices["run"]
     choices = next(a.choices for a in run._actions if a.dest == "controller")
     assert tuple(choices) == shipbs.CONTROLLERS

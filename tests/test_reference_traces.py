@@ -1,5 +1,6 @@
 """Today's results equal, bit for bit, the reference traces saved before the refactor that
 made the C++ structs the API (tests/reference_traces.py made them)."""
+
 import csv
 
 import numpy as np

@@ -4,6 +4,7 @@ held); the singular law's non-finite output kept out of the plant; actuator limi
 exceeded; NaN/inf bursts in the measurements of the paper scenario; determinism (twice
 the same, and a Python loop of step() calls = simulate in C++); threads = sequential;
 the log-memory limit."""
+
 import math
 from concurrent.futures import ThreadPoolExecutor
 
@@ -70,8 +71,12 @@ BAD_INPUTS = [
     ("limits not a dict", lambda: ctrl(limits=5.0), TypeError, "limits must be a dict"),
     # VesselModel
     ("M NaN", lambda: shipbs.VesselModel(np.full((3, 3), NAN)), ValueError, "M must be finite"),
-    ("M not symmetric", lambda: shipbs.VesselModel(np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])), ValueError,
-     "M must be symmetric"),
+    (
+        "M not symmetric",
+        lambda: shipbs.VesselModel(np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])),
+        ValueError,
+        "M must be symmetric",
+    ),
     ("M indefinite", lambda: shipbs.VesselModel(np.diag([1.0, -1.0, 1.0])), ValueError, "M must be positive definite"),
     ("M singular", lambda: shipbs.VesselModel(np.diag([1.0, 0.0, 1.0])), ValueError, "M must be positive definite"),
     ("M shape (3,)", lambda: shipbs.VesselModel(Z), ValueError, "M must have shape (3, 3), got shape (3,)"),
@@ -85,29 +90,70 @@ BAD_INPUTS = [
     ("PaperReference omega inf", lambda: shipbs.PaperReference(omega=INF), ValueError, "omega must be finite, got inf"),
     ("PaperDisturbance scale NaN", lambda: shipbs.PaperDisturbance(NAN), ValueError, "scale must be finite, got nan"),
     ("ConstantDisturbance inf", lambda: shipbs.ConstantDisturbance([0, INF, 0]), ValueError, "d[1] must be finite"),
-    ("SinusoidalDisturbance NaN", lambda: shipbs.SinusoidalDisturbance(0, 1, NAN), ValueError, "omega[0] must be finite"),
+    (
+        "SinusoidalDisturbance NaN",
+        lambda: shipbs.SinusoidalDisturbance(0, 1, NAN),
+        ValueError,
+        "omega[0] must be finite",
+    ),
     ("SampledReference dt 0", lambda: shipbs.SampledReference(0, 0, S3, S3, S3), ValueError, "dt must be > 0"),
-    ("SampledReference NaN sample", lambda: shipbs.SampledReference(0, 1, S3 + NAN, S3, S3), ValueError,
-     "reference sample 0 is not finite"),
-    ("SampledReference row mismatch", lambda: shipbs.SampledReference(0, 1, S3, np.zeros((3, 3)), S3), ValueError,
-     "same number of rows"),
+    (
+        "SampledReference NaN sample",
+        lambda: shipbs.SampledReference(0, 1, S3 + NAN, S3, S3),
+        ValueError,
+        "reference sample 0 is not finite",
+    ),
+    (
+        "SampledReference row mismatch",
+        lambda: shipbs.SampledReference(0, 1, S3, np.zeros((3, 3)), S3),
+        ValueError,
+        "same number of rows",
+    ),
     ("SampledDisturbance empty", lambda: shipbs.SampledDisturbance(0, 1, np.zeros((0, 3))), ValueError, "N >= 1"),
     ("SampledDisturbance t0 inf", lambda: shipbs.SampledDisturbance(INF, 1, S3), ValueError, "t0 must be finite"),
     ("Disturbance.sample 2-D t", lambda: DIST.sample(np.zeros((2, 2))), ValueError, "t must be one-dimensional"),
     # components
     ("FTDO kappa2 NaN", lambda: shipbs.FiniteTimeDisturbanceObserver(kappa2=NAN), ValueError, "kappa2[0]"),
     ("FTDO h 0", lambda: shipbs.FiniteTimeDisturbanceObserver().step(Z, Z, 0.0), ValueError, "h must be > 0"),
-    ("FTDO nu NaN", lambda: shipbs.FiniteTimeDisturbanceObserver().step([NAN, 0, 0], Z, H), ValueError, "nu must be finite"),
-    ("FTDO reset NaN", lambda: shipbs.FiniteTimeDisturbanceObserver().reset([NAN, 0, 0]), ValueError, "nu0 must be finite"),
-    ("FTDO reset d_hat0 inf", lambda: shipbs.FiniteTimeDisturbanceObserver().reset(Z, [INF, 0, 0]), ValueError,
-     "d_hat0 must be finite"),
+    (
+        "FTDO nu NaN",
+        lambda: shipbs.FiniteTimeDisturbanceObserver().step([NAN, 0, 0], Z, H),
+        ValueError,
+        "nu must be finite",
+    ),
+    (
+        "FTDO reset NaN",
+        lambda: shipbs.FiniteTimeDisturbanceObserver().reset([NAN, 0, 0]),
+        ValueError,
+        "nu0 must be finite",
+    ),
+    (
+        "FTDO reset d_hat0 inf",
+        lambda: shipbs.FiniteTimeDisturbanceObserver().reset(Z, [INF, 0, 0]),
+        ValueError,
+        "d_hat0 must be finite",
+    ),
     ("Levant l1 negative", lambda: shipbs.LevantDifferentiator(l1=-1), ValueError, "l1[0]"),
-    ("Levant h NaN", lambda: shipbs.LevantDifferentiator().step(Z, NAN), ValueError, "h must be > 0 and finite, got nan"),
+    (
+        "Levant h NaN",
+        lambda: shipbs.LevantDifferentiator().step(Z, NAN),
+        ValueError,
+        "h must be > 0 and finite, got nan",
+    ),
     ("Levant reset inf", lambda: shipbs.LevantDifferentiator().reset([0, INF, 0]), ValueError, "alpha0 must be finite"),
     ("compensator psi NaN", lambda: shipbs.FilterErrorCompensator().step(NAN, Z, H), ValueError, "psi must be finite"),
-    ("compensator filter_error inf", lambda: shipbs.FilterErrorCompensator().step(0, [INF, 0, 0], H), ValueError,
-     "filter_error must be finite"),
-    ("L1 solver A not SPD", lambda: shipbs.L1QuadraticSolver3(-EYE), ValueError, "A must be symmetric positive definite"),
+    (
+        "compensator filter_error inf",
+        lambda: shipbs.FilterErrorCompensator().step(0, [INF, 0, 0], H),
+        ValueError,
+        "filter_error must be finite",
+    ),
+    (
+        "L1 solver A not SPD",
+        lambda: shipbs.L1QuadraticSolver3(-EYE),
+        ValueError,
+        "A must be symmetric positive definite",
+    ),
     ("L1 solver lam negative", lambda: shipbs.L1QuadraticSolver3(EYE).solve(Z, -1), ValueError, "lam must be >= 0"),
     ("L1 solver c NaN", lambda: shipbs.L1QuadraticSolver3(EYE).solve([NAN, 0, 0], 1), ValueError, "c must be finite"),
     # controller
@@ -116,18 +162,36 @@ BAD_INPUTS = [
     ("step eta_d string", lambda: step(ctrl(), eta_d="north"), TypeError, "eta_d must be a number or an array"),
     ("step eta_d_dot complex", lambda: step(ctrl(), eta_d_dot=np.zeros(3, complex)), TypeError, "eta_d_dot"),
     ("step dt string", lambda: step(ctrl(), dt="1ms"), TypeError, "dt"),
-    ("reset d_hat0 NaN", lambda: ctrl().reset(d_hat0=[NAN, 0, 0]), ValueError,
-     "d_hat0 must be finite, got [nan, 0, 0]"),
+    (
+        "reset d_hat0 NaN",
+        lambda: ctrl().reset(d_hat0=[NAN, 0, 0]),
+        ValueError,
+        "d_hat0 must be finite, got [nan, 0, 0]",
+    ),
     ("reset tau0 inf", lambda: ctrl().reset(tau0=[0, 0, INF]), ValueError, "tau0 must be finite"),
     ("reset tau0 shape", lambda: ctrl().reset(tau0=[0, 0]), ValueError, "tau0 must have shape (3,)"),
     # integrate
     ("integrate h -1", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, -1.0), ValueError, "h must be > 0"),
     ("integrate substeps 0", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 0), ValueError, "substeps must be >= 1"),
     ("integrate substeps float", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 2.5), TypeError, "substeps"),
-    ("integrate unknown method", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 1, "rk45"), ValueError,
-     "integrator must be 'rk4' or 'euler'"),
-    ("integrate tau NaN", lambda: shipbs.integrate(VM, DIST, 0, Z, Z, [NAN, 0, 0], H), ValueError, "tau must be finite"),
-    ("integrate eta inf", lambda: shipbs.integrate(VM, DIST, 0, [INF, 0, 0], Z, Z, H), ValueError, "eta must be finite"),
+    (
+        "integrate unknown method",
+        lambda: shipbs.integrate(VM, DIST, 0, Z, Z, Z, H, 1, "rk45"),
+        ValueError,
+        "integrator must be 'rk4' or 'euler'",
+    ),
+    (
+        "integrate tau NaN",
+        lambda: shipbs.integrate(VM, DIST, 0, Z, Z, [NAN, 0, 0], H),
+        ValueError,
+        "tau must be finite",
+    ),
+    (
+        "integrate eta inf",
+        lambda: shipbs.integrate(VM, DIST, 0, [INF, 0, 0], Z, Z, H),
+        ValueError,
+        "eta must be finite",
+    ),
     ("integrate t NaN", lambda: shipbs.integrate(VM, DIST, NAN, Z, Z, Z, H), ValueError, "t must be finite"),
     ("integrate model None", lambda: shipbs.integrate(None, DIST, 0, Z, Z, Z, H), TypeError, "model"),
     # simulate
@@ -142,34 +206,86 @@ BAD_INPUTS = [
     ("simulate seed negative", lambda: shipbs.simulate(seed=-1), ValueError, "seed must be >= 0"),
     ("simulate integrator", lambda: shipbs.simulate(integrator="rk45", duration=0.01), ValueError, "integrator"),
     ("simulate noise NaN", lambda: shipbs.simulate(noise_std=NAN, duration=0.01), ValueError, "noise_eta_std[0]"),
-    ("simulate noise negative", lambda: shipbs.simulate(noise_std={"nu": -1.0}, duration=0.01), ValueError,
-     "noise_nu_std[0]"),
+    (
+        "simulate noise negative",
+        lambda: shipbs.simulate(noise_std={"nu": -1.0}, duration=0.01),
+        ValueError,
+        "noise_nu_std[0]",
+    ),
     ("simulate noise unknown key", lambda: shipbs.simulate(noise_std={"psi": 1}), ValueError, "noise_std has unknown"),
-    ("simulate eta0 NaN", lambda: shipbs.simulate(shipbs.Scenario(eta0=[NAN, 0, 0]), duration=0.01), ValueError,
-     "eta0 must be finite"),
-    ("simulate nu0 shape", lambda: shipbs.simulate(shipbs.Scenario(nu0=np.zeros(2)), duration=0.01), ValueError,
-     "nu0 must have shape (3,)"),
-    ("simulate gains NaN", lambda: shipbs.simulate(shipbs.Scenario(gains=shipbs.Gains(l2=NAN)), duration=0.01),
-     ValueError, "l2[0]"),
-    ("simulate disturbance name", lambda: shipbs.simulate(shipbs.Scenario(disturbance="wind")), ValueError,
-     "disturbance must be"),
-    ("simulate disturbance NaN", lambda: shipbs.simulate(shipbs.Scenario(disturbance=[0, NAN, 0]), duration=0.01),
-     ValueError, "d[1] must be finite"),
-    ("simulate reference name", lambda: shipbs.simulate(shipbs.Scenario(reference="circle")), ValueError,
-     "reference must be"),
-    ("simulate reference callable NaN",
-     lambda: shipbs.simulate(shipbs.Scenario(reference=lambda t: (Z + NAN, Z, Z)), duration=0.01), ValueError,
-     "reference sample 0 is not finite"),
-    ("simulate reference callable raises",
-     lambda: shipbs.simulate(shipbs.Scenario(reference=lambda t: 1 / 0), duration=0.01), ValueError,
-     "reference raised ZeroDivisionError"),
-    ("simulate scenario type", lambda: shipbs.simulate({"duration": 1}), TypeError, "scenario must be a shipbs.Scenario"),
+    (
+        "simulate eta0 NaN",
+        lambda: shipbs.simulate(shipbs.Scenario(eta0=[NAN, 0, 0]), duration=0.01),
+        ValueError,
+        "eta0 must be finite",
+    ),
+    (
+        "simulate nu0 shape",
+        lambda: shipbs.simulate(shipbs.Scenario(nu0=np.zeros(2)), duration=0.01),
+        ValueError,
+        "nu0 must have shape (3,)",
+    ),
+    (
+        "simulate gains NaN",
+        lambda: shipbs.simulate(shipbs.Scenario(gains=shipbs.Gains(l2=NAN)), duration=0.01),
+        ValueError,
+        "l2[0]",
+    ),
+    (
+        "simulate disturbance name",
+        lambda: shipbs.simulate(shipbs.Scenario(disturbance="wind")),
+        ValueError,
+        "disturbance must be",
+    ),
+    (
+        "simulate disturbance NaN",
+        lambda: shipbs.simulate(shipbs.Scenario(disturbance=[0, NAN, 0]), duration=0.01),
+        ValueError,
+        "d[1] must be finite",
+    ),
+    (
+        "simulate reference name",
+        lambda: shipbs.simulate(shipbs.Scenario(reference="circle")),
+        ValueError,
+        "reference must be",
+    ),
+    (
+        "simulate reference callable NaN",
+        lambda: shipbs.simulate(shipbs.Scenario(reference=lambda t: (Z + NAN, Z, Z)), duration=0.01),
+        ValueError,
+        "reference sample 0 is not finite",
+    ),
+    (
+        "simulate reference callable raises",
+        lambda: shipbs.simulate(shipbs.Scenario(reference=lambda t: 1 / 0), duration=0.01),
+        ValueError,
+        "reference raised ZeroDivisionError",
+    ),
+    (
+        "simulate scenario type",
+        lambda: shipbs.simulate({"duration": 1}),
+        TypeError,
+        "scenario must be a shipbs.Scenario",
+    ),
     ("simulate vessel type", lambda: shipbs.simulate(shipbs.Scenario(vessel="cs2")), TypeError, "scenario.vessel"),
-    ("simulate plant type", lambda: shipbs.simulate(plant=EYE, duration=0.01), TypeError, "plant must be a VesselModel"),
-    ("simulate duration / dt too large", lambda: shipbs.simulate(dt=1e-9, duration=1e4), ValueError,
-     "duration / dt must be < 1e12"),
-    ("simulate log beyond the memory limit", lambda: shipbs.simulate(duration=1e5), ValueError,
-     "duration=100000.0 s at dt=0.001 s with decimation=1 needs 42000000420 bytes"),
+    (
+        "simulate plant type",
+        lambda: shipbs.simulate(plant=EYE, duration=0.01),
+        TypeError,
+        "plant must be a VesselModel",
+    ),
+    (
+        "simulate duration / dt too large",
+        lambda: shipbs.simulate(dt=1e-9, duration=1e4),
+        ValueError,
+        "duration / dt must be < 1e12",
+    ),
+    (
+        "simulate log beyond the memory limit",
+        lambda: shipbs.simulate(duration=1e5),
+        ValueError,
+        "duration=100000.0 s at dt=0.001 s with decimation=1 needs 42000000420 bytes",
+    ),
 ]
 
 
@@ -192,8 +308,7 @@ def test_memory_limit_uses_the_real_row_size(monkeypatch):
     row = simulation._bytes_per_row(simulation.VECTOR_FIELDS)
     arrays, _ = shipbs._core.run_closed_loop(c, VM, REF, DIST, [0, 0, 0], Z, dt=H, duration=0.009)
     assert sum(a.nbytes for a in arrays.values()) == 10 * row
-    arrays, _ = shipbs._core.run_closed_loop(c, VM, REF, DIST, [0, 0, 0], Z, dt=H, duration=0.009,
-                                             fields=["tau"])
+    arrays, _ = shipbs._core.run_closed_loop(c, VM, REF, DIST, [0, 0, 0], Z, dt=H, duration=0.009, fields=["tau"])
     assert sum(a.nbytes for a in arrays.values()) == 10 * simulation._bytes_per_row(["tau"])
     monkeypatch.setattr(simulation, "MAX_LOG_BYTES", 10 * row)
     assert len(shipbs.simulate(duration=0.009).t) == 10  # exactly at the limit: runs
@@ -205,10 +320,19 @@ def test_memory_limit_uses_the_real_row_size(monkeypatch):
 
 # ---- the safe tau and the dropped sample -------------------------------------------------------
 
-SAMPLES = [(np.array([0.2 + 0.01 * k, -0.1, 0.3 + 0.002 * k]), np.array([0.05, 0.01 * k, -0.02]),
-            REF.at(k * H)) for k in range(12)]
-CORRUPTIONS = [("eta", 0, NAN), ("eta", 2, INF), ("nu", 1, -INF), ("nu", 2, NAN), ("eta_d", 1, NAN),
-               ("eta_d_dot", 0, INF), ("eta_d_ddot", 2, -INF)]
+SAMPLES = [
+    (np.array([0.2 + 0.01 * k, -0.1, 0.3 + 0.002 * k]), np.array([0.05, 0.01 * k, -0.02]), REF.at(k * H))
+    for k in range(12)
+]
+CORRUPTIONS = [
+    ("eta", 0, NAN),
+    ("eta", 2, INF),
+    ("nu", 1, -INF),
+    ("nu", 2, NAN),
+    ("eta_d", 1, NAN),
+    ("eta_d_dot", 0, INF),
+    ("eta_d_ddot", 2, -INF),
+]
 
 
 @pytest.mark.parametrize("name", shipbs.CONTROLLERS)
@@ -278,6 +402,7 @@ def test_actuator_limits_never_exceeded_in_simulate(name):
 
 # ---- a Python autopilot loop: determinism and fault injection ------------------------------------
 
+
 def autopilot_loop(name, duration, bursts=(), dt=H, substeps=1, scenario=None, **controller_kw):
     """The paper scenario as a loop of step() calls with the plant integrated through the
     bindings, the measurement corrupted over `bursts` = [(k0, k1, slot, value)] (slot
@@ -341,8 +466,14 @@ def test_fault_injection_bursts_in_the_paper_scenario():
     from 20 s (steady state): NonFiniteInput for every bad sample, the last tau held, no
     trace in the states (the twin agrees bit for bit), and 2 s after the last burst the
     error is back below the no-fault bound of the nonsingular law after 20 s, 1e-6 m/rad."""
-    bursts = [(1000, 1002, 0, NAN), (1500, 1550, 4, INF), (20000, 20300, 6, NAN), (21000, 21001, 2, -INF),
-              (22000, 22100, 6, INF), (23000, 23020, 5, NAN)]
+    bursts = [
+        (1000, 1002, 0, NAN),
+        (1500, 1550, 4, INF),
+        (20000, 20300, 6, NAN),
+        (21000, 21001, 2, -INF),
+        (22000, 22100, 6, INF),
+        (23000, 23020, 5, NAN),
+    ]
     injected = sum(k1 - k0 for k0, k1, _, _ in bursts)
     clean, _ = autopilot_loop("nonsingular", 27.0)
     log, mismatches = autopilot_loop("nonsingular", 27.0, bursts)
@@ -364,17 +495,25 @@ def test_fault_injection_bursts_in_the_paper_scenario():
 
 # ---- threads --------------------------------------------------------------------------------------
 
+
 def test_threads_running_different_scenarios_equal_sequential():
     """simulate releases the GIL; each run owns its Controller. The VesselModel, reference and
     disturbance objects are shared read-only by all runs (docs/reliability.md)."""
     shared_vm, shared_ref = shipbs.cybership2(), shipbs.PaperReference()
-    jobs = [("nonsingular", 1.0, 1e-3, 0.0), ("singular", 0.1, 2e-3, 1e-3), ("traditional", 3.0, 5e-3, 0.0),
-            ("paper_literal", 2.0, 1e-3, 0.0), ("nonsingular", 0.5, 1e-2, 1e-2), ("singular", 1.0, 1e-3, 0.0)]
+    jobs = [
+        ("nonsingular", 1.0, 1e-3, 0.0),
+        ("singular", 0.1, 2e-3, 1e-3),
+        ("traditional", 3.0, 5e-3, 0.0),
+        ("paper_literal", 2.0, 1e-3, 0.0),
+        ("nonsingular", 0.5, 1e-2, 1e-2),
+        ("singular", 1.0, 1e-3, 0.0),
+    ]
 
     def run(job):
         name, scale, dt, noise = job
-        sc = shipbs.Scenario(vessel=shared_vm, reference=shared_ref, disturbance=shipbs.PaperDisturbance(scale),
-                             duration=4.0)
+        sc = shipbs.Scenario(
+            vessel=shared_vm, reference=shared_ref, disturbance=shipbs.PaperDisturbance(scale), duration=4.0
+        )
         r = shipbs.simulate(sc, name, dt=dt, noise_std=noise, seed=3)
         return np.concatenate([r.eta, r.tau, r.d_hat]).tobytes()
 
@@ -387,10 +526,15 @@ def test_threads_running_different_scenarios_equal_sequential():
 
 # ---- the documented numeric range (docs/reliability.md) -------------------------------------------
 
+
 def max_position_error_after_20s(**kw):
     dt = kw.get("dt", H)
-    r = shipbs.simulate(kw.pop("scenario", shipbs.paper_scenario()), dt=dt, decimation=max(1, int(round(1e-2 / dt))),
-                        **{k: v for k, v in kw.items() if k != "dt"})
+    r = shipbs.simulate(
+        kw.pop("scenario", shipbs.paper_scenario()),
+        dt=dt,
+        decimation=max(1, int(round(1e-2 / dt))),
+        **{k: v for k, v in kw.items() if k != "dt"},
+    )
     e = (r.eta - r.eta_d)[r.t >= 20.0]
     return np.hypot(e[:, 0], e[:, 1]).max()
 

@@ -1,5 +1,6 @@
 """SimulationResult as a user meets it: read-only arrays, a quick plot, a DataFrame, and clear
 errors for the mistakes a new user makes."""
+
 import sys
 
 import numpy as np
@@ -79,8 +80,11 @@ def test_metrics_of_a_run_that_logged_nothing_names_what_is_missing():
 
 
 def test_a_misspelt_discretization_names_the_value():
-    with pytest.raises(ValueError, match=r"^discretization must be 'implicit' or 'explicit' \(or a dict per "
-                                         r"component\), got 'implict'$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^discretization must be 'implicit' or 'explicit' \(or a dict per "
+        r"component\), got 'implict'$",
+    ):
         shipbs.simulate(duration=0.1, discretization="implict")
 
 
@@ -90,7 +94,9 @@ def test_gains_take_a_dict_or_say_what_is_expected():
     np.testing.assert_array_equal(by_dict.tau, by_gains.tau)
     with pytest.raises(TypeError, match="gains has unknown gain"):
         shipbs.make_controller(gains={"k9": 1.0})
-    with pytest.raises(TypeError, match="gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', got list"):
+    with pytest.raises(
+        TypeError, match="gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', got list"
+    ):
         shipbs.make_controller(gains=[1.0])
 
 

@@ -11,6 +11,7 @@ differences away from the kinks in its own tests (here and in C++). The toleranc
 relative) is far below what a wrong term changes (a missing M^-1 on b, a missing Q or an
 unwrapped heading: > 1e-3 relative).
 """
+
 import math
 
 import numpy as np
@@ -85,8 +86,15 @@ def ekf_config(**params):
 
 
 def test_ekf_equals_a_plain_numpy_ekf_step_by_step():
-    params = {"q_eta": [1e-8, 2e-8, 1e-9], "q_nu": [1e-5, 2e-5, 1e-4], "q_b": [1.0, 2.0, 0.5],
-              "r_eta": [1e-6, 2e-6, 1e-7], "p0_eta": 1e-6, "p0_nu": 1e-2, "p0_b": 10.0}
+    params = {
+        "q_eta": [1e-8, 2e-8, 1e-9],
+        "q_nu": [1e-5, 2e-5, 1e-4],
+        "q_b": [1.0, 2.0, 0.5],
+        "r_eta": [1e-6, 2e-6, 1e-7],
+        "p0_eta": 1e-6,
+        "p0_nu": 1e-2,
+        "p0_b": 10.0,
+    }
     est = _core.make_estimator(ekf_config(**params), MODEL)
     _, full = shipbs.sensing.estimator_parameters({"kind": "ekf", **params})
     ref = NumpyEkf(full)
@@ -159,8 +167,9 @@ class NumpyPassiveObserver:
 
 
 def test_passive_observer_equals_a_plain_numpy_implementation():
-    cfg = shipbs.sensing.sensing_config({"pose": {}}, {"kind": "passive_observer", "bandwidth": [4, 5, 9],
-                                                       "bias_time_constant": 500.0}, 1e-3, MODEL)
+    cfg = shipbs.sensing.sensing_config(
+        {"pose": {}}, {"kind": "passive_observer", "bandwidth": [4, 5, 9], "bias_time_constant": 500.0}, 1e-3, MODEL
+    )
     est = _core.make_estimator(cfg, MODEL)
     k2, k3, k4 = (np.asarray(g) for g in est.gains)
     ref = NumpyPassiveObserver(k2, k3, k4, 500.0)
@@ -196,8 +205,9 @@ def test_passive_observer_gains_place_a_triple_pole_at_minus_the_bandwidth(w):
 
 def test_jacobian_binding_matches_central_differences():
     for nu in ([0.3, -0.1, 0.2], [-0.5, 0.4, -0.3]):
-        np.testing.assert_allclose(_core.coriolis_damping_jacobian(MODEL, np.array(nu)),
-                                   drift_jacobian_fd(np.array(nu)), atol=1e-6)
+        np.testing.assert_allclose(
+            _core.coriolis_damping_jacobian(MODEL, np.array(nu)), drift_jacobian_fd(np.array(nu)), atol=1e-6
+        )
 
 
 def test_simulate_with_a_sensor_logs_the_estimate_beside_the_truth():
@@ -218,17 +228,20 @@ def test_simulate_without_a_sensor_is_unchanged_and_logs_what_the_controller_saw
     assert np.all(r.d_est == 0.0)
 
 
-@pytest.mark.parametrize("sensor, estimator, match", [
-    ({"pose": {"rate": 300}}, "ekf", "pose.rate"),
-    ({"pose": {"delay": 1000}}, "ekf", "pose.delay"),
-    ({"pose": {"noise_std": [1, 2]}}, "ekf", "noise_std"),
-    ({"pose": {"dropout": {"period": 1.0, "duration": 2.0}}}, "ekf", "dropout.duration"),
-    ({"pose": {"colour": 1}}, "ekf", "unknown key"),
-    ({"pose": {}}, "kalman", "estimator must be one of"),
-    ({"pose": {}}, {"kind": "ekf", "bandwidth": 3}, "unknown parameter"),
-    ({"pose": {}}, {"kind": "ekf", "r_eta": 0.0}, "r_eta"),
-    ({"pose": {}}, {"kind": "passive_observer", "bandwidth": [5, 5, 0.1]}, "bandwidth"),
-])
+@pytest.mark.parametrize(
+    "sensor, estimator, match",
+    [
+        ({"pose": {"rate": 300}}, "ekf", "pose.rate"),
+        ({"pose": {"delay": 1000}}, "ekf", "pose.delay"),
+        ({"pose": {"noise_std": [1, 2]}}, "ekf", "noise_std"),
+        ({"pose": {"dropout": {"period": 1.0, "duration": 2.0}}}, "ekf", "dropout.duration"),
+        ({"pose": {"colour": 1}}, "ekf", "unknown key"),
+        ({"pose": {}}, "kalman", "estimator must be one of"),
+        ({"pose": {}}, {"kind": "ekf", "bandwidth": 3}, "unknown parameter"),
+        ({"pose": {}}, {"kind": "ekf", "r_eta": 0.0}, "r_eta"),
+        ({"pose": {}}, {"kind": "passive_observer", "bandwidth": [5, 5, 0.1]}, "bandwidth"),
+    ],
+)
 def test_bad_sensing_input_names_the_field(sensor, estimator, match):
     with pytest.raises(ValueError, match=match):
         shipbs.simulate(duration=0.1, sensor=sensor, estimator=estimator)
@@ -242,13 +255,25 @@ def test_sensor_and_full_state_noise_are_exclusive():
 def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
     from shipbs import metrics
     from shipbs.sweep import sweep
-    fields = {"estimator": "passive_observer", "pose_rate": 50.0, "pose_noise_std": 1e-3, "pose_delay": 3,
-              "pose_dropout_period": 1.0, "pose_dropout_duration": 0.2, "pose_dropout_start": 0.5,
-              "observer_bandwidth": [5.0, 5.0, 9.0], "duration": 2.0}
+
+    fields = {
+        "estimator": "passive_observer",
+        "pose_rate": 50.0,
+        "pose_noise_std": 1e-3,
+        "pose_delay": 3,
+        "pose_dropout_period": 1.0,
+        "pose_dropout_duration": 0.2,
+        "pose_dropout_start": 0.5,
+        "observer_bandwidth": [5.0, 5.0, 9.0],
+        "duration": 2.0,
+    }
     res = sweep(runs=[fields], after=1.0, progress=False, keep=[0])
     dropout = {"period": 1.0, "duration": 0.2, "start": 0.5}
-    r = shipbs.simulate(duration=2.0, sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 3, "dropout": dropout}},
-                        estimator={"kind": "passive_observer", "bandwidth": [5.0, 5.0, 9.0]})
+    r = shipbs.simulate(
+        duration=2.0,
+        sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 3, "dropout": dropout}},
+        estimator={"kind": "passive_observer", "bandwidth": [5.0, 5.0, 9.0]},
+    )
     assert r.summary["pose_dropout"] == 2 * 10  # two bursts of 0.2 s at 50 Hz
     expected = metrics.summarize(r, after=1.0)
     for k, value in expected.items():
@@ -260,12 +285,14 @@ def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
 
 def test_sweep_rejects_a_parameter_of_the_other_estimator():
     from shipbs.sweep.fields import apply_fields
+
     with pytest.raises(ValueError, match="ekf_q_b configures the 'ekf' estimator"):
         apply_fields(shipbs.paper_scenario(), {"estimator": "passive_observer", "ekf_q_b": 1.0})
 
 
 def test_study_quick_writes_its_figures_and_a_goal_table(tmp_path):
     from shipbs.studies import sensing as study
+
     text = study.run(tmp_path, quick=True)
     assert (tmp_path / "sensing_estimates.png").stat().st_size > 10000
     assert (tmp_path / "sensing_dropout.png").stat().st_size > 10000

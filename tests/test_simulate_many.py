@@ -1,12 +1,12 @@
 """simulate_many against simulate + shipbs.metrics.summarize run alone, and the fast noise
 generator against scipy's normal."""
+
 import math
 
 import numpy as np
 import pytest
-from scipy import stats
-
 import shipbs
+from scipy import stats
 from shipbs import metrics
 
 SC = shipbs.paper_scenario()
@@ -36,8 +36,13 @@ CASES = [
 
 @pytest.mark.parametrize("threads", [1, 3])
 def test_metrics_equal_summarize_of_each_run_alone(threads):
-    runs = [(SC.replace(eta0=np.array([0.0, 0.6, math.pi / 4])) if name.startswith("singular") else SC,
-             dict(duration=24.0, **kw)) for name, kw in CASES]
+    runs = [
+        (
+            SC.replace(eta0=np.array([0.0, 0.6, math.pi / 4])) if name.startswith("singular") else SC,
+            dict(duration=24.0, **kw),
+        )
+        for name, kw in CASES
+    ]
     many = shipbs.simulate_many(runs, threads=threads)
     assert len(many) == len(CASES)
     for (name, _), (sc, kw), got in zip(CASES, runs, many):

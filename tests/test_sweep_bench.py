@@ -2,6 +2,7 @@
 is asserted (speed is measured by the benchmark itself, docs/sweeps.md). The Dask cases
 are left out here (a process cluster takes seconds to start); tests/test_sweep.py runs a
 sweep on a Dask LocalCluster."""
+
 import json
 import subprocess
 import sys
@@ -11,8 +12,13 @@ BENCH = Path(__file__).resolve().parents[1] / "bench" / "bench_sweep.py"
 
 
 def test_bench_sweep_smoke():
-    out = subprocess.run([sys.executable, str(BENCH), "--smoke", "--json", "--no-dask"], capture_output=True, text=True,
-                         timeout=120, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, str(BENCH), "--smoke", "--json", "--no-dask"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
     rows = [json.loads(line) for line in out.splitlines() if line.strip()]
     cases = [r["case"] for r in rows]
     assert cases[0] == "machine" and cases[-1] == "machine_end"

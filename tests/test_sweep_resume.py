@@ -1,5 +1,6 @@
 """Nothing lost: a sweep's finished runs survive Ctrl-C, a crash and a failing writer; --resume
 runs only what is missing and gives the uninterrupted table; a huge sweep is refused unbuilt."""
+
 import json
 import signal
 import subprocess
@@ -24,8 +25,14 @@ duration = 30.0
 k2 = {{ uniform = [100.0, 140.0] }}
 plant_M_scale = {{ uniform = [0.9, 1.1] }}
 """
-API = dict(base={"duration": 30.0}, random={"k2": ("uniform", 100.0, 140.0), "plant_M_scale": ("uniform", 0.9, 1.1)},
-           samples=N_RUNS, seed=3, after=5.0, progress=False)
+API = dict(
+    base={"duration": 30.0},
+    random={"k2": ("uniform", 100.0, 140.0), "plant_M_scale": ("uniform", 0.9, 1.1)},
+    samples=N_RUNS,
+    seed=3,
+    after=5.0,
+    progress=False,
+)
 
 
 def assert_same_table(a, b):
@@ -132,6 +139,7 @@ def test_kept_traces_are_saved_as_runs_finish_and_reloaded_on_resume(tmp_path):
 
 # -- checked before the first run -----------------------------------------------------------
 
+
 def test_huge_sweeps_are_refused_before_anything_is_built():
     start = time.perf_counter()
     with pytest.raises(ValueError, match=r"1,073,741,824 runs.*limit of 100,000.*max_runs"):
@@ -158,11 +166,14 @@ def test_cli_refuses_huge_sweeps_naming_the_option(tmp_path, capsys):
     assert cli.main(["sweep", str(cfg), "--out", str(tmp_path / "o"), "--max-runs", "3", "--no-plots"]) == 0
 
 
-@pytest.mark.parametrize("runs, message", [
-    ([{"seed": 2**64}], r"run 0: seed must be an integer in \[0, 9223372036854775807\], got 18446744073709551616"),
-    ([{}, {"substeps": 2**31}], r"run 1: substeps must be an integer in \[1, 2147483647\]"),
-    ([{"eta0": [0.0, 0.0, object()]}], "run 0: eta0 must be plain data"),
-])
+@pytest.mark.parametrize(
+    "runs, message",
+    [
+        ([{"seed": 2**64}], r"run 0: seed must be an integer in \[0, 9223372036854775807\], got 18446744073709551616"),
+        ([{}, {"substeps": 2**31}], r"run 1: substeps must be an integer in \[1, 2147483647\]"),
+        ([{"eta0": [0.0, 0.0, object()]}], "run 0: eta0 must be plain data"),
+    ],
+)
 def test_every_runs_fields_are_checked_before_the_first_run(tmp_path, runs, message):
     journal = tmp_path / "runs.jsonl"
     with pytest.raises((ValueError, TypeError), match=message):

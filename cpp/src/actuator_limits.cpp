@@ -12,8 +12,7 @@ ParameterCheck check(const ActuatorLimits& p) {
     // Positive, with +inf meaning "no limit".
     for (int i = 0; i < 3; ++i) {
         const std::string idx = "[" + std::to_string(i) + "]";
-        if (!(p.magnitude[i] > 0.0))
-            detail::require_positive(c, "limits.magnitude" + idx, p.magnitude[i]);
+        if (!(p.magnitude[i] > 0.0)) detail::require_positive(c, "limits.magnitude" + idx, p.magnitude[i]);
         if (!(p.rate[i] > 0.0)) detail::require_positive(c, "limits.rate" + idx, p.rate[i]);
     }
     return c;
@@ -21,8 +20,8 @@ ParameterCheck check(const ActuatorLimits& p) {
 
 Status apply_limits(const ActuatorLimits& limits, const Vec3& tau_prev, double h, Vec3& tau) noexcept {
     // Negated tests: a NaN limit or h is invalid too (std::clamp requires lo <= hi).
-    if (!(limits.magnitude.minCoeff() > 0.0 && limits.rate.minCoeff() > 0.0 && h >= 0.0) ||
-        limits.magnitude.hasNaN() || limits.rate.hasNaN())
+    if (!(limits.magnitude.minCoeff() > 0.0 && limits.rate.minCoeff() > 0.0 && h >= 0.0) || limits.magnitude.hasNaN() ||
+        limits.rate.hasNaN())
         return Status::InvalidArgument;
     bool limited = false;
     Vec3 limited_tau = tau;

@@ -21,7 +21,7 @@ Checked<VesselModel> try_make_vessel_model(const VesselParams& params) {
 }
 
 Checked<FiniteTimeDisturbanceObserver> try_make_observer(const VesselModel& model,
-                                                        const DisturbanceObserverParams& params) {
+                                                         const DisturbanceObserverParams& params) {
     return checked<FiniteTimeDisturbanceObserver>(check(params), model, params);
 }
 
@@ -29,8 +29,7 @@ Checked<LevantDifferentiator> try_make_filter(const LevantDifferentiatorParams& 
     return checked<LevantDifferentiator>(check(params), params);
 }
 
-Checked<FilterErrorCompensator> try_make_compensator(const VesselModel& model,
-                                                     const FilterCompensatorParams& params) {
+Checked<FilterErrorCompensator> try_make_compensator(const VesselModel& model, const FilterCompensatorParams& params) {
     return checked<FilterErrorCompensator>(check(params), model, params);
 }
 
@@ -59,8 +58,7 @@ Checked<std::unique_ptr<Controller>> try_make_controller(ControllerKind kind, co
 Checked<ClosedLoopSimulator> try_make_simulator(Controller& controller, const VesselModel& plant,
                                                 const Reference& reference, const Disturbance& disturbance,
                                                 const SimulationConfig& config) {
-    return checked<ClosedLoopSimulator>(check(config, controller), controller, plant, reference, disturbance,
-                                             config);
+    return checked<ClosedLoopSimulator>(check(config, controller), controller, plant, reference, disturbance, config);
 }
 
 }  // namespace shipbs

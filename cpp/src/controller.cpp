@@ -34,7 +34,8 @@ ParameterCheck check(const ControllerParams& p) {
     detail::require_positive(c, "max_period", p.max_period);
     detail::require_nonnegative(c, "linear_zone1", p.linear_zone1);
     detail::require_nonnegative(c, "linear_zone2", p.linear_zone2);
-    for (const ParameterCheck& sub : {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone), check(p.saturation)}) {
+    for (const ParameterCheck& sub :
+         {check(p.observer), check(p.filter), check(p.limits), check(p.adaptive_zone), check(p.saturation)}) {
         if (c.ok() && !sub.ok()) c = sub;
     }
     return c;
@@ -55,8 +56,7 @@ Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
 
 static bool finite_input(const ControlInput& in, bool need_d) noexcept {
     return in.eta.allFinite() && in.nu.allFinite() && in.reference.eta.allFinite() &&
-           in.reference.eta_dot.allFinite() && in.reference.eta_ddot.allFinite() &&
-           (!need_d || in.d_true.allFinite());
+           in.reference.eta_dot.allFinite() && in.reference.eta_ddot.allFinite() && (!need_d || in.d_true.allFinite());
 }
 
 // Why the sample must be dropped before anything is computed (Ok if it need not).
@@ -116,8 +116,8 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     const Mat3 Rt = R.transpose();
     out.z1 = pose_error(in.eta, ref.eta);
     const Vec3 z1_dot = R * in.nu - ref.eta_dot;
-    Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;        // R alpha
-    Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;   // d/dt of it
+    Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;       // R alpha
+    Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;  // d/dt of it
     if (finite_time) {
         virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
         for (int i = 0; i < 3; ++i) {
@@ -167,8 +167,7 @@ static FilterCompensatorParams compensator_params(const ControllerParams& p) {
 }
 
 NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const VesselModel& model,
-                                                                     const ControllerParams& params,
-                                                                     bool paper_literal)
+                                                                     const ControllerParams& params, bool paper_literal)
     : Controller(model, params),
       paper_literal_(paper_literal),
       filter_(params.filter),
@@ -181,8 +180,8 @@ void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     law_.noise = NoiseLevelEstimator(params_.adaptive_zone.time_constant);
 }
 
-Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
-                                                  bool first, ControllerOutput& out) noexcept {
+Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d, bool first,
+                                                  ControllerOutput& out) noexcept {
     const ControllerParams& p = params_;
     const SaturationAwareParams& sat = p.saturation;
     const ReferenceSample& ref = in.reference;
@@ -199,13 +198,14 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     out.z1 = pose_error(in.eta, ref.eta);
     out.xi1 = next.compensator.xi1;
     out.xi2 = next.compensator.xi2;
-    out.omega1 = out.z1 - out.xi1;                                                            // (28)
+    out.omega1 = out.z1 - out.xi1;  // (28)
     Vec3 zone1 = p.linear_zone1;
     if (adaptive_zone_) {  // (S-8): the zone follows the measured noise, capped by the declared one
         const Vec3& sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h);
         zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
     }
-    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot - p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
+    out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot -
+                      p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
@@ -214,7 +214,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         out.beta_dot.setZero();
     } else {
         FilterOutput f;
-        if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)     // (S-2)
+        if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)  // (S-2)
             return Status::NonFiniteOutput;
         if (sat.enabled) f = limit_command(sat, law_.beta_limited, law_.filter.beta, f, h);  // SPEC §12
         out.beta = f.beta;
@@ -226,7 +226,8 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
-                     p.k2.cwiseProduct(velocity_error) - d - p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
+                     p.k2.cwiseProduct(velocity_error) - d -
+                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.R = R;
     next.beta_limited = out.beta;

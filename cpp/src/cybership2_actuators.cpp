@@ -41,8 +41,8 @@ CyberShip2Actuators::CyberShip2Actuators(const CyberShip2ActuatorParams& params)
     check(params).throw_if_invalid();
     const double y = params.propeller_y;
     // Columns: force [X, Y] at (x, y) gives N = x Y - y X. Port propeller at y = -y.
-    B_ << 1.0, 1.0, 0.0, 0.0, 0.0,                                       //
-        0.0, 0.0, 1.0, 1.0, 1.0,                                         //
+    B_ << 1.0, 1.0, 0.0, 0.0, 0.0,  //
+        0.0, 0.0, 1.0, 1.0, 1.0,    //
         y, -y, params.rudder_x, params.rudder_x, params.tunnel_x;
     const double peak = std::min(params.lift_forward / (2.0 * params.lift_forward_quadratic),
                                  params.lift_reverse / (2.0 * params.lift_reverse_quadratic));

@@ -1,8 +1,8 @@
 #include "shipbs/feedback_reference.hpp"
 
-#include "parameter_checks.hpp"
 #include <algorithm>
 #include <cmath>
+#include "parameter_checks.hpp"
 
 namespace shipbs {
 

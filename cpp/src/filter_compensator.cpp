@@ -16,15 +16,14 @@ ParameterCheck check(const FilterCompensatorParams& p) {
     return c;
 }
 
-FilterErrorCompensator::FilterErrorCompensator(const VesselModel& model,
-                                               const FilterCompensatorParams& params)
+FilterErrorCompensator::FilterErrorCompensator(const VesselModel& model, const FilterCompensatorParams& params)
     : M_(model.M()), M_inv_(model.M_inv()), params_(params) {
     check(params).throw_if_invalid();
     deficit_solver_.set_matrix(M_);
 }
 
-Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3& filter_error, double h,
-                                       State& next, const Vec3* tau_deficit) const noexcept {
+Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3& filter_error, double h, State& next,
+                                       const Vec3* tau_deficit) const noexcept {
     if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
     if (!R.allFinite() || !filter_error.allFinite() || (tau_deficit && !tau_deficit->allFinite()))
         return Status::NonFiniteInput;
@@ -32,12 +31,11 @@ Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3
     State x;
     if (p.discretization == Discretization::Explicit) {
         const Vec3 xi1_dot = -p.k1.cwiseProduct(s.xi1) + R * filter_error + R * s.xi2 -
-                             p.rho1.cwiseProduct(sign(s.xi1));                       // (S-3)
-        const Vec3 xi2_dot =
-            tau_deficit ? Vec3(M_inv_ * (-R.transpose() * s.xi1 - p.rho2.cwiseProduct(sign(s.xi2)) +
-                                         *tau_deficit))                                         // (S-4')
-                        : Vec3(M_inv_ * (-p.k2.cwiseProduct(s.xi2) - R.transpose() * s.xi1 -
-                                         p.rho2.cwiseProduct(sign(s.xi2))));                    // (S-4)
+                             p.rho1.cwiseProduct(sign(s.xi1));  // (S-3)
+        const Vec3 xi2_dot = tau_deficit ? Vec3(M_inv_ * (-R.transpose() * s.xi1 - p.rho2.cwiseProduct(sign(s.xi2)) +
+                                                          *tau_deficit))  // (S-4')
+                                         : Vec3(M_inv_ * (-p.k2.cwiseProduct(s.xi2) - R.transpose() * s.xi1 -
+                                                          p.rho2.cwiseProduct(sign(s.xi2))));  // (S-4)
         x.xi1 = s.xi1 + h * xi1_dot;
         x.xi2 = s.xi2 + h * xi2_dot;
     } else {
@@ -49,12 +47,12 @@ Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3
             // (S-4') implicit: M xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+ + h (tau - tau_demand).
             x.xi2 = deficit_solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1) + h * *tau_deficit, h * p.rho2);
         } else {
-        // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
-        if (h != solver_h_) {
-            solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
-            solver_h_ = h;
-        }
-        x.xi2 = solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1), h * p.rho2);
+            // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
+            if (h != solver_h_) {
+                solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
+                solver_h_ = h;
+            }
+            x.xi2 = solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1), h * p.rho2);
         }
     }
     if (!x.xi1.allFinite() || !x.xi2.allFinite()) return Status::NonFiniteOutput;
@@ -66,7 +64,8 @@ Status FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, dou
     return advance(state_, R, filter_error, h, state_);
 }
 
-Status FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, double h, const Vec3& tau_deficit) noexcept {
+Status FilterErrorCompensator::step(const Mat3& R, const Vec3& filter_error, double h,
+                                    const Vec3& tau_deficit) noexcept {
     return advance(state_, R, filter_error, h, state_, &tau_deficit);
 }
 

@@ -54,8 +54,7 @@ Status substepped(Integrator method, const F& f, const Disturbance& disturbance,
                   const Vec3& tau, double h, int substeps) noexcept {
     if (substeps < 1) return Status::InvalidArgument;
     if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
-    if (!std::isfinite(t) || !x.eta.allFinite() || !x.nu.allFinite() || !tau.allFinite())
-        return Status::NonFiniteInput;
+    if (!std::isfinite(t) || !x.eta.allFinite() || !x.nu.allFinite() || !tau.allFinite()) return Status::NonFiniteInput;
     const double hs = h / substeps;
     VesselState y = x;
     for (int i = 0; i < substeps; ++i) {
@@ -69,18 +68,18 @@ Status substepped(Integrator method, const F& f, const Disturbance& disturbance,
 
 }  // namespace
 
-VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t,
-                       const VesselState& x, const Vec3& tau, double h) noexcept {
+VesselState euler_step(const VesselModel& model, const Disturbance& disturbance, double t, const VesselState& x,
+                       const Vec3& tau, double h) noexcept {
     return euler(StillWater{model}, disturbance, t, x, tau, h);
 }
 
-VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t,
-                     const VesselState& x, const Vec3& tau, double h) noexcept {
+VesselState rk4_step(const VesselModel& model, const Disturbance& disturbance, double t, const VesselState& x,
+                     const Vec3& tau, double h) noexcept {
     return rk4(StillWater{model}, disturbance, t, x, tau, h);
 }
 
-Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t,
-                 VesselState& x, const Vec3& tau, double h, int substeps) noexcept {
+Status integrate(Integrator method, const VesselModel& model, const Disturbance& disturbance, double t, VesselState& x,
+                 const Vec3& tau, double h, int substeps) noexcept {
     return substepped(method, StillWater{model}, disturbance, t, x, tau, h, substeps);
 }
 

@@ -1,6 +1,5 @@
 #include "shipbs/kalman_filter.hpp"
 
-
 #include "parameter_checks.hpp"
 #include "shipbs/math.hpp"
 
@@ -101,13 +100,13 @@ bool ExtendedKalmanFilter::update(const Measurement& m, const Vec3& tau, double 
     const Mat3 F22 = Mat3::Identity() - h * (M_inv * coriolis_damping_jacobian(model_, nu));
     const Mat3 F23 = h * M_inv;
     using Rows = Eigen::Matrix<double, 3, 9>;
-    Rows G1 = P_.middleRows<3>(0);                        // G = F P, by row blocks
+    Rows G1 = P_.middleRows<3>(0);  // G = F P, by row blocks
     G1 += a * P_.row(2);
     G1.noalias() += F12 * P_.middleRows<3>(3);
     Rows G2;
     G2.noalias() = F22 * P_.middleRows<3>(3);
     G2.noalias() += F23 * P_.middleRows<3>(6);
-    Mat9 P;                                               // P = G F', upper blocks, then mirrored
+    Mat9 P;  // P = G F', upper blocks, then mirrored
     Mat3 P11 = G1.leftCols<3>() + G1.col(2) * a.transpose();
     P11.noalias() += G1.middleCols<3>(3) * F12.transpose();
     Mat3 P12, P22;

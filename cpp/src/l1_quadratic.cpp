@@ -38,8 +38,7 @@ double L1QuadraticSolver3::cost(const Vec3& x, const Vec3& c, const Vec3& lambda
     return 0.5 * x.dot(A_ * x) - c.dot(x) + lambda.dot(x.cwiseAbs());
 }
 
-double L1QuadraticSolver3::optimality_residual(const Vec3& x, const Vec3& c,
-                                               const Vec3& lambda) const noexcept {
+double L1QuadraticSolver3::optimality_residual(const Vec3& x, const Vec3& c, const Vec3& lambda) const noexcept {
     const Vec3 g = c - A_ * x;  // must lie in lambda .* Sign(x)
     double r = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -52,8 +51,7 @@ double L1QuadraticSolver3::optimality_residual(const Vec3& x, const Vec3& c,
 
 Vec3 L1QuadraticSolver3::solve(const Vec3& c, const Vec3& lambda) const noexcept {
     // Fast path, the common case once the compensator has converged: x = 0.
-    if (std::abs(c[0]) <= lambda[0] && std::abs(c[1]) <= lambda[1] && std::abs(c[2]) <= lambda[2])
-        return Vec3::Zero();
+    if (std::abs(c[0]) <= lambda[0] && std::abs(c[1]) <= lambda[1] && std::abs(c[2]) <= lambda[2]) return Vec3::Zero();
 
     Vec3 best = Vec3::Zero();
     double best_cost = cost(best, c, lambda);

@@ -108,8 +108,7 @@ Status LevantDifferentiator::advance(const State& s, const Vec3& alpha, double h
             y.beta_dot = x.w;
             break;
     }
-    if (!x.beta.allFinite() || !x.w.allFinite() || !x.z2.allFinite() || !y.beta.allFinite() ||
-        !y.beta_dot.allFinite())
+    if (!x.beta.allFinite() || !x.w.allFinite() || !x.z2.allFinite() || !y.beta.allFinite() || !y.beta_dot.allFinite())
         return Status::NonFiniteOutput;
     next = x;
     out = y;

@@ -1,7 +1,7 @@
 #include "shipbs/los_guidance.hpp"
 
-#include "parameter_checks.hpp"
 #include <cmath>
+#include "parameter_checks.hpp"
 
 #include "shipbs/math.hpp"
 

@@ -1,7 +1,7 @@
 #include "shipbs/ocean_current.hpp"
 
-#include "parameter_checks.hpp"
 #include <cmath>
+#include "parameter_checks.hpp"
 
 #include "shipbs/math.hpp"
 

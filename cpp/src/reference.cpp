@@ -26,7 +26,6 @@ ReferenceSample PaperReference::at(double t) const noexcept {
     return r;
 }
 
-
 SampledReference::SampledReference(double t0, double dt, std::vector<ReferenceSample> samples)
     : t0_(t0), dt_(dt), samples_(std::move(samples)) {
     detail::check_uniform_grid(t0, dt, samples_.size(), "reference");

@@ -1,7 +1,7 @@
 #include "shipbs/reference_model.hpp"
 
-#include "parameter_checks.hpp"
 #include <cmath>
+#include "parameter_checks.hpp"
 
 #include "shipbs/math.hpp"
 #include "shipbs/matrix_exponential.hpp"
@@ -21,8 +21,8 @@ ParameterCheck check(const ReferenceModelParams& p, double h) {
         }
         if (c.ok() && !(p.max_acceleration[i] > 0.0)) {
             c.parameter = "max_acceleration" + k;
-            c.message =
-                c.parameter + " must be > 0 (inf: no limit), got " + detail::format_value(p.max_acceleration[i]);
+            c.message = c.parameter + " must be > 0 (inf: no limit), got " +
+                        detail::format_value(p.max_acceleration[i]);
         }
     }
     return c;
@@ -47,7 +47,8 @@ ThirdOrderReferenceModel::ThirdOrderReferenceModel(const ReferenceModelParams& p
         gamma_[i] = e.topRightCorner<3, 1>();
         if (!phi_[i].allFinite() || !gamma_[i].allFinite())
             throw InvalidParameter("omega[" + std::to_string(i) + "]",
-                                   "omega[" + std::to_string(i) + "] * h is too large for the exact discretization, got " +
+                                   "omega[" + std::to_string(i) +
+                                       "] * h is too large for the exact discretization, got " +
                                        detail::format_value(w * h));
     }
 }

@@ -1,7 +1,7 @@
 #include "shipbs/route.hpp"
 
-#include "parameter_checks.hpp"
 #include <cmath>
+#include "parameter_checks.hpp"
 
 namespace shipbs {
 

@@ -36,9 +36,7 @@ std::size_t RunScores::rows_with(Status s) const noexcept {
     return code < -kStatusSpan || code > kStatusSpan ? 0 : status_rows[static_cast<std::size_t>(code + kStatusSpan)];
 }
 
-RunMetrics::RunMetrics(const RunMetricsParams& params) : params_(params) {
-    check(params).throw_if_invalid();
-}
+RunMetrics::RunMetrics(const RunMetricsParams& params) : params_(params) { check(params).throw_if_invalid(); }
 
 void RunMetrics::reset() noexcept {
     rows_ = rows_after_ = 0;
@@ -75,13 +73,15 @@ ErrorScores RunMetrics::ErrorSums::scores(std::size_t n, std::size_t n_after, do
     s.rms_after = n_after ? std::sqrt(sum2_after / static_cast<double>(n_after)) : kNaN;
     s.max_after = n_after ? max_after : kNaN;
     for (std::size_t i = 0; i < static_cast<std::size_t>(p.n_thresholds); ++i)
-        s.settle[i] = !n ? kNaN : !ever_above[i] ? t_first : pending[i] ? std::numeric_limits<double>::infinity()
-                                                                         : settle[i];
+        s.settle[i] = !n               ? kNaN
+                      : !ever_above[i] ? t_first
+                      : pending[i]     ? std::numeric_limits<double>::infinity()
+                                       : settle[i];
     return s;
 }
 
-void RunMetrics::add(double t, const Vec3& eta, const Vec3& eta_d, const Vec3& tau, const Vec3& d,
-                     const Vec3& d_hat, Status status) noexcept {
+void RunMetrics::add(double t, const Vec3& eta, const Vec3& eta_d, const Vec3& tau, const Vec3& d, const Vec3& d_hat,
+                     Status status) noexcept {
     const Vec3 e = pose_error(eta, eta_d);  // SPEC §1: heading error wrapped
     const bool after = t >= params_.after;
     if (rows_ == 0) {

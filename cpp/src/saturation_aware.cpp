@@ -31,7 +31,8 @@ FilterOutput limit_command(const SaturationAwareParams& p, const Vec3& beta_limi
         const double rate = std::clamp(wanted, -p.beta_rate_max[i], p.beta_rate_max[i]);
         const bool reached = rate == wanted && std::abs(unlimited.beta[i]) <= p.beta_max[i];
         // Reached: land exactly on the filter, so that the next period passes through again.
-        out.beta[i] = reached ? unlimited.beta[i] : std::clamp(beta_limited[i] + h * rate, -p.beta_max[i], p.beta_max[i]);
+        out.beta[i] = reached ? unlimited.beta[i]
+                              : std::clamp(beta_limited[i] + h * rate, -p.beta_max[i], p.beta_max[i]);
         out.beta_dot[i] = (out.beta[i] - beta_limited[i]) / h;
     }
     return out;

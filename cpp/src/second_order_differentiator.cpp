@@ -9,10 +9,10 @@ namespace shipbs::detail {
 
 double second_order_implicit(double b, double& z1, double& z2, double lipschitz, double h) noexcept {
     const double c3 = std::cbrt(lipschitz);
-    const double a2 = h * kLevant2K2 * c3;                   // h k2 L^(1/3)
-    const double a1 = h * h * kLevant2K1 * c3 * c3;          // h^2 k1 L^(2/3)
-    const double a0 = h * h * h * kLevant2K0 * lipschitz;    // h^3 k0 L
-    double e = 0.0, s = 0.0, root = 0.0;                     // root = |e|^(1/3)
+    const double a2 = h * kLevant2K2 * c3;                 // h k2 L^(1/3)
+    const double a1 = h * h * kLevant2K1 * c3 * c3;        // h^2 k1 L^(2/3)
+    const double a0 = h * h * h * kLevant2K0 * lipschitz;  // h^3 k0 L
+    double e = 0.0, s = 0.0, root = 0.0;                   // root = |e|^(1/3)
     if (std::abs(b) <= a0) {
         s = b / a0;  // the set-valued sign inside [-1, 1]: sliding, z0+ = g+
     } else {

@@ -32,8 +32,10 @@ static void check_channel(ParameterCheck& c, const std::string& name, const Sens
     }
     const DropoutParams& d = p.dropout;
     const std::string dn = name + ".dropout";
-    for (const auto& [field, v] : {std::pair<const char*, double>{"period", d.period}, {"start", d.start},
-                                   {"duration", d.duration}, {"rate", d.rate}}) {
+    for (const auto& [field, v] : {std::pair<const char*, double>{"period", d.period},
+                                   {"start", d.start},
+                                   {"duration", d.duration},
+                                   {"rate", d.rate}}) {
         if (c.ok() && !(std::isfinite(v) && v >= 0.0)) {
             c.parameter = dn + "." + field;
             c.message = c.parameter + " must be >= 0 and finite, got " + detail::format_value(v);

@@ -64,9 +64,8 @@ static const SimulationConfig& checked(const SimulationConfig& c, const Controll
     return c;
 }
 
-ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant,
-                                         const Reference& reference, const Disturbance& disturbance,
-                                         const SimulationConfig& config)
+ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant, const Reference& reference,
+                                         const Disturbance& disturbance, const SimulationConfig& config)
     : controller_(controller),
       plant_(plant),
       reference_(reference),
@@ -141,10 +140,10 @@ Status ClosedLoopSimulator::sensing_step(ControllerOutput& out) noexcept {
     input_.eta = autopilot_out_.estimate.eta_hat;
     input_.nu = autopilot_out_.estimate.nu_hat;
     tau_applied_ = out.tau;  // the sensing path drives the plant with tau (no actuator model yet)
-    plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
-                                                   out.tau, config_.dt, config_.substeps)
-                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau,
-                                                   config_.dt, config_.substeps)) != Status::Ok;
+    plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_, out.tau,
+                                                   config_.dt, config_.substeps)
+                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt,
+                                                   config_.substeps)) != Status::Ok;
     ++k_;
     if (s == Status::Ok && sensed == Status::PoseDropout) s = Status::PoseDropout;
     return s;
@@ -160,17 +159,16 @@ static void put(double* buffer, std::size_t row, const Vec3& v) noexcept {
 
 // A log without any buffer (a metrics-only run) has no capacity to run out of.
 static bool has_buffers(const SimulationLog& l) noexcept {
-    const void* const buffers[] = {l.t,    l.eta,     l.nu,  l.eta_d, l.tau,    l.tau_demand, l.d,      l.d_hat, l.z1,
-                                   l.z2,   l.alpha,   l.beta, l.beta_dot, l.xi1, l.xi2,        l.omega1, l.omega2, l.status};
+    const void* const buffers[] = {l.t,        l.eta,   l.nu,  l.eta_d,  l.tau,    l.tau_demand,
+                                   l.d,        l.d_hat, l.z1,  l.z2,     l.alpha,  l.beta,
+                                   l.beta_dot, l.xi1,   l.xi2, l.omega1, l.omega2, l.status};
     for (const void* b : buffers)
         if (b) return true;
     return false;
 }
 
 // Error beats warning beats ok.
-static int severity(Status s) noexcept {
-    return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1);
-}
+static int severity(Status s) noexcept { return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1); }
 
 SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
                                            std::size_t poll_every) noexcept {
@@ -262,7 +260,8 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
     }
     // Samples after the last row (the tail of a decimated run, or the sample that stopped
     // it) fold into that row's status, so no error is lost from the log.
-    if (log.status && summary.rows > 0 && severity(window) > severity(static_cast<Status>(log.status[summary.rows - 1])))
+    if (log.status && summary.rows > 0 &&
+        severity(window) > severity(static_cast<Status>(log.status[summary.rows - 1])))
         log.status[summary.rows - 1] = static_cast<std::int32_t>(window);
     return summary;
 }

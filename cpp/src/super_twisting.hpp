@@ -16,8 +16,8 @@ namespace shipbs::detail {
 // With b = a - x - h (w + f): |b| <= h^2 l2 gives x+ = a exactly (sliding);
 // otherwise x+ - a = -sign(b) s^2 with s^2 + h l1 s + h^2 l2 = |b|.
 // Updates x and w; returns the derivative estimate x' = (x+ - x) / h.
-inline double super_twisting_implicit(double& x, double& w, double a, double f, double l1,
-                                      double l2, double h) noexcept {
+inline double super_twisting_implicit(double& x, double& w, double a, double f, double l1, double l2,
+                                      double h) noexcept {
     const double b = a - x - h * (w + f);
     const double h2l2 = h * h * l2;
     if (std::abs(b) <= h2l2) {
@@ -42,8 +42,8 @@ inline double super_twisting_implicit(double& x, double& w, double a, double f, 
 }
 
 // Forward Euler from the current values; returns x' evaluated before the update.
-inline double super_twisting_explicit(double& x, double& w, double a, double f, double l1,
-                                      double l2, double h) noexcept {
+inline double super_twisting_explicit(double& x, double& w, double a, double f, double l1, double l2,
+                                      double h) noexcept {
     const double e = x - a;
     const double x_dot = f - l1 * sig_half(e) + w;
     x += h * x_dot;

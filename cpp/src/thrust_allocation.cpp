@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include <limits>
+#include "parameter_checks.hpp"
 
 namespace shipbs {
 

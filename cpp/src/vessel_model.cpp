@@ -50,8 +50,10 @@ ParameterCheck check(const VesselParams& p) {
     }
     if (!(scale >= kMinEntry && scale <= kMaxEntry)) {
         c.parameter = "M";
-        c.message = "M's largest entry must be in [1e-150, 1e150] (so that M^-1 and M nu stay far from "
-                    "overflow and underflow), got " + detail::format_value(scale);
+        c.message =
+            "M's largest entry must be in [1e-150, 1e150] (so that M^-1 and M nu stay far from "
+            "overflow and underflow), got " +
+            detail::format_value(scale);
         return c;
     }
     const Mat3 M_scaled = p.M * detail::exact_scale(p.M);  // the checks below at unit scale
@@ -69,8 +71,7 @@ ParameterCheck check(const VesselParams& p) {
                     detail::format_value(condition) + " > 1e8";
         return c;
     }
-    const DampingEntry* entries[] = {&p.damping.d11, &p.damping.d22, &p.damping.d23,
-                                     &p.damping.d32, &p.damping.d33};
+    const DampingEntry* entries[] = {&p.damping.d11, &p.damping.d22, &p.damping.d23, &p.damping.d32, &p.damping.d33};
     const char* names[] = {"d11", "d22", "d23", "d32", "d33"};
     for (int i = 0; i < 5; ++i) {
         const DampingEntry& e = *entries[i];
@@ -97,8 +98,7 @@ struct CoriolisEntries {
 };
 
 static CoriolisEntries coriolis_entries(const Mat3& M, const Vec3& nu) noexcept {
-    return {M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2],
-            M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2]};
+    return {M(1, 0) * nu[0] + M(1, 1) * nu[1] + M(1, 2) * nu[2], M(0, 0) * nu[0] + M(0, 1) * nu[1] + M(0, 2) * nu[2]};
 }
 
 Mat3 VesselModel::C(const Vec3& nu) const noexcept {
@@ -113,15 +113,14 @@ Mat3 VesselModel::C(const Vec3& nu) const noexcept {
 
 static double entry(const DampingEntry& e, const Vec3& nu) noexcept {
     const double u = nu[0];
-    return e.c0 + e.abs_u * std::abs(u) + e.u2 * u * u + e.abs_v * std::abs(nu[1]) +
-           e.abs_r * std::abs(nu[2]);
+    return e.c0 + e.abs_u * std::abs(u) + e.u2 * u * u + e.abs_v * std::abs(nu[1]) + e.abs_r * std::abs(nu[2]);
 }
 
 Mat3 VesselModel::D(const Vec3& nu) const noexcept {
     const DampingCoefficients& d = params_.damping;
     Mat3 D;
-    D << entry(d.d11, nu), 0.0, 0.0,                 //
-        0.0, entry(d.d22, nu), entry(d.d23, nu),    //
+    D << entry(d.d11, nu), 0.0, 0.0,              //
+        0.0, entry(d.d22, nu), entry(d.d23, nu),  //
         0.0, entry(d.d32, nu), entry(d.d33, nu);
     return D;
 }
@@ -133,13 +132,12 @@ Vec3 VesselModel::coriolis_damping_force(const Vec3& nu) const noexcept {
     const auto [a, b] = coriolis_entries(params_.M, nu);
     const double d11 = entry(dc.d11, nu), d22 = entry(dc.d22, nu), d23 = entry(dc.d23, nu);
     const double d32 = entry(dc.d32, nu), d33 = entry(dc.d33, nu);
-    return Vec3(d11 * nu[0] + (-a) * nu[2],                       //
-                d22 * nu[1] + (b + d23) * nu[2],                  //
+    return Vec3(d11 * nu[0] + (-a) * nu[2],       //
+                d22 * nu[1] + (b + d23) * nu[2],  //
                 a * nu[0] + ((-b + d32) * nu[1] + d33 * nu[2]));
 }
 
-StateDerivative VesselModel::dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau,
-                                      const Vec3& d) const noexcept {
+StateDerivative VesselModel::dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau, const Vec3& d) const noexcept {
     // eta' = R(psi) nu, with R of (1) applied without forming it.
     const double c = std::cos(eta[2]), s = std::sin(eta[2]);
     const Vec3 eta_dot(c * nu[0] - s * nu[1], s * nu[0] + c * nu[1], nu[2]);

@@ -1,8 +1,8 @@
 #include "shipbs/wave_drift.hpp"
 
-#include "parameter_checks.hpp"
 #include <cmath>
 #include <random>
+#include "parameter_checks.hpp"
 
 namespace shipbs {
 

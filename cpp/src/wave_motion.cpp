@@ -1,8 +1,8 @@
 #include "shipbs/wave_motion.hpp"
 
-#include "parameter_checks.hpp"
 #include <Eigen/Cholesky>
 #include <cmath>
+#include "parameter_checks.hpp"
 
 #include "shipbs/math.hpp"
 #include "shipbs/matrix_exponential.hpp"
@@ -39,8 +39,7 @@ double wave_spectrum(const WaveMotionParams& p, double w) noexcept {
 }
 
 WaveModelScale model_scale(const WaveMotionParams& p) noexcept {
-    const double lambda =
-        p.lambda > 0.0 ? p.lambda : (p.spectrum == WaveSpectrum::PiersonMoskowitz ? 0.26 : 0.10);
+    const double lambda = p.lambda > 0.0 ? p.lambda : (p.spectrum == WaveSpectrum::PiersonMoskowitz ? 0.26 : 0.10);
     // The peak of both spectra is at w0: S_max = S(w0). Froude scaling of the spectrum:
     // S has units m^2 s, so S_model(w_m) = S(w) / scale^2.5 with w_m = w sqrt(scale).
     const double s_max = wave_spectrum(p, p.peak_frequency) / std::pow(p.scale, 2.5);
@@ -73,8 +72,10 @@ WaveMotion::WaveMotion(const WaveMotionParams& params, double h) : params_(param
     noise_chol_ = Qd.llt().matrixL();
     output_ << 0.0, 2.0 * l * w0 * m.sigma;
     if (!phi_.allFinite() || !noise_chol_.allFinite() || !output_.allFinite())
-        throw InvalidParameter("peak_frequency", "peak_frequency * sqrt(scale) * h is outside the range of the exact "
-                                                 "discretization, got " + detail::format_value(w0 * h));
+        throw InvalidParameter("peak_frequency",
+                               "peak_frequency * sqrt(scale) * h is outside the range of the exact "
+                               "discretization, got " +
+                                   detail::format_value(w0 * h));
     reset();
 }
 

@@ -1,8 +1,8 @@
 #include "shipbs/waypoint_trajectory.hpp"
 
-#include "parameter_checks.hpp"
 #include <algorithm>
 #include <cmath>
+#include "parameter_checks.hpp"
 
 #include "shipbs/math.hpp"
 
@@ -63,8 +63,7 @@ WaypointTrajectory::WaypointTrajectory(const WaypointTrajectoryParams& params) {
     }
     // Tangent distance of each inner turn: at most a third of either adjacent leg.
     std::vector<double> turn(n, 0.0);
-    for (std::size_t k = 1; k + 1 < n; ++k)
-        turn[k] = std::min({params.turn_distance, len[k - 1] / 3.0, len[k] / 3.0});
+    for (std::size_t k = 1; k + 1 < n; ++k) turn[k] = std::min({params.turn_distance, len[k - 1] / 3.0, len[k] / 3.0});
 
     std::vector<Knot> knots;
     std::vector<bool> straight;  // per piece
@@ -84,7 +83,8 @@ WaypointTrajectory::WaypointTrajectory(const WaypointTrajectoryParams& params) {
         const double ramp_out = i + 2 == n ? 0.5 * U * params.ramp_time : turn[i + 1];
         const double straight_len = len[i] - ramp_in - ramp_out;
         if (!(straight_len >= 0.0))
-            throw InvalidParameter("waypoints", "leg " + std::to_string(i) + " (length " + detail::format_value(len[i]) +
+            throw InvalidParameter("waypoints", "leg " + std::to_string(i) + " (length " +
+                                                    detail::format_value(len[i]) +
                                                     " m) is too short for its ramp and turns at speed " +
                                                     detail::format_value(U) + " m/s");
         if (i == 0) add(params.ramp_time, a + ramp_in * dir[i], U * dir[i], true, heading[i]);  // from rest
@@ -109,8 +109,10 @@ WaypointTrajectory::WaypointTrajectory(const WaypointTrajectoryParams& params) {
                 Vec2 d[4];
                 evaluate(piece.c, piece.T * s / 200.0, d);
                 if (!(d[1].norm() > 0.2 * std::min(knots[j].v.norm(), knots[j + 1].v.norm())))
-                    throw InvalidParameter("waypoints", std::string("a turn of the route is too sharp for a smooth heading (speed drops to ") +
-                                                            detail::format_value(d[1].norm()) + " m/s)");
+                    throw InvalidParameter(
+                        "waypoints",
+                        std::string("a turn of the route is too sharp for a smooth heading (speed drops to ") +
+                            detail::format_value(d[1].norm()) + " m/s)");
             }
         }
         pieces_.push_back(piece);

@@ -5,10 +5,11 @@ disturbance observer, the Levant command filter, the filter-error compensator, t
 traditional / singular / nonsingular backstepping controllers, and a closed-loop
 simulator that runs without the GIL. Start with ``shipbs.simulate(shipbs.paper_scenario())``.
 """
+
 from . import _core, metrics
 from ._core import (
-    ActuatorSystem,
     ActuatorLimits,
+    ActuatorSystem,
     ConstantDisturbance,
     Controller,
     ControllerOutput,
@@ -18,8 +19,8 @@ from ._core import (
     DampingEntry,
     Disturbance,
     DisturbanceObserverParams,
-    FilterCompensatorParams,
     Environment,
+    FilterCompensatorParams,
     FilterErrorCompensator,
     FiniteTimeDisturbanceObserver,
     L1QuadraticSolver3,
@@ -30,9 +31,9 @@ from ._core import (
     Reference,
     SampledDisturbance,
     SampledReference,
+    SaturationAwareParams,
     SimulationConfig,
     SinusoidalDisturbance,
-    SaturationAwareParams,
     ThrustAllocator,
     VesselModel,
     VesselParams,
@@ -45,11 +46,20 @@ from ._core import (
     ssa,
     status_message,
 )
+from .actuators import lab_scenario
 from .results import LOG_FIELDS, RunSummary, SimulationResult
 from .scenario import Gains, Scenario, paper_scenario
-from .simulation import CONTROLLERS, NOISE_GENERATORS, ScoredRun, controller_params, make_controller, simulate, simulate_many, stage_grid
+from .simulation import (
+    CONTROLLERS,
+    NOISE_GENERATORS,
+    ScoredRun,
+    controller_params,
+    make_controller,
+    simulate,
+    simulate_many,
+    stage_grid,
+)
 
-from .actuators import lab_scenario
 # The function shadows its subpackage as an attribute of the package (shipbs.sweep(...));
 # `from shipbs.sweep import ...` still reaches the subpackage.
 from .sweep import SweepResult, sweep
@@ -61,5 +71,60 @@ __version__ = _core.__version__
 Status = _core.Status
 
 __all__ = [
-    "ActuatorLimits", "DampingCoefficients", "DampingEntry", "VesselParams", "CONTROLLERS", "ConstantDisturbance", "Controller", "ControllerOutput", "ControllerParams", "Disturbance", "DisturbanceObserverParams", "Environment", "FilterCompensatorParams", "LOG_FIELDS", "LevantDifferentiatorParams", "SimulationConfig", "controller_params", "FilterErrorCompensator", "FiniteTimeDisturbanceObserver", "Gains", "L1QuadraticSolver3", "LevantDifferentiator", "PaperDisturbance", "PaperReference", "Reference", "RunSummary", "SampledDisturbance", "SampledReference", "Scenario", "SimulationResult", "SinusoidalDisturbance", "Status", "SweepResult", "metrics", "sweep", "VesselModel", "WaveDriftDisturbance", "WaypointTrajectory", "cybership2", "cybership2_skjetne2004", "integrate", "make_controller", "paper_scenario", "rotation", "simulate", "ssa", "stage_grid", "status_message", "NOISE_GENERATORS", "ScoredRun", "simulate_many", "ActuatorSystem", "CyberShip2Actuators", "ThrustAllocator", "lab_scenario", "SaturationAwareParams",
+    "ActuatorLimits",
+    "DampingCoefficients",
+    "DampingEntry",
+    "VesselParams",
+    "CONTROLLERS",
+    "ConstantDisturbance",
+    "Controller",
+    "ControllerOutput",
+    "ControllerParams",
+    "Disturbance",
+    "DisturbanceObserverParams",
+    "Environment",
+    "FilterCompensatorParams",
+    "LOG_FIELDS",
+    "LevantDifferentiatorParams",
+    "SimulationConfig",
+    "controller_params",
+    "FilterErrorCompensator",
+    "FiniteTimeDisturbanceObserver",
+    "Gains",
+    "L1QuadraticSolver3",
+    "LevantDifferentiator",
+    "PaperDisturbance",
+    "PaperReference",
+    "Reference",
+    "RunSummary",
+    "SampledDisturbance",
+    "SampledReference",
+    "Scenario",
+    "SimulationResult",
+    "SinusoidalDisturbance",
+    "Status",
+    "SweepResult",
+    "metrics",
+    "sweep",
+    "VesselModel",
+    "WaveDriftDisturbance",
+    "WaypointTrajectory",
+    "cybership2",
+    "cybership2_skjetne2004",
+    "integrate",
+    "make_controller",
+    "paper_scenario",
+    "rotation",
+    "simulate",
+    "ssa",
+    "stage_grid",
+    "status_message",
+    "NOISE_GENERATORS",
+    "ScoredRun",
+    "simulate_many",
+    "ActuatorSystem",
+    "CyberShip2Actuators",
+    "ThrustAllocator",
+    "lab_scenario",
+    "SaturationAwareParams",
 ]

@@ -4,6 +4,7 @@ The C++ pieces are ``CyberShip2Actuators``, ``ThrustAllocator`` and ``ActuatorSy
 (from ``shipbs._core``); this module adds the saturation-aware defaults and the lab
 scenario preset (docs/actuators.md).
 """
+
 from __future__ import annotations
 
 import math
@@ -39,12 +40,15 @@ def saturation_defaults(limits: Mapping[str, Any], vessel: _core.VesselModel) ->
     """beta_max = BETA_MAX; beta_rate_max = ACCELERATION_FACTOR * magnitude / diag(M)
     (infinite without a magnitude limit)."""
     magnitude = np.broadcast_to(np.asarray(limits.get("magnitude", math.inf), dtype=float), 3)
-    return {"beta_max": np.array(BETA_MAX),
-            "beta_rate_max": ACCELERATION_FACTOR * magnitude / np.diag(np.asarray(vessel.M))}
+    return {
+        "beta_max": np.array(BETA_MAX),
+        "beta_rate_max": ACCELERATION_FACTOR * magnitude / np.diag(np.asarray(vessel.M)),
+    }
 
 
-def saturation_options(spec: bool | Mapping[str, Any] | None, limits: Mapping[str, Any],
-                       vessel: _core.VesselModel) -> dict[str, Any]:
+def saturation_options(
+    spec: bool | Mapping[str, Any] | None, limits: Mapping[str, Any], vessel: _core.VesselModel
+) -> dict[str, Any]:
     """Keyword arguments of _core.make_controller for ``saturation_aware``."""
     if spec is None or spec is False:
         return {}

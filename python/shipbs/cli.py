@@ -3,6 +3,7 @@
 Every command checks its options before it starts: a mistake is one line on stderr naming
 the option and the value, with exit status 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,6 +45,7 @@ class Parser(argparse.ArgumentParser):
 
 # -- option types: argparse names the option in the error ("argument --dt: ...") -----------
 
+
 def _number(text: str) -> float:
     try:
         return float(text)
@@ -81,27 +83,50 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     from .simulation import CONTROLLERS
 
     p = sub.add_parser(
-        "run", help="simulate the paper scenario once and print a metrics summary",
+        "run",
+        help="simulate the paper scenario once and print a metrics summary",
         description="Simulate the paper scenario (SPEC §9) with one controller and print a short "
-                    "metrics summary; exit status 1 if the plant diverged.",
+        "metrics summary; exit status 1 if the plant diverged.",
         epilog="example: shipbs run --controller singular --s 10 --duration 60 --save run.npz",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("--controller", default="nonsingular",
-                   choices=CONTROLLERS, help="the control law")
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    p.add_argument("--controller", default="nonsingular", choices=CONTROLLERS, help="the control law")
     p.add_argument("--duration", type=positive_float, default=300.0, help="simulated time [s]")
     p.add_argument("--dt", type=positive_float, default=1e-3, help="controller sample period h [s]")
     p.add_argument("--substeps", type=positive_int, default=1, help="plant RK4 steps per sample")
-    p.add_argument("--discretization", default="implicit", choices=_core.DISCRETIZATIONS,
-                   help="of the observer, command filter and compensator")
+    p.add_argument(
+        "--discretization",
+        default="implicit",
+        choices=_core.DISCRETIZATIONS,
+        help="of the observer, command filter and compensator",
+    )
     p.add_argument("--s", type=positive_float, default=1.0, metavar="S", help="the gains s1 = s2 = S")
-    p.add_argument("--noise", type=nonnegative_float, default=0.0, metavar="STD",
-                   help="measurement noise std on eta and nu (0: none)")
-    p.add_argument("--disturbance", default="paper", choices=["paper", "paper_tenth", "zero"],
-                   help="the disturbance: (50), (50)/10 or none")
-    p.add_argument("--save", default=None, metavar="PATH",
-                   help="save the result: PATH ending in .npz (all arrays, SimulationResult.load) or .csv")
-    p.add_argument("mission", nargs="?", default=None, metavar="MISSION.toml",
-                   help="run a mission file instead (shipbs.mission; the options above do not apply)")
+    p.add_argument(
+        "--noise",
+        type=nonnegative_float,
+        default=0.0,
+        metavar="STD",
+        help="measurement noise std on eta and nu (0: none)",
+    )
+    p.add_argument(
+        "--disturbance",
+        default="paper",
+        choices=["paper", "paper_tenth", "zero"],
+        help="the disturbance: (50), (50)/10 or none",
+    )
+    p.add_argument(
+        "--save",
+        default=None,
+        metavar="PATH",
+        help="save the result: PATH ending in .npz (all arrays, SimulationResult.load) or .csv",
+    )
+    p.add_argument(
+        "mission",
+        nargs="?",
+        default=None,
+        metavar="MISSION.toml",
+        help="run a mission file instead (shipbs.mission; the options above do not apply)",
+    )
     p.add_argument("--out", default=None, metavar="DIR", help="mission output directory (default: next to the file)")
     p.set_defaults(func=_run)
 
@@ -111,6 +136,7 @@ def _check_save(path: Optional[str]) -> None:
     if path is None:
         return
     from .files import check_writable_file
+
     if Path(path).suffix not in SAVE_SUFFIXES:
         raise ValueError(f"--save {path!r} must end in .npz or .csv (the format is chosen by the suffix)")
     check_writable_file(path, "--save")
@@ -119,6 +145,7 @@ def _check_save(path: Optional[str]) -> None:
 def _run(args: argparse.Namespace) -> int:
     if args.mission:
         from shipbs.mission.runner import main
+
         return main(args.mission, args.out)
     try:
         _check_save(args.save)
@@ -129,8 +156,15 @@ def _run(args: argparse.Namespace) -> int:
     sc = shipbs.paper_scenario().replace(disturbance=args.disturbance)
     sc = sc.replace(gains=sc.gains.replace(s1=args.s, s2=args.s))
     start = time.perf_counter()
-    r = shipbs.simulate(sc, args.controller, dt=args.dt, substeps=args.substeps, duration=args.duration,
-                        discretization=args.discretization, noise_std=args.noise or None)
+    r = shipbs.simulate(
+        sc,
+        args.controller,
+        dt=args.dt,
+        substeps=args.substeps,
+        duration=args.duration,
+        discretization=args.discretization,
+        noise_std=args.noise or None,
+    )
     wall = time.perf_counter() - start
     print(r.summary())
     print(f"wall time {wall:.2f} s")
@@ -149,19 +183,23 @@ def usage_error(command: str, message: str) -> int:
 def _lazy(module: str) -> Callable[[argparse.Namespace], int]:
     def run(args: argparse.Namespace) -> int:
         return int(importlib.import_module(module).main(args) or 0)
+
     return run
 
 
 def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
-    parser = Parser(prog="shipbs", description=DESCRIPTION, epilog=EPILOG,
-                    formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = Parser(
+        prog="shipbs", description=DESCRIPTION, epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     from . import __version__
+
     parser.add_argument("--version", action="version", version=f"shipbs {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_run(sub)
     for name, (module, help_text) in LAZY_COMMANDS.items():
-        p = sub.add_parser(name, help=help_text, description=help_text,
-                           formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        p = sub.add_parser(
+            name, help=help_text, description=help_text, formatter_class=argparse.ArgumentDefaultsHelpFormatter
+        )
         if name == _command(argv):
             try:
                 importlib.import_module(module).add_arguments(p)

@@ -5,6 +5,7 @@ then renamed over the target (``os.replace``, atomic on POSIX and Windows). A fa
 any point (a full disk, a serialiser that raises, Ctrl-C) removes the temporary file and
 leaves an existing target exactly as it was.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -81,8 +82,7 @@ def check_writable_file(path: PathLike, option: str) -> Path:
         with tempfile.TemporaryFile(dir=parent):
             pass
     except OSError as e:
-        raise ValueError(f"{option} {str(p)!r}: directory {str(parent)!r} is not writable "
-                         f"({e.strerror or e})") from None
+        raise ValueError(
+            f"{option} {str(p)!r}: directory {str(parent)!r} is not writable ({e.strerror or e})"
+        ) from None
     return p
-
-

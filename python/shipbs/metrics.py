@@ -15,6 +15,7 @@ Conventions, chosen so that each number means one thing:
 - A settling time is the first logged time after which the error stays below
   the threshold for the rest of the log; ``inf`` if the last sample is not below.
 """
+
 from __future__ import annotations
 
 import math
@@ -44,6 +45,7 @@ __all__ = [
     "headline",
     "from_scores",
 ]
+
 
 def _snake(name: str) -> str:
     return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
@@ -160,7 +162,7 @@ def high_frequency_rms(t: Any, x: Any, window: float = 1.0, after: Optional[floa
     c = np.concatenate([np.zeros((1, x.shape[1])), np.cumsum(x, axis=0)])
     width = 2 * half + 1
     mean = (c[width:] - c[:-width]) / width  # mean of x[k - half .. k + half], k = half .. N-1-half
-    residual = x[half:x.shape[0] - half] - mean
+    residual = x[half : x.shape[0] - half] - mean
     return np.sqrt(np.mean(np.square(residual), axis=0))
 
 
@@ -174,19 +176,19 @@ def control_energy(t: Any, tau: Any) -> float:
 def status_counts(status: Any) -> Dict[str, int]:
     """Number of samples per non-Ok status name (Ok itself is left out)."""
     codes, counts = np.unique(np.asarray(status).astype(int), return_counts=True)
-    return {
-        STATUS_NAMES.get(int(c), f"status_{int(c)}"): int(n)
-        for c, n in zip(codes, counts)
-        if c != 0
-    }
+    return {STATUS_NAMES.get(int(c), f"status_{int(c)}"): int(n) for c, n in zip(codes, counts) if c != 0}
 
 
 def metric_names(after: float = 20.0, thresholds=(1e-2, 1e-3)) -> list[str]:
     """The keys of :func:`summarize`, in its order (the columns of a sweep table)."""
     names = []
     for name, unit in (("pos", "m"), ("psi", "rad")):
-        names += [f"rms_{name}_{unit}", f"max_{name}_{unit}", f"rms_{name}_after{after:g}s_{unit}",
-                  f"max_{name}_after{after:g}s_{unit}"]
+        names += [
+            f"rms_{name}_{unit}",
+            f"max_{name}_{unit}",
+            f"rms_{name}_after{after:g}s_{unit}",
+            f"max_{name}_after{after:g}s_{unit}",
+        ]
         names += [f"settle_{name}_{thr:g}_s" for thr in thresholds]
     names += [f"peak_tau{i}" for i in (1, 2, 3)] + [f"tv_tau{i}_per_s" for i in (1, 2, 3)] + ["energy_N2s"]
     names += [f"rms_d_err{i}_after{after:g}s" for i in (1, 2, 3)]

@@ -1,5 +1,6 @@
 """SimulationResult.plot(): one figure for a quick look at a run (matplotlib, object API only,
 so it works without a display and leaves pyplot's state alone)."""
+
 from __future__ import annotations
 
 from typing import Any, Optional
@@ -48,6 +49,7 @@ def plot_result(r: Any, path: Optional[Any] = None):
         import io
 
         from .files import write_bytes
+
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=100)
         write_bytes(path, buf.getvalue())

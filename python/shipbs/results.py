@@ -1,4 +1,5 @@
 """SimulationResult: the logged arrays of one closed-loop run, with save/load and CSV."""
+
 from __future__ import annotations
 
 import functools
@@ -54,8 +55,9 @@ class SimulationResult:
 
     # t (N,), status (N,) int32 and each logged field of VECTOR_FIELDS (N, 3) are attributes.
 
-    def __init__(self, arrays: dict[str, np.ndarray], controller: str, dt: float,
-                 config: dict[str, Any], counts: dict[str, Any]) -> None:
+    def __init__(
+        self, arrays: dict[str, np.ndarray], controller: str, dt: float, config: dict[str, Any], counts: dict[str, Any]
+    ) -> None:
         missing = [k for k in ("t", "status") if k not in arrays]
         if missing:
             raise ValueError(f"arrays is missing {missing}")
@@ -77,8 +79,10 @@ class SimulationResult:
 
     def __getattr__(self, name: str) -> Any:  # only reached for attributes not set
         if name in _ALL_FIELDS:
-            raise AttributeError(f"{name} was not logged in this run: simulate(..., fields=[...]) "
-                                 f"kept {', '.join(self.__dict__.get('fields', ()))}")
+            raise AttributeError(
+                f"{name} was not logged in this run: simulate(..., fields=[...]) "
+                f"kept {', '.join(self.__dict__.get('fields', ()))}"
+            )
         raise AttributeError(name)
 
     # -- metrics used by the summary and the CLI
@@ -89,15 +93,19 @@ class SimulationResult:
         self._require(SCORED_FIELDS, "metrics()")
         end = float(self.t[-1]) if len(self.t) else math.nan
         if not end >= after:
-            raise ValueError(f"metrics(after={after!r}): the run ends at t = {end:g} s, so no sample has "
-                             f"t >= {after!r}; give after <= {end:g}")
+            raise ValueError(
+                f"metrics(after={after!r}): the run ends at t = {end:g} s, so no sample has "
+                f"t >= {after!r}; give after <= {end:g}"
+            )
         return metrics.headline({k: getattr(self, k) for k in self.fields}, after)
 
     def _require(self, names: Sequence[str], what: str) -> None:
         missing = [k for k in names if k not in self.fields]
         if missing:
-            raise ValueError(f"{what} needs {', '.join(missing)}, which this run did not log "
-                             f"(simulate(..., fields=[...]) kept {', '.join(self.fields)})")
+            raise ValueError(
+                f"{what} needs {', '.join(missing)}, which this run did not log "
+                f"(simulate(..., fields=[...]) kept {', '.join(self.fields)})"
+            )
 
     # -- a quick look
     def plot(self, path: Optional[PathLike] = None):
@@ -106,6 +114,7 @@ class SimulationResult:
         ``path`` too when given); needs matplotlib."""
         self._require(PLOTTED_FIELDS, "plot()")
         from .quicklook import plot_result  # matplotlib is optional: imported on use
+
         return plot_result(self, path)
 
     def to_pandas(self):
@@ -123,9 +132,11 @@ class SimulationResult:
         s = self.summary
         end = self.t[-1] if len(self.t) else 0.0
         flag = " diverged" if s.get("plant_diverged") else ""
-        return (f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
-                f"errors={self.error_count()}"
-                f"{flag}>")
+        return (
+            f"<SimulationResult {self.controller} rows={len(self.t)} t_end={end:g} dt={self.dt:g} "
+            f"errors={self.error_count()}"
+            f"{flag}>"
+        )
 
     def error_count(self) -> int:
         """Samples with an error status (every negative Status of the bound enum)."""
@@ -143,8 +154,9 @@ class SimulationResult:
         path = npz_path(path)
         meta = {"controller": self.controller, "dt": self.dt, "config": self.config, "summary": dict(self.summary)}
         with atomic_open(path, "wb") as f:
-            np.savez_compressed(f, **{k: getattr(self, k) for k in self.fields},
-                                _meta=np.array(json.dumps(meta, default=jsonable)))
+            np.savez_compressed(
+                f, **{k: getattr(self, k) for k in self.fields}, _meta=np.array(json.dumps(meta, default=jsonable))
+            )
         return path
 
     @classmethod
@@ -152,8 +164,10 @@ class SimulationResult:
         """Read a file written by save(); ValueError for any other .npz file."""
         with np.load(Path(path), allow_pickle=False) as f:
             if "_meta" not in f.files or not {"t", "status"} <= set(f.files):
-                raise ValueError(f"{path} was not written by SimulationResult.save (it holds "
-                                 f"{', '.join(f.files) or 'nothing'}; expected _meta, t, status, ...)")
+                raise ValueError(
+                    f"{path} was not written by SimulationResult.save (it holds "
+                    f"{', '.join(f.files) or 'nothing'}; expected _meta, t, status, ...)"
+                )
             meta = json.loads(str(f["_meta"]))
             arrays = {k: f[k] for k in _ALL_FIELDS if k in f.files}
         return cls(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
@@ -197,9 +211,11 @@ def _summary_text(controller: str, dt: float, a: dict[str, np.ndarray], s: dict[
         lines.append("stopped early")
     if len(t) and t[-1] > 20.0 and {"eta", "eta_d", "d", "d_hat", "tau"} <= set(a):
         m = metrics.headline(a, 20.0)
-        lines.append(f"after 20 s: max position error {m['max_position_error']:.3g} m, "
-                     f"max heading error {m['max_heading_error']:.3g} rad, "
-                     f"max RMS(d - d_hat) {m['rms_d_error']:.3g}")
+        lines.append(
+            f"after 20 s: max position error {m['max_position_error']:.3g} m, "
+            f"max heading error {m['max_heading_error']:.3g} rad, "
+            f"max RMS(d - d_hat) {m['rms_d_error']:.3g}"
+        )
         lines.append(f"peak |tau| after 5 s: {m['peak_abs_tau_after_5s']:.4g}")
     return "\n".join(lines)
 

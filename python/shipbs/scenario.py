@@ -5,6 +5,7 @@ observer and filter structs, by their flat names: kappa1, l1, ...), read from it
 a gain added in C++ appears here, in sweeps and in the TOML schema with no other edit, and
 its default is the C++ one.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -42,9 +43,13 @@ def _gain_defaults() -> dict[str, Any]:
     derivative), limits, saturation and discretizations aside (simulate(limits=..., saturation_aware=...,
     discretization=...) set those)."""
     paths = _core.ControllerParams.FLAT_FIELDS
-    return {name: _plain_gain(v) for name, v in flat_values(_core.ControllerParams()).items()
-            if paths[name][0] not in ("limits", "saturation") and not name.endswith("discretization")
-            and isinstance(v, (float, np.ndarray, str))}
+    return {
+        name: _plain_gain(v)
+        for name, v in flat_values(_core.ControllerParams()).items()
+        if paths[name][0] not in ("limits", "saturation")
+        and not name.endswith("discretization")
+        and isinstance(v, (float, np.ndarray, str))
+    }
 
 
 GAIN_DEFAULTS = _gain_defaults()
@@ -98,8 +103,14 @@ class Gains:
         return (_gains_from_values, (self._values,))
 
     @classmethod
-    def robust(cls, noise_std: Any = 1e-3, dt: float = 1e-3, *, alpha_ddot_bound: float = 4.0,
-               disturbance_rate_bound: float = 6.0 / 1.1) -> "Gains":
+    def robust(
+        cls,
+        noise_std: Any = 1e-3,
+        dt: float = 1e-3,
+        *,
+        alpha_ddot_bound: float = 4.0,
+        disturbance_rate_bound: float = 6.0 / 1.1,
+    ) -> "Gains":
         """The "robust" preset of the nonsingular law for measurement noise ``noise_std`` (what
         shipbs.simulate takes: a float, {"eta": ..., "nu": ...} or {"position", "heading",
         "velocity", "yaw_rate"}) at sample period ``dt``: the C++ robust_gains (docs/noise.md).
@@ -109,15 +120,21 @@ class Gains:
 
         sigma = noise_per_signal(noise_std)
         params = _core.robust_gains(
-            sigma_position=max(sigma["position"]), sigma_heading=sigma["heading"],
-            sigma_velocity=max(sigma["velocity"]), sigma_yaw_rate=sigma["yaw_rate"], h=dt,
-            alpha_ddot_bound=alpha_ddot_bound, disturbance_rate_bound=disturbance_rate_bound)
+            sigma_position=max(sigma["position"]),
+            sigma_heading=sigma["heading"],
+            sigma_velocity=max(sigma["velocity"]),
+            sigma_yaw_rate=sigma["yaw_rate"],
+            h=dt,
+            alpha_ddot_bound=alpha_ddot_bound,
+            disturbance_rate_bound=disturbance_rate_bound,
+        )
         values = flat_values(params)
         return cls(**{k: _plain_gain(values[k]) for k in GAIN_DEFAULTS})
 
 
 def _gains_from_values(values: dict[str, Any]) -> Gains:
     return Gains(**values)
+
 
 ReferenceSpec = Union[str, Callable[[float], Any], _core.Reference, dict]
 DisturbanceSpec = Union[str, None, "np.typing.ArrayLike", Callable[[float], Any], _core.Disturbance, dict]

@@ -10,6 +10,7 @@ state estimator ("ekf" or "passive_observer") in front of the controller (docs/s
 q_b, r_eta, r_nu, p0_eta, p0_nu, p0_b, or the passive observer's bandwidth and
 bias_time_constant (scalars or length 3).
 """
+
 from __future__ import annotations
 
 import math
@@ -66,8 +67,9 @@ def _channel(spec: Mapping[str, Any] | None, name: str) -> dict[str, Any]:
         f"{name}_noise_std": _vec(c.get("noise_std", 0.0), f"sensor[{name!r}]['noise_std']"),
         f"{name}_bias": _vec(c.get("bias", 0.0), f"sensor[{name!r}]['bias']"),
         f"{name}_delay": int(delay),
-        f"{name}_dropout": np.array([_number(d.get(k, 0.0), f"sensor[{name!r}]['dropout'][{k!r}]")
-                                     for k in ("period", "start", "duration")]),
+        f"{name}_dropout": np.array(
+            [_number(d.get(k, 0.0), f"sensor[{name!r}]['dropout'][{k!r}]") for k in ("period", "start", "duration")]
+        ),
         f"{name}_dropout_rate": _number(d.get("rate", 0.0), f"sensor[{name!r}]['dropout']['rate']"),
     }
 
@@ -92,11 +94,11 @@ def estimator_parameters(estimator: str | Mapping[str, Any]) -> tuple[str, dict[
     return kind, {k: _vec(v, f"estimator[{k!r}]") for k, v in params.items()}
 
 
-def sensing_config(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None,
-                   dt: float, model: _core.VesselModel) -> _core.SensingConfig:
+def sensing_config(
+    sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None, dt: float, model: _core.VesselModel
+) -> _core.SensingConfig:
     """The checked C++ SensingConfig of a run (ValueError naming a bad field)."""
-    spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"),
-                 "sensor")
+    spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"), "sensor")
     seed = spec.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"sensor['seed'] must be an int >= 0, got {seed!r}")
@@ -105,20 +107,31 @@ def sensing_config(sensor: Mapping[str, Any] | None, estimator: str | Mapping[st
         raise ValueError(f"dt must be > 0 and finite, got {dt!r}")
     velocity = spec.get("velocity")
     return _core.SensingConfig(
-        dt=float(dt), **_channel(spec.get("pose", {}), "pose"), velocity_enabled=velocity is not None,
+        dt=float(dt),
+        **_channel(spec.get("pose", {}), "pose"),
+        velocity_enabled=velocity is not None,
         **{k: v for k, v in _channel(velocity, "velocity").items()},
-        wrap_heading=bool(spec.get("wrap_heading", True)), seed=int(seed), estimator=kind, **params, model=model)
+        wrap_heading=bool(spec.get("wrap_heading", True)),
+        seed=int(seed),
+        estimator=kind,
+        **params,
+        model=model,
+    )
 
 
 def describe(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None) -> dict[str, Any]:
     """A JSON-able record of the sensing setup, for a result's config."""
+
     def plain(v: Any) -> Any:
         if isinstance(v, Mapping):
             return {k: plain(x) for k, x in v.items()}
         if isinstance(v, np.ndarray):
             return v.tolist()
         return v
+
     kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
     keep = DEFAULTS[kind]
-    return {"sensor": plain(sensor if sensor is not None else {"pose": {}}),
-            "estimator": {"kind": kind, **{k: params[k].tolist() for k in keep}}}
+    return {
+        "sensor": plain(sensor if sensor is not None else {"pose": {}}),
+        "estimator": {"kind": kind, **{k: params[k].tolist() for k in keep}},
+    }

@@ -1,4 +1,5 @@
 """shipbs.simulate: the closed loop of a Scenario, run in C++ with the GIL released."""
+
 from __future__ import annotations
 
 import inspect
@@ -15,8 +16,11 @@ from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 CONTROLLERS: tuple[str, ...] = _core.CONTROLLERS
 # The measurement-noise generators (SimulationConfig.noise_generator): docs/monte_carlo.md.
 NOISE_GENERATORS: tuple[str, ...] = _core.NOISE_GENERATORS
-_COMPONENTS = {"observer": "observer_discretization", "filter": "filter_discretization",
-               "compensator": "compensator_discretization"}
+_COMPONENTS = {
+    "observer": "observer_discretization",
+    "filter": "filter_discretization",
+    "compensator": "compensator_discretization",
+}
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
@@ -26,11 +30,14 @@ def _bytes_per_row(fields: Sequence[str]) -> int:
     return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
 
 
-def controller_params(gains: Union[None, str, Gains, Mapping[str, Any]] = None,
-                      discretization: Union[str, Mapping[str, str]] = "implicit",
-                      limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
-                      saturation_aware: Union[bool, Mapping[str, Any], None] = False,
-                      **gain_values: Any) -> _core.ControllerParams:
+def controller_params(
+    gains: Union[None, str, Gains, Mapping[str, Any]] = None,
+    discretization: Union[str, Mapping[str, str]] = "implicit",
+    limits: Optional[Mapping[str, Any]] = None,
+    use_true_disturbance: bool = False,
+    saturation_aware: Union[bool, Mapping[str, Any], None] = False,
+    **gain_values: Any,
+) -> _core.ControllerParams:
     """The C++ ControllerParams of make_controller's arguments (types and shapes checked here,
     values by the C++ check() when the controller is built)."""
     values = _gains(gains).as_dict()
@@ -44,20 +51,27 @@ def controller_params(gains: Union[None, str, Gains, Mapping[str, Any]] = None,
         values[key] = value  # "magnitude" / "rate": the flat names of ControllerParams.limits
     values["use_true_disturbance"] = use_true_disturbance
     from .actuators import saturation_options  # the saturation-aware defaults live there
+
     # beta_rate_max defaults from tau_max / diag(M) of CyberShip II (pass a dict for another vessel)
     sat = saturation_options(saturation_aware, _limits(limits), _core.cybership2())
     if sat:
-        values["saturation"] = _core.SaturationAwareParams(enabled=True, beta_max=sat["beta_max"],
-                                                           beta_rate_max=sat["beta_rate_max"])
+        values["saturation"] = _core.SaturationAwareParams(
+            enabled=True, beta_max=sat["beta_max"], beta_rate_max=sat["beta_rate_max"]
+        )
     return _core.ControllerParams(**values)
 
 
-def make_controller(name: str = "nonsingular", model: Optional[_core.VesselModel] = None, *,
-                    gains: Union[None, str, Gains, Mapping[str, Any]] = None,
-                    discretization: Union[str, Mapping[str, str]] = "implicit",
-                    limits: Optional[Mapping[str, Any]] = None, use_true_disturbance: bool = False,
-                    saturation_aware: Union[bool, Mapping[str, Any], None] = False,
-                    **gain_values: Any) -> _core.Controller:
+def make_controller(
+    name: str = "nonsingular",
+    model: Optional[_core.VesselModel] = None,
+    *,
+    gains: Union[None, str, Gains, Mapping[str, Any]] = None,
+    discretization: Union[str, Mapping[str, str]] = "implicit",
+    limits: Optional[Mapping[str, Any]] = None,
+    use_true_disturbance: bool = False,
+    saturation_aware: Union[bool, Mapping[str, Any], None] = False,
+    **gain_values: Any,
+) -> _core.Controller:
     """A controller by name (one of CONTROLLERS): "traditional" (46), "singular" (47),
     "nonsingular" (S-5) or "paper_literal" ((38) as printed). Gains from ``gains`` (a Gains)
     updated by keyword values (k1=..., l2=..., scalars or length-3); defaults are the paper's.
@@ -107,15 +121,15 @@ def _gains(gains: Any, noise_std: Any = 1e-3, dt: float = 1e-3) -> Gains:
         if unknown:
             raise TypeError(f"gains has unknown gain(s) {', '.join(map(str, unknown))}; known: {', '.join(known)}")
         return Gains(**gains)
-    raise TypeError(f"gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', "
-                    f"got {type(gains).__name__}")
+    raise TypeError(
+        f"gains must be a shipbs.Gains, a dict of gain values, 'paper' or 'robust', got {type(gains).__name__}"
+    )
 
 
 def _discretization(spec: Union[str, Mapping[str, str]]) -> dict[str, str]:
     if isinstance(spec, str):
         if spec not in _core.DISCRETIZATIONS:
-            raise ValueError(f"discretization must be 'implicit' or 'explicit' (or a dict per component), "
-                             f"got {spec!r}")
+            raise ValueError(f"discretization must be 'implicit' or 'explicit' (or a dict per component), got {spec!r}")
         return dict.fromkeys(_COMPONENTS, spec)
     if isinstance(spec, Mapping):
         unknown = sorted(set(spec) - set(_COMPONENTS))
@@ -149,8 +163,10 @@ def _noise(spec: Any) -> tuple[Any, Any]:
         per_signal = set(spec) & set(NOISE_SIGNALS)
         unknown = sorted(set(spec) - {"eta", "nu"} - set(NOISE_SIGNALS))
         if unknown or (per_signal and set(spec) & {"eta", "nu"}):
-            raise ValueError(f"noise_std has unknown or mixed key(s) {sorted(spec)}; known: either "
-                             f"['eta', 'nu'] or {list(NOISE_SIGNALS)}")
+            raise ValueError(
+                f"noise_std has unknown or mixed key(s) {sorted(spec)}; known: either "
+                f"['eta', 'nu'] or {list(NOISE_SIGNALS)}"
+            )
         if per_signal:
             s = {k: _noise_scalar(spec.get(k, 0.0), k) for k in NOISE_SIGNALS}
             return ([s["position"], s["position"], s["heading"]], [s["velocity"], s["velocity"], s["yaw_rate"]])
@@ -170,8 +186,12 @@ def noise_per_signal(spec: Any) -> dict[str, Any]:
     """noise_std (any form simulate takes) as the std of each signal: "position" and
     "velocity" as pairs (x, y) and (u, v), "heading" and "yaw_rate" as floats."""
     eta, nu = (np.broadcast_to(np.asarray(v, dtype=float), 3) for v in _noise(spec))
-    return {"position": (float(eta[0]), float(eta[1])), "heading": float(eta[2]),
-            "velocity": (float(nu[0]), float(nu[1])), "yaw_rate": float(nu[2])}
+    return {
+        "position": (float(eta[0]), float(eta[1])),
+        "heading": float(eta[2]),
+        "velocity": (float(nu[0]), float(nu[1])),
+        "yaw_rate": float(nu[2]),
+    }
 
 
 def stage_grid(dt: float, substeps: int, duration: float) -> np.ndarray:
@@ -192,6 +212,7 @@ def _evaluate(fn: Callable, t: np.ndarray, width: int, name: str) -> np.ndarray:
     arrays and agrees with scalar calls at a few points, else one Python call per point (the
     cost noted in docs/python.md). The user's exception is raised again as ValueError naming
     the time; MemoryError and KeyboardInterrupt pass through untouched."""
+
     def call(x: Any, when: str) -> np.ndarray:
         try:
             return np.asarray(fn(x), dtype=float)
@@ -226,12 +247,12 @@ def _evaluate(fn: Callable, t: np.ndarray, width: int, name: str) -> np.ndarray:
         return scalar_rows(t)
     out = np.empty((len(t), width))
     for start in range(0, len(t), EVALUATION_CHUNK):
-        chunk = t[start:start + EVALUATION_CHUNK]
+        chunk = t[start : start + EVALUATION_CHUNK]
         v = rows(chunk)
         if v is None:  # vectorized on the probe, failing here: the error, with its times
             call(chunk, f"t in [{chunk[0]!r}, {chunk[-1]!r}]")
             raise ValueError(f"{name} returned a wrong shape for t in [{chunk[0]!r}, {chunk[-1]!r}]")
-        out[start:start + len(chunk)] = v
+        out[start : start + len(chunk)] = v
     return out
 
 
@@ -246,8 +267,9 @@ def _reference(spec: Any, grid: np.ndarray) -> _core.Reference:
         t0, h = _uniform(spec, "reference", ("eta", "eta_dot", "eta_ddot"))
         return _core.SampledReference(t0, h, spec["eta"], spec["eta_dot"], spec["eta_ddot"])
     if callable(spec):
-        v = _evaluate(lambda t: np.concatenate([np.asarray(a, dtype=float) for a in spec(t)], axis=0),
-                      grid, 9, "reference")
+        v = _evaluate(
+            lambda t: np.concatenate([np.asarray(a, dtype=float) for a in spec(t)], axis=0), grid, 9, "reference"
+        )
         return _core.SampledReference(0.0, grid[1] - grid[0], v[:, 0:3], v[:, 3:6], v[:, 6:9])
     raise TypeError(f"reference must be 'paper', a callable, a Reference or a dict, got {type(spec).__name__}")
 
@@ -261,8 +283,10 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
             return _core.PaperDisturbance(presets[spec])
         if spec == "zero":
             return _core.ConstantDisturbance(0.0)
-        raise ValueError(f"disturbance must be 'paper', 'paper_tenth', 'paper_lab', 'zero', a length-3 constant, "
-                         f"a callable, a Disturbance or a dict of samples, got {spec!r}")
+        raise ValueError(
+            f"disturbance must be 'paper', 'paper_tenth', 'paper_lab', 'zero', a length-3 constant, "
+            f"a callable, a Disturbance or a dict of samples, got {spec!r}"
+        )
     if isinstance(spec, _core.Disturbance):
         return spec
     if isinstance(spec, Mapping):
@@ -283,29 +307,40 @@ def _uniform(spec: Mapping, name: str, values: Sequence[str]) -> tuple[float, fl
     for key in values:
         n = len(np.asarray(spec[key]))
         if n != len(t):
-            raise ValueError(f"{name}[{key!r}] has {n} rows but {name}['t'] has {len(t)} times: "
-                             f"one value row per time")
+            raise ValueError(f"{name}[{key!r}] has {n} rows but {name}['t'] has {len(t)} times: one value row per time")
     h = np.diff(t)
     if not np.allclose(h, h[0], rtol=1e-9, atol=0.0) or h[0] <= 0:
         raise ValueError(f"{name}['t'] must be uniformly spaced and increasing")
     return float(t[0]), float(h[0])
 
 
-def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.Controller] = "nonsingular", *,
-             dt: Optional[float] = None, substeps: Optional[int] = None, integrator: Optional[str] = None,
-             discretization: Union[str, Mapping[str, str]] = "implicit", noise_std: Any = None,
-             seed: Optional[int] = None, decimation: Optional[int] = None, duration: Optional[float] = None,
-             plant: Optional[_core.VesselModel] = None, limits: Optional[Mapping[str, Any]] = None,
-             use_true_disturbance: bool = False, wrap_heading: Optional[bool] = None,
-             stop_on_error: Optional[bool] = None, fields: Optional[Sequence[str]] = None,
-             divergence_bound: Optional[float] = None,
-             config: Optional[_core.SimulationConfig] = None,
-             gains: Union[None, str, Gains] = None,
-             sensor: Optional[Mapping[str, Any]] = None,
-             estimator: Union[str, Mapping[str, Any], None] = None,
-             noise_generator: Optional[str] = None,
-             saturation_aware: Union[None, bool, Mapping[str, Any]] = None,
-             actuators: Optional[bool] = None) -> SimulationResult:
+def simulate(
+    scenario: Optional[Scenario] = None,
+    controller: Union[str, _core.Controller] = "nonsingular",
+    *,
+    dt: Optional[float] = None,
+    substeps: Optional[int] = None,
+    integrator: Optional[str] = None,
+    discretization: Union[str, Mapping[str, str]] = "implicit",
+    noise_std: Any = None,
+    seed: Optional[int] = None,
+    decimation: Optional[int] = None,
+    duration: Optional[float] = None,
+    plant: Optional[_core.VesselModel] = None,
+    limits: Optional[Mapping[str, Any]] = None,
+    use_true_disturbance: bool = False,
+    wrap_heading: Optional[bool] = None,
+    stop_on_error: Optional[bool] = None,
+    fields: Optional[Sequence[str]] = None,
+    divergence_bound: Optional[float] = None,
+    config: Optional[_core.SimulationConfig] = None,
+    gains: Union[None, str, Gains] = None,
+    sensor: Optional[Mapping[str, Any]] = None,
+    estimator: Union[str, Mapping[str, Any], None] = None,
+    noise_generator: Optional[str] = None,
+    saturation_aware: Union[None, bool, Mapping[str, Any]] = None,
+    actuators: Optional[bool] = None,
+) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
@@ -333,38 +368,87 @@ def simulate(scenario: Optional[Scenario] = None, controller: Union[str, _core.C
     controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
     be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
     """
-    run = _prepare(scenario, controller, dt=dt, substeps=substeps, integrator=integrator,
-                   discretization=discretization, noise_std=noise_std, seed=seed, decimation=decimation,
-                   duration=duration, plant=plant, limits=limits, use_true_disturbance=use_true_disturbance,
-                   wrap_heading=wrap_heading, stop_on_error=stop_on_error, fields=fields,
-                   divergence_bound=divergence_bound, config=config, gains=gains, sensor=sensor,
-                   estimator=estimator, noise_generator=noise_generator, saturation_aware=saturation_aware,
-                   actuators=actuators)
+    run = _prepare(
+        scenario,
+        controller,
+        dt=dt,
+        substeps=substeps,
+        integrator=integrator,
+        discretization=discretization,
+        noise_std=noise_std,
+        seed=seed,
+        decimation=decimation,
+        duration=duration,
+        plant=plant,
+        limits=limits,
+        use_true_disturbance=use_true_disturbance,
+        wrap_heading=wrap_heading,
+        stop_on_error=stop_on_error,
+        fields=fields,
+        divergence_bound=divergence_bound,
+        config=config,
+        gains=gains,
+        sensor=sensor,
+        estimator=estimator,
+        noise_generator=noise_generator,
+        saturation_aware=saturation_aware,
+        actuators=actuators,
+    )
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
-    arrays, counts = _core.run_closed_loop(*run.core_args, run.cfg, fields=list(run.logged),
-                                           sensing=run.sensing_cfg)
+    ctrl, plant_model, reference, disturbance, eta0, nu0 = run.core_args
+    arrays, counts = _core.run_closed_loop(
+        ctrl, plant_model, reference, disturbance, eta0, nu0, run.cfg, fields=list(run.logged), sensing=run.sensing_cfg
+    )
     return _result(run, arrays, counts)
 
 
 class _PreparedRun:
     """The checked inputs of one core run and what its SimulationResult records."""
 
-    def __init__(self, core_args: tuple, cfg: Any, logged: tuple, ctrl: Any, name: str, limits: Any,
-                 plant_differs: bool, sensing_cfg: Any = None, sensing_described: Any = None) -> None:
+    def __init__(
+        self,
+        core_args: tuple,
+        cfg: Any,
+        logged: tuple,
+        ctrl: Any,
+        name: str,
+        limits: Any,
+        plant_differs: bool,
+        sensing_cfg: Any = None,
+        sensing_described: Any = None,
+    ) -> None:
         self.core_args, self.cfg, self.logged, self.ctrl, self.name = core_args, cfg, logged, ctrl, name
         self.limits, self.plant_differs = limits, plant_differs
         self.sensing_cfg, self.sensing_described = sensing_cfg, sensing_described
 
 
-def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controller], *, dt: Optional[float],
-             substeps: Optional[int], integrator: Optional[str], discretization: Union[str, Mapping[str, str]],
-             noise_std: Any, seed: Optional[int], decimation: Optional[int], duration: Optional[float],
-             plant: Optional[_core.VesselModel], limits: Optional[Mapping[str, Any]], use_true_disturbance: bool,
-             wrap_heading: Optional[bool], stop_on_error: Optional[bool], fields: Optional[Sequence[str]],
-             divergence_bound: Optional[float], config: Optional[_core.SimulationConfig],
-             gains: Union[None, str, Gains], sensor: Optional[Mapping[str, Any]],
-             estimator: Union[str, Mapping[str, Any], None], noise_generator: Optional[str],
-             saturation_aware: Union[None, bool, Mapping[str, Any]], actuators: Optional[bool]) -> _PreparedRun:
+def _prepare(
+    scenario: Optional[Scenario],
+    controller: Union[str, _core.Controller],
+    *,
+    dt: Optional[float],
+    substeps: Optional[int],
+    integrator: Optional[str],
+    discretization: Union[str, Mapping[str, str]],
+    noise_std: Any,
+    seed: Optional[int],
+    decimation: Optional[int],
+    duration: Optional[float],
+    plant: Optional[_core.VesselModel],
+    limits: Optional[Mapping[str, Any]],
+    use_true_disturbance: bool,
+    wrap_heading: Optional[bool],
+    stop_on_error: Optional[bool],
+    fields: Optional[Sequence[str]],
+    divergence_bound: Optional[float],
+    config: Optional[_core.SimulationConfig],
+    gains: Union[None, str, Gains],
+    sensor: Optional[Mapping[str, Any]],
+    estimator: Union[str, Mapping[str, Any], None],
+    noise_generator: Optional[str],
+    saturation_aware: Union[None, bool, Mapping[str, Any]],
+    actuators: Optional[bool],
+) -> _PreparedRun:
     """Checks simulate()'s arguments and builds the core objects of the run."""
     sc = scenario if scenario is not None else Scenario()
     if not isinstance(sc, Scenario):
@@ -372,51 +456,81 @@ def _prepare(scenario: Optional[Scenario], controller: Union[str, _core.Controll
     if config is not None and not isinstance(config, _core.SimulationConfig):
         raise TypeError(f"config must be a shipbs.SimulationConfig, got {type(config).__name__}")
     noise_eta, noise_nu = _noise(noise_std)
-    changes = {"dt": dt, "substeps": substeps, "integrator": integrator, "seed": seed, "decimation": decimation,
-               "wrap_measured_heading": wrap_heading, "stop_on_error": stop_on_error,
-               "divergence_bound": divergence_bound, "noise_eta_std": noise_eta, "noise_nu_std": noise_nu,
-               "noise_generator": noise_generator}
+    changes = {
+        "dt": dt,
+        "substeps": substeps,
+        "integrator": integrator,
+        "seed": seed,
+        "decimation": decimation,
+        "wrap_measured_heading": wrap_heading,
+        "stop_on_error": stop_on_error,
+        "divergence_bound": divergence_bound,
+        "noise_eta_std": noise_eta,
+        "noise_nu_std": noise_nu,
+        "noise_generator": noise_generator,
+    }
     act = sc.actuators if actuators is None else actuators
     if not isinstance(act, bool):
         raise TypeError(f"actuators must be a bool, got {type(act).__name__}")
     if act:
         changes["drive_through_actuators"] = True  # SPEC §12: the plant gets what the actuators deliver
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
-        duration=sc.duration if duration is None else duration,
-        **{k: v for k, v in changes.items() if v is not None})
+        duration=sc.duration if duration is None else duration, **{k: v for k, v in changes.items() if v is not None}
+    )
     cfg.check()  # the C++ check(): ValueError naming the field and its value
     logged = _fields(fields, sensor is not None or estimator is not None)
     sensing_cfg = None
     if sensor is not None or estimator is not None:
         if noise_std is not None or wrap_heading:
-            raise ValueError("noise_std and wrap_heading configure the full-state measurement; with a sensor, "
-                             "give its noise_std and wrap_heading in sensor=...")
+            raise ValueError(
+                "noise_std and wrap_heading configure the full-state measurement; with a sensor, "
+                "give its noise_std and wrap_heading in sensor=..."
+            )
         sensing_cfg = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
     rows = int(round(cfg.duration / cfg.dt)) // cfg.decimation + 1
     if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
-        raise ValueError(f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
-                         f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
-                         f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration")
+        raise ValueError(
+            f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation} needs "
+            f"{rows * _bytes_per_row(logged)} bytes of log, more than MAX_LOG_BYTES = {MAX_LOG_BYTES} "
+            f"(shipbs.simulation.MAX_LOG_BYTES): raise decimation or shorten duration"
+        )
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
     if plant is not None and not isinstance(plant, _core.VesselModel):
         raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
     if isinstance(controller, _core.Controller):
-        if (discretization != "implicit" or limits is not None or use_true_disturbance or gains is not None
-                or saturation_aware is not None):
-            raise ValueError("discretization, limits, use_true_disturbance, gains and saturation_aware configure a "
-                             "controller built by simulate; pass them to make_controller when giving a Controller")
+        if (
+            discretization != "implicit"
+            or limits is not None
+            or use_true_disturbance
+            or gains is not None
+            or saturation_aware is not None
+        ):
+            raise ValueError(
+                "discretization, limits, use_true_disturbance, gains and saturation_aware configure a "
+                "controller built by simulate; pass them to make_controller when giving a Controller"
+            )
         ctrl, name = controller, controller.kind
     else:
         run_gains = sc.gains if gains is None else _gains(gains, noise_std, cfg.dt)
         limits = sc.limits if limits is None else limits
-        ctrl = make_controller(controller, sc.vessel, gains=run_gains, discretization=discretization,
-                               limits=limits, use_true_disturbance=use_true_disturbance,
-                               saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware)
+        ctrl = make_controller(
+            controller,
+            sc.vessel,
+            gains=run_gains,
+            discretization=discretization,
+            limits=limits,
+            use_true_disturbance=use_true_disturbance,
+            saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware,
+        )
         name = controller
-    needs_grid = callable(sc.reference) and not isinstance(sc.reference, _core.Reference) or \
-        callable(sc.disturbance) and not isinstance(sc.disturbance, _core.Disturbance)
+    needs_grid = (
+        callable(sc.reference)
+        and not isinstance(sc.reference, _core.Reference)
+        or callable(sc.disturbance)
+        and not isinstance(sc.disturbance, _core.Disturbance)
+    )
     grid = stage_grid(cfg.dt, cfg.substeps, cfg.duration) if needs_grid else np.zeros(2)
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
@@ -434,13 +548,20 @@ def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
     params = ctrl.params
     flat = flat_values(params)
     config_out = {
-        "dt": cfg.dt, "substeps": cfg.substeps, "integrator": cfg.integrator, "duration": cfg.duration,
+        "dt": cfg.dt,
+        "substeps": cfg.substeps,
+        "integrator": cfg.integrator,
+        "duration": cfg.duration,
         "discretization": {c: flat[k] for c, k in _COMPONENTS.items()},
         "noise_std": {"eta": cfg.noise_eta_std.tolist(), "nu": cfg.noise_nu_std.tolist()},
-        "seed": cfg.seed, "noise_generator": cfg.noise_generator, "decimation": cfg.decimation,
+        "seed": cfg.seed,
+        "noise_generator": cfg.noise_generator,
+        "decimation": cfg.decimation,
         "limits": limits,
-        "plant_differs": run.plant_differs, "use_true_disturbance": params.use_true_disturbance,
-        "wrap_heading": cfg.wrap_measured_heading, "stop_on_error": cfg.stop_on_error,
+        "plant_differs": run.plant_differs,
+        "use_true_disturbance": params.use_true_disturbance,
+        "wrap_heading": cfg.wrap_measured_heading,
+        "stop_on_error": cfg.stop_on_error,
         "divergence_bound": cfg.divergence_bound,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
         "sensing": run.sensing_described,
@@ -464,8 +585,15 @@ class ScoredRun:
         return f"ScoredRun({key}={self.metrics[key]:.3g}, samples={self.summary['samples']})"
 
 
-def simulate_many(runs: Iterable[Any], *, threads: Optional[int] = None, traces: bool = False,
-                  after: float = 20.0, thresholds: Sequence[float] = (1e-2, 1e-3), **common: Any) -> list[ScoredRun]:
+def simulate_many(
+    runs: Iterable[Any],
+    *,
+    threads: Optional[int] = None,
+    traces: bool = False,
+    after: float = 20.0,
+    thresholds: Sequence[float] = (1e-2, 1e-3),
+    **common: Any,
+) -> list[ScoredRun]:
     """Many closed loops in one call, on C++ worker threads with the GIL released.
 
     Each item of ``runs`` is a Scenario or a ``(Scenario, kwargs)`` pair; the kwargs are
@@ -487,8 +615,10 @@ def simulate_many(runs: Iterable[Any], *, threads: Optional[int] = None, traces:
         options = {**common, **kwargs}
         controller = options.pop("controller", "nonsingular")
         if options.get("sensor") is not None or options.get("estimator") is not None:
-            raise ValueError(f"runs[{i}]: simulate_many runs full-state measurement only; "
-                             "use simulate(..., sensor=..., estimator=...) for a run with a sensor")
+            raise ValueError(
+                f"runs[{i}]: simulate_many runs full-state measurement only; "
+                "use simulate(..., sensor=..., estimator=...) for a run with a sensor"
+            )
         try:
             prepared.append(_prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options}))
         except TypeError as e:
@@ -501,10 +631,16 @@ def simulate_many(runs: Iterable[Any], *, threads: Optional[int] = None, traces:
     for run, (arrays, counts, scores) in zip(prepared, outcomes):
         trace = _result(run, arrays, counts) if arrays is not None else None
         summary = trace.summary if trace is not None else RunSummary(counts)
-        results.append(ScoredRun(metrics.from_scores(scores, after=after, thresholds=thresholds), summary, trace,
-                                 float(scores["t_last"])))
+        results.append(
+            ScoredRun(
+                metrics.from_scores(scores, after=after, thresholds=thresholds), summary, trace, float(scores["t_last"])
+            )
+        )
     return results
 
 
-_SIMULATE_DEFAULTS = {name: p.default for name, p in inspect.signature(simulate).parameters.items()
-                      if p.kind is inspect.Parameter.KEYWORD_ONLY}
+_SIMULATE_DEFAULTS = {
+    name: p.default
+    for name, p in inspect.signature(simulate).parameters.items()
+    if p.kind is inspect.Parameter.KEYWORD_ONLY
+}

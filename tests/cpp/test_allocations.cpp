@@ -75,7 +75,7 @@ TEST_CASE("zero allocations across 1e5 samples of ClosedLoopSimulator::step, per
         ControllerParams p;
         p.limits.magnitude = Vec3(60.0, 60.0, 30.0);
         p.limits.rate = Vec3(1e4, 1e4, 1e4);
-        auto controller = make_controller(kind, model, p);                         // set-up: may allocate
+        auto controller = make_controller(kind, model, p);  // set-up: may allocate
         ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
         VesselState x0;
         x0.eta = Vec3(-0.5, 0.6, kPi / 4.0);
@@ -172,9 +172,9 @@ TEST_CASE("zero allocations in a mission: guidance, reference models, current an
         g.method = method;
         PathFollowingReference path(g, ReferenceModelParams{}, config.dt);
         SetpointReference setpoints({1.0, 50.0}, {Vec3(1, 1, 0), Vec3(0, 2, 1)}, ReferenceModelParams{}, config.dt);
-        for (FeedbackReference* feedback : {static_cast<FeedbackReference*>(&path),
-                                            static_cast<FeedbackReference*>(&setpoints),
-                                            static_cast<FeedbackReference*>(nullptr)}) {
+        for (FeedbackReference* feedback :
+             {static_cast<FeedbackReference*>(&path), static_cast<FeedbackReference*>(&setpoints),
+              static_cast<FeedbackReference*>(nullptr)}) {
             auto controller = make_controller(ControllerKind::Nonsingular, model);
             ClosedLoopSimulator sim(*controller, model, feedback ? static_cast<const Reference&>(unused) : trajectory,
                                     drift, config);

@@ -22,8 +22,8 @@ struct Runs {
         for (int i = 0; i < n; ++i) {
             ControllerParams p;
             p.k1 = Vec3::Constant(0.05 * (1.0 + 0.2 * i));
-            controllers.push_back(make_controller(i % 3 == 2 ? ControllerKind::Traditional : ControllerKind::Nonsingular,
-                                                  model, p));
+            controllers.push_back(
+                make_controller(i % 3 == 2 ? ControllerKind::Traditional : ControllerKind::Nonsingular, model, p));
             BatchRun r;
             r.controller = controllers.back().get();
             r.plant = &model;

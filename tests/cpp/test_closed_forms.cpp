@@ -37,8 +37,7 @@ TEST_CASE("super-twisting implicit step solves its backward-Euler inclusion (S-1
             ++reaching;
             rw = std::abs(w - w0 + h * l2 * sign(x - a));
             const double ulps = 8.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), std::abs(a));
-            if (rx > 1e-12 * size && g(x - ulps) * g(x + ulps) <= 0.0 &&
-                sign(x - ulps - a) == sign(x + ulps - a)) {
+            if (rx > 1e-12 * size && g(x - ulps) * g(x + ulps) <= 0.0 && sign(x - ulps - a) == sign(x + ulps - a)) {
                 ++bracketed;  // an exact root within 8 ulps, on the same side of a
                 rx = 0.0;
             }
@@ -97,14 +96,17 @@ TEST_CASE("implicit compensator step satisfies (S-3) and (S-4) backward-Euler in
         // (S-4): M y2 = M xi2 + h(-k2 y2 - R' y1 - rho2 s2), s2 in Sign(y2).
         const Vec3 g2 = (M * xi2 - h * (R.transpose() * y1) - (M + h * K2) * y2) / h;  // = rho2 s2
         for (int i = 0; i < 3; ++i) {
-            const double r1 = y1[i] != 0.0 ? std::abs(g1[i] - p.rho1[i] * sign(y1[i])) : std::max(0.0, std::abs(g1[i]) - p.rho1[i]);
-            const double r2 = y2[i] != 0.0 ? std::abs(g2[i] - p.rho2[i] * sign(y2[i])) : std::max(0.0, std::abs(g2[i]) - p.rho2[i]);
+            const double r1 = y1[i] != 0.0 ? std::abs(g1[i] - p.rho1[i] * sign(y1[i]))
+                                           : std::max(0.0, std::abs(g1[i]) - p.rho1[i]);
+            const double r2 = y2[i] != 0.0 ? std::abs(g2[i] - p.rho2[i] * sign(y2[i]))
+                                           : std::max(0.0, std::abs(g2[i]) - p.rho2[i]);
             worst = std::max({worst, r1 * h, r2 * h});
             nonzero_xi2 += y2[i] != 0.0;
             zero_xi2 += y2[i] == 0.0;
         }
     }
-    MESSAGE("compensator implicit: worst residual (force x h) ", worst, ", xi2 components nonzero ", nonzero_xi2, ", zero ", zero_xi2);
+    MESSAGE("compensator implicit: worst residual (force x h) ", worst, ", xi2 components nonzero ", nonzero_xi2,
+            ", zero ", zero_xi2);
     CHECK(worst <= 1e-12);
     CHECK(nonzero_xi2 > 100);
     CHECK(zero_xi2 > 100);

@@ -70,8 +70,8 @@ TEST_CASE("rudder inverse: lift at the inflow of the new thrust is reproduced") 
 TEST_CASE("published and derived limits give the documented envelope") {
     const CyberShip2Actuators a;
     const double n = 2000.0 / 60.0;
-    CHECK(3.65034e-3 * n * n == doctest::Approx(4.056).epsilon(1e-3));  // +4.1 N per propeller
-    CHECK(5.10256e-3 * n * n == doctest::Approx(5.670).epsilon(1e-3));  // -5.7 N
+    CHECK(3.65034e-3 * n * n == doctest::Approx(4.056).epsilon(1e-3));                  // +4.1 N per propeller
+    CHECK(5.10256e-3 * n * n == doctest::Approx(5.670).epsilon(1e-3));                  // -5.7 N
     CHECK(a.rudder_angle_effective_max() == doctest::Approx(6.43306 / (2 * 5.83594)));  // 31.6 deg < 35 deg
     CyberShip2ActuatorParams p;
     p.tunnel_speed_max = -1.0;

@@ -13,9 +13,9 @@ using namespace shipbs;
 namespace {
 
 struct ObserverRun {
-    double converge_time = 0.0;   // last t with max_i |d_i - d_hat_i| > tol
-    double max_error_after = 0.0; // max over t >= t_check
-    double max_rate = 0.0;        // max |d_hat_{k+1} - d_hat_k| / h
+    double converge_time = 0.0;    // last t with max_i |d_i - d_hat_i| > tol
+    double max_error_after = 0.0;  // max over t >= t_check
+    double max_rate = 0.0;         // max |d_hat_{k+1} - d_hat_k| / h
     double max_momentum_error_after = 0.0;
 };
 
@@ -40,7 +40,8 @@ ObserverRun run_observer(const Disturbance& d, double duration, double tol, doub
         if (err > tol) r.converge_time = t + h;
         if (t + h >= t_check) {
             r.max_error_after = std::max(r.max_error_after, err);
-            r.max_momentum_error_after = std::max(r.max_momentum_error_after, observer.momentum_error().cwiseAbs().maxCoeff());
+            r.max_momentum_error_after = std::max(r.max_momentum_error_after,
+                                                  observer.momentum_error().cwiseAbs().maxCoeff());
         }
     }
     return r;
@@ -56,8 +57,8 @@ TEST_CASE("FTDO converges to a constant disturbance in finite time") {
     MESSAGE("constant d: converged (|d - d_hat| <= ", tol, " N) at ", r.converge_time, " s; lower bound ",
             (d.cwiseAbs().maxCoeff() - tol) / kappa2, " s; max error after 5 s ", r.max_error_after,
             " N; max |Pi| after 5 s ", r.max_momentum_error_after, "; max rate ", r.max_rate);
-    CHECK(r.max_rate <= kappa2 * (1.0 + 1e-9));                                  // d_hat' = kappa2 sign(Pi)
-    CHECK(r.converge_time >= (d.cwiseAbs().maxCoeff() - tol) / kappa2 - 1e-3);   // cannot be faster
+    CHECK(r.max_rate <= kappa2 * (1.0 + 1e-9));                                 // d_hat' = kappa2 sign(Pi)
+    CHECK(r.converge_time >= (d.cwiseAbs().maxCoeff() - tol) / kappa2 - 1e-3);  // cannot be faster
     CHECK(r.converge_time <= 3.0);
     CHECK(r.max_error_after <= 2e-3);  // measured 1.0e-3: the IMEX drift lags one sample
 }
@@ -68,8 +69,8 @@ TEST_CASE("FTDO tracks a sinusoidal disturbance after a finite time") {
                                             Vec3(0.0, 1.0, 0.0));
     const double tol = 0.05;
     const ObserverRun r = run_observer(disturbance, 15.0, tol, 5.0);
-    MESSAGE("sinusoidal d: converged (|d - d_hat| <= ", tol, " N) at ", r.converge_time,
-            " s; max error after 5 s ", r.max_error_after, " N; max |Pi| after 5 s ", r.max_momentum_error_after);
+    MESSAGE("sinusoidal d: converged (|d - d_hat| <= ", tol, " N) at ", r.converge_time, " s; max error after 5 s ",
+            r.max_error_after, " N; max |Pi| after 5 s ", r.max_momentum_error_after);
     CHECK(r.max_rate <= 6.0 * (1.0 + 1e-9));
     CHECK(r.converge_time <= 3.0);
     CHECK(r.max_error_after <= 0.02);  // measured 9.2e-3

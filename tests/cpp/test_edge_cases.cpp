@@ -94,7 +94,8 @@ TEST_CASE("vessel model at extreme but valid magnitudes: M^-1 accurate, dynamics
         const Mat3 expected = M0_inv / scale;  // an independent inverse at unit scale
         CHECK((model.M_inv() - expected).cwiseAbs().maxCoeff() <= 1e-14 * expected.cwiseAbs().maxCoeff());
         // nu' = M^-1 tau at rest: a surge force of 25.8 * scale N gives 1 m/s^2.
-        const StateDerivative dx = model.dynamics(Vec3::Zero(), Vec3::Zero(), Vec3(25.8 * scale, 0.0, 0.0), Vec3::Zero());
+        const StateDerivative dx = model.dynamics(Vec3::Zero(), Vec3::Zero(), Vec3(25.8 * scale, 0.0, 0.0),
+                                                  Vec3::Zero());
         CHECK(dx.nu_dot[0] == doctest::Approx(1.0).epsilon(1e-14));
     }
     // Power-of-two scaling: the paper's M^-1 is bit for bit the plain inverse.

@@ -104,7 +104,7 @@ TEST_CASE("simulator: calm-water environment fields leave a run bit-identical; a
     };
     const VesselState plain = run(c);
     SimulationConfig calm = c;
-    calm.environment.waves.seed = 99;  // no waves (H_s = 0): the seed is irrelevant
+    calm.environment.waves.seed = 99;          // no waves (H_s = 0): the seed is irrelevant
     calm.environment.current.direction = 1.0;  // no speed: no current
     const VesselState same = run(calm);
     CHECK(same.eta == plain.eta);

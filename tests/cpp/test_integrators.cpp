@@ -52,8 +52,8 @@ TEST_CASE("RK4 is 4th order and Euler 1st order on a smooth problem") {
     const double eu_1 = error(solve(Integrator::Euler, h, T, d), ref);
     const double eu_2 = error(solve(Integrator::Euler, h / 2.0, T, d), ref);
     const double eu_4 = error(solve(Integrator::Euler, h / 4.0, T, d), ref);
-    MESSAGE("RK4 errors ", rk_1, ", ", rk_2, ", ", rk_4, " ratios ", rk_1 / rk_2, ", ", rk_2 / rk_4,
-            "; Euler errors ", eu_1, ", ", eu_2, ", ", eu_4, " ratios ", eu_1 / eu_2, ", ", eu_2 / eu_4);
+    MESSAGE("RK4 errors ", rk_1, ", ", rk_2, ", ", rk_4, " ratios ", rk_1 / rk_2, ", ", rk_2 / rk_4, "; Euler errors ",
+            eu_1, ", ", eu_2, ", ", eu_4, " ratios ", eu_1 / eu_2, ", ", eu_2 / eu_4);
     CHECK(rk_1 / rk_2 == doctest::Approx(16.0).epsilon(0.1));
     CHECK(rk_2 / rk_4 == doctest::Approx(16.0).epsilon(0.1));
     CHECK(eu_1 / eu_2 == doctest::Approx(2.0).epsilon(0.1));
@@ -86,4 +86,3 @@ TEST_CASE("Euler step is x + h f(t, x)") {
     CHECK((x1.eta - (x0.eta + h * f.eta_dot)).cwiseAbs().maxCoeff() <= 1e-15);
     CHECK((x1.nu - (x0.nu + h * f.nu_dot)).cwiseAbs().maxCoeff() <= 1e-15);
 }
-

@@ -19,11 +19,11 @@ struct Signal {
 };
 
 struct FilterRun {
-    double settle_time = -1.0;         // first t after which |beta' - alpha'| stays <= tol
-    double max_error_after = 0.0;      // max |beta' - alpha'| for t >= t_check
+    double settle_time = -1.0;           // first t after which |beta' - alpha'| stays <= tol
+    double max_error_after = 0.0;        // max |beta' - alpha'| for t >= t_check
     double max_backward_diff_gap = 0.0;  // max |beta' - backward difference| for t >= t_check (implicit)
-    double max_beta_gap = 0.0;         // max |beta - alpha| for t >= t_check
-    double alternation = 0.0;          // fraction of samples where the error changes direction
+    double max_beta_gap = 0.0;           // max |beta - alpha| for t >= t_check
+    double alternation = 0.0;            // fraction of samples where the error changes direction
     double error_rms_after = 0.0;
 };
 
@@ -51,7 +51,8 @@ FilterRun run_filter(Discretization disc, const Signal& s, double h, double dura
                 r.max_error_after = std::max(r.max_error_after, std::abs(e));
                 r.max_beta_gap = std::max(r.max_beta_gap, std::abs(out.beta[i] / scale[i] - s.f(t_est)));
                 const double backward = (s.f(t) - s.f(t - h)) / h;
-                r.max_backward_diff_gap = std::max(r.max_backward_diff_gap, std::abs(out.beta_dot[i] / scale[i] - backward));
+                r.max_backward_diff_gap = std::max(r.max_backward_diff_gap,
+                                                   std::abs(out.beta_dot[i] / scale[i] - backward));
             }
             if (i == 0 && t >= t_check) {
                 const double de = e - prev_e;
@@ -69,8 +70,8 @@ FilterRun run_filter(Discretization disc, const Signal& s, double h, double dura
     return r;
 }
 
-const Signal kSine{[](double t) { return 2.0 * std::sin(1.5 * t); },
-                   [](double t) { return 3.0 * std::cos(1.5 * t); }, 4.5};
+const Signal kSine{[](double t) { return 2.0 * std::sin(1.5 * t); }, [](double t) { return 3.0 * std::cos(1.5 * t); },
+                   4.5};
 // Cubic: f'' = 0.6 t + 1, |f''| <= 4 on [0, 5].
 const Signal kCubic{[](double t) { return 0.1 * t * t * t + 0.5 * t * t - t + 0.3; },
                     [](double t) { return 0.3 * t * t + t - 1.0; }, 4.0};
@@ -85,8 +86,8 @@ TEST_CASE("implicit Levant filter: derivative error on sin and cubic inputs at h
                 ", backward-difference gap ", r.max_backward_diff_gap, ", beta gap ", r.max_beta_gap);
         CHECK(r.settle_time < 0.5);
         CHECK(r.max_error_after <= 0.5 * h * s->max_f_ddot * 1.001);  // Taylor bound of the backward difference
-        CHECK(r.max_backward_diff_gap <= 1e-9);                         // sliding: exactly the backward difference
-        CHECK(r.max_beta_gap <= 1e-12);                                 // sliding: beta = alpha exactly
+        CHECK(r.max_backward_diff_gap <= 1e-9);                       // sliding: exactly the backward difference
+        CHECK(r.max_beta_gap <= 1e-12);                               // sliding: beta = alpha exactly
     }
 }
 
@@ -100,7 +101,7 @@ TEST_CASE("explicit Levant filter oscillates with period two steps at h = 1 ms; 
             ", direction changes ", im.alternation);
     CHECK(ex.max_error_after >= 0.1 * cycle);
     CHECK(ex.max_error_after <= 10.0 * cycle);
-    CHECK(ex.alternation >= 0.9);                               // the error flips direction every sample
+    CHECK(ex.alternation >= 0.9);                              // the error flips direction every sample
     CHECK(ex.max_error_after >= 1000.0 * im.max_error_after);  // the contrast
     CHECK(im.alternation <= 0.05);
 }

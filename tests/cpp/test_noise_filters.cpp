@@ -53,7 +53,8 @@ TEST_CASE("second-order implicit step solves its implicit equation") {
         CHECK(std::abs(s) <= 1.0 + 1e-12);
         if (e != 0.0) CHECK(s == doctest::Approx(e > 0 ? 1.0 : -1.0));
         // e + a2 sig^(2/3)(e) + a1 sig^(1/3)(e) + a0 s = b
-        const double lhs = e + a2 * (e < 0 ? -1.0 : 1.0) * std::pow(std::abs(e), 2.0 / 3.0) + a1 * std::cbrt(e) + a0 * s;
+        const double lhs = e + a2 * (e < 0 ? -1.0 : 1.0) * std::pow(std::abs(e), 2.0 / 3.0) + a1 * std::cbrt(e) +
+                           a0 * s;
         CHECK(std::abs(lhs - b) <= 1e-12 * std::max(1e-9, std::abs(b)) + 1e-20);
     }
 }
@@ -126,7 +127,8 @@ TEST_CASE("linear zone: sig^gamma outside, its chord inside, bit-identical at de
         const double x = std::pow(10.0, u(rng)) * (u(rng) < 0 ? -1.0 : 1.0);
         CHECK(sig_linear_zone(x, 0.6, 0.0) == sig(x, 0.6));
         const double delta = 0.1;
-        const double expected = std::abs(x) >= delta ? std::copysign(std::pow(std::abs(x), 0.6), x) : x / std::pow(0.1, 0.4);
+        const double expected = std::abs(x) >= delta ? std::copysign(std::pow(std::abs(x), 0.6), x)
+                                                     : x / std::pow(0.1, 0.4);
         CHECK(sig_linear_zone(x, 0.6, delta) == doctest::Approx(expected).epsilon(1e-14));
     }
     CHECK(sig_linear_zone(0.1, 0.6, 0.1) == doctest::Approx(std::pow(0.1, 0.6)));  // continuous at the edge

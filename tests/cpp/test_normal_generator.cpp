@@ -45,7 +45,8 @@ TEST_CASE("ziggurat draws: moments and tail mass of N(0, 1)") {
     CHECK(std::abs(s3 / dn) < 5.0 * std::sqrt(15.0 / dn));
     CHECK(std::abs(s4 / dn - 3.0) < 5.0 * std::sqrt(96.0 / dn));
     const double p_r = std::erfc(ZigguratNormal::kR / std::sqrt(2.0)), p_1 = std::erfc(1.0 / std::sqrt(2.0));
-    CHECK(std::abs(static_cast<double>(beyond_r) / dn - p_r) < 5.0 * std::sqrt(p_r / dn));  // the tail branch is exercised
+    CHECK(std::abs(static_cast<double>(beyond_r) / dn - p_r) <
+          5.0 * std::sqrt(p_r / dn));  // the tail branch is exercised
     CHECK(std::abs(static_cast<double>(beyond_1) / dn - p_1) < 5.0 * std::sqrt(p_1 * (1 - p_1) / dn));
 }
 

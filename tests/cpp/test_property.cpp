@@ -113,10 +113,10 @@ TEST_CASE("property: random parameters, states and inputs give a status and a fi
             }
         }
     }
-    MESSAGE("property: ", cases, " cases, ", constructed, " constructed, ", rejected, " rejected, ", steps,
-            " steps (", errors, " with an error status); statuses InvalidArgument ", counts[0], ", TimeStepTooLarge ",
-            counts[1], ", InvalidTimeStep ", counts[2], ", NonFiniteOutput ", counts[3], ", NonFiniteInput ", counts[4],
-            ", Ok ", counts[5], ", Saturated ", counts[6]);
+    MESSAGE("property: ", cases, " cases, ", constructed, " constructed, ", rejected, " rejected, ", steps, " steps (",
+            errors, " with an error status); statuses InvalidArgument ", counts[0], ", TimeStepTooLarge ", counts[1],
+            ", InvalidTimeStep ", counts[2], ", NonFiniteOutput ", counts[3], ", NonFiniteInput ", counts[4], ", Ok ",
+            counts[5], ", Saturated ", counts[6]);
     CHECK(bad == 0);
     CHECK(constructed > 0);
 }

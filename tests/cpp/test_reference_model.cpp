@@ -24,8 +24,8 @@ TEST_CASE("reference model: the step response is the analytic one of w^3 / (s + 
             const double yd = r[i] * 0.5 * w * w * w * t * t * e;
             const double ydd = r[i] * w * w * w * e * (t - 0.5 * w * t * t);
             const ReferenceSample& s = m.output();
-            worst = std::max({worst, std::abs(s.eta[i] - y), std::abs(s.eta_dot[i] - yd),
-                              std::abs(s.eta_ddot[i] - ydd)});
+            worst = std::max(
+                {worst, std::abs(s.eta[i] - y), std::abs(s.eta_dot[i] - yd), std::abs(s.eta_ddot[i] - ydd)});
         }
     }
     CHECK(worst < 1e-12);
@@ -41,7 +41,9 @@ TEST_CASE("reference model: zeta != 1 matches a fine RK4 integration of (12.10)"
     for (int k = 0; k < 200; ++k) m.step(r);
     for (int i = 0; i < 3; ++i) {
         const double w = p.omega[i], c = 2.0 * p.zeta[i] + 1.0;
-        auto f = [&](const Vec3& x) { return Vec3(x[1], x[2], -w * w * w * (x[0] - 1.0) - c * w * w * x[1] - c * w * x[2]); };
+        auto f = [&](const Vec3& x) {
+            return Vec3(x[1], x[2], -w * w * w * (x[0] - 1.0) - c * w * w * x[1] - c * w * x[2]);
+        };
         Vec3 x = Vec3::Zero();
         const double dt = 1e-3;
         for (int k = 0; k < 20000; ++k) {

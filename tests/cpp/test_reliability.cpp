@@ -99,8 +99,8 @@ TEST_CASE("measurement bursts of NaN/inf in the paper scenario: no state corrupt
     // Bursts from 2 ms to 0.5 s, one component or all six, NaN, +inf and -inf, during
     // the transient (1 s) and in steady state (from 20 s); sample index = t / 1 ms.
     const std::vector<Burst> bursts = {
-        {1000, 1002, 0, kNaN},     {1500, 1600, 5, kInf},     {20000, 20001, 2, -kInf}, {21000, 21500, 6, kNaN},
-        {22000, 22050, 3, kInf},   {23000, 23300, 1, -kInf},  {24000, 24010, 4, kNaN},  {24500, 24750, 6, kInf},
+        {1000, 1002, 0, kNaN},   {1500, 1600, 5, kInf},    {20000, 20001, 2, -kInf}, {21000, 21500, 6, kNaN},
+        {22000, 22050, 3, kInf}, {23000, 23300, 1, -kInf}, {24000, 24010, 4, kNaN},  {24500, 24750, 6, kInf},
     };
     long injected = 0;
     for (const Burst& b : bursts) injected += static_cast<long>(b.k1 - b.k0);
@@ -114,7 +114,7 @@ TEST_CASE("measurement bursts of NaN/inf in the paper scenario: no state corrupt
         const FaultRun r = run_with_bursts(kind, bursts, 40.0, 24.75 + 10.0);
         CHECK(r.faults == injected);
         CHECK(r.dropped_ok == injected);  // NonFiniteInput, last tau held
-        CHECK(r.twin_mismatch == 0);     // bit-identical to never having seen them
+        CHECK(r.twin_mismatch == 0);      // bit-identical to never having seen them
         CHECK(r.tau_non_finite == 0);
         if (kind == ControllerKind::Nonsingular) {
             MESSAGE("nonsingular after ", injected, " faulty samples: max position error 34.75-40 s ",
@@ -208,9 +208,9 @@ TEST_CASE("threads: different scenarios at once, sharing model and reference, eq
     const VesselModel model(cybership2());
     const PaperReference reference;
     const std::vector<Job> jobs = {
-        {ControllerKind::Nonsingular, 1.0, 1e-3, 0.0, 0},   {ControllerKind::Singular, 0.1, 2e-3, 1e-3, 1},
-        {ControllerKind::Traditional, 1.0, 5e-3, 0.0, 2},   {ControllerKind::NonsingularPaperLiteral, 3.0, 1e-3, 0.0, 3},
-        {ControllerKind::Nonsingular, 0.5, 1e-2, 1e-2, 4},  {ControllerKind::Singular, 1.0, 1e-3, 0.0, 5},
+        {ControllerKind::Nonsingular, 1.0, 1e-3, 0.0, 0},  {ControllerKind::Singular, 0.1, 2e-3, 1e-3, 1},
+        {ControllerKind::Traditional, 1.0, 5e-3, 0.0, 2},  {ControllerKind::NonsingularPaperLiteral, 3.0, 1e-3, 0.0, 3},
+        {ControllerKind::Nonsingular, 0.5, 1e-2, 1e-2, 4}, {ControllerKind::Singular, 1.0, 1e-3, 0.0, 5},
     };
     std::vector<std::vector<double>> sequential, parallel(jobs.size());
     for (const Job& j : jobs) sequential.push_back(simulate_job(j, model, reference));
@@ -240,8 +240,10 @@ TEST_CASE("analytic references and disturbances reject non-finite parameters, na
     CHECK(parameter_of([] { (void)PaperReference(4.0, 2.5, -kInf); }) == "omega: omega must be finite, got -inf");
     CHECK(parameter_of([] { (void)PaperDisturbance(kNaN); }) == "scale: scale must be finite, got nan");
     CHECK(parameter_of([&] { (void)ConstantDisturbance(bad); }) == "d[1]: d[1] must be finite, got nan");
-    CHECK(parameter_of([&] { (void)SinusoidalDisturbance(ok, ok, bad, ok); }) == "omega[1]: omega[1] must be finite, got nan");
-    CHECK(parameter_of([&] { (void)SinusoidalDisturbance(ok, ok, ok, Vec3::Constant(kInf)); }).rfind("phase[0]", 0) == 0);
+    CHECK(parameter_of([&] { (void)SinusoidalDisturbance(ok, ok, bad, ok); }) ==
+          "omega[1]: omega[1] must be finite, got nan");
+    CHECK(parameter_of([&] { (void)SinusoidalDisturbance(ok, ok, ok, Vec3::Constant(kInf)); }).rfind("phase[0]", 0) ==
+          0);
     CHECK(parameter_of([] { (void)PaperReference(-4.0, 0.0, -0.1); }) == "accepted");  // signs and zero are fine
     CHECK(parameter_of([] { (void)PaperDisturbance(0.0); }) == "accepted");
 }

@@ -20,9 +20,9 @@ TEST_CASE("limited command filter: limits hold, unlimited output passes through 
     // Far away: rate-limited towards the target, then magnitude-limited.
     f.beta = Vec3(1.0, -1.0, 0.2);
     const FilterOutput lim = limit_command(p, Vec3(0.29, 0.0, 0.0), prev, f, 0.1);
-    CHECK(lim.beta[0] == doctest::Approx(0.3));                   // magnitude
-    CHECK(lim.beta[1] == doctest::Approx(-0.05));                 // rate 0.5 over 0.1 s
-    CHECK(lim.beta[2] == doctest::Approx(0.1));                   // magnitude (rate allows 0.2)
+    CHECK(lim.beta[0] == doctest::Approx(0.3));    // magnitude
+    CHECK(lim.beta[1] == doctest::Approx(-0.05));  // rate 0.5 over 0.1 s
+    CHECK(lim.beta[2] == doctest::Approx(0.1));    // magnitude (rate allows 0.2)
     CHECK(lim.beta_dot[0] == doctest::Approx((0.3 - 0.29) / 0.1));
     CHECK(check(SaturationAwareParams{}).ok());
     p.beta_rate_max[1] = -1.0;

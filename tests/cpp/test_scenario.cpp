@@ -36,51 +36,51 @@ Metrics metrics(const test::ScenarioLog& log, double t_from, double t_tau) {
 }  // namespace
 
 TEST_SUITE("scenario") {
+    TEST_CASE("paper scenario, implicit: nonsingular tracks to < 1e-3, estimates d, beats singular and traditional") {
+        const ControllerParams p;
+        const test::ScenarioLog ns = test::run_scenario(ControllerKind::Nonsingular, p, 300.0);
+        const test::ScenarioLog sg = test::run_scenario(ControllerKind::Singular, p, 300.0);
+        const test::ScenarioLog tr = test::run_scenario(ControllerKind::Traditional, p, 300.0);
+        REQUIRE(ns.summary.samples == 300001);
+        const Metrics mn = metrics(ns, 20.0, 5.0), ms = metrics(sg, 20.0, 5.0), mt = metrics(tr, 20.0, 5.0);
+        MESSAGE("after 20 s: position error nonsingular ", mn.max_position_error, " m, singular ",
+                ms.max_position_error, " m, traditional ", mt.max_position_error, " m; heading nonsingular ",
+                mn.max_heading_error, " rad, singular ", ms.max_heading_error, ", traditional ", mt.max_heading_error);
+        MESSAGE("RMS(d - d_hat) over 20-300 s: nonsingular [", mn.rms_d_error.transpose(), "], singular [",
+                ms.rms_d_error.transpose(), "], traditional [", mt.rms_d_error.transpose(), "]; peak |tau| after 5 s ",
+                mn.peak_tau, ", ", ms.peak_tau, ", ", mt.peak_tau);
+        CHECK(ns.summary.ok + ns.summary.saturated == ns.summary.samples);
+        CHECK(mn.max_position_error < 1e-3);
+        CHECK(mn.max_heading_error < 1e-3);
+        CHECK(mn.rms_d_error.maxCoeff() < 0.05);
+        CHECK(ms.rms_d_error.maxCoeff() < 0.05);
+        CHECK(mt.rms_d_error.maxCoeff() < 0.05);
+        // The paper's ordering (Fig. 3, 6, 8): nonsingular < singular < traditional.
+        CHECK(ms.max_position_error < 1e-3);
+        CHECK(mn.max_position_error < ms.max_position_error);
+        CHECK(mt.max_position_error > 0.05);
+        CHECK(mt.max_position_error > 100.0 * mn.max_position_error);
+    }
 
-TEST_CASE("paper scenario, implicit: nonsingular tracks to < 1e-3, estimates d, beats singular and traditional") {
-    const ControllerParams p;
-    const test::ScenarioLog ns = test::run_scenario(ControllerKind::Nonsingular, p, 300.0);
-    const test::ScenarioLog sg = test::run_scenario(ControllerKind::Singular, p, 300.0);
-    const test::ScenarioLog tr = test::run_scenario(ControllerKind::Traditional, p, 300.0);
-    REQUIRE(ns.summary.samples == 300001);
-    const Metrics mn = metrics(ns, 20.0, 5.0), ms = metrics(sg, 20.0, 5.0), mt = metrics(tr, 20.0, 5.0);
-    MESSAGE("after 20 s: position error nonsingular ", mn.max_position_error, " m, singular ", ms.max_position_error,
-            " m, traditional ", mt.max_position_error, " m; heading nonsingular ", mn.max_heading_error,
-            " rad, singular ", ms.max_heading_error, ", traditional ", mt.max_heading_error);
-    MESSAGE("RMS(d - d_hat) over 20-300 s: nonsingular [", mn.rms_d_error.transpose(), "], singular [",
-            ms.rms_d_error.transpose(), "], traditional [", mt.rms_d_error.transpose(), "]; peak |tau| after 5 s ",
-            mn.peak_tau, ", ", ms.peak_tau, ", ", mt.peak_tau);
-    CHECK(ns.summary.ok + ns.summary.saturated == ns.summary.samples);
-    CHECK(mn.max_position_error < 1e-3);
-    CHECK(mn.max_heading_error < 1e-3);
-    CHECK(mn.rms_d_error.maxCoeff() < 0.05);
-    CHECK(ms.rms_d_error.maxCoeff() < 0.05);
-    CHECK(mt.rms_d_error.maxCoeff() < 0.05);
-    // The paper's ordering (Fig. 3, 6, 8): nonsingular < singular < traditional.
-    CHECK(ms.max_position_error < 1e-3);
-    CHECK(mn.max_position_error < ms.max_position_error);
-    CHECK(mt.max_position_error > 0.05);
-    CHECK(mt.max_position_error > 100.0 * mn.max_position_error);
-}
+    TEST_CASE("paper scenario, explicit discretizations: the command chatters (peak |tau| >= 10x implicit)") {
+        const test::ScenarioLog im = test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 300.0);
+        const test::ScenarioLog ex = test::run_scenario(ControllerKind::Nonsingular, test::explicit_params(), 300.0);
+        const Metrics mi = metrics(im, 20.0, 5.0), me = metrics(ex, 20.0, 5.0);
+        MESSAGE("peak |tau| after 5 s: explicit ", me.peak_tau, ", implicit ", mi.peak_tau, " (ratio ",
+                me.peak_tau / mi.peak_tau, "); explicit max position error after 20 s ", me.max_position_error, " m");
+        CHECK(me.peak_tau >= 10.0 * mi.peak_tau);
+    }
 
-TEST_CASE("paper scenario, explicit discretizations: the command chatters (peak |tau| >= 10x implicit)") {
-    const test::ScenarioLog im = test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 300.0);
-    const test::ScenarioLog ex = test::run_scenario(ControllerKind::Nonsingular, test::explicit_params(), 300.0);
-    const Metrics mi = metrics(im, 20.0, 5.0), me = metrics(ex, 20.0, 5.0);
-    MESSAGE("peak |tau| after 5 s: explicit ", me.peak_tau, ", implicit ", mi.peak_tau, " (ratio ",
-            me.peak_tau / mi.peak_tau, "); explicit max position error after 20 s ", me.max_position_error, " m");
-    CHECK(me.peak_tau >= 10.0 * mi.peak_tau);
-}
-
-TEST_CASE("paper_literal (-R' omega1) gives the corrected law's result with the implicit compensator") {
-    // xi1 stays exactly 0 at the samples (SPEC §8 soft-threshold), so omega1 = z1.
-    const test::ScenarioLog c = test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 60.0);
-    const test::ScenarioLog l = test::run_scenario(ControllerKind::NonsingularPaperLiteral, ControllerParams{}, 60.0);
-    double max_xi1 = 0.0;
-    for (double v : l.xi1) max_xi1 = std::max(max_xi1, std::abs(v));
-    CHECK(max_xi1 == 0.0);
-    CHECK(c.tau == l.tau);
-    CHECK(c.eta == l.eta);
-}
+    TEST_CASE("paper_literal (-R' omega1) gives the corrected law's result with the implicit compensator") {
+        // xi1 stays exactly 0 at the samples (SPEC §8 soft-threshold), so omega1 = z1.
+        const test::ScenarioLog c = test::run_scenario(ControllerKind::Nonsingular, ControllerParams{}, 60.0);
+        const test::ScenarioLog l = test::run_scenario(ControllerKind::NonsingularPaperLiteral, ControllerParams{},
+                                                       60.0);
+        double max_xi1 = 0.0;
+        for (double v : l.xi1) max_xi1 = std::max(max_xi1, std::abs(v));
+        CHECK(max_xi1 == 0.0);
+        CHECK(c.tau == l.tau);
+        CHECK(c.eta == l.eta);
+    }
 
 }  // TEST_SUITE("scenario")

@@ -68,7 +68,8 @@ TEST_CASE("the log-field table names each SimulationLog buffer once") {
     for (std::size_t i = 0; i < kLogFieldCount; ++i) log.*kLogFields[i].buffer = &cells[i];
     for (std::size_t i = 0; i < kLogFieldCount; ++i) CHECK(log.*kLogFields[i].buffer == &cells[i]);
     CHECK(names == std::vector<std::string>{"eta", "nu", "eta_d", "tau", "tau_demand", "d", "d_hat", "z1", "z2",
-                                            "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2", "tau_applied"});
+                                            "alpha", "beta", "beta_dot", "xi1", "xi2", "omega1", "omega2",
+                                            "tau_applied"});
 }
 
 TEST_CASE("the field list of ControllerParams visits every field in declaration order") {
@@ -78,7 +79,8 @@ TEST_CASE("the field list of ControllerParams visits every field in declaration 
         CHECK(std::strlen(doc) > 0);
     });
     CHECK(names == std::vector<std::string>{"k1", "k2", "s1", "s2", "gamma", "rho1", "rho2", "observer", "filter",
-                                            "compensator_discretization", "limits", "saturation", "use_true_disturbance"});
+                                            "compensator_discretization", "limits", "saturation",
+                                            "use_true_disturbance"});
     ControllerParams p;
     int vec3_fields = 0;
     FieldsOf<ControllerParams>::visit([&](const char*, auto member, const char*) {

@@ -12,7 +12,9 @@ using namespace shipbs;
 
 namespace {
 
-Vec3 known_tau(double t) { return Vec3(8.0 + 3.0 * std::sin(0.5 * t), 2.0 * std::cos(0.3 * t), 0.4 * std::sin(0.2 * t)); }
+Vec3 known_tau(double t) {
+    return Vec3(8.0 + 3.0 * std::sin(0.5 * t), 2.0 * std::cos(0.3 * t), 0.4 * std::sin(0.2 * t));
+}
 
 struct Errors {
     double nu = 0.0, d = 0.0, eta = 0.0;  // max over the last 10 s

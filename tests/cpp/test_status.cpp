@@ -37,8 +37,8 @@ struct Snapshot {
 };
 
 Snapshot snapshot(const Controller& c) {
-    Snapshot s{c.state().observer.p, c.state().observer.d_hat, c.last_tau(), Vec3::Zero(), Vec3::Zero(),
-               Vec3::Zero(), Vec3::Zero()};
+    Snapshot s{c.state().observer.p, c.state().observer.d_hat, c.last_tau(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+               Vec3::Zero()};
     if (const auto* n = dynamic_cast<const NonsingularFiniteTimeBackstepping*>(&c)) {
         s.beta = n->law_state().filter.beta;
         s.w = n->law_state().filter.w;
@@ -196,7 +196,8 @@ TEST_CASE("NonFiniteOutput: the singular law at z1_i = 0 with nonzero rate holds
 }
 
 // Suite "closed_loop": long simulations, run by `unit` (and ASan) but not under valgrind.
-TEST_CASE("Saturated: magnitude and rate limits are never exceeded in the closed loop" * doctest::test_suite("closed_loop")) {
+TEST_CASE("Saturated: magnitude and rate limits are never exceeded in the closed loop" *
+          doctest::test_suite("closed_loop")) {
     ControllerParams p;
     p.limits.magnitude = Vec3(30.0, 30.0, 15.0);
     p.limits.rate = Vec3(500.0, 500.0, 200.0);  // per s

@@ -16,9 +16,7 @@ namespace shipbs::test {
 
 extern long g_property_cases;  // set by main.cpp from --property-cases / SHIPBS_PROPERTY_CASES
 
-inline long property_cases(long default_cases) {
-    return g_property_cases > 0 ? g_property_cases : default_cases;
-}
+inline long property_cases(long default_cases) { return g_property_cases > 0 ? g_property_cases : default_cases; }
 
 // SPEC §9 initial state.
 inline VesselState paper_initial_state() {
@@ -37,8 +35,8 @@ struct ScenarioLog {
     Vec3 row(const std::vector<double>& v, std::size_t i) const { return Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); }
 };
 
-inline ScenarioLog run_scenario(ControllerKind kind, const ControllerParams& params, double duration,
-                                double dt = 1e-3, const Disturbance* disturbance = nullptr) {
+inline ScenarioLog run_scenario(ControllerKind kind, const ControllerParams& params, double duration, double dt = 1e-3,
+                                const Disturbance* disturbance = nullptr) {
     const VesselModel model(cybership2());
     auto controller = make_controller(kind, model, params);
     const PaperReference reference;

@@ -26,13 +26,16 @@ bool brute_attainable(const AllocationParams& p, const Vec3& tau, const Vec5& lo
         Vec5 f = Vec5::Zero();
         std::vector<int> free;
         for (int i = 0; i < 5; ++i) {
-            if (state[i] == 0) free.push_back(i);
-            else f[i] = state[i] == 1 ? lo[i] : hi[i];
+            if (state[i] == 0)
+                free.push_back(i);
+            else
+                f[i] = state[i] == 1 ? lo[i] : hi[i];
         }
         const Vec3 r = tau - p.B * f;
         Eigen::MatrixXd BF(3, free.size());
         Eigen::VectorXd wi(free.size());
-        for (std::size_t k = 0; k < free.size(); ++k) BF.col(k) = p.B.col(free[k]), wi[k] = 1.0 / p.effort_weight[free[k]];
+        for (std::size_t k = 0; k < free.size(); ++k)
+            BF.col(k) = p.B.col(free[k]), wi[k] = 1.0 / p.effort_weight[free[k]];
         if (free.empty()) {
             if (r.norm() > 1e-9) continue;
         } else {
@@ -69,8 +72,10 @@ Vec5 brute_least_squares(const AllocationParams& p, const Vec3& tau, const Vec5&
         Vec5 f = Vec5::Zero();
         std::vector<int> free;
         for (int i = 0; i < 5; ++i) {
-            if (state[i] == 0) free.push_back(i);
-            else f[i] = state[i] == 1 ? lo[i] : hi[i];
+            if (state[i] == 0)
+                free.push_back(i);
+            else
+                f[i] = state[i] == 1 ? lo[i] : hi[i];
         }
         if (!free.empty()) {
             Eigen::MatrixXd HF(free.size(), free.size());

@@ -59,8 +59,7 @@ TEST_CASE("dynamics (1) against a hand computation") {
     const Vec3 rhs = tau + d - c_nu - d_nu;
     // Solve M nu_dot = rhs by Cramer's rule on the sway-yaw block (M is block diagonal).
     const double m22 = 33.8, m23 = 1.0115, m33 = 2.76, det = m22 * m33 - m23 * m23;
-    const Vec3 nu_dot_expected(rhs[0] / 25.8, (m33 * rhs[1] - m23 * rhs[2]) / det,
-                               (m22 * rhs[2] - m23 * rhs[1]) / det);
+    const Vec3 nu_dot_expected(rhs[0] / 25.8, (m33 * rhs[1] - m23 * rhs[2]) / det, (m22 * rhs[2] - m23 * rhs[1]) / det);
     const Vec3 eta_dot_expected(u * std::cos(psi) - v * std::sin(psi), u * std::sin(psi) + v * std::cos(psi), r);
 
     const StateDerivative x_dot = model.dynamics(eta, nu, tau, d);

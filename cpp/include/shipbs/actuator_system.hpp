@@ -19,8 +19,8 @@ ParameterCheck check(const ActuatorSystemParams& p);
 
 struct ActuatorSystemOutput {
     ActuatorCommand command{ActuatorCommand::Zero()};  // [n1, n2, delta1, delta2, n3] after limits
-    AllocationResult allocation{};                    // allocated f and B f
-    Vec3 tau{Vec3::Zero()};                           // delivered by `command` at nu
+    AllocationResult allocation{};                     // allocated f and B f
+    Vec3 tau{Vec3::Zero()};                            // delivered by `command` at nu
 };
 
 class ActuatorSystem {

@@ -46,7 +46,7 @@ private:
 
 Checked<VesselModel> try_make_vessel_model(const VesselParams& params = cybership2());
 Checked<FiniteTimeDisturbanceObserver> try_make_observer(const VesselModel& model,
-                                                        const DisturbanceObserverParams& params = {});
+                                                         const DisturbanceObserverParams& params = {});
 Checked<LevantDifferentiator> try_make_filter(const LevantDifferentiatorParams& params = {});
 Checked<FilterErrorCompensator> try_make_compensator(const VesselModel& model,
                                                      const FilterCompensatorParams& params = {});

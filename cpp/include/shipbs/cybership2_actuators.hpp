@@ -28,20 +28,20 @@ struct CyberShip2ActuatorParams {
     double rudder_x = -0.549;
     double tunnel_x = 0.466;
     // Published coefficients.
-    double thrust_forward = 3.65034e-3;   // T+ [N/(rev/s)^2], n >= 0
-    double thrust_reverse = 5.10256e-3;   // T- [N/(rev/s)^2], n < 0
-    double tunnel_coefficient = 1.56822e-4;  // [N/(rev/s)^2], both directions
-    double lift_forward = 6.43306;        // L_delta+   (L = (L_d d - L_dd |d| d) |u_r| u_r)
+    double thrust_forward = 3.65034e-3;       // T+ [N/(rev/s)^2], n >= 0
+    double thrust_reverse = 5.10256e-3;       // T- [N/(rev/s)^2], n < 0
+    double tunnel_coefficient = 1.56822e-4;   // [N/(rev/s)^2], both directions
+    double lift_forward = 6.43306;            // L_delta+   (L = (L_d d - L_dd |d| d) |u_r| u_r)
     double lift_forward_quadratic = 5.83594;  // L_deltadelta+
-    double lift_reverse = 3.19573;        // L_delta-  (inflow from behind)
+    double lift_reverse = 3.19573;            // L_delta-  (inflow from behind)
     double lift_reverse_quadratic = 2.34356;  // L_deltadelta-
     // Limits.
-    double propeller_speed_max = 2000.0 / 60.0;  // [rev/s] derived: highest towing-test speed
-    double tunnel_speed_max = 100.0;             // [rev/s] chosen (6000 rpm: ~1.57 N)
-    double rudder_angle_max = 0.6108652381980153;  // [rad] 35 deg, a choice of one public model
+    double propeller_speed_max = 2000.0 / 60.0;         // [rev/s] derived: highest towing-test speed
+    double tunnel_speed_max = 100.0;                    // [rev/s] chosen (6000 rpm: ~1.57 N)
+    double rudder_angle_max = 0.6108652381980153;       // [rad] 35 deg, a choice of one public model
     double propeller_acceleration_max = 2000.0 / 60.0;  // [rev/s^2] chosen: 0 to full in 1 s
-    double tunnel_acceleration_max = 100.0;            // [rev/s^2] chosen: 0 to full in 1 s
-    double rudder_rate_max = 2.0;                      // [rad/s] chosen: ~115 deg/s servo
+    double tunnel_acceleration_max = 100.0;             // [rev/s^2] chosen: 0 to full in 1 s
+    double rudder_rate_max = 2.0;                       // [rad/s] chosen: ~115 deg/s servo
     // Rudder inflow, chosen: |u_r| u_r = |u| u + wash * max(T, 0) (the propeller's slipstream
     // adds dynamic pressure proportional to its thrust). [(m/s)^2 / N]
     double wash_coefficient = 0.1;
@@ -71,8 +71,7 @@ public:
 
     // Commands that produce f (each actuator inverted; rudder angle from the inflow
     // of the new thrust), then limited to what is reachable from u_prev within h.
-    ActuatorCommand commands(const Vec5& f, const Vec3& nu, const ActuatorCommand& u_prev,
-                             double h) const noexcept;
+    ActuatorCommand commands(const Vec5& f, const Vec3& nu, const ActuatorCommand& u_prev, double h) const noexcept;
 
     // Lift per unit |u_r| u_r at angle delta (forward inflow), and its peak angle
     // L_d / (2 L_dd) (= 31.6 deg: beyond it lift falls, so allocation stops there).

@@ -20,12 +20,12 @@ using Mat9 = Eigen::Matrix<double, 9, 9>;
 // Diagonal noise densities and variances; defaults tuned for the paper's scenario with a
 // pose sensor of sigma = 1e-3 (docs/sensing.md, tuning rules).
 struct ExtendedKalmanFilterParams {
-    Vec3 q_eta{Vec3::Constant(1e-9)};  // [m^2/s, rad^2/s] pose process noise
-    Vec3 q_nu{Vec3::Constant(1e-6)};   // [(m/s)^2/s] unmodelled acceleration (white in nu')
-    Vec3 q_b{Vec3::Constant(1.0)};     // [N^2/s] disturbance random walk
-    Vec3 r_eta{Vec3::Constant(1e-6)};  // [m^2, rad^2] pose sample variance
-    Vec3 r_nu{Vec3::Constant(1e-4)};   // [(m/s)^2] velocity sample variance
-    Vec3 p0_eta{Vec3::Constant(1e-6)}; // initial covariance diagonal
+    Vec3 q_eta{Vec3::Constant(1e-9)};   // [m^2/s, rad^2/s] pose process noise
+    Vec3 q_nu{Vec3::Constant(1e-6)};    // [(m/s)^2/s] unmodelled acceleration (white in nu')
+    Vec3 q_b{Vec3::Constant(1.0)};      // [N^2/s] disturbance random walk
+    Vec3 r_eta{Vec3::Constant(1e-6)};   // [m^2, rad^2] pose sample variance
+    Vec3 r_nu{Vec3::Constant(1e-4)};    // [(m/s)^2] velocity sample variance
+    Vec3 p0_eta{Vec3::Constant(1e-6)};  // initial covariance diagonal
     Vec3 p0_nu{Vec3::Constant(1e-2)};
     Vec3 p0_b{Vec3::Constant(1e3)};
 };

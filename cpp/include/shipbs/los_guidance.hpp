@@ -25,29 +25,29 @@ const char* to_string(LosMethod m) noexcept;
 struct LosGuidanceParams {
     std::vector<Waypoint> waypoints;
     LosMethod method = LosMethod::Alos;
-    double lookahead = 1.0;           // Delta [m], a few ship lengths (CS2: 1.255 m)
-    double kappa = 1.0;               // ILOS integral gain (> 0)
-    double gamma = 0.002;             // ALOS adaptation gain (> 0)
-    double acceptance_radius = 0.5;   // [m] circle of acceptance
+    double lookahead = 1.0;             // Delta [m], a few ship lengths (CS2: 1.255 m)
+    double kappa = 1.0;                 // ILOS integral gain (> 0)
+    double gamma = 0.002;               // ALOS adaptation gain (> 0)
+    double acceptance_radius = 0.5;     // [m] circle of acceptance
     bool along_track_switching = true;  // also switch when past (leg length - radius) along track
 };
 
 ParameterCheck check(const LosGuidanceParams& p);
 
 struct GuidanceCommand {
-    double heading = 0.0;       // psi_d [rad], unwrapped near the leg tangent
-    double speed = 0.0;         // U_d [m/s]: the leg's speed, 0 once the route is done
-    double cross_track = 0.0;   // y_e [m]
-    double along_track = 0.0;   // [m] from the leg's start
-    double path_angle = 0.0;    // pi_h [rad]
-    int leg = 0;                // index of the leg being followed
-    bool finished = false;      // inside the acceptance circle of the last waypoint
+    double heading = 0.0;      // psi_d [rad], unwrapped near the leg tangent
+    double speed = 0.0;        // U_d [m/s]: the leg's speed, 0 once the route is done
+    double cross_track = 0.0;  // y_e [m]
+    double along_track = 0.0;  // [m] from the leg's start
+    double path_angle = 0.0;   // pi_h [rad]
+    int leg = 0;               // index of the leg being followed
+    bool finished = false;     // inside the acceptance circle of the last waypoint
 };
 
 class LosGuidance {
 public:
     explicit LosGuidance(const LosGuidanceParams& params);  // throws InvalidParameter
-    void reset() noexcept;  // first leg, integral states zero
+    void reset() noexcept;                                  // first leg, integral states zero
     // One sample at the measured position; h > 0 integrates the ILOS/ALOS state.
     // NonFiniteInput / InvalidTimeStep leave the state untouched and keep the last command.
     Status step(double x, double y, double h, GuidanceCommand& out) noexcept;

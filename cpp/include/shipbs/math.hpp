@@ -17,12 +17,8 @@ inline double sig(double x, double a) noexcept { return sign(x) * std::pow(std::
 inline double sig_half(double x) noexcept { return sign(x) * std::sqrt(std::abs(x)); }
 
 inline Vec3 sign(const Vec3& x) noexcept { return Vec3(sign(x[0]), sign(x[1]), sign(x[2])); }
-inline Vec3 sig(const Vec3& x, double a) noexcept {
-    return Vec3(sig(x[0], a), sig(x[1], a), sig(x[2], a));
-}
-inline Vec3 sig_half(const Vec3& x) noexcept {
-    return Vec3(sig_half(x[0]), sig_half(x[1]), sig_half(x[2]));
-}
+inline Vec3 sig(const Vec3& x, double a) noexcept { return Vec3(sig(x[0], a), sig(x[1], a), sig(x[2], a)); }
+inline Vec3 sig_half(const Vec3& x) noexcept { return Vec3(sig_half(x[0]), sig_half(x[1]), sig_half(x[2])); }
 
 // Smallest signed angle: wraps to [-pi, pi).
 inline double ssa(double angle) noexcept {

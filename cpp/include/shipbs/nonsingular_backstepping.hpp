@@ -14,8 +14,7 @@ namespace shipbs {
 
 class NonsingularFiniteTimeBackstepping final : public Controller {
 public:
-    explicit NonsingularFiniteTimeBackstepping(const VesselModel& model,
-                                               const ControllerParams& params = {},
+    explicit NonsingularFiniteTimeBackstepping(const VesselModel& model, const ControllerParams& params = {},
                                                bool paper_literal = false);
     ControllerKind kind() const noexcept override {
         return paper_literal_ ? ControllerKind::NonsingularPaperLiteral : ControllerKind::Nonsingular;
@@ -44,7 +43,7 @@ protected:
 
 private:
     bool paper_literal_;
-    LevantDifferentiator filter_;        // kernels: their states live in state_
+    LevantDifferentiator filter_;  // kernels: their states live in state_
     FilterErrorCompensator compensator_;
     bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
     State law_;

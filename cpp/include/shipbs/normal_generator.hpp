@@ -52,8 +52,8 @@ private:
 class ZigguratNormal {
 public:
     static constexpr int kLayers = 128;
-    static constexpr double kR = 3.442619855899;            // start of the tail (128 layers)
-    static constexpr double kArea = 9.91256303526217e-3;    // area of each layer and of the base strip
+    static constexpr double kR = 3.442619855899;          // start of the tail (128 layers)
+    static constexpr double kArea = 9.91256303526217e-3;  // area of each layer and of the base strip
 
     // Layer edges: x[0] = kArea / f(kR) (the base strip's virtual width), x[1] = kR, ...,
     // x[kLayers] = 0, with f(x) = exp(-x^2 / 2); ratio[i] = x[i + 1] / x[i].

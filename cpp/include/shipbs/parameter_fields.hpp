@@ -6,8 +6,8 @@
 #pragma once
 
 #include "shipbs/controller.hpp"
-#include "shipbs/noise_level.hpp"
 #include "shipbs/filter_compensator.hpp"
+#include "shipbs/noise_level.hpp"
 #include "shipbs/simulator.hpp"
 #include "shipbs/vessel_model.hpp"
 
@@ -89,7 +89,8 @@ struct FieldsOf<AdaptiveZoneParams> {
     static void visit(F&& f) {
         using P = AdaptiveZoneParams;
         f("adaptive_zone_gain", &P::gain, "linear_zone1 widened to this * the measured noise (S-8); 0: off");
-        f("adaptive_zone_max_sigma", &P::max_sigma, "the declared noise std: the zone never opens wider than gain * this");
+        f("adaptive_zone_max_sigma", &P::max_sigma,
+          "the declared noise std: the zone never opens wider than gain * this");
         f("noise_time_constant", &P::time_constant, "time constant of the noise estimate [s] (S-8)");
     }
 };
@@ -146,10 +147,11 @@ struct FieldsOf<ControllerParams> {
           "'implicit' (default) or 'explicit' for the compensator (SPEC §8)");
         f("limits", &P::limits, "actuator magnitude and rate limits");
         f("saturation", &P::saturation, "saturation-aware command filter and compensator (SPEC §12)");
-        f("use_true_disturbance", &P::use_true_disturbance,
-          "diagnostic: feed forward the true d instead of d_hat");
-        f("linear_zone1", &P::linear_zone1, "linear zone of sig^gamma(omega1) in alpha, per axis (SPEC §11); 0: the paper's");
-        f("linear_zone2", &P::linear_zone2, "linear zone of sig^gamma(omega2) in tau, per axis (SPEC §11); 0: the paper's");
+        f("use_true_disturbance", &P::use_true_disturbance, "diagnostic: feed forward the true d instead of d_hat");
+        f("linear_zone1", &P::linear_zone1,
+          "linear zone of sig^gamma(omega1) in alpha, per axis (SPEC §11); 0: the paper's");
+        f("linear_zone2", &P::linear_zone2,
+          "linear zone of sig^gamma(omega2) in tau, per axis (SPEC §11); 0: the paper's");
         f("adaptive_zone", &P::adaptive_zone, "linear_zone1 sized online from the measured noise (S-8)");
         f("max_period", &P::max_period, "largest accepted sample period h [s]; longer: TimeStepTooLarge");
     }

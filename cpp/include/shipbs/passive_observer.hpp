@@ -18,8 +18,8 @@ namespace shipbs {
 // k2 = 3w - d/m, k4 = 3 m w^2 - d k2, k3 = m w^3, with m, d the axis' mass and linear
 // damping (x and y: the mean of surge and sway, since the earth axes see both as psi turns).
 struct PassiveObserverParams {
-    Vec3 bandwidth{6.0, 6.0, 10.0};                      // [rad/s] w per earth axis (x, y, psi)
-    Vec3 bias_time_constant{Vec3::Constant(1e300)};      // [s] T; huge: a pure integrator
+    Vec3 bandwidth{6.0, 6.0, 10.0};                  // [rad/s] w per earth axis (x, y, psi)
+    Vec3 bias_time_constant{Vec3::Constant(1e300)};  // [s] T; huge: a pure integrator
 };
 
 ParameterCheck check(const PassiveObserverParams& p, const VesselModel& model);

@@ -17,8 +17,8 @@ struct MeasurementNoise {
 
 struct RobustGainInputs {
     MeasurementNoise noise{};
-    double h = 1e-3;                     // controller sample period [s]
-    double alpha_ddot_bound = 4.0;       // L of the command filter: bound of |alpha''| after the transient
+    double h = 1e-3;                            // controller sample period [s]
+    double alpha_ddot_bound = 4.0;              // L of the command filter: bound of |alpha''| after the transient
     double disturbance_rate_bound = 6.0 / 1.1;  // bound of |d'| [N/s]: the paper's kappa2 = 6 (50) needs > 4.9
 };
 

@@ -33,8 +33,8 @@ ParameterCheck check(const RunMetricsParams& p);
 
 // Per error signal (position or heading).
 struct ErrorScores {
-    double rms = 0.0, max = 0.0;              // over all rows
-    double rms_after = 0.0, max_after = 0.0;  // over rows with t >= after
+    double rms = 0.0, max = 0.0;                                    // over all rows
+    double rms_after = 0.0, max_after = 0.0;                        // over rows with t >= after
     std::array<double, RunMetricsParams::kMaxThresholds> settle{};  // [s]
 };
 
@@ -44,7 +44,7 @@ struct RunScores {
     ErrorScores pos, psi;
     Vec3 peak_tau{Vec3::Zero()};
     Vec3 tv_tau_per_s{Vec3::Zero()};
-    double energy = 0.0;                  // [N^2 s]
+    double energy = 0.0;  // [N^2 s]
     Vec3 rms_d_err_after{Vec3::Zero()};
     // Rows per logged status code; codes outside [-kStatusSpan, kStatusSpan] go to `other_status`.
     static constexpr int kStatusSpan = 31;
@@ -75,7 +75,8 @@ private:
         std::array<bool, RunMetricsParams::kMaxThresholds> ever_above{}, pending{};
         std::array<double, RunMetricsParams::kMaxThresholds> settle{};
         void add(double e, double t, bool after, const RunMetricsParams& p) noexcept;
-        ErrorScores scores(std::size_t n, std::size_t n_after, double t_first, const RunMetricsParams& p) const noexcept;
+        ErrorScores scores(std::size_t n, std::size_t n_after, double t_first,
+                           const RunMetricsParams& p) const noexcept;
     };
 
     RunMetricsParams params_;

@@ -30,7 +30,7 @@ struct DropoutParams {
 
 struct SensorChannelParams {
     bool enabled = true;
-    double rate = 0.0;        // [Hz]; 0: every control sample. Must divide the control rate.
+    double rate = 0.0;  // [Hz]; 0: every control sample. Must divide the control rate.
     Vec3 noise_std{Vec3::Zero()};
     Vec3 bias{Vec3::Zero()};  // added to every sample
     int delay = 0;            // [control samples] 0 .. kMaxSensorDelay
@@ -44,9 +44,9 @@ inline SensorChannelParams disabled_channel() {
 }
 
 struct SensorParams {
-    SensorChannelParams pose{};                            // [x, y, psi]
-    SensorChannelParams velocity = disabled_channel();     // [u, v, r]; off by default
-    bool wrap_heading = true;  // report ssa(psi), as a compass does
+    SensorChannelParams pose{};                         // [x, y, psi]
+    SensorChannelParams velocity = disabled_channel();  // [u, v, r]; off by default
+    bool wrap_heading = true;                           // report ssa(psi), as a compass does
     std::uint64_t seed = 0;
 };
 

@@ -10,8 +10,8 @@
 
 #include <memory>
 
-#include "shipbs/autopilot.hpp"
 #include "shipbs/actuator_system.hpp"
+#include "shipbs/autopilot.hpp"
 #include "shipbs/controller.hpp"
 #include "shipbs/disturbance.hpp"
 #include "shipbs/environment.hpp"
@@ -30,15 +30,15 @@ enum class NoiseGenerator : std::int32_t {
 };
 
 struct SimulationConfig {
-    double dt = 1e-3;        // controller sample period h [s]
-    int substeps = 1;        // plant steps per sample
+    double dt = 1e-3;  // controller sample period h [s]
+    int substeps = 1;  // plant steps per sample
     Integrator integrator = Integrator::RK4;
-    double duration = 300.0;  // [s]; samples at t = k dt, k = 0 .. round(duration / dt)
+    double duration = 300.0;           // [s]; samples at t = k dt, k = 0 .. round(duration / dt)
     Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
     Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
     std::uint64_t seed = 0;
     NoiseGenerator noise_generator = NoiseGenerator::Standard;
-    int decimation = 1;                // log every decimation-th sample
+    int decimation = 1;                  // log every decimation-th sample
     bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
     bool stop_on_error = false;          // stop at the first error status
     // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
@@ -88,7 +88,7 @@ struct SimulationLog {
     double* omega2 = nullptr;
     double* eta_hat = nullptr;  // what the controller used: the estimate, or the measurement
     double* nu_hat = nullptr;
-    double* d_est = nullptr;    // the state estimator's own disturbance estimate (0 without one)
+    double* d_est = nullptr;        // the state estimator's own disturbance estimate (0 without one)
     double* tau_applied = nullptr;  // what the plant received (tau unless drive_through_actuators)
     std::int32_t* status = nullptr;
 };
@@ -98,7 +98,7 @@ struct SimulationSummary {
     std::size_t rows = 0;     // rows written
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
     std::size_t pose_dropout = 0, estimator_error = 0;
-    bool stopped_early = false;  // stop_on_error, a full log, or a diverged plant
+    bool stopped_early = false;   // stop_on_error, a full log, or a diverged plant
     bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
     bool interrupted = false;     // a RunMonitor asked to stop
 };

@@ -28,19 +28,19 @@ using Mat52 = Eigen::Matrix<double, 5, 2>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
 struct AllocationParams {
-    Mat35 B{Mat35::Zero()};                // tau = B f; must have rank 3
-    Vec5 effort_weight{Vec5::Ones()};      // W (diagonal) > 0
-    Vec3 error_weight{Vec3::Ones()};       // Q (diagonal) > 0, on [N, N, N m]
-    double tie_break = 1e-6;               // mu > 0: effort weight when tau is unattainable
-    int max_iterations = 20;               // active-set iteration bound (>= 5)
+    Mat35 B{Mat35::Zero()};            // tau = B f; must have rank 3
+    Vec5 effort_weight{Vec5::Ones()};  // W (diagonal) > 0
+    Vec3 error_weight{Vec3::Ones()};   // Q (diagonal) > 0, on [N, N, N m]
+    double tie_break = 1e-6;           // mu > 0: effort weight when tau is unattainable
+    int max_iterations = 20;           // active-set iteration bound (>= 5)
 };
 
 ParameterCheck check(const AllocationParams& p);
 
 struct AllocationResult {
-    Vec5 f{Vec5::Zero()};       // generalised actuator forces, within the box
-    Vec3 tau{Vec3::Zero()};     // B f: what they deliver
-    int iterations = 0;         // active-set iterations (0 when tau is attainable)
+    Vec5 f{Vec5::Zero()};    // generalised actuator forces, within the box
+    Vec3 tau{Vec3::Zero()};  // B f: what they deliver
+    int iterations = 0;      // active-set iterations (0 when tau is attainable)
     Status status = Status::Ok;
 };
 
@@ -56,8 +56,7 @@ public:
     //  Ok - tau attainable, B f = tau;  Unattainable - the least-squares optimum;
     //  AllocationNotConverged - iteration bound hit (f feasible, not optimal; never
     //  observed); NonFiniteInput / InvalidActuatorBounds - out.f = clamp(0), nothing solved.
-    Status allocate(const Vec3& tau, const Vec5& lower, const Vec5& upper,
-                    AllocationResult& out) const noexcept;
+    Status allocate(const Vec3& tau, const Vec5& lower, const Vec5& upper, AllocationResult& out) const noexcept;
 
     const AllocationParams& params() const noexcept { return params_; }
     const Mat53& pseudo_inverse_matrix() const noexcept { return P_; }
@@ -68,10 +67,10 @@ private:
     int least_squares(const Vec3& tau, const Vec5& lower, const Vec5& upper, Vec5& f) const noexcept;
 
     AllocationParams params_;
-    Mat53 P_;   // weighted pseudo-inverse
-    Mat52 N_;   // W-orthonormal null-space basis
-    Mat5 H_;    // B' Q B + mu W
-    Mat53 G_;   // B' Q
+    Mat53 P_;  // weighted pseudo-inverse
+    Mat52 N_;  // W-orthonormal null-space basis
+    Mat5 H_;   // B' Q B + mu W
+    Mat53 G_;  // B' Q
 };
 
 }  // namespace shipbs

@@ -14,10 +14,10 @@ using Mat3 = Eigen::Matrix<double, 3, 3>;
 // returns an error changed no state (docs/reliability.md).
 enum class Status : std::int32_t {
     Ok = 0,
-    Saturated = 1,         // an actuator magnitude or rate limit was active
-    NonFiniteInput = -1,   // NaN/inf in a measurement or reference: sample dropped
-    NonFiniteOutput = -2,  // the control law produced NaN/inf (singular law): held
-    InvalidTimeStep = -3,  // h <= 0 or non-finite: sample dropped
+    Saturated = 1,          // an actuator magnitude or rate limit was active
+    NonFiniteInput = -1,    // NaN/inf in a measurement or reference: sample dropped
+    NonFiniteOutput = -2,   // the control law produced NaN/inf (singular law): held
+    InvalidTimeStep = -3,   // h <= 0 or non-finite: sample dropped
     TimeStepTooLarge = -4,  // h > ControllerParams::max_period: sample dropped
     InvalidArgument = -5,   // an argument outside its documented range (e.g. substeps < 1): nothing done
     ReferenceLimited = 20,  // a reference-model velocity or acceleration limit was active

@@ -49,8 +49,7 @@ public:
     // (C(nu) + D(nu)) nu: the known drift that every controller cancels.
     Vec3 coriolis_damping_force(const Vec3& nu) const noexcept;
     // (1): eta_dot = R(psi) nu, nu_dot = M^-1 (tau + d - C nu - D nu).
-    StateDerivative dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau,
-                             const Vec3& d) const noexcept;
+    StateDerivative dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau, const Vec3& d) const noexcept;
 
 private:
     VesselParams params_;

@@ -29,7 +29,7 @@ struct WaveMotionParams {
     double scale = 70.0;              // Froude scale 1:scale (1: no scaling)
     double lambda = 0.0;              // relative damping; 0: 0.26 (PM) or 0.10 (JONSWAP)
     double jonswap_gamma = 3.3;
-    Vec3 rao{1.0, 1.0, 0.0};          // response per metre of elevation [m/m, m/m, rad/m]
+    Vec3 rao{1.0, 1.0, 0.0};  // response per metre of elevation [m/m, m/m, rad/m]
     std::uint64_t seed = 1;
 };
 

@@ -5,6 +5,7 @@
 
 `shipbs run FILE.toml` runs a file and writes its result and mission figure.
 """
+
 from __future__ import annotations
 
 from .config import MissionConfig, load

@@ -1,5 +1,6 @@
 """Reading and validating a mission file (TOML). Every unknown key or bad value is a
 ValueError that names it, e.g. "guidance.method must be one of 'los', 'ilos', 'alos', got 'x'"."""
+
 from __future__ import annotations
 
 import math
@@ -18,20 +19,52 @@ SPECTRA = ("pierson_moskowitz", "jonswap")
 
 # Every section and its keys with defaults (None: required or derived).
 SECTIONS: dict[str, dict[str, Any]] = {
-    "mission": {"name": "mission", "mode": "trajectory", "controller": "nonsingular", "dt": 0.02,
-                "duration": None, "eta0": [0.0, 0.0, 0.0], "nu0": [0.0, 0.0, 0.0], "substeps": 1},
+    "mission": {
+        "name": "mission",
+        "mode": "trajectory",
+        "controller": "nonsingular",
+        "dt": 0.02,
+        "duration": None,
+        "eta0": [0.0, 0.0, 0.0],
+        "nu0": [0.0, 0.0, 0.0],
+        "substeps": 1,
+    },
     "vessel": {"preset": "cybership2", "M": None, "damping": None},
     "controller": {"gains": {}, "limits": None, "discretization": "implicit"},
     "route": {"waypoints": None, "turn_distance": 1.0, "ramp_time": 10.0},
-    "guidance": {"method": "alos", "lookahead": 1.0, "kappa": 0.075, "gamma": 0.075,
-                 "acceptance_radius": 0.5, "along_track_switching": True},
-    "reference_model": {"omega": [0.25, 0.25, 1.0], "zeta": [1.0, 1.0, 1.0],
-                        "max_velocity": [math.inf] * 3, "max_acceleration": [math.inf] * 3},
+    "guidance": {
+        "method": "alos",
+        "lookahead": 1.0,
+        "kappa": 0.075,
+        "gamma": 0.075,
+        "acceptance_radius": 0.5,
+        "along_track_switching": True,
+    },
+    "reference_model": {
+        "omega": [0.25, 0.25, 1.0],
+        "zeta": [1.0, 1.0, 1.0],
+        "max_velocity": [math.inf] * 3,
+        "max_acceleration": [math.inf] * 3,
+    },
     "setpoints": {"times": None, "values": None},
-    "current": {"speed": 0.0, "direction": 0.0, "direction_deg": None, "speed_amplitude": 0.0,
-                "direction_amplitude": 0.0, "period": 600.0},
-    "waves": {"spectrum": "pierson_moskowitz", "significant_height": 0.0, "peak_frequency": 0.8,
-              "scale": 70.0, "lambda": 0.0, "jonswap_gamma": 3.3, "rao": [1.0, 1.0, 0.0], "seed": 1},
+    "current": {
+        "speed": 0.0,
+        "direction": 0.0,
+        "direction_deg": None,
+        "speed_amplitude": 0.0,
+        "direction_amplitude": 0.0,
+        "period": 600.0,
+    },
+    "waves": {
+        "spectrum": "pierson_moskowitz",
+        "significant_height": 0.0,
+        "peak_frequency": 0.8,
+        "scale": 70.0,
+        "lambda": 0.0,
+        "jonswap_gamma": 3.3,
+        "rao": [1.0, 1.0, 0.0],
+        "seed": 1,
+    },
     "wave_drift": {"mean": [0.0, 0.0, 0.0], "std": [0.0, 0.0, 0.0], "time_constant": 60.0, "seed": 1},
     "sensors": {"noise_eta_std": 0.0, "noise_nu_std": 0.0, "seed": 0, "velocity_through_water": False},
     "output": {"figure": True},
@@ -42,6 +75,7 @@ ENVIRONMENT = ("current", "waves", "wave_drift")
 @dataclass
 class MissionConfig:
     """A validated mission: one dict per section, defaults filled in."""
+
     sections: dict[str, dict[str, Any]]
     source: pathlib.Path | None = None
     extra: dict[str, Any] = field(default_factory=dict)
@@ -88,10 +122,14 @@ def from_dict(raw: Mapping[str, Any], source: pathlib.Path | None = None) -> Mis
         raise ValueError("environment must be a table")
     unknown = sorted(set(raw) - set(SECTIONS) - {"environment"} | set(env) - set(ENVIRONMENT))
     if unknown:
-        raise ValueError(f"unknown section(s) {unknown}; known: {sorted(set(SECTIONS) - set(ENVIRONMENT))} "
-                         f"and environment.{{{', '.join(ENVIRONMENT)}}}")
-    s = {name: _section(env if name in ENVIRONMENT else raw, name, "environment." if name in ENVIRONMENT else "")
-         for name in SECTIONS}
+        raise ValueError(
+            f"unknown section(s) {unknown}; known: {sorted(set(SECTIONS) - set(ENVIRONMENT))} "
+            f"and environment.{{{', '.join(ENVIRONMENT)}}}"
+        )
+    s = {
+        name: _section(env if name in ENVIRONMENT else raw, name, "environment." if name in ENVIRONMENT else "")
+        for name in SECTIONS
+    }
     m = s["mission"]
     _choice(m["mode"], MODES, "mission.mode")
     _choice(m["controller"], CONTROLLERS, "mission.controller")

@@ -1,4 +1,5 @@
 """The mission figure: route and path sailed, cross-track error, tau."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -8,6 +9,7 @@ import numpy as np
 
 def mission_figure(result: Any, path: str) -> None:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -22,17 +24,19 @@ def mission_figure(result: Any, path: str) -> None:
     cur = cfg["current"]
     if cur["speed"] > 0:
         c = np.array([np.cos(cur["direction"]), np.sin(cur["direction"])])
-        x0, y0 = (w[:, :2].mean(axis=0) if w is not None else a["eta"][0, :2])
-        ax.annotate("", xy=(y0 + 2 * c[1], x0 + 2 * c[0]), xytext=(y0, x0),
-                    arrowprops=dict(arrowstyle="->", color="C2"))
+        x0, y0 = w[:, :2].mean(axis=0) if w is not None else a["eta"][0, :2]
+        ax.annotate(
+            "", xy=(y0 + 2 * c[1], x0 + 2 * c[0]), xytext=(y0, x0), arrowprops=dict(arrowstyle="->", color="C2")
+        )
         ax.text(y0, x0, f" current {cur['speed']:.3g} m/s", color="C2", fontsize=8)
     ax.set_xlabel("y (east) [m]")
     ax.set_ylabel("x (north) [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.legend(fontsize=8)
     m = result.metrics
-    ax.set_title(f"{m['name']}: {m['mode']}, {m['controller']}" + (f", {m['guidance']}" if "guidance" in m else ""),
-                 fontsize=9)
+    ax.set_title(
+        f"{m['name']}: {m['mode']}, {m['controller']}" + (f", {m['guidance']}" if "guidance" in m else ""), fontsize=9
+    )
     t = a["t"]
     ax2 = fig.add_subplot(2, 2, 2)
     if "cross_track" in a:

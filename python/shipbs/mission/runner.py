@@ -1,5 +1,6 @@
 """Running a mission: the C++ closed loop with the route, guidance and environment of a
 MissionConfig, its metrics, and the files it writes."""
+
 from __future__ import annotations
 
 import json
@@ -25,7 +26,7 @@ def cross_track_error(positions: np.ndarray, waypoints: np.ndarray, legs: np.nda
     d = b - a
     length = np.linalg.norm(d, axis=1)
     t = d / length[:, None]
-    rel = p[:, None, :] - a[None, :, :]                       # (N, legs, 2)
+    rel = p[:, None, :] - a[None, :, :]  # (N, legs, 2)
     along = np.einsum("nlk,lk->nl", rel, t)
     signed = t[None, :, 0] * rel[..., 1] - t[None, :, 1] * rel[..., 0]
     if legs is None:
@@ -77,53 +78,87 @@ class MissionResult:
         atomic("metrics.json", lambda p: pathlib.Path(p).write_text(json.dumps(self.metrics, indent=2) + "\n"))
         if self.config["output"]["figure"]:
             from .plot import mission_figure
+
             atomic("mission.png", lambda p: mission_figure(self, p))
         return written
 
 
-def run(cfg: MissionConfig, *, controller: str | None = None, duration: float | None = None,
-        method: str | None = None) -> MissionResult:
+def run(
+    cfg: MissionConfig, *, controller: str | None = None, duration: float | None = None, method: str | None = None
+) -> MissionResult:
     """Runs a mission; `controller`, `duration` and `method` override the file's."""
     m, g, rm, sens = cfg["mission"], cfg["guidance"], cfg["reference_model"], cfg["sensors"]
     drift = cfg["wave_drift"]
     dt = float(m["dt"])
     model = _vessel(cfg)
     ctrl_name = controller or m["controller"]
-    c = make_controller(ctrl_name, model, limits=cfg["controller"]["limits"],
-                        discretization=cfg["controller"]["discretization"], **cfg["controller"]["gains"])
+    c = make_controller(
+        ctrl_name,
+        model,
+        limits=cfg["controller"]["limits"],
+        discretization=cfg["controller"]["discretization"],
+        **cfg["controller"]["gains"],
+    )
     # config.from_dict requires a route in the modes that read it.
     w = cfg.waypoints if cfg.waypoints is not None else np.zeros((0, 3))
     reference: _core.Reference | None = None
     feedback: _core.FeedbackReference | None = None
     mode = m["mode"]
-    model_kw = dict(omega=np.array(rm["omega"]), zeta=np.array(rm["zeta"]),
-                    max_velocity=np.array(rm["max_velocity"]), max_acceleration=np.array(rm["max_acceleration"]))
+    model_kw = dict(
+        omega=np.array(rm["omega"]),
+        zeta=np.array(rm["zeta"]),
+        max_velocity=np.array(rm["max_velocity"]),
+        max_acceleration=np.array(rm["max_acceleration"]),
+    )
     if mode == "trajectory":
-        reference = _core.WaypointTrajectory(w, turn_distance=cfg["route"]["turn_distance"],
-                                             ramp_time=cfg["route"]["ramp_time"])
+        reference = _core.WaypointTrajectory(
+            w, turn_distance=cfg["route"]["turn_distance"], ramp_time=cfg["route"]["ramp_time"]
+        )
         planned = reference.duration + 20.0
     elif mode == "path_following":
-        guidance = _core.LosGuidance(w, method or g["method"], lookahead=g["lookahead"], kappa=g["kappa"],
-                                     gamma=g["gamma"], acceptance_radius=g["acceptance_radius"],
-                                     along_track_switching=g["along_track_switching"])
+        guidance = _core.LosGuidance(
+            w,
+            method or g["method"],
+            lookahead=g["lookahead"],
+            kappa=g["kappa"],
+            gamma=g["gamma"],
+            acceptance_radius=g["acceptance_radius"],
+            along_track_switching=g["along_track_switching"],
+        )
         feedback = _core.PathFollowingReference(guidance, dt, **model_kw)
         planned = _route_time(w, 40.0) * 1.2
     else:
         sp = cfg["setpoints"]
-        feedback = _core.SetpointReference(list(map(float, sp["times"])), np.asarray(sp["values"], dtype=float), dt,
-                                           **model_kw)
+        feedback = _core.SetpointReference(
+            list(map(float, sp["times"])), np.asarray(sp["values"], dtype=float), dt, **model_kw
+        )
         planned = float(sp["times"][-1]) + 60.0
     T = float(duration or m["duration"] or planned)
     disturbance: _core.Disturbance = _core.ConstantDisturbance(0.0)
     if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
-        disturbance = _core.WaveDriftDisturbance(np.array(_vec(drift["mean"])), np.array(_vec(drift["std"])),
-                                                 time_constant=drift["time_constant"], duration=T + 1.0,
-                                                 seed=drift["seed"])
+        disturbance = _core.WaveDriftDisturbance(
+            np.array(_vec(drift["mean"])),
+            np.array(_vec(drift["std"])),
+            time_constant=drift["time_constant"],
+            duration=T + 1.0,
+            seed=drift["seed"],
+        )
     arrays = _core.run_mission(
-        c, model, disturbance, reference, feedback,  # type: ignore[arg-type]  # either may be None
-        np.array(m["eta0"]), np.array(m["nu0"]), dt=dt, duration=T,
-        substeps=int(m["substeps"]), noise_eta_std=np.array(_vec(sens["noise_eta_std"])),
-        noise_nu_std=np.array(_vec(sens["noise_nu_std"])), seed=int(sens["seed"]), environment=environment(cfg))
+        c,
+        model,
+        disturbance,
+        reference,  # type: ignore[arg-type]  # either may be None
+        feedback,  # type: ignore[arg-type]
+        np.array(m["eta0"]),
+        np.array(m["nu0"]),
+        dt=dt,
+        duration=T,
+        substeps=int(m["substeps"]),
+        noise_eta_std=np.array(_vec(sens["noise_eta_std"])),
+        noise_nu_std=np.array(_vec(sens["noise_nu_std"])),
+        seed=int(sens["seed"]),
+        environment=environment(cfg),
+    )
     arrays = dict(arrays)
     if mode == "path_following" and duration is None and m["duration"] is None:
         done = np.flatnonzero(arrays["guidance"][:, 4] > 0)
@@ -140,12 +175,21 @@ def environment(cfg: MissionConfig) -> _core.Environment:
     """The mission's current, waves and velocity sensor as a shipbs.Environment."""
     cur, waves = cfg["current"], cfg["waves"]
     return _core.Environment(
-        current_speed=cur["speed"], current_direction=cur["direction"], current_speed_amplitude=cur["speed_amplitude"],
-        current_direction_amplitude=cur["direction_amplitude"], current_period=cur["period"],
-        velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]), wave_spectrum=waves["spectrum"],
-        significant_height=waves["significant_height"], peak_frequency=waves["peak_frequency"], scale=waves["scale"],
-        lambda_=waves["lambda"], jonswap_gamma=waves["jonswap_gamma"], rao=np.array(_vec(waves["rao"])),
-        wave_seed=int(waves["seed"]))
+        current_speed=cur["speed"],
+        current_direction=cur["direction"],
+        current_speed_amplitude=cur["speed_amplitude"],
+        current_direction_amplitude=cur["direction_amplitude"],
+        current_period=cur["period"],
+        velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]),
+        wave_spectrum=waves["spectrum"],
+        significant_height=waves["significant_height"],
+        peak_frequency=waves["peak_frequency"],
+        scale=waves["scale"],
+        lambda_=waves["lambda"],
+        jonswap_gamma=waves["jonswap_gamma"],
+        rao=np.array(_vec(waves["rao"])),
+        wave_seed=int(waves["seed"]),
+    )
 
 
 def _vec(v: Any) -> list[float]:
@@ -158,8 +202,11 @@ def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str
     codes, counts = np.unique(status, return_counts=True)
     mode = cfg["mission"]["mode"]
     out: dict[str, Any] = {
-        "name": cfg["mission"]["name"], "mode": mode, "controller": controller,
-        "samples": len(status), "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
+        "name": cfg["mission"]["name"],
+        "mode": mode,
+        "controller": controller,
+        "samples": len(status),
+        "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
         "only_ok_or_saturated": bool(np.all((status == 0) | (status == 1))),
         "plant_diverged": bool(a["plant_diverged"]),
         "tau_abs_max": np.abs(a["tau"]).max(axis=0).tolist(),
@@ -173,7 +220,7 @@ def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str
     if mode == "trajectory":
         err = np.linalg.norm(a["eta"][:, :2] - a["eta_d"][:, :2], axis=1)
         out["position_error_max"] = float(err.max())
-        out["position_error_rms"] = float(np.sqrt(np.mean(err ** 2)))
+        out["position_error_rms"] = float(np.sqrt(np.mean(err**2)))
     if "cross_track" in a and cfg.waypoints is not None:
         out["steady_cross_track"] = steady_cross_track(a, cfg.waypoints, mode)
     return out

@@ -1,6 +1,7 @@
 """The beyond-the-paper part of ``shipbs paper --beyond``: the studies of shipbs.studies
 (measurement noise, position-only sensing, actuators, missions), each writing its figures and
 tables into ``DIR/beyond/<area>/`` and returning a Markdown section; beyond.md collects them."""
+
 from __future__ import annotations
 
 import importlib
@@ -23,9 +24,12 @@ REPORT = "beyond.md"
 def run(out: str, quick: bool, say: Callable[[str], None]) -> str:
     """Run every study into ``out/beyond/<area>/`` and write ``out/beyond.md``; returns its path.
     A section's figure links are made relative to ``out``."""
-    parts = ["# Beyond the paper\n",
-             "Studies of what an autopilot on the water needs (docs/spec.md §11-13)"
-             + (", in their quick (reduced) form." if quick else ".") + "\n"]
+    parts = [
+        "# Beyond the paper\n",
+        "Studies of what an autopilot on the water needs (docs/spec.md §11-13)"
+        + (", in their quick (reduced) form." if quick else ".")
+        + "\n",
+    ]
     for area, title in STUDIES.items():
         say(f"shipbs paper: beyond the paper: {area}")
         folder = Path(out) / "beyond" / area
@@ -42,5 +46,6 @@ def _relink(markdown: str, prefix: str) -> str:
     """Markdown image links relative to the study's folder, made relative to the paper's."""
     import re
 
-    return re.sub(r"!\[([^\]]*)\]\((?!https?:|/)([^)]+)\)", lambda m: f"![{m.group(1)}]({prefix}{m.group(2)})",
-                  markdown)
+    return re.sub(
+        r"!\[([^\]]*)\]\((?!https?:|/)([^)]+)\)", lambda m: f"![{m.group(1)}]({prefix}{m.group(2)})", markdown
+    )

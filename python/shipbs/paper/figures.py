@@ -4,6 +4,7 @@ Every function takes the reduced traces of shipbs.paper.runs (min/max envelopes,
 so spikes survive decimation) and writes one small PNG. Only the object-oriented
 matplotlib API is used (no pyplot state), rendered by Agg.
 """
+
 from __future__ import annotations
 
 import io
@@ -17,8 +18,13 @@ from PIL import Image  # a dependency of matplotlib
 
 from ..files import write_bytes
 
-COLORS = {"reference": "k", "traditional": "tab:green", "singular": "tab:red",
-          "nonsingular": "tab:blue", "paper_literal": "tab:orange"}
+COLORS = {
+    "reference": "k",
+    "traditional": "tab:green",
+    "singular": "tab:red",
+    "nonsingular": "tab:blue",
+    "paper_literal": "tab:orange",
+}
 AXES = ("surge", "sway", "yaw")
 TAU_UNITS = ("N", "N", "N·m")
 DPI = 90
@@ -29,8 +35,7 @@ _MEDIANCUT = getattr(getattr(Image, "Quantize", Image), "MEDIANCUT", 0)  # Pillo
 def _figure(w: float, h: float, **adjust) -> Figure:
     # Fixed margins: constrained layout doubles the drawing time of log-scale ticks.
     fig = Figure(figsize=(w, h))
-    fig.subplots_adjust(**{**dict(left=0.09, right=0.98, bottom=0.08, top=0.9, hspace=0.15, wspace=0.25),
-                           **adjust})
+    fig.subplots_adjust(**{**dict(left=0.09, right=0.98, bottom=0.08, top=0.9, hspace=0.15, wspace=0.25), **adjust})
     return fig
 
 
@@ -50,6 +55,7 @@ def _tick_label(v: float, _pos=None) -> str:
 def _minor_formatter(axis) -> FuncFormatter:
     """Label the 2, 3 and 5 minor ticks only on a log axis spanning under ~1.5 decades,
     where there may be no major tick at all (every minor tick under half a decade)."""
+
     def label(v: float, _pos=None) -> str:
         lo, hi = axis.get_view_interval()
         if axis.get_scale() != "log" or min(lo, hi) <= 0 or max(lo, hi) / min(lo, hi) > 30 or v <= 0:
@@ -58,6 +64,7 @@ def _minor_formatter(axis) -> FuncFormatter:
         if max(lo, hi) / min(lo, hi) <= NARROW_LOG_SPAN:  # every tick of the finer locator below
             return f"{v:g}"
         return f"{v:g}" if abs(m - round(m)) < 1e-6 and round(m) in (2, 3, 5) else ""
+
     return FuncFormatter(label)
 
 
@@ -132,7 +139,10 @@ def control_input(traces, controller: str, path: str, title: str) -> None:
     """Fig. 4 / Fig. 5: tau1-tau3, the first seconds at full rate and the whole run."""
     fig = _figure(10, 7)
     axes = fig.subplots(3, 2, sharex="col")
-    styles: Dict[str, Dict[str, Any]] = {"10": dict(color="tab:red", alpha=0.6), "1": dict(color="tab:blue")}  # s = 1 on top
+    styles: Dict[str, Dict[str, Any]] = {
+        "10": dict(color="tab:red", alpha=0.6),
+        "1": dict(color="tab:blue"),
+    }  # s = 1 on top
     for s, style in styles.items():
         tr = traces[f"{controller}_s{s}"]
         head = tr.head
@@ -203,7 +213,10 @@ def discretization(traces, keys: Dict[str, Dict[str, str]], path: str, title: st
     """Explicit vs implicit observer + filter at h = 1 ms and 10 ms: tau1, beta_dot1, error."""
     fig = _figure(11, 7.5)
     axes = fig.subplots(3, 2, sharex=True)
-    styles: Dict[str, Dict[str, Any]] = {"implicit": dict(color="tab:blue"), "explicit": dict(color="tab:red", alpha=0.6)}
+    styles: Dict[str, Dict[str, Any]] = {
+        "implicit": dict(color="tab:blue"),
+        "explicit": dict(color="tab:red", alpha=0.6),
+    }
     for j, h in enumerate(("1", "10")):
         for disc in ("explicit", "implicit"):
             tr = traces[keys[h][disc]]
@@ -237,15 +250,24 @@ def singularity(rows, path: str, title: str) -> None:
     axes = fig.subplots(2, 2, sharex=True)
     for j, s in enumerate((1.0, 10.0)):
         for controller, marker in (("singular", "o"), ("nonsingular", "s")):
-            sel = sorted((r for r in rows if r["controller"] == controller and r["s"] == s),
-                         key=lambda r: r["h_s"])
+            sel = sorted((r for r in rows if r["controller"] == controller and r["s"] == s), key=lambda r: r["h_s"])
             h = [r["h_s"] * 1e3 for r in sel]
-            axes[0, j].loglog(h, [r["peak_tau_norm_inf"] for r in sel], marker=marker, ms=4,
-                              color=COLORS[controller], label=controller)
-            axes[1, j].loglog(h, [r["peak_beta_dot"] for r in sel], marker=marker, ms=4,
-                              color=COLORS[controller],
-                              label=r"analytic $\dot\alpha$ (47)" if controller == "singular"
-                              else r"filter $\dot\beta$ (S-2)")
+            axes[0, j].loglog(
+                h,
+                [r["peak_tau_norm_inf"] for r in sel],
+                marker=marker,
+                ms=4,
+                color=COLORS[controller],
+                label=controller,
+            )
+            axes[1, j].loglog(
+                h,
+                [r["peak_beta_dot"] for r in sel],
+                marker=marker,
+                ms=4,
+                color=COLORS[controller],
+                label=r"analytic $\dot\alpha$ (47)" if controller == "singular" else r"filter $\dot\beta$ (S-2)",
+            )
         axes[0, j].set_title(f"$s_1 = s_2 = {s:g}$")
         axes[1, j].set_xlabel("sample period $h$ [ms]  ($h$ shrinks to the right)")
         for ax in axes[:, j]:

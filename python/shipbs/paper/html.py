@@ -6,6 +6,7 @@ The Markdown is the reports' own small subset (headings, paragraphs, GFM tables 
 escapes, bullet lists, ``**bold**`` and ```code```), rendered here so that no Markdown
 package is needed.
 """
+
 from __future__ import annotations
 
 import base64
@@ -80,17 +81,22 @@ def _figure(path: str, caption: str) -> str:
     with open(path, "rb") as f:
         data = base64.b64encode(f.read()).decode("ascii")
     name = os.path.basename(path)
-    return (f'<figure id="{html.escape(name)}"><img alt="{html.escape(caption)}" '
-            f'src="data:image/png;base64,{data}"><figcaption>{html.escape(caption)} '
-            f"(<code>{html.escape(name)}</code>)</figcaption></figure>")
+    return (
+        f'<figure id="{html.escape(name)}"><img alt="{html.escape(caption)}" '
+        f'src="data:image/png;base64,{data}"><figcaption>{html.escape(caption)} '
+        f"(<code>{html.escape(name)}</code>)</figcaption></figure>"
+    )
 
 
 def write_index(out: str, figures: Dict[str, str], reports: Iterable[str], title: str) -> str:
     """Write ``out/index.html`` from the figures {file: caption} and the Markdown reports (file
     names in ``out``, the first one, the summary, on top); returns its path."""
     reports = list(reports)
-    parts = [f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
-             f"<style>{STYLE}</style></head><body>", f"<h1>{html.escape(title)}</h1>"]
+    parts = [
+        f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
+        f"<style>{STYLE}</style></head><body>",
+        f"<h1>{html.escape(title)}</h1>",
+    ]
     with open(os.path.join(out, reports[0]), encoding="utf-8") as f:
         parts.append(f'<section id="{reports[0]}">{markdown(f.read())}</section>')
     parts.append('<section id="figures"><h2>Figures</h2>')

@@ -5,6 +5,7 @@ run is scored (shipbs.metrics) on the full-rate log and then kept only as a
 min/max envelope for plotting plus a full-rate head (the first seconds, where the
 spikes are). simulate() releases the GIL, so runs go to a thread pool.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -77,17 +78,18 @@ def build_specs(duration: float, sweep_duration: float) -> List[RunSpec]:
             RunSpec(f"singular_{tag}", "singular", s, duration=duration),
             RunSpec(f"nonsingular_{tag}", "nonsingular", s, duration=duration, keep_eta=True),
             RunSpec(f"paper_literal_{tag}", "paper_literal", s, duration=duration, keep_eta=True),
-            RunSpec(f"nonsingular_{tag}_noise", "nonsingular", s, noise=NOISE_STD, duration=duration,
-                    keep_eta=(s == 1.0)),
+            RunSpec(
+                f"nonsingular_{tag}_noise", "nonsingular", s, noise=NOISE_STD, duration=duration, keep_eta=(s == 1.0)
+            ),
         ]
     # paper_literal differs from the corrected law only through xi1. The implicit
     # compensator soft-thresholds xi1 by h rho1, so xi1 stays exactly 0 while
     # |beta - alpha| < rho1; only an explicit compensator lets it move.
     for c in ("nonsingular", "paper_literal"):
-        specs.append(RunSpec(f"{c}_s1_all_explicit", c, 1.0, "all_explicit", duration=duration,
-                             keep_eta=True))
-    specs.append(RunSpec("paper_literal_s1_noise", "paper_literal", 1.0, noise=NOISE_STD,
-                         duration=duration, keep_eta=True))
+        specs.append(RunSpec(f"{c}_s1_all_explicit", c, 1.0, "all_explicit", duration=duration, keep_eta=True))
+    specs.append(
+        RunSpec("paper_literal_s1_noise", "paper_literal", 1.0, noise=NOISE_STD, duration=duration, keep_eta=True)
+    )
     # Discretization study (nonsingular, default s = 1); implicit, 1 ms, no noise is above.
     for dt in (1e-3, 1e-2):
         for disc in ("implicit", "explicit"):
@@ -170,9 +172,7 @@ def reduce(spec: RunSpec, r, seconds: float, after: float) -> Trace:
         metrics.settling_time(t, np.abs(d_err[:, i]), 0.01 * float(extra["d_rms"][i])) for i in range(3)
     ]
     after5 = t >= 5.0
-    extra["peak_tau_after5"] = (
-        metrics.peak_abs(tau[after5]) if after5.any() else np.full(3, np.nan)
-    )
+    extra["peak_tau_after5"] = metrics.peak_abs(tau[after5]) if after5.any() else np.full(3, np.nan)
     # Chattering: the part of tau faster than 1 Hz, against tau's RMS (SPEC §9, Fig. 5).
     # A short test run gets a shorter window: at least four fit after `after`.
     window = min(CHATTER_WINDOW, (spec.duration - after) / 4)
@@ -198,8 +198,14 @@ def reduce(spec: RunSpec, r, seconds: float, after: float) -> Trace:
         "beta_dot": envelope(t, r.beta_dot),
     }
     h = t <= HEAD_SECONDS
-    head = {"t": t[h].copy(), "tau": tau[h].copy(), "beta_dot": np.asarray(r.beta_dot)[h].copy(),
-            "abs_err": err[h].copy(), "eta": np.asarray(r.eta)[h].copy(), "eta_d": np.asarray(r.eta_d)[h].copy()}
+    head = {
+        "t": t[h].copy(),
+        "tau": tau[h].copy(),
+        "beta_dot": np.asarray(r.beta_dot)[h].copy(),
+        "abs_err": err[h].copy(),
+        "eta": np.asarray(r.eta)[h].copy(),
+        "eta_d": np.asarray(r.eta_d)[h].copy(),
+    }
     return Trace(spec, m, env, head, extra, seconds)
 
 
@@ -213,8 +219,15 @@ class Runs(Mapping):
     """Every spec submitted to a thread pool at once; ``runs[key]`` waits for that run, so
     figures can be drawn (in the calling thread) while the others still simulate."""
 
-    def __init__(self, pool: Executor, simulate: Callable, base, specs: Sequence[RunSpec], after: float,
-                 progress: Optional[Callable[[str], None]] = None):
+    def __init__(
+        self,
+        pool: Executor,
+        simulate: Callable,
+        base,
+        specs: Sequence[RunSpec],
+        after: float,
+        progress: Optional[Callable[[str], None]] = None,
+    ):
         self._futures: Dict[str, Future] = {}
         self._done = 0
         self._lock = threading.Lock()
@@ -244,4 +257,3 @@ class Runs(Mapping):
 
 def stderr_progress(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
-

@@ -7,6 +7,7 @@ with the one-tenth disturbance; recovery after a disturbance pulse beyond the ac
 in the lab preset; and the lab preset driven through the actuator model and allocation.
 ``run(out_dir, quick)`` writes PNGs and returns a Markdown section with the goal table.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -31,11 +32,24 @@ def _position_error(r: Any) -> np.ndarray:
     return np.hypot(r.z1[:, 0], r.z1[:, 1])
 
 
-def _run(scenario: Scenario, limits: list[float] | None, aware: bool, duration: float,
-         controller: str = "nonsingular", actuators: bool = False) -> Any:
-    return simulate(scenario, controller, duration=duration, decimation=10, fields=LOGGED,
-                    limits=None if limits is None else {"magnitude": limits}, saturation_aware=aware,
-                    actuators=actuators)
+def _run(
+    scenario: Scenario,
+    limits: list[float] | None,
+    aware: bool,
+    duration: float,
+    controller: str = "nonsingular",
+    actuators: bool = False,
+) -> Any:
+    return simulate(
+        scenario,
+        controller,
+        duration=duration,
+        decimation=10,
+        fields=LOGGED,
+        limits=None if limits is None else {"magnitude": limits},
+        saturation_aware=aware,
+        actuators=actuators,
+    )
 
 
 def _row(label: str, r: Any, limits: list[float] | None) -> dict[str, Any]:
@@ -63,6 +77,7 @@ def pulse_disturbance(pulse: tuple[float, float, np.ndarray] = PULSE, scale: flo
         on = ((np.atleast_1d(t) >= t0) & (np.atleast_1d(t) < t1))[:, None]
         out = values + on * extra
         return out[0] if t.ndim == 0 else out
+
     return d
 
 
@@ -108,8 +123,9 @@ def _figure_infeasible(runs: dict[str, Any], limits: list[float], path: Path) ->
     axes[0].legend(fontsize=7)
     axes[1].legend(fontsize=7, loc="upper right")
     axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"Limits {limits}, (50)/10: clip-only vs saturation-aware (τ_demand clipped to ±4× limit in view)",
-                 fontsize=9)
+    fig.suptitle(
+        f"Limits {limits}, (50)/10: clip-only vs saturation-aware (τ_demand clipped to ±4× limit in view)", fontsize=9
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
@@ -145,7 +161,9 @@ def run(out_dir: Path, quick: bool = False) -> str:
             if limits is INFEASIBLE:
                 infeasible["saturation-aware" if aware else "clip-only"] = r
     for limits in (FEASIBLE, INFEASIBLE):
-        rows.append(_row(f"{limits} traditional clip-only", _run(tenth, limits, False, duration, "traditional"), limits))
+        rows.append(
+            _row(f"{limits} traditional clip-only", _run(tenth, limits, False, duration, "traditional"), limits)
+        )
     feasible_aware = _run(tenth, FEASIBLE, True, duration)
     same = float(np.abs(feasible_aware.z1 - free.z1)[free.t >= AFTER].max())
 
@@ -160,10 +178,14 @@ def run(out_dir: Path, quick: bool = False) -> str:
         r = _run(sc, LAB_LIMITS["magnitude"], aware, pulse_duration)
         recovery[label] = r
         during = (r.t >= pulse[0]) & (r.t < pulse[1])
-        rec_rows.append({"run": f"lab + pulse, {label}",
-                         "max position error in the pulse [m]": float(_position_error(r)[during].max()),
-                         "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
-                         "back below 1 cm after the pulse [s]": recovery_time(r, pulse[1])})
+        rec_rows.append(
+            {
+                "run": f"lab + pulse, {label}",
+                "max position error in the pulse [m]": float(_position_error(r)[during].max()),
+                "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
+                "back below 1 cm after the pulse [s]": recovery_time(r, pulse[1]),
+            }
+        )
     _figure_recovery(recovery, out_dir / "actuators_recovery.png", pulse)
 
     # The lab preset through the actuator model and allocation.
@@ -175,28 +197,34 @@ def run(out_dir: Path, quick: bool = False) -> str:
         lab_rows.append(row)
 
     _figure_infeasible(infeasible, INFEASIBLE, out_dir / "actuators_infeasible.png")
-    return "\n".join([
-        "## Actuator saturation without windup",
-        "",
-        (f"Nonsingular law (paper gains), {duration:g} s, dt = 1 ms, one-tenth disturbance unless named. "
-         "Clip-only: today's ActuatorLimits; saturation-aware: limited command filter and the deficit "
-         "τ − τ_demand in (S-4') (SPEC §12; docs/actuators.md)."),
-        "",
-        _table(rows),
-        "",
-        f"Feasible limits, saturation-aware against no limits: max abs(Δz1) after 20 s = {same:.2e} m.",
-        "",
-        "![infeasible limits](actuators_infeasible.png)",
-        "",
-        ("Recovery: lab preset ((50)/30, limits [8, 3, 2]) with an extra body force "
-         f"{pulse[2].tolist()} from {pulse[0]:g} s to {pulse[1]:g} s (beyond the sway and yaw authority)."),
-        "",
-        _table(rec_rows),
-        "",
-        "![recovery](actuators_recovery.png)",
-        "",
-        "The lab preset, saturation-aware, with the τ box only and driven through CyberShip II's actuators:",
-        "",
-        _table(lab_rows),
-        "",
-    ])
+    return "\n".join(
+        [
+            "## Actuator saturation without windup",
+            "",
+            (
+                f"Nonsingular law (paper gains), {duration:g} s, dt = 1 ms, one-tenth disturbance unless named. "
+                "Clip-only: today's ActuatorLimits; saturation-aware: limited command filter and the deficit "
+                "τ − τ_demand in (S-4') (SPEC §12; docs/actuators.md)."
+            ),
+            "",
+            _table(rows),
+            "",
+            f"Feasible limits, saturation-aware against no limits: max abs(Δz1) after 20 s = {same:.2e} m.",
+            "",
+            "![infeasible limits](actuators_infeasible.png)",
+            "",
+            (
+                "Recovery: lab preset ((50)/30, limits [8, 3, 2]) with an extra body force "
+                f"{pulse[2].tolist()} from {pulse[0]:g} s to {pulse[1]:g} s (beyond the sway and yaw authority)."
+            ),
+            "",
+            _table(rec_rows),
+            "",
+            "![recovery](actuators_recovery.png)",
+            "",
+            "The lab preset, saturation-aware, with the τ box only and driven through CyberShip II's actuators:",
+            "",
+            _table(lab_rows),
+            "",
+        ]
+    )

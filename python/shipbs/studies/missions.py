@@ -1,6 +1,7 @@
 """Missions study (SPEC §13, docs/missions.md): the goals measured on the goal route.
 
 run(out_dir, quick) writes figures into out_dir and returns a Markdown section with the tables."""
+
 from __future__ import annotations
 
 import copy
@@ -14,8 +15,13 @@ from ..mission.config import from_dict
 
 # The goal mission, as examples/missions/route_current_alos.toml (a test keeps them equal).
 GOAL = {
-    "mission": {"name": "square route in a cross current, ALOS", "mode": "path_following",
-                "controller": "nonsingular", "dt": 0.02, "eta0": [0.0, 0.0, 0.0]},
+    "mission": {
+        "name": "square route in a cross current, ALOS",
+        "mode": "path_following",
+        "controller": "nonsingular",
+        "dt": 0.02,
+        "eta0": [0.0, 0.0, 0.0],
+    },
     "controller": {"gains": {"s1": 0.05, "s2": 0.05}, "limits": {"magnitude": [8.0, 2.5, 2.0]}},
     "route": {"waypoints": [[0, 0, 0.15], [20, 0, 0.15], [20, 20, 0.15], [0, 20, 0.15], [0, 0, 0.15]]},
     "guidance": {"method": "alos", "lookahead": 1.0, "gamma": 0.075},
@@ -38,17 +44,23 @@ def goal_config(mode: str = "path_following", method: str = "alos") -> mission.M
 
 def _guidance_comparison(out: pathlib.Path) -> tuple[str, dict]:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     results = {m: mission.run(goal_config(method=m)) for m in ("los", "ilos", "alos")}
     V, U, delta = 0.05, 0.15, 1.0
     crab = delta * (V / U) / math.sqrt(1 - (V / U) ** 2)
-    rows = ["| guidance | steady cross-track, legs 1-4 [m] | statuses | max abs(tau) [N, N, N m] |", "|---|---|---|---|"]
+    rows = [
+        "| guidance | steady cross-track, legs 1-4 [m] | statuses | max abs(tau) [N, N, N m] |",
+        "|---|---|---|---|",
+    ]
     for m, r in results.items():
         st = ", ".join(f"{k} {v}" for k, v in r.metrics["status_counts"].items())
-        rows.append(f"| {m.upper()} | {', '.join(f'{x:.2g}' for x in r.metrics['steady_cross_track'])} | {st} | "
-                    f"{', '.join(f'{x:.2f}' for x in r.metrics['tau_abs_max'])} |")
+        rows.append(
+            f"| {m.upper()} | {', '.join(f'{x:.2g}' for x in r.metrics['steady_cross_track'])} | {st} | "
+            f"{', '.join(f'{x:.2f}' for x in r.metrics['tau_abs_max'])} |"
+        )
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
     w = results["los"].config.waypoints
     assert w is not None
@@ -59,21 +71,28 @@ def _guidance_comparison(out: pathlib.Path) -> tuple[str, dict]:
     axes[1].axhline(crab, color="k", lw=0.6, ls=":", label="LOS crab offset (by hand)")
     axes[1].axhline(-crab, color="k", lw=0.6, ls=":")
     axes[0].set_aspect("equal", adjustable="datalim")
-    axes[0].set_xlabel("y (east) [m]"); axes[0].set_ylabel("x (north) [m]"); axes[0].legend(fontsize=8)
-    axes[1].set_xlabel("t [s]"); axes[1].set_ylabel("cross-track error [m]"); axes[1].legend(fontsize=8)
-    axes[1].set_ylim(-1.2, 1.2); axes[1].grid(alpha=0.3)
+    axes[0].set_xlabel("y (east) [m]")
+    axes[0].set_ylabel("x (north) [m]")
+    axes[0].legend(fontsize=8)
+    axes[1].set_xlabel("t [s]")
+    axes[1].set_ylabel("cross-track error [m]")
+    axes[1].legend(fontsize=8)
+    axes[1].set_ylim(-1.2, 1.2)
+    axes[1].grid(alpha=0.3)
     fig.suptitle("Square route, 0.15 m/s, 0.05 m/s current to the east (across legs 1 and 3)", fontsize=10)
     fig.tight_layout()
     fig.savefig(out / "missions_guidance.png", dpi=110)
     plt.close(fig)
     results["alos"].save(out / "goal_alos")
-    text = (f"LOS crab offset by hand, Delta (V/U) / sqrt(1 - (V/U)^2) = {crab:.4f} m.\n\n" + "\n".join(rows))
+    text = f"LOS crab offset by hand, Delta (V/U) / sqrt(1 - (V/U)^2) = {crab:.4f} m.\n\n" + "\n".join(rows)
     return text, results
 
 
 def _controllers() -> str:
-    rows = ["| controller | mode | statuses | max abs(tau) within [8, 2.5, 2] | steady cross-track max [m] |",
-            "|---|---|---|---|---|"]
+    rows = [
+        "| controller | mode | statuses | max abs(tau) within [8, 2.5, 2] | steady cross-track max [m] |",
+        "|---|---|---|---|---|",
+    ]
     for mode in ("trajectory", "path_following"):
         for c in CONTROLLERS:
             r = mission.run(goal_config(mode), controller=c)
@@ -87,28 +106,38 @@ def _controllers() -> str:
 
 def _waves(out: pathlib.Path, quick: bool) -> str:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from scipy import signal
+    from scipy import signal  # type: ignore[import-untyped]
 
     Hs, w0, scale, h = 2.5, 0.6, 70.0, 0.02
-    rows = ["| spectrum | w0 model [rad/s] | measured peak [rad/s] | S_max [m^2 s] | measured peak PSD | "
-            "H_s model [m] | measured 4 std [m] |", "|---|---|---|---|---|---|---|"]
+    rows = [
+        "| spectrum | w0 model [rad/s] | measured peak [rad/s] | S_max [m^2 s] | measured peak PSD | "
+        "H_s model [m] | measured 4 std [m] |",
+        "|---|---|---|---|---|---|---|",
+    ]
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in ("pierson_moskowitz", "jonswap"):
         ms = _core.wave_model_scale(kind, Hs, w0, scale)
         y = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11).sample(
-            2**17 if quick else 2**20)[:, 0]
+            2**17 if quick else 2**20
+        )[:, 0]
         f, P = signal.welch(y, fs=1 / h, nperseg=2**13)
         om, S = 2 * np.pi * f, P / (2 * np.pi)
         grid = np.linspace(0.5, 15, 400)
         target = _core.wave_spectrum(grid / math.sqrt(scale), kind, Hs, w0) / scale**2.5
         ax.plot(om, S, lw=1, label=f"{kind}: lambda-model, measured")
         ax.plot(grid, target, lw=0.8, ls="--", label=f"{kind}: spectrum (scaled)")
-        rows.append(f"| {kind} | {ms['peak_frequency']:.3f} | {om[np.argmax(S)]:.3f} | {ms['sigma']**2:.3g} | "
-                    f"{S.max():.3g} | {ms['significant_height']:.4f} | {4 * y.std():.4f} |")
-    ax.set_xlim(0, 15); ax.set_xlabel("omega [rad/s] (model scale)"); ax.set_ylabel("S [m^2 s]")
-    ax.legend(fontsize=7); ax.grid(alpha=0.3)
+        rows.append(
+            f"| {kind} | {ms['peak_frequency']:.3f} | {om[np.argmax(S)]:.3f} | {ms['sigma'] ** 2:.3g} | "
+            f"{S.max():.3g} | {ms['significant_height']:.4f} | {4 * y.std():.4f} |"
+        )
+    ax.set_xlim(0, 15)
+    ax.set_xlabel("omega [rad/s] (model scale)")
+    ax.set_ylabel("S [m^2 s]")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out / "missions_waves.png", dpi=110)
     plt.close(fig)
@@ -119,11 +148,19 @@ def run(out_dir: pathlib.Path, quick: bool = False) -> str:
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     guidance, _ = _guidance_comparison(out)
-    return "\n\n".join([
-        "## Missions: guidance, reference models and environment (SPEC §13)",
-        "### LOS, ILOS and ALOS in a cross current", guidance,
-        "![guidance](missions_guidance.png) ![mission](goal_alos/mission.png)",
-        "### Every controller on the goal route", _controllers(),
-        "### Wave-induced motion (H_s = 2.5 m, w0 = 0.6 rad/s full scale, 1:70)", _waves(out, quick),
-        "![waves](missions_waves.png)",
-    ]) + "\n"
+    return (
+        "\n\n".join(
+            [
+                "## Missions: guidance, reference models and environment (SPEC §13)",
+                "### LOS, ILOS and ALOS in a cross current",
+                guidance,
+                "![guidance](missions_guidance.png) ![mission](goal_alos/mission.png)",
+                "### Every controller on the goal route",
+                _controllers(),
+                "### Wave-induced motion (H_s = 2.5 m, w0 = 0.6 rad/s full scale, 1:70)",
+                _waves(out, quick),
+                "![waves](missions_waves.png)",
+            ]
+        )
+        + "\n"
+    )

@@ -7,6 +7,7 @@ error against tau activity. Then the goal table of the recommended setting (gain
 on the paper scenario and on the robustness cases (one-tenth disturbance, +-20 % M and D, a
 reference of our own). ``run(out_dir, quick)`` writes PNGs and returns a Markdown section.
 """
+
 from __future__ import annotations
 
 import math
@@ -25,6 +26,7 @@ from ..simulation import simulate
 AFTER = 20.0  # s: the goals are measured after the finite-time transient
 AXES = ("surge", "sway", "yaw")
 LOGGED = ["eta", "eta_d", "tau", "d", "d_hat"]
+
 
 # (label, controller, gains): the laws with the paper's gains, the recommended preset, and
 # the options studied and not kept (docs/noise.md says with numbers why).
@@ -49,8 +51,10 @@ def _rejected() -> list[tuple[str, Gains]]:
         ("Levant L=4, w output, no zone", base.replace(**lev, derivative="integral")),
         ("robust, scheduled L 3600->1", r.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
         ("fixed zone 3e-3 on omega1, omega2", r.replace(adaptive_zone_gain=0.0, linear_zone1=3e-3, linear_zone2=3e-3)),
-        ("robust with a fixed zone 10 sigma on psi", r.replace(adaptive_zone_gain=0.0,
-                                                                linear_zone1=[_first(r.linear_zone1)] * 2 + [1e-2])),
+        (
+            "robust with a fixed zone 10 sigma on psi",
+            r.replace(adaptive_zone_gain=0.0, linear_zone1=[_first(r.linear_zone1)] * 2 + [1e-2]),
+        ),
         ("second order, L=100", base.replace(filter_kind="second_order", lipschitz=100.0)),
         ("filtering, L=10", base.replace(filter_kind="filtering", lipschitz=10.0)),
         ("linear, omega=20", base.replace(filter_kind="linear", omega=20.0)),
@@ -81,11 +85,25 @@ def metrics(r: Any, after: float = AFTER) -> dict[str, Any]:
     }
 
 
-def _run(controller: str, gains: Gains, sigma: float, duration: float, scenario: Scenario | None = None,
-         plant: _core.VesselModel | None = None, fields: Sequence[str] = LOGGED) -> Any:
+def _run(
+    controller: str,
+    gains: Gains,
+    sigma: float,
+    duration: float,
+    scenario: Scenario | None = None,
+    plant: _core.VesselModel | None = None,
+    fields: Sequence[str] = LOGGED,
+) -> Any:
     sc = scenario if scenario is not None else paper_scenario()
-    return simulate(sc, controller, gains=gains, noise_std=sigma if sigma > 0 else None, duration=duration,
-                    plant=plant, fields=list(fields))
+    return simulate(
+        sc,
+        controller,
+        gains=gains,
+        noise_std=sigma if sigma > 0 else None,
+        duration=duration,
+        plant=plant,
+        fields=list(fields),
+    )
 
 
 def _v(x: Any, fmt: str = "{:.3g}") -> str:
@@ -103,6 +121,7 @@ def other_reference(t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 # ---- figures --------------------------------------------------------------------------
+
 
 def _sweep_figure(path: Path, sigmas: Sequence[float], table: dict[str, list[dict[str, Any]]]) -> None:
     fig = Figure(figsize=(11, 7.5))
@@ -157,6 +176,7 @@ def _pareto_figure(path: Path, points: dict[str, dict[str, Any]], sigma: float) 
 
 # ---- the study ------------------------------------------------------------------------
 
+
 def run(out_dir: Path, quick: bool = False) -> str:
     """Runs the study, writes noise_*.png into out_dir, returns the Markdown section."""
     out_dir = Path(out_dir)
@@ -164,27 +184,39 @@ def run(out_dir: Path, quick: bool = False) -> str:
     duration = 25.0 if quick else 300.0
     sigmas = [1e-4, 1e-3] if quick else [1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2]
     options = _options() if not quick else [o for o in _options() if o[0] in ("traditional", "nonsingular robust")]
-    md: list[str] = ["## Beyond the paper: measurement noise", "",
-                     (f"Paper scenario, h = 1 ms, implicit, {duration:g} s; metrics after {AFTER:g} s, per axis "
-                      "(surge / sway / yaw); errors are true errors (plant − reference). Mechanism and design: "
-                      "docs/noise.md."), ""]
+    md: list[str] = [
+        "## Beyond the paper: measurement noise",
+        "",
+        (
+            f"Paper scenario, h = 1 ms, implicit, {duration:g} s; metrics after {AFTER:g} s, per axis "
+            "(surge / sway / yaw); errors are true errors (plant − reference). Mechanism and design: "
+            "docs/noise.md."
+        ),
+        "",
+    ]
 
     # sigma sweep of every law and the preset
     table: dict[str, list[dict[str, Any]]] = {}
     for label, ctrl, gains in options:
         table[label] = [metrics(_run(ctrl, gains(s), s, duration)) for s in sigmas]
     _sweep_figure(out_dir / "noise_sweep.png", sigmas, table)
-    md += ["| law | σ | τ RMS | mean abs(dτ/dt) [N/s] | true max abs(η − η_d) | planar RMS [m] |",
-           "|---|---|---|---|---|---|"]
+    md += [
+        "| law | σ | τ RMS | mean abs(dτ/dt) [N/s] | true max abs(η − η_d) | planar RMS [m] |",
+        "|---|---|---|---|---|---|",
+    ]
     for label, ms in table.items():
         for s, m in zip(sigmas, ms):
-            md.append(f"| {label} | {s:g} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | "
-                      f"{m['planar_rms']:.3g} |")
+            md.append(
+                f"| {label} | {s:g} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | "
+                f"{m['planar_rms']:.3g} |"
+            )
     md += ["", "![noise sweep](noise_sweep.png)", ""]
 
     # noise-free transient
-    clean = {label: _run(ctrl, gains(0.0), 0.0, min(duration, 30.0), fields=["eta", "eta_d", "tau"])
-             for label, ctrl, gains in options}
+    clean = {
+        label: _run(ctrl, gains(0.0), 0.0, min(duration, 30.0), fields=["eta", "eta_d", "tau"])
+        for label, ctrl, gains in options
+    }
     _transient_figure(out_dir / "noise_transient.png", clean)
     md += ["![noise-free transient](noise_transient.png)", ""]
 
@@ -197,8 +229,9 @@ def run(out_dir: Path, quick: bool = False) -> str:
     _pareto_figure(out_dir / "noise_pareto.png", points, s)
     md += ["| option (σ = 1e-3) | τ RMS | mean abs(dτ/dt) | true max error | planar RMS |", "|---|---|---|---|---|"]
     for label, m in points.items():
-        md.append(f"| {label} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | "
-                  f"{m['planar_rms']:.3g} |")
+        md.append(
+            f"| {label} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | {m['planar_rms']:.3g} |"
+        )
     md += ["", "![Pareto](noise_pareto.png)", ""]
 
     # goal table of the preset on the robustness cases
@@ -212,14 +245,20 @@ def goal_table(duration: float, quick: bool = False) -> list[str]:
     v = sc.vessel
     cases: list[tuple[str, Scenario, _core.VesselModel | None]] = [("paper", sc, None)]
     if not quick:
-        cases += [("one-tenth disturbance", sc.replace(disturbance="paper_tenth"), None),
-                  ("plant M, D +20 %", sc, _core.VesselModel(v.M * 1.2, v.damping * 1.2)),
-                  ("plant M, D −20 %", sc, _core.VesselModel(v.M * 0.8, v.damping * 0.8)),
-                  ("other reference", sc.replace(reference=other_reference, eta0=np.array([-0.5, 0.6, 0.5])), None)]
+        cases += [
+            ("one-tenth disturbance", sc.replace(disturbance="paper_tenth"), None),
+            ("plant M, D +20 %", sc, _core.VesselModel(v.M * 1.2, v.damping * 1.2)),
+            ("plant M, D −20 %", sc, _core.VesselModel(v.M * 0.8, v.damping * 0.8)),
+            ("other reference", sc.replace(reference=other_reference, eta0=np.array([-0.5, 0.6, 0.5])), None),
+        ]
     robust = Gains.robust(1e-3)
-    lines = [("| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
-              "planar RMS [m] | noise-free max error after 20 s | position < 1 cm by [s] | peak abs(τ) after 5 s |"),
-             "|---|---|---|---|---|---|---|---|"]
+    lines = [
+        (
+            "| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
+            "planar RMS [m] | noise-free max error after 20 s | position < 1 cm by [s] | peak abs(τ) after 5 s |"
+        ),
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for name, scen, plant in cases:
         noisy = metrics(_run("nonsingular", robust, 1e-3, duration, scen, plant))
         clean = metrics(_run("nonsingular", robust, 0.0, duration, scen, plant))
@@ -229,7 +268,14 @@ def goal_table(duration: float, quick: bool = False) -> list[str]:
             f"| {name} | {_v(noisy['tau_rms'] / clean['tau_rms'], '{:.2f}')} | "
             f"{_v(noisy['tau_rate'] / trad['tau_rate'], '{:.2f}')} | "
             f"{_v(noisy['max_error'] / sing['max_error'], '{:.2f}')} | {noisy['planar_rms']:.3g} | "
-            f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |")
-    lines += ["", ("Goals: τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, noise-free "
-                   "max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N."), ""]
+            f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |"
+        )
+    lines += [
+        "",
+        (
+            "Goals: τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, noise-free "
+            "max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N."
+        ),
+        "",
+    ]
     return lines

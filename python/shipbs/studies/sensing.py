@@ -7,6 +7,7 @@ with noise sigma = 1e-3. Both estimators are measured on every goal.
 
 run(out_dir, quick) writes the figures and returns the Markdown section.
 """
+
 from __future__ import annotations
 
 import pathlib
@@ -104,8 +105,9 @@ def run_all(duration: float) -> dict[Any, Any]:
         level = out[(est, "pose_1khz")]["pos_rms"]
         out[(est, "recovery")] = recovery(runs[(est, "dropout")], level, duration)
         level50 = out[(est, "pose_50hz")]["pos_rms"]
-        out[(est, "recovery_50hz")] = recovery(simulate(sc, "nonsingular", estimator=est, **kw,
-                                                        **cases["dropout_50hz"]), level50, duration)
+        out[(est, "recovery_50hz")] = recovery(
+            simulate(sc, "nonsingular", estimator=est, **kw, **cases["dropout_50hz"]), level50, duration
+        )
     out["runs"] = runs
     return out
 
@@ -120,41 +122,69 @@ def goal_rows(res: dict[Any, Any]) -> list[tuple[str, str, str, str]]:
     """(goal, estimator, measured, met?) rows."""
     clean, trad = res["clean"], res["traditional_noise"]
     rows = []
-    ok = lambda b: "yes" if b else "**no**"
+
+    def ok(b: bool) -> str:
+        return "yes" if b else "**no**"
+
     for est in ESTIMATORS:
         L = LABELS[est]
         g = res[(est, "pose_1khz")]
         ratio = g["tau_rms"] / clean["tau_rms"]
         rows += [
             ("pose 1 kHz: RMS position error <= 2e-3 m", L, f"{g['pos_rms']:.3g} m", ok(g["pos_rms"] <= 2e-3)),
-            ("pose 1 kHz: tau RMS <= 1.5x noise-free full state, per axis", L,
-             f"{_fmt(ratio)} x ({_fmt(g['tau_rms'])} vs {_fmt(clean['tau_rms'])})", ok(bool(np.all(ratio <= 1.5)))),
-            ("pose 1 kHz: mean abs(dtau/dt) <= 3x traditional with noise", L,
-             f"{g['dtau'] / trad['dtau']:.3g} x ({g['dtau']:.4g} vs {trad['dtau']:.4g} N/s)",
-             ok(g["dtau"] <= 3 * trad["dtau"])),
+            (
+                "pose 1 kHz: tau RMS <= 1.5x noise-free full state, per axis",
+                L,
+                f"{_fmt(ratio)} x ({_fmt(g['tau_rms'])} vs {_fmt(clean['tau_rms'])})",
+                ok(bool(np.all(ratio <= 1.5))),
+            ),
+            (
+                "pose 1 kHz: mean abs(dtau/dt) <= 3x traditional with noise",
+                L,
+                f"{g['dtau'] / trad['dtau']:.3g} x ({g['dtau']:.4g} vs {trad['dtau']:.4g} N/s)",
+                ok(g["dtau"] <= 3 * trad["dtau"]),
+            ),
         ]
         g50 = res[(est, "pose_50hz")]
-        rows.append(("pose 50 Hz: stable, RMS position error <= 5e-3 m", L,
-                     f"{g50['pos_rms']:.3g} m, {'stable' if g50['stable'] else 'unstable'}",
-                     ok(g50["stable"] and g50["pos_rms"] <= 5e-3)))
-        for name, text in (("delay_5", "5-sample pose delay (1 kHz): stable"),
-                           ("delay_5_50hz", "5-sample pose delay at 50 Hz: stable")):
+        rows.append(
+            (
+                "pose 50 Hz: stable, RMS position error <= 5e-3 m",
+                L,
+                f"{g50['pos_rms']:.3g} m, {'stable' if g50['stable'] else 'unstable'}",
+                ok(g50["stable"] and g50["pos_rms"] <= 5e-3),
+            )
+        )
+        for name, text in (
+            ("delay_5", "5-sample pose delay (1 kHz): stable"),
+            ("delay_5_50hz", "5-sample pose delay at 50 Hz: stable"),
+        ):
             d = res[(est, name)]
             rows.append((text, L, f"{d['pos_rms']:.3g} m RMS", ok(d["stable"])))
-        for name, rec, text in (("dropout", "recovery", "0.5 s dropouts every 30 s (1 kHz): back within 2x 2 s after"),
-                                ("dropout_50hz", "recovery_50hz", "0.5 s dropouts every 30 s (50 Hz): back within 2x 2 s after")):
+        for name, rec, text in (
+            ("dropout", "recovery", "0.5 s dropouts every 30 s (1 kHz): back within 2x 2 s after"),
+            ("dropout_50hz", "recovery_50hz", "0.5 s dropouts every 30 s (50 Hz): back within 2x 2 s after"),
+        ):
             worst, peak = res[(est, rec)]
             d = res[(est, name)]
-            rows.append((text, L, f"{worst:.3g} x the no-fault RMS (peak {peak:.3g} m)",
-                         ok(d["stable"] and worst <= 2.0)))
-        for name, text in (("plant_plus20", "+20 % on M and D: stable, within 2x nominal"),
-                           ("plant_minus20", "-20 % on M and D: stable, within 2x nominal")):
+            rows.append(
+                (text, L, f"{worst:.3g} x the no-fault RMS (peak {peak:.3g} m)", ok(d["stable"] and worst <= 2.0))
+            )
+        for name, text in (
+            ("plant_plus20", "+20 % on M and D: stable, within 2x nominal"),
+            ("plant_minus20", "-20 % on M and D: stable, within 2x nominal"),
+        ):
             d = res[(est, name)]
             pr = d["pos_rms"] / g["pos_rms"]
             tr = float(np.max(d["tau_rms"] / g["tau_rms"]))
             vr = d["dtau"] / g["dtau"]
-            rows.append((text, L, f"position {pr:.3g} x, tau RMS {tr:.3g} x, dtau/dt {vr:.3g} x",
-                         ok(d["stable"] and max(pr, tr, vr) <= 2.0)))
+            rows.append(
+                (
+                    text,
+                    L,
+                    f"position {pr:.3g} x, tau RMS {tr:.3g} x, dtau/dt {vr:.3g} x",
+                    ok(d["stable"] and max(pr, tr, vr) <= 2.0),
+                )
+            )
     return rows
 
 
@@ -162,14 +192,40 @@ def detail_rows(res: dict[Any, Any]) -> list[tuple[str, ...]]:
     rows: list[tuple[str, ...]] = []
     for name in ("clean", "full_state_noise", "traditional_noise"):
         g = res[name]
-        rows.append((name.replace("_", " "), "-", f"{g['pos_rms']:.3g}", _fmt(g["tau_rms"]), f"{g['dtau']:.4g}",
-                     "-", _fmt(g["d_rms"])))
+        rows.append(
+            (
+                name.replace("_", " "),
+                "-",
+                f"{g['pos_rms']:.3g}",
+                _fmt(g["tau_rms"]),
+                f"{g['dtau']:.4g}",
+                "-",
+                _fmt(g["d_rms"]),
+            )
+        )
     for est in ESTIMATORS:
-        for name in ("pose_1khz", "pose_50hz", "delay_5", "delay_5_50hz", "dropout", "dropout_50hz",
-                     "plant_plus20", "plant_minus20"):
+        for name in (
+            "pose_1khz",
+            "pose_50hz",
+            "delay_5",
+            "delay_5_50hz",
+            "dropout",
+            "dropout_50hz",
+            "plant_plus20",
+            "plant_minus20",
+        ):
             g = res[(est, name)]
-            rows.append((name.replace("_", " "), LABELS[est], f"{g['pos_rms']:.3g}", _fmt(g["tau_rms"]),
-                         f"{g['dtau']:.4g}", _fmt(g["nu_rms"]), _fmt(g["d_rms"])))
+            rows.append(
+                (
+                    name.replace("_", " "),
+                    LABELS[est],
+                    f"{g['pos_rms']:.3g}",
+                    _fmt(g["tau_rms"]),
+                    f"{g['dtau']:.4g}",
+                    _fmt(g["nu_rms"]),
+                    _fmt(g["d_rms"]),
+                )
+            )
     return rows
 
 
@@ -233,14 +289,24 @@ def run(out_dir: pathlib.Path, quick: bool = False) -> str:
     plot_estimates(res, out_dir / "sensing_estimates.png", (20.0, 40.0) if quick else (100.0, 160.0))
     plot_dropout(res, out_dir / "sensing_dropout.png")
     goals = _table(("goal", "estimator", "measured", "met"), goal_rows(res))
-    details = _table(("run", "estimator", "pos RMS [m]", "tau RMS [N, N, N·m]", "mean abs(dtau/dt) [N/s]",
-                      "nu_hat RMS error", "d_hat RMS error (FTDO)"), detail_rows(res))
+    details = _table(
+        (
+            "run",
+            "estimator",
+            "pos RMS [m]",
+            "tau RMS [N, N, N·m]",
+            "mean abs(dtau/dt) [N/s]",
+            "nu_hat RMS error",
+            "d_hat RMS error (FTDO)",
+        ),
+        detail_rows(res),
+    )
     return f"""## Position-only sensing
 
 Paper scenario, nonsingular law, {duration:g} s, metrics after {AFTER:g} s; pose noise sigma =
 {SIGMA:g} m / rad. Controller gains: the noise-robust preset, Gains.robust({SIGMA:g}, 1e-3)
 (docs/noise.md), for every run including the baselines.
-Dropouts: {DROPOUT['duration']:g} s every {DROPOUT['period']:g} s from t = {DROPOUT['start']:g} s.
+Dropouts: {DROPOUT["duration"]:g} s every {DROPOUT["period"]:g} s from t = {DROPOUT["start"]:g} s.
 
 {goals}
 
@@ -256,6 +322,7 @@ All runs:
 
 def main(argv: list[str] | None = None) -> None:
     import sys
+
     args = sys.argv[1:] if argv is None else argv
     out = pathlib.Path(args[0]) if args else pathlib.Path("docs/figures")
     print(run(out, quick="--quick" in args))

@@ -27,6 +27,7 @@ Modules (each imports only those above it):
     plots    summary figures of a SweepResult (needs matplotlib)
     command  `shipbs sweep CONFIG.toml --out DIR`
 """
+
 from __future__ import annotations
 
 from .command import add_arguments, main

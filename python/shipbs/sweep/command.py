@@ -1,6 +1,7 @@
 """`shipbs sweep CONFIG.toml --out DIR`: load and check the TOML description, run the sweep
 (every finished run journaled to DIR/runs.jsonl, so that --resume continues an interrupted
 one), write the table (CSV, NPZ), a summary, the kept traces and the summary plots."""
+
 from __future__ import annotations
 
 import argparse
@@ -18,30 +19,54 @@ from .runner import sweep
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.description = ("Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots. "
-                     "Every finished run is appended to DIR/runs.jsonl as it finishes: after Ctrl-C or a "
-                     "crash, the same command with --resume runs only what is missing.")
+    p.description = (
+        "Run a sweep described in a TOML file; write the table (CSV, NPZ), a summary and plots. "
+        "Every finished run is appended to DIR/runs.jsonl as it finishes: after Ctrl-C or a "
+        "crash, the same command with --resume runs only what is missing."
+    )
     p.epilog = "example: shipbs sweep examples/sweep_gains.toml --out sweep-out --workers 2"
     p.formatter_class = argparse.ArgumentDefaultsHelpFormatter
     p.add_argument("config", help="the sweep description (.toml; see docs/sweeps.md)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created)")
-    p.add_argument("--workers", type=positive_int, default=None,
-                   help="workers (overrides sweep.workers; default all cores)")
-    p.add_argument("--executor", choices=["threads", "processes"], default=None,
-                   help="overrides sweep.executor (default threads)")
-    p.add_argument("--dask", metavar="ADDRESS", default=None,
-                   help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bar (default: only on a terminal)")
+    p.add_argument(
+        "--workers", type=positive_int, default=None, help="workers (overrides sweep.workers; default all cores)"
+    )
+    p.add_argument(
+        "--executor", choices=["threads", "processes"], default=None, help="overrides sweep.executor (default threads)"
+    )
+    p.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        default=None,
+        help="run on a Dask scheduler at ADDRESS ('local' starts a LocalCluster)",
+    )
+    p.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar (default: only on a terminal)",
+    )
     p.add_argument("--no-plots", action="store_true", help="write only the table and the summary")
-    p.add_argument("--resume", action="store_true",
-                   help="continue the interrupted sweep in DIR: run only the runs DIR/runs.jsonl lacks")
-    p.add_argument("--fresh", action="store_true",
-                   help="start over even if DIR holds an interrupted sweep (its finished runs are discarded)")
-    p.add_argument("--max-runs", type=positive_int, default=None, metavar="N",
-                   help=f"refuse a sweep of more than N runs (overrides sweep.max_runs; default {MAX_RUNS})")
-    p.add_argument("--dask-timeout", type=positive_float, default=10.0, metavar="S",
-                   help="seconds to wait for the Dask scheduler")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the interrupted sweep in DIR: run only the runs DIR/runs.jsonl lacks",
+    )
+    p.add_argument(
+        "--fresh",
+        action="store_true",
+        help="start over even if DIR holds an interrupted sweep (its finished runs are discarded)",
+    )
+    p.add_argument(
+        "--max-runs",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help=f"refuse a sweep of more than N runs (overrides sweep.max_runs; default {MAX_RUNS})",
+    )
+    p.add_argument(
+        "--dask-timeout", type=positive_float, default=10.0, metavar="S", help="seconds to wait for the Dask scheduler"
+    )
 
 
 def _usage_error(message: str) -> int:
@@ -62,6 +87,7 @@ def _check_args(args: argparse.Namespace) -> Optional[str]:
 def _connect(address: str, workers: Optional[int], timeout: float):
     """(client, cluster or None) for --dask; OSError/TimeoutError if unreachable."""
     from distributed import Client, LocalCluster
+
     if address == "local":
         cluster = LocalCluster(n_workers=workers, dashboard_address=":0", silence_logs=logging.ERROR)
         return Client(cluster), cluster
@@ -85,8 +111,10 @@ def main(args: argparse.Namespace) -> int:
     if journal.exists() and not args.resume and not args.fresh:
         found = count(journal)
         if found is not None and found[0] < found[1]:
-            return _usage_error(f"--out {str(out)!r} holds an interrupted sweep ({found[0]} of {found[1]} runs "
-                                f"in {journal.name}): add --resume to continue it or --fresh to start over")
+            return _usage_error(
+                f"--out {str(out)!r} holds an interrupted sweep ({found[0]} of {found[1]} runs "
+                f"in {journal.name}): add --resume to continue it or --fresh to start over"
+            )
     client = cluster = None
     try:
         if args.dask:
@@ -102,16 +130,22 @@ def main(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         found = count(journal)
         saved = f"{found[0]} of {found[1]} runs" if found else "the finished runs"
-        print(f"shipbs sweep: interrupted; {saved} are saved in {journal}; to continue: "
-              f"shipbs sweep {args.config} --out {args.out} --resume", file=sys.stderr)
+        print(
+            f"shipbs sweep: interrupted; {saved} are saved in {journal}; to continue: "
+            f"shipbs sweep {args.config} --out {args.out} --resume",
+            file=sys.stderr,
+        )
         return 130
     finally:
         if client is not None:
             client.close()
         if cluster is not None:
             cluster.close()
-    written = [res.to_csv(out / "table.csv"), res.save(out / "table.npz"),
-               write_text(out / "summary.txt", res.summary() + "\n")]
+    written = [
+        res.to_csv(out / "table.csv"),
+        res.save(out / "table.npz"),
+        write_text(out / "summary.txt", res.summary() + "\n"),
+    ]
     if res.traces:
         written += sorted((out / "traces").glob("run_*.npz"))
     if not args.no_plots:

@@ -15,6 +15,7 @@
 Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors name the key
 (e.g. "random.plant_M_scale: unknown distribution 'unifrom'").
 """
+
 from __future__ import annotations
 
 import tomllib
@@ -22,11 +23,11 @@ from pathlib import Path
 from typing import Any, Optional
 
 from .. import _core
+from ..actuators import lab_scenario
 from ..metrics import metric_names
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
 from .plan import MAX_RUNS, check_fields, check_rows, parse_distribution, plan
-from ..actuators import lab_scenario
 
 SWEEP_KEYS = {
     "samples": "random draws per grid point (int >= 1 with [random])",
@@ -93,12 +94,14 @@ def parse(doc: dict, max_runs: Optional[int] = None) -> tuple[dict, dict]:
         kwargs["executor"] = opts["executor"]
     if "keep" in opts:
         keep = opts["keep"]
-        if not (keep in ("failed", "all") or isinstance(keep, list) and
-                all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)):
+        if not (
+            keep in ("failed", "all")
+            or isinstance(keep, list)
+            and all(isinstance(i, int) and not isinstance(i, bool) and i >= 0 for i in keep)
+        ):
             raise ConfigError(f"sweep.keep must be a list of run indices, 'failed' or 'all', got {keep!r}")
         kwargs["keep"] = keep
-    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS),
-                                                                     "sweep.max_runs", 1)
+    kwargs["max_runs"] = max_runs if max_runs is not None else _int(opts.get("max_runs", MAX_RUNS), "sweep.max_runs", 1)
     vessel = opts.get("vessel", "cybership2")
     if vessel not in ("cybership2", "cybership2_skjetne2004"):
         raise ConfigError(f"sweep.vessel must be 'cybership2' or 'cybership2_skjetne2004', got {vessel!r}")

@@ -1,5 +1,6 @@
 """The fields a sweep can vary: their names, the kind of value each takes, and how a run's
 field values are applied to a base scenario (``apply_fields``)."""
+
 from __future__ import annotations
 
 import math
@@ -19,8 +20,17 @@ STATE_COMPONENTS = {f"eta0_{c}": ("eta0", i) for i, c in enumerate(("x", "y", "p
 STATE_COMPONENTS.update({f"nu0_{c}": ("nu0", i) for i, c in enumerate(("u", "v", "r"))})
 DISCRETIZATION_FIELDS = ("observer_discretization", "filter_discretization", "compensator_discretization")
 # Passed to shipbs.simulate under the same name.
-SIMULATE_FIELDS = ("controller", "dt", "substeps", "integrator", "duration", "noise_std", "seed", "decimation",
-                   "noise_generator")
+SIMULATE_FIELDS = (
+    "controller",
+    "dt",
+    "substeps",
+    "integrator",
+    "duration",
+    "noise_std",
+    "seed",
+    "decimation",
+    "noise_generator",
+)
 OTHER_FIELDS = {
     "discretization": "'implicit' or 'explicit' for observer, filter and compensator",
     "disturbance": "'paper', 'paper_tenth', 'zero' or a constant length-3 vector",
@@ -31,8 +41,10 @@ OTHER_FIELDS = {
     "plant_D_scale": "factor on every damping coefficient in the plant only",
     "magnitude_limit": "actuator magnitude limit per axis [N, N m]",
     "rate_limit": "actuator rate limit per axis [N/s, N m/s]",
-    **{f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
-       for k in ("position", "heading", "velocity", "yaw_rate")},
+    **{
+        f"noise_{k}": f"measurement noise std of the {k.replace('_', ' ')} (overrides noise_std for it)"
+        for k in ("position", "heading", "velocity", "yaw_rate")
+    },
     "saturation_aware": "true: the saturation-aware filter and compensator (SPEC §12)",
     "actuators": "true: drive the plant through CyberShip II's actuators",
 }
@@ -55,22 +67,37 @@ FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULAT
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
 # The option names come from the bindings (_core.INTEGRATORS, _core.DISCRETIZATIONS).
-CHOICES = {"controller": CONTROLLERS, "integrator": _core.INTEGRATORS, "noise_generator": NOISE_GENERATORS,
-           "discretization": _core.DISCRETIZATIONS, "estimator": ESTIMATORS,
-           "filter_kind": _core.FILTER_KINDS, "derivative": _core.DERIVATIVES, **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
-           "saturation_aware": (True, False), "actuators": (True, False)}
+CHOICES = {
+    "controller": CONTROLLERS,
+    "integrator": _core.INTEGRATORS,
+    "noise_generator": NOISE_GENERATORS,
+    "discretization": _core.DISCRETIZATIONS,
+    "estimator": ESTIMATORS,
+    "filter_kind": _core.FILTER_KINDS,
+    "derivative": _core.DERIVATIVES,
+    **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
+    "saturation_aware": (True, False),
+    "actuators": (True, False),
+}
 INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")
 # What the C++ side and the table's int64 columns hold.
-INTEGER_RANGES = {"substeps": (1, 2**31 - 1), "decimation": (1, 2**31 - 1), "seed": (0, 2**63 - 1),
-                  "pose_delay": (0, 255)}
+INTEGER_RANGES = {
+    "substeps": (1, 2**31 - 1),
+    "decimation": (1, 2**31 - 1),
+    "seed": (0, 2**63 - 1),
+    "pose_delay": (0, 255),
+}
 VECTOR_FIELDS = ("eta0", "nu0")
-NUMBER_OR_VECTOR_FIELDS = tuple(g for g in GAIN_FIELDS if g not in ("gamma", "filter_kind", "derivative", "schedule_time",
-                                                                     "zeta", "noise_time_constant", "max_period")) + ("noise_std", "magnitude_limit",
-                                                                                 "rate_limit", "pose_noise_std", "ekf_q_b", "observer_bandwidth")
+NUMBER_OR_VECTOR_FIELDS = tuple(
+    g
+    for g in GAIN_FIELDS
+    if g not in ("gamma", "filter_kind", "derivative", "schedule_time", "zeta", "noise_time_constant", "max_period")
+) + ("noise_std", "magnitude_limit", "rate_limit", "pose_noise_std", "ekf_q_b", "observer_bandwidth")
 
 
 def check_value(name: str, value: Any, where: str) -> None:
     """TypeError/ValueError naming ``where`` if value has the wrong kind for field ``name``."""
+
     def is_number(x: Any) -> bool:
         return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, bool)
 
@@ -82,8 +109,9 @@ def check_value(name: str, value: Any, where: str) -> None:
             raise ValueError(f"{where} must be one of {', '.join(map(repr, CHOICES[name]))}, got {value!r}")
     elif name == "disturbance":
         if value not in ("paper", "paper_tenth", "paper_lab", "zero") and not is_vector(value):
-            raise ValueError(f"{where} must be 'paper', 'paper_tenth', 'paper_lab', 'zero' or a length-3 list, "
-                             f"got {value!r}")
+            raise ValueError(
+                f"{where} must be 'paper', 'paper_tenth', 'paper_lab', 'zero' or a length-3 list, got {value!r}"
+            )
     elif name in INTEGER_FIELDS:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise TypeError(f"{where} must be an integer, got {value!r}")
@@ -135,12 +163,17 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         if name in fields:
             disc[name.split("_")[0]] = fields[name]
     kwargs["discretization"] = disc
-    per_signal = {k[len("noise_"):]: fields[k] for k in ("noise_position", "noise_heading", "noise_velocity",
-                                                          "noise_yaw_rate") if k in fields}
+    per_signal = {
+        k[len("noise_") :]: fields[k]
+        for k in ("noise_position", "noise_heading", "noise_velocity", "noise_yaw_rate")
+        if k in fields
+    }
     if per_signal:  # each signal's std: its own field, else noise_std's value for it
         base = noise_per_signal(kwargs.get("noise_std"))
-        merged = {k: _number(per_signal[k], f"noise_{k}") if k in per_signal else max(np.atleast_1d(v))
-                  for k, v in base.items()}
+        merged = {
+            k: _number(per_signal[k], f"noise_{k}") if k in per_signal else max(np.atleast_1d(v))
+            for k, v in base.items()
+        }
         kwargs["noise_std"] = merged
     limits = {k.split("_")[0]: fields[k] for k in ("magnitude_limit", "rate_limit") if k in fields}
     if limits:
@@ -165,8 +198,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
 def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
     """simulate()'s sensor and estimator from the flat sweep fields."""
     pose: dict[str, Any] = {k[5:]: fields[k] for k in ("pose_rate", "pose_noise_std", "pose_delay") if k in fields}
-    dropout = {k[13:]: fields[k] for k in ("pose_dropout_period", "pose_dropout_duration", "pose_dropout_start")
-               if k in fields}
+    dropout = {
+        k[13:]: fields[k] for k in ("pose_dropout_period", "pose_dropout_duration", "pose_dropout_start") if k in fields
+    }
     if dropout:
         pose["dropout"] = dropout
     kind = fields.get("estimator", "ekf")
@@ -196,8 +230,7 @@ def _scaled_disturbance(spec: Any, scale: float) -> Any:
     if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
         # a constant disturbance, per axis or the same on all three
         return np.asarray(spec, dtype=float) * scale
-    raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, "
-                     f"got {spec!r}")
+    raise ValueError(f"disturbance_scale needs disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
 
 
 def plain(value: Any) -> Any:

@@ -8,6 +8,7 @@ resumed sweep's table is the uninterrupted one's. A line cut short by a crash is
 resume. Runs that the executor failed (a lost worker, a pickling error) are journaled with
 ``"executor_error": true`` and run again on resume.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -48,8 +49,10 @@ def read(path: Path, n_runs: int, key: str) -> tuple[dict[int, dict], int]:
             if not isinstance(entry, dict) or entry.get("format") != FORMAT:
                 raise JournalError(f"{path} is not a shipbs sweep journal")
             if entry.get("n_runs") != n_runs or entry.get("fingerprint") != key:
-                raise JournalError(f"{path} belongs to a different sweep ({entry.get('n_runs')} runs, "
-                                   f"other fields or settings); give a new --out directory or start over")
+                raise JournalError(
+                    f"{path} belongs to a different sweep ({entry.get('n_runs')} runs, "
+                    f"other fields or settings); give a new --out directory or start over"
+                )
         else:
             i = entry.pop("run")
             if entry.get("executor_error"):

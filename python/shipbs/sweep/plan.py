@@ -5,6 +5,7 @@ or removing a field leaves the samples of the others unchanged; the same samples
 at every grid point (common random numbers: a comparison of controllers sees the same
 perturbations).
 """
+
 from __future__ import annotations
 
 import itertools
@@ -65,13 +66,14 @@ def parse_distribution(spec: Any, where: str) -> tuple[str, tuple]:
     if isinstance(spec, Mapping):
         if len(spec) != 1:
             raise ValueError(f"{where} must have exactly one distribution key, got {sorted(spec)}")
-        (kind, args), = spec.items()
+        ((kind, args),) = spec.items()
         args = tuple(args) if kind != "choice" else (args,)
     elif isinstance(spec, (list, tuple)) and spec and isinstance(spec[0], str):
         kind, args = spec[0], tuple(spec[1:])
     else:
-        raise TypeError(f"{where} must be a distribution such as ('uniform', 0.8, 1.2) or "
-                        f"{{uniform = [0.8, 1.2]}}, got {spec!r}")
+        raise TypeError(
+            f"{where} must be a distribution such as ('uniform', 0.8, 1.2) or {{uniform = [0.8, 1.2]}}, got {spec!r}"
+        )
     if kind not in DISTRIBUTIONS:
         raise ValueError(f"{where}: unknown distribution {kind!r}; known: {', '.join(DISTRIBUTIONS)}")
     names = DISTRIBUTIONS[kind][0]
@@ -126,8 +128,10 @@ def count_runs(grid: Mapping[str, list], samples: int) -> int:
 
 def check_count(n: int, max_runs: int) -> None:
     if n > max_runs:
-        raise ValueError(f"the sweep has {n:,} runs, more than the limit of {max_runs:,}; to run it, raise "
-                         f"the limit: max_runs= (Python), sweep.max_runs (TOML) or --max-runs (command line)")
+        raise ValueError(
+            f"the sweep has {n:,} runs, more than the limit of {max_runs:,}; to run it, raise "
+            f"the limit: max_runs= (Python), sweep.max_runs (TOML) or --max-runs (command line)"
+        )
 
 
 def check_rows(rows: list[dict]) -> None:
@@ -142,13 +146,21 @@ def check_rows(rows: list[dict]) -> None:
             try:
                 json.dumps(value, allow_nan=True)
             except (TypeError, ValueError):
-                raise TypeError(f"run {i}: {name} must be plain data (numbers, strings, lists), "
-                                f"got {type(value).__name__} {value!r}") from None
+                raise TypeError(
+                    f"run {i}: {name} must be plain data (numbers, strings, lists), "
+                    f"got {type(value).__name__} {value!r}"
+                ) from None
 
 
-def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapping], samples: Optional[int],
-         seed: int, runs: Optional[Sequence[Mapping]] = None,
-         max_runs: int = MAX_RUNS) -> tuple[list[dict], list[str], list[int]]:
+def plan(
+    base: Optional[Mapping],
+    grid: Optional[Mapping],
+    random: Optional[Mapping],
+    samples: Optional[int],
+    seed: int,
+    runs: Optional[Sequence[Mapping]] = None,
+    max_runs: int = MAX_RUNS,
+) -> tuple[list[dict], list[str], list[int]]:
     """The field values of every run (base overridden), the varied field names, and each
     run's random-sample index (-1 without random fields). The runs are counted before any is
     built: more than ``max_runs`` is a ValueError giving the count."""
@@ -176,8 +188,10 @@ def plan(base: Optional[Mapping], grid: Optional[Mapping], random: Optional[Mapp
         raise ValueError(f"samples={samples!r} needs random fields (identical runs would repeat)")
     n = int(samples) if random and samples is not None else 1
     check_count(count_runs(grid, n), max_runs)
-    drawn = {name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
-             for name, spec in random.items()}
+    drawn = {
+        name: draw(name, *parse_distribution(spec, _where("random", name)), n, int(seed))
+        for name, spec in random.items()
+    }
     rows, sample_index = [], []
     for point in itertools.product(*grid.values()):
         for i in range(n):

@@ -1,5 +1,6 @@
 """Summary plots of a sweep (matplotlib, Agg): an overview per controller, and per varied
 field the error metric against the field and the success rate against the field."""
+
 from __future__ import annotations
 
 import io
@@ -11,8 +12,8 @@ import numpy as np
 from ..files import write_bytes
 from ..labels import label
 
-_BINS = 8            # success rate of a continuous field: equal-width bins
-_MAX_DISTINCT = 12   # at most this many distinct values: one point per value
+_BINS = 8  # success rate of a continuous field: equal-width bins
+_MAX_DISTINCT = 12  # at most this many distinct values: one point per value
 # Per group (controller): marker, line style, marker size. Sizes shrink and markers are hollow,
 # so that a series lying exactly on another (two laws at 100 % success) stays visible.
 _STYLES = [("o", "-", 9), ("s", "--", 6.5), ("^", ":", 4.5), ("D", "-.", 3.5)]
@@ -73,6 +74,7 @@ def _success_curve(x: np.ndarray, ok: np.ndarray, log: bool) -> tuple[np.ndarray
 def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Path]:
     """Write overview.png and field_<name>.png into ``out``; returns the paths."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import FormatStrFormatter, NullFormatter
@@ -99,9 +101,12 @@ def summary_plots(res: Any, out: Path, metric: str, log: bool = True) -> list[Pa
     a2.bar(pos - 0.2, rates, 0.4, label="success")
     a2.bar(pos + 0.2, failed, 0.4, label="failed run (not ok)", color="tab:red")
     a2.set_xticks(pos, names)
-    a2.set(ylim=(0, 1.05), ylabel="fraction of runs",
-           title=f"success: ok and errors <= {res.info.get('success_pos', '?')} m, "
-                 f"{res.info.get('success_psi', '?')} rad after {res.info.get('after', '?'):g} s")
+    a2.set(
+        ylim=(0, 1.05),
+        ylabel="fraction of runs",
+        title=f"success: ok and errors <= {res.info.get('success_pos', '?')} m, "
+        f"{res.info.get('success_psi', '?')} rad after {res.info.get('after', '?'):g} s",
+    )
     a2.legend(fontsize=8)
     fig.suptitle(f"{len(t)} runs, varied: {', '.join(res.fields)}", fontsize=10)
     fig.tight_layout()

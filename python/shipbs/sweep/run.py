@@ -4,11 +4,11 @@ simulates and reduces the result to its metrics.
 ``run_task`` is a module-level function of plain data (a Scenario of strings, arrays and a
 VesselModel, a dict of field values), so that process pools and Dask can pickle it.
 """
+
 from __future__ import annotations
 
 import time
 from typing import Any
-
 
 from .. import metrics
 from ..scenario import Scenario
@@ -47,8 +47,9 @@ def simulate_scored(scenario: Scenario, kwargs: dict[str, Any], keep_trace: Any,
     return scored
 
 
-def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float,
-             success_pos: float, success_psi: float) -> dict[str, Any]:
+def run_task(
+    scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after: float, success_pos: float, success_psi: float
+) -> dict[str, Any]:
     """Simulate one run and reduce it; never raises for a bad run (the outcome says what failed).
 
     Outcomes: "ok"; "non_finite" (the controller reported non-finite values at some samples,
@@ -56,8 +57,14 @@ def run_task(scenario: Scenario, fields: dict[str, Any], keep_trace: Any, after:
     parameters were rejected, or anything else raised; ``error`` holds the message).
     """
     start = time.perf_counter()
-    out: dict[str, Any] = {"outcome": "error", "error": "", "success": False, "steps": 0,
-                           "metrics": None, "trace": None}
+    out: dict[str, Any] = {
+        "outcome": "error",
+        "error": "",
+        "success": False,
+        "steps": 0,
+        "metrics": None,
+        "trace": None,
+    }
     try:
         sc, kwargs = apply_fields(scenario, fields)
         scored = simulate_scored(sc, kwargs, keep_trace, after)

@@ -1,5 +1,6 @@
 """sweep(): many closed-loop runs, each reduced to its metrics, on a thread pool or any
 concurrent.futures.Executor (shipbs.simulate releases the GIL, so threads use every core)."""
+
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -24,14 +25,27 @@ from .run import run_task
 from .table import PathLike, SweepResult, build_table
 
 
-def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, Any]] = None,
-          grid: Optional[Mapping[str, Sequence]] = None, random: Optional[Mapping[str, Any]] = None,
-          samples: Optional[int] = None, seed: int = 0, runs: Optional[Sequence[Mapping[str, Any]]] = None,
-          keep: Union[Iterable[int], str] = (), after: float = 20.0, success_pos: float = 0.1,
-          success_psi: float = 0.1, executor: Union[None, str, cf.Executor] = None,
-          workers: Optional[int] = None, max_pending: Optional[int] = None,
-          progress: Optional[bool] = None, journal: Optional[PathLike] = None, resume: bool = False,
-          max_runs: int = MAX_RUNS) -> SweepResult:
+def sweep(
+    scenario: Optional[Scenario] = None,
+    *,
+    base: Optional[Mapping[str, Any]] = None,
+    grid: Optional[Mapping[str, Sequence]] = None,
+    random: Optional[Mapping[str, Any]] = None,
+    samples: Optional[int] = None,
+    seed: int = 0,
+    runs: Optional[Sequence[Mapping[str, Any]]] = None,
+    keep: Union[Iterable[int], str] = (),
+    after: float = 20.0,
+    success_pos: float = 0.1,
+    success_psi: float = 0.1,
+    executor: Union[None, str, cf.Executor] = None,
+    workers: Optional[int] = None,
+    max_pending: Optional[int] = None,
+    progress: Optional[bool] = None,
+    journal: Optional[PathLike] = None,
+    resume: bool = False,
+    max_runs: int = MAX_RUNS,
+) -> SweepResult:
     """Run every combination of ``grid`` values times ``samples`` draws of the ``random`` fields
     on ``scenario`` (default: the paper's) with ``base`` field values; or the explicit ``runs``.
 
@@ -70,8 +84,9 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
         raise TypeError(f"resume must be True or False, got {resume!r}")
     if resume and journal is None:
         raise ValueError("resume=True needs the journal file of the interrupted sweep (journal=...)")
-    rows, fields, sample_index = plan(base, grid, random, samples, seed, runs,
-                                      max_runs=_positive_int(max_runs, "max_runs"))
+    rows, fields, sample_index = plan(
+        base, grid, random, samples, seed, runs, max_runs=_positive_int(max_runs, "max_runs")
+    )
     check_rows(rows)
     # Runs that end before `after` have no sample to score: summary() says why they fail.
     short = sum(1 for r in rows if _number_or(r.get("duration"), sc.duration) < after)
@@ -81,8 +96,12 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
     book = None
     results: list = [None] * len(rows)
     if journal is not None:
-        settings = {"after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
-                    "scenario": _scenario_key(sc)}
+        settings = {
+            "after": float(after),
+            "success_pos": float(success_pos),
+            "success_psi": float(success_psi),
+            "scenario": _scenario_key(sc),
+        }
         book = Journal(journal, len(rows), fingerprint(rows, settings), resume)
         traces_dir = Path(journal).parent / "traces"
         for i, r in book.done.items():
@@ -108,8 +127,15 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
         next_run = next(queue, None)
         while next_run is not None or futures:
             while next_run is not None and len(futures) < pending_limit:
-                f = ex.submit(run_task, sc, rows[next_run], keep_flags[next_run], float(after),
-                              float(success_pos), float(success_psi))
+                f = ex.submit(
+                    run_task,
+                    sc,
+                    rows[next_run],
+                    keep_flags[next_run],
+                    float(after),
+                    float(success_pos),
+                    float(success_psi),
+                )
                 futures[f] = next_run
                 next_run = next(queue, None)
             # A timeout keeps the main thread responsive to Ctrl-C whatever the executor.
@@ -121,8 +147,15 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
                     results[i] = f.result()
                 except Exception as e:  # the executor failed the run (pickling, a lost worker)
                     failed = True
-                    results[i] = {"outcome": "error", "error": f"{type(e).__name__}: {e}", "success": False,
-                                  "steps": 0, "metrics": None, "trace": None, "wall_s": math.nan}
+                    results[i] = {
+                        "outcome": "error",
+                        "error": f"{type(e).__name__}: {e}",
+                        "success": False,
+                        "steps": 0,
+                        "metrics": None,
+                        "trace": None,
+                        "wall_s": math.nan,
+                    }
                 if book is not None:
                     if results[i]["trace"] is not None:
                         traces_dir.mkdir(exist_ok=True)
@@ -148,15 +181,27 @@ def sweep(scenario: Optional[Scenario] = None, *, base: Optional[Mapping[str, An
 
     table = build_table(rows, fields, sample_index, results, names)
     traces = {i: r["trace"] for i, r in enumerate(results) if r.get("trace") is not None}
-    info = {"n_runs": len(rows), "short_runs": short, "resumed": len(rows) - len(todo), "seed": int(seed),
-            "samples": samples, "base": plain(dict(base or {})),
-            "grid": plain(dict(grid or {})), "random": {k: plain(v) for k, v in (random or {}).items()},
-            "after": float(after), "success_pos": float(success_pos), "success_psi": float(success_psi),
-            "error_metric": f"max_pos_after{after:g}s_m", "executor": description, "wall_s": wall}
+    info = {
+        "n_runs": len(rows),
+        "short_runs": short,
+        "resumed": len(rows) - len(todo),
+        "seed": int(seed),
+        "samples": samples,
+        "base": plain(dict(base or {})),
+        "grid": plain(dict(grid or {})),
+        "random": {k: plain(v) for k, v in (random or {}).items()},
+        "after": float(after),
+        "success_pos": float(success_pos),
+        "success_psi": float(success_psi),
+        "error_metric": f"max_pos_after{after:g}s_m",
+        "executor": description,
+        "wall_s": wall,
+    }
     return SweepResult(table, fields, names, traces, info)
 
 
 # -- helpers ---------------------------------------------------------------------------------
+
 
 def _number_or(value: Any, default: float) -> float:
     """A run's duration field, or the scenario's when absent or not a number (the run reports it)."""
@@ -168,6 +213,7 @@ def _scenario_key(sc: Scenario) -> str:
     """What identifies the base scenario in a journal's fingerprint: its fields as text, arrays
     in full. An object without a stable text (a bound C++ disturbance, a callable) counts by
     its pickle if it has one, else by its type or qualified name only."""
+
     def text(x: Any) -> str:
         if x is None or isinstance(x, (str, int, float, list, tuple, np.ndarray, Gains)):
             return repr(x)
@@ -177,8 +223,19 @@ def _scenario_key(sc: Scenario) -> str:
             return getattr(x, "__qualname__", type(x).__qualname__)
 
     with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
-        return "|".join(text(x) for x in (sc.vessel.M, sc.vessel.damping, np.asarray(sc.eta0), np.asarray(sc.nu0),
-                                           sc.reference, sc.disturbance, sc.gains, sc.duration))
+        return "|".join(
+            text(x)
+            for x in (
+                sc.vessel.M,
+                sc.vessel.damping,
+                np.asarray(sc.eta0),
+                np.asarray(sc.nu0),
+                sc.reference,
+                sc.disturbance,
+                sc.gains,
+                sc.duration,
+            )
+        )
 
 
 def _positive_int(value: Any, name: str) -> int:

@@ -1,5 +1,6 @@
 """SweepResult: the table of a sweep (one row per run, in run order), its export, and how the
 table is built from the runs' results (``build_table``)."""
+
 from __future__ import annotations
 
 import csv
@@ -29,8 +30,14 @@ class SweepResult:
     when the run raised).
     """
 
-    def __init__(self, table: np.ndarray, fields: Sequence[str], metrics: Sequence[str],
-                 traces: Optional[dict] = None, info: Optional[dict] = None) -> None:
+    def __init__(
+        self,
+        table: np.ndarray,
+        fields: Sequence[str],
+        metrics: Sequence[str],
+        traces: Optional[dict] = None,
+        info: Optional[dict] = None,
+    ) -> None:
         self.table = table
         self.fields = list(fields)
         self.metrics = list(metrics)
@@ -64,8 +71,10 @@ class SweepResult:
         t = self.table
         lines = [f"{len(t)} runs, varied: {', '.join(self.fields) or '-'}"]
         if self.info.get("wall_s"):
-            lines[0] += (f"; {self.info['wall_s']:.1f} s wall, {len(t) / self.info['wall_s']:.1f} runs/s "
-                         f"on {self.info.get('executor', '?')}")
+            lines[0] += (
+                f"; {self.info['wall_s']:.1f} s wall, {len(t) / self.info['wall_s']:.1f} runs/s "
+                f"on {self.info.get('executor', '?')}"
+            )
         lines.append("outcomes: " + ", ".join(f"{o} {int(np.sum(t['outcome'] == o))}" for o in OUTCOMES))
         key = self.info.get("error_metric")
         groups = [("all", np.ones(len(t), bool))]
@@ -79,9 +88,11 @@ class SweepResult:
                 text += f"; {key} median {np.median(e):.3g}, 95th pct {np.percentile(e, 95):.3g}, max {e.max():.3g}"
             lines.append(text)
         if self.info.get("short_runs"):
-            lines.append(f"  note: {self.info['short_runs']} of {len(t)} runs end before after = "
-                         f"{self.info.get('after', 0):g} s: they have no sample to score and cannot succeed; "
-                         f"lower after (TOML: sweep.after)")
+            lines.append(
+                f"  note: {self.info['short_runs']} of {len(t)} runs end before after = "
+                f"{self.info.get('after', 0):g} s: they have no sample to score and cannot succeed; "
+                f"lower after (TOML: sweep.after)"
+            )
         errors = sorted({str(e) for e in t["error"][t["outcome"] == "error"]})
         for e in errors[:5]:
             lines.append(f"  error: {e}")
@@ -138,8 +149,10 @@ def _column_dtype(values: list) -> tuple[str, Any]:
         return "scalar", "i8"
     if present and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in present):
         return "scalar", "f8"
-    if present and all(isinstance(v, (int, float)) and not isinstance(v, bool) or
-                       (isinstance(v, list) and len(v) == 3) for v in present):
+    if present and all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) or (isinstance(v, list) and len(v) == 3)
+        for v in present
+    ):
         return "vector", None
     width = max(1, max(len(json.dumps(v)) for v in values))
     return "text", f"U{width}"
@@ -160,16 +173,19 @@ def build_table(rows: list, fields: list, sample_index: list, results: list, nam
             fill = "" if dtype.startswith("U") else math.nan
             columns.append((name, dtype, [fill if v is None else v for v in values]))
     errors = [r["error"] for r in results]
-    columns += [("outcome", "U10", [r["outcome"] for r in results]),
-                ("success", "?", [r["success"] for r in results]),
-                ("error", f"U{max([1] + [len(e) for e in errors])}", errors),
-                ("steps", "i8", [r["steps"] for r in results]),
-                ("wall_s", "f8", [r["wall_s"] for r in results])]
+    columns += [
+        ("outcome", "U10", [r["outcome"] for r in results]),
+        ("success", "?", [r["success"] for r in results]),
+        ("error", f"U{max([1] + [len(e) for e in errors])}", errors),
+        ("steps", "i8", [r["steps"] for r in results]),
+        ("wall_s", "f8", [r["wall_s"] for r in results]),
+    ]
     for key in names:
         is_count = key.startswith("n_")
         fill = -1 if is_count else math.nan
-        columns.append((key, "i8" if is_count else "f8",
-                        [fill if r["metrics"] is None else r["metrics"][key] for r in results]))
+        columns.append(
+            (key, "i8" if is_count else "f8", [fill if r["metrics"] is None else r["metrics"][key] for r in results])
+        )
     table = np.zeros(n, dtype=[(c[0], c[1]) for c in columns])
     for name, _, values in columns:
         table[name] = values
