@@ -72,7 +72,7 @@ TEST_CASE("the log-field table names each SimulationLog buffer once") {
                                             "tau_applied"});
 }
 
-TEST_CASE("the field list of ControllerParams visits every field in declaration order") {
+TEST_CASE("the field list of ControllerParams visits every field of the struct, once") {
     std::vector<std::string> names;
     FieldsOf<ControllerParams>::visit([&](const char* name, auto, const char* doc) {
         names.emplace_back(name);
@@ -80,11 +80,12 @@ TEST_CASE("the field list of ControllerParams visits every field in declaration 
     });
     CHECK(names == std::vector<std::string>{"k1", "k2", "s1", "s2", "gamma", "rho1", "rho2", "observer", "filter",
                                             "compensator_discretization", "limits", "saturation",
-                                            "use_true_disturbance"});
+                                            "use_true_disturbance", "linear_zone1", "linear_zone2", "adaptive_zone",
+                                            "max_period"});
     ControllerParams p;
     int vec3_fields = 0;
     FieldsOf<ControllerParams>::visit([&](const char*, auto member, const char*) {
         if constexpr (std::is_same_v<std::decay_t<decltype(p.*member)>, Vec3>) ++vec3_fields;
     });
-    CHECK(vec3_fields == 6);  // k1, k2, s1, s2, rho1, rho2
+    CHECK(vec3_fields == 8);  // k1, k2, s1, s2, rho1, rho2, linear_zone1, linear_zone2
 }
