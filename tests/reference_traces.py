@@ -27,6 +27,7 @@ CASES = {
         controller="nonsingular",
         noise_std=1e-3,
         seed=7,
+        noise_generator="standard",  # the saved trace's stream (the default was "standard" then)
         discretization="explicit",
         limits={"magnitude": [3.0, 3.0, 1.0], "rate": 50.0},
         substeps=2,

@@ -112,15 +112,22 @@ def test_ziggurat_draws_pass_ks_against_scipy_normal():
     assert stats.kstest(np.random.default_rng(0).uniform(-2, 2, 100_000), "norm").pvalue < 1e-6
 
 
-def test_standard_noise_stays_the_default_and_bit_identical():
-    """The default noise path is the one earlier runs used: std::normal_distribution on
-    mt19937_64, the draws the simulator makes in the order eta_i, nu_i per axis."""
-    r = shipbs.simulate(SC, duration=0.002, noise_std=1.0, seed=7)
+def test_ziggurat_is_the_default_and_standard_stays_bit_identical():
+    """The default generator is the ziggurat; "standard" is the path earlier runs used:
+    std::normal_distribution on mt19937_64, the draws the simulator makes in the order
+    eta_i, nu_i per axis."""
+    assert shipbs.simulate(SC, duration=0.002).config["noise_generator"] == "ziggurat"
+    assert shipbs.SimulationConfig().noise_generator == "ziggurat"
+    r = shipbs.simulate(SC, duration=0.002, noise_std=1.0, seed=7, noise_generator="standard")
     z = shipbs._core.normal_draws(6, seed=7, generator="standard")
-    assert r.config["noise_generator"] == "standard" == shipbs.SimulationConfig().noise_generator
+    assert r.config["noise_generator"] == "standard"
     # the measurement of sample 0 is x0 + noise: the controller's z1 shows it
     eta_measured = SC.eta0 + z[[0, 2, 4]]
     np.testing.assert_allclose(r.z1[0][:2], (eta_measured - r.eta_d[0])[:2], rtol=1e-12)
+    # and a run without the option draws the ziggurat's stream, in the same order
+    r = shipbs.simulate(SC, duration=0.002, noise_std=1.0, seed=7)
+    z = shipbs._core.normal_draws(6, seed=7, generator="ziggurat")
+    np.testing.assert_allclose(r.z1[0][:2], (SC.eta0 + z[[0, 2, 4]] - r.eta_d[0])[:2], rtol=1e-12)
 
 
 def test_traces_keep_exactly_the_fields_asked_for():

@@ -345,9 +345,9 @@ def simulate(
 
     The controller is sampled every ``dt`` (default 1 ms) with tau held; the plant is
     integrated with ``substeps`` RK4 (or "euler") steps per sample. ``noise_std`` is a float
-    for every measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it; ``noise_generator`` "standard" (default:
-    std::normal_distribution) or "ziggurat" (the same N(0, 1) law from another stream,
-    6x cheaper; docs/monte_carlo.md). ``plant``
+    for every measured component or {"eta": len3, "nu": len3}; ``seed`` seeds it; ``noise_generator`` "ziggurat" (default) or
+    "standard" (std::normal_distribution, the stream of earlier runs and of ``shipbs paper``; the
+    same N(0, 1) law, 6x dearer; docs/monte_carlo.md). ``plant``
     is a VesselModel for the plant only (model-error studies; the controller keeps
     ``scenario.vessel``). ``duration`` overrides the scenario's. Returns a SimulationResult
     with every ``decimation``-th sample; ``fields`` names the (N, 3) logs to keep (default

@@ -169,7 +169,7 @@ struct FieldsOf<SimulationConfig> {
         f("noise_eta_std", &P::noise_eta_std, "measurement noise std on [x, y, psi]");
         f("noise_nu_std", &P::noise_nu_std, "measurement noise std on [u, v, r]");
         f("seed", &P::seed, "seed of the measurement noise");
-        f("noise_generator", &P::noise_generator, "'standard' (default, std::normal_distribution) or 'ziggurat'");
+        f("noise_generator", &P::noise_generator, "'ziggurat' (default) or 'standard' (std::normal_distribution)");
         f("decimation", &P::decimation, "log every decimation-th sample");
         f("wrap_measured_heading", &P::wrap_measured_heading, "feed the controller ssa(psi), as a compass does");
         f("stop_on_error", &P::stop_on_error, "stop at the first error status");

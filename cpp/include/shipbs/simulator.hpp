@@ -25,8 +25,8 @@ namespace shipbs {
 
 // Where the measurement noise comes from; both draw N(0, 1), from different streams.
 enum class NoiseGenerator : std::int32_t {
-    Standard = 0,  // std::normal_distribution on std::mt19937_64 (the default: reproduces earlier runs)
-    Ziggurat = 1,  // ZigguratNormal on Xoshiro256pp: about 10x faster (docs/benchmarks.md)
+    Standard = 0,  // std::normal_distribution on std::mt19937_64 (the stream of earlier runs and of `shipbs paper`)
+    Ziggurat = 1,  // ZigguratNormal on Xoshiro256pp (the default): about 6x faster (docs/monte_carlo.md)
 };
 
 struct SimulationConfig {
@@ -37,7 +37,7 @@ struct SimulationConfig {
     Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
     Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
     std::uint64_t seed = 0;
-    NoiseGenerator noise_generator = NoiseGenerator::Standard;
+    NoiseGenerator noise_generator = NoiseGenerator::Ziggurat;
     int decimation = 1;                  // log every decimation-th sample
     bool wrap_measured_heading = false;  // feed the controller ssa(psi), as a compass does
     bool stop_on_error = false;          // stop at the first error status

@@ -141,6 +141,7 @@ def _simulate(simulate: Callable, base, spec: RunSpec):
         discretization=DISCRETIZATIONS[spec.discretization],
         noise_std=spec.noise if spec.noise else None,
         seed=0,
+        noise_generator="standard",  # the stream the committed figures were made with
         duration=spec.duration,
     )
 
