@@ -47,9 +47,11 @@ Controller::Controller(const VesselModel& model, const ControllerParams& params)
 
 Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     if (!d_hat0.allFinite() || !tau0.allFinite()) return Status::NonFiniteInput;
-    state_ = State{};
-    state_.d_hat0 = d_hat0;
-    state_.tau_prev = tau0;
+    current_ = 0;
+    State& s = states_[0];
+    s = State{};
+    s.d_hat0 = d_hat0;
+    s.tau_prev = tau0;
     reset_law();
     return Status::Ok;
 }
@@ -68,14 +70,15 @@ static Status sample_fault(const ControlInput& in, double h, bool first, const C
 }
 
 Status Controller::step(const ControlInput& in, double h, ControllerOutput& out) noexcept {
-    const bool first = state_.first;
+    State& now = states_[current_];
+    const bool first = now.first;
     Status s = sample_fault(in, h, first, params_);
-    const double h_eff = h + state_.pending_dt;
-    // The candidate next state; state_ changes only by the assignment at the end.
-    State next = state_;
+    const double h_eff = h + now.pending_dt;
+    // The candidate next state, every field written below; `now` changes only for a dropped sample.
+    State& next = states_[current_ ^ 1];
     if (s == Status::Ok) {
-        s = first ? observer_.initial_state(in.nu, state_.d_hat0, next.observer)  // (S-1) from the first sample
-                  : observer_.advance(state_.observer, in.nu, state_.tau_prev, h_eff, next.observer);
+        s = first ? observer_.initial_state(in.nu, now.d_hat0, next.observer)  // (S-1) from the first sample
+                  : observer_.advance(now.observer, in.nu, now.tau_prev, h_eff, next.observer);
         if (s != Status::Ok) s = Status::NonFiniteOutput;  // inputs and h were checked above
     }
     if (s == Status::Ok) {
@@ -87,19 +90,20 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     if (s != Status::Ok) {
         // Time passes for dropped measurements and rejected outputs, not for a wrong h.
         const bool time_passed = !first && (s == Status::NonFiniteInput || s == Status::NonFiniteOutput);
-        if (time_passed) state_.pending_dt += h;
-        out.tau = state_.tau_prev;
+        if (time_passed) now.pending_dt += h;
+        out.tau = now.tau_prev;
         out.status = s;
         return out.status;
     }
     out.tau = out.tau_demand;
     // On the first sample h may be meaningless: the rate limit then starts next sample.
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
-    const Status limited = apply_limits(params_.limits, state_.tau_prev, rate_h, out.tau);
+    const Status limited = apply_limits(params_.limits, now.tau_prev, rate_h, out.tau);
     next.tau_prev = out.tau;
+    next.d_hat0 = now.d_hat0;
     next.pending_dt = 0.0;
     next.first = false;
-    state_ = next;  // commit: the base state and the law's, both after every check passed
+    current_ ^= 1;  // commit: the base state and the law's, both after every check passed
     commit();
     out.status = limited;
     return out.status;
@@ -107,10 +111,11 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
 
 // ---- (46) and (47): the laws with an analytic alpha' ------------------------------
 
-// Traditional backstepping (46) is (47) without its finite-time terms; `finite_time`
+// Traditional backstepping (46) is (47) without its finite-time terms; `power` (sig^g)
 // adds -s1 sig^g(z1) to alpha (15), its analytic derivative, and -s2 sig^g(z2) to tau (47).
-static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, bool finite_time,
+static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, const FixedPower* power,
                                   const ControlInput& in, const Vec3& d, ControllerOutput& out) noexcept {
+    const bool finite_time = power != nullptr;
     const ReferenceSample& ref = in.reference;
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
@@ -119,14 +124,17 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;       // R alpha
     Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;  // d/dt of it
     if (finite_time) {
-        virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
+        virtual_rate -= p.s1.cwiseProduct(power->sig(out.z1));
         for (int i = 0; i < 3; ++i) {
             // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0 with z1_i' != 0 (reported as
             // NonFiniteOutput). At z1_i = z1_i' = 0 (a set-point reached at rest) it is 0 * inf:
             // the term is |z1|^(gamma-1) z1' = d/dt sig^gamma(z1) / gamma, and sig^gamma(z1_i)
             // stays 0 along such a trajectory, so its limit 0 is used.
             if (out.z1[i] == 0.0 && z1_dot[i] == 0.0) continue;
-            virtual_rate_dot[i] -= p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+            const double magnitude = std::abs(out.z1[i]);  // |z1|^(gamma-1) = |z1|^gamma / |z1|
+            const double slope = magnitude > 0.0 ? power->of_magnitude(magnitude) / magnitude
+                                                 : std::numeric_limits<double>::infinity();
+            virtual_rate_dot[i] -= p.s1[i] * p.gamma * slope * z1_dot[i];
         }
     }
     out.alpha = Rt * virtual_rate;
@@ -139,18 +147,18 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     out.xi2.setZero();
     out.tau_demand = model.coriolis_damping_force(in.nu) + model.M() * out.beta_dot - Rt * out.z1 -
                      p.k2.cwiseProduct(out.z2) - d;
-    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(sig(out.z2, p.gamma));
+    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(power->sig(out.z2));
 }
 
 Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                         ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, false, in, d, out);  // (46)
+    analytic_backstepping(model_, params_, nullptr, in, d, out);  // (46)
     return Status::Ok;
 }
 
 Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                                ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, true, in, d, out);  // (15), (23), (47)
+    analytic_backstepping(model_, params_, &power_, in, d, out);  // (15), (23), (47)
     return Status::Ok;
 }
 
@@ -176,8 +184,11 @@ NonsingularFiniteTimeBackstepping::NonsingularFiniteTimeBackstepping(const Vesse
 }
 
 void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
-    law_ = State{};  // xi(0) = 0; the filter starts from alpha(0) at the first step
-    law_.noise = NoiseLevelEstimator(params_.adaptive_zone.time_constant);
+    law_current_ = 0;
+    State& law = law_states_[0];
+    law = State{};  // xi(0) = 0; the filter starts from alpha(0) at the first step
+    law.noise = NoiseLevelEstimator(params_.adaptive_zone.time_constant);
+    law_states_[1].noise = law.noise;  // never written without an adaptive zone
 }
 
 Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d, bool first,
@@ -185,12 +196,15 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     const ControllerParams& p = params_;
     const SaturationAwareParams& sat = p.saturation;
     const ReferenceSample& ref = in.reference;
-    State& next = candidate_;
-    next = law_;
+    const State& law = law_states_[law_current_];
+    // The candidate, written whole below (what a field is not written from comes from `law`).
+    State& next = law_states_[law_current_ ^ 1];
+    if (first) next.compensator = law.compensator;  // not advanced on the first sample
+    if (adaptive_zone_) next.noise = law.noise;     // updated in place below
     // (S-3), (S-4) over the elapsed period, driven by the last committed sample; saturation-aware:
     // (S-4') with the deficit tau - tau_demand of that sample (SPEC §12).
-    const Vec3 deficit = last_tau() - law_.tau_demand;
-    if (!first && compensator_.advance(law_.compensator, law_.R, law_.filter_error, h, next.compensator,
+    const Vec3 deficit = last_tau() - law.tau_demand;
+    if (!first && compensator_.advance(law.compensator, law.R, law.filter_error, h, next.compensator,
                                        sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;
     const Mat3 R = rotation(in.eta[2]);
@@ -205,7 +219,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
     }
     out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot -
-                      p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
+                      p.s1.cwiseProduct(sig_linear_zone(out.omega1, power_, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
@@ -214,9 +228,9 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         out.beta_dot.setZero();
     } else {
         FilterOutput f;
-        if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)  // (S-2)
+        if (filter_.advance(law.filter, out.alpha, h, next.filter, f) != Status::Ok)  // (S-2)
             return Status::NonFiniteOutput;
-        if (sat.enabled) f = limit_command(sat, law_.beta_limited, law_.filter.beta, f, h);  // SPEC §12
+        if (sat.enabled) f = limit_command(sat, law.beta_limited, law.filter.beta, f, h);  // SPEC §12
         out.beta = f.beta;
         out.beta_dot = f.beta_dot;
     }
@@ -227,7 +241,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
                      p.k2.cwiseProduct(velocity_error) - d -
-                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
+                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, power_, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.R = R;
     next.beta_limited = out.beta;
@@ -235,7 +249,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     return next.filter_error.allFinite() ? Status::Ok : Status::NonFiniteOutput;
 }
 
-void NonsingularFiniteTimeBackstepping::commit() noexcept { law_ = candidate_; }
+void NonsingularFiniteTimeBackstepping::commit() noexcept { law_current_ ^= 1; }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const VesselModel& model,
                                             const ControllerParams& params) {

@@ -47,12 +47,17 @@ Status FilterErrorCompensator::advance(const State& s, const Mat3& R, const Vec3
             // (S-4') implicit: M xi2+ + h rho2 Sign(xi2+) ∋ M xi2 - h R' xi1+ + h (tau - tau_demand).
             x.xi2 = deficit_solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1) + h * *tau_deficit, h * p.rho2);
         } else {
-            // (S-4) implicit, coupled through M: an exact 3-variable l1 problem.
-            if (h != solver_h_) {
-                solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
-                solver_h_ = h;
+            // (S-4) implicit, coupled through M: an exact 3-variable l1 problem. Converged
+            // (xi1+ = xi2 = 0, the common case) its data is 0 and so is its solution.
+            if ((x.xi1.array() == 0.0).all() && (s.xi2.array() == 0.0).all()) {
+                x.xi2.setZero();
+            } else {
+                if (h != solver_h_) {
+                    solver_.set_matrix(M_ + h * Mat3(p.k2.asDiagonal()));
+                    solver_h_ = h;
+                }
+                x.xi2 = solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1), h * p.rho2);
             }
-            x.xi2 = solver_.solve(M_ * s.xi2 - h * (R.transpose() * x.xi1), h * p.rho2);
         }
     }
     if (!x.xi1.allFinite() || !x.xi2.allFinite()) return Status::NonFiniteOutput;

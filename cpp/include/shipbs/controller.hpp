@@ -115,8 +115,8 @@ public:
 
     const VesselModel& model() const noexcept { return model_; }
     const ControllerParams& params() const noexcept { return params_; }
-    const State& state() const noexcept { return state_; }
-    const Vec3& last_tau() const noexcept { return state_.tau_prev; }
+    const State& state() const noexcept { return states_[current_]; }
+    const Vec3& last_tau() const noexcept { return state().tau_prev; }
 
 protected:
     // Computes out.tau_demand and the internals from the sample and the law's
@@ -132,8 +132,11 @@ protected:
     ControllerParams params_;
 
 private:
-    FiniteTimeDisturbanceObserver observer_;  // the kernel; its state lives in state_
-    State state_;
+    FiniteTimeDisturbanceObserver observer_;  // the kernel; its state lives in states_
+    // The state and the candidate of the sample being computed (written whole by step());
+    // a sample that succeeds makes the candidate current by flipping the index, not by a copy.
+    State states_[2];
+    int current_ = 0;
 };
 
 // Checked factory by kind. Throws InvalidParameter.

@@ -12,7 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 // sign(0) = 0 (SPEC §1).
 inline double sign(double x) noexcept { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
-// sig^a(x) = sign(x)|x|^a, 0 < a < 1.
+// sig^a(x) = sign(x)|x|^a, 0 < a < 1 (the laws use FixedPower: the same to 4 ulp, faster).
 inline double sig(double x, double a) noexcept { return sign(x) * std::pow(std::abs(x), a); }
 inline double sig_half(double x) noexcept { return sign(x) * std::sqrt(std::abs(x)); }
 
@@ -27,6 +27,29 @@ inline double ssa(double angle) noexcept {
     if (a < 0.0) a += two_pi;
     if (a >= two_pi) a = 0.0;  // a tiny negative a rounds to two_pi above: that is -pi, not +pi
     return a - kPi;
+}
+
+// sin and cos of one angle (the compiler fuses the pair into one sincos).
+struct SinCos {
+    double s, c;
+};
+inline SinCos sin_cos(double x) noexcept { return {std::sin(x), std::cos(x)}; }
+
+// sin and cos of a + b from those of a, by angle addition: the stages of one RK4 step share
+// their trigonometry this way. For |b| <= 1e-3 (every RK4 stage shift of a sampled loop) sin b
+// and cos b are their Taylor series to b^5 and b^4, truncated below 2e-21; larger b goes to
+// libm. Equal to sin_cos(a + b) to a few ulp (tests/cpp/test_integrators.cpp measures it).
+inline SinCos sin_cos_shifted(const SinCos& a, double b) noexcept {
+    double sb, cb;
+    if (std::abs(b) <= 1e-3) {
+        const double b2 = b * b;
+        sb = b * (1.0 - b2 / 6.0 * (1.0 - b2 / 20.0));
+        cb = 1.0 - b2 / 2.0 * (1.0 - b2 / 12.0);
+    } else {
+        sb = std::sin(b);
+        cb = std::cos(b);
+    }
+    return {a.s * cb + a.c * sb, a.c * cb - a.s * sb};
 }
 
 // R(psi) of (1): body -> earth.

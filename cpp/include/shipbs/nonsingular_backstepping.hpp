@@ -7,6 +7,7 @@
 
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
+#include "shipbs/fixed_power.hpp"
 #include "shipbs/levant_differentiator.hpp"
 #include "shipbs/noise_level.hpp"
 
@@ -33,7 +34,7 @@ public:
         Vec3 beta_limited{Vec3::Zero()};
         Vec3 tau_demand{Vec3::Zero()};
     };
-    const State& law_state() const noexcept { return law_; }
+    const State& law_state() const noexcept { return law_states_[law_current_]; }
 
 protected:
     Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
@@ -43,11 +44,14 @@ protected:
 
 private:
     bool paper_literal_;
-    LevantDifferentiator filter_;  // kernels: their states live in state_
+    LevantDifferentiator filter_;  // kernels: their states live in law_states_
     FilterErrorCompensator compensator_;
     bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
-    State law_;
-    State candidate_;  // of the sample being computed; commit() makes it law_
+    FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
+    // The law's state and the candidate of the sample being computed; commit() makes the
+    // candidate current by flipping the index, not by a copy.
+    State law_states_[2];
+    int law_current_ = 0;
 };
 
 }  // namespace shipbs
