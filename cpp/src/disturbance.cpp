@@ -40,46 +40,38 @@ void Disturbance::at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1)
 
 namespace {
 
-// (50), stray labels removed (SPEC §10), from its six sines sin(0.02 t), sin(0.1 t),
-// sin(0.02 t - pi/6), sin(0.3 t), sin(0.09 t + pi/3), sin(0.01 t).
+// (50), stray labels removed (SPEC §10), as sin(omega_i t + phase_i), i = 0..5.
+constexpr double kPaperOmega[6] = {0.02, 0.1, 0.02, 0.3, 0.09, 0.01};
+constexpr double kPaperPhase[6] = {0.0, 0.0, -kPi / 6.0, 0.0, kPi / 3.0, 0.0};
+
 Vec3 paper_disturbance(const double (&s)[6], double scale) noexcept {
     const Vec3 d(13.0 + 20.0 * s[0] + 15.0 * s[1], -9.0 + 20.0 * s[2] + 15.0 * s[3], -10.0 * s[4] - 40.0 * s[5]);
     return scale * d;
-}
-
-// The six sines of (50) at one time from sin and cos of 0.01 t and 0.1 t, by the identities
-// 0.02 t = 2 (0.01 t), 0.3 t = 3 (0.1 t), 0.09 t = 0.1 t - 0.01 t and the constant phase
-// shifts (fl(0.02) = 2 fl(0.01) exactly): equal to sin() of each phase to a few ulp.
-void paper_sines(const SinCos& a, const SinCos& b, double (&s)[6]) noexcept {
-    const double sin60 = 0.86602540378443864676, cos60 = 0.5;  // sin(pi/3) = cos(pi/6)
-    const double s2 = 2.0 * a.s * a.c, c2 = (a.c - a.s) * (a.c + a.s);  // 0.02 t
-    const double s9 = b.s * a.c - b.c * a.s, c9 = b.c * a.c + b.s * a.s;  // 0.09 t
-    s[0] = s2;
-    s[1] = b.s;
-    s[2] = s2 * sin60 - c2 * cos60;                    // sin(0.02 t - pi/6)
-    s[3] = b.s * (3.0 - 4.0 * b.s * b.s);              // sin(0.3 t)
-    s[4] = s9 * cos60 + c9 * sin60;                    // sin(0.09 t + pi/3)
-    s[5] = a.s;
 }
 
 }  // namespace
 
 Vec3 PaperDisturbance::at(double t) const noexcept {
     double s[6];
-    paper_sines(sin_cos(0.01 * t), sin_cos(0.1 * t), s);  // two sincos for the six sines of (50)
+    for (int i = 0; i < 6; ++i) s[i] = std::sin(kPaperOmega[i] * t + kPaperPhase[i]);  // (50)
     return paper_disturbance(s, scale_);
 }
 
 void PaperDisturbance::at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
-    // As at(t); the later stage times by angle addition (math.hpp), then the identities.
-    const SinCos a = sin_cos(0.01 * t), b = sin_cos(0.1 * t);
-    double s[6];
-    paper_sines(a, b, s);
-    d0 = paper_disturbance(s, scale_);
-    paper_sines(sin_cos_shifted(a, 0.01 * (0.5 * h)), sin_cos_shifted(b, 0.1 * (0.5 * h)), s);
-    d_mid = paper_disturbance(s, scale_);
-    paper_sines(sin_cos_shifted(a, 0.01 * h), sin_cos_shifted(b, 0.1 * h), s);
-    d1 = paper_disturbance(s, scale_);
+    // The six phases' sin and cos at t (d0 is at(t) bit for bit), then the later stage times
+    // by angle addition (math.hpp). Written with angle identities from two sincos instead, it
+    // was 25 ns cheaper per step, but the explicit FTDO's chattering turned that 1e-15 change
+    // of d into 4e-6 m over 5 s against the NumPy reference (docs/benchmarks.md).
+    double s0[6], s_mid[6], s1[6];
+    for (int i = 0; i < 6; ++i) {
+        const SinCos a = sin_cos(kPaperOmega[i] * t + kPaperPhase[i]);
+        s0[i] = a.s;
+        s_mid[i] = sin_cos_shifted(a, kPaperOmega[i] * (0.5 * h)).s;
+        s1[i] = sin_cos_shifted(a, kPaperOmega[i] * h).s;
+    }
+    d0 = paper_disturbance(s0, scale_);
+    d_mid = paper_disturbance(s_mid, scale_);
+    d1 = paper_disturbance(s1, scale_);
 }
 
 Vec3 SinusoidalDisturbance::at(double t) const noexcept {
