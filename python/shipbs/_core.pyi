@@ -1026,7 +1026,7 @@ class SimulationConfig:
     @property
     def noise_generator(self) -> typing.Any:
         """
-        'standard' (default, std::normal_distribution) or 'ziggurat'
+        'ziggurat' (default) or 'standard' (std::normal_distribution)
         """
     @noise_generator.setter
     def noise_generator(self, arg1: typing.Any) -> None:
