@@ -8,6 +8,7 @@
 #include <string>
 
 #include "shipbs/shipbs.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -50,43 +51,9 @@ double period(double h) {
     return h;
 }
 
-// Keyword arguments of CyberShip2ActuatorParams, by field name.
-// The formatter does not settle on this macro:
-// clang-format off
-#define SHIPBS_ACTUATOR_FIELDS(X)                                                                                   \
-    X(propeller_x)                                                                                                  \
-    X(propeller_y)                                                                                                  \
-    X(rudder_x)                                                                                                     \
-    X(tunnel_x) X(thrust_forward) X(thrust_reverse) X(tunnel_coefficient) X(lift_forward) X(lift_forward_quadratic) \
-        X(lift_reverse) X(lift_reverse_quadratic) X(propeller_speed_max) X(tunnel_speed_max) X(rudder_angle_max)    \
-            X(propeller_acceleration_max) X(tunnel_acceleration_max) X(rudder_rate_max) X(wash_coefficient)
-// clang-format on
-
-CyberShip2ActuatorParams actuator_params(const py::kwargs& kw) {
-    CyberShip2ActuatorParams p;
-    for (auto item : kw) {
-        const std::string key = py::str(item.first);
-        const double v = item.second.cast<double>();
-        bool known = false;
-#define SHIPBS_SET(name) \
-    if (key == #name) {  \
-        p.name = v;      \
-        known = true;    \
-    }
-        SHIPBS_ACTUATOR_FIELDS(SHIPBS_SET)
-#undef SHIPBS_SET
-        if (!known) throw py::type_error("unknown actuator parameter '" + key + "'");
-    }
-    check(p).throw_if_invalid();
-    return p;
-}
-
-py::dict actuator_dict(const CyberShip2ActuatorParams& p) {
-    py::dict d;
-#define SHIPBS_GET(name) d[#name] = p.name;
-    SHIPBS_ACTUATOR_FIELDS(SHIPBS_GET)
-#undef SHIPBS_GET
-    return d;
+// CyberShip2ActuatorParams from keyword changes of its defaults (its field list), checked.
+CyberShip2ActuatorParams actuator_params(const py::object& params, const py::kwargs& kw) {
+    return shipbs_py::params_or_default<CyberShip2ActuatorParams>(params, kw);
 }
 
 py::dict allocation_dict(const AllocationResult& r) {
@@ -106,8 +73,14 @@ void bind_actuators(py::module_& m) {
                                     "Commands u = [n1, n2, delta1, delta2, n3] (rev/s, rad); generalised forces\n"
                                     "f = [T1, T2, L1, L2, T3] (N) with tau = B f. Keyword arguments override the\n"
                                     "published / derived / chosen defaults (see .params and docs/actuators.md).")
-        .def(py::init([](const py::kwargs& kw) { return CyberShip2Actuators(actuator_params(kw)); }))
-        .def_property_readonly("params", [](const CyberShip2Actuators& a) { return actuator_dict(a.params()); })
+        .def(py::init([](const py::object& params, const py::kwargs& kw) {
+                 return CyberShip2Actuators(actuator_params(params, kw));
+             }),
+             py::arg("params") = py::none(),
+             "params: a CyberShip2ActuatorParams (default: its C++ defaults), changed by keyword.")
+        .def_property_readonly(
+            "params", [](const CyberShip2Actuators& a) { return shipbs_py::state(a.params()); },
+            "The actuator parameters as a dict {field: value} (CyberShip2ActuatorParams.FIELDS).")
         .def_property_readonly(
             "B", [](const CyberShip2Actuators& a) { return array_out(a.configuration()); },
             "(3, 5) configuration matrix: tau = B f.")
@@ -182,14 +155,12 @@ void bind_actuators(py::module_& m) {
     py::class_<ActuatorSystem>(m, "ActuatorSystem",
                                "The actuator loop: allocate tau within one period's reach, command the actuators,\n"
                                "deliver their tau. Pass to run_closed_loop(actuators=...) to drive the plant.")
-        .def(py::init([](py::object effort_weight, py::object error_weight, const py::kwargs& kw) {
-                 ActuatorSystemParams p;
-                 p.actuators = actuator_params(kw);
-                 p.effort_weight = vector_arg<5>(effort_weight, "effort_weight", false);
-                 p.error_weight = vector_arg<3>(error_weight, "error_weight", false);
-                 return ActuatorSystem(p);
+        .def(py::init([](const py::object& params, const py::kwargs& kw) {
+                 return ActuatorSystem(shipbs_py::params_or_default<ActuatorSystemParams>(params, kw));
              }),
-             py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0)
+             py::arg("params") = py::none(),
+             "params: an ActuatorSystemParams (default: its C++ defaults), changed by keyword: effort_weight,\n"
+             "error_weight and the actuator fields by name (tunnel_speed_max=...).")
         .def_property_readonly("actuators", [](const ActuatorSystem& s) { return s.actuators(); })
         .def_property_readonly("command", [](const ActuatorSystem& s) { return array_out(s.command()); })
         .def(

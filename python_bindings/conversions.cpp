@@ -43,6 +43,16 @@ Vec3 vec3(py::handle obj, const std::string& name, bool scalar_ok) {
     return Vec3(a.data()[0], a.data()[1], a.data()[2]);
 }
 
+Vec5 vec5(py::handle obj, const std::string& name) {
+    const auto a = as_double_array(obj, name);
+    if (a.ndim() == 0) return Vec5::Constant(*a.data());
+    if (a.ndim() != 1 || a.shape(0) != 5)
+        throw py::value_error(name + " must have shape (5,) or be a scalar, got shape " + shape_text(a));
+    Vec5 v;
+    for (int i = 0; i < 5; ++i) v[i] = a.data()[i];
+    return v;
+}
+
 Mat3 mat3(py::handle obj, const std::string& name) {
     const auto a = as_double_array(obj, name);
     if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
@@ -74,6 +84,12 @@ py::array_t<double> readonly(py::array_t<double> a) {
 py::array_t<double> out(const Vec3& v) {
     py::array_t<double> a(3);
     for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
+    return readonly(a);
+}
+
+py::array_t<double> out(const Vec5& v) {
+    py::array_t<double> a(5);
+    for (int i = 0; i < 5; ++i) a.mutable_data()[i] = v[i];
     return readonly(a);
 }
 
@@ -161,6 +177,27 @@ DerivativeEstimate from_text(const std::string& s, const std::string& name, Deri
 }
 NoiseGenerator from_text(const std::string& s, const std::string& name, NoiseGenerator*) {
     return noise_generator(s, name);
+}
+
+const std::vector<std::pair<const char*, WaveSpectrum>>& wave_spectrum_names() {
+    static const std::vector<std::pair<const char*, WaveSpectrum>> names{
+        {"pierson_moskowitz", WaveSpectrum::PiersonMoskowitz}, {"jonswap", WaveSpectrum::Jonswap}};
+    return names;
+}
+const std::vector<std::pair<const char*, EstimatorKind>>& estimator_kind_names() {
+    // Named by to_string(EstimatorKind), the core's one list of names.
+    static const std::vector<std::pair<const char*, EstimatorKind>> names{
+        {to_string(EstimatorKind::ExtendedKalmanFilter), EstimatorKind::ExtendedKalmanFilter},
+        {to_string(EstimatorKind::PassiveObserver), EstimatorKind::PassiveObserver}};
+    return names;
+}
+const char* to_text(WaveSpectrum s) { return text_of(wave_spectrum_names(), s); }
+const char* to_text(EstimatorKind k) { return text_of(estimator_kind_names(), k); }
+WaveSpectrum from_text(const std::string& s, const std::string& name, WaveSpectrum*) {
+    return parse(wave_spectrum_names(), s, name);
+}
+EstimatorKind from_text(const std::string& s, const std::string& name, EstimatorKind*) {
+    return parse(estimator_kind_names(), s, name);
 }
 
 const std::vector<ControllerKind>& controller_kinds() {

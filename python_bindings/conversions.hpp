@@ -44,6 +44,8 @@ py::array_t<double> as_double_array(py::handle obj, const std::string& name);
 // A length-3 vector; a scalar is broadcast when `scalar_ok` (per-axis gains).
 shipbs::Vec3 vec3(py::handle obj, const std::string& name, bool scalar_ok = false);
 shipbs::Mat3 mat3(py::handle obj, const std::string& name);
+// A length-5 vector (the actuators' generalised forces); a scalar is broadcast.
+shipbs::Vec5 vec5(py::handle obj, const std::string& name);
 double scalar(py::handle obj, const std::string& name);
 // An (N, 3) array of samples.
 py::array_t<double> rows3(py::handle obj, const std::string& name);
@@ -51,6 +53,7 @@ py::array_t<double> rows3(py::handle obj, const std::string& name);
 py::array_t<double> readonly(py::array_t<double> a);
 py::array_t<double> out(const shipbs::Vec3& v);
 py::array_t<double> out(const shipbs::Mat3& m);
+py::array_t<double> out(const shipbs::Vec5& v);
 py::tuple state_out(const shipbs::VesselState& x);
 
 const std::vector<std::pair<const char*, shipbs::Discretization>>& discretization_names();
@@ -72,12 +75,28 @@ shipbs::Integrator from_text(const std::string& s, const std::string& name, ship
 shipbs::CommandFilterKind from_text(const std::string& s, const std::string& name, shipbs::CommandFilterKind*);
 shipbs::DerivativeEstimate from_text(const std::string& s, const std::string& name, shipbs::DerivativeEstimate*);
 shipbs::NoiseGenerator from_text(const std::string& s, const std::string& name, shipbs::NoiseGenerator*);
+const std::vector<std::pair<const char*, shipbs::WaveSpectrum>>& wave_spectrum_names();
+const std::vector<std::pair<const char*, shipbs::EstimatorKind>>& estimator_kind_names();
+const char* to_text(shipbs::WaveSpectrum s);
+const char* to_text(shipbs::EstimatorKind k);
+shipbs::WaveSpectrum from_text(const std::string& s, const std::string& name, shipbs::WaveSpectrum*);
+shipbs::EstimatorKind from_text(const std::string& s, const std::string& name, shipbs::EstimatorKind*);
+// The names of each named enum, by type: names_of((E*)nullptr).
+inline const auto& names_of(shipbs::Discretization*) { return discretization_names(); }
+inline const auto& names_of(shipbs::Integrator*) { return integrator_names(); }
+inline const auto& names_of(shipbs::CommandFilterKind*) { return filter_kind_names(); }
+inline const auto& names_of(shipbs::DerivativeEstimate*) { return derivative_names(); }
+inline const auto& names_of(shipbs::NoiseGenerator*) { return noise_generator_names(); }
+inline const auto& names_of(shipbs::WaveSpectrum*) { return wave_spectrum_names(); }
+inline const auto& names_of(shipbs::EstimatorKind*) { return estimator_kind_names(); }
 template <class V>
 inline constexpr bool is_named_enum = std::is_same_v<V, shipbs::Discretization> ||
                                       std::is_same_v<V, shipbs::Integrator> ||
                                       std::is_same_v<V, shipbs::CommandFilterKind> ||
                                       std::is_same_v<V, shipbs::DerivativeEstimate> ||
-                                      std::is_same_v<V, shipbs::NoiseGenerator>;
+                                      std::is_same_v<V, shipbs::NoiseGenerator> ||
+                                      std::is_same_v<V, shipbs::WaveSpectrum> ||
+                                      std::is_same_v<V, shipbs::EstimatorKind>;
 const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 

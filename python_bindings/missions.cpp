@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "shipbs/shipbs.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -35,34 +36,16 @@ LosMethod los_method(const std::string& s) {
     throw py::value_error("method must be 'los', 'ilos' or 'alos', got '" + s + "'");
 }
 
-WaveSpectrum spectrum(const std::string& s) {
-    if (s == "pierson_moskowitz") return WaveSpectrum::PiersonMoskowitz;
-    if (s == "jonswap") return WaveSpectrum::Jonswap;
-    throw py::value_error("spectrum must be 'pierson_moskowitz' or 'jonswap', got '" + s + "'");
-}
-
-ReferenceModelParams model_params(const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax,
-                                  bool shortest_turn) {
-    ReferenceModelParams p;
-    p.omega = omega;
-    p.zeta = zeta;
-    p.max_velocity = vmax;
-    p.max_acceleration = amax;
-    p.shortest_turn = shortest_turn;
+// A struct from its field list: the defaults, or `params`, changed by keyword (structs.hpp).
+template <class T>
+T changed(const py::object& params, const py::kwargs& changes) {
+    T p = params.is_none() ? T{} : shipbs_py::from_python<T>(params, "params");
+    shipbs_py::assign(p, changes);
     return p;
 }
 
-WaveMotionParams wave_params(const std::string& spec, double Hs, double w0, double scale, double lambda, double gamma,
-                             const Vec3& rao, std::uint64_t seed) {
-    WaveMotionParams p;
-    p.spectrum = spectrum(spec);
-    p.significant_height = Hs;
-    p.peak_frequency = w0;
-    p.scale = scale;
-    p.lambda = lambda;
-    p.jonswap_gamma = gamma;
-    p.rao = rao;
-    p.seed = seed;
+WaveMotionParams checked_waves(const py::object& params, const py::kwargs& changes) {
+    WaveMotionParams p = changed<WaveMotionParams>(params, changes);
     check(p).throw_if_invalid();
     return p;
 }
@@ -83,21 +66,16 @@ py::dict command_dict(const GuidanceCommand& c) {
     return d;
 }
 
-const double kInf = std::numeric_limits<double>::infinity();
-
 }  // namespace
 
 void bind_missions(py::module_& m) {
     py::class_<ThirdOrderReferenceModel>(m, "ReferenceModel",
                                          "Fossen's third-order reference model (SPEC §13), exact for the period h.")
-        .def(py::init([](double h, const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax,
-                         bool shortest_turn) {
-                 return std::make_unique<ThirdOrderReferenceModel>(model_params(omega, zeta, vmax, amax, shortest_turn),
-                                                                   h);
+        .def(py::init([](double h, const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<ThirdOrderReferenceModel>(changed<ReferenceModelParams>(params, changes), h);
              }),
-             py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6), py::arg("zeta") = Vec3(1.0, 1.0, 1.0),
-             py::arg("max_velocity") = Vec3::Constant(kInf), py::arg("max_acceleration") = Vec3::Constant(kInf),
-             py::arg("shortest_turn") = true)
+             py::arg("h"), py::arg("params") = py::none(),
+             "params: a ReferenceModelParams (default: its C++ defaults), changed by keyword (omega=...).")
         .def("reset", py::overload_cast<const Vec3&>(&ThirdOrderReferenceModel::reset), py::arg("eta0"),
              "eta_d = eta0 at rest.")
         .def(
@@ -152,15 +130,13 @@ void bind_missions(py::module_& m) {
     py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.");
     py::class_<PathFollowingReference, FeedbackReference>(
         m, "PathFollowingReference", "LOS guidance through the reference model: a heading-and-speed reference.")
-        .def(py::init([](const LosGuidance& g, double h, const Vec3& omega, const Vec3& zeta, const Vec3& vmax,
-                         const Vec3& amax) {
+        .def(py::init([](const LosGuidance& g, double h, const py::object& model, const py::kwargs& changes) {
                  return std::make_unique<PathFollowingReference>(g.params(),
-                                                                 model_params(omega, zeta, vmax, amax, true), h);
+                                                                 changed<ReferenceModelParams>(model, changes), h);
              }),
-             py::arg("guidance"), py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6),
-             py::arg("zeta") = Vec3(1.0, 1.0, 1.0), py::arg("max_velocity") = Vec3::Constant(kInf),
-             py::arg("max_acceleration") = Vec3::Constant(kInf),
-             "Axis 0 of the model filters the speed, axis 2 the heading (axis 1 unused).")
+             py::arg("guidance"), py::arg("h"), py::arg("model") = py::none(),
+             "Axis 0 of the reference model (a ReferenceModelParams, changed by keyword: omega=...) filters the\n"
+             "speed, axis 2 the heading (axis 1 unused).")
         .def("reset", &PathFollowingReference::reset, py::arg("eta0"))
         .def(
             "update",
@@ -174,34 +150,32 @@ void bind_missions(py::module_& m) {
     py::class_<SetpointReference, FeedbackReference>(m, "SetpointReference",
                                                      "Set-points from given times on, through the reference model.")
         .def(py::init([](const std::vector<double>& times, const Eigen::MatrixXd& setpoints, double h,
-                         const Vec3& omega, const Vec3& zeta, const Vec3& vmax, const Vec3& amax) {
+                         const py::object& model, const py::kwargs& changes) {
                  if (setpoints.cols() != 3) throw py::value_error("setpoints must have shape (N, 3)");
                  std::vector<Vec3> s(static_cast<std::size_t>(setpoints.rows()));
                  for (Eigen::Index i = 0; i < setpoints.rows(); ++i) s[i] = setpoints.row(i).transpose();
-                 return std::make_unique<SetpointReference>(times, s, model_params(omega, zeta, vmax, amax, true), h);
+                 return std::make_unique<SetpointReference>(times, s, changed<ReferenceModelParams>(model, changes), h);
              }),
-             py::arg("times"), py::arg("setpoints"), py::arg("h"), py::arg("omega") = Vec3(0.25, 0.25, 0.6),
-             py::arg("zeta") = Vec3(1.0, 1.0, 1.0), py::arg("max_velocity") = Vec3::Constant(kInf),
-             py::arg("max_acceleration") = Vec3::Constant(kInf));
+             py::arg("times"), py::arg("setpoints"), py::arg("h"), py::arg("model") = py::none(),
+             "model: a ReferenceModelParams, changed by keyword (omega=...).");
 
     m.def(
         "wave_spectrum",
-        [](const Eigen::VectorXd& omega, const std::string& spec, double Hs, double w0, double gamma) {
-            const WaveMotionParams p = wave_params(spec, Hs, w0, 1.0, 0.0, gamma, Vec3::Ones(), 1);
+        [](const Eigen::VectorXd& omega, const py::object& params, const py::kwargs& changes) {
+            const WaveMotionParams p = checked_waves(params, changes);
             Eigen::VectorXd S(omega.size());
             for (Eigen::Index i = 0; i < omega.size(); ++i) S[i] = wave_spectrum(p, omega[i]);
             return S;
         },
-        py::arg("omega"), py::arg("spectrum"), py::arg("significant_height"), py::arg("peak_frequency"),
-        py::arg("jonswap_gamma") = 3.3, "S(omega) [m^2 s] of the spectrum (full scale, no Froude scaling).");
+        py::arg("omega"), py::arg("params") = py::none(),
+        "S(omega) [m^2 s] of the spectrum of a WaveMotionParams (changed by keyword: spectrum=...,\n"
+        "significant_height=..., peak_frequency=...), full scale (no Froude scaling).");
     py::class_<WaveMotion>(m, "WaveMotion", "First-order wave motion on the measured pose (SPEC §13).")
-        .def(py::init([](double h, const std::string& spec, double Hs, double w0, double scale, double lambda,
-                         double gamma, const Vec3& rao, std::uint64_t seed) {
-                 return std::make_unique<WaveMotion>(wave_params(spec, Hs, w0, scale, lambda, gamma, rao, seed), h);
+        .def(py::init([](double h, const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<WaveMotion>(checked_waves(params, changes), h);
              }),
-             py::arg("h"), py::arg("spectrum") = "pierson_moskowitz", py::arg("significant_height") = 0.0,
-             py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0, py::arg("lambda_") = 0.0,
-             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0), py::arg("seed") = 1)
+             py::arg("h"), py::arg("params") = py::none(),
+             "params: a WaveMotionParams (default: calm), changed by keyword (significant_height=...).")
         .def("reset", &WaveMotion::reset)
         .def(
             "sample",
@@ -214,8 +188,8 @@ void bind_missions(py::module_& m) {
             py::arg("n"), "The next n samples, shape (n, 3).");
     m.def(
         "wave_model_scale",
-        [](const std::string& spec, double Hs, double w0, double scale, double lambda, double gamma) {
-            const WaveModelScale s = model_scale(wave_params(spec, Hs, w0, scale, lambda, gamma, Vec3::Ones(), 1));
+        [](const py::object& params, const py::kwargs& changes) {
+            const WaveModelScale s = model_scale(checked_waves(params, changes));
             py::dict d;
             d["significant_height"] = s.significant_height;
             d["peak_frequency"] = s.peak_frequency;
@@ -223,50 +197,24 @@ void bind_missions(py::module_& m) {
             d["sigma"] = s.sigma;
             return d;
         },
-        py::arg("spectrum"), py::arg("significant_height"), py::arg("peak_frequency"), py::arg("scale") = 70.0,
-        py::arg("lambda_") = 0.0, py::arg("jonswap_gamma") = 3.3, "Model-scale H_s, w0, lambda and sigma.");
+        py::arg("params") = py::none(), "Model-scale H_s, w0, lambda and sigma of a WaveMotionParams.");
 
     py::class_<WaveDriftDisturbance, Disturbance>(m, "WaveDriftDisturbance",
                                                   "Slowly varying wave-drift loads (SPEC §13), seeded.")
+        .def(py::init([](const WaveDriftParams& p) { return std::make_unique<WaveDriftDisturbance>(p); }),
+             py::arg("params"))
         .def(py::init(
                  [](const Vec3& mean, const Vec3& std, double T, double duration, double grid_dt, std::uint64_t seed) {
                      WaveDriftParams p{mean, std, T, duration, grid_dt, seed};
                      return std::make_unique<WaveDriftDisturbance>(p);
                  }),
-             py::arg("mean") = Vec3::Zero(), py::arg("std") = Vec3::Zero(), py::arg("time_constant") = 60.0,
-             py::arg("duration") = 600.0, py::arg("grid_dt") = 0.5, py::arg("seed") = 1);
+             py::arg("mean") = WaveDriftParams{}.mean, py::arg("std") = WaveDriftParams{}.std,
+             py::arg("time_constant") = WaveDriftParams{}.time_constant,
+             py::arg("duration") = WaveDriftParams{}.duration, py::arg("grid_dt") = WaveDriftParams{}.grid_dt,
+             py::arg("seed") = WaveDriftParams{}.seed);
     py::class_<SumDisturbance, Disturbance>(m, "SumDisturbance", "a + b (both kept alive).")
         .def(py::init<const Disturbance&, const Disturbance&>(), py::arg("a"), py::arg("b"), py::keep_alive<1, 2>(),
              py::keep_alive<1, 3>());
-
-    py::class_<EnvironmentParams>(m, "Environment",
-                                  "The sea of a simulation (SPEC §13): current in the plant, wave motion on the\n"
-                                  "measured pose, velocity measured through the water or over ground.")
-        .def(py::init([](double current_speed, double current_direction, double current_speed_amplitude,
-                         double current_direction_amplitude, double current_period, bool velocity_through_water,
-                         const std::string& wave_spectrum_name, double Hs, double w0, double scale, double lambda,
-                         double gamma, const Vec3& rao, std::uint64_t wave_seed) {
-                 EnvironmentParams e;
-                 e.current = {current_speed, current_direction, current_speed_amplitude, current_direction_amplitude,
-                              current_period};
-                 e.velocity_through_water = velocity_through_water;
-                 e.waves = wave_params(wave_spectrum_name, Hs, w0, scale, lambda, gamma, rao, wave_seed);
-                 check(e).throw_if_invalid();
-                 return e;
-             }),
-             py::kw_only(), py::arg("current_speed") = 0.0, py::arg("current_direction") = 0.0,
-             py::arg("current_speed_amplitude") = 0.0, py::arg("current_direction_amplitude") = 0.0,
-             py::arg("current_period") = 600.0, py::arg("velocity_through_water") = false,
-             py::arg("wave_spectrum") = "pierson_moskowitz", py::arg("significant_height") = 0.0,
-             py::arg("peak_frequency") = 0.8, py::arg("scale") = 70.0, py::arg("lambda_") = 0.0,
-             py::arg("jonswap_gamma") = 3.3, py::arg("rao") = Vec3(1.0, 1.0, 0.0), py::arg("wave_seed") = 1,
-             "Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters\n"
-             "are full scale, Froude-scaled by `scale`.")
-        .def_property_readonly("current_speed", [](const EnvironmentParams& e) { return e.current.speed; })
-        .def_property_readonly("significant_height",
-                               [](const EnvironmentParams& e) { return e.waves.significant_height; })
-        .def_property_readonly("velocity_through_water",
-                               [](const EnvironmentParams& e) { return e.velocity_through_water; });
 
     m.def(
         "run_mission",

@@ -36,5 +36,36 @@ void bind_params(py::module_& m) {
                                          "Gains of the filter-error compensator (S-3), (S-4).");
     bind_struct<ControllerParams>(m, "ControllerParams",
                                   "Every parameter of a controller (SPEC §7); defaults are the paper's, s1 = s2 = 1.");
+    py::list spectra, estimators;
+    for (const auto& w : wave_spectrum_names()) spectra.append(w.first);
+    for (const auto& e : estimator_kind_names()) estimators.append(e.first);
+    m.attr("WAVE_SPECTRA") = py::tuple(spectra);
+    m.attr("ESTIMATORS") = py::tuple(estimators);
+    bind_struct<ReferenceModelParams>(m, "ReferenceModelParams",
+                                      "Fossen's third-order reference model per axis (SPEC §13).");
+    bind_struct<OceanCurrentParams>(m, "OceanCurrentParams",
+                                    "An ocean current, constant or slowly varying (SPEC §13).");
+    bind_struct<WaveMotionParams>(m, "WaveMotionParams",
+                                  "First-order wave motion on the measured pose: spectrum, H_s, w0 (SPEC §13).");
+    bind_struct<WaveDriftParams>(m, "WaveDriftParams", "Slowly varying wave-drift loads (SPEC §13), seeded.");
+    bind_struct<EnvironmentParams>(m, "Environment",
+                                   "The sea of a simulation (SPEC §13): current in the plant, wave motion on the\n"
+                                   "measured pose, velocity measured through the water or over ground. Defaults: calm\n"
+                                   "water. Flat names: current_speed, current_direction, wave_significant_height, ...");
+    bind_struct<DropoutParams>(m, "DropoutParams", "Bursts of missing sensor samples, scheduled and/or random.");
+    bind_struct<SensorChannelParams>(m, "SensorChannelParams",
+                                     "One sensor channel: rate, noise, bias, delay, dropouts (docs/sensing.md).");
+    bind_struct<SensorParams>(m, "SensorParams", "The pose (and optional velocity) sensor (docs/sensing.md).");
+    bind_struct<ExtendedKalmanFilterParams>(m, "ExtendedKalmanFilterParams",
+                                            "Noise densities and initial covariance of the EKF (docs/sensing.md).");
+    bind_struct<PassiveObserverParams>(m, "PassiveObserverParams",
+                                       "Bandwidth and bias time constant of the passive observer (docs/sensing.md).");
+    bind_struct<EstimatorConfig>(m, "EstimatorConfig", "Which state estimator runs, with each kind's parameters.");
+    bind_struct<SensingConfig>(
+        m, "SensingConfig", "Sensor + state estimator in front of the controller (docs/sensing.md); off by default.");
+    bind_struct<CyberShip2ActuatorParams>(m, "CyberShip2ActuatorParams",
+                                          "CyberShip II's actuators: geometry, coefficients, limits (SPEC §12).");
+    bind_struct<ActuatorSystemParams>(m, "ActuatorSystemParams",
+                                      "The actuator loop: actuator parameters and allocation weights (SPEC §12).");
     bind_struct<SimulationConfig>(m, "SimulationConfig", "How a closed loop is simulated (SPEC §8).");
 }

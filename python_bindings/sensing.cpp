@@ -1,7 +1,6 @@
-// Bindings of the sensing side (docs/sensing.md): the sensor model, the state estimators and
-// the SensingConfig a closed-loop run takes. Vector arguments arrive as length-3 float
-// arrays (shipbs.sensing broadcasts and validates them, naming the field); the core's
-// InvalidParameter becomes a ValueError naming the parameter.
+// Bindings of the sensing side (docs/sensing.md): the sensor model and the state estimators.
+// Their parameter structs (SensingConfig, SensorParams, ...) are classes built from their
+// field lists (params.cpp); the core's InvalidParameter becomes a ValueError naming the field.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "shipbs/shipbs.hpp"
+#include "structs.hpp"
 
 namespace py = pybind11;
 using namespace shipbs;
@@ -24,27 +24,6 @@ py::array_t<double> copy_out(const Eigen::Ref<const Eigen::MatrixXd>& m) {
         for (Eigen::Index j = 0; j < m.cols(); ++j) a.mutable_data()[i * m.cols() + j] = m(i, j);
     if (m.cols() == 1) a = a.reshape({m.rows()});
     return a;
-}
-
-SensorChannelParams channel(bool enabled, double rate, const Arr& noise_std, const Arr& bias, int delay,
-                            const Arr& dropout) {
-    // dropout: [period, start, duration] plus the random rate as a 4th through the caller
-    SensorChannelParams c;
-    c.enabled = enabled;
-    c.rate = rate;
-    c.noise_std = noise_std;
-    c.bias = bias;
-    c.delay = delay;
-    c.dropout.period = dropout[0];
-    c.dropout.start = dropout[1];
-    c.dropout.duration = dropout[2];
-    return c;
-}
-
-EstimatorKind estimator_kind(const std::string& s) {
-    for (EstimatorKind k : {EstimatorKind::ExtendedKalmanFilter, EstimatorKind::PassiveObserver})
-        if (s == to_string(k)) return k;
-    throw py::value_error("estimator must be 'ekf' or 'passive_observer', got '" + s + "'");
 }
 
 Measurement measurement(const std::optional<Arr>& eta, const std::optional<Arr>& nu) {
@@ -69,43 +48,15 @@ py::dict estimate_dict(const EstimatorOutput& o) {
 }  // namespace
 
 void bind_sensing(py::module_& m) {
-    py::class_<SensingConfig>(m, "SensingConfig",
-                              "Sensor + state estimator of a closed-loop run (built by shipbs.sensing).")
-        .def(py::init([](double dt, double pose_rate, const Arr& pose_noise_std, const Arr& pose_bias, int pose_delay,
-                         const Arr& pose_dropout, double pose_dropout_rate, bool velocity_enabled, double velocity_rate,
-                         const Arr& velocity_noise_std, const Arr& velocity_bias, int velocity_delay,
-                         const Arr& velocity_dropout, double velocity_dropout_rate, bool wrap_heading,
-                         std::uint64_t seed, const std::string& estimator, const Arr& q_eta, const Arr& q_nu,
-                         const Arr& q_b, const Arr& r_eta, const Arr& r_nu, const Arr& p0_eta, const Arr& p0_nu,
-                         const Arr& p0_b, const Arr& bandwidth, const Arr& bias_time_constant,
-                         const VesselModel& model) {
-                 SensingConfig c;
-                 c.enabled = true;
-                 c.sensor.pose = channel(true, pose_rate, pose_noise_std, pose_bias, pose_delay, pose_dropout);
-                 c.sensor.pose.dropout.rate = pose_dropout_rate;
-                 c.sensor.velocity = channel(velocity_enabled, velocity_rate, velocity_noise_std, velocity_bias,
-                                             velocity_delay, velocity_dropout);
-                 c.sensor.velocity.dropout.rate = velocity_dropout_rate;
-                 c.sensor.wrap_heading = wrap_heading;
-                 c.sensor.seed = seed;
-                 c.estimator.kind = estimator_kind(estimator);
-                 c.estimator.ekf = {q_eta, q_nu, q_b, r_eta, r_nu, p0_eta, p0_nu, p0_b};
-                 c.estimator.passive = {bandwidth, bias_time_constant};
-                 check(c.sensor, dt).throw_if_invalid();
-                 make_estimator(c.estimator, model);  // validates the estimator's parameters
-                 return c;
-             }),
-             py::kw_only(), py::arg("dt"), py::arg("pose_rate"), py::arg("pose_noise_std"), py::arg("pose_bias"),
-             py::arg("pose_delay"), py::arg("pose_dropout"), py::arg("pose_dropout_rate"), py::arg("velocity_enabled"),
-             py::arg("velocity_rate"), py::arg("velocity_noise_std"), py::arg("velocity_bias"),
-             py::arg("velocity_delay"), py::arg("velocity_dropout"), py::arg("velocity_dropout_rate"),
-             py::arg("wrap_heading"), py::arg("seed"), py::arg("estimator"), py::arg("q_eta"), py::arg("q_nu"),
-             py::arg("q_b"), py::arg("r_eta"), py::arg("r_nu"), py::arg("p0_eta"), py::arg("p0_nu"), py::arg("p0_b"),
-             py::arg("bandwidth"), py::arg("bias_time_constant"), py::arg("model"),
-             "Checked against dt (sensor rates must divide 1/dt) and the estimator's model.")
-        .def_property_readonly("estimator",
-                               [](const SensingConfig& c) { return std::string(to_string(c.estimator.kind)); })
-        .def_property_readonly("pose_period", [](const SensingConfig& c) { return c.sensor.pose.rate; });
+    m.def(
+        "check_sensing",
+        [](const SensingConfig& c, double dt, const VesselModel& model) {
+            check(c.sensor, dt).throw_if_invalid();
+            make_estimator(c.estimator, model);  // validates the estimator's parameters
+        },
+        py::arg("config"), py::arg("dt"), py::arg("model"),
+        "ValueError naming the field if the sensor does not fit the control period dt (rates must divide\n"
+        "1/dt) or the estimator's parameters are invalid for the model.");
 
     py::class_<Sensor>(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).")
         .def(py::init([](const SensingConfig& c, double dt) { return std::make_unique<Sensor>(c.sensor, dt); }),
@@ -155,21 +106,12 @@ void bind_sensing(py::module_& m) {
     m.def(
         "estimator_defaults",
         []() {
-            const ExtendedKalmanFilterParams e{};
-            const PassiveObserverParams o{};
-            py::dict ekf, passive;
-            const std::pair<const char*, const Vec3*> fields[] = {
-                {"q_eta", &e.q_eta}, {"q_nu", &e.q_nu},     {"q_b", &e.q_b},     {"r_eta", &e.r_eta},
-                {"r_nu", &e.r_nu},   {"p0_eta", &e.p0_eta}, {"p0_nu", &e.p0_nu}, {"p0_b", &e.p0_b}};
-            for (const auto& [name, v] : fields) ekf[name] = copy_out(*v);
-            passive["bandwidth"] = copy_out(o.bandwidth);
-            passive["bias_time_constant"] = copy_out(o.bias_time_constant);
             py::dict d;
-            d["ekf"] = ekf;
-            d["passive_observer"] = passive;
+            d["ekf"] = shipbs_py::state(ExtendedKalmanFilterParams{});
+            d["passive_observer"] = shipbs_py::state(PassiveObserverParams{});
             return d;
         },
-        "The C++ defaults of each estimator's parameters: {kind: {name: array}}.");
+        "The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).");
     m.def(
         "coriolis_damping_jacobian",
         [](const VesselModel& model, const Arr& nu) { return copy_out(coriolis_damping_jacobian(model, nu)); },

@@ -6,13 +6,15 @@
 //
 // Fields of a nested struct are also reachable by a flat name: "<member>_<field>" always,
 // and "<field>" alone when no other field has that name (ControllerParams(kappa1=30) sets
-// observer.kappa1; "discretization" is ambiguous, so it is observer_discretization).
+// observer.kappa1; "discretization" is ambiguous, so it is observer_discretization). An
+// ambiguous field deeper down is named by its whole path (SensorParams: pose_dropout_period).
 #pragma once
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -60,6 +62,8 @@ V from_python(py::handle obj, const std::string& name) {
     using namespace shipbs;
     if constexpr (std::is_same_v<V, Vec3>) {
         return vec3(obj, name, true);
+    } else if constexpr (std::is_same_v<V, Vec5>) {
+        return vec5(obj, name);
     } else if constexpr (std::is_same_v<V, Mat3>) {
         return mat3(obj, name);
     } else if constexpr (std::is_same_v<V, double>) {
@@ -86,7 +90,7 @@ V from_python(py::handle obj, const std::string& name) {
 template <class V>
 py::object to_python(const V& v) {
     using namespace shipbs;
-    if constexpr (std::is_same_v<V, Vec3> || std::is_same_v<V, Mat3>) {
+    if constexpr (std::is_same_v<V, Vec3> || std::is_same_v<V, Vec5> || std::is_same_v<V, Mat3>) {
         return out(v);
     } else if constexpr (std::is_same_v<V, double>) {
         return py::float_(v);
@@ -175,7 +179,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> flat_fields(bool w
         using V = member_value_t<decltype(member)>;
         if constexpr (has_fields<V>::value) {
             if (with_long_aliases) own.emplace_back(name, std::vector<std::string>{name});  // the whole struct
-            for (auto& [leaf, path] : flat_fields<V>(false)) {
+            // With the aliases, the nested struct's own aliases too (SimulationConfig(current_speed=...)).
+            for (auto& [leaf, path] : flat_fields<V>(with_long_aliases)) {
                 std::vector<std::string> full{name};
                 full.insert(full.end(), path.begin(), path.end());
                 nested.emplace_back(leaf, full);
@@ -184,17 +189,24 @@ std::vector<std::pair<std::string, std::vector<std::string>>> flat_fields(bool w
             own.emplace_back(name, std::vector<std::string>{name});
         }
     });
-    std::map<std::string, int> count;
-    for (auto& f : own) ++count[f.first];
-    for (auto& f : nested) ++count[f.first];
+    std::map<std::string, std::set<std::vector<std::string>>> paths;  // a name is unique if it has one path
+    for (auto& f : own) paths[f.first].insert(f.second);
+    for (auto& f : nested) paths[f.first].insert(f.second);
+    std::map<std::string, std::size_t> count;
+    for (auto& [flat, p] : paths) count[flat] = p.size();
     std::vector<std::pair<std::string, std::vector<std::string>>> result = own;
+    std::set<std::pair<std::string, std::vector<std::string>>> seen(own.begin(), own.end());
+    const auto add = [&](const std::string& flat, const std::vector<std::string>& path) {
+        if (seen.insert({flat, path}).second) result.emplace_back(flat, path);
+    };
     for (auto& [leaf, path] : nested) {
-        const std::string prefixed = path[0] + "_" + leaf;
         if (count[leaf] == 1) {
-            result.emplace_back(leaf, path);
-            if (with_long_aliases) result.emplace_back(prefixed, path);
+            add(leaf, path);
+            if (with_long_aliases) add(path[0] + "_" + leaf, path);
         } else {
-            result.emplace_back(prefixed, path);
+            std::string joined;  // the whole path: pose_dropout_period, not pose_period
+            for (const auto& part : path) joined += (joined.empty() ? "" : "_") + part;
+            add(joined, path);
         }
     }
     return result;
@@ -246,9 +258,15 @@ py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
             }),
             "The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).");
     py::list names;
+    py::dict choices;  // field -> the names a named enum takes
     shipbs::FieldsOf<T>::visit([&](const char* fname, auto member, const char* fdoc) {
         using V = member_value_t<decltype(member)>;
         names.append(fname);
+        if constexpr (is_named_enum<V>) {
+            py::list options;
+            for (const auto& option : names_of(static_cast<V*>(nullptr))) options.append(option.first);
+            choices[fname] = py::tuple(options);
+        }
         const std::string where = fname;
         auto set = [member, where](T& p, const py::object& v) { p.*member = from_python<V>(v, where); };
         if constexpr (has_fields<V>::value) {
@@ -265,6 +283,7 @@ py::class_<T> bind_struct(py::module_& m, const char* name, const char* doc) {
     py::dict flat;  // flat name -> path of field names
     for (auto& [name, path] : flat_fields<T>(false)) flat[py::str(name)] = py::tuple(py::cast(path));
     cls.attr("FIELDS") = py::tuple(names);
+    cls.attr("CHOICES") = choices;
     cls.attr("FLAT_FIELDS") = flat;
     cls.def(
            "replace",

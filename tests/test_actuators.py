@@ -121,7 +121,7 @@ def test_allocator_rejects_bad_parameters():
         shipbs.ThrustAllocator(np.vstack([B[:2], B[1]]))
     with pytest.raises(ValueError, match="tunnel_speed_max"):
         shipbs.CyberShip2Actuators(tunnel_speed_max=-1.0)
-    with pytest.raises(TypeError, match="unknown actuator parameter"):
+    with pytest.raises(TypeError, match="has no field 'tunnel_speed'"):
         shipbs.CyberShip2Actuators(tunnel_speed=1.0)
     r = shipbs.ThrustAllocator(B).allocate([0, 0, 0], [1, 0, 0, 0, 0], [0, 1, 1, 1, 1])
     assert r["status"] == shipbs.Status.InvalidActuatorBounds

@@ -91,7 +91,7 @@ def _spectrum_by_hand(w: np.ndarray, kind: str, Hs: float, w0: float, gamma: flo
 @pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
 def test_wave_spectra_match_the_formulas_and_hold_hs(kind: str) -> None:
     w = np.linspace(0.05, 6.0, 20000)
-    S = _core.wave_spectrum(w, kind, 3.0, 0.7)
+    S = _core.wave_spectrum(w, spectrum=kind, significant_height=3.0, peak_frequency=0.7)
     assert np.allclose(S, _spectrum_by_hand(w, kind, 3.0, 0.7), rtol=1e-12, atol=0)
     assert 4 * math.sqrt(np.trapezoid(S, w)) == pytest.approx(3.0, rel=0.02)  # H_s = 4 sqrt(m0)
     assert w[np.argmax(S)] == pytest.approx(0.7, rel=1e-3)
@@ -100,8 +100,9 @@ def test_wave_spectra_match_the_formulas_and_hold_hs(kind: str) -> None:
 @pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
 def test_wave_motion_spectrum_peaks_at_w0_with_the_chosen_height(kind: str) -> None:
     Hs, w0, scale, h = 2.5, 0.6, 70.0, 0.02
-    ms = _core.wave_model_scale(kind, Hs, w0, scale)
-    wave = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11)
+    waves = _core.WaveMotionParams(spectrum=kind, significant_height=Hs, peak_frequency=w0, scale=scale)
+    ms = _core.wave_model_scale(waves)
+    wave = _core.WaveMotion(h, waves, rao=[1.0, 0.0, 0.0], seed=11)
     y = wave.sample(2**20)[:, 0]
     f, P = signal.welch(y, fs=1.0 / h, nperseg=2**13)
     omega, S = 2 * np.pi * f, P / (2 * np.pi)  # one-sided, per rad/s
@@ -205,8 +206,14 @@ def test_bad_component_values_raise_value_error_naming_them() -> None:
 def test_environment_is_validated() -> None:
     import shipbs
 
-    with pytest.raises(ValueError, match="current.speed"):
-        shipbs.Environment(current_speed=-0.1)
+    with pytest.raises(ValueError, match=r"current.speed must be >= \|speed_amplitude\|.*-0.1"):
+        shipbs.Environment(current_speed=-0.1).check()
+    with pytest.raises(ValueError, match=r"environment.wave.significant_height.*-1"):
+        shipbs.simulate(duration=0.01, environment=shipbs.Environment(wave_significant_height=-1.0))
+    with pytest.raises(ValueError, match=r"wave.spectrum must be 'pierson_moskowitz' or 'jonswap', got 'x'"):
+        shipbs.Environment(wave_spectrum="x")
+    with pytest.raises(TypeError, match="environment must be a shipbs.Environment"):
+        shipbs.simulate(duration=0.01, environment={"current_speed": 0.05})
 
 
 def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:

@@ -280,6 +280,43 @@ PUBLIC = {
         4,
     ),
     "WaveDriftDisturbance": (lambda m, s, T: shipbs.WaveDriftDisturbance(m, s, T, duration=10.0), 3),
+    "WaveDriftParams": (lambda m, T: shipbs.WaveDriftDisturbance(shipbs.WaveDriftParams(mean=m, time_constant=T)), 2),
+    "OceanCurrentParams": (lambda a, b: shipbs.OceanCurrentParams(speed=a, period=b).check(), 2),
+    "WaveMotionParams": (lambda a, b, c: shipbs.WaveMotionParams(spectrum=a, rao=b, seed=c).check(), 3),
+    "ReferenceModelParams": (lambda a, b: shipbs.ReferenceModelParams(omega=a, shortest_turn=b).check(), 2),
+    "Environment + simulate": (
+        lambda a, b: shipbs.simulate(duration=0.02, environment=shipbs.Environment(current_speed=a, wave_rao=b)),
+        2,
+    ),
+    "SensingConfig + DropoutParams + SensorChannelParams + SensorParams + EstimatorConfig": (
+        lambda rate, delay, period, kind: _core.check_sensing(
+            shipbs.SensingConfig(
+                sensor=shipbs.SensorParams(
+                    pose=shipbs.SensorChannelParams(rate=rate, delay=delay, dropout=shipbs.DropoutParams(period=period))
+                ),
+                estimator=shipbs.EstimatorConfig(kind=kind),
+            ),
+            1e-3,
+            VM,
+        ),
+        4,
+    ),
+    "ExtendedKalmanFilterParams + PassiveObserverParams": (
+        lambda a, b: _core.check_sensing(
+            shipbs.SensingConfig(
+                ekf=shipbs.ExtendedKalmanFilterParams(q_b=a), observer=shipbs.PassiveObserverParams(bandwidth=b)
+            ),
+            1e-3,
+            VM,
+        ),
+        2,
+    ),
+    "CyberShip2ActuatorParams + ActuatorSystemParams": (
+        lambda a, b: shipbs.ActuatorSystem(
+            shipbs.ActuatorSystemParams(actuators=shipbs.CyberShip2ActuatorParams(tunnel_x=a), effort_weight=b)
+        ),
+        2,
+    ),
     "ControllerParams": (lambda a, b, c: shipbs.ControllerParams(k1=a, gamma=b, use_true_disturbance=c).check(), 3),
     "ControllerParams.replace": (lambda a, b: shipbs.ControllerParams().replace(kappa1=a, rate=b).check(), 2),
     "DisturbanceObserverParams": (lambda a, b: shipbs.DisturbanceObserverParams(kappa1=a, discretization=b).check(), 2),

@@ -12,7 +12,7 @@ static ParameterCheck prefixed(ParameterCheck c, const std::string& prefix) {
 
 ParameterCheck check(const EnvironmentParams& p) {
     ParameterCheck c = prefixed(check(p.current), "current.");
-    if (c.ok()) c = prefixed(check(p.waves), "waves.");
+    if (c.ok()) c = prefixed(check(p.waves), "wave.");  // its name in the field list
     return c;
 }
 

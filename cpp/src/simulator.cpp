@@ -27,7 +27,10 @@ ParameterCheck check(const SimulationConfig& c) {
     detail::require_finite(r, "noise_nu_std", c.noise_nu_std);
     if (r.ok()) {
         r = check(c.environment);
-        if (!r.ok()) r.parameter = "environment." + r.parameter;
+        if (!r.ok()) {
+            r.parameter = "environment." + r.parameter;
+            r.message = "environment." + r.message;
+        }
     }
     if (r.ok() && c.sensing.enabled) {
         const ParameterCheck sensor = check(c.sensing.sensor, c.dt);

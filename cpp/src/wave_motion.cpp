@@ -18,8 +18,9 @@ ParameterCheck check(const WaveMotionParams& p) {
     detail::require_positive(c, "peak_frequency", p.peak_frequency);
     detail::require_positive(c, "scale", p.scale);
     if (c.ok() && !(p.lambda >= 0.0 && p.lambda < 1.0)) {
-        c.parameter = "lambda";
-        c.message = "lambda must be in (0, 1) (0: the spectrum's default), got " + detail::format_value(p.lambda);
+        c.parameter = "relative_damping";  // lambda, by its name in the field list
+        c.message = "relative_damping (lambda) must be in [0, 1) (0: the spectrum's default), got " +
+                    detail::format_value(p.lambda);
     }
     if (c.ok() && !(p.jonswap_gamma >= 1.0 && std::isfinite(p.jonswap_gamma))) {
         c.parameter = "jonswap_gamma";

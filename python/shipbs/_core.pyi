@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'Environment', 'ExtendedKalmanFilter', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'NOISE_GENERATORS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WaveDriftDisturbance', 'WaveMotion', 'WaypointTrajectory', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
+__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'NOISE_GENERATORS', 'OceanCurrentParams', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'run_mission', 'ssa', 'status_message', 'wave_model_scale', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -35,6 +35,7 @@ class DampingEntry:
     """
     One damping entry: c0 + abs_u|u| + u2 u^2 + abs_v|v| + abs_r|r|.
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('c0', 'abs_u', 'u2', 'abs_v', 'abs_r')
     FLAT_FIELDS: typing.ClassVar[dict] = {'c0': ('c0'), 'abs_u': ('abs_u'), 'u2': ('u2'), 'abs_v': ('abs_v'), 'abs_r': ('abs_r')}
     __hash__: typing.ClassVar[None] = None
@@ -107,6 +108,7 @@ class DampingCoefficients:
     """
     The entries of D(nu) (SPEC §2).
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('d11', 'd22', 'd23', 'd32', 'd33')
     FLAT_FIELDS: typing.ClassVar[dict] = {'d11_c0': ('d11', 'c0'), 'd11_abs_u': ('d11', 'abs_u'), 'd11_u2': ('d11', 'u2'), 'd11_abs_v': ('d11', 'abs_v'), 'd11_abs_r': ('d11', 'abs_r'), 'd22_c0': ('d22', 'c0'), 'd22_abs_u': ('d22', 'abs_u'), 'd22_u2': ('d22', 'u2'), 'd22_abs_v': ('d22', 'abs_v'), 'd22_abs_r': ('d22', 'abs_r'), 'd23_c0': ('d23', 'c0'), 'd23_abs_u': ('d23', 'abs_u'), 'd23_u2': ('d23', 'u2'), 'd23_abs_v': ('d23', 'abs_v'), 'd23_abs_r': ('d23', 'abs_r'), 'd32_c0': ('d32', 'c0'), 'd32_abs_u': ('d32', 'abs_u'), 'd32_u2': ('d32', 'u2'), 'd32_abs_v': ('d32', 'abs_v'), 'd32_abs_r': ('d32', 'abs_r'), 'd33_c0': ('d33', 'c0'), 'd33_abs_u': ('d33', 'abs_u'), 'd33_u2': ('d33', 'u2'), 'd33_abs_v': ('d33', 'abs_v'), 'd33_abs_r': ('d33', 'abs_r')}
     __hash__: typing.ClassVar[None] = None
@@ -179,6 +181,7 @@ class VesselParams:
     """
     Inertia and damping of a vessel (SPEC §2); see cybership2().params.
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('M', 'damping')
     FLAT_FIELDS: typing.ClassVar[dict] = {'M': ('M'), 'd11_c0': ('damping', 'd11', 'c0'), 'd11_abs_u': ('damping', 'd11', 'abs_u'), 'd11_u2': ('damping', 'd11', 'u2'), 'd11_abs_v': ('damping', 'd11', 'abs_v'), 'd11_abs_r': ('damping', 'd11', 'abs_r'), 'd22_c0': ('damping', 'd22', 'c0'), 'd22_abs_u': ('damping', 'd22', 'abs_u'), 'd22_u2': ('damping', 'd22', 'u2'), 'd22_abs_v': ('damping', 'd22', 'abs_v'), 'd22_abs_r': ('damping', 'd22', 'abs_r'), 'd23_c0': ('damping', 'd23', 'c0'), 'd23_abs_u': ('damping', 'd23', 'abs_u'), 'd23_u2': ('damping', 'd23', 'u2'), 'd23_abs_v': ('damping', 'd23', 'abs_v'), 'd23_abs_r': ('damping', 'd23', 'abs_r'), 'd32_c0': ('damping', 'd32', 'c0'), 'd32_abs_u': ('damping', 'd32', 'abs_u'), 'd32_u2': ('damping', 'd32', 'u2'), 'd32_abs_v': ('damping', 'd32', 'abs_v'), 'd32_abs_r': ('damping', 'd32', 'abs_r'), 'd33_c0': ('damping', 'd33', 'c0'), 'd33_abs_u': ('damping', 'd33', 'abs_u'), 'd33_u2': ('damping', 'd33', 'u2'), 'd33_abs_v': ('damping', 'd33', 'abs_v'), 'd33_abs_r': ('damping', 'd33', 'abs_r')}
     __hash__: typing.ClassVar[None] = None
@@ -363,6 +366,7 @@ class DisturbanceObserverParams:
     """
     Gains of the finite-time disturbance observer (9)-(11).
     """
+    CHOICES: typing.ClassVar[dict] = {'discretization': ('implicit', 'explicit')}
     FIELDS: typing.ClassVar[tuple] = ('kappa1', 'kappa2', 'discretization')
     FLAT_FIELDS: typing.ClassVar[dict] = {'kappa1': ('kappa1'), 'kappa2': ('kappa2'), 'discretization': ('discretization')}
     __hash__: typing.ClassVar[None] = None
@@ -419,6 +423,7 @@ class LevantDifferentiatorParams:
     """
     Gains of the command filter (27).
     """
+    CHOICES: typing.ClassVar[dict] = {'discretization': ('implicit', 'explicit'), 'filter_kind': ('levant', 'second_order', 'filtering', 'linear'), 'derivative': ('sliding', 'integral')}
     FIELDS: typing.ClassVar[tuple] = ('l1', 'l2', 'discretization', 'filter_kind', 'derivative', 'l1_initial', 'l2_initial', 'schedule_time', 'lipschitz', 'omega', 'zeta')
     FLAT_FIELDS: typing.ClassVar[dict] = {'l1': ('l1'), 'l2': ('l2'), 'discretization': ('discretization'), 'filter_kind': ('filter_kind'), 'derivative': ('derivative'), 'l1_initial': ('l1_initial'), 'l2_initial': ('l2_initial'), 'schedule_time': ('schedule_time'), 'lipschitz': ('lipschitz'), 'omega': ('omega'), 'zeta': ('zeta')}
     __hash__: typing.ClassVar[None] = None
@@ -539,6 +544,7 @@ class AdaptiveZoneParams:
     """
     The nonsingular law's linear zone sized online from the measured noise (S-8).
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('adaptive_zone_gain', 'adaptive_zone_max_sigma', 'noise_time_constant')
     FLAT_FIELDS: typing.ClassVar[dict] = {'adaptive_zone_gain': ('adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone_max_sigma'), 'noise_time_constant': ('noise_time_constant')}
     __hash__: typing.ClassVar[None] = None
@@ -595,6 +601,7 @@ class ActuatorLimits:
     """
     Actuator magnitude and rate limits (inf: none).
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('magnitude', 'rate')
     FLAT_FIELDS: typing.ClassVar[dict] = {'magnitude': ('magnitude'), 'rate': ('rate')}
     __hash__: typing.ClassVar[None] = None
@@ -643,6 +650,7 @@ class SaturationAwareParams:
     """
     Saturation-aware command filter and compensator (S-4') (SPEC §12).
     """
+    CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('enabled', 'beta_max', 'beta_rate_max')
     FLAT_FIELDS: typing.ClassVar[dict] = {'enabled': ('enabled'), 'beta_max': ('beta_max'), 'beta_rate_max': ('beta_rate_max')}
     __hash__: typing.ClassVar[None] = None
@@ -699,6 +707,7 @@ class FilterCompensatorParams:
     """
     Gains of the filter-error compensator (S-3), (S-4).
     """
+    CHOICES: typing.ClassVar[dict] = {'discretization': ('implicit', 'explicit')}
     FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 'rho1', 'rho2', 'discretization')
     FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'discretization': ('discretization')}
     __hash__: typing.ClassVar[None] = None
@@ -771,6 +780,7 @@ class ControllerParams:
     """
     Every parameter of a controller (SPEC §7); defaults are the paper's, s1 = s2 = 1.
     """
+    CHOICES: typing.ClassVar[dict] = {'compensator_discretization': ('implicit', 'explicit')}
     FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'saturation', 'use_true_disturbance', 'linear_zone1', 'linear_zone2', 'adaptive_zone', 'max_period')
     FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'linear_zone1': ('linear_zone1'), 'linear_zone2': ('linear_zone2'), 'max_period': ('max_period'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'filter_kind': ('filter', 'filter_kind'), 'derivative': ('filter', 'derivative'), 'l1_initial': ('filter', 'l1_initial'), 'l2_initial': ('filter', 'l2_initial'), 'schedule_time': ('filter', 'schedule_time'), 'lipschitz': ('filter', 'lipschitz'), 'omega': ('filter', 'omega'), 'zeta': ('filter', 'zeta'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate'), 'enabled': ('saturation', 'enabled'), 'beta_max': ('saturation', 'beta_max'), 'beta_rate_max': ('saturation', 'beta_rate_max'), 'adaptive_zone_gain': ('adaptive_zone', 'adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone', 'adaptive_zone_max_sigma'), 'noise_time_constant': ('adaptive_zone', 'noise_time_constant')}
     __hash__: typing.ClassVar[None] = None
@@ -935,12 +945,1101 @@ class ControllerParams:
     @use_true_disturbance.setter
     def use_true_disturbance(self, arg1: typing.Any) -> None:
         ...
+class ReferenceModelParams:
+    """
+    Fossen's third-order reference model per axis (SPEC §13).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('omega', 'zeta', 'max_velocity', 'max_acceleration', 'shortest_turn')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'omega': ('omega'), 'zeta': ('zeta'), 'max_velocity': ('max_velocity'), 'max_acceleration': ('max_acceleration'), 'shortest_turn': ('shortest_turn')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> ReferenceModelParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ReferenceModelParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> ReferenceModelParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def max_acceleration(self) -> typing.Any:
+        """
+        |eta_d''| limit per axis (inf: none)
+        """
+    @max_acceleration.setter
+    def max_acceleration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_velocity(self) -> typing.Any:
+        """
+        |eta_d'| limit per axis (inf: none)
+        """
+    @max_velocity.setter
+    def max_velocity(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def omega(self) -> typing.Any:
+        """
+        natural frequency per axis [rad/s] (Fossen 2021 eq. 12.10, SPEC §13)
+        """
+    @omega.setter
+    def omega(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def shortest_turn(self) -> typing.Any:
+        """
+        the heading axis turns the shortest way
+        """
+    @shortest_turn.setter
+    def shortest_turn(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def zeta(self) -> typing.Any:
+        """
+        relative damping per axis (1: critically damped)
+        """
+    @zeta.setter
+    def zeta(self, arg1: typing.Any) -> None:
+        ...
+class OceanCurrentParams:
+    """
+    An ocean current, constant or slowly varying (SPEC §13).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('speed', 'direction', 'speed_amplitude', 'direction_amplitude', 'period')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'speed': ('speed'), 'direction': ('direction'), 'speed_amplitude': ('speed_amplitude'), 'direction_amplitude': ('direction_amplitude'), 'period': ('period')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> OceanCurrentParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> OceanCurrentParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> OceanCurrentParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def direction(self) -> typing.Any:
+        """
+        mean direction beta_c [rad] the current flows to (from north, x)
+        """
+    @direction.setter
+    def direction(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def direction_amplitude(self) -> typing.Any:
+        """
+        amplitude of the slow direction variation [rad]
+        """
+    @direction_amplitude.setter
+    def direction_amplitude(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def period(self) -> typing.Any:
+        """
+        period of the slow variation [s]
+        """
+    @period.setter
+    def period(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def speed(self) -> typing.Any:
+        """
+        mean current speed V_c [m/s] (SPEC §13)
+        """
+    @speed.setter
+    def speed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def speed_amplitude(self) -> typing.Any:
+        """
+        amplitude of the slow sinusoidal speed variation [m/s]
+        """
+    @speed_amplitude.setter
+    def speed_amplitude(self, arg1: typing.Any) -> None:
+        ...
+class WaveMotionParams:
+    """
+    First-order wave motion on the measured pose: spectrum, H_s, w0 (SPEC §13).
+    """
+    CHOICES: typing.ClassVar[dict] = {'spectrum': ('pierson_moskowitz', 'jonswap')}
+    FIELDS: typing.ClassVar[tuple] = ('spectrum', 'significant_height', 'peak_frequency', 'scale', 'relative_damping', 'jonswap_gamma', 'rao', 'seed')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'spectrum': ('spectrum'), 'significant_height': ('significant_height'), 'peak_frequency': ('peak_frequency'), 'scale': ('scale'), 'relative_damping': ('relative_damping'), 'jonswap_gamma': ('jonswap_gamma'), 'rao': ('rao'), 'seed': ('seed')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> WaveMotionParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> WaveMotionParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> WaveMotionParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def jonswap_gamma(self) -> typing.Any:
+        """
+        JONSWAP peak enhancement gamma
+        """
+    @jonswap_gamma.setter
+    def jonswap_gamma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def peak_frequency(self) -> typing.Any:
+        """
+        w0 [rad/s], full scale
+        """
+    @peak_frequency.setter
+    def peak_frequency(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rao(self) -> typing.Any:
+        """
+        response per metre of wave elevation [m/m, m/m, rad/m]
+        """
+    @rao.setter
+    def rao(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def relative_damping(self) -> typing.Any:
+        """
+        lambda of the wave model; 0: 0.26 (PM) or 0.10 (JONSWAP)
+        """
+    @relative_damping.setter
+    def relative_damping(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def scale(self) -> typing.Any:
+        """
+        Froude scale 1:scale to the model (1: none)
+        """
+    @scale.setter
+    def scale(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seed(self) -> typing.Any:
+        """
+        seed of the wave noise
+        """
+    @seed.setter
+    def seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def significant_height(self) -> typing.Any:
+        """
+        H_s [m], full scale; 0: no wave motion
+        """
+    @significant_height.setter
+    def significant_height(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def spectrum(self) -> typing.Any:
+        """
+        'pierson_moskowitz' or 'jonswap' (SPEC §13)
+        """
+    @spectrum.setter
+    def spectrum(self, arg1: typing.Any) -> None:
+        ...
+class WaveDriftParams:
+    """
+    Slowly varying wave-drift loads (SPEC §13), seeded.
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('mean', 'std', 'time_constant', 'duration', 'grid_dt', 'seed')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'mean': ('mean'), 'std': ('std'), 'time_constant': ('time_constant'), 'duration': ('duration'), 'grid_dt': ('grid_dt'), 'seed': ('seed')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> WaveDriftParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> WaveDriftParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> WaveDriftParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def duration(self) -> typing.Any:
+        """
+        time generated [s]; held after it
+        """
+    @duration.setter
+    def duration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def grid_dt(self) -> typing.Any:
+        """
+        spacing of the generated samples [s] (linearly interpolated)
+        """
+    @grid_dt.setter
+    def grid_dt(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def mean(self) -> typing.Any:
+        """
+        mean wave-drift load, body frame [N, N, N m] (SPEC §13)
+        """
+    @mean.setter
+    def mean(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seed(self) -> typing.Any:
+        """
+        seed of the slow load
+        """
+    @seed.setter
+    def seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def std(self) -> typing.Any:
+        """
+        stationary std of the slowly varying part [N, N, N m]
+        """
+    @std.setter
+    def std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def time_constant(self) -> typing.Any:
+        """
+        Gauss-Markov time constant T [s]
+        """
+    @time_constant.setter
+    def time_constant(self, arg1: typing.Any) -> None:
+        ...
+class Environment:
+    """
+    The sea of a simulation (SPEC §13): current in the plant, wave motion on the
+    measured pose, velocity measured through the water or over ground. Defaults: calm
+    water. Flat names: current_speed, current_direction, wave_significant_height, ...
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('current', 'wave', 'velocity_through_water')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'velocity_through_water': ('velocity_through_water'), 'speed': ('current', 'speed'), 'direction': ('current', 'direction'), 'speed_amplitude': ('current', 'speed_amplitude'), 'direction_amplitude': ('current', 'direction_amplitude'), 'period': ('current', 'period'), 'spectrum': ('wave', 'spectrum'), 'significant_height': ('wave', 'significant_height'), 'peak_frequency': ('wave', 'peak_frequency'), 'scale': ('wave', 'scale'), 'relative_damping': ('wave', 'relative_damping'), 'jonswap_gamma': ('wave', 'jonswap_gamma'), 'rao': ('wave', 'rao'), 'seed': ('wave', 'seed')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> Environment:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> Environment:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> Environment:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def current(self) -> OceanCurrentParams:
+        """
+        ocean current in the plant (relative velocity, SPEC §13)
+        """
+    @current.setter
+    def current(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def velocity_through_water(self) -> typing.Any:
+        """
+        the controller gets nu - nu_c (a speed log), not nu over ground
+        """
+    @velocity_through_water.setter
+    def velocity_through_water(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wave(self) -> WaveMotionParams:
+        """
+        first-order wave motion added to the measured pose (SPEC §13)
+        """
+    @wave.setter
+    def wave(self, arg1: typing.Any) -> None:
+        ...
+class DropoutParams:
+    """
+    Bursts of missing sensor samples, scheduled and/or random.
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('period', 'start', 'duration', 'rate')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'period': ('period'), 'start': ('start'), 'duration': ('duration'), 'rate': ('rate')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> DropoutParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> DropoutParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> DropoutParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def duration(self) -> typing.Any:
+        """
+        length of each burst, scheduled and random [s]
+        """
+    @duration.setter
+    def duration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def period(self) -> typing.Any:
+        """
+        a scheduled burst of missing samples every ... [s]; 0: none
+        """
+    @period.setter
+    def period(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rate(self) -> typing.Any:
+        """
+        random bursts per second (Poisson starts); 0: none
+        """
+    @rate.setter
+    def rate(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def start(self) -> typing.Any:
+        """
+        first scheduled burst [s]
+        """
+    @start.setter
+    def start(self, arg1: typing.Any) -> None:
+        ...
+class SensorChannelParams:
+    """
+    One sensor channel: rate, noise, bias, delay, dropouts (docs/sensing.md).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('enabled', 'rate', 'noise_std', 'bias', 'delay', 'dropout')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'enabled': ('enabled'), 'rate': ('rate'), 'noise_std': ('noise_std'), 'bias': ('bias'), 'delay': ('delay'), 'period': ('dropout', 'period'), 'start': ('dropout', 'start'), 'duration': ('dropout', 'duration'), 'dropout_rate': ('dropout', 'rate')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> SensorChannelParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> SensorChannelParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> SensorChannelParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def bias(self) -> typing.Any:
+        """
+        constant bias added to every sample
+        """
+    @bias.setter
+    def bias(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def delay(self) -> typing.Any:
+        """
+        constant delay [control samples], 0 .. 255
+        """
+    @delay.setter
+    def delay(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def dropout(self) -> DropoutParams:
+        """
+        bursts of missing samples
+        """
+    @dropout.setter
+    def dropout(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def enabled(self) -> typing.Any:
+        """
+        the channel samples
+        """
+    @enabled.setter
+    def enabled(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def noise_std(self) -> typing.Any:
+        """
+        Gaussian noise std per component
+        """
+    @noise_std.setter
+    def noise_std(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rate(self) -> typing.Any:
+        """
+        sample rate [Hz]; 0: every control sample; must divide the control rate
+        """
+    @rate.setter
+    def rate(self, arg1: typing.Any) -> None:
+        ...
+class SensorParams:
+    """
+    The pose (and optional velocity) sensor (docs/sensing.md).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('pose', 'velocity', 'wrap_heading', 'seed')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'wrap_heading': ('wrap_heading'), 'seed': ('seed'), 'pose_enabled': ('pose', 'enabled'), 'pose_rate': ('pose', 'rate'), 'pose_noise_std': ('pose', 'noise_std'), 'pose_bias': ('pose', 'bias'), 'pose_delay': ('pose', 'delay'), 'pose_dropout_period': ('pose', 'dropout', 'period'), 'pose_dropout_start': ('pose', 'dropout', 'start'), 'pose_dropout_duration': ('pose', 'dropout', 'duration'), 'pose_dropout_rate': ('pose', 'dropout', 'rate'), 'velocity_enabled': ('velocity', 'enabled'), 'velocity_rate': ('velocity', 'rate'), 'velocity_noise_std': ('velocity', 'noise_std'), 'velocity_bias': ('velocity', 'bias'), 'velocity_delay': ('velocity', 'delay'), 'velocity_dropout_period': ('velocity', 'dropout', 'period'), 'velocity_dropout_start': ('velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('velocity', 'dropout', 'rate')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> SensorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> SensorParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> SensorParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def pose(self) -> SensorChannelParams:
+        """
+        pose channel [x, y, psi]
+        """
+    @pose.setter
+    def pose(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def seed(self) -> typing.Any:
+        """
+        seed of the sensor noise and random dropouts
+        """
+    @seed.setter
+    def seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def velocity(self) -> SensorChannelParams:
+        """
+        velocity channel [u, v, r]; off by default
+        """
+    @velocity.setter
+    def velocity(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wrap_heading(self) -> typing.Any:
+        """
+        report ssa(psi), as a compass does
+        """
+    @wrap_heading.setter
+    def wrap_heading(self, arg1: typing.Any) -> None:
+        ...
+class ExtendedKalmanFilterParams:
+    """
+    Noise densities and initial covariance of the EKF (docs/sensing.md).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('q_eta', 'q_nu', 'q_b', 'r_eta', 'r_nu', 'p0_eta', 'p0_nu', 'p0_b')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'q_eta': ('q_eta'), 'q_nu': ('q_nu'), 'q_b': ('q_b'), 'r_eta': ('r_eta'), 'r_nu': ('r_nu'), 'p0_eta': ('p0_eta'), 'p0_nu': ('p0_nu'), 'p0_b': ('p0_b')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> ExtendedKalmanFilterParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ExtendedKalmanFilterParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> ExtendedKalmanFilterParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def p0_b(self) -> typing.Any:
+        """
+        initial disturbance covariance diagonal
+        """
+    @p0_b.setter
+    def p0_b(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def p0_eta(self) -> typing.Any:
+        """
+        initial pose covariance diagonal
+        """
+    @p0_eta.setter
+    def p0_eta(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def p0_nu(self) -> typing.Any:
+        """
+        initial velocity covariance diagonal
+        """
+    @p0_nu.setter
+    def p0_nu(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def q_b(self) -> typing.Any:
+        """
+        disturbance random-walk density [N^2/s]
+        """
+    @q_b.setter
+    def q_b(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def q_eta(self) -> typing.Any:
+        """
+        pose process noise density [m^2/s, rad^2/s]
+        """
+    @q_eta.setter
+    def q_eta(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def q_nu(self) -> typing.Any:
+        """
+        unmodelled acceleration density [(m/s)^2/s]
+        """
+    @q_nu.setter
+    def q_nu(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r_eta(self) -> typing.Any:
+        """
+        pose sample variance [m^2, rad^2]
+        """
+    @r_eta.setter
+    def r_eta(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def r_nu(self) -> typing.Any:
+        """
+        velocity sample variance [(m/s)^2]
+        """
+    @r_nu.setter
+    def r_nu(self, arg1: typing.Any) -> None:
+        ...
+class PassiveObserverParams:
+    """
+    Bandwidth and bias time constant of the passive observer (docs/sensing.md).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('bandwidth', 'bias_time_constant')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'bandwidth': ('bandwidth'), 'bias_time_constant': ('bias_time_constant')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> PassiveObserverParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> PassiveObserverParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> PassiveObserverParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def bandwidth(self) -> typing.Any:
+        """
+        triple-pole bandwidth per earth axis [rad/s] (docs/sensing.md)
+        """
+    @bandwidth.setter
+    def bandwidth(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def bias_time_constant(self) -> typing.Any:
+        """
+        bias time constant T [s]; huge: a pure integrator
+        """
+    @bias_time_constant.setter
+    def bias_time_constant(self, arg1: typing.Any) -> None:
+        ...
+class EstimatorConfig:
+    """
+    Which state estimator runs, with each kind's parameters.
+    """
+    CHOICES: typing.ClassVar[dict] = {'kind': ('ekf', 'passive_observer')}
+    FIELDS: typing.ClassVar[tuple] = ('kind', 'ekf', 'observer')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'kind': ('kind'), 'q_eta': ('ekf', 'q_eta'), 'q_nu': ('ekf', 'q_nu'), 'q_b': ('ekf', 'q_b'), 'r_eta': ('ekf', 'r_eta'), 'r_nu': ('ekf', 'r_nu'), 'p0_eta': ('ekf', 'p0_eta'), 'p0_nu': ('ekf', 'p0_nu'), 'p0_b': ('ekf', 'p0_b'), 'bandwidth': ('observer', 'bandwidth'), 'bias_time_constant': ('observer', 'bias_time_constant')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> EstimatorConfig:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> EstimatorConfig:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> EstimatorConfig:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def ekf(self) -> ExtendedKalmanFilterParams:
+        """
+        the extended Kalman filter's parameters
+        """
+    @ekf.setter
+    def ekf(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kind(self) -> typing.Any:
+        """
+        'ekf' or 'passive_observer'
+        """
+    @kind.setter
+    def kind(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def observer(self) -> PassiveObserverParams:
+        """
+        the passive observer's parameters
+        """
+    @observer.setter
+    def observer(self, arg1: typing.Any) -> None:
+        ...
+class SensingConfig:
+    """
+    Sensor + state estimator in front of the controller (docs/sensing.md); off by default.
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('enabled', 'sensor', 'estimator')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'enabled': ('enabled'), 'wrap_heading': ('sensor', 'wrap_heading'), 'seed': ('sensor', 'seed'), 'pose_enabled': ('sensor', 'pose', 'enabled'), 'pose_rate': ('sensor', 'pose', 'rate'), 'pose_noise_std': ('sensor', 'pose', 'noise_std'), 'pose_bias': ('sensor', 'pose', 'bias'), 'pose_delay': ('sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensor', 'velocity', 'bias'), 'velocity_delay': ('sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensor', 'velocity', 'dropout', 'rate'), 'kind': ('estimator', 'kind'), 'q_eta': ('estimator', 'ekf', 'q_eta'), 'q_nu': ('estimator', 'ekf', 'q_nu'), 'q_b': ('estimator', 'ekf', 'q_b'), 'r_eta': ('estimator', 'ekf', 'r_eta'), 'r_nu': ('estimator', 'ekf', 'r_nu'), 'p0_eta': ('estimator', 'ekf', 'p0_eta'), 'p0_nu': ('estimator', 'ekf', 'p0_nu'), 'p0_b': ('estimator', 'ekf', 'p0_b'), 'bandwidth': ('estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('estimator', 'observer', 'bias_time_constant')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> SensingConfig:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> SensingConfig:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> SensingConfig:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def enabled(self) -> typing.Any:
+        """
+        a sensor and an estimator in front of the controller
+        """
+    @enabled.setter
+    def enabled(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def estimator(self) -> EstimatorConfig:
+        """
+        the state estimator
+        """
+    @estimator.setter
+    def estimator(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sensor(self) -> SensorParams:
+        """
+        the pose (and velocity) sensor
+        """
+    @sensor.setter
+    def sensor(self, arg1: typing.Any) -> None:
+        ...
+class CyberShip2ActuatorParams:
+    """
+    CyberShip II's actuators: geometry, coefficients, limits (SPEC §12).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('propeller_x', 'propeller_y', 'rudder_x', 'tunnel_x', 'thrust_forward', 'thrust_reverse', 'tunnel_coefficient', 'lift_forward', 'lift_forward_quadratic', 'lift_reverse', 'lift_reverse_quadratic', 'propeller_speed_max', 'tunnel_speed_max', 'rudder_angle_max', 'propeller_acceleration_max', 'tunnel_acceleration_max', 'rudder_rate_max', 'wash_coefficient')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'propeller_x': ('propeller_x'), 'propeller_y': ('propeller_y'), 'rudder_x': ('rudder_x'), 'tunnel_x': ('tunnel_x'), 'thrust_forward': ('thrust_forward'), 'thrust_reverse': ('thrust_reverse'), 'tunnel_coefficient': ('tunnel_coefficient'), 'lift_forward': ('lift_forward'), 'lift_forward_quadratic': ('lift_forward_quadratic'), 'lift_reverse': ('lift_reverse'), 'lift_reverse_quadratic': ('lift_reverse_quadratic'), 'propeller_speed_max': ('propeller_speed_max'), 'tunnel_speed_max': ('tunnel_speed_max'), 'rudder_angle_max': ('rudder_angle_max'), 'propeller_acceleration_max': ('propeller_acceleration_max'), 'tunnel_acceleration_max': ('tunnel_acceleration_max'), 'rudder_rate_max': ('rudder_rate_max'), 'wash_coefficient': ('wash_coefficient')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> CyberShip2ActuatorParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> CyberShip2ActuatorParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> CyberShip2ActuatorParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def lift_forward(self) -> typing.Any:
+        """
+        L_delta+ of the rudder lift (published)
+        """
+    @lift_forward.setter
+    def lift_forward(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def lift_forward_quadratic(self) -> typing.Any:
+        """
+        L_deltadelta+ (published)
+        """
+    @lift_forward_quadratic.setter
+    def lift_forward_quadratic(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def lift_reverse(self) -> typing.Any:
+        """
+        L_delta-, inflow from behind (published)
+        """
+    @lift_reverse.setter
+    def lift_reverse(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def lift_reverse_quadratic(self) -> typing.Any:
+        """
+        L_deltadelta- (published)
+        """
+    @lift_reverse_quadratic.setter
+    def lift_reverse_quadratic(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def propeller_acceleration_max(self) -> typing.Any:
+        """
+        [rev/s^2] (chosen)
+        """
+    @propeller_acceleration_max.setter
+    def propeller_acceleration_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def propeller_speed_max(self) -> typing.Any:
+        """
+        [rev/s] (derived: highest towing-test speed)
+        """
+    @propeller_speed_max.setter
+    def propeller_speed_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def propeller_x(self) -> typing.Any:
+        """
+        propeller x position [m] (published, SPEC §12)
+        """
+    @propeller_x.setter
+    def propeller_x(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def propeller_y(self) -> typing.Any:
+        """
+        propellers and rudders at y = -/+ this [m] (published)
+        """
+    @propeller_y.setter
+    def propeller_y(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rudder_angle_max(self) -> typing.Any:
+        """
+        [rad] (a choice of one public model)
+        """
+    @rudder_angle_max.setter
+    def rudder_angle_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rudder_rate_max(self) -> typing.Any:
+        """
+        [rad/s] (chosen)
+        """
+    @rudder_rate_max.setter
+    def rudder_rate_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rudder_x(self) -> typing.Any:
+        """
+        rudder x position [m] (published)
+        """
+    @rudder_x.setter
+    def rudder_x(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def thrust_forward(self) -> typing.Any:
+        """
+        T+ [N/(rev/s)^2], n >= 0 (published)
+        """
+    @thrust_forward.setter
+    def thrust_forward(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def thrust_reverse(self) -> typing.Any:
+        """
+        T- [N/(rev/s)^2], n < 0 (published)
+        """
+    @thrust_reverse.setter
+    def thrust_reverse(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tunnel_acceleration_max(self) -> typing.Any:
+        """
+        [rev/s^2] (chosen)
+        """
+    @tunnel_acceleration_max.setter
+    def tunnel_acceleration_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tunnel_coefficient(self) -> typing.Any:
+        """
+        tunnel thrust coefficient [N/(rev/s)^2] (published)
+        """
+    @tunnel_coefficient.setter
+    def tunnel_coefficient(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tunnel_speed_max(self) -> typing.Any:
+        """
+        [rev/s] (chosen)
+        """
+    @tunnel_speed_max.setter
+    def tunnel_speed_max(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tunnel_x(self) -> typing.Any:
+        """
+        tunnel thruster x position [m] (published)
+        """
+    @tunnel_x.setter
+    def tunnel_x(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wash_coefficient(self) -> typing.Any:
+        """
+        rudder inflow from the propeller wash [(m/s)^2/N] (chosen)
+        """
+    @wash_coefficient.setter
+    def wash_coefficient(self, arg1: typing.Any) -> None:
+        ...
+class ActuatorSystemParams:
+    """
+    The actuator loop: actuator parameters and allocation weights (SPEC §12).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('actuators', 'effort_weight', 'error_weight')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'effort_weight': ('effort_weight'), 'error_weight': ('error_weight'), 'propeller_x': ('actuators', 'propeller_x'), 'propeller_y': ('actuators', 'propeller_y'), 'rudder_x': ('actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'wash_coefficient')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> ActuatorSystemParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> ActuatorSystemParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> ActuatorSystemParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def actuators(self) -> CyberShip2ActuatorParams:
+        """
+        CyberShip II's actuator parameters
+        """
+    @actuators.setter
+    def actuators(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def effort_weight(self) -> typing.Any:
+        """
+        W of the allocation, per generalised force (5)
+        """
+    @effort_weight.setter
+    def effort_weight(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def error_weight(self) -> typing.Any:
+        """
+        Q of the allocation, per axis of tau
+        """
+    @error_weight.setter
+    def error_weight(self, arg1: typing.Any) -> None:
+        ...
 class SimulationConfig:
     """
     How a closed loop is simulated (SPEC §8).
     """
-    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'noise_generator', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound', 'drive_through_actuators')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators')}
+    CHOICES: typing.ClassVar[dict] = {'integrator': ('rk4', 'euler'), 'noise_generator': ('standard', 'ziggurat')}
+    FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'noise_generator', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound', 'drive_through_actuators', 'environment', 'sensing', 'actuators')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators'), 'velocity_through_water': ('environment', 'velocity_through_water'), 'speed': ('environment', 'current', 'speed'), 'direction': ('environment', 'current', 'direction'), 'speed_amplitude': ('environment', 'current', 'speed_amplitude'), 'direction_amplitude': ('environment', 'current', 'direction_amplitude'), 'period': ('environment', 'current', 'period'), 'spectrum': ('environment', 'wave', 'spectrum'), 'significant_height': ('environment', 'wave', 'significant_height'), 'peak_frequency': ('environment', 'wave', 'peak_frequency'), 'scale': ('environment', 'wave', 'scale'), 'relative_damping': ('environment', 'wave', 'relative_damping'), 'jonswap_gamma': ('environment', 'wave', 'jonswap_gamma'), 'rao': ('environment', 'wave', 'rao'), 'environment_wave_seed': ('environment', 'wave', 'seed'), 'enabled': ('sensing', 'enabled'), 'wrap_heading': ('sensing', 'sensor', 'wrap_heading'), 'sensing_sensor_seed': ('sensing', 'sensor', 'seed'), 'pose_enabled': ('sensing', 'sensor', 'pose', 'enabled'), 'pose_rate': ('sensing', 'sensor', 'pose', 'rate'), 'pose_noise_std': ('sensing', 'sensor', 'pose', 'noise_std'), 'pose_bias': ('sensing', 'sensor', 'pose', 'bias'), 'pose_delay': ('sensing', 'sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensing', 'sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensing', 'sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensing', 'sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensing', 'sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensing', 'sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensing', 'sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensing', 'sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensing', 'sensor', 'velocity', 'bias'), 'velocity_delay': ('sensing', 'sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensing', 'sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensing', 'sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensing', 'sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensing', 'sensor', 'velocity', 'dropout', 'rate'), 'kind': ('sensing', 'estimator', 'kind'), 'q_eta': ('sensing', 'estimator', 'ekf', 'q_eta'), 'q_nu': ('sensing', 'estimator', 'ekf', 'q_nu'), 'q_b': ('sensing', 'estimator', 'ekf', 'q_b'), 'r_eta': ('sensing', 'estimator', 'ekf', 'r_eta'), 'r_nu': ('sensing', 'estimator', 'ekf', 'r_nu'), 'p0_eta': ('sensing', 'estimator', 'ekf', 'p0_eta'), 'p0_nu': ('sensing', 'estimator', 'ekf', 'p0_nu'), 'p0_b': ('sensing', 'estimator', 'ekf', 'p0_b'), 'bandwidth': ('sensing', 'estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('sensing', 'estimator', 'observer', 'bias_time_constant'), 'effort_weight': ('actuators', 'effort_weight'), 'error_weight': ('actuators', 'error_weight'), 'propeller_x': ('actuators', 'actuators', 'propeller_x'), 'propeller_y': ('actuators', 'actuators', 'propeller_y'), 'rudder_x': ('actuators', 'actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'actuators', 'wash_coefficient')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -967,6 +2066,14 @@ class SimulationConfig:
         """
         A copy with the given fields (or flat names) changed.
         """
+    @property
+    def actuators(self) -> ActuatorSystemParams:
+        """
+        CyberShip II's actuators and allocation weights, with drive_through_actuators
+        """
+    @actuators.setter
+    def actuators(self, arg1: typing.Any) -> None:
+        ...
     @property
     def decimation(self) -> typing.Any:
         """
@@ -1008,6 +2115,14 @@ class SimulationConfig:
     def duration(self, arg1: typing.Any) -> None:
         ...
     @property
+    def environment(self) -> Environment:
+        """
+        current, wave motion and velocity log of the sea (SPEC §13); calm by default
+        """
+    @environment.setter
+    def environment(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def integrator(self) -> typing.Any:
         """
         'rk4' (default) or 'euler'
@@ -1046,6 +2161,14 @@ class SimulationConfig:
         """
     @seed.setter
     def seed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sensing(self) -> SensingConfig:
+        """
+        sensor + state estimator in front of the controller (docs/sensing.md); off by default
+        """
+    @sensing.setter
+    def sensing(self, arg1: typing.Any) -> None:
         ...
     @property
     def stop_on_error(self) -> typing.Any:
@@ -1254,8 +2377,10 @@ class ReferenceModel:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., shortest_turn: bool = True) -> None:
-        ...
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: a ReferenceModelParams (default: its C++ defaults), changed by keyword (omega=...).
+        """
     def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         """
         eta_d = eta0 at rest.
@@ -1318,9 +2443,10 @@ class PathFollowingReference(FeedbackReference):
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, guidance: LosGuidance, h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
+    def __init__(self, guidance: LosGuidance, h: typing.SupportsFloat | typing.SupportsIndex, model: typing.Any = None, **kwargs) -> None:
         """
-        Axis 0 of the model filters the speed, axis 2 the heading (axis 1 unused).
+        Axis 0 of the reference model (a ReferenceModelParams, changed by keyword: omega=...) filters the
+        speed, axis 2 the heading (axis 1 unused).
         """
     def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
@@ -1336,8 +2462,10 @@ class SetpointReference(FeedbackReference):
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], setpoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], h: typing.SupportsFloat | typing.SupportsIndex, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., max_acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> None:
-        ...
+    def __init__(self, times: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], setpoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], h: typing.SupportsFloat | typing.SupportsIndex, model: typing.Any = None, **kwargs) -> None:
+        """
+        model: a ReferenceModelParams, changed by keyword (omega=...).
+        """
 class WaveMotion:
     """
     First-order wave motion on the measured pose (SPEC §13).
@@ -1345,8 +2473,10 @@ class WaveMotion:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        ...
+    def __init__(self, h: typing.SupportsFloat | typing.SupportsIndex, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: a WaveMotionParams (default: calm), changed by keyword (significant_height=...).
+        """
     def reset(self) -> None:
         ...
     def sample(self, n: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -1360,6 +2490,10 @@ class WaveDriftDisturbance(Disturbance):
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
+    @typing.overload
+    def __init__(self, params: WaveDriftParams) -> None:
+        ...
+    @typing.overload
     def __init__(self, mean: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., time_constant: typing.SupportsFloat | typing.SupportsIndex = 60.0, duration: typing.SupportsFloat | typing.SupportsIndex = 600.0, grid_dt: typing.SupportsFloat | typing.SupportsIndex = 0.5, seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
         ...
 class SumDisturbance(Disturbance):
@@ -1370,45 +2504,6 @@ class SumDisturbance(Disturbance):
     def __new__(*args, **kwargs) -> typing.Any:
         ...
     def __init__(self, a: Disturbance, b: Disturbance) -> None:
-        ...
-class Environment:
-    """
-    The sea of a simulation (SPEC §13): current in the plant, wave motion on the
-    measured pose, velocity measured through the water or over ground.
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, *, current_speed: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_speed_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_direction_amplitude: typing.SupportsFloat | typing.SupportsIndex = 0.0, current_period: typing.SupportsFloat | typing.SupportsIndex = 600.0, velocity_through_water: bool = False, wave_spectrum: str = 'pierson_moskowitz', significant_height: typing.SupportsFloat | typing.SupportsIndex = 0.0, peak_frequency: typing.SupportsFloat | typing.SupportsIndex = 0.8, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3, rao: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., wave_seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
-        """
-        Defaults: calm water. Current direction beta_c [rad] is where it flows to; wave parameters
-        are full scale, Froude-scaled by `scale`.
-        """
-    @property
-    def current_speed(self) -> float:
-        ...
-    @property
-    def significant_height(self) -> float:
-        ...
-    @property
-    def velocity_through_water(self) -> bool:
-        ...
-class SensingConfig:
-    """
-    Sensor + state estimator of a closed-loop run (built by shipbs.sensing).
-    """
-    @staticmethod
-    def __new__(*args, **kwargs) -> typing.Any:
-        ...
-    def __init__(self, *, dt: typing.SupportsFloat | typing.SupportsIndex, pose_rate: typing.SupportsFloat | typing.SupportsIndex, pose_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_delay: typing.SupportsInt | typing.SupportsIndex, pose_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_enabled: bool, velocity_rate: typing.SupportsFloat | typing.SupportsIndex, velocity_noise_std: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_delay: typing.SupportsInt | typing.SupportsIndex, velocity_dropout: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], velocity_dropout_rate: typing.SupportsFloat | typing.SupportsIndex, wrap_heading: bool, seed: typing.SupportsInt | typing.SupportsIndex, estimator: str, q_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], q_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p0_b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bandwidth: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], bias_time_constant: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], model: VesselModel) -> None:
-        """
-        Checked against dt (sensor rates must divide 1/dt) and the estimator's model.
-        """
-    @property
-    def estimator(self) -> str:
-        ...
-    @property
-    def pose_period(self) -> float:
         ...
 class Sensor:
     """
@@ -1479,8 +2574,10 @@ class CyberShip2Actuators:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, **kwargs) -> None:
-        ...
+    def __init__(self, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: a CyberShip2ActuatorParams (default: its C++ defaults), changed by keyword.
+        """
     def commands(self, f: typing.Any, nu: typing.Any, u_prev: typing.Any, h: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
         Commands producing f, limited to what is reachable from u_prev within h.
@@ -1504,7 +2601,9 @@ class CyberShip2Actuators:
         """
     @property
     def params(self) -> dict:
-        ...
+        """
+        The actuator parameters as a dict {field: value} (CyberShip2ActuatorParams.FIELDS).
+        """
     @property
     def rudder_angle_effective_max(self) -> float:
         ...
@@ -1541,8 +2640,11 @@ class ActuatorSystem:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, **kwargs) -> None:
-        ...
+    def __init__(self, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: an ActuatorSystemParams (default: its C++ defaults), changed by keyword: effort_weight,
+        error_weight and the actuator fields by name (tunnel_speed_max=...).
+        """
     def reset(self) -> None:
         """
         Commands back to zero.
@@ -1561,6 +2663,11 @@ def _struct_from_fields(arg0: typing.Any, arg1: dict) -> typing.Any:
     """
     Unpickling helper: type(**fields).
     """
+def check_sensing(config: SensingConfig, dt: typing.SupportsFloat | typing.SupportsIndex, model: VesselModel) -> None:
+    """
+    ValueError naming the field if the sensor does not fit the control period dt (rates must divide
+    1/dt) or the estimator's parameters are invalid for the model.
+    """
 def coriolis_damping_jacobian(model: VesselModel, nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> numpy.typing.NDArray[numpy.float64]:
     """
     d/dnu of (C(nu) + D(nu)) nu, analytic.
@@ -1575,7 +2682,7 @@ def cybership2_skjetne2004() -> VesselModel:
     """
 def estimator_defaults() -> dict:
     """
-    The C++ defaults of each estimator's parameters: {kind: {name: array}}.
+    The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).
     """
 def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
     """
@@ -1641,20 +2748,23 @@ def status_message(status: typing.SupportsInt | typing.SupportsIndex) -> str:
     """
     Human-readable text of a status code.
     """
-def wave_model_scale(spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, scale: typing.SupportsFloat | typing.SupportsIndex = 70.0, lambda_: typing.SupportsFloat | typing.SupportsIndex = 0.0, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> dict:
+def wave_model_scale(params: typing.Any = None, **kwargs) -> dict:
     """
-    Model-scale H_s, w0, lambda and sigma.
+    Model-scale H_s, w0, lambda and sigma of a WaveMotionParams.
     """
-def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], spectrum: str, significant_height: typing.SupportsFloat | typing.SupportsIndex, peak_frequency: typing.SupportsFloat | typing.SupportsIndex, jonswap_gamma: typing.SupportsFloat | typing.SupportsIndex = 3.3) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], params: typing.Any = None, **kwargs) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     """
-    S(omega) [m^2 s] of the spectrum (full scale, no Froude scaling).
+    S(omega) [m^2 s] of the spectrum of a WaveMotionParams (changed by keyword: spectrum=...,
+    significant_height=..., peak_frequency=...), full scale (no Froude scaling).
     """
 CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
 DERIVATIVES: tuple = ('sliding', 'integral')
 DISCRETIZATIONS: tuple = ('implicit', 'explicit')
+ESTIMATORS: tuple = ('ekf', 'passive_observer')
 FILTER_KINDS: tuple = ('levant', 'second_order', 'filtering', 'linear')
 INTEGRATORS: tuple = ('rk4', 'euler')
 LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'), ('tau_applied', 'N, N, N m', 'what the plant received: tau, or what the actuators delivered (SPEC §12)'))
 NOISE_GENERATORS: tuple = ('standard', 'ziggurat')
 SENSING_LOG_FIELDS: tuple = (('eta_hat', 'm, m, rad', 'pose the controller used: the estimate, or the measurement'), ('nu_hat', 'm/s, m/s, rad/s', 'velocity the controller used: the estimate, or the measurement'), ('d_est', 'N, N, N m', "the state estimator's own disturbance estimate (0 without one)"))
+WAVE_SPECTRA: tuple = ('pierson_moskowitz', 'jonswap')
 __version__: str = '0.1.0'

@@ -154,6 +154,19 @@ _METRICS = [
 ]
 
 
+def _struct_field_label(name: str) -> str:
+    """A sweep field read from a C++ field list (shipbs.sweep.fields.STRUCT_FIELDS): its path in
+    words and the unit of its documentation ("current speed [m/s]")."""
+    from .sweep.fields import STRUCT_FIELDS
+
+    if name not in STRUCT_FIELDS:
+        return ""
+    struct, path = STRUCT_FIELDS[name]
+    unit = re.search(r"\[[^\]]*\]", getattr(struct, path[-1]).__doc__ or "")
+    words = name.replace("_", " ").replace("p0 ", "initial P ").replace("ekf ", "EKF ")
+    return f"{words} {unit[0]}" if unit else words
+
+
 def _stat(s: str) -> str:
     return "RMS" if s == "rms" else "max"
 
@@ -174,6 +187,9 @@ def label(name: str) -> str:
         return f"{what} {parts[int(m[2])]}"
     if name in FIELDS:
         return FIELDS[name]
+    struct_label = _struct_field_label(name)
+    if struct_label:
+        return struct_label
     for pattern, text in _METRICS:
         mm = re.fullmatch(pattern, name)
         if mm:

@@ -21,7 +21,7 @@ import numpy as np
 
 from . import _core
 
-ESTIMATORS = ("ekf", "passive_observer")
+ESTIMATORS: tuple[str, ...] = _core.ESTIMATORS  # to_string(EstimatorKind) of the core
 # The C++ defaults (ExtendedKalmanFilterParams, PassiveObserverParams), one source of truth.
 DEFAULTS: dict[str, dict[str, np.ndarray]] = _core.estimator_defaults()
 _CHANNEL_KEYS = ("rate", "noise_std", "bias", "delay", "dropout")
@@ -55,23 +55,21 @@ def _keys(spec: Any, known: tuple[str, ...], name: str) -> Mapping[str, Any]:
     return spec
 
 
-def _channel(spec: Mapping[str, Any] | None, name: str) -> dict[str, Any]:
+def _channel(spec: Mapping[str, Any] | None, name: str, channel: Any) -> None:
+    """Sets the SensorChannelParams ``channel`` (a reference into the SensingConfig) from ``spec``."""
     enabled = spec is not None
     c = _keys(spec if enabled else {}, _CHANNEL_KEYS, f"sensor[{name!r}]")
     d = _keys(c.get("dropout", {}), _DROPOUT_KEYS, f"sensor[{name!r}]['dropout']")
     delay = c.get("delay", 0)
     if isinstance(delay, bool) or not isinstance(delay, (int, np.integer)):
         raise TypeError(f"sensor[{name!r}]['delay'] must be an int (control samples), got {type(delay).__name__}")
-    return {
-        f"{name}_rate": _number(c.get("rate", 0.0), f"sensor[{name!r}]['rate']"),
-        f"{name}_noise_std": _vec(c.get("noise_std", 0.0), f"sensor[{name!r}]['noise_std']"),
-        f"{name}_bias": _vec(c.get("bias", 0.0), f"sensor[{name!r}]['bias']"),
-        f"{name}_delay": int(delay),
-        f"{name}_dropout": np.array(
-            [_number(d.get(k, 0.0), f"sensor[{name!r}]['dropout'][{k!r}]") for k in ("period", "start", "duration")]
-        ),
-        f"{name}_dropout_rate": _number(d.get("rate", 0.0), f"sensor[{name!r}]['dropout']['rate']"),
-    }
+    channel.enabled = enabled
+    channel.rate = _number(c.get("rate", 0.0), f"sensor[{name!r}]['rate']")
+    channel.noise_std = _vec(c.get("noise_std", 0.0), f"sensor[{name!r}]['noise_std']")
+    channel.bias = _vec(c.get("bias", 0.0), f"sensor[{name!r}]['bias']")
+    channel.delay = int(delay)
+    for k in _DROPOUT_KEYS:
+        setattr(channel.dropout, k, _number(d.get(k, 0.0), f"sensor[{name!r}]['dropout'][{k!r}]"))
 
 
 def estimator_parameters(estimator: str | Mapping[str, Any]) -> tuple[str, dict[str, Any]]:
@@ -105,18 +103,16 @@ def sensing_config(
     kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
     if not math.isfinite(dt) or dt <= 0:
         raise ValueError(f"dt must be > 0 and finite, got {dt!r}")
-    velocity = spec.get("velocity")
-    return _core.SensingConfig(
-        dt=float(dt),
-        **_channel(spec.get("pose", {}), "pose"),
-        velocity_enabled=velocity is not None,
-        **{k: v for k, v in _channel(velocity, "velocity").items()},
-        wrap_heading=bool(spec.get("wrap_heading", True)),
-        seed=int(seed),
-        estimator=kind,
-        **params,
-        model=model,
-    )
+    c = _core.SensingConfig(enabled=True, kind=kind, wrap_heading=bool(spec.get("wrap_heading", True)))
+    c.sensor.seed = int(seed)
+    _channel(spec.get("pose", {}), "pose", c.sensor.pose)
+    _channel(spec.get("velocity"), "velocity", c.sensor.velocity)
+    for k in DEFAULTS["ekf"]:
+        setattr(c.estimator.ekf, k, params[k])
+    for k in DEFAULTS["passive_observer"]:
+        setattr(c.estimator.observer, k, params[k])
+    _core.check_sensing(c, float(dt), model)
+    return c
 
 
 def describe(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None) -> dict[str, Any]:

@@ -339,7 +339,8 @@ def simulate(
     estimator: Union[str, Mapping[str, Any], None] = None,
     noise_generator: Optional[str] = None,
     saturation_aware: Union[None, bool, Mapping[str, Any]] = None,
-    actuators: Optional[bool] = None,
+    actuators: Union[None, bool, _core.ActuatorSystemParams] = None,
+    environment: Optional[_core.Environment] = None,
 ) -> SimulationResult:
     """Run the closed loop of ``scenario`` (default: the paper's) with the named controller.
 
@@ -354,9 +355,12 @@ def simulate(
     all of VECTOR_FIELDS; ``t`` and ``status`` always) — fewer fields, less memory and time
     for long runs. The run stops with ``summary["plant_diverged"]`` once a plant state
     component exceeds ``divergence_bound`` (default 1e9) in magnitude (or is non-finite).
-    ``limits``, ``saturation_aware`` (see make_controller) and ``actuators`` (True: the plant
+    ``limits``, ``saturation_aware`` (see make_controller) and ``actuators`` (True, or a
+    shipbs.ActuatorSystemParams for other actuator parameters or allocation weights: the plant
     receives what CyberShip II's actuators deliver, logged as ``tau_applied``) default to the
-    scenario's.
+    scenario's. ``environment`` is a shipbs.Environment (SPEC §13, docs/missions.md): an ocean
+    current in the plant, wave motion on the measured pose, the velocity measured through the
+    water (default: the config's, calm water).
     ``config`` is a shipbs.SimulationConfig to start from (the keywords above change it;
     defaults are the C++ struct's). The loop runs in C++ without the GIL, so threads run
     simulations in parallel; Ctrl-C stops it (KeyboardInterrupt). Python callables for the
@@ -393,11 +397,12 @@ def simulate(
         noise_generator=noise_generator,
         saturation_aware=saturation_aware,
         actuators=actuators,
+        environment=environment,
     )
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
     ctrl, plant_model, reference, disturbance, eta0, nu0 = run.core_args
     arrays, counts = _core.run_closed_loop(
-        ctrl, plant_model, reference, disturbance, eta0, nu0, run.cfg, fields=list(run.logged), sensing=run.sensing_cfg
+        ctrl, plant_model, reference, disturbance, eta0, nu0, run.cfg, fields=list(run.logged)
     )
     return _result(run, arrays, counts)
 
@@ -414,12 +419,11 @@ class _PreparedRun:
         name: str,
         limits: Any,
         plant_differs: bool,
-        sensing_cfg: Any = None,
         sensing_described: Any = None,
     ) -> None:
         self.core_args, self.cfg, self.logged, self.ctrl, self.name = core_args, cfg, logged, ctrl, name
         self.limits, self.plant_differs = limits, plant_differs
-        self.sensing_cfg, self.sensing_described = sensing_cfg, sensing_described
+        self.sensing_described = sensing_described
 
 
 def _prepare(
@@ -447,7 +451,8 @@ def _prepare(
     estimator: Union[str, Mapping[str, Any], None],
     noise_generator: Optional[str],
     saturation_aware: Union[None, bool, Mapping[str, Any]],
-    actuators: Optional[bool],
+    actuators: Union[None, bool, _core.ActuatorSystemParams],
+    environment: Optional[_core.Environment],
 ) -> _PreparedRun:
     """Checks simulate()'s arguments and builds the core objects of the run."""
     sc = scenario if scenario is not None else Scenario()
@@ -470,23 +475,29 @@ def _prepare(
         "noise_generator": noise_generator,
     }
     act = sc.actuators if actuators is None else actuators
+    if isinstance(act, _core.ActuatorSystemParams):
+        changes["actuators"] = act
+        act = True
     if not isinstance(act, bool):
-        raise TypeError(f"actuators must be a bool, got {type(act).__name__}")
+        raise TypeError(f"actuators must be a bool or a shipbs.ActuatorSystemParams, got {type(act).__name__}")
     if act:
         changes["drive_through_actuators"] = True  # SPEC §12: the plant gets what the actuators deliver
+    if environment is not None and not isinstance(environment, _core.Environment):
+        raise TypeError(f"environment must be a shipbs.Environment, got {type(environment).__name__}")
+    changes["environment"] = environment
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
         duration=sc.duration if duration is None else duration, **{k: v for k, v in changes.items() if v is not None}
     )
-    cfg.check()  # the C++ check(): ValueError naming the field and its value
-    logged = _fields(fields, sensor is not None or estimator is not None)
-    sensing_cfg = None
     if sensor is not None or estimator is not None:
         if noise_std is not None or wrap_heading:
             raise ValueError(
                 "noise_std and wrap_heading configure the full-state measurement; with a sensor, "
                 "give its noise_std and wrap_heading in sensor=..."
             )
-        sensing_cfg = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
+        cfg.check()  # dt first: the sensor's rates are checked against it
+        cfg.sensing = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
+    cfg.check()  # the C++ check(): ValueError naming the field and its value
+    logged = _fields(fields, cfg.sensing.enabled)
     rows = int(round(cfg.duration / cfg.dt)) // cfg.decimation + 1
     if rows * _bytes_per_row(logged) > MAX_LOG_BYTES:
         raise ValueError(
@@ -536,8 +547,8 @@ def _prepare(
     disturbance = _disturbance(sc.disturbance, grid)
 
     core_args = (ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0)
-    described = sensing.describe(sensor, estimator) if sensing_cfg is not None else None
-    return _PreparedRun(core_args, cfg, logged, ctrl, name, limits, plant is not None, sensing_cfg, described)
+    described = sensing.describe(sensor, estimator) if sensor is not None or estimator is not None else None
+    return _PreparedRun(core_args, cfg, logged, ctrl, name, limits, plant is not None, described)
 
 
 def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
@@ -565,8 +576,18 @@ def _result(run: _PreparedRun, arrays: dict, counts: dict) -> SimulationResult:
         "divergence_bound": cfg.divergence_bound,
         "gains": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in flat.items() if k in GAIN_DEFAULTS},
         "sensing": run.sensing_described,
+        "environment": _plain_struct(cfg.environment),
     }
     return SimulationResult(arrays, name, cfg.dt, config_out, counts)
+
+
+def _plain_struct(p: Any) -> dict[str, Any]:
+    """A bound C++ struct as JSON-able nested dicts of its fields."""
+    out: dict[str, Any] = {}
+    for name in type(p).FIELDS:
+        v = getattr(p, name)
+        out[name] = _plain_struct(v) if hasattr(type(v), "FIELDS") else (v.tolist() if isinstance(v, np.ndarray) else v)
+    return out
 
 
 class ScoredRun:

@@ -114,5 +114,5 @@ TEST_CASE("simulator: calm-water environment fields leave a run bit-identical; a
     CHECK(run(wet).eta != plain.eta);
     SimulationConfig bad = c;
     bad.environment.waves.peak_frequency = -1.0;
-    CHECK(check(bad).parameter == "environment.waves.peak_frequency");
+    CHECK(check(bad).parameter == "environment.wave.peak_frequency");
 }

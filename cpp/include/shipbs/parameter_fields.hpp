@@ -8,8 +8,10 @@
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
 #include "shipbs/noise_level.hpp"
+#include "shipbs/reference_model.hpp"
 #include "shipbs/simulator.hpp"
 #include "shipbs/vessel_model.hpp"
+#include "shipbs/wave_drift.hpp"
 
 namespace shipbs {
 
@@ -158,6 +160,197 @@ struct FieldsOf<ControllerParams> {
 };
 
 template <>
+struct FieldsOf<ReferenceModelParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = ReferenceModelParams;
+        f("omega", &P::omega, "natural frequency per axis [rad/s] (Fossen 2021 eq. 12.10, SPEC §13)");
+        f("zeta", &P::zeta, "relative damping per axis (1: critically damped)");
+        f("max_velocity", &P::max_velocity, "|eta_d'| limit per axis (inf: none)");
+        f("max_acceleration", &P::max_acceleration, "|eta_d''| limit per axis (inf: none)");
+        f("shortest_turn", &P::shortest_turn, "the heading axis turns the shortest way");
+    }
+};
+
+template <>
+struct FieldsOf<OceanCurrentParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = OceanCurrentParams;
+        f("speed", &P::speed, "mean current speed V_c [m/s] (SPEC §13)");
+        f("direction", &P::direction, "mean direction beta_c [rad] the current flows to (from north, x)");
+        f("speed_amplitude", &P::speed_amplitude, "amplitude of the slow sinusoidal speed variation [m/s]");
+        f("direction_amplitude", &P::direction_amplitude, "amplitude of the slow direction variation [rad]");
+        f("period", &P::period, "period of the slow variation [s]");
+    }
+};
+
+template <>
+struct FieldsOf<WaveMotionParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = WaveMotionParams;
+        f("spectrum", &P::spectrum, "'pierson_moskowitz' or 'jonswap' (SPEC §13)");
+        f("significant_height", &P::significant_height, "H_s [m], full scale; 0: no wave motion");
+        f("peak_frequency", &P::peak_frequency, "w0 [rad/s], full scale");
+        f("scale", &P::scale, "Froude scale 1:scale to the model (1: none)");
+        f("relative_damping", &P::lambda, "lambda of the wave model; 0: 0.26 (PM) or 0.10 (JONSWAP)");
+        f("jonswap_gamma", &P::jonswap_gamma, "JONSWAP peak enhancement gamma");
+        f("rao", &P::rao, "response per metre of wave elevation [m/m, m/m, rad/m]");
+        f("seed", &P::seed, "seed of the wave noise");
+    }
+};
+
+template <>
+struct FieldsOf<WaveDriftParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = WaveDriftParams;
+        f("mean", &P::mean, "mean wave-drift load, body frame [N, N, N m] (SPEC §13)");
+        f("std", &P::std, "stationary std of the slowly varying part [N, N, N m]");
+        f("time_constant", &P::time_constant, "Gauss-Markov time constant T [s]");
+        f("duration", &P::duration, "time generated [s]; held after it");
+        f("grid_dt", &P::grid_dt, "spacing of the generated samples [s] (linearly interpolated)");
+        f("seed", &P::seed, "seed of the slow load");
+    }
+};
+
+template <>
+struct FieldsOf<EnvironmentParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = EnvironmentParams;
+        f("current", &P::current, "ocean current in the plant (relative velocity, SPEC §13)");
+        f("wave", &P::waves, "first-order wave motion added to the measured pose (SPEC §13)");
+        f("velocity_through_water", &P::velocity_through_water,
+          "the controller gets nu - nu_c (a speed log), not nu over ground");
+    }
+};
+
+template <>
+struct FieldsOf<DropoutParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = DropoutParams;
+        f("period", &P::period, "a scheduled burst of missing samples every ... [s]; 0: none");
+        f("start", &P::start, "first scheduled burst [s]");
+        f("duration", &P::duration, "length of each burst, scheduled and random [s]");
+        f("rate", &P::rate, "random bursts per second (Poisson starts); 0: none");
+    }
+};
+
+template <>
+struct FieldsOf<SensorChannelParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = SensorChannelParams;
+        f("enabled", &P::enabled, "the channel samples");
+        f("rate", &P::rate, "sample rate [Hz]; 0: every control sample; must divide the control rate");
+        f("noise_std", &P::noise_std, "Gaussian noise std per component");
+        f("bias", &P::bias, "constant bias added to every sample");
+        f("delay", &P::delay, "constant delay [control samples], 0 .. 255");
+        f("dropout", &P::dropout, "bursts of missing samples");
+    }
+};
+
+template <>
+struct FieldsOf<SensorParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = SensorParams;
+        f("pose", &P::pose, "pose channel [x, y, psi]");
+        f("velocity", &P::velocity, "velocity channel [u, v, r]; off by default");
+        f("wrap_heading", &P::wrap_heading, "report ssa(psi), as a compass does");
+        f("seed", &P::seed, "seed of the sensor noise and random dropouts");
+    }
+};
+
+template <>
+struct FieldsOf<ExtendedKalmanFilterParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = ExtendedKalmanFilterParams;
+        f("q_eta", &P::q_eta, "pose process noise density [m^2/s, rad^2/s]");
+        f("q_nu", &P::q_nu, "unmodelled acceleration density [(m/s)^2/s]");
+        f("q_b", &P::q_b, "disturbance random-walk density [N^2/s]");
+        f("r_eta", &P::r_eta, "pose sample variance [m^2, rad^2]");
+        f("r_nu", &P::r_nu, "velocity sample variance [(m/s)^2]");
+        f("p0_eta", &P::p0_eta, "initial pose covariance diagonal");
+        f("p0_nu", &P::p0_nu, "initial velocity covariance diagonal");
+        f("p0_b", &P::p0_b, "initial disturbance covariance diagonal");
+    }
+};
+
+template <>
+struct FieldsOf<PassiveObserverParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = PassiveObserverParams;
+        f("bandwidth", &P::bandwidth, "triple-pole bandwidth per earth axis [rad/s] (docs/sensing.md)");
+        f("bias_time_constant", &P::bias_time_constant, "bias time constant T [s]; huge: a pure integrator");
+    }
+};
+
+template <>
+struct FieldsOf<EstimatorConfig> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = EstimatorConfig;
+        f("kind", &P::kind, "'ekf' or 'passive_observer'");
+        f("ekf", &P::ekf, "the extended Kalman filter's parameters");
+        f("observer", &P::passive, "the passive observer's parameters");
+    }
+};
+
+template <>
+struct FieldsOf<SensingConfig> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = SensingConfig;
+        f("enabled", &P::enabled, "a sensor and an estimator in front of the controller");
+        f("sensor", &P::sensor, "the pose (and velocity) sensor");
+        f("estimator", &P::estimator, "the state estimator");
+    }
+};
+
+template <>
+struct FieldsOf<CyberShip2ActuatorParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = CyberShip2ActuatorParams;
+        f("propeller_x", &P::propeller_x, "propeller x position [m] (published, SPEC §12)");
+        f("propeller_y", &P::propeller_y, "propellers and rudders at y = -/+ this [m] (published)");
+        f("rudder_x", &P::rudder_x, "rudder x position [m] (published)");
+        f("tunnel_x", &P::tunnel_x, "tunnel thruster x position [m] (published)");
+        f("thrust_forward", &P::thrust_forward, "T+ [N/(rev/s)^2], n >= 0 (published)");
+        f("thrust_reverse", &P::thrust_reverse, "T- [N/(rev/s)^2], n < 0 (published)");
+        f("tunnel_coefficient", &P::tunnel_coefficient, "tunnel thrust coefficient [N/(rev/s)^2] (published)");
+        f("lift_forward", &P::lift_forward, "L_delta+ of the rudder lift (published)");
+        f("lift_forward_quadratic", &P::lift_forward_quadratic, "L_deltadelta+ (published)");
+        f("lift_reverse", &P::lift_reverse, "L_delta-, inflow from behind (published)");
+        f("lift_reverse_quadratic", &P::lift_reverse_quadratic, "L_deltadelta- (published)");
+        f("propeller_speed_max", &P::propeller_speed_max, "[rev/s] (derived: highest towing-test speed)");
+        f("tunnel_speed_max", &P::tunnel_speed_max, "[rev/s] (chosen)");
+        f("rudder_angle_max", &P::rudder_angle_max, "[rad] (a choice of one public model)");
+        f("propeller_acceleration_max", &P::propeller_acceleration_max, "[rev/s^2] (chosen)");
+        f("tunnel_acceleration_max", &P::tunnel_acceleration_max, "[rev/s^2] (chosen)");
+        f("rudder_rate_max", &P::rudder_rate_max, "[rad/s] (chosen)");
+        f("wash_coefficient", &P::wash_coefficient, "rudder inflow from the propeller wash [(m/s)^2/N] (chosen)");
+    }
+};
+
+template <>
+struct FieldsOf<ActuatorSystemParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = ActuatorSystemParams;
+        f("actuators", &P::actuators, "CyberShip II's actuator parameters");
+        f("effort_weight", &P::effort_weight, "W of the allocation, per generalised force (5)");
+        f("error_weight", &P::error_weight, "Q of the allocation, per axis of tau");
+    }
+};
+
+template <>
 struct FieldsOf<SimulationConfig> {
     template <class F>
     static void visit(F&& f) {
@@ -176,6 +369,11 @@ struct FieldsOf<SimulationConfig> {
         f("divergence_bound", &P::divergence_bound, "stop as diverged once any |eta_i| or |nu_i| exceeds this");
         f("drive_through_actuators", &P::drive_through_actuators,
           "the plant receives what CyberShip II's actuators deliver (default actuator parameters; SPEC §12)");
+        f("environment", &P::environment,
+          "current, wave motion and velocity log of the sea (SPEC §13); calm by default");
+        f("sensing", &P::sensing,
+          "sensor + state estimator in front of the controller (docs/sensing.md); off by default");
+        f("actuators", &P::actuators, "CyberShip II's actuators and allocation weights, with drive_through_actuators");
     }
 };
 

@@ -12,10 +12,19 @@ from typing import Any
 
 import numpy as np
 
+from .. import _core
+
 MODES = ("trajectory", "path_following", "setpoints")
-CONTROLLERS = ("traditional", "singular", "nonsingular", "paper_literal")
+CONTROLLERS = _core.CONTROLLERS
 METHODS = ("los", "ilos", "alos")
-SPECTRA = ("pierson_moskowitz", "jonswap")
+SPECTRA = _core.WAVE_SPECTRA
+
+
+def _defaults(struct: type) -> dict[str, Any]:
+    """{field: C++ default} of a bound struct, as TOML would hold it (lists, floats, str)."""
+    values = {name: getattr(struct(), name) for name in struct.FIELDS}  # type: ignore[attr-defined]
+    return {k: v.tolist() if isinstance(v, np.ndarray) else v for k, v in values.items()}
+
 
 # Every section and its keys with defaults (None: required or derived).
 SECTIONS: dict[str, dict[str, Any]] = {
@@ -40,32 +49,13 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "acceptance_radius": 0.5,
         "along_track_switching": True,
     },
-    "reference_model": {
-        "omega": [0.25, 0.25, 1.0],
-        "zeta": [1.0, 1.0, 1.0],
-        "max_velocity": [math.inf] * 3,
-        "max_acceleration": [math.inf] * 3,
-    },
+    # The keys of these sections are the fields of the C++ structs, with their defaults.
+    "reference_model": {**_defaults(_core.ReferenceModelParams), "omega": [0.25, 0.25, 1.0]},
     "setpoints": {"times": None, "values": None},
-    "current": {
-        "speed": 0.0,
-        "direction": 0.0,
-        "direction_deg": None,
-        "speed_amplitude": 0.0,
-        "direction_amplitude": 0.0,
-        "period": 600.0,
-    },
-    "waves": {
-        "spectrum": "pierson_moskowitz",
-        "significant_height": 0.0,
-        "peak_frequency": 0.8,
-        "scale": 70.0,
-        "lambda": 0.0,
-        "jonswap_gamma": 3.3,
-        "rao": [1.0, 1.0, 0.0],
-        "seed": 1,
-    },
-    "wave_drift": {"mean": [0.0, 0.0, 0.0], "std": [0.0, 0.0, 0.0], "time_constant": 60.0, "seed": 1},
+    "current": {**_defaults(_core.OceanCurrentParams), "direction_deg": None},
+    "waves": _defaults(_core.WaveMotionParams),
+    # duration: the mission's
+    "wave_drift": {k: v for k, v in _defaults(_core.WaveDriftParams).items() if k != "duration"},
     "sensors": {"noise_eta_std": 0.0, "noise_nu_std": 0.0, "seed": 0, "velocity_through_water": False},
     "output": {"figure": True},
 }

@@ -104,12 +104,7 @@ def run(
     reference: _core.Reference | None = None
     feedback: _core.FeedbackReference | None = None
     mode = m["mode"]
-    model_kw = dict(
-        omega=np.array(rm["omega"]),
-        zeta=np.array(rm["zeta"]),
-        max_velocity=np.array(rm["max_velocity"]),
-        max_acceleration=np.array(rm["max_acceleration"]),
-    )
+    model_kw = {name: rm[name] for name in _core.ReferenceModelParams.FIELDS if name in rm}
     if mode == "trajectory":
         reference = _core.WaypointTrajectory(
             w, turn_distance=cfg["route"]["turn_distance"], ramp_time=cfg["route"]["ramp_time"]
@@ -137,11 +132,7 @@ def run(
     disturbance: _core.Disturbance = _core.ConstantDisturbance(0.0)
     if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
         disturbance = _core.WaveDriftDisturbance(
-            np.array(_vec(drift["mean"])),
-            np.array(_vec(drift["std"])),
-            time_constant=drift["time_constant"],
-            duration=T + 1.0,
-            seed=drift["seed"],
+            _core.WaveDriftParams(**{**{k: drift[k] for k in drift}, "duration": T + 1.0})
         )
     arrays = _core.run_mission(
         c,
@@ -172,24 +163,14 @@ def run(
 
 
 def environment(cfg: MissionConfig) -> _core.Environment:
-    """The mission's current, waves and velocity sensor as a shipbs.Environment."""
-    cur, waves = cfg["current"], cfg["waves"]
-    return _core.Environment(
-        current_speed=cur["speed"],
-        current_direction=cur["direction"],
-        current_speed_amplitude=cur["speed_amplitude"],
-        current_direction_amplitude=cur["direction_amplitude"],
-        current_period=cur["period"],
-        velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]),
-        wave_spectrum=waves["spectrum"],
-        significant_height=waves["significant_height"],
-        peak_frequency=waves["peak_frequency"],
-        scale=waves["scale"],
-        lambda_=waves["lambda"],
-        jonswap_gamma=waves["jonswap_gamma"],
-        rao=np.array(_vec(waves["rao"])),
-        wave_seed=int(waves["seed"]),
-    )
+    """The mission's current, waves and velocity sensor as a shipbs.Environment (its
+    sections' keys are the fields of OceanCurrentParams and WaveMotionParams)."""
+    env = _core.Environment(velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]))
+    for name in _core.OceanCurrentParams.FIELDS:
+        setattr(env.current, name, cfg["current"][name])
+    for name in _core.WaveMotionParams.FIELDS:
+        setattr(env.wave, name, cfg["waves"][name])
+    return env
 
 
 def _vec(v: Any) -> list[float]:

@@ -119,14 +119,13 @@ def _waves(out: pathlib.Path, quick: bool) -> str:
     ]
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in ("pierson_moskowitz", "jonswap"):
-        ms = _core.wave_model_scale(kind, Hs, w0, scale)
-        y = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11).sample(
-            2**17 if quick else 2**20
-        )[:, 0]
+        waves = _core.WaveMotionParams(spectrum=kind, significant_height=Hs, peak_frequency=w0, scale=scale)
+        ms = _core.wave_model_scale(waves)
+        y = _core.WaveMotion(h, waves, rao=[1.0, 0.0, 0.0], seed=11).sample(2**17 if quick else 2**20)[:, 0]
         f, P = signal.welch(y, fs=1 / h, nperseg=2**13)
         om, S = 2 * np.pi * f, P / (2 * np.pi)
         grid = np.linspace(0.5, 15, 400)
-        target = _core.wave_spectrum(grid / math.sqrt(scale), kind, Hs, w0) / scale**2.5
+        target = _core.wave_spectrum(grid / math.sqrt(scale), waves) / scale**2.5
         ax.plot(om, S, lw=1, label=f"{kind}: lambda-model, measured")
         ax.plot(grid, target, lw=0.8, ls="--", label=f"{kind}: spectrum (scaled)")
         rows.append(

@@ -48,21 +48,67 @@ OTHER_FIELDS = {
     "saturation_aware": "true: the saturation-aware filter and compensator (SPEC §12)",
     "actuators": "true: drive the plant through CyberShip II's actuators",
 }
+
+
+def struct_leaves(struct: type, prefix: tuple[str, ...] = ()) -> dict[str, tuple[type, tuple[str, ...]]]:
+    """{"<path joined by _>": (the struct that holds the leaf, the path)} of every leaf field of
+    a bound C++ struct, read from its field list (FIELDS; a field whose value has FIELDS is a
+    struct and is walked into)."""
+    out: dict[str, tuple[type, tuple[str, ...]]] = {}
+    default = struct()
+    for name in struct.FIELDS:  # type: ignore[attr-defined]
+        value = getattr(default, name)
+        if hasattr(type(value), "FIELDS"):
+            out.update(struct_leaves(type(value), prefix + (name,)))
+        else:
+            out["_".join(prefix + (name,))] = (struct, prefix + (name,))
+    return out
+
+
+def _doc(struct: type, name: str) -> str:
+    return getattr(struct, name).__doc__ or ""
+
+
+# The sea (shipbs.Environment, SPEC §13): every leaf of its field list, by its path
+# (current_speed, wave_significant_height, ..., velocity_through_water).
+ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
+# Slow wave-drift loads added to the scenario's disturbance (WaveDriftParams; its duration
+# is the run's).
+WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}
 # Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
-# front of the controller.
+# front of the controller. The pose channel's fields (SensorChannelParams) and each
+# estimator's (ExtendedKalmanFilterParams as ekf_*, PassiveObserverParams as observer_*).
+SENSING_STRUCT_FIELDS = {
+    **{f"pose_{k}": v for k, v in struct_leaves(_core.SensorChannelParams).items() if k != "enabled"},
+    **{f"ekf_{k}": v for k, v in struct_leaves(_core.ExtendedKalmanFilterParams).items()},
+    **{f"observer_{k}": v for k, v in struct_leaves(_core.PassiveObserverParams).items()},
+}
+# Every field read from a C++ field list: {sweep name: (struct, path)}.
+STRUCT_FIELDS = {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS, **SENSING_STRUCT_FIELDS}
 SENSING_FIELDS = {
     "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
-    "pose_rate": "pose sensor rate [Hz]; 0: every control sample",
-    "pose_noise_std": "pose noise std [m, m, rad]",
-    "pose_delay": "pose delay [control samples]",
-    "pose_dropout_period": "a pose dropout burst every ... [s]",
-    "pose_dropout_duration": "length of each dropout burst [s]",
-    "pose_dropout_start": "first dropout burst [s]",
-    "ekf_q_b": "EKF disturbance random-walk density [N^2/s]",
-    "observer_bandwidth": "passive observer bandwidth per axis [rad/s]",
+    **{k: _doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
 }
 OTHER_FIELDS.update(SENSING_FIELDS)
+OTHER_FIELDS.update(
+    {k: _doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
+)
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
+
+
+def _default(struct: type, path: tuple[str, ...]) -> Any:
+    return getattr(struct(), path[-1])
+
+
+def _struct_choices() -> dict[str, tuple]:
+    """The options of the enum and bool fields of the field lists."""
+    out: dict[str, tuple] = {}
+    for name, (struct, path) in STRUCT_FIELDS.items():
+        if path[-1] in struct.CHOICES:  # type: ignore[attr-defined]
+            out[name] = struct.CHOICES[path[-1]]  # type: ignore[attr-defined]
+        elif isinstance(_default(struct, path), bool):
+            out[name] = (True, False)
+    return out
 
 
 # Value kinds, for validating a TOML sweep before it runs (ranges are checked by the run itself).
@@ -78,21 +124,31 @@ CHOICES = {
     **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
     "saturation_aware": (True, False),
     "actuators": (True, False),
+    **_struct_choices(),
 }
-INTEGER_FIELDS = ("substeps", "seed", "decimation", "pose_delay")
-# What the C++ side and the table's int64 columns hold.
+# What the C++ side and the table's int64 columns hold (seeds: 2**63 - 1, the int64 columns').
 INTEGER_RANGES = {
     "substeps": (1, 2**31 - 1),
     "decimation": (1, 2**31 - 1),
     "seed": (0, 2**63 - 1),
     "pose_delay": (0, 255),
+    **{
+        k: (0, 2**63 - 1)
+        for k, (struct, path) in STRUCT_FIELDS.items()
+        if path[-1] == "seed" and isinstance(_default(struct, path), int)
+    },
 }
+INTEGER_FIELDS = tuple(INTEGER_RANGES)
 VECTOR_FIELDS = ("eta0", "nu0")
-NUMBER_OR_VECTOR_FIELDS = tuple(
-    g
-    for g in GAIN_FIELDS
-    if g not in ("gamma", "filter_kind", "derivative", "schedule_time", "zeta", "noise_time_constant", "max_period")
-) + ("noise_std", "magnitude_limit", "rate_limit", "pose_noise_std", "ekf_q_b", "observer_bandwidth")
+NUMBER_OR_VECTOR_FIELDS = (
+    tuple(
+        g
+        for g in GAIN_FIELDS
+        if g not in ("gamma", "filter_kind", "derivative", "schedule_time", "zeta", "noise_time_constant", "max_period")
+    )
+    + ("noise_std", "magnitude_limit", "rate_limit")
+    + tuple(k for k, (struct, path) in STRUCT_FIELDS.items() if isinstance(_default(struct, path), np.ndarray))
+)
 
 
 def check_value(name: str, value: Any, where: str) -> None:
@@ -105,7 +161,7 @@ def check_value(name: str, value: Any, where: str) -> None:
         return isinstance(x, (list, tuple)) and len(x) == 3 and all(is_number(v) for v in x)
 
     if name in CHOICES:
-        if value not in CHOICES[name]:
+        if value not in CHOICES[name] or (CHOICES[name] == (True, False)) != isinstance(value, bool):
             raise ValueError(f"{where} must be one of {', '.join(map(repr, CHOICES[name]))}, got {value!r}")
     elif name == "disturbance":
         if value not in ("paper", "paper_tenth", "paper_lab", "zero") and not is_vector(value):
@@ -192,24 +248,68 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
     if any(k in fields for k in SENSING_FIELDS):
         kwargs.update(_sensing(fields))
+    if any(k in fields for k in ENVIRONMENT_FIELDS):
+        env = _core.Environment()
+        for name, (_, path) in ENVIRONMENT_FIELDS.items():
+            if name in fields:
+                _set_path(env, path, fields[name], name)
+        kwargs["environment"] = env
+    if any(k in fields for k in WAVE_DRIFT_FIELDS):
+        duration = _number(fields.get("duration", scenario.duration), "duration")
+        drift = _core.WaveDriftParams(duration=duration + 1.0)  # covers the last sample's RK4 stages
+        for name, (_, path) in WAVE_DRIFT_FIELDS.items():
+            if name in fields:
+                _set_path(drift, path, fields[name], name)
+        try:
+            drift.check()
+        except ValueError as e:  # the C++ message names the field of WaveDriftParams: name the sweep's
+            raise ValueError(f"wave_drift_{e}") from None
+        own = _core_disturbance(changes["disturbance"])
+        changes["disturbance"] = _core.SumDisturbance(own, _core.WaveDriftDisturbance(drift))
     return scenario.replace(**changes), kwargs
+
+
+def _set_path(struct: Any, path: tuple[str, ...], value: Any, name: str) -> None:
+    """struct.<path> = value; the bindings' TypeError/ValueError then names the sweep field."""
+    for part in path[:-1]:
+        struct = getattr(struct, part)
+    try:
+        setattr(struct, path[-1], value)
+    except (TypeError, ValueError) as e:
+        raise type(e)(f"{name}: {e}") from None
+
+
+def _core_disturbance(spec: Any) -> _core.Disturbance:
+    """The scenario's disturbance as a core Disturbance (to add wave drift to it)."""
+    if isinstance(spec, _core.Disturbance):
+        return spec
+    presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
+    if isinstance(spec, str) and spec in presets:
+        return _core.PaperDisturbance(presets[spec])
+    if spec is None or (isinstance(spec, str) and spec == "zero"):
+        return _core.ConstantDisturbance(0.0)
+    if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
+        return _core.ConstantDisturbance(np.asarray(spec, dtype=float))
+    raise ValueError(f"wave drift fields need disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
 
 
 def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
     """simulate()'s sensor and estimator from the flat sweep fields."""
-    pose: dict[str, Any] = {k[5:]: fields[k] for k in ("pose_rate", "pose_noise_std", "pose_delay") if k in fields}
-    dropout = {
-        k[13:]: fields[k] for k in ("pose_dropout_period", "pose_dropout_duration", "pose_dropout_start") if k in fields
-    }
-    if dropout:
-        pose["dropout"] = dropout
+    pose: dict[str, Any] = {}
+    for name, (_, path) in SENSING_STRUCT_FIELDS.items():
+        if name in fields and name.startswith("pose_"):
+            if len(path) == 1:
+                pose[path[0]] = fields[name]
+            else:  # dropout_*
+                pose.setdefault(path[0], {})[path[1]] = fields[name]
     kind = fields.get("estimator", "ekf")
     estimator: dict[str, Any] = {"kind": kind}
-    for name, param, owner in (("ekf_q_b", "q_b", "ekf"), ("observer_bandwidth", "bandwidth", "passive_observer")):
-        if name in fields:
-            if kind != owner:
-                raise ValueError(f"{name} configures the {owner!r} estimator, but estimator is {kind!r}")
-            estimator[param] = fields[name]
+    owners = {_core.ExtendedKalmanFilterParams: "ekf", _core.PassiveObserverParams: "passive_observer"}
+    for name, (struct, path) in SENSING_STRUCT_FIELDS.items():
+        if name in fields and struct in owners:
+            if kind != owners[struct]:
+                raise ValueError(f"{name} configures the {owners[struct]!r} estimator, but estimator is {kind!r}")
+            estimator[path[-1]] = fields[name]
     return {"sensor": {"pose": pose}, "estimator": estimator}
 
 
