@@ -45,6 +45,18 @@ void bind_controllers(py::module_& m) {
             "params", [](const Controller& c) -> ControllerParams { return c.params(); },
             "A copy of the ControllerParams it was built with.")
         .def_property_readonly("last_tau", [](const Controller& c) { return out(c.last_tau()); })
+        .def_property_readonly(
+            "last_delivered", [](const Controller& c) { return out(c.last_delivered()); },
+            "the delivered tau the next step() uses (report_delivered), else the last command")
+        .def(
+            "report_delivered",
+            [](Controller& c, const py::object& tau) {
+                const InUse use(&c, "report_delivered");
+                return c.report_delivered(vec3(tau, "tau"));
+            },
+            py::arg("tau"),
+            "Actuator feedback: the tau the actuators delivered after the last step(); the FTDO and the "
+            "saturation-aware deficit use it in place of the command. Non-finite: NonFiniteInput, nothing changed.")
         .def(
             "reset",
             [](Controller& c, OptionalArrayLike d_hat0, OptionalArrayLike tau0) {

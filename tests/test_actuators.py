@@ -139,7 +139,7 @@ def test_default_run_is_unchanged_by_the_new_options():
 def test_plant_driven_through_the_actuators_gets_what_they_deliver():
     # Replay the actuator loop step by step on the logged commands and velocities: the plant's
     # tau_applied is what those actuator commands deliver, not the controller's tau.
-    r = shipbs.simulate(lab_scenario(actuators=True), duration=2.0)
+    r = shipbs.simulate(lab_scenario(), duration=2.0)
     system = shipbs.ActuatorSystem()
     for k in range(len(r.t)):
         out = system.step(r.tau[k], r.nu[k], 1e-3)
@@ -185,9 +185,30 @@ def test_saturation_aware_options_are_checked():
     with pytest.raises(ValueError, match="beta_rate_max"):
         shipbs.make_controller("nonsingular", saturation_aware={"beta_rate_max": -1.0})
     c = shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}, saturation_aware=True)
-    np.testing.assert_allclose(
-        c.params.saturation.beta_rate_max, 3.0 * np.array([8, 3, 2]) / np.diag(shipbs.cybership2().M)
-    )
+    limits = np.array([8.0, 3.0, 2.0])
+    np.testing.assert_allclose(c.params.saturation.beta_rate_max, 0.5 * limits / np.array([25.8, 33.8, 2.76]))
+    # beta_max: the speed whose damping alone takes a quarter of the limit, from SPEC §2's
+    # damping table (d11(u) u, d22(v) v, d33(r) r along one axis), solved here by numpy's roots.
+    polys = [
+        [5.86643, 1.32742, 0.72253, -0.25 * limits[0]],  # 5.866 u^3 + 1.327 u^2 + 0.7225 u = F
+        [36.47287, 0.88965, -0.25 * limits[1]],  # 36.47 v^2 + 0.8897 v = F
+        [0.750, 1.900, -0.25 * limits[2]],  # 0.75 r^2 + 1.9 r = F
+    ]
+    expected = [max(x.real for x in np.roots(q) if abs(x.imag) < 1e-12) for q in polys]
+    np.testing.assert_allclose(c.params.saturation.beta_max, expected, rtol=1e-9)
+
+
+def test_lab_preset_tracks_through_the_modelled_actuators():
+    # The lab preset drives the plant through CS2's actuators; with lab gains it tracks after
+    # its transient, the demand stays near the limits, and the FTDO (fed the delivered tau)
+    # finds the true disturbance. The paper's gains through the same actuators never settle.
+    lab = shipbs.simulate(lab_scenario(), duration=40.0, decimation=10, fields=["z1", "tau_demand", "d", "d_hat"])
+    late = lab.t >= 30.0
+    assert np.abs(lab.z1[late]).max() < 1e-4  # measured: 3.3e-6 m
+    assert (np.abs(lab.tau_demand) / np.array([8.0, 3.0, 2.0])).max() < 1.6  # measured: 1.54
+    assert np.abs(lab.d_hat - lab.d)[late].max() < 0.01
+    paper = shipbs.simulate(lab_scenario(gains=shipbs.Gains()), duration=40.0, decimation=10, fields=["z1"])
+    assert np.abs(paper.z1[paper.t >= 30.0]).max() > 0.1  # measured: metres and a lost heading
 
 
 def test_study_quick_writes_its_tables_and_figures(tmp_path):
@@ -224,3 +245,15 @@ def test_lab_preset_in_a_toml_sweep():
 
     with pytest.raises(ConfigError, match="sweep.scenario"):
         parse({"sweep": {"scenario": "harbour"}})
+
+
+def test_report_delivered_feeds_the_observer_and_rejects_non_finite_values():
+    c = shipbs.make_controller("nonsingular")
+    c.step([-0.5, 0.6, 0.785], [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0], 1e-3)
+    np.testing.assert_array_equal(c.last_delivered, c.last_tau)
+    assert c.report_delivered([1.0, -2.0, 0.5]) == shipbs.Status.Ok
+    np.testing.assert_array_equal(c.last_delivered, [1.0, -2.0, 0.5])
+    assert c.report_delivered([np.nan, 0.0, 0.0]) == shipbs.Status.NonFiniteInput  # as a sample: a status
+    with pytest.raises(ValueError, match="tau"):
+        c.report_delivered([1.0, 2.0])
+    np.testing.assert_array_equal(c.last_delivered, [1.0, -2.0, 0.5])

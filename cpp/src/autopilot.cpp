@@ -11,7 +11,7 @@ void Autopilot::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
 
 Status Autopilot::step(const Measurement& m, const ReferenceSample& reference, double h, AutopilotOutput& out,
                        const Vec3& d_true) noexcept {
-    const Status se = estimator_.step(m, controller_.last_tau(), h, out.estimate);
+    const Status se = estimator_.step(m, controller_.last_delivered(), h, out.estimate);
     input_.reference = reference;
     input_.d_true = d_true;
     if (is_error(se)) {

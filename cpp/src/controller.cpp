@@ -50,7 +50,14 @@ Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     state_ = State{};
     state_.d_hat0 = d_hat0;
     state_.tau_prev = tau0;
+    state_.tau_delivered = tau0;
     reset_law();
+    return Status::Ok;
+}
+
+Status Controller::report_delivered(const Vec3& tau) noexcept {
+    if (!tau.allFinite()) return Status::NonFiniteInput;
+    state_.tau_delivered = tau;
     return Status::Ok;
 }
 
@@ -75,7 +82,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     State next = state_;
     if (s == Status::Ok) {
         s = first ? observer_.initial_state(in.nu, state_.d_hat0, next.observer)  // (S-1) from the first sample
-                  : observer_.advance(state_.observer, in.nu, state_.tau_prev, h_eff, next.observer);
+                  : observer_.advance(state_.observer, in.nu, state_.tau_delivered, h_eff, next.observer);
         if (s != Status::Ok) s = Status::NonFiniteOutput;  // inputs and h were checked above
     }
     if (s == Status::Ok) {
@@ -97,6 +104,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
     const Status limited = apply_limits(params_.limits, state_.tau_prev, rate_h, out.tau);
     next.tau_prev = out.tau;
+    next.tau_delivered = out.tau;  // until report_delivered() says otherwise
     next.pending_dt = 0.0;
     next.first = false;
     state_ = next;  // commit: the base state and the law's, both after every check passed
@@ -188,8 +196,8 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     State& next = candidate_;
     next = law_;
     // (S-3), (S-4) over the elapsed period, driven by the last committed sample; saturation-aware:
-    // (S-4') with the deficit tau - tau_demand of that sample (SPEC §12).
-    const Vec3 deficit = last_tau() - law_.tau_demand;
+    // (S-4') with the deficit tau - tau_demand of that sample, tau as delivered (SPEC §12).
+    const Vec3 deficit = last_delivered() - law_.tau_demand;
     if (!first && compensator_.advance(law_.compensator, law_.R, law_.filter_error, h, next.compensator,
                                        sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;

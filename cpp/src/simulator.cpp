@@ -117,17 +117,22 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
         input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);
     const Status s = controller_.step(input_, config_.dt, out);
-    tau_applied_ = out.tau;
+    advance_plant(t, out.tau, input_.nu);
+    return s;
+}
+
+void ClosedLoopSimulator::advance_plant(double t, const Vec3& tau, const Vec3& nu_measured) noexcept {
+    tau_applied_ = tau;
     if (config_.drive_through_actuators) {  // SPEC §12: the plant gets what the actuators deliver
-        actuators_.step(out.tau, input_.nu, config_.dt, actuator_output_);
+        actuators_.step(tau, nu_measured, config_.dt, actuator_output_);
         tau_applied_ = actuator_output_.tau;
+        controller_.report_delivered(tau_applied_);  // actuator feedback: FTDO and deficit see it
     }
     plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
                                                    tau_applied_, config_.dt, config_.substeps)
                                        : integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_,
                                                    config_.dt, config_.substeps)) != Status::Ok;
     ++k_;
-    return s;
 }
 
 Status ClosedLoopSimulator::sensing_step(ControllerOutput& out) noexcept {
@@ -139,12 +144,7 @@ Status ClosedLoopSimulator::sensing_step(ControllerOutput& out) noexcept {
     out = autopilot_out_.control;
     input_.eta = autopilot_out_.estimate.eta_hat;
     input_.nu = autopilot_out_.estimate.nu_hat;
-    tau_applied_ = out.tau;  // the sensing path drives the plant with tau (no actuator model yet)
-    plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_, out.tau,
-                                                   config_.dt, config_.substeps)
-                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, out.tau, config_.dt,
-                                                   config_.substeps)) != Status::Ok;
-    ++k_;
+    advance_plant(t, out.tau, input_.nu);  // the actuators see the estimated velocity
     if (s == Status::Ok && sensed == Status::PoseDropout) s = Status::PoseDropout;
     return s;
 }

@@ -1222,6 +1222,10 @@ class Controller:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def report_delivered(self, tau: typing.Any) -> Status:
+        """
+        Actuator feedback: the tau the actuators delivered after the last step(); the FTDO and the saturation-aware deficit use it in place of the command. Non-finite: NonFiniteInput, nothing changed.
+        """
     def reset(self, d_hat0: numpy.typing.ArrayLike | None = None, tau0: numpy.typing.ArrayLike | None = None) -> None:
         """
         Back to the initial conditions; the next step() initializes the states from its sample.
@@ -1235,6 +1239,11 @@ class Controller:
     def kind(self) -> str:
         """
         The law's name (one of CONTROLLERS).
+        """
+    @property
+    def last_delivered(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        the delivered tau the next step() uses (report_delivered), else the last command
         """
     @property
     def last_tau(self) -> numpy.typing.NDArray[numpy.float64]:

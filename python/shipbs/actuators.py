@@ -14,36 +14,75 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from .scenario import Scenario
+from .scenario import Gains, Scenario
 
 CyberShip2Actuators = _core.CyberShip2Actuators
 ThrustAllocator = _core.ThrustAllocator
 ActuatorSystem = _core.ActuatorSystem
 
-# Chosen: |beta| limits of the saturation-aware command filter [m/s, m/s, rad/s] (a lab
-# model ship's working speeds; the paper reference needs at most 0.08 m/s and 0.02 rad/s).
-BETA_MAX = (0.5, 0.25, 0.5)
-# Chosen: the filter's acceleration limit is this multiple of tau_max / M_ii (a sweep in
-# docs/actuators.md: 0.5 and 1 slow the lab transient to 27-62 s; 3 keeps it at 13 s,
-# what is not delivered is taken up by the deficit in the compensator).
-ACCELERATION_FACTOR = 3.0
+# Chosen: the saturation-aware command filter never asks for a speed whose damping alone
+# takes more than this share of the axis's tau limit: beta_max_i solves
+# [D(nu) nu]_i = DAMPING_SHARE * magnitude_i for nu = beta_max_i e_i. The rest of the
+# authority is left for the disturbance and for accelerating. A sweep on the lab preset
+# (docs/actuators.md): beta_max 0.2-0.75 m/s in surge all track; the paper's 0.5 rad/s in
+# yaw makes CS2 spin and lose the heading.
+DAMPING_SHARE = 0.25
+# Chosen: the filter's acceleration limit is this multiple of tau_max / M_ii (what is not
+# delivered is taken up by the deficit in the compensator). 0.5 on the lab preset: below
+# 1 cm at 20 s; 1: 21 s and tau_demand 1.6x the limit; 3 (the earlier default) made the
+# transient ask for 2.8x.
+ACCELERATION_FACTOR = 0.5
+# Without a magnitude limit there is nothing to size beta_max from.
+_UNLIMITED = math.inf
 
 # The lab preset's tau limits [N, N, N m]: CyberShip II's derived envelope (SPEC §12).
 LAB_LIMITS = {"magnitude": [8.0, 3.0, 2.0]}
-# The lab preset's disturbance scale: (50) / 30 peaks at 1.6 / 1.5 / 1.7, within the
-# envelope with margin for the feedback (the one-tenth form exceeds the yaw authority
-# 67 % of the time).
-LAB_DISTURBANCE_SCALE = 1.0 / 30.0
+# The lab preset's disturbance scale: (50) / 50 peaks at 0.96 / 0.86 / 0.99 (N, N, N m).
+# What the modelled actuators deliver at rest (the bow tunnel thruster and the propellers
+# give sway and yaw; the rudders need forward wash) decides it: (50) / 30 (1.6 / 1.4 /
+# 1.7) is beyond it for 34 of 150 sampled instants, short by up to 0.38 N; (50) / 50 is
+# within it at every instant (docs/actuators.md).
+LAB_DISTURBANCE_SCALE = 1.0 / 50.0
+
+
+def damping_limited_speed(vessel: _core.VesselModel, axis: int, force: float) -> float:
+    """The speed s >= 0 along ``axis`` at which the vessel's own damping force
+    [D(s e_axis) s e_axis]_axis equals ``force`` (monotone in s: bisection)."""
+    if not math.isfinite(force):
+        return _UNLIMITED
+
+    def damping(s: float) -> float:
+        nu = np.zeros(3)
+        nu[axis] = s
+        return float(np.asarray(vessel.coriolis_damping_force(nu))[axis])
+
+    lo, hi = 0.0, 1.0
+    while damping(hi) < force:
+        hi *= 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if damping(mid) < force else (lo, mid)
+    return hi
 
 
 def saturation_defaults(limits: Mapping[str, Any], vessel: _core.VesselModel) -> dict[str, np.ndarray]:
-    """beta_max = BETA_MAX; beta_rate_max = ACCELERATION_FACTOR * magnitude / diag(M)
-    (infinite without a magnitude limit)."""
+    """beta_max_i = damping_limited_speed(DAMPING_SHARE * magnitude_i); beta_rate_max =
+    ACCELERATION_FACTOR * magnitude / diag(M) (both infinite without a magnitude limit)."""
     magnitude = np.broadcast_to(np.asarray(limits.get("magnitude", math.inf), dtype=float), 3)
     return {
-        "beta_max": np.array(BETA_MAX),
+        "beta_max": np.array([damping_limited_speed(vessel, i, DAMPING_SHARE * magnitude[i]) for i in range(3)]),
         "beta_rate_max": ACCELERATION_FACTOR * magnitude / np.diag(np.asarray(vessel.M)),
     }
+
+
+def lab_gains(vessel: _core.VesselModel) -> Gains:
+    """Gains for a model ship whose actuators give a few newtons through thrusters that
+    take about a second to spin up (chosen, docs/actuators.md): the velocity loop at
+    1 rad/s (k2 = diag(M) / 1 s; the paper's k2 = 120 is 3.5-43 rad/s, beyond what the
+    propellers' rate limits can follow, and the law then saturates for good), finite-time
+    gains s1 = s2 = 0.1 and rho1 = rho2 = 0.5 (the paper's rho = 10 N is 5x the yaw limit).
+    The paper's k1, gamma, observer and filter are kept."""
+    return Gains(k2=np.diag(np.asarray(vessel.M)).tolist(), s1=[0.1] * 3, s2=[0.1] * 3, rho1=[0.5] * 3, rho2=[0.5] * 3)
 
 
 def saturation_options(
@@ -64,8 +103,16 @@ def saturation_options(
 
 def lab_scenario(**changes: Any) -> Scenario:
     """CyberShip II in the lab: the paper's vessel, initial state and reference (49), the
-    disturbance "paper_lab" ((50) x LAB_DISTURBANCE_SCALE), tau limits LAB_LIMITS, the
-    saturation-aware law, 300 s. ``lab_scenario(actuators=True)`` also drives the plant
-    through the actuator model. ``shipbs.simulate(lab_scenario())`` runs it."""
-    base = Scenario(disturbance="paper_lab", limits=dict(LAB_LIMITS), saturation_aware=True, actuators=False)
+    disturbance "paper_lab" ((50) x LAB_DISTURBANCE_SCALE), the plant driven through the
+    modelled actuators (allocation, propeller/rudder/tunnel limits and rates) with tau
+    limits LAB_LIMITS, lab_gains() and the saturation-aware law, 300 s.
+    ``lab_scenario(actuators=False)`` keeps only the tau box. ``shipbs.simulate(lab_scenario())``
+    runs it."""
+    base = Scenario(
+        disturbance="paper_lab",
+        gains=lab_gains(_core.cybership2()),
+        limits=dict(LAB_LIMITS),
+        saturation_aware=True,
+        actuators=True,
+    )
     return base.replace(**changes)

@@ -9,6 +9,7 @@ from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core, metrics, sensing
+from .actuators import LAB_DISTURBANCE_SCALE
 from .results import SENSING_FIELDS, VECTOR_FIELDS, RunSummary, SimulationResult
 from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
@@ -278,7 +279,7 @@ def _disturbance(spec: Any, grid: np.ndarray) -> _core.Disturbance:
     if spec is None:
         return _core.ConstantDisturbance(0.0)
     if isinstance(spec, str):
-        presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
+        presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": LAB_DISTURBANCE_SCALE}
         if spec in presets:
             return _core.PaperDisturbance(presets[spec])
         if spec == "zero":

@@ -75,3 +75,39 @@ TEST_CASE("deficit in the compensator: xi2 absorbs what the actuators did not de
     for (int k = 0; k < 300; ++k) c.step(Mat3::Identity(), Vec3::Zero(), 1e-3, Vec3::Zero());
     CHECK(c.xi2()[0] == 0.0);  // back to zero in finite time: rho2 / m11 = 0.39 m/s^2 from 0.0078 m/s
 }
+
+TEST_CASE("actuator feedback: the FTDO integrates the delivered tau, not the command") {
+    const VesselModel model(cybership2());
+    ControllerParams p;
+    p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+    NonsingularFiniteTimeBackstepping c(model, p);
+    // An independent FTDO fed the delivered tau by hand.
+    FiniteTimeDisturbanceObserver ftdo(model, p.observer);
+    const PaperReference ref;
+    ControlInput in;
+    in.eta = Vec3(-0.5, 0.6, 0.785);
+    in.nu = Vec3(0.01, -0.02, 0.03);
+    ControllerOutput out;
+    const double h = 1e-3;
+    in.reference = ref.at(0.0);
+    REQUIRE(c.step(in, h, out) != Status::NonFiniteOutput);
+    REQUIRE(ftdo.reset(in.nu) == Status::Ok);
+    for (int k = 1; k <= 50; ++k) {
+        const Vec3 delivered = 0.5 * c.last_tau() + Vec3(0.1, -0.2, 0.05);  // what the thrusters made
+        CHECK(c.report_delivered(delivered) == Status::Ok);
+        CHECK(c.last_delivered() == delivered);
+        CHECK(c.last_tau() != delivered);  // the rate limit still starts from the command
+        in.nu += Vec3(1e-4, -2e-4, 3e-4);
+        REQUIRE(ftdo.step(in.nu, delivered, h) == Status::Ok);
+        in.reference = ref.at(k * h);
+        c.step(in, h, out);
+        CHECK((out.d_hat - ftdo.state().d_hat).cwiseAbs().maxCoeff() <= 1e-12);
+    }
+    // Without a report the command is what was delivered; a non-finite report changes nothing.
+    CHECK(c.last_delivered() == c.last_tau());
+    const Vec3 before = c.last_delivered();
+    CHECK(c.report_delivered(Vec3(std::nan(""), 0.0, 0.0)) == Status::NonFiniteInput);
+    CHECK(c.last_delivered() == before);
+    c.reset(Vec3::Zero(), Vec3(1.0, 2.0, 3.0));
+    CHECK(c.last_delivered() == Vec3(1.0, 2.0, 3.0));
+}

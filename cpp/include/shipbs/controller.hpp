@@ -83,10 +83,11 @@ public:
     // What the base class evolves; each law adds its own State (docs/cpp.md).
     struct State {
         FiniteTimeDisturbanceObserver::State observer{};
-        Vec3 tau_prev{Vec3::Zero()};  // the last command sent (the rate limit's start)
-        Vec3 d_hat0{Vec3::Zero()};    // d_hat(0) for the first sample
-        double pending_dt = 0.0;      // time of dropped samples since the last good one
-        bool first = true;            // the next good sample is the first after reset()
+        Vec3 tau_prev{Vec3::Zero()};       // the last command sent (the rate limit's start)
+        Vec3 tau_delivered{Vec3::Zero()};  // what the vessel got over the last period (report_delivered)
+        Vec3 d_hat0{Vec3::Zero()};         // d_hat(0) for the first sample
+        double pending_dt = 0.0;           // time of dropped samples since the last good one
+        bool first = true;                 // the next good sample is the first after reset()
     };
 
     // Throws InvalidParameter naming the field and value.
@@ -117,6 +118,14 @@ public:
     const ControllerParams& params() const noexcept { return params_; }
     const State& state() const noexcept { return state_; }
     const Vec3& last_tau() const noexcept { return state_.tau_prev; }
+
+    // Actuator feedback (SPEC §12): the generalised force the actuators actually delivered
+    // over the period that followed the last step() (e.g. from measured propeller speeds and
+    // rudder angles). The FTDO's drift and the saturation-aware deficit use it in place of
+    // the command; without a report they use the command (each step() resets it to tau).
+    // Non-finite: NonFiniteInput, nothing changed.
+    Status report_delivered(const Vec3& tau) noexcept;
+    const Vec3& last_delivered() const noexcept { return state_.tau_delivered; }
 
 protected:
     // Computes out.tau_demand and the internals from the sample and the law's

@@ -176,6 +176,8 @@ private:
     Measurement measurement_{};
     AutopilotOutput autopilot_out_{};
     Status sensing_step(ControllerOutput& out) noexcept;
+    // Holds tau (through the actuator model when configured) over one sample and integrates.
+    void advance_plant(double t, const Vec3& tau, const Vec3& nu_measured) noexcept;
     ActuatorSystem actuators_;
     ActuatorSystemOutput actuator_output_;
     Vec3 tau_applied_{Vec3::Zero()};

@@ -17,15 +17,16 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .. import _core
-from ..actuators import LAB_LIMITS, lab_scenario
-from ..scenario import Scenario
+from ..actuators import LAB_DISTURBANCE_SCALE, LAB_LIMITS, lab_scenario
+from ..scenario import Gains, Scenario
 from ..simulation import simulate
 
 AFTER = 20.0  # s: goals measured after the finite-time transient
 FEASIBLE = [8.0, 6.0, 6.0]
 INFEASIBLE = [8.0, 3.0, 2.0]
 LOGGED = ["eta", "eta_d", "tau", "tau_demand", "z1", "tau_applied", "xi2"]
-PULSE = (100.0, 120.0, np.array([0.0, 4.0, 3.0]))  # start, end [s], extra body force [N, N, N m]
+PULSE = (100.0, 120.0, np.array([0.0, 3.0, 2.0]))  # start, end [s], extra body force [N, N, N m]
+SMALL_PULSE = np.array([0.0, 1.5, 1.0])  # the same window, a pulse just beyond the actuators
 
 
 def _position_error(r: Any) -> np.ndarray:
@@ -66,7 +67,7 @@ def _row(label: str, r: Any, limits: list[float] | None) -> dict[str, Any]:
     }
 
 
-def pulse_disturbance(pulse: tuple[float, float, np.ndarray] = PULSE, scale: float = 1.0 / 30.0):
+def pulse_disturbance(pulse: tuple[float, float, np.ndarray] = PULSE, scale: float = LAB_DISTURBANCE_SCALE):
     """(50) x scale plus the pulse's body force between its start and end (vectorised)."""
     base = _core.PaperDisturbance(scale)
     t0, t1, extra = pulse
@@ -167,32 +168,42 @@ def run(out_dir: Path, quick: bool = False) -> str:
     feasible_aware = _run(tenth, FEASIBLE, True, duration)
     same = float(np.abs(feasible_aware.z1 - free.z1)[free.t >= AFTER].max())
 
-    # Recovery: the lab preset with a pulse beyond the actuators.
+    # Recovery: the lab preset (through the actuators) with a pulse beyond them.
     pulse_duration = min(duration, 160.0) if not quick else 60.0
-    pulse = PULSE if not quick else (20.0, 35.0, PULSE[2])
+    window = (PULSE[0], PULSE[1]) if not quick else (20.0, 35.0)
     recovery: dict[str, Any] = {}
     rec_rows = []
-    sc = lab_scenario(disturbance=pulse_disturbance(pulse))
-    for aware in (False, True):
-        label = "saturation-aware" if aware else "clip-only"
-        r = _run(sc, LAB_LIMITS["magnitude"], aware, pulse_duration)
-        recovery[label] = r
-        during = (r.t >= pulse[0]) & (r.t < pulse[1])
-        rec_rows.append(
-            {
-                "run": f"lab + pulse, {label}",
-                "max position error in the pulse [m]": float(_position_error(r)[during].max()),
-                "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
-                "back below 1 cm after the pulse [s]": recovery_time(r, pulse[1]),
-            }
-        )
-    _figure_recovery(recovery, out_dir / "actuators_recovery.png", pulse)
+    for extra in (SMALL_PULSE, PULSE[2]):
+        pulse = (window[0], window[1], extra)
+        sc = lab_scenario(disturbance=pulse_disturbance(pulse))
+        for aware in (False, True):
+            label = "saturation-aware" if aware else "clip-only"
+            r = _run(sc, LAB_LIMITS["magnitude"], aware, pulse_duration, actuators=True)
+            if extra is PULSE[2]:
+                recovery[label] = r
+            during = (r.t >= pulse[0]) & (r.t < pulse[1])
+            rec_rows.append(
+                {
+                    "run": f"pulse {extra.tolist()}, {label}",
+                    "max position error in the pulse [m]": float(_position_error(r)[during].max()),
+                    "max position error after it [m]": float(_position_error(r)[r.t >= pulse[1]].max()),
+                    "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
+                    "back below 1 cm after the pulse [s]": recovery_time(r, pulse[1]),
+                }
+            )
+    _figure_recovery(recovery, out_dir / "actuators_recovery.png", (window[0], window[1], PULSE[2]))
 
-    # The lab preset through the actuator model and allocation.
+    # The lab preset: through the actuator model and allocation (the preset), with the tau
+    # box only, and with the paper's gains through the actuators.
     lab_rows = []
-    for act in (False, True):
-        r = _run(lab_scenario(), LAB_LIMITS["magnitude"], True, duration, actuators=act)
-        row = _row(f"lab preset{' through the actuators' if act else ''}", r, LAB_LIMITS["magnitude"])
+    for label, sc in (
+        ("lab preset (through the actuators)", lab_scenario()),
+        ("lab preset, τ box only", lab_scenario(actuators=False)),
+        ("lab preset with the paper's gains", lab_scenario(gains=Gains())),
+    ):
+        r = _run(sc, LAB_LIMITS["magnitude"], True, duration, actuators=sc.actuators)
+        row = _row(label, r, LAB_LIMITS["magnitude"])
+        row["below 1 cm from [s]"] = recovery_time(r, 0.0)
         row["max abs(τ_applied − τ) after 20 s"] = float(np.abs(r.tau_applied - r.tau)[r.t >= AFTER].max())
         lab_rows.append(row)
 
@@ -214,15 +225,16 @@ def run(out_dir: Path, quick: bool = False) -> str:
             "![infeasible limits](actuators_infeasible.png)",
             "",
             (
-                "Recovery: lab preset ((50)/30, limits [8, 3, 2]) with an extra body force "
-                f"{pulse[2].tolist()} from {pulse[0]:g} s to {pulse[1]:g} s (beyond the sway and yaw authority)."
+                "Recovery: the lab preset (through CS2's actuators, (50)/50, lab gains) with an extra body force "
+                f"from {window[0]:g} s to {window[1]:g} s beyond the sway and yaw authority."
             ),
             "",
             _table(rec_rows),
             "",
             "![recovery](actuators_recovery.png)",
             "",
-            "The lab preset, saturation-aware, with the τ box only and driven through CyberShip II's actuators:",
+            "The lab preset (shipbs.lab_scenario(): (50)/50, lab gains, saturation-aware, driven through "
+            "CyberShip II's actuators), with the τ box only, and with the paper's gains:",
             "",
             _table(lab_rows),
             "",

@@ -40,7 +40,7 @@ SWEEP_KEYS = {
     "workers": "number of workers (default: all cores)",
     "vessel": "'cybership2' (default) or 'cybership2_skjetne2004'",
     "max_runs": "refuse a sweep of more runs than this before building it (default 100000)",
-    "scenario": "'paper' (default) or 'lab' (shipbs.actuators.lab_scenario: limits, saturation-aware, (50)/30)",
+    "scenario": "'paper' (default) or 'lab' (shipbs.actuators.lab_scenario: CS2 actuators, lab gains, saturation-aware, (50)/50)",
 }
 PLOT_KEYS = {"metric": "the table column on the y axis of the error plots", "log": "log y axis (default true)"}
 TABLES = ("sweep", "base", "grid", "random", "runs", "plots")

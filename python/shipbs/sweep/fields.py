@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from ..actuators import LAB_DISTURBANCE_SCALE
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
 from ..simulation import CONTROLLERS, NOISE_GENERATORS, noise_per_signal
@@ -222,7 +223,7 @@ def _number(value: Any, name: str) -> float:
 def _scaled_disturbance(spec: Any, scale: float) -> Any:
     if not math.isfinite(scale):
         raise ValueError(f"disturbance_scale must be finite, got {scale!r}")
-    presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": 1.0 / 30.0}
+    presets = {"paper": 1.0, "paper_tenth": 0.1, "paper_lab": LAB_DISTURBANCE_SCALE}
     if isinstance(spec, str) and spec in presets:
         return _core.PaperDisturbance(presets[spec] * scale)  # (50) times the factor
     if spec is None or (isinstance(spec, str) and spec == "zero"):
