@@ -29,8 +29,9 @@ ActuatorSystem = _core.ActuatorSystem
 DAMPING_SHARE = 0.25
 # Chosen: the filter's acceleration limit is this multiple of tau_max / M_ii (what is not
 # delivered is taken up by the deficit in the compensator). 0.5 on the lab preset: below
-# 1 cm at 20 s; 1: 21 s and tau_demand 1.6x the limit; 3 (the earlier default) made the
-# transient ask for 2.8x.
+# 1 cm at 21.5 s, tau_demand <= 1.54x the limit; 1: 22.5 s and 2.1x; 0.3: 18.6 s and 1.22x,
+# but the paper's transient with feasible limits [8, 6, 6] then lasts beyond 20 s (z1
+# 0.064 m at 20 s against 7.6e-9 m with 0.5). 3 (the earlier default) asked for 2.8x.
 ACCELERATION_FACTOR = 0.5
 # Without a magnitude limit there is nothing to size beta_max from.
 _UNLIMITED = math.inf
