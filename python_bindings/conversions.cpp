@@ -191,6 +191,14 @@ const std::vector<std::pair<const char*, EstimatorKind>>& estimator_kind_names()
         {to_string(EstimatorKind::PassiveObserver), EstimatorKind::PassiveObserver}};
     return names;
 }
+const std::vector<std::pair<const char*, PathPosition>>& path_position_names() {
+    static const std::vector<std::pair<const char*, PathPosition>> names{
+        {"measured", PathPosition::Measured}, {"virtual_target", PathPosition::VirtualTarget}};
+    return names;
+}
+PathPosition from_text(const std::string& s, const std::string& name, PathPosition*) {
+    return parse(path_position_names(), s, name);
+}
 const char* to_text(WaveSpectrum s) { return text_of(wave_spectrum_names(), s); }
 const char* to_text(EstimatorKind k) { return text_of(estimator_kind_names(), k); }
 WaveSpectrum from_text(const std::string& s, const std::string& name, WaveSpectrum*) {

@@ -81,6 +81,8 @@ const char* to_text(shipbs::WaveSpectrum s);
 const char* to_text(shipbs::EstimatorKind k);
 shipbs::WaveSpectrum from_text(const std::string& s, const std::string& name, shipbs::WaveSpectrum*);
 shipbs::EstimatorKind from_text(const std::string& s, const std::string& name, shipbs::EstimatorKind*);
+const std::vector<std::pair<const char*, shipbs::PathPosition>>& path_position_names();
+shipbs::PathPosition from_text(const std::string& s, const std::string& name, shipbs::PathPosition*);
 // The names of each named enum, by type: names_of((E*)nullptr).
 inline const auto& names_of(shipbs::Discretization*) { return discretization_names(); }
 inline const auto& names_of(shipbs::Integrator*) { return integrator_names(); }

@@ -130,23 +130,34 @@ void bind_missions(py::module_& m) {
     py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.");
     py::class_<PathFollowingReference, FeedbackReference>(
         m, "PathFollowingReference", "LOS guidance through the reference model: a heading-and-speed reference.")
-        .def(py::init([](const LosGuidance& g, double h, const py::object& model, const py::kwargs& changes) {
-                 return std::make_unique<PathFollowingReference>(g.params(),
-                                                                 changed<ReferenceModelParams>(model, changes), h);
+        .def(py::init([](const LosGuidance& g, double h, const py::object& model, const std::string& position,
+                         const py::kwargs& changes) {
+                 return std::make_unique<PathFollowingReference>(
+                     g.params(), changed<ReferenceModelParams>(model, changes), h,
+                     shipbs_py::from_text(position, "position", static_cast<PathPosition*>(nullptr)));
              }),
-             py::arg("guidance"), py::arg("h"), py::arg("model") = py::none(),
+             py::arg("guidance"), py::arg("h"), py::arg("model") = py::none(), py::arg("position") = "measured",
              "Axis 0 of the reference model (a ReferenceModelParams, changed by keyword: omega=...) filters the\n"
-             "speed, axis 2 the heading (axis 1 unused).")
+             "speed, axis 2 the heading (axis 1 unused). position: 'measured' (eta_d's position is the measured\n"
+             "one) or 'virtual_target' (a target sailing eta_d' from the initial position, docs/missions.md).")
         .def("reset", &PathFollowingReference::reset, py::arg("eta0"))
         .def(
             "update",
-            [](PathFollowingReference& r, double t, const Vec3& eta) {
+            [](PathFollowingReference& r, double t, const Vec3& eta, const Vec3& nu) {
                 ReferenceSample s;
-                r.update(t, eta, s);
+                r.update(t, eta, nu, s);
                 return sample_tuple(s);
             },
-            py::arg("t"), py::arg("eta_measured"))
-        .def_property_readonly("command", [](const PathFollowingReference& r) { return command_dict(r.command()); });
+            py::arg("t"), py::arg("eta_measured"), py::arg("nu_measured") = Vec3::Zero())
+        .def_property_readonly("command", [](const PathFollowingReference& r) { return command_dict(r.command()); })
+        .def_property_readonly("position", [](const PathFollowingReference& r) {
+            for (const auto& [text, value] : shipbs_py::path_position_names())
+                if (value == r.position()) return std::string(text);
+            return std::string("unknown");
+        });
+    py::list positions;
+    for (const auto& p : shipbs_py::path_position_names()) positions.append(p.first);
+    m.attr("PATH_POSITIONS") = py::tuple(positions);
     py::class_<SetpointReference, FeedbackReference>(m, "SetpointReference",
                                                      "Set-points from given times on, through the reference model.")
         .def(py::init([](const std::vector<double>& times, const Eigen::MatrixXd& setpoints, double h,

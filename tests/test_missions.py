@@ -66,18 +66,46 @@ def test_every_controller_completes_the_trajectory_mission(controller: str) -> N
     assert max(m["steady_cross_track"]) < 0.01
 
 
-@pytest.mark.parametrize("controller", ("traditional", "nonsingular", "paper_literal"))
-def test_path_following_completes_with_every_nonsingular_law(controller: str) -> None:
-    r = mission.run(goal(), controller=controller)
+PATH_FOLLOWING_EXAMPLES = [
+    p for p in sorted(EXAMPLES.glob("*.toml")) if mission.load(p)["mission"]["mode"] == "path_following"
+]
+
+
+@pytest.mark.parametrize("controller", CONTROLLERS)
+@pytest.mark.parametrize("path", PATH_FOLLOWING_EXAMPLES, ids=lambda p: p.stem)
+def test_every_law_completes_every_path_following_example(controller: str, path: pathlib.Path) -> None:
+    r = mission.run(mission.load(path), controller=controller)
     assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
-    assert r.metrics["finished"]
+    assert r.metrics["finished"] and not r.metrics["plant_diverged"]
+    assert max(r.metrics["steady_cross_track"]) < 0.01
+    # "auto": the virtual target for the singular law only
+    assert r.metrics["path_position"] == ("virtual_target" if controller == "singular" else "measured")
+
+
+@pytest.mark.parametrize("method", ("ilos", "alos"))
+def test_the_singular_law_meets_the_cross_track_goal_behind_the_virtual_target(method: str) -> None:
+    r = mission.run(goal(method=method), controller="singular")
+    assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
+    assert r.metrics["finished"] and max(r.metrics["steady_cross_track"]) < 0.01
     assert np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12)
 
 
-def test_singular_law_cannot_follow_a_heading_and_speed_reference() -> None:
-    # The path-following reference holds z1 = 0 in x, y; (47)'s alpha' has |z1|^(gamma - 1).
-    r = mission.run(goal(), controller="singular", duration=5.0)
+def test_singular_law_cannot_follow_the_measured_position_reference() -> None:
+    # With position = "measured" eta_d holds z1 = 0 in x, y; (47)'s alpha' has |z1|^(gamma - 1).
+    cfg = goal()
+    cfg["guidance"]["position"] = "measured"
+    r = mission.run(cfg, controller="singular", duration=5.0)
     assert set(r.metrics["status_counts"]) == {"NonFiniteOutput"}
+
+
+def test_a_virtual_target_removes_the_los_crab_offset_so_auto_keeps_it_for_the_others() -> None:
+    # Behind the virtual target every law tracks a position: plain LOS no longer crabs (measured
+    # 5e-6 m on leg 1 against 0.35 m), the contrast that ILOS/ALOS exist for is gone.
+    cfg = goal(method="los")
+    cfg["guidance"]["position"] = "virtual_target"
+    steady = mission.run(cfg).metrics["steady_cross_track"]
+    assert max(steady) < 0.01
+    assert mission.run(goal(method="los")).metrics["steady_cross_track"][0] > 0.3
 
 
 def _spectrum_by_hand(w: np.ndarray, kind: str, Hs: float, w0: float, gamma: float = 3.3) -> np.ndarray:
@@ -140,7 +168,8 @@ def test_every_example_mission_runs(path: pathlib.Path) -> None:
 
 def test_study_quick_returns_its_tables_and_figures(tmp_path: pathlib.Path) -> None:
     md = study.run(tmp_path, quick=True)
-    assert "| ALOS |" in md and "| singular | path_following | NonFiniteOutput" in md
+    assert "| ALOS |" in md and "| singular | path_following (measured) | NonFiniteOutput" in md
+    assert "| singular | path_following (virtual_target) | Ok" in md
     for name in ("missions_guidance.png", "missions_waves.png", "goal_alos/mission.png"):
         assert (tmp_path / name).stat().st_size > 10_000
 
@@ -180,6 +209,7 @@ def test_custom_vessel_from_the_file() -> None:
         ({"mission": {"mode": "trajectory"}}, "route.waypoints"),
         ({"guidance": {"method": "x"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.method"),
         ({"guidance": {"lookahed": 1}}, "lookahed"),
+        ({"guidance": {"position": "carrot"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.position"),
         ({"environment": {"waves": {"spectrum": "bretschneider"}}}, "environment.waves.spectrum"),
         ({"mission": {"eta0": [0, 0]}}, "mission.eta0"),
         ({"sea": {}}, "unknown section"),

@@ -115,7 +115,7 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     if (config_.environment.velocity_through_water) input_.nu -= current_.body_velocity(t, x_.eta[2]);
     if (config_.wrap_measured_heading) input_.eta[2] = ssa(input_.eta[2]);
     if (feedback_)
-        feedback_->update(t, input_.eta, input_.reference);
+        feedback_->update(t, input_.eta, input_.nu, input_.reference);
     else
         input_.reference = reference_.at(t);
     if (controller_.params().use_true_disturbance) input_.d_true = disturbance_.at(t);

@@ -112,6 +112,46 @@ TEST_CASE("path-following reference: heading and speed through the model, positi
     CHECK(s.eta_dot.head<2>().norm() == doctest::Approx(0.15).epsilon(0.02));  // the leg speed reached
 }
 
+TEST_CASE("path-following reference, virtual target: starts in the vessel's state and integrates eta_d'") {
+    ReferenceModelParams m;
+    const double h = 0.05;
+    PathFollowingReference ref(diagonal_leg(LosMethod::Los), m, h, PathPosition::VirtualTarget);
+    const Vec3 eta0(0.3, -0.2, 0.4), nu0(0.05, -0.02, 0.0);
+    ref.reset(eta0);
+    ReferenceSample s, prev;
+    REQUIRE(ref.update(0.0, eta0, nu0, s) == Status::Ok);
+    // z1 = 0 and z1' = R nu - eta_d' = 0 in x, y at the start (by hand: R(0.4) nu0)
+    CHECK(s.eta.head<2>() == eta0.head<2>());
+    CHECK(s.eta_dot[0] == doctest::Approx(std::cos(0.4) * 0.05 + std::sin(0.4) * 0.02).epsilon(1e-12));
+    CHECK(s.eta_dot[1] == doctest::Approx(std::sin(0.4) * 0.05 - std::cos(0.4) * 0.02).epsilon(1e-12));
+    CHECK(s.eta_ddot[0] == doctest::Approx(-m.omega[0] * s.eta_dot[0]).epsilon(1e-12));  // U_d' = 0 at rest
+    Vec3 sum = eta0;  // trapezoidal sum of eta_d', by hand
+    double worst_derivative = 0.0;
+    for (int k = 1; k < 2000; ++k) {
+        prev = s;
+        // The "vessel" sails exactly on the target (perfect tracking): the guidance then steers
+        // the target itself onto the path.
+        REQUIRE(ref.update(k * h, s.eta, Vec3::Zero(), s) == Status::Ok);
+        sum.head<2>() += 0.5 * h * (prev.eta_dot.head<2>() + s.eta_dot.head<2>());
+        CHECK(s.eta[0] == doctest::Approx(sum[0]).epsilon(1e-12));
+        CHECK(s.eta[1] == doctest::Approx(sum[1]).epsilon(1e-12));
+        // central difference of eta_d' against eta_d'' (O(h^2))
+        worst_derivative = std::max(
+            worst_derivative,
+            ((s.eta_dot - prev.eta_dot) / h - 0.5 * (s.eta_ddot + prev.eta_ddot)).head<2>().cwiseAbs().maxCoeff());
+    }
+    CHECK(worst_derivative < 1e-3);
+    // On the diagonal leg (y = x) after 100 s: the target is on the path, at the leg speed.
+    CHECK(std::abs(s.eta[1] - s.eta[0]) / std::sqrt(2.0) < 1e-3);
+    CHECK(s.eta_dot.head<2>().norm() == doctest::Approx(0.15).epsilon(0.01));
+    // A measured velocity that is not finite: the last reference, NonFiniteInput, no state change.
+    const ReferenceSample before = s;
+    CHECK(ref.update(2000 * h, s.eta, Vec3(std::nan(""), 0.0, 0.0), s) == Status::NonFiniteInput);
+    CHECK(s.eta == before.eta);
+    CHECK_THROWS_AS(PathFollowingReference(diagonal_leg(LosMethod::Los), m, h, static_cast<PathPosition>(7)),
+                    InvalidParameter);
+}
+
 TEST_CASE("set-point reference: the schedule switches the model input at the given times") {
     ReferenceModelParams m;
     const double h = 0.1;

@@ -17,6 +17,7 @@ from .. import _core
 MODES = ("trajectory", "path_following", "setpoints")
 CONTROLLERS = _core.CONTROLLERS
 METHODS = ("los", "ilos", "alos")
+POSITIONS = ("auto", *_core.PATH_POSITIONS)
 SPECTRA = _core.WAVE_SPECTRA
 
 
@@ -48,6 +49,9 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "gamma": 0.075,
         "acceptance_radius": 0.5,
         "along_track_switching": True,
+        # where eta_d's position comes from: "measured", "virtual_target", or "auto" (the
+        # virtual target for the singular law, which cannot follow z1 = 0; docs/missions.md)
+        "position": "auto",
     },
     # The keys of these sections are the fields of the C++ structs, with their defaults.
     "reference_model": {**_defaults(_core.ReferenceModelParams), "omega": [0.25, 0.25, 1.0]},
@@ -124,6 +128,7 @@ def from_dict(raw: Mapping[str, Any], source: pathlib.Path | None = None) -> Mis
     _choice(m["mode"], MODES, "mission.mode")
     _choice(m["controller"], CONTROLLERS, "mission.controller")
     _choice(s["guidance"]["method"], METHODS, "guidance.method")
+    _choice(s["guidance"]["position"], POSITIONS, "guidance.position")
     _choice(s["waves"]["spectrum"], SPECTRA, "environment.waves.spectrum")
     for key in ("dt",):
         if not (isinstance(m[key], (int, float)) and m[key] > 0):

@@ -120,7 +120,9 @@ def run(
             acceptance_radius=g["acceptance_radius"],
             along_track_switching=g["along_track_switching"],
         )
-        feedback = _core.PathFollowingReference(guidance, dt, **model_kw)
+        feedback = _core.PathFollowingReference(
+            guidance, dt, position=path_position(g["position"], ctrl_name), **model_kw
+        )
         planned = _route_time(w, 40.0) * 1.2
     else:
         sp = cfg["setpoints"]
@@ -159,7 +161,20 @@ def run(
     if len(w):
         legs = arrays["guidance"][:, 1] if mode == "path_following" else None
         arrays["cross_track"] = cross_track_error(arrays["eta"], w, legs)
-    return MissionResult(cfg, arrays, _metrics(cfg, arrays, ctrl_name, method or g["method"]))
+    metrics = _metrics(cfg, arrays, ctrl_name, method or g["method"])
+    if isinstance(feedback, _core.PathFollowingReference):
+        metrics["path_position"] = feedback.position
+    return MissionResult(cfg, arrays, metrics)
+
+
+def path_position(position: str, controller: str) -> str:
+    """The PathFollowingReference position of a mission's guidance.position: "auto" is the
+    virtual target for the singular law (47), whose alpha' has |z1|^(gamma - 1) and so cannot
+    follow a reference that holds z1 = 0 in x and y, and the measured position otherwise (the
+    guidance then decides the path alone; docs/missions.md gives the measurements)."""
+    if position != "auto":
+        return position
+    return "virtual_target" if controller == "singular" else "measured"
 
 
 def environment(cfg: MissionConfig) -> _core.Environment:

@@ -93,14 +93,19 @@ def _controllers() -> str:
         "| controller | mode | statuses | max abs(tau) within [8, 2.5, 2] | steady cross-track max [m] |",
         "|---|---|---|---|---|",
     ]
-    for mode in ("trajectory", "path_following"):
-        for c in CONTROLLERS:
-            r = mission.run(goal_config(mode), controller=c)
-            m = r.metrics
-            st = ", ".join(f"{k} {v}" for k, v in m["status_counts"].items())
-            within = bool(np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12))
-            xte = max(m["steady_cross_track"]) if np.all(np.isfinite(m["steady_cross_track"])) else float("nan")
-            rows.append(f"| {c} | {mode} | {st} | {'yes' if within else 'no'} | {xte:.2g} |")
+    cases = [("trajectory", c, "auto") for c in CONTROLLERS]
+    cases += [("path_following", c, p) for p in ("measured", "virtual_target") for c in CONTROLLERS]
+    for mode, c, position in cases:
+        cfg = goal_config(mode)
+        cfg["guidance"]["position"] = position
+        # measured: the singular law fails at every sample (docs/missions.md); 5 s show it
+        r = mission.run(cfg, controller=c, duration=5.0 if (c, position) == ("singular", "measured") else None)
+        m = r.metrics
+        st = ", ".join(f"{k} {v}" for k, v in m["status_counts"].items())
+        within = bool(np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12))
+        xte = max(m["steady_cross_track"]) if np.all(np.isfinite(m["steady_cross_track"])) else float("nan")
+        label = mode if mode == "trajectory" else f"{mode} ({position})"
+        rows.append(f"| {c} | {label} | {st} | {'yes' if within else 'no'} | {xte:.2g} |")
     return "\n".join(rows)
 
 
