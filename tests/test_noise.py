@@ -20,11 +20,12 @@ def test_robust_preset_follows_the_documented_formula():
     )
     np.testing.assert_allclose(g.l1, 1.5 * math.sqrt(9.0))
     np.testing.assert_allclose(g.l2, 1.1 * 9.0)
-    np.testing.assert_allclose(g.kappa1, 1.5 * math.sqrt(4.0))
     np.testing.assert_allclose(g.kappa2, 1.1 * 4.0)
+    np.testing.assert_allclose(g.kappa1, math.sqrt(1.1 * 4.0))  # linearised damping kappa1 / (2 sqrt(kappa2)) = 1/2
     chatter = (2e-3 * 1.0) ** (1 / (1 - 0.6))  # (h s1)^(1/(1-gamma))
     np.testing.assert_allclose(g.linear_zone1, chatter)
-    np.testing.assert_allclose(g.adaptive_zone_gain, 10.0)
+    np.testing.assert_allclose(g.adaptive_zone_gain, 40.0)
+    np.testing.assert_allclose(g.adaptive_zone_filter_gain, 3.0)  # filter zone: 3 x the alpha noise (S-9)
     np.testing.assert_allclose(g.adaptive_zone_max_sigma, [1e-3, 1e-3, 2e-3])  # position, position, heading
     assert g.derivative == "integral" and g.filter_kind == "levant"
     paper = shipbs.Gains()
@@ -37,6 +38,7 @@ def test_paper_gains_stay_the_default():
     assert p["filter_kind"] == "levant" and p["derivative"] == "sliding" and p["schedule_time"] == 0.0
     np.testing.assert_array_equal(p["linear_zone1"], 0.0)
     np.testing.assert_array_equal(p["adaptive_zone_gain"], 0.0)
+    np.testing.assert_array_equal(p["adaptive_zone_filter_gain"], 0.0)
     np.testing.assert_array_equal(p["l2"], 4000.0)
     np.testing.assert_array_equal(p["kappa1"], 20.0)
 

@@ -200,9 +200,11 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     out.xi2 = next.compensator.xi2;
     out.omega1 = out.z1 - out.xi1;  // (28)
     Vec3 zone1 = p.linear_zone1;
+    Vec3 filter_zone = Vec3::Zero();
     if (adaptive_zone_) {  // (S-8): the zone follows the measured noise, capped by the declared one
-        const Vec3& sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h);
-        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
+        const Vec3 sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h).cwiseMin(p.adaptive_zone.max_sigma);
+        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma));
+        filter_zone = shipbs::filter_zone(p.adaptive_zone, sigma, zone1, p.k1, p.s1, p.gamma);  // (S-9)
     }
     out.alpha = Rt * (-p.k1.cwiseProduct(out.z1) + ref.eta_dot -
                       p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
@@ -214,7 +216,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         out.beta_dot.setZero();
     } else {
         FilterOutput f;
-        if (filter_.advance(law_.filter, out.alpha, h, next.filter, f) != Status::Ok)  // (S-2)
+        if (filter_.advance(law_.filter, out.alpha, h, filter_zone, next.filter, f) != Status::Ok)  // (S-2)
             return Status::NonFiniteOutput;
         if (sat.enabled) f = limit_command(sat, law_.beta_limited, law_.filter.beta, f, h);  // SPEC §12
         out.beta = f.beta;

@@ -46,7 +46,8 @@ Status LevantDifferentiator::initial_state(const Vec3& alpha0, State& s) const n
     return Status::Ok;
 }
 
-void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h, FilterOutput& y) const noexcept {
+void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h, const Vec3& zone,
+                                          FilterOutput& y) const noexcept {
     const LevantDifferentiatorParams& p = params_;
     Vec3 l1 = p.l1, l2 = p.l2;
     if (p.schedule_time > 0.0 && x.elapsed < p.schedule_time) {
@@ -60,7 +61,7 @@ void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h,
     const bool integral = p.derivative == DerivativeEstimate::Integral;
     if (p.discretization == Discretization::Implicit) {
         for (int i = 0; i < 3; ++i) {
-            y.beta_dot[i] = detail::super_twisting_implicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h);
+            y.beta_dot[i] = detail::super_twisting_implicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h, zone[i]);
             if (integral) y.beta_dot[i] = x.w[i];
         }
         y.beta = x.beta;
@@ -68,7 +69,7 @@ void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h,
         y.beta = x.beta;
         for (int i = 0; i < 3; ++i) {
             const double w_before = x.w[i];
-            y.beta_dot[i] = detail::super_twisting_explicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h);
+            y.beta_dot[i] = detail::super_twisting_explicit(x.beta[i], x.w[i], alpha[i], 0.0, l1[i], l2[i], h, zone[i]);
             if (integral) y.beta_dot[i] = w_before;
         }
     }
@@ -76,12 +77,17 @@ void LevantDifferentiator::advance_levant(State& x, const Vec3& alpha, double h,
 
 Status LevantDifferentiator::advance(const State& s, const Vec3& alpha, double h, State& next,
                                      FilterOutput& out) const noexcept {
+    return advance(s, alpha, h, Vec3::Zero(), next, out);
+}
+
+Status LevantDifferentiator::advance(const State& s, const Vec3& alpha, double h, const Vec3& zone, State& next,
+                                     FilterOutput& out) const noexcept {
     if (!(std::isfinite(h) && h > 0.0)) return Status::InvalidTimeStep;
     if (!alpha.allFinite()) return Status::NonFiniteInput;
     State x = s;
     FilterOutput y;
     switch (params_.kind) {
-        case CommandFilterKind::Levant: advance_levant(x, alpha, h, y); break;
+        case CommandFilterKind::Levant: advance_levant(x, alpha, h, zone, y); break;
         case CommandFilterKind::SecondOrder:  // (S-6) on alpha: z0 = beta, z1 = w
             for (int i = 0; i < 3; ++i) {
                 const double b = x.beta[i] + h * x.w[i] + h * h * x.z2[i] - alpha[i];

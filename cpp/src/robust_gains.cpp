@@ -26,10 +26,11 @@ ControllerParams robust_gains(const RobustGainInputs& in) {
     p.filter.l1 = Vec3::Constant(kLevantC1 * std::sqrt(L));
     p.filter.l2 = Vec3::Constant(kLevantC2 * L);
     p.filter.derivative = DerivativeEstimate::Integral;
-    p.observer.kappa1 = Vec3::Constant(kLevantC1 * std::sqrt(D));
     p.observer.kappa2 = Vec3::Constant(kLevantC2 * D);
+    p.observer.kappa1 = p.observer.kappa2.cwiseSqrt();  // linearised damping 1/2 (docs/noise.md)
     for (int i = 0; i < 3; ++i) p.linear_zone1[i] = std::pow(in.h * p.s1[i], 1.0 / (1.0 - p.gamma));
     p.adaptive_zone.gain = Vec3::Constant(kZoneNoiseGain);
+    p.adaptive_zone.filter_gain = Vec3::Constant(kFilterZoneGain);
     p.adaptive_zone.max_sigma = Vec3(in.noise.position, in.noise.position, in.noise.heading);
     return p;
 }

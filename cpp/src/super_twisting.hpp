@@ -16,11 +16,26 @@ namespace shipbs::detail {
 // With b = a - x - h (w + f): |b| <= h^2 l2 gives x+ = a exactly (sliding);
 // otherwise x+ - a = -sign(b) s^2 with s^2 + h l1 s + h^2 l2 = |b|.
 // Updates x and w; returns the derivative estimate x' = (x+ - x) / h.
-inline double super_twisting_implicit(double& x, double& w, double a, double f, double l1, double l2,
-                                      double h) noexcept {
+//
+// With a linear zone of width zone > 0 (SPEC §11, docs/noise.md), sig^1/2(e) and Sign(e) are
+// the chords e / sqrt(zone) and e / zone for |e| < zone: inside it the step is a linear
+// second-order filter (omega^2 = l2 / zone, 2 zeta omega = l1 / sqrt(zone)), solved exactly,
+//   e+ = -b / (1 + h l1 / sqrt(zone) + h^2 l2 / zone),  valid for |b| <= zone + h l1 sqrt(zone) + h^2 l2;
+// outside it the step above. zone = 0 is the step above bit for bit.
+inline double super_twisting_implicit(double& x, double& w, double a, double f, double l1, double l2, double h,
+                                      double zone = 0.0) noexcept {
     const double b = a - x - h * (w + f);
     const double h2l2 = h * h * l2;
-    if (std::abs(b) <= h2l2) {
+    if (zone > 0.0) {
+        const double root = std::sqrt(zone);
+        if (std::abs(b) <= zone + h * l1 * root + h2l2) {
+            const double e = -b / (1.0 + h * l1 / root + h2l2 / zone);  // x+ - a, inside the zone
+            w -= h * l2 * e / zone;
+            const double x_dot = f + w - l1 * e / root;
+            x += h * x_dot;
+            return x_dot;
+        }
+    } else if (std::abs(b) <= h2l2) {
         const double x_dot = (a - x) / h;
         w += b / h;
         x = a;
@@ -42,12 +57,14 @@ inline double super_twisting_implicit(double& x, double& w, double a, double f, 
 }
 
 // Forward Euler from the current values; returns x' evaluated before the update.
-inline double super_twisting_explicit(double& x, double& w, double a, double f, double l1, double l2,
-                                      double h) noexcept {
+// With zone > 0, the chords of the linear zone above for |x - a| < zone.
+inline double super_twisting_explicit(double& x, double& w, double a, double f, double l1, double l2, double h,
+                                      double zone = 0.0) noexcept {
     const double e = x - a;
-    const double x_dot = f - l1 * sig_half(e) + w;
+    const bool inside = std::abs(e) < zone;
+    const double x_dot = f - l1 * (inside ? e / std::sqrt(zone) : sig_half(e)) + w;
     x += h * x_dot;
-    w -= h * l2 * sign(e);
+    w -= h * l2 * (inside ? e / zone : sign(e));
     return x_dot;
 }
 

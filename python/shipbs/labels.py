@@ -121,6 +121,7 @@ FIELDS = {
     "adaptive_zone_gain": "zone / measured noise",
     "adaptive_zone_max_sigma": "declared noise std (zone cap)",
     "noise_time_constant": "noise estimate time constant [s]",
+    "adaptive_zone_filter_gain": "filter zone / alpha noise",
     "schedule_time": "filter gain schedule time [s]",
     "max_period": "largest accepted sample period [s]",
     "l1_initial": r"initial filter gain $l_1$",

@@ -2,7 +2,8 @@
 // computation: the implicit second-order differentiator (S-6) against the analytic
 // derivative of a known signal, with and without bounded noise, and its implicit equation;
 // the integral output of the Levant filter; Farrell's linear filter (S-7) against a 2x2
-// linear solve; the linear zone; the robust preset's formula.
+// linear solve; the linear zone of sig^gamma and of the Levant filter (S-9); the robust
+// preset's formula.
 #include <doctest/doctest.h>
 
 #include <Eigen/LU>
@@ -120,6 +121,66 @@ TEST_CASE("linear command filter is backward Euler of (S-7)") {
     }
 }
 
+TEST_CASE("Levant filter with a linear zone: a linear implicit step inside, (S-2) outside, (S-2) at zone 0") {
+    LevantDifferentiatorParams p;
+    p.l1 = Vec3::Constant(3.0);
+    p.l2 = Vec3::Constant(4.4);
+    p.derivative = DerivativeEstimate::Integral;
+    LevantDifferentiator filter(p);
+    const double h = 1e-3, zone = 0.01;
+    std::mt19937_64 rng(13);
+    std::normal_distribution<double> n(0.0, 1.0);
+    LevantDifferentiator::State s, zoned, plain;
+    REQUIRE(filter.initial_state(Vec3::Constant(0.2), s) == Status::Ok);
+    int inside = 0, outside = 0;
+    for (int k = 1; k <= 5000; ++k) {
+        // A smooth command with noise of std 4e-3 and, now and then, a jump out of the zone.
+        const double a = 0.2 + 0.1 * std::sin(k * h) + 4e-3 * n(rng) + (k % 500 == 0 ? 0.05 : 0.0);
+        FilterOutput y0, y1, yz;
+        REQUIRE(filter.advance(s, Vec3::Constant(a), h, plain, y0) == Status::Ok);
+        REQUIRE(filter.advance(s, Vec3::Constant(a), h, Vec3::Zero(), zoned, y1) == Status::Ok);
+        CHECK(plain.beta == zoned.beta);  // zone 0: the paper's step bit for bit
+        CHECK(plain.w == zoned.w);
+        REQUIRE(filter.advance(s, Vec3::Constant(a), h, Vec3::Constant(zone), zoned, yz) == Status::Ok);
+        // Independent: backward Euler of beta' = w - l1 phi1(e), w' = -l2 phi0(e), e = beta+ - a.
+        const double e = zoned.beta[0] - a;
+        if (std::abs(e) < zone) {
+            ++inside;  // chords: phi1 = e / sqrt(zone), phi0 = e / zone: a 2x2 linear solve
+            const double k1 = p.l1[0] / std::sqrt(zone), k2 = p.l2[0] / zone;
+            Eigen::Matrix2d A;
+            A << 1.0 + h * k1, -h, h * k2, 1.0;
+            const Eigen::Vector2d x = A.lu().solve(Eigen::Vector2d(s.beta[0] + h * k1 * a, s.w[0] + h * k2 * a));
+            CHECK(zoned.beta[0] == doctest::Approx(x[0]).epsilon(1e-12));
+            CHECK(zoned.w[0] == doctest::Approx(x[1]).epsilon(1e-9));
+        } else {
+            ++outside;  // (S-2): the residuals of beta+ = beta + h (w+ - l1 sig^1/2(e)), w+ = w - h l2 sign(e)
+            const double sg = e > 0 ? 1.0 : -1.0;
+            CHECK(std::abs(zoned.w[0] - (s.w[0] - h * p.l2[0] * sg)) <= 1e-12);
+            CHECK(std::abs(zoned.beta[0] - (s.beta[0] + h * (zoned.w[0] - p.l1[0] * sg * std::sqrt(std::abs(e))))) <=
+                  1e-12);
+        }
+        CHECK(yz.beta_dot[0] == zoned.w[0]);  // integral output: w+
+        s = zoned;
+    }
+    CHECK(inside > 1000);
+    CHECK(outside > 5);
+}
+
+TEST_CASE("filter zone (S-9): filter_gain times the alpha noise of the position noise") {
+    AdaptiveZoneParams p;
+    p.filter_gain = Vec3(3.0, 3.0, 2.0);
+    const Vec3 sigma(1e-3, 2e-3, 5e-4), zone1(0.04, 0.08, 1e-6), k1 = Vec3::Constant(0.05), s1(1.0, 1.0, 2.0);
+    const Vec3 z = filter_zone(p, sigma, zone1, k1, s1, 0.6);
+    const double x = (0.05 + std::pow(0.04, -0.4)) * 1e-3, y = (0.05 + std::pow(0.08, -0.4)) * 2e-3;
+    CHECK(z[0] == doctest::Approx(3.0 * std::max(x, y)));  // surge and sway: the larger of x, y
+    CHECK(z[1] == doctest::Approx(3.0 * std::max(x, y)));
+    CHECK(z[2] == doctest::Approx(2.0 * (0.05 + 2.0 * std::pow(5e-4, -0.4)) * 5e-4));  // zone1 < sigma: chord at sigma
+    CHECK(filter_zone(p, Vec3::Zero(), Vec3::Zero(), k1, s1, 0.6) == Vec3::Zero());    // no noise, no zone, no NaN
+    AdaptiveZoneParams bad;
+    bad.filter_gain = Vec3(0.0, -1.0, 0.0);
+    CHECK(check(bad).parameter == "adaptive_zone.filter_gain[1]");
+}
+
 TEST_CASE("linear zone: sig^gamma outside, its chord inside, bit-identical at delta = 0") {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-3.0, 3.0);
@@ -169,11 +230,12 @@ TEST_CASE("robust preset: the documented formula") {
     CHECK(p.filter.l2[2] == doctest::Approx(1.1 * 9.0));
     CHECK(p.filter.derivative == DerivativeEstimate::Integral);
     CHECK(p.filter.kind == CommandFilterKind::Levant);
-    CHECK(p.observer.kappa1[1] == doctest::Approx(1.5 * 2.0));
     CHECK(p.observer.kappa2[1] == doctest::Approx(1.1 * 4.0));
-    CHECK(p.linear_zone1[0] == doctest::Approx(std::pow(2e-3, 2.5)));  // (h s1)^(1/(1-gamma))
+    CHECK(p.observer.kappa1[1] == doctest::Approx(std::sqrt(1.1 * 4.0)));  // damping 1/2: kappa1 = sqrt(kappa2)
+    CHECK(p.linear_zone1[0] == doctest::Approx(std::pow(2e-3, 2.5)));      // (h s1)^(1/(1-gamma))
     CHECK(p.linear_zone1[2] == doctest::Approx(std::pow(2e-3, 2.5)));
-    CHECK(p.adaptive_zone.gain == Vec3::Constant(10.0));
+    CHECK(p.adaptive_zone.gain == Vec3::Constant(40.0));
+    CHECK(p.adaptive_zone.filter_gain == Vec3::Constant(3.0));
     CHECK(p.adaptive_zone.max_sigma == Vec3(1e-3, 1e-3, 2e-3));  // declared position, position, heading
     CHECK(p.linear_zone2 == Vec3::Zero());
     CHECK(p.k1 == paper.k1);
@@ -191,6 +253,7 @@ TEST_CASE("robust preset: the documented formula") {
     CHECK(paper.filter.derivative == DerivativeEstimate::Sliding);
     CHECK(paper.filter.schedule_time == 0.0);
     CHECK(paper.adaptive_zone.gain == Vec3::Zero());
+    CHECK(paper.adaptive_zone.filter_gain == Vec3::Zero());
 }
 
 TEST_CASE("filter parameters are validated") {

@@ -75,6 +75,12 @@ public:
     // `out` as they were: InvalidTimeStep (h not finite or <= 0), NonFiniteInput
     // (alpha), NonFiniteOutput (the new state or the output would not be finite).
     Status advance(const State& s, const Vec3& alpha, double h, State& next, FilterOutput& out) const noexcept;
+    // The same with a linear zone of the Levant filter's sig^1/2 and sign terms, per component
+    // (super_twisting.hpp): a linear second-order filter for |beta - alpha| < zone. The
+    // nonsingular law sizes it from the measured noise (noise_level.hpp); 0 is the step above.
+    // The other kinds ignore it.
+    Status advance(const State& s, const Vec3& alpha, double h, const Vec3& zone, State& next,
+                   FilterOutput& out) const noexcept;
 
     // The held state, committed only on Ok.
     Status reset(const Vec3& alpha0) noexcept;
@@ -86,7 +92,7 @@ public:
     const LevantDifferentiatorParams& params() const noexcept { return params_; }
 
 private:
-    void advance_levant(State& x, const Vec3& alpha, double h, FilterOutput& y) const noexcept;
+    void advance_levant(State& x, const Vec3& alpha, double h, const Vec3& zone, FilterOutput& y) const noexcept;
 
     LevantDifferentiatorParams params_;
     State state_;

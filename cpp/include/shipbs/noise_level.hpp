@@ -16,9 +16,20 @@ struct AdaptiveZoneParams {
     Vec3 gain{Vec3::Zero()};       // zone = gain * min(sigma_hat, max_sigma); 0: off (the paper's law)
     Vec3 max_sigma{Vec3::Zero()};  // the declared noise std: the zone never opens wider than gain * this
     double time_constant = 1.0;    // of the moving average [s]
+    // Linear zone of the Levant command filter (S-9): filter_gain * the noise std of alpha; 0: off.
+    Vec3 filter_gain{Vec3::Zero()};
 };
 
 ParameterCheck check(const AdaptiveZoneParams& p);
+
+// The zone of the command filter (S-9), per body axis: filter_gain times the noise std that a
+// position noise `sigma` (per earth axis, already capped) puts on alpha through (26) inside the
+// zone `zone1` of sig^gamma(omega1), whose slope there is k1 + s1 max(zone1, sigma)^(gamma-1); surge and
+// sway take the larger of the x and y values (alpha is rotated into the body frame).
+// Inside it the filter is linear (super_twisting.hpp), so the noise no longer drives its
+// sign term: the random walk of w by h l2 per sample that the law feeds forward as M beta'.
+Vec3 filter_zone(const AdaptiveZoneParams& p, const Vec3& sigma, const Vec3& zone1, const Vec3& k1, const Vec3& s1,
+                 double gamma) noexcept;
 
 class NoiseLevelEstimator {
 public:

@@ -45,7 +45,8 @@ private:
     bool paper_literal_;
     LevantDifferentiator filter_;  // kernels: their states live in state_
     FilterErrorCompensator compensator_;
-    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
+    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0 ||
+                          params_.adaptive_zone.filter_gain.maxCoeff() > 0.0;
     State law_;
     State candidate_;  // of the sample being computed; commit() makes it law_
 };

@@ -92,6 +92,8 @@ struct FieldsOf<AdaptiveZoneParams> {
         f("adaptive_zone_max_sigma", &P::max_sigma,
           "the declared noise std: the zone never opens wider than gain * this");
         f("noise_time_constant", &P::time_constant, "time constant of the noise estimate [s] (S-8)");
+        f("adaptive_zone_filter_gain", &P::filter_gain,
+          "linear zone of the Levant filter: this * the noise std of alpha (S-9); 0: off");
     }
 };
 

@@ -40,20 +40,32 @@ def _options() -> list[tuple[str, str, Callable[[Any], Gains]]]:
     ]
 
 
+def previous_preset(sigma: float) -> Gains:
+    """The preset before the filter zone (S-9): zone 10 sigma, kappa1 = 1.5 sqrt(D), no filter zone."""
+    return Gains.robust(sigma).replace(
+        adaptive_zone_gain=10.0, adaptive_zone_filter_gain=0.0, kappa1=1.5 * math.sqrt(6.0 / 1.1)
+    )
+
+
 def _rejected() -> list[tuple[str, Gains]]:
-    """The options studied and not kept, each on top of the robust FTDO gains."""
+    """The options studied and not kept: variants of the preset, then the older options on top
+    of the previous preset's FTDO gains."""
     r = Gains.robust(1e-3)
-    ftdo = {"kappa1": r.kappa1, "kappa2": r.kappa2}
-    base = Gains().replace(**ftdo)
+    p = previous_preset(1e-3)
+    base = Gains().replace(kappa1=p.kappa1, kappa2=p.kappa2)
     lev = {"l1": 1.5 * 2.0, "l2": 1.1 * 4.0}
     return [
+        ("previous preset (zone 10σ, no filter zone)", p),
+        ("robust without the filter zone", r.replace(adaptive_zone_filter_gain=0.0)),
+        ("robust, FTDO kappa1 = 1.5 sqrt(D)", r.replace(kappa1=p.kappa1)),
+        ("robust, zone 10σ", r.replace(adaptive_zone_gain=10.0)),
         ("Levant L=4, z output", base.replace(**lev)),
         ("Levant L=4, w output, no zone", base.replace(**lev, derivative="integral")),
-        ("robust, scheduled L 3600->1", r.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
-        ("fixed zone 3e-3 on omega1, omega2", r.replace(adaptive_zone_gain=0.0, linear_zone1=3e-3, linear_zone2=3e-3)),
+        ("previous preset, scheduled L 3600->1", p.replace(l1=1.5, l2=1.1, schedule_time=5.0)),
+        ("fixed zone 3e-3 on omega1, omega2", p.replace(adaptive_zone_gain=0.0, linear_zone1=3e-3, linear_zone2=3e-3)),
         (
-            "robust with a fixed zone 10 sigma on psi",
-            r.replace(adaptive_zone_gain=0.0, linear_zone1=[_first(r.linear_zone1)] * 2 + [1e-2]),
+            "previous preset with a fixed zone 10 sigma on psi",
+            p.replace(adaptive_zone_gain=0.0, linear_zone1=[_first(p.linear_zone1)] * 2 + [1e-2]),
         ),
         ("second order, L=100", base.replace(filter_kind="second_order", lipschitz=100.0)),
         ("filtering, L=10", base.replace(filter_kind="filtering", lipschitz=10.0)),
@@ -240,18 +252,23 @@ def run(out_dir: Path, quick: bool = False) -> str:
 
 
 def goal_table(duration: float, quick: bool = False) -> list[str]:
-    """The goals of docs/noise.md for gains="robust" at sigma = 1e-3 on each case."""
+    """The goals of docs/noise.md for gains="robust" at sigma = 1e-3 on each case (and on the
+    paper case at 1e-4 and 1e-2), each with the previous preset's row below it."""
     sc = paper_scenario()
     v = sc.vessel
-    cases: list[tuple[str, Scenario, _core.VesselModel | None]] = [("paper", sc, None)]
+    cases: list[tuple[str, Scenario, _core.VesselModel | None, float]] = [("paper", sc, None, 1e-3)]
     if not quick:
         cases += [
-            ("one-tenth disturbance", sc.replace(disturbance="paper_tenth"), None),
-            ("plant M, D +20 %", sc, _core.VesselModel(v.M * 1.2, v.damping * 1.2)),
-            ("plant M, D −20 %", sc, _core.VesselModel(v.M * 0.8, v.damping * 0.8)),
-            ("other reference", sc.replace(reference=other_reference, eta0=np.array([-0.5, 0.6, 0.5])), None),
+            ("one-tenth disturbance", sc.replace(disturbance="paper_tenth"), None, 1e-3),
+            ("plant M, D +20 %", sc, _core.VesselModel(v.M * 1.2, v.damping * 1.2), 1e-3),
+            ("plant M, D −20 %", sc, _core.VesselModel(v.M * 0.8, v.damping * 0.8), 1e-3),
+            ("other reference", sc.replace(reference=other_reference, eta0=np.array([-0.5, 0.6, 0.5])), None, 1e-3),
+            ("paper, σ = 1e-4", sc, None, 1e-4),
+            ("paper, σ = 1e-2", sc, None, 1e-2),
         ]
-    robust = Gains.robust(1e-3)
+    presets: list[tuple[str, Callable[[float], Gains]]] = [("", Gains.robust)]
+    if not quick:
+        presets.append((" (previous preset)", previous_preset))
     lines = [
         (
             "| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
@@ -259,22 +276,24 @@ def goal_table(duration: float, quick: bool = False) -> list[str]:
         ),
         "|---|---|---|---|---|---|---|---|",
     ]
-    for name, scen, plant in cases:
-        noisy = metrics(_run("nonsingular", robust, 1e-3, duration, scen, plant))
-        clean = metrics(_run("nonsingular", robust, 0.0, duration, scen, plant))
-        trad = metrics(_run("traditional", Gains(), 1e-3, duration, scen, plant))
-        sing = metrics(_run("singular", Gains(), 1e-3, duration, scen, plant))
-        lines.append(
-            f"| {name} | {_v(noisy['tau_rms'] / clean['tau_rms'], '{:.2f}')} | "
-            f"{_v(noisy['tau_rate'] / trad['tau_rate'], '{:.2f}')} | "
-            f"{_v(noisy['max_error'] / sing['max_error'], '{:.2f}')} | {noisy['planar_rms']:.3g} | "
-            f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |"
-        )
+    for name, scen, plant, sigma in cases:
+        trad = metrics(_run("traditional", Gains(), sigma, duration, scen, plant))
+        sing = metrics(_run("singular", Gains(), sigma, duration, scen, plant))
+        for suffix, preset in presets:
+            gains = preset(sigma)
+            noisy = metrics(_run("nonsingular", gains, sigma, duration, scen, plant))
+            clean = metrics(_run("nonsingular", gains, 0.0, duration, scen, plant))
+            lines.append(
+                f"| {name}{suffix} | {_v(noisy['tau_rms'] / clean['tau_rms'], '{:.2f}')} | "
+                f"{_v(noisy['tau_rate'] / trad['tau_rate'], '{:.2f}')} | "
+                f"{_v(noisy['max_error'] / sing['max_error'], '{:.2f}')} | {noisy['planar_rms']:.3g} | "
+                f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |"
+            )
     lines += [
         "",
         (
-            "Goals: τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, noise-free "
-            "max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N."
+            "Goals (at σ = 1e-3): τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, "
+            "noise-free max error ≤ 1e-7 m, < 1 cm by 1.8 s, peak ≤ 55 N."
         ),
         "",
     ]
