@@ -166,6 +166,31 @@ TEST_CASE("Levant filter with a linear zone: a linear implicit step inside, (S-2
     CHECK(outside > 5);
 }
 
+TEST_CASE("Levant filter with a linear zone, explicit: forward Euler of the chords inside, of (S-2) outside") {
+    LevantDifferentiatorParams p;
+    p.l1 = Vec3::Constant(3.0);
+    p.l2 = Vec3::Constant(4.4);
+    p.discretization = Discretization::Explicit;
+    LevantDifferentiator filter(p);
+    const double h = 1e-3, zone = 0.01;
+    LevantDifferentiator::State s;
+    REQUIRE(filter.initial_state(Vec3::Zero(), s) == Status::Ok);
+    s.w = Vec3(0.1, -0.2, 0.3);
+    const Vec3 alpha(0.004, -0.02, 0.0);  // e = beta - alpha: -0.004 (inside), 0.02 (outside), 0 (inside)
+    LevantDifferentiator::State next;
+    FilterOutput out;
+    REQUIRE(filter.advance(s, alpha, h, Vec3::Constant(zone), next, out) == Status::Ok);
+    for (int i = 0; i < 3; ++i) {
+        const double e = s.beta[i] - alpha[i];
+        const bool inside = std::abs(e) < zone;
+        const double phi1 = inside ? e / std::sqrt(zone) : std::copysign(std::sqrt(std::abs(e)), e);
+        const double phi0 = inside ? e / zone : std::copysign(1.0, e);
+        CHECK(out.beta_dot[i] == doctest::Approx(s.w[i] - p.l1[i] * phi1));
+        CHECK(next.beta[i] == doctest::Approx(s.beta[i] + h * (s.w[i] - p.l1[i] * phi1)));
+        CHECK(next.w[i] == doctest::Approx(s.w[i] - h * p.l2[i] * phi0));
+    }
+}
+
 TEST_CASE("filter zone (S-9): filter_gain times the alpha noise of the position noise") {
     AdaptiveZoneParams p;
     p.filter_gain = Vec3(3.0, 3.0, 2.0);
