@@ -38,6 +38,18 @@ double derivative_error(LevantDifferentiatorParams p, double eps, double duratio
     return worst;
 }
 
+// The preset's filter gains at L = 4 (l1 = 3, l2 = 4.4) and a zone of the size it gets at
+// sigma = 1e-3 (S-9).
+LevantDifferentiatorParams zone_test_params(Discretization discretization, DerivativeEstimate derivative) {
+    LevantDifferentiatorParams p;
+    p.l1 = Vec3::Constant(3.0);
+    p.l2 = Vec3::Constant(4.4);
+    p.discretization = discretization;
+    p.derivative = derivative;
+    return p;
+}
+constexpr double kTestZone = 0.01;
+
 }  // namespace
 
 TEST_CASE("second-order implicit step solves its implicit equation") {
@@ -122,12 +134,9 @@ TEST_CASE("linear command filter is backward Euler of (S-7)") {
 }
 
 TEST_CASE("Levant filter with a linear zone: a linear implicit step inside, (S-2) outside, (S-2) at zone 0") {
-    LevantDifferentiatorParams p;
-    p.l1 = Vec3::Constant(3.0);
-    p.l2 = Vec3::Constant(4.4);
-    p.derivative = DerivativeEstimate::Integral;
+    const LevantDifferentiatorParams p = zone_test_params(Discretization::Implicit, DerivativeEstimate::Integral);
     LevantDifferentiator filter(p);
-    const double h = 1e-3, zone = 0.01;
+    const double h = 1e-3, zone = kTestZone;
     std::mt19937_64 rng(13);
     std::normal_distribution<double> n(0.0, 1.0);
     LevantDifferentiator::State s, zoned, plain;
@@ -167,12 +176,9 @@ TEST_CASE("Levant filter with a linear zone: a linear implicit step inside, (S-2
 }
 
 TEST_CASE("Levant filter with a linear zone, explicit: forward Euler of the chords inside, of (S-2) outside") {
-    LevantDifferentiatorParams p;
-    p.l1 = Vec3::Constant(3.0);
-    p.l2 = Vec3::Constant(4.4);
-    p.discretization = Discretization::Explicit;
+    const LevantDifferentiatorParams p = zone_test_params(Discretization::Explicit, DerivativeEstimate::Sliding);
     LevantDifferentiator filter(p);
-    const double h = 1e-3, zone = 0.01;
+    const double h = 1e-3, zone = kTestZone;
     LevantDifferentiator::State s;
     REQUIRE(filter.initial_state(Vec3::Zero(), s) == Status::Ok);
     s.w = Vec3(0.1, -0.2, 0.3);
