@@ -66,18 +66,46 @@ def test_every_controller_completes_the_trajectory_mission(controller: str) -> N
     assert max(m["steady_cross_track"]) < 0.01
 
 
-@pytest.mark.parametrize("controller", ("traditional", "nonsingular", "paper_literal"))
-def test_path_following_completes_with_every_nonsingular_law(controller: str) -> None:
-    r = mission.run(goal(), controller=controller)
+PATH_FOLLOWING_EXAMPLES = [
+    p for p in sorted(EXAMPLES.glob("*.toml")) if mission.load(p)["mission"]["mode"] == "path_following"
+]
+
+
+@pytest.mark.parametrize("controller", CONTROLLERS)
+@pytest.mark.parametrize("path", PATH_FOLLOWING_EXAMPLES, ids=lambda p: p.stem)
+def test_every_law_completes_every_path_following_example(controller: str, path: pathlib.Path) -> None:
+    r = mission.run(mission.load(path), controller=controller)
     assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
-    assert r.metrics["finished"]
+    assert r.metrics["finished"] and not r.metrics["plant_diverged"]
+    assert max(r.metrics["steady_cross_track"]) < 0.01
+    # "auto": the virtual target for the singular law only
+    assert r.metrics["path_position"] == ("virtual_target" if controller == "singular" else "measured")
+
+
+@pytest.mark.parametrize("method", ("ilos", "alos"))
+def test_the_singular_law_meets_the_cross_track_goal_behind_the_virtual_target(method: str) -> None:
+    r = mission.run(goal(method=method), controller="singular")
+    assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]
+    assert r.metrics["finished"] and max(r.metrics["steady_cross_track"]) < 0.01
     assert np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12)
 
 
-def test_singular_law_cannot_follow_a_heading_and_speed_reference() -> None:
-    # The path-following reference holds z1 = 0 in x, y; (47)'s alpha' has |z1|^(gamma - 1).
-    r = mission.run(goal(), controller="singular", duration=5.0)
+def test_singular_law_cannot_follow_the_measured_position_reference() -> None:
+    # With position = "measured" eta_d holds z1 = 0 in x, y; (47)'s alpha' has |z1|^(gamma - 1).
+    cfg = goal()
+    cfg["guidance"]["position"] = "measured"
+    r = mission.run(cfg, controller="singular", duration=5.0)
     assert set(r.metrics["status_counts"]) == {"NonFiniteOutput"}
+
+
+def test_a_virtual_target_removes_the_los_crab_offset_so_auto_keeps_it_for_the_others() -> None:
+    # Behind the virtual target every law tracks a position: plain LOS no longer crabs (measured
+    # 5e-6 m on leg 1 against 0.35 m), the contrast that ILOS/ALOS exist for is gone.
+    cfg = goal(method="los")
+    cfg["guidance"]["position"] = "virtual_target"
+    steady = mission.run(cfg).metrics["steady_cross_track"]
+    assert max(steady) < 0.01
+    assert mission.run(goal(method="los")).metrics["steady_cross_track"][0] > 0.3
 
 
 def _spectrum_by_hand(w: np.ndarray, kind: str, Hs: float, w0: float, gamma: float = 3.3) -> np.ndarray:
@@ -91,7 +119,7 @@ def _spectrum_by_hand(w: np.ndarray, kind: str, Hs: float, w0: float, gamma: flo
 @pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
 def test_wave_spectra_match_the_formulas_and_hold_hs(kind: str) -> None:
     w = np.linspace(0.05, 6.0, 20000)
-    S = _core.wave_spectrum(w, kind, 3.0, 0.7)
+    S = _core.wave_spectrum(w, spectrum=kind, significant_height=3.0, peak_frequency=0.7)
     assert np.allclose(S, _spectrum_by_hand(w, kind, 3.0, 0.7), rtol=1e-12, atol=0)
     assert 4 * math.sqrt(np.trapezoid(S, w)) == pytest.approx(3.0, rel=0.02)  # H_s = 4 sqrt(m0)
     assert w[np.argmax(S)] == pytest.approx(0.7, rel=1e-3)
@@ -100,8 +128,9 @@ def test_wave_spectra_match_the_formulas_and_hold_hs(kind: str) -> None:
 @pytest.mark.parametrize("kind", ("pierson_moskowitz", "jonswap"))
 def test_wave_motion_spectrum_peaks_at_w0_with_the_chosen_height(kind: str) -> None:
     Hs, w0, scale, h = 2.5, 0.6, 70.0, 0.02
-    ms = _core.wave_model_scale(kind, Hs, w0, scale)
-    wave = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11)
+    waves = _core.WaveMotionParams(spectrum=kind, significant_height=Hs, peak_frequency=w0, scale=scale)
+    ms = _core.wave_model_scale(waves)
+    wave = _core.WaveMotion(h, waves, rao=[1.0, 0.0, 0.0], seed=11)
     y = wave.sample(2**20)[:, 0]
     f, P = signal.welch(y, fs=1.0 / h, nperseg=2**13)
     omega, S = 2 * np.pi * f, P / (2 * np.pi)  # one-sided, per rad/s
@@ -139,7 +168,8 @@ def test_every_example_mission_runs(path: pathlib.Path) -> None:
 
 def test_study_quick_returns_its_tables_and_figures(tmp_path: pathlib.Path) -> None:
     md = study.run(tmp_path, quick=True)
-    assert "| ALOS |" in md and "| singular | path_following | NonFiniteOutput" in md
+    assert "| ALOS |" in md and "| singular | path_following (measured) | NonFiniteOutput" in md
+    assert "| singular | path_following (virtual_target) | Ok" in md
     for name in ("missions_guidance.png", "missions_waves.png", "goal_alos/mission.png"):
         assert (tmp_path / name).stat().st_size > 10_000
 
@@ -179,6 +209,7 @@ def test_custom_vessel_from_the_file() -> None:
         ({"mission": {"mode": "trajectory"}}, "route.waypoints"),
         ({"guidance": {"method": "x"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.method"),
         ({"guidance": {"lookahed": 1}}, "lookahed"),
+        ({"guidance": {"position": "carrot"}, "route": {"waypoints": [[0, 0, 1], [1, 0, 1]]}}, "guidance.position"),
         ({"environment": {"waves": {"spectrum": "bretschneider"}}}, "environment.waves.spectrum"),
         ({"mission": {"eta0": [0, 0]}}, "mission.eta0"),
         ({"sea": {}}, "unknown section"),
@@ -205,8 +236,14 @@ def test_bad_component_values_raise_value_error_naming_them() -> None:
 def test_environment_is_validated() -> None:
     import shipbs
 
-    with pytest.raises(ValueError, match="current.speed"):
-        shipbs.Environment(current_speed=-0.1)
+    with pytest.raises(ValueError, match=r"current.speed must be >= \|speed_amplitude\|.*-0.1"):
+        shipbs.Environment(current_speed=-0.1).check()
+    with pytest.raises(ValueError, match=r"environment.wave.significant_height.*-1"):
+        shipbs.simulate(duration=0.01, environment=shipbs.Environment(wave_significant_height=-1.0))
+    with pytest.raises(ValueError, match=r"wave.spectrum must be 'pierson_moskowitz' or 'jonswap', got 'x'"):
+        shipbs.Environment(wave_spectrum="x")
+    with pytest.raises(TypeError, match="environment must be a shipbs.Environment"):
+        shipbs.simulate(duration=0.01, environment={"current_speed": 0.05})
 
 
 def test_waypoint_trajectory_is_a_reference_for_simulate() -> None:

@@ -52,7 +52,14 @@ Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     s = State{};
     s.d_hat0 = d_hat0;
     s.tau_prev = tau0;
+    s.tau_delivered = tau0;
     reset_law();
+    return Status::Ok;
+}
+
+Status Controller::report_delivered(const Vec3& tau) noexcept {
+    if (!tau.allFinite()) return Status::NonFiniteInput;
+    states_[current_].tau_delivered = tau;
     return Status::Ok;
 }
 
@@ -78,7 +85,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     State& next = states_[current_ ^ 1];
     if (s == Status::Ok) {
         s = first ? observer_.initial_state(in.nu, now.d_hat0, next.observer)  // (S-1) from the first sample
-                  : observer_.advance(now.observer, in.nu, now.tau_prev, h_eff, next.observer);
+                  : observer_.advance(now.observer, in.nu, now.tau_delivered, h_eff, next.observer);
         if (s != Status::Ok) s = Status::NonFiniteOutput;  // inputs and h were checked above
     }
     if (s == Status::Ok) {
@@ -100,6 +107,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
     const Status limited = apply_limits(params_.limits, now.tau_prev, rate_h, out.tau);
     next.tau_prev = out.tau;
+    next.tau_delivered = out.tau;  // until report_delivered() says otherwise
     next.d_hat0 = now.d_hat0;
     next.pending_dt = 0.0;
     next.first = false;
@@ -207,8 +215,8 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     if (first) next.compensator = law.compensator;  // not advanced on the first sample
     if (adaptive_zone_) next.noise = law.noise;     // updated in place below
     // (S-3), (S-4) over the elapsed period, driven by the last committed sample; saturation-aware:
-    // (S-4') with the deficit tau - tau_demand of that sample (SPEC §12).
-    const Vec3 deficit = last_tau() - law.tau_demand;
+    // (S-4') with the deficit tau - tau_demand of that sample, tau as delivered (SPEC §12).
+    const Vec3 deficit = last_delivered() - law.tau_demand;
     if (!first && compensator_.advance(law.compensator, law.R, law.filter_error, h, next.compensator,
                                        sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;
@@ -220,9 +228,11 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     out.xi2 = next.compensator.xi2;
     out.omega1 = out.z1 - out.xi1;  // (28)
     Vec3 zone1 = p.linear_zone1;
+    Vec3 filter_zone = Vec3::Zero();
     if (adaptive_zone_) {  // (S-8): the zone follows the measured noise, capped by the declared one
-        const Vec3& sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h);
-        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma.cwiseMin(p.adaptive_zone.max_sigma)));
+        const Vec3 sigma = next.noise.update(out.z1, R * in.nu - ref.eta_dot, h).cwiseMin(p.adaptive_zone.max_sigma);
+        zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma));
+        filter_zone = shipbs::filter_zone(p.adaptive_zone, sigma, zone1, p.k1, p.s1, p.gamma);  // (S-9)
     }
     out.alpha = to_body(cos_psi, sin_psi,
                         -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
@@ -235,7 +245,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         out.beta_dot.setZero();
     } else {
         FilterOutput f;
-        if (filter_.advance(law.filter, out.alpha, h, next.filter, f) != Status::Ok)  // (S-2)
+        if (filter_.advance(law.filter, out.alpha, h, filter_zone, next.filter, f) != Status::Ok)  // (S-2)
             return Status::NonFiniteOutput;
         if (sat.enabled) f = limit_command(sat, law.beta_limited, law.filter.beta, f, h);  // SPEC §12
         out.beta = f.beta;

@@ -121,6 +121,7 @@ FIELDS = {
     "adaptive_zone_gain": "zone / measured noise",
     "adaptive_zone_max_sigma": "declared noise std (zone cap)",
     "noise_time_constant": "noise estimate time constant [s]",
+    "adaptive_zone_filter_gain": "filter zone / alpha noise",
     "schedule_time": "filter gain schedule time [s]",
     "max_period": "largest accepted sample period [s]",
     "l1_initial": r"initial filter gain $l_1$",
@@ -154,6 +155,19 @@ _METRICS = [
 ]
 
 
+def _struct_field_label(name: str) -> str:
+    """A sweep field read from a C++ field list (shipbs.sweep.fields.STRUCT_FIELDS): its path in
+    words and the unit of its documentation ("current speed [m/s]")."""
+    from .sweep.fields import STRUCT_FIELDS
+
+    if name not in STRUCT_FIELDS:
+        return ""
+    struct, path = STRUCT_FIELDS[name]
+    unit = re.search(r"\[[^\]]*\]", getattr(struct, path[-1]).__doc__ or "")
+    words = name.replace("_", " ").replace("p0 ", "initial P ").replace("ekf ", "EKF ")
+    return f"{words} {unit[0]}" if unit else words
+
+
 def _stat(s: str) -> str:
     return "RMS" if s == "rms" else "max"
 
@@ -174,6 +188,9 @@ def label(name: str) -> str:
         return f"{what} {parts[int(m[2])]}"
     if name in FIELDS:
         return FIELDS[name]
+    struct_label = _struct_field_label(name)
+    if struct_label:
+        return struct_label
     for pattern, text in _METRICS:
         mm = re.fullmatch(pattern, name)
         if mm:

@@ -46,7 +46,8 @@ private:
     bool paper_literal_;
     LevantDifferentiator filter_;  // kernels: their states live in law_states_
     FilterErrorCompensator compensator_;
-    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0;
+    bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0 ||
+                          params_.adaptive_zone.filter_gain.maxCoeff() > 0.0;
     FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
     // The law's state and the candidate of the sample being computed; commit() makes the
     // candidate current by flipping the index, not by a copy.

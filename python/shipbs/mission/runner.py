@@ -104,12 +104,7 @@ def run(
     reference: _core.Reference | None = None
     feedback: _core.FeedbackReference | None = None
     mode = m["mode"]
-    model_kw = dict(
-        omega=np.array(rm["omega"]),
-        zeta=np.array(rm["zeta"]),
-        max_velocity=np.array(rm["max_velocity"]),
-        max_acceleration=np.array(rm["max_acceleration"]),
-    )
+    model_kw = {name: rm[name] for name in _core.ReferenceModelParams.FIELDS if name in rm}
     if mode == "trajectory":
         reference = _core.WaypointTrajectory(
             w, turn_distance=cfg["route"]["turn_distance"], ramp_time=cfg["route"]["ramp_time"]
@@ -125,7 +120,9 @@ def run(
             acceptance_radius=g["acceptance_radius"],
             along_track_switching=g["along_track_switching"],
         )
-        feedback = _core.PathFollowingReference(guidance, dt, **model_kw)
+        feedback = _core.PathFollowingReference(
+            guidance, dt, position=path_position(g["position"], ctrl_name), **model_kw
+        )
         planned = _route_time(w, 40.0) * 1.2
     else:
         sp = cfg["setpoints"]
@@ -137,11 +134,7 @@ def run(
     disturbance: _core.Disturbance = _core.ConstantDisturbance(0.0)
     if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
         disturbance = _core.WaveDriftDisturbance(
-            np.array(_vec(drift["mean"])),
-            np.array(_vec(drift["std"])),
-            time_constant=drift["time_constant"],
-            duration=T + 1.0,
-            seed=drift["seed"],
+            _core.WaveDriftParams(**{**{k: drift[k] for k in drift}, "duration": T + 1.0})
         )
     arrays = _core.run_mission(
         c,
@@ -168,28 +161,31 @@ def run(
     if len(w):
         legs = arrays["guidance"][:, 1] if mode == "path_following" else None
         arrays["cross_track"] = cross_track_error(arrays["eta"], w, legs)
-    return MissionResult(cfg, arrays, _metrics(cfg, arrays, ctrl_name, method or g["method"]))
+    metrics = _metrics(cfg, arrays, ctrl_name, method or g["method"])
+    if isinstance(feedback, _core.PathFollowingReference):
+        metrics["path_position"] = feedback.position
+    return MissionResult(cfg, arrays, metrics)
+
+
+def path_position(position: str, controller: str) -> str:
+    """The PathFollowingReference position of a mission's guidance.position: "auto" is the
+    virtual target for the singular law (47), whose alpha' has |z1|^(gamma - 1) and so cannot
+    follow a reference that holds z1 = 0 in x and y, and the measured position otherwise (the
+    guidance then decides the path alone; docs/missions.md gives the measurements)."""
+    if position != "auto":
+        return position
+    return "virtual_target" if controller == "singular" else "measured"
 
 
 def environment(cfg: MissionConfig) -> _core.Environment:
-    """The mission's current, waves and velocity sensor as a shipbs.Environment."""
-    cur, waves = cfg["current"], cfg["waves"]
-    return _core.Environment(
-        current_speed=cur["speed"],
-        current_direction=cur["direction"],
-        current_speed_amplitude=cur["speed_amplitude"],
-        current_direction_amplitude=cur["direction_amplitude"],
-        current_period=cur["period"],
-        velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]),
-        wave_spectrum=waves["spectrum"],
-        significant_height=waves["significant_height"],
-        peak_frequency=waves["peak_frequency"],
-        scale=waves["scale"],
-        lambda_=waves["lambda"],
-        jonswap_gamma=waves["jonswap_gamma"],
-        rao=np.array(_vec(waves["rao"])),
-        wave_seed=int(waves["seed"]),
-    )
+    """The mission's current, waves and velocity sensor as a shipbs.Environment (its
+    sections' keys are the fields of OceanCurrentParams and WaveMotionParams)."""
+    env = _core.Environment(velocity_through_water=bool(cfg["sensors"]["velocity_through_water"]))
+    for name in _core.OceanCurrentParams.FIELDS:
+        setattr(env.current, name, cfg["current"][name])
+    for name in _core.WaveMotionParams.FIELDS:
+        setattr(env.wave, name, cfg["waves"][name])
+    return env
 
 
 def _vec(v: Any) -> list[float]:

@@ -93,14 +93,19 @@ def _controllers() -> str:
         "| controller | mode | statuses | max abs(tau) within [8, 2.5, 2] | steady cross-track max [m] |",
         "|---|---|---|---|---|",
     ]
-    for mode in ("trajectory", "path_following"):
-        for c in CONTROLLERS:
-            r = mission.run(goal_config(mode), controller=c)
-            m = r.metrics
-            st = ", ".join(f"{k} {v}" for k, v in m["status_counts"].items())
-            within = bool(np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12))
-            xte = max(m["steady_cross_track"]) if np.all(np.isfinite(m["steady_cross_track"])) else float("nan")
-            rows.append(f"| {c} | {mode} | {st} | {'yes' if within else 'no'} | {xte:.2g} |")
+    cases = [("trajectory", c, "auto") for c in CONTROLLERS]
+    cases += [("path_following", c, p) for p in ("measured", "virtual_target") for c in CONTROLLERS]
+    for mode, c, position in cases:
+        cfg = goal_config(mode)
+        cfg["guidance"]["position"] = position
+        # measured: the singular law fails at every sample (docs/missions.md); 5 s show it
+        r = mission.run(cfg, controller=c, duration=5.0 if (c, position) == ("singular", "measured") else None)
+        m = r.metrics
+        st = ", ".join(f"{k} {v}" for k, v in m["status_counts"].items())
+        within = bool(np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12))
+        xte = max(m["steady_cross_track"]) if np.all(np.isfinite(m["steady_cross_track"])) else float("nan")
+        label = mode if mode == "trajectory" else f"{mode} ({position})"
+        rows.append(f"| {c} | {label} | {st} | {'yes' if within else 'no'} | {xte:.2g} |")
     return "\n".join(rows)
 
 
@@ -119,14 +124,13 @@ def _waves(out: pathlib.Path, quick: bool) -> str:
     ]
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in ("pierson_moskowitz", "jonswap"):
-        ms = _core.wave_model_scale(kind, Hs, w0, scale)
-        y = _core.WaveMotion(h, kind, Hs, w0, scale, rao=np.array([1.0, 0.0, 0.0]), seed=11).sample(
-            2**17 if quick else 2**20
-        )[:, 0]
+        waves = _core.WaveMotionParams(spectrum=kind, significant_height=Hs, peak_frequency=w0, scale=scale)
+        ms = _core.wave_model_scale(waves)
+        y = _core.WaveMotion(h, waves, rao=[1.0, 0.0, 0.0], seed=11).sample(2**17 if quick else 2**20)[:, 0]
         f, P = signal.welch(y, fs=1 / h, nperseg=2**13)
         om, S = 2 * np.pi * f, P / (2 * np.pi)
         grid = np.linspace(0.5, 15, 400)
-        target = _core.wave_spectrum(grid / math.sqrt(scale), kind, Hs, w0) / scale**2.5
+        target = _core.wave_spectrum(grid / math.sqrt(scale), waves) / scale**2.5
         ax.plot(om, S, lw=1, label=f"{kind}: lambda-model, measured")
         ax.plot(grid, target, lw=0.8, ls="--", label=f"{kind}: spectrum (scaled)")
         rows.append(
