@@ -253,6 +253,18 @@ def test_report_delivered_feeds_the_observer_and_rejects_non_finite_values():
     np.testing.assert_array_equal(c.last_delivered, c.last_tau)
     assert c.report_delivered([1.0, -2.0, 0.5]) == shipbs.Status.Ok
     np.testing.assert_array_equal(c.last_delivered, [1.0, -2.0, 0.5])
+
+    # Reporting the command changes nothing; reporting less than the command moves d_hat
+    # (the C++ test checks the value against an independent FTDO).
+    silent, same, short = (shipbs.make_controller("nonsingular", limits={"magnitude": [8, 3, 2]}) for _ in range(3))
+    eta, nu = np.array([-0.5, 0.6, 0.785]), np.zeros(3)
+    for _ in range(1000):  # 1 s: the observer's transient (|d_hat| rises at kappa2) is over
+        outs = [ctl.step(eta, nu, [0, 0, 0], [0, 0, 0], [0, 0, 0], 1e-3) for ctl in (silent, same, short)]
+        same.report_delivered(same.last_tau)
+        short.report_delivered(0.5 * short.last_tau)
+        nu = nu + 1e-4
+    np.testing.assert_array_equal(outs[1].d_hat, outs[0].d_hat)
+    assert np.abs(outs[2].d_hat - outs[0].d_hat).max() > 1e-3
     assert c.report_delivered([np.nan, 0.0, 0.0]) == shipbs.Status.NonFiniteInput  # as a sample: a status
     with pytest.raises(ValueError, match="tau"):
         c.report_delivered([1.0, 2.0])

@@ -29,20 +29,18 @@ ActuatorSystem = _core.ActuatorSystem
 DAMPING_SHARE = 0.25
 # Chosen: the filter's acceleration limit is this multiple of tau_max / M_ii (what is not
 # delivered is taken up by the deficit in the compensator). 0.5 on the lab preset: below
-# 1 cm at 21.5 s, tau_demand <= 1.54x the limit; 1: 22.5 s and 2.1x; 0.3: 18.6 s and 1.22x,
+# 1 cm at 21.5 s, tau_demand <= 1.54x the limit; 1: 22.8 s and 1.83x; 0.3: 18.6 s and 1.22x,
 # but the paper's transient with feasible limits [8, 6, 6] then lasts beyond 20 s (z1
-# 0.064 m at 20 s against 7.6e-9 m with 0.5). 3 (the earlier default) asked for 2.8x.
+# 0.064 m at 20 s against 7.6e-9 m with 0.5). 3 (the earlier default): 22.0 s and 3.98x.
 ACCELERATION_FACTOR = 0.5
-# Without a magnitude limit there is nothing to size beta_max from.
-_UNLIMITED = math.inf
 
 # The lab preset's tau limits [N, N, N m]: CyberShip II's derived envelope (SPEC §12).
 LAB_LIMITS = {"magnitude": [8.0, 3.0, 2.0]}
 # The lab preset's disturbance scale: (50) / 50 peaks at 0.96 / 0.86 / 0.99 (N, N, N m).
 # What the modelled actuators deliver at rest (the bow tunnel thruster and the propellers
 # give sway and yaw; the rudders need forward wash) decides it: (50) / 30 (1.6 / 1.4 /
-# 1.7) is beyond it for 34 of 150 sampled instants, short by up to 0.38 N; (50) / 50 is
-# within it at every instant (docs/actuators.md).
+# 1.7) is beyond it: the allocation falls short at 25 of 150 sampled instants, by up to
+# 0.38 N; with (50) / 50 by at most 2 mN (docs/actuators.md).
 LAB_DISTURBANCE_SCALE = 1.0 / 50.0
 
 
@@ -50,7 +48,7 @@ def damping_limited_speed(vessel: _core.VesselModel, axis: int, force: float) ->
     """The speed s >= 0 along ``axis`` at which the vessel's own damping force
     [D(s e_axis) s e_axis]_axis equals ``force`` (monotone in s: bisection)."""
     if not math.isfinite(force):
-        return _UNLIMITED
+        return math.inf  # without a magnitude limit there is nothing to size it from
 
     def damping(s: float) -> float:
         nu = np.zeros(3)
