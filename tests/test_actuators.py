@@ -239,7 +239,7 @@ def test_lab_preset_in_a_toml_sweep():
         {"sweep": {"scenario": "lab"}, "base": {"duration": 0.05}, "grid": {"saturation_aware": [True, False]}}
     )
     sc = kwargs["scenario"]
-    assert sc.limits == {"magnitude": [8.0, 3.0, 2.0]} and sc.saturation_aware is True
+    assert sc.limits == {"magnitude": [8.0, 3.0, 2.0], "bandwidth": 10.0} and sc.saturation_aware is True
     assert sc.disturbance == "paper_lab"
     from shipbs.sweep.config import ConfigError
 

@@ -34,8 +34,21 @@ DAMPING_SHARE = 0.25
 # 0.064 m at 20 s against 7.6e-9 m with 0.5). 3 (the earlier default): 22.0 s and 3.98x.
 ACCELERATION_FACTOR = 0.5
 
-# The lab preset's tau limits [N, N, N m]: CyberShip II's derived envelope (SPEC §12).
-LAB_LIMITS = {"magnitude": [8.0, 3.0, 2.0]}
+# Chosen: the bandwidth [rad/s] of the lab preset's command filter (S-10), ten times the lab
+# velocity loop's 1 rad/s. Without it the law's per-sample noise (0.1 N RMS even with the
+# noise-proof filter and observer) reaches propellers whose thrust is quadratic in a
+# rate-limited speed: at each zero crossing of a propeller they cannot follow, and the heading
+# is lost (0.51 rad at sigma = 1e-3, docs/actuators.md). Measured (300 s, seeds 1-3): 5 rad/s
+# holds the noise too but lags noise-free (1.6e-4 m after 40 s); 20 rad/s: heading 0.088 rad
+# at sigma = 3e-3 (10 rad/s: 0.012); 50 rad/s: 0.039 rad at sigma = 1e-3.
+LAB_COMMAND_BANDWIDTH = 10.0
+# The lab preset's tau limits [N, N, N m]: CyberShip II's derived envelope (SPEC §12), and the
+# command filter (S-10) between the law and the allocation.
+LAB_LIMITS = {"magnitude": [8.0, 3.0, 2.0], "bandwidth": LAB_COMMAND_BANDWIDTH}
+# The measurement noise std the lab preset is sized for (chosen: motion capture, mm and mrad):
+# the cap of its online noise zones (docs/noise.md (S-8), (S-9)); below it they follow the
+# measured noise, noise-free they close.
+LAB_NOISE_STD = 1e-3
 # The lab preset's disturbance scale: (50) / 50 peaks at 0.96 / 0.86 / 0.99 (N, N, N m).
 # What the modelled actuators deliver at rest (the bow tunnel thruster and the propellers
 # give sway and yaw; the rudders need forward wash) decides it: (50) / 30 (1.6 / 1.4 /
@@ -74,14 +87,39 @@ def saturation_defaults(limits: Mapping[str, Any], vessel: _core.VesselModel) ->
     }
 
 
-def lab_gains(vessel: _core.VesselModel) -> Gains:
+# The fields of the "robust" preset (docs/noise.md) that the lab gains take: the command
+# filter (Levant, L = 4, w output), the FTDO (kappa1 = sqrt(kappa2)) and the online zones.
+ROBUST_FIELDS = (
+    "l1",
+    "l2",
+    "derivative",
+    "kappa1",
+    "kappa2",
+    "adaptive_zone_gain",
+    "adaptive_zone_filter_gain",
+    "adaptive_zone_max_sigma",
+)
+
+
+def lab_gains(vessel: _core.VesselModel, noise_std: Any = LAB_NOISE_STD, dt: float = 1e-3) -> Gains:
     """Gains for a model ship whose actuators give a few newtons through thrusters that
     take about a second to spin up (chosen, docs/actuators.md): the velocity loop at
     1 rad/s (k2 = diag(M) / 1 s; the paper's k2 = 120 is 3.5-43 rad/s, beyond what the
     propellers' rate limits can follow, and the law then saturates for good), finite-time
     gains s1 = s2 = 0.1 and rho1 = rho2 = 0.5 (the paper's rho = 10 N is 5x the yaw limit).
-    The paper's k1, gamma, observer and filter are kept."""
-    return Gains(k2=np.diag(np.asarray(vessel.M)).tolist(), s1=[0.1] * 3, s2=[0.1] * 3, rho1=[0.5] * 3, rho2=[0.5] * 3)
+
+    Noise-proof for measurement noise up to ``noise_std`` (any form simulate takes; default
+    LAB_NOISE_STD) at sample period ``dt``: the command filter, observer and online zones of
+    Gains.robust (docs/noise.md), with the chatter zone (h s1)^(1/(1 - gamma)) of these s1.
+    ``noise_std=None``: the earlier lab gains, with the paper's observer and filter (the pose
+    is lost through the actuators at sigma = 1e-4, docs/actuators.md)."""
+    base = Gains(k2=np.diag(np.asarray(vessel.M)).tolist(), s1=[0.1] * 3, s2=[0.1] * 3, rho1=[0.5] * 3, rho2=[0.5] * 3)
+    if noise_std is None:
+        return base
+    robust = Gains.robust(noise_std, dt).as_dict()
+    s1 = np.broadcast_to(np.asarray(base.s1, dtype=float), 3)
+    chatter = (dt * s1) ** (1.0 / (1.0 - float(base.gamma)))  # docs/noise.md item 4, with the lab s1
+    return base.replace(**{k: robust[k] for k in ROBUST_FIELDS}, linear_zone1=chatter.tolist())
 
 
 def saturation_options(
@@ -104,14 +142,21 @@ def lab_scenario(**changes: Any) -> Scenario:
     """CyberShip II in the lab: the paper's vessel, initial state and reference (49), the
     disturbance "paper_lab" ((50) x LAB_DISTURBANCE_SCALE), the plant driven through the
     modelled actuators (allocation, propeller/rudder/tunnel limits and rates) with tau
-    limits LAB_LIMITS, lab_gains() and the saturation-aware law, 300 s.
+    limits and the command filter (S-10) of LAB_LIMITS, lab_gains() (noise-proof up to
+    LAB_NOISE_STD) and the saturation-aware law, 300 s.
     ``lab_scenario(actuators=False)`` keeps only the tau box. ``shipbs.simulate(lab_scenario())``
-    runs it."""
+    runs it. The earlier preset (no command filter, the paper's observer and filter):
+    ``lab_scenario(gains=lab_gains(vessel, noise_std=None), limits={"magnitude": [8, 3, 2]})``."""
     base = Scenario(
         disturbance="paper_lab",
         gains=lab_gains(_core.cybership2()),
-        limits=dict(LAB_LIMITS),
+        limits=_lab_limits(),
         saturation_aware=True,
         actuators=True,
     )
     return base.replace(**changes)
+
+
+def _lab_limits() -> dict[str, Any]:
+    """A fresh copy of LAB_LIMITS (its lists are not shared with the scenario)."""
+    return {k: (list(v) if isinstance(v, list) else v) for k, v in LAB_LIMITS.items()}

@@ -25,6 +25,8 @@ _COMPONENTS = {
 # simulate() refuses a run whose log would need more memory than this (ValueError naming
 # duration and the bytes needed, before anything is allocated). Raise it if you mean it.
 MAX_LOG_BYTES = 2 * 1024**3
+# The keys of make_controller(limits=...): the fields of the C++ ActuatorLimits (S-10 for bandwidth).
+LIMIT_KEYS: tuple[str, ...] = tuple(_core.ActuatorLimits.FIELDS)
 
 
 def _bytes_per_row(fields: Sequence[str]) -> int:
@@ -49,7 +51,7 @@ def controller_params(
     for component, value in _discretization(discretization).items():
         values[_COMPONENTS[component]] = value
     for key, value in _limits(limits).items():
-        values[key] = value  # "magnitude" / "rate": the flat names of ControllerParams.limits
+        values[key] = value  # "magnitude" / "rate" / "bandwidth": the flat names of ControllerParams.limits
     values["use_true_disturbance"] = use_true_disturbance
     from .actuators import saturation_options  # the saturation-aware defaults live there
 
@@ -144,10 +146,10 @@ def _limits(spec: Optional[Mapping[str, Any]]) -> dict[str, Any]:
     if spec is None:
         return {}
     if not isinstance(spec, Mapping):
-        raise TypeError(f"limits must be a dict with 'magnitude' and/or 'rate', got {type(spec).__name__}")
-    unknown = sorted(set(spec) - {"magnitude", "rate"})
+        raise TypeError(f"limits must be a dict with 'magnitude', 'rate' and/or 'bandwidth', got {type(spec).__name__}")
+    unknown = sorted(set(spec) - set(LIMIT_KEYS))
     if unknown:
-        raise ValueError(f"limits has unknown key(s) {unknown}; known: ['magnitude', 'rate']")
+        raise ValueError(f"limits has unknown key(s) {unknown}; known: {list(LIMIT_KEYS)}")
     return dict(spec)
 
 

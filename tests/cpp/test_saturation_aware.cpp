@@ -111,3 +111,59 @@ TEST_CASE("actuator feedback: the FTDO integrates the delivered tau, not the com
     c.reset(Vec3::Zero(), Vec3(1.0, 2.0, 3.0));
     CHECK(c.last_delivered() == Vec3(1.0, 2.0, 3.0));
 }
+
+TEST_CASE("command filter (S-10): the first-order lag's step response, its rate limit and its status") {
+    // Independent: the analytic response of tau' = w (u - tau) to a held input u from tau0,
+    // tau(t) = u + (tau0 - u) exp(-w t), which the exact zero-order-hold step reproduces to
+    // round-off; and with the rate limit R, the continuous rate-saturated response: a ramp
+    // at R until w (u - tau) = R, then the exponential u - (R / w) exp(-w (t - t1)).
+    ActuatorLimits lim;
+    lim.magnitude = Vec3(8.0, 3.0, 2.0);
+    lim.bandwidth = Vec3(10.0, 5.0, 20.0);
+    const double h = 1e-3;
+    const Vec3 tau0(1.0, -0.5, 0.2), u(6.0, 2.0, -1.5);
+    Vec3 tau = tau0;
+    double worst = 0.0;
+    for (int k = 1; k <= 2000; ++k) {
+        Vec3 next = u;
+        CHECK(apply_limits(lim, tau, h, next) == Status::Ok);  // a lag is not a saturation
+        tau = next;
+        for (int i = 0; i < 3; ++i)
+            worst = std::max(worst, std::abs(tau[i] - (u[i] + (tau0[i] - u[i]) * std::exp(-lim.bandwidth[i] * k * h))));
+    }
+    CHECK(worst <= 1e-12);
+    // A demand beyond the magnitude limit: the filter's input is clamped, Saturated reported,
+    // the output stays within the limit.
+    Vec3 beyond(20.0, -9.0, 1.0);
+    CHECK(apply_limits(lim, tau, h, beyond) == Status::Saturated);
+    CHECK(beyond[0] == doctest::Approx(tau[0] + (1.0 - std::exp(-10.0 * h)) * (8.0 - tau[0])));
+    CHECK(beyond[1] == doctest::Approx(tau[1] + (1.0 - std::exp(-5.0 * h)) * (-3.0 - tau[1])));
+    // Rate-limited lag against the continuous solution (the discrete step differs by O(R h)).
+    lim.rate = Vec3(4.0, 4.0, 4.0);
+    const double w = lim.bandwidth[0], R = lim.rate[0], target = 6.0;
+    const double t1 = (target - R / w) / R;  // from tau = 0
+    Vec3 x = Vec3::Zero();
+    double err = 0.0;
+    int saturated = 0;
+    for (int k = 1; k <= 3000; ++k) {
+        Vec3 next(target, 0.0, 0.0);
+        saturated += apply_limits(lim, x, h, next) == Status::Saturated;
+        CHECK(std::abs(next[0] - x[0]) <= R * h * (1.0 + 1e-12));
+        x = next;
+        const double t = k * h;
+        const double exact = t <= t1 ? R * t : target - (R / w) * std::exp(-w * (t - t1));
+        err = std::max(err, std::abs(x[0] - exact));
+    }
+    CHECK(err <= 2.0 * R * h);
+    CHECK(saturated == doctest::Approx(t1 / h).epsilon(0.01));  // the ramp, and only the ramp
+    // h = inf (the first sample after reset): the input passes, clamped.
+    Vec3 first(20.0, 1.0, -1.0);
+    apply_limits(lim, Vec3::Zero(), std::numeric_limits<double>::infinity(), first);
+    CHECK(first == Vec3(8.0, 1.0, -1.0));
+    // Checked like the other limits.
+    lim.bandwidth[2] = 0.0;
+    CHECK(check(lim).parameter == "limits.bandwidth[2]");
+    Vec3 untouched(1.0, 1.0, 1.0);
+    CHECK(apply_limits(lim, Vec3::Zero(), h, untouched) == Status::InvalidArgument);
+    CHECK(untouched == Vec3(1.0, 1.0, 1.0));
+}

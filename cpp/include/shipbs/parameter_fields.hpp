@@ -106,6 +106,7 @@ struct FieldsOf<ActuatorLimits> {
         using P = ActuatorLimits;
         f("magnitude", &P::magnitude, "|tau_i| limit [N, N, N m] (inf: none)");
         f("rate", &P::rate, "|dtau_i/dt| limit [N/s, N/s, N m/s] (inf: none)");
+        f("bandwidth", &P::bandwidth, "first-order command filter on tau, bandwidth [rad/s] (S-10; inf: none)");
     }
 };
 

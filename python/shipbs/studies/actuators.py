@@ -17,7 +17,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .. import _core
-from ..actuators import LAB_DISTURBANCE_SCALE, LAB_LIMITS, lab_scenario
+from ..actuators import LAB_DISTURBANCE_SCALE, LAB_LIMITS, lab_gains, lab_scenario
 from ..scenario import Gains, Scenario
 from ..simulation import simulate
 
@@ -35,19 +35,21 @@ def _position_error(r: Any) -> np.ndarray:
 
 def _run(
     scenario: Scenario,
-    limits: list[float] | None,
+    limits: list[float] | dict[str, Any] | None,
     aware: bool,
     duration: float,
     controller: str = "nonsingular",
     actuators: bool = False,
 ) -> Any:
+    """limits: the magnitudes (a list), a limits dict (the lab preset's, with its command
+    filter) or None."""
     return simulate(
         scenario,
         controller,
         duration=duration,
         decimation=10,
         fields=LOGGED,
-        limits=None if limits is None else {"magnitude": limits},
+        limits=None if limits is None else (dict(limits) if isinstance(limits, dict) else {"magnitude": limits}),
         saturation_aware=aware,
         actuators=actuators,
     )
@@ -178,7 +180,7 @@ def run(out_dir: Path, quick: bool = False) -> str:
         sc = lab_scenario(disturbance=pulse_disturbance(pulse))
         for aware in (False, True):
             label = "saturation-aware" if aware else "clip-only"
-            r = _run(sc, LAB_LIMITS["magnitude"], aware, pulse_duration, actuators=True)
+            r = _run(sc, sc.limits, aware, pulse_duration, actuators=True)
             if extra is PULSE[2]:
                 recovery[label] = r
             during = (r.t >= pulse[0]) & (r.t < pulse[1])
@@ -201,11 +203,13 @@ def run(out_dir: Path, quick: bool = False) -> str:
         ("lab preset, τ box only", lab_scenario(actuators=False)),
         ("lab preset with the paper's gains", lab_scenario(gains=Gains())),
     ):
-        r = _run(sc, LAB_LIMITS["magnitude"], True, duration, actuators=sc.actuators)
+        r = _run(sc, sc.limits, True, duration, actuators=sc.actuators)
         row = _row(label, r, LAB_LIMITS["magnitude"])
         row["below 1 cm from [s]"] = recovery_time(r, 0.0)
         row["max abs(τ_applied − τ) after 20 s"] = float(np.abs(r.tau_applied - r.tau)[r.t >= AFTER].max())
         lab_rows.append(row)
+
+    noise_rows = noise_table(300.0 if not quick else 50.0)
 
     _figure_infeasible(infeasible, INFEASIBLE, out_dir / "actuators_infeasible.png")
     return "\n".join(
@@ -238,5 +242,64 @@ def run(out_dir: Path, quick: bool = False) -> str:
             "",
             _table(lab_rows),
             "",
+            (
+                "Measurement noise through the actuators (seed 1, errors of the plant against the reference, "
+                f"after {NOISE_AFTER:g} s; τ noise: RMS of τ minus its 1 s moving average after 20 s):"
+            ),
+            "",
+            _table(noise_rows),
+            "",
         ]
     )
+
+
+NOISE_AFTER = 40.0  # s: the noise goals are measured after the lab transient
+NOISE_LEVELS = (1e-4, 1e-3)
+
+
+def noise_cases() -> list[tuple[str, Scenario]]:
+    """The lab preset against the earlier one (the paper's observer and filter, no command
+    filter) and the preset without its command filter (S-10)."""
+    magnitude = {"magnitude": list(LAB_LIMITS["magnitude"])}
+    return [
+        ("lab preset", lab_scenario()),
+        ("lab preset without the command filter", lab_scenario(limits=magnitude)),
+        ("earlier lab preset", lab_scenario(gains=lab_gains(_core.cybership2(), noise_std=None), limits=magnitude)),
+        (
+            "earlier lab preset, τ box only",
+            lab_scenario(gains=lab_gains(_core.cybership2(), noise_std=None), limits=magnitude, actuators=False),
+        ),
+    ]
+
+
+def _tau_noise(r: Any) -> np.ndarray:
+    """RMS of tau minus its 1 s moving average after 20 s, per axis."""
+    k = max(1, int(round(1.0 / (r.t[1] - r.t[0]))))
+    kernel = np.ones(k) / k
+    smooth = np.column_stack([np.convolve(r.tau[:, i], kernel, mode="same") for i in range(3)])
+    keep = np.nonzero(r.t >= AFTER)[0][k:-k]
+    return np.sqrt(np.mean((r.tau - smooth)[keep] ** 2, axis=0))
+
+
+def noise_table(duration: float, seed: int = 1) -> list[dict[str, Any]]:
+    rows = []
+    for sigma in NOISE_LEVELS:
+        for label, sc in noise_cases():
+            r = simulate(
+                sc, duration=duration, noise_std=sigma, seed=seed, fields=["eta", "eta_d", "tau", "tau_demand"]
+            )
+            e = r.eta - r.eta_d
+            late = r.t >= NOISE_AFTER
+            pos = np.hypot(e[late, 0], e[late, 1])
+            heading = np.abs((e[late, 2] + np.pi) % (2 * np.pi) - np.pi)
+            rows.append(
+                {
+                    "run": f"σ = {sigma:g}, {label}",
+                    f"max position error after {NOISE_AFTER:g} s [m]": float(pos.max()),
+                    f"RMS position error after {NOISE_AFTER:g} s [m]": float(np.sqrt(np.mean(pos**2))),
+                    f"max heading error after {NOISE_AFTER:g} s [rad]": float(heading.max()),
+                    "τ noise RMS [N, N, N m]": " / ".join(f"{v:.2g}" for v in _tau_noise(r)),
+                    "max abs(τ_demand) / limit": float((np.abs(r.tau_demand) / LAB_LIMITS["magnitude"]).max()),
+                }
+            )
+    return rows
