@@ -96,9 +96,12 @@ TEST_CASE("zero allocations: saturation-aware law driving the plant through the 
     const PaperReference reference;
     const PaperDisturbance disturbance(1.0 / 30.0);
     SimulationConfig config;
-    config.drive_through_actuators = true;  // allocation, commands, delivered tau every sample
+    config.drive_through_actuators = true;        // allocation, commands, delivered tau every sample
+    config.noise_eta_std = Vec3::Constant(1e-3);  // and the lab preset's noise
+    config.noise_nu_std = Vec3::Constant(1e-3);
     ControllerParams p;
     p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+    p.limits.bandwidth = Vec3::Constant(10.0);  // the command filter (S-10)
     p.saturation.enabled = true;
     p.saturation.beta_max = Vec3(0.5, 0.25, 0.5);
     p.saturation.beta_rate_max = Vec3(0.9, 0.27, 2.2);
