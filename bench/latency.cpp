@@ -225,6 +225,17 @@ int main(int argc, char** argv) {
         auto out = std::make_shared<ControllerOutput>();
         return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
     };
+    // The same with the command filter on tau (S-10) at the lab preset's 10 rad/s, limits far away.
+    ControllerParams filtered = robust;
+    filtered.limits.magnitude = Vec3::Constant(1e3);
+    filtered.limits.bandwidth = Vec3::Constant(10.0);
+    auto filtered_case = [&]() -> Timed {
+        const Sample* r = ns_rec().data();
+        std::shared_ptr<Controller> c = make_controller(ControllerKind::Nonsingular, model, filtered);
+        c->reset();
+        auto out = std::make_shared<ControllerOutput>();
+        return {[c, out, r](std::size_t i) { keep(c->step(r[i].in, kH, *out)); }, touch_samples(r)};
+    };
     // noise: 0 for none, else std 1e-4 on all six measured components from `gen`
     auto closed_loop_case = [&](ControllerKind kind, Integrator integrator = Integrator::RK4, double noise = 0.0,
                                 NoiseGenerator gen = NoiseGenerator::Standard) {
@@ -284,6 +295,8 @@ int main(int argc, char** argv) {
         {"controller_singular", "Controller::step, singular (47)", controller_case(ControllerKind::Singular)},
         {"controller_nonsingular", "Controller::step, nonsingular (S-5)", controller_case(ControllerKind::Nonsingular)},
         {"controller_nonsingular_robust", "Controller::step, nonsingular, gains robust_gains()", robust_case},
+        {"controller_nonsingular_robust_filtered", "Controller::step, robust_gains() and the command filter (S-10)",
+         filtered_case},
         {"controller_paper_literal", "Controller::step, nonsingular paper_literal",
          controller_case(ControllerKind::NonsingularPaperLiteral)},
         {"ekf_step_pose_1khz", "ExtendedKalmanFilter::step, a pose every sample",

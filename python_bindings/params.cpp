@@ -29,7 +29,8 @@ void bind_params(py::module_& m) {
     bind_struct<LevantDifferentiatorParams>(m, "LevantDifferentiatorParams", "Gains of the command filter (27).");
     bind_struct<AdaptiveZoneParams>(m, "AdaptiveZoneParams",
                                     "The nonsingular law's linear zone sized online from the measured noise (S-8).");
-    bind_struct<ActuatorLimits>(m, "ActuatorLimits", "Actuator magnitude and rate limits (inf: none).");
+    bind_struct<ActuatorLimits>(
+        m, "ActuatorLimits", "Actuator magnitude and rate limits and the command filter bandwidth (S-10) (inf: none).");
     bind_struct<SaturationAwareParams>(m, "SaturationAwareParams",
                                        "Saturation-aware command filter and compensator (S-4') (SPEC §12).");
     bind_struct<FilterCompensatorParams>(m, "FilterCompensatorParams",

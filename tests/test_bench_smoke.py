@@ -31,6 +31,7 @@ CPP_CASES = {
     "controller_singular",
     "controller_nonsingular",
     "controller_nonsingular_robust",
+    "controller_nonsingular_robust_filtered",
     "controller_paper_literal",
     "rk4_step",
     "closed_loop_sample_traditional",

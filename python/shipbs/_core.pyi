@@ -607,7 +607,7 @@ class AdaptiveZoneParams:
         ...
 class ActuatorLimits:
     """
-    Actuator magnitude and rate limits (inf: none).
+    Actuator magnitude and rate limits and the command filter bandwidth (S-10) (inf: none).
     """
     CHOICES: typing.ClassVar[dict] = {}
     FIELDS: typing.ClassVar[tuple] = ('magnitude', 'rate', 'bandwidth')
