@@ -44,7 +44,7 @@ ACCELERATION_FACTOR = 0.5
 LAB_COMMAND_BANDWIDTH = 10.0
 # The lab preset's tau limits [N, N, N m]: CyberShip II's derived envelope (SPEC §12), and the
 # command filter (S-10) between the law and the allocation.
-LAB_LIMITS = {"magnitude": [8.0, 3.0, 2.0], "bandwidth": LAB_COMMAND_BANDWIDTH}
+LAB_LIMITS: dict[str, Any] = {"magnitude": [8.0, 3.0, 2.0], "bandwidth": LAB_COMMAND_BANDWIDTH}
 # The measurement noise std the lab preset is sized for (chosen: motion capture, mm and mrad):
 # the cap of its online noise zones (docs/noise.md (S-8), (S-9)); below it they follow the
 # measured noise, noise-free they close.
