@@ -314,6 +314,26 @@ int main(int argc, char** argv) {
         {"closed_loop_sample_nonsingular_noise_ziggurat",
          "ClosedLoopSimulator::step, nonsingular, noise 1e-4 (ziggurat generator)",
          closed_loop_case(ControllerKind::Nonsingular, Integrator::RK4, 1e-4, NoiseGenerator::Ziggurat)},
+        {"sig_gamma_6_pow", "sig^gamma of omega1 and omega2 (6 values) by std::pow",
+         [&]() -> Timed {
+             const Sample* r = ns_rec().data();
+             const double gamma = params.gamma;
+             return {[r, gamma](std::size_t i) {
+                         keep(sig(r[i].out.omega1, gamma));
+                         keep(sig(r[i].out.omega2, gamma));
+                     },
+                     touch_samples(r)};
+         }},
+        {"sig_gamma_6_fixed_power", "sig^gamma of omega1 and omega2 (6 values) by FixedPower (the laws')",
+         [&]() -> Timed {
+             const Sample* r = ns_rec().data();
+             auto power = std::make_shared<FixedPower>(params.gamma);
+             return {[r, power](std::size_t i) {
+                         keep(power->sig(r[i].out.omega1));
+                         keep(power->sig(r[i].out.omega2));
+                     },
+                     touch_samples(r)};
+         }},
         {"noise_6_draws_standard", "6 draws of std::normal_distribution on mt19937_64",
          []() -> Timed {
              auto g = std::make_shared<std::mt19937_64>(1);

@@ -14,6 +14,7 @@ add_library(shipbs_core
   src/environment.cpp
   src/feedback_reference.cpp
   src/filter_compensator.cpp
+  src/fixed_power.cpp
   src/integrators.cpp
   src/kalman_filter.cpp
   src/l1_quadratic.cpp

@@ -119,10 +119,11 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
 
 // ---- (46) and (47): the laws with an analytic alpha' ------------------------------
 
-// Traditional backstepping (46) is (47) without its finite-time terms; `finite_time`
+// Traditional backstepping (46) is (47) without its finite-time terms; `power` (sig^g)
 // adds -s1 sig^g(z1) to alpha (15), its analytic derivative, and -s2 sig^g(z2) to tau (47).
-static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, bool finite_time,
+static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, const FixedPower* power,
                                   const ControlInput& in, const Vec3& d, ControllerOutput& out) noexcept {
+    const bool finite_time = power != nullptr;
     const ReferenceSample& ref = in.reference;
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
@@ -131,14 +132,17 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;       // R alpha
     Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;  // d/dt of it
     if (finite_time) {
-        virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
+        virtual_rate -= p.s1.cwiseProduct(power->sig(out.z1));
         for (int i = 0; i < 3; ++i) {
             // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0 with z1_i' != 0 (reported as
             // NonFiniteOutput). At z1_i = z1_i' = 0 (a set-point reached at rest) it is 0 * inf:
             // the term is |z1|^(gamma-1) z1' = d/dt sig^gamma(z1) / gamma, and sig^gamma(z1_i)
             // stays 0 along such a trajectory, so its limit 0 is used.
             if (out.z1[i] == 0.0 && z1_dot[i] == 0.0) continue;
-            virtual_rate_dot[i] -= p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+            const double magnitude = std::abs(out.z1[i]);  // |z1|^(gamma-1) = |z1|^gamma / |z1|
+            const double slope = magnitude > 0.0 ? power->of_magnitude(magnitude) / magnitude
+                                                 : std::numeric_limits<double>::infinity();
+            virtual_rate_dot[i] -= p.s1[i] * p.gamma * slope * z1_dot[i];
         }
     }
     out.alpha = Rt * virtual_rate;
@@ -151,18 +155,18 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     out.xi2.setZero();
     out.tau_demand = model.coriolis_damping_force(in.nu) + model.M() * out.beta_dot - Rt * out.z1 -
                      p.k2.cwiseProduct(out.z2) - d;
-    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(sig(out.z2, p.gamma));
+    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(power->sig(out.z2));
 }
 
 Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                         ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, false, in, d, out);  // (46)
+    analytic_backstepping(model_, params_, nullptr, in, d, out);  // (46)
     return Status::Ok;
 }
 
 Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
                                                ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, true, in, d, out);  // (15), (23), (47)
+    analytic_backstepping(model_, params_, &power_, in, d, out);  // (15), (23), (47)
     return Status::Ok;
 }
 
@@ -232,7 +236,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     }
     out.alpha = to_body(cos_psi, sin_psi,
                         -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
-                            p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
+                            p.s1.cwiseProduct(sig_linear_zone(out.omega1, power_, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
@@ -254,7 +258,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
                      p.k2.cwiseProduct(velocity_error) - d -
-                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
+                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, power_, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.beta_limited = out.beta;
     next.tau_demand = out.tau_demand;

@@ -16,6 +16,7 @@ add_executable(shipbs_tests
   test_noise_filters.cpp
   test_disturbance_observer.cpp
   test_closed_forms.cpp
+  test_fixed_power.cpp
   test_integrators.cpp
   test_status.cpp
   test_property.cpp

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "shipbs/fixed_power.hpp"
 #include "shipbs/math.hpp"
 
 namespace shipbs {
@@ -14,6 +15,17 @@ namespace shipbs {
 inline double sig_linear_zone(double x, double gamma, double delta) noexcept {
     if (std::abs(x) >= delta) return sig(x, gamma);
     return std::pow(delta, gamma - 1.0) * x;
+}
+
+// The same with sig^gamma from the laws' FixedPower of gamma.
+inline double sig_linear_zone(double x, const FixedPower& power, double delta) noexcept {
+    if (std::abs(x) >= delta) return power.sig(x);
+    return std::pow(delta, power.gamma() - 1.0) * x;
+}
+
+inline Vec3 sig_linear_zone(const Vec3& x, const FixedPower& power, const Vec3& delta) noexcept {
+    return Vec3(sig_linear_zone(x[0], power, delta[0]), sig_linear_zone(x[1], power, delta[1]),
+                sig_linear_zone(x[2], power, delta[2]));
 }
 
 inline Vec3 sig_linear_zone(const Vec3& x, double gamma, const Vec3& delta) noexcept {

@@ -12,7 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 // sign(0) = 0 (SPEC §1).
 inline double sign(double x) noexcept { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
-// sig^a(x) = sign(x)|x|^a, 0 < a < 1.
+// sig^a(x) = sign(x)|x|^a, 0 < a < 1 (the laws use FixedPower: the same to 4 ulp, faster).
 inline double sig(double x, double a) noexcept { return sign(x) * std::pow(std::abs(x), a); }
 inline double sig_half(double x) noexcept { return sign(x) * std::sqrt(std::abs(x)); }
 

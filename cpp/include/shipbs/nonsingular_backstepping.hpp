@@ -7,6 +7,7 @@
 
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
+#include "shipbs/fixed_power.hpp"
 #include "shipbs/levant_differentiator.hpp"
 #include "shipbs/noise_level.hpp"
 
@@ -47,6 +48,7 @@ private:
     FilterErrorCompensator compensator_;
     bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0 ||
                           params_.adaptive_zone.filter_gain.maxCoeff() > 0.0;
+    FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
     // The law's state and the candidate of the sample being computed; commit() makes the
     // candidate current by flipping the index, not by a copy.
     State law_states_[2];

@@ -14,6 +14,7 @@
 #include "shipbs/environment.hpp"
 #include "shipbs/feedback_reference.hpp"
 #include "shipbs/filter_compensator.hpp"
+#include "shipbs/fixed_power.hpp"
 #include "shipbs/integrators.hpp"
 #include "shipbs/kalman_filter.hpp"
 #include "shipbs/l1_quadratic.hpp"

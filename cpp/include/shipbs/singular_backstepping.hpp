@@ -7,6 +7,7 @@
 #pragma once
 
 #include "shipbs/controller.hpp"
+#include "shipbs/fixed_power.hpp"
 
 namespace shipbs {
 
@@ -19,6 +20,9 @@ public:
 protected:
     Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
                    ControllerOutput& out) noexcept override;
+
+private:
+    FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
 };
 
 }  // namespace shipbs
