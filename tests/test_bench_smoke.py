@@ -42,8 +42,6 @@ CPP_CASES = {
     "passive_observer_step_50hz",
     "closed_loop_sample_nonsingular_noise_standard",
     "closed_loop_sample_nonsingular_noise_ziggurat",
-    "sig_gamma_6_pow",
-    "sig_gamma_6_fixed_power",
     "noise_6_draws_standard",
     "noise_6_draws_ziggurat",
     "allocation_pseudo_inverse",

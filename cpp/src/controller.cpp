@@ -173,8 +173,8 @@ Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, c
 // ---- (48) nonsingular finite-time backstepping, corrected (S-5) --------------------
 
 // R(psi)' v from sin and cos of psi, written out: the value of the Mat3 product, without it.
-static Vec3 to_body(double c, double s, const Vec3& v) noexcept {
-    return Vec3(c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]);
+static Vec3 to_body(const SinCos& psi, const Vec3& v) noexcept {
+    return Vec3(psi.c * v[0] + psi.s * v[1], -psi.s * v[0] + psi.c * v[1], v[2]);
 }
 
 static FilterCompensatorParams compensator_params(const ControllerParams& p) {
@@ -220,9 +220,9 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     if (!first && compensator_.advance(law.compensator, law.R, law.filter_error, h, next.compensator,
                                        sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;
-    const double cos_psi = std::cos(in.eta[2]), sin_psi = std::sin(in.eta[2]);
-    Mat3& R = next.R;  // R(psi) (math.hpp rotation), kept for the compensator's next period
-    R << cos_psi, -sin_psi, 0.0, sin_psi, cos_psi, 0.0, 0.0, 0.0, 1.0;
+    const SinCos psi = sin_cos(in.eta[2]);
+    Mat3& R = next.R;  // R(psi), kept for the compensator's next period
+    R << psi.c, -psi.s, 0.0, psi.s, psi.c, 0.0, 0.0, 0.0, 1.0;
     out.z1 = pose_error(in.eta, ref.eta);
     out.xi1 = next.compensator.xi1;
     out.xi2 = next.compensator.xi2;
@@ -234,9 +234,8 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma));
         filter_zone = shipbs::filter_zone(p.adaptive_zone, sigma, zone1, p.k1, p.s1, p.gamma);  // (S-9)
     }
-    out.alpha = to_body(cos_psi, sin_psi,
-                        -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
-                            p.s1.cwiseProduct(sig_linear_zone(out.omega1, power_, zone1)));  // (26)
+    out.alpha = to_body(psi, -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
+                                 p.s1.cwiseProduct(sig_linear_zone(out.omega1, power_, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
@@ -253,7 +252,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     }
     out.z2 = in.nu - out.beta;
     out.omega2 = out.z2 - out.xi2;
-    const Vec3 position_coupling = to_body(cos_psi, sin_psi, paper_literal_ ? out.omega1 : out.z1);
+    const Vec3 position_coupling = to_body(psi, paper_literal_ ? out.omega1 : out.z1);
     // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
     out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -

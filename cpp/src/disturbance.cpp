@@ -32,12 +32,46 @@ SinusoidalDisturbance::SinusoidalDisturbance(const Vec3& offset, const Vec3& amp
     c.throw_if_invalid();
 }
 
+void Disturbance::at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
+    d0 = at(t);
+    d_mid = at(t + 0.5 * h);
+    d1 = at(t + h);
+}
+
+namespace {
+
+// (50), stray labels removed (SPEC §10), as sin(omega_i t + phase_i), i = 0..5.
+constexpr double kPaperOmega[6] = {0.02, 0.1, 0.02, 0.3, 0.09, 0.01};
+constexpr double kPaperPhase[6] = {0.0, 0.0, -kPi / 6.0, 0.0, kPi / 3.0, 0.0};
+
+Vec3 paper_disturbance(const double (&s)[6], double scale) noexcept {
+    const Vec3 d(13.0 + 20.0 * s[0] + 15.0 * s[1], -9.0 + 20.0 * s[2] + 15.0 * s[3], -10.0 * s[4] - 40.0 * s[5]);
+    return scale * d;
+}
+
+}  // namespace
+
 Vec3 PaperDisturbance::at(double t) const noexcept {
-    // (50), stray labels removed (SPEC §10).
-    const Vec3 d(13.0 + 20.0 * std::sin(0.02 * t) + 15.0 * std::sin(0.1 * t),
-                 -9.0 + 20.0 * std::sin(0.02 * t - kPi / 6.0) + 15.0 * std::sin(0.3 * t),
-                 -10.0 * std::sin(0.09 * t + kPi / 3.0) - 40.0 * std::sin(0.01 * t));
-    return scale_ * d;
+    double s[6];
+    for (int i = 0; i < 6; ++i) s[i] = std::sin(kPaperOmega[i] * t + kPaperPhase[i]);  // (50)
+    return paper_disturbance(s, scale_);
+}
+
+void PaperDisturbance::at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
+    // The six phases' sin and cos at t (d0 is at(t) bit for bit), then the later stage times
+    // by angle addition (math.hpp). Written with angle identities from two sincos instead, it
+    // was 25 ns cheaper per step, but the explicit FTDO's chattering turned that 1e-15 change
+    // of d into 4e-6 m over 5 s against the NumPy reference (docs/benchmarks.md).
+    double s0[6], s_mid[6], s1[6];
+    for (int i = 0; i < 6; ++i) {
+        const SinCos a = sin_cos(kPaperOmega[i] * t + kPaperPhase[i]);
+        s0[i] = a.s;
+        s_mid[i] = sin_cos_shifted(a, kPaperOmega[i] * (0.5 * h)).s;
+        s1[i] = sin_cos_shifted(a, kPaperOmega[i] * h).s;
+    }
+    d0 = paper_disturbance(s0, scale_);
+    d_mid = paper_disturbance(s_mid, scale_);
+    d1 = paper_disturbance(s1, scale_);
 }
 
 Vec3 SinusoidalDisturbance::at(double t) const noexcept {

@@ -43,16 +43,24 @@ Eigen::Vector2d OceanCurrent::acceleration(double t) const noexcept {
     return {Vd * std::cos(b) - V * bd * std::sin(b), Vd * std::sin(b) + V * bd * std::cos(b)};
 }
 
-Vec3 OceanCurrent::body_velocity(double t, double psi) const noexcept {
-    const Eigen::Vector2d v = velocity(t);
-    const double c = std::cos(psi), s = std::sin(psi);
+// R(psi)' [v, 0] from cos psi and sin psi.
+static Vec3 to_body(const Eigen::Vector2d& v, double c, double s) noexcept {
     return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), 0.0};
+}
+
+Vec3 OceanCurrent::body_velocity(double t, double psi) const noexcept {
+    return to_body(velocity(t), std::cos(psi), std::sin(psi));
 }
 
 StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const Vec3& eta, const Vec3& nu,
                                        const Vec3& tau, const Vec3& d) const noexcept {
-    const double c = std::cos(eta[2]), s = std::sin(eta[2]), r = nu[2];
-    const Vec3 nu_c = body_velocity(t, eta[2]);
+    return dynamics(model, t, eta, nu, tau, d, std::cos(eta[2]), std::sin(eta[2]));
+}
+
+StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const Vec3&, const Vec3& nu,
+                                       const Vec3& tau, const Vec3& d, double c, double s) const noexcept {
+    const double r = nu[2];
+    const Vec3 nu_c = to_body(velocity(t), c, s);
     const Eigen::Vector2d a = acceleration(t);
     const Vec3 nu_r = nu - nu_c;
     // nu_c' = -S(r) nu_c + R' v_c' (SPEC §13: irrotational current).

@@ -138,8 +138,12 @@ Vec3 VesselModel::coriolis_damping_force(const Vec3& nu) const noexcept {
 }
 
 StateDerivative VesselModel::dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau, const Vec3& d) const noexcept {
+    return dynamics(eta, nu, tau, d, std::cos(eta[2]), std::sin(eta[2]));
+}
+
+StateDerivative VesselModel::dynamics(const Vec3&, const Vec3& nu, const Vec3& tau, const Vec3& d, double c,
+                                      double s) const noexcept {
     // eta' = R(psi) nu, with R of (1) applied without forming it.
-    const double c = std::cos(eta[2]), s = std::sin(eta[2]);
     const Vec3 eta_dot(c * nu[0] - s * nu[1], s * nu[0] + c * nu[1], nu[2]);
     return {eta_dot, M_inv_ * (tau + d - coriolis_damping_force(nu))};
 }

@@ -2141,7 +2141,7 @@ class SimulationConfig:
     @property
     def noise_generator(self) -> typing.Any:
         """
-        'ziggurat' (default) or 'standard' (std::normal_distribution)
+        'standard' (default, std::normal_distribution) or 'ziggurat'
         """
     @noise_generator.setter
     def noise_generator(self, arg1: typing.Any) -> None:

@@ -33,8 +33,8 @@ TEST_CASE("FixedPower is |x|^gamma to 4 ulp over the normal range, no worse at t
             worst_pow = std::max(worst_pow, ulps(std::pow(x, gamma), truth));
             if (x < 1e-6) worst_small = std::max(worst_small, e);
         }
-        MESSAGE("gamma " << gamma << ": FixedPower " << worst << " ulp (below 1e-6: " << worst_small << "), std::pow "
-                         << worst_pow << " ulp");
+        MESSAGE("gamma " << gamma << ": FixedPower " << worst << " ulp (below 1e-6: " << worst_small
+                         << "), std::pow " << worst_pow << " ulp");
         CHECK(worst <= 4.0);
     }
 }

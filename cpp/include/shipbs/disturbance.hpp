@@ -11,6 +11,9 @@ class Disturbance {
 public:
     virtual ~Disturbance() = default;
     virtual Vec3 at(double t) const noexcept = 0;
+    // d at the RK4 stage times t, t + h/2 and t + h (SPEC §8). By default at() three times;
+    // an analytic d shares its trigonometry over the three (equal to at() to round-off).
+    virtual void at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept;
 };
 
 // (50) multiplied by `scale`: scale = 1 is the paper's, 0.1 the common
@@ -20,6 +23,8 @@ class PaperDisturbance final : public Disturbance {
 public:
     explicit PaperDisturbance(double scale = 1.0);
     Vec3 at(double t) const noexcept override;
+    // The six sines from two sincos by angle identities; at_stages shifts those two by h/2, h.
+    void at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept override;
 
 private:
     double scale_;

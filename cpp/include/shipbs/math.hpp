@@ -29,6 +29,29 @@ inline double ssa(double angle) noexcept {
     return a - kPi;
 }
 
+// sin and cos of one angle (the compiler fuses the pair into one sincos).
+struct SinCos {
+    double s, c;
+};
+inline SinCos sin_cos(double x) noexcept { return {std::sin(x), std::cos(x)}; }
+
+// sin and cos of a + b from those of a, by angle addition: the stages of one RK4 step share
+// their trigonometry this way. For |b| <= 1e-3 (every RK4 stage shift of a sampled loop) sin b
+// and cos b are their Taylor series to b^5 and b^4, truncated below 2e-21; larger b goes to
+// libm. Equal to sin_cos(a + b) to a few ulp (tests/cpp/test_integrators.cpp measures it).
+inline SinCos sin_cos_shifted(const SinCos& a, double b) noexcept {
+    double sb, cb;
+    if (std::abs(b) <= 1e-3) {
+        const double b2 = b * b;
+        sb = b * (1.0 - b2 / 6.0 * (1.0 - b2 / 20.0));
+        cb = 1.0 - b2 / 2.0 * (1.0 - b2 / 12.0);
+    } else {
+        sb = std::sin(b);
+        cb = std::cos(b);
+    }
+    return {a.s * cb + a.c * sb, a.c * cb - a.s * sb};
+}
+
 // R(psi) of (1): body -> earth.
 inline Mat3 rotation(double psi) noexcept {
     const double c = std::cos(psi), s = std::sin(psi);

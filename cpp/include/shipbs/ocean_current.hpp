@@ -36,6 +36,9 @@ public:
     // (eta', nu') of the plant with the current (the equations above).
     StateDerivative dynamics(const VesselModel& model, double t, const Vec3& eta, const Vec3& nu, const Vec3& tau,
                              const Vec3& d) const noexcept;
+    // The same with cos and sin of eta[2] given (the integrators compute them once per step).
+    StateDerivative dynamics(const VesselModel& model, double t, const Vec3& eta, const Vec3& nu, const Vec3& tau,
+                             const Vec3& d, double cos_psi, double sin_psi) const noexcept;
     const OceanCurrentParams& params() const noexcept { return params_; }
 
 private:

@@ -50,6 +50,9 @@ public:
     Vec3 coriolis_damping_force(const Vec3& nu) const noexcept;
     // (1): eta_dot = R(psi) nu, nu_dot = M^-1 (tau + d - C nu - D nu).
     StateDerivative dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau, const Vec3& d) const noexcept;
+    // The same with cos and sin of eta[2] given (the integrators compute them once per step).
+    StateDerivative dynamics(const Vec3& eta, const Vec3& nu, const Vec3& tau, const Vec3& d, double cos_psi,
+                             double sin_psi) const noexcept;
 
 private:
     VesselParams params_;
