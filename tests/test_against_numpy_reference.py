@@ -20,6 +20,17 @@ bound as a component of z1 goes to zero (SPEC §7), and from t ~ 3 s, when the h
 error is ~1e-9 rad, the two implementations' tau differ by > 1e-6 N although both are
 correct. It is compared sample by sample over the first 3 s and by its tracking
 accuracy afterwards.
+
+The explicit FTDO (S-1) is the other exception. Once it slides, its sign(p - M nu) is
+decided on a difference at round-off level, and sig^1/2 next to it turns a 1e-16
+difference into 1e-8: a different but equally valid chattering run follows. With the RK4
+stages sharing their trigonometry (docs/benchmarks.md) the traditional law's explicit run
+splits from the reference at t = 1.665 s; so does the NumPy loop from itself with the same
+change. Such runs are compared sample by sample before EXPLICIT_SPLIT_S and, after it,
+against the discretization's own effect: the pose agrees to 1 % of how far the explicit run
+is from the implicit one (measured: 6.4e-6 m against 2.4e-3 m, 0.27 %), the velocity, which
+carries the chatter, to 20 % (measured 5.1e-5 against 8.7e-4 m/s, 5.9 %), and the forces'
+RMS per axis to 1e-4 relative (measured 4e-6).
 """
 
 import math
@@ -31,6 +42,7 @@ import shipbs
 
 STATE_TOL = 1e-10
 FORCE_TOL = 1e-6
+EXPLICIT_SPLIT_S = 1.6  # before the first near-tie of the explicit FTDO (1.665 s, docstring)
 STATE_KEYS = ("eta", "nu", "xi1", "xi2")
 FORCE_KEYS = ("tau", "d_hat", "beta", "beta_dot", "alpha", "z1", "z2", "omega1", "omega2")
 
@@ -41,15 +53,28 @@ def run_both(kind, duration, discretization):
     return r, b
 
 
-def assert_agree(r, b):
+def assert_agree(r, b, until=math.inf):
     np.testing.assert_allclose(b.t, r["t"], rtol=0, atol=1e-12)
     np.testing.assert_allclose(b.d, r["d"], rtol=0, atol=1e-12)
     np.testing.assert_allclose(b.eta_d, r["eta_d"], rtol=0, atol=1e-12)
+    early = b.t < until
     for k in STATE_KEYS:
-        np.testing.assert_allclose(getattr(b, k), r[k], rtol=0, atol=STATE_TOL, err_msg=k)
+        np.testing.assert_allclose(getattr(b, k)[early], r[k][early], rtol=0, atol=STATE_TOL, err_msg=k)
     for k in FORCE_KEYS:
-        np.testing.assert_allclose(getattr(b, k), r[k], rtol=0, atol=FORCE_TOL, err_msg=k)
+        np.testing.assert_allclose(getattr(b, k)[early], r[k][early], rtol=0, atol=FORCE_TOL, err_msg=k)
     np.testing.assert_array_equal(b.status, 0)
+
+
+def assert_same_chattering_run(r, b, implicit, after):
+    """After a near-tie of the explicit FTDO's sign: as close as round-off can keep two
+    chattering runs, measured against the explicit/implicit difference (module docstring)."""
+    late = b.t >= after
+    for k, share in (("eta", 0.01), ("z1", 0.01), ("nu", 0.2)):
+        band = np.abs(getattr(b, k)[late] - getattr(implicit, k)[late]).max()
+        assert np.abs(getattr(b, k)[late] - r[k][late]).max() <= share * band, k
+    for k in ("tau", "d_hat"):
+        rms_b, rms_r = (np.sqrt(np.mean(x[late] ** 2, axis=0)) for x in (getattr(b, k), r[k]))
+        np.testing.assert_allclose(rms_b, rms_r, rtol=1e-4, atol=0, err_msg=k)
 
 
 @pytest.mark.parametrize("discretization", ["implicit", "explicit"])
@@ -67,7 +92,12 @@ def test_nonsingular_20s(discretization):
 @pytest.mark.parametrize("kind", ["traditional", "paper_literal"])
 def test_other_laws_5s(kind, discretization):
     r, b = run_both(kind, 5.0, discretization)
-    assert_agree(r, b)
+    if discretization == "implicit":
+        assert_agree(r, b)
+        return
+    assert_agree(r, b, until=EXPLICIT_SPLIT_S)
+    implicit = shipbs.simulate(shipbs.paper_scenario(), kind, duration=5.0, discretization="implicit")
+    assert_same_chattering_run(r, b, implicit, after=EXPLICIT_SPLIT_S)
 
 
 def test_mixed_discretization_5s():

@@ -44,6 +44,8 @@ CPP_CASES = {
     "closed_loop_sample_nonsingular_noise_ziggurat",
     "noise_6_draws_standard",
     "noise_6_draws_ziggurat",
+    "sig_gamma_6_pow",
+    "sig_gamma_6_fixed_power",
     "allocation_pseudo_inverse",
     "allocation_box_small_tau",
     "allocation_box_large_tau",

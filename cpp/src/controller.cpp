@@ -43,7 +43,10 @@ ParameterCheck check(const ControllerParams& p) {
 
 Controller::Controller(const VesselModel& model, const ControllerParams& params)
     // The comma expression validates every parameter before any member is built from them.
-    : model_(model), params_(params), observer_((check(params).throw_if_invalid(), model), params.observer) {}
+    : model_(model),
+      params_(params),
+      observer_((check(params).throw_if_invalid(), model), params.observer),
+      has_limits_(params.limits.magnitude.array().isFinite().any() || params.limits.rate.array().isFinite().any()) {}
 
 Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     if (!d_hat0.allFinite() || !tau0.allFinite()) return Status::NonFiniteInput;
@@ -91,7 +94,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     if (s == Status::Ok) {
         out.d_hat = next.observer.d_hat;
         const Vec3& d = params_.use_true_disturbance ? in.d_true : out.d_hat;
-        s = compute(in, h_eff, d, first, out);
+        s = compute(in, h_eff, d, next.observer.coriolis_damping_prev, first, out);
         if (s == Status::Ok && !out.tau_demand.allFinite()) s = Status::NonFiniteOutput;
     }
     if (s != Status::Ok) {
@@ -105,7 +108,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     out.tau = out.tau_demand;
     // On the first sample h may be meaningless: the rate limit then starts next sample.
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
-    const Status limited = apply_limits(params_.limits, now.tau_prev, rate_h, out.tau);
+    const Status limited = has_limits_ ? apply_limits(params_.limits, now.tau_prev, rate_h, out.tau) : Status::Ok;
     next.tau_prev = out.tau;
     next.tau_delivered = out.tau;  // until report_delivered() says otherwise
     next.d_hat0 = now.d_hat0;
@@ -122,7 +125,8 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
 // Traditional backstepping (46) is (47) without its finite-time terms; `power` (sig^g)
 // adds -s1 sig^g(z1) to alpha (15), its analytic derivative, and -s2 sig^g(z2) to tau (47).
 static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, const FixedPower* power,
-                                  const ControlInput& in, const Vec3& d, ControllerOutput& out) noexcept {
+                                  const ControlInput& in, const Vec3& d, const Vec3& coriolis_damping,
+                                  ControllerOutput& out) noexcept {
     const bool finite_time = power != nullptr;
     const ReferenceSample& ref = in.reference;
     const Mat3 R = rotation(in.eta[2]);
@@ -153,20 +157,19 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     out.omega2 = out.z2;
     out.xi1.setZero();
     out.xi2.setZero();
-    out.tau_demand = model.coriolis_damping_force(in.nu) + model.M() * out.beta_dot - Rt * out.z1 -
-                     p.k2.cwiseProduct(out.z2) - d;
+    out.tau_demand = coriolis_damping + model.M() * out.beta_dot - Rt * out.z1 - p.k2.cwiseProduct(out.z2) - d;
     if (finite_time) out.tau_demand -= p.s2.cwiseProduct(power->sig(out.z2));
 }
 
-Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                        ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, nullptr, in, d, out);  // (46)
+Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, const Vec3& coriolis_damping,
+                                        bool, ControllerOutput& out) noexcept {
+    analytic_backstepping(model_, params_, nullptr, in, d, coriolis_damping, out);  // (46)
     return Status::Ok;
 }
 
-Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                               ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, &power_, in, d, out);  // (15), (23), (47)
+Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d,
+                                               const Vec3& coriolis_damping, bool, ControllerOutput& out) noexcept {
+    analytic_backstepping(model_, params_, &power_, in, d, coriolis_damping, out);  // (15), (23), (47)
     return Status::Ok;
 }
 
@@ -204,7 +207,8 @@ void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     law_states_[1].noise = law.noise;  // never written without an adaptive zone
 }
 
-Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d, bool first,
+Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
+                                                  const Vec3& coriolis_damping, bool first,
                                                   ControllerOutput& out) noexcept {
     const ControllerParams& p = params_;
     const SaturationAwareParams& sat = p.saturation;
@@ -255,7 +259,7 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     const Vec3 position_coupling = to_body(psi, paper_literal_ ? out.omega1 : out.z1);
     // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
-    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
+    out.tau_demand = coriolis_damping + model_.M() * out.beta_dot - position_coupling -
                      p.k2.cwiseProduct(velocity_error) - d -
                      p.s2.cwiseProduct(sig_linear_zone(out.omega2, power_, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;

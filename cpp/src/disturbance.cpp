@@ -59,9 +59,7 @@ Vec3 PaperDisturbance::at(double t) const noexcept {
 
 void PaperDisturbance::at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept {
     // The six phases' sin and cos at t (d0 is at(t) bit for bit), then the later stage times
-    // by angle addition (math.hpp). Written with angle identities from two sincos instead, it
-    // was 25 ns cheaper per step, but the explicit FTDO's chattering turned that 1e-15 change
-    // of d into 4e-6 m over 5 s against the NumPy reference (docs/benchmarks.md).
+    // by angle addition (math.hpp): 6 sincos in place of 18 sin, equal to a few ulp.
     double s0[6], s_mid[6], s1[6];
     for (int i = 0; i < 6; ++i) {
         const SinCos a = sin_cos(kPaperOmega[i] * t + kPaperPhase[i]);

@@ -22,8 +22,8 @@ FiniteTimeDisturbanceObserver::FiniteTimeDisturbanceObserver(const VesselModel& 
 
 Status FiniteTimeDisturbanceObserver::initial_state(const Vec3& nu0, const Vec3& d_hat0, State& s) const noexcept {
     if (!nu0.allFinite() || !d_hat0.allFinite()) return Status::NonFiniteInput;
-    const State init{model_.M() * nu0, d_hat0, nu0};
-    if (!init.p.allFinite()) return Status::NonFiniteOutput;
+    const State init{model_.M() * nu0, d_hat0, nu0, model_.coriolis_damping_force(nu0)};
+    if (!init.p.allFinite() || !init.coriolis_damping_prev.allFinite()) return Status::NonFiniteOutput;
     s = init;
     return Status::Ok;
 }
@@ -34,7 +34,7 @@ Status FiniteTimeDisturbanceObserver::advance(const State& s, const Vec3& nu, co
     if (!nu.allFinite() || !tau_applied.allFinite()) return Status::NonFiniteInput;
     // In x = p, a = M nu, w = d_hat, f = drift: p' = f - kappa1 sig^1/2(p - M nu) + d_hat (S-1).
     State x = s;
-    const Vec3 drift = tau_applied - model_.coriolis_damping_force(s.nu_prev);
+    const Vec3 drift = tau_applied - s.coriolis_damping_prev;
     const bool implicit = params_.discretization == Discretization::Implicit;
     const Vec3 momentum = model_.M() * (implicit ? nu : s.nu_prev);
     for (int i = 0; i < 3; ++i) {
@@ -46,7 +46,9 @@ Status FiniteTimeDisturbanceObserver::advance(const State& s, const Vec3& nu, co
                                             params_.kappa2[i], h);
     }
     x.nu_prev = nu;
-    if (!x.p.allFinite() || !x.d_hat.allFinite()) return Status::NonFiniteOutput;
+    x.coriolis_damping_prev = model_.coriolis_damping_force(nu);  // the next period's drift, and the law's
+    if (!x.p.allFinite() || !x.d_hat.allFinite() || !x.coriolis_damping_prev.allFinite())
+        return Status::NonFiniteOutput;
     next = x;
     return Status::Ok;
 }

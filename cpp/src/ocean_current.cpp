@@ -57,8 +57,8 @@ StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const
     return dynamics(model, t, eta, nu, tau, d, std::cos(eta[2]), std::sin(eta[2]));
 }
 
-StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const Vec3&, const Vec3& nu,
-                                       const Vec3& tau, const Vec3& d, double c, double s) const noexcept {
+StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const Vec3&, const Vec3& nu, const Vec3& tau,
+                                       const Vec3& d, double c, double s) const noexcept {
     const double r = nu[2];
     const Vec3 nu_c = to_body(velocity(t), c, s);
     const Eigen::Vector2d a = acceleration(t);

@@ -545,8 +545,8 @@ class AdaptiveZoneParams:
     The nonsingular law's linear zone sized online from the measured noise (S-8).
     """
     CHOICES: typing.ClassVar[dict] = {}
-    FIELDS: typing.ClassVar[tuple] = ('adaptive_zone_gain', 'adaptive_zone_max_sigma', 'noise_time_constant')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'adaptive_zone_gain': ('adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone_max_sigma'), 'noise_time_constant': ('noise_time_constant')}
+    FIELDS: typing.ClassVar[tuple] = ('adaptive_zone_gain', 'adaptive_zone_max_sigma', 'noise_time_constant', 'adaptive_zone_filter_gain')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'adaptive_zone_gain': ('adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone_max_sigma'), 'noise_time_constant': ('noise_time_constant'), 'adaptive_zone_filter_gain': ('adaptive_zone_filter_gain')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -573,6 +573,14 @@ class AdaptiveZoneParams:
         """
         A copy with the given fields (or flat names) changed.
         """
+    @property
+    def adaptive_zone_filter_gain(self) -> typing.Any:
+        """
+        linear zone of the Levant filter: this * the noise std of alpha (S-9); 0: off
+        """
+    @adaptive_zone_filter_gain.setter
+    def adaptive_zone_filter_gain(self, arg1: typing.Any) -> None:
+        ...
     @property
     def adaptive_zone_gain(self) -> typing.Any:
         """
@@ -782,7 +790,7 @@ class ControllerParams:
     """
     CHOICES: typing.ClassVar[dict] = {'compensator_discretization': ('implicit', 'explicit')}
     FIELDS: typing.ClassVar[tuple] = ('k1', 'k2', 's1', 's2', 'gamma', 'rho1', 'rho2', 'observer', 'filter', 'compensator_discretization', 'limits', 'saturation', 'use_true_disturbance', 'linear_zone1', 'linear_zone2', 'adaptive_zone', 'max_period')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'linear_zone1': ('linear_zone1'), 'linear_zone2': ('linear_zone2'), 'max_period': ('max_period'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'filter_kind': ('filter', 'filter_kind'), 'derivative': ('filter', 'derivative'), 'l1_initial': ('filter', 'l1_initial'), 'l2_initial': ('filter', 'l2_initial'), 'schedule_time': ('filter', 'schedule_time'), 'lipschitz': ('filter', 'lipschitz'), 'omega': ('filter', 'omega'), 'zeta': ('filter', 'zeta'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate'), 'enabled': ('saturation', 'enabled'), 'beta_max': ('saturation', 'beta_max'), 'beta_rate_max': ('saturation', 'beta_rate_max'), 'adaptive_zone_gain': ('adaptive_zone', 'adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone', 'adaptive_zone_max_sigma'), 'noise_time_constant': ('adaptive_zone', 'noise_time_constant')}
+    FLAT_FIELDS: typing.ClassVar[dict] = {'k1': ('k1'), 'k2': ('k2'), 's1': ('s1'), 's2': ('s2'), 'gamma': ('gamma'), 'rho1': ('rho1'), 'rho2': ('rho2'), 'compensator_discretization': ('compensator_discretization'), 'use_true_disturbance': ('use_true_disturbance'), 'linear_zone1': ('linear_zone1'), 'linear_zone2': ('linear_zone2'), 'max_period': ('max_period'), 'kappa1': ('observer', 'kappa1'), 'kappa2': ('observer', 'kappa2'), 'observer_discretization': ('observer', 'discretization'), 'l1': ('filter', 'l1'), 'l2': ('filter', 'l2'), 'filter_discretization': ('filter', 'discretization'), 'filter_kind': ('filter', 'filter_kind'), 'derivative': ('filter', 'derivative'), 'l1_initial': ('filter', 'l1_initial'), 'l2_initial': ('filter', 'l2_initial'), 'schedule_time': ('filter', 'schedule_time'), 'lipschitz': ('filter', 'lipschitz'), 'omega': ('filter', 'omega'), 'zeta': ('filter', 'zeta'), 'magnitude': ('limits', 'magnitude'), 'rate': ('limits', 'rate'), 'enabled': ('saturation', 'enabled'), 'beta_max': ('saturation', 'beta_max'), 'beta_rate_max': ('saturation', 'beta_rate_max'), 'adaptive_zone_gain': ('adaptive_zone', 'adaptive_zone_gain'), 'adaptive_zone_max_sigma': ('adaptive_zone', 'adaptive_zone_max_sigma'), 'noise_time_constant': ('adaptive_zone', 'noise_time_constant'), 'adaptive_zone_filter_gain': ('adaptive_zone', 'adaptive_zone_filter_gain')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -2141,7 +2149,7 @@ class SimulationConfig:
     @property
     def noise_generator(self) -> typing.Any:
         """
-        'standard' (default, std::normal_distribution) or 'ziggurat'
+        'ziggurat' (default) or 'standard' (std::normal_distribution)
         """
     @noise_generator.setter
     def noise_generator(self, arg1: typing.Any) -> None:

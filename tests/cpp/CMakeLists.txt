@@ -5,7 +5,8 @@
 # plus, when valgrind is found and SHIPBS_SANITIZE is off, unit_memcheck: the unit
 # suite under valgrind memcheck with a reduced property-test case count, without the
 # long closed-loop cases (suite "closed_loop" and the measurement-burst scenario; ASan
-# covers them, and shorter simulator runs remain under valgrind).
+# covers them, and shorter simulator runs remain under valgrind), and without the accuracy
+# cases whose truth is long double (suite "long_double": valgrind computes long double as double).
 find_package(doctest REQUIRED)
 
 add_executable(shipbs_tests
@@ -71,7 +72,7 @@ if(NOT SHIPBS_SANITIZE)
     add_test(NAME unit_memcheck
       COMMAND ${SHIPBS_VALGRIND} --tool=memcheck --error-exitcode=1 --leak-check=full
               --errors-for-leak-kinds=definite,indirect --quiet
-              $<TARGET_FILE:shipbs_tests> --test-suite-exclude=scenario,closed_loop
+              $<TARGET_FILE:shipbs_tests> --test-suite-exclude=scenario,closed_loop,long_double
               "--test-case-exclude=measurement bursts*")
     set_tests_properties(unit_memcheck PROPERTIES LABELS "memcheck" ENVIRONMENT "SHIPBS_PROPERTY_CASES=20")
   endif()

@@ -19,7 +19,8 @@ double ulps(double got, long double truth) {
 
 }  // namespace
 
-TEST_CASE("FixedPower is |x|^gamma to 4 ulp over the normal range, no worse at the ends") {
+TEST_CASE("FixedPower is |x|^gamma to 4 ulp over the normal range, no worse at the ends" *
+          doctest::test_suite("long_double")) {
     std::mt19937_64 rng(11);
     for (const double gamma : {0.6, 0.5, 0.1, 0.95, 1.0 / 3.0, 0.7316}) {
         const FixedPower power(gamma);
@@ -33,13 +34,13 @@ TEST_CASE("FixedPower is |x|^gamma to 4 ulp over the normal range, no worse at t
             worst_pow = std::max(worst_pow, ulps(std::pow(x, gamma), truth));
             if (x < 1e-6) worst_small = std::max(worst_small, e);
         }
-        MESSAGE("gamma " << gamma << ": FixedPower " << worst << " ulp (below 1e-6: " << worst_small
-                         << "), std::pow " << worst_pow << " ulp");
+        MESSAGE("gamma " << gamma << ": FixedPower " << worst << " ulp (below 1e-6: " << worst_small << "), std::pow "
+                         << worst_pow << " ulp");
         CHECK(worst <= 4.0);
     }
 }
 
-TEST_CASE("FixedPower is within 4 ulp at the interval edges and powers of two") {
+TEST_CASE("FixedPower is within 4 ulp at the interval edges and powers of two" * doctest::test_suite("long_double")) {
     const FixedPower power(0.6);
     double worst = 0.0;
     for (int e = -1020; e <= 1020; e += 7) {

@@ -91,7 +91,7 @@ TEST_CASE("Euler step is x + h f(t, x)") {
 
 // The RK4 stages share their trigonometry (math.hpp sin_cos_shifted, PaperDisturbance::at_stages):
 // against long double sinl/cosl of the same angles, independent of both.
-TEST_CASE("sin_cos_shifted is sin and cos of a + b to 4e-16, small and large b") {
+TEST_CASE("sin_cos_shifted is sin and cos of a + b to 4e-16, small and large b" * doctest::test_suite("long_double")) {
     std::mt19937_64 rng(5);
     double worst = 0.0;
     for (int i = 0; i < 200000; ++i) {
@@ -129,9 +129,11 @@ TEST_CASE("PaperDisturbance::at_stages is (50) at t, t + h/2, t + h to round-off
             // the error a double evaluation of the phase 0.3 t must make: |d'| * ulp(t)
             const double scale = 40.0 * (1.0 + 0.3 * times[k]) * std::numeric_limits<double>::epsilon();
             worst_stages = std::max(
-                worst_stages, static_cast<double>((stage[k].cast<long double>() - exact).cwiseAbs().maxCoeff()) / scale);
+                worst_stages,
+                static_cast<double>((stage[k].cast<long double>() - exact).cwiseAbs().maxCoeff()) / scale);
             worst_at = std::max(
-                worst_at, static_cast<double>((d.at(times[k]).cast<long double>() - exact).cwiseAbs().maxCoeff()) / scale);
+                worst_at,
+                static_cast<double>((d.at(times[k]).cast<long double>() - exact).cwiseAbs().maxCoeff()) / scale);
         }
     }
     MESSAGE("largest error / (40 (1 + 0.3 t) eps): at_stages " << worst_stages << ", at() " << worst_at);
@@ -166,7 +168,7 @@ TEST_CASE("rk4_step with shared trigonometry is the classical RK4 of (1) to roun
         const double increment = std::max((expected.eta - x.eta).cwiseAbs().maxCoeff(),
                                           (expected.nu - x.nu).cwiseAbs().maxCoeff());
         worst = std::max(worst, error(got, expected) / (std::numeric_limits<double>::epsilon() *
-                                                       (increment + x.eta.cwiseAbs().maxCoeff())));
+                                                        (increment + x.eta.cwiseAbs().maxCoeff())));
     }
     MESSAGE("largest |rk4_step - textbook RK4| / (eps (|increment| + |eta|)): " << worst);
     CHECK(worst <= 8.0);

@@ -26,8 +26,10 @@ bool same_bits(const T& a, const T& b) {
 bool same_state(const Controller& a, const Controller& b) {
     const Controller::State &x = a.state(), &y = b.state();
     bool same = same_bits(x.observer.p, y.observer.p) && same_bits(x.observer.d_hat, y.observer.d_hat) &&
-                same_bits(x.observer.nu_prev, y.observer.nu_prev) && same_bits(x.tau_prev, y.tau_prev) &&
-                same_bits(x.d_hat0, y.d_hat0) && x.pending_dt == y.pending_dt && x.first == y.first;
+                same_bits(x.observer.nu_prev, y.observer.nu_prev) &&
+                same_bits(x.observer.coriolis_damping_prev, y.observer.coriolis_damping_prev) &&
+                same_bits(x.tau_prev, y.tau_prev) && same_bits(x.d_hat0, y.d_hat0) && x.pending_dt == y.pending_dt &&
+                x.first == y.first;
     const auto* n = dynamic_cast<const NonsingularFiniteTimeBackstepping*>(&a);
     const auto* m = dynamic_cast<const NonsingularFiniteTimeBackstepping*>(&b);
     if (n && m) {

@@ -129,10 +129,11 @@ public:
 
 protected:
     // Computes out.tau_demand and the internals from the sample and the law's
-    // candidate next state; `first` marks the first sample after reset. Returns Ok or
+    // candidate next state; `first` marks the first sample after reset; `coriolis_damping`
+    // is (C(nu) + D(nu)) nu at the measured nu (the observer's, computed once). Returns Ok or
     // NonFiniteOutput (a candidate state is not finite). commit() makes the candidate
     // the law's state (one assignment); reset_law() returns it to its initial value.
-    virtual Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+    virtual Status compute(const ControlInput& in, double h, const Vec3& d, const Vec3& coriolis_damping, bool first,
                            ControllerOutput& out) noexcept = 0;
     virtual void commit() noexcept {}
     virtual void reset_law() noexcept {}
@@ -142,6 +143,7 @@ protected:
 
 private:
     FiniteTimeDisturbanceObserver observer_;  // the kernel; its state lives in states_
+    bool has_limits_;                         // a finite magnitude or rate limit: apply_limits() has work
     // The state and the candidate of the sample being computed (written whole by step());
     // a sample that succeeds makes the candidate current by flipping the index, not by a copy.
     State states_[2];

@@ -19,9 +19,10 @@ ParameterCheck check(const DisturbanceObserverParams& p);
 
 class FiniteTimeDisturbanceObserver {
 public:
-    // Everything that evolves: the momentum estimate p, d_hat and the last measurement.
+    // Everything that evolves: the momentum estimate p, d_hat, the last measurement and its
+    // (C(nu) + D(nu)) nu, computed once per sample (the controller's law reuses it).
     struct State {
-        Vec3 p{Vec3::Zero()}, d_hat{Vec3::Zero()}, nu_prev{Vec3::Zero()};
+        Vec3 p{Vec3::Zero()}, d_hat{Vec3::Zero()}, nu_prev{Vec3::Zero()}, coriolis_damping_prev{Vec3::Zero()};
     };
 
     // Keeps a copy of the model (no reference to outlive). Throws InvalidParameter.

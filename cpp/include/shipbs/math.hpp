@@ -20,7 +20,9 @@ inline Vec3 sign(const Vec3& x) noexcept { return Vec3(sign(x[0]), sign(x[1]), s
 inline Vec3 sig(const Vec3& x, double a) noexcept { return Vec3(sig(x[0], a), sig(x[1], a), sig(x[2], a)); }
 inline Vec3 sig_half(const Vec3& x) noexcept { return Vec3(sig_half(x[0]), sig_half(x[1]), sig_half(x[2])); }
 
-// Smallest signed angle: wraps to [-pi, pi).
+// Smallest signed angle: wraps to [-pi, pi). (A shortcut returning an angle already in range
+// as it is was measured: it splits the runs from the NumPy reference's (a + pi) mod 2 pi - pi
+// at t = 3 s, where the heading error is 1e-9 rad; not kept, docs/benchmarks.md.)
 inline double ssa(double angle) noexcept {
     const double two_pi = 2.0 * kPi;
     double a = std::fmod(angle + kPi, two_pi);

@@ -37,7 +37,7 @@ public:
     const State& law_state() const noexcept { return law_states_[law_current_]; }
 
 protected:
-    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+    Status compute(const ControlInput& in, double h, const Vec3& d, const Vec3& coriolis_damping, bool first,
                    ControllerOutput& out) noexcept override;
     void commit() noexcept override;
     void reset_law() noexcept override;

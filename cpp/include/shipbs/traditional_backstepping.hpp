@@ -15,7 +15,7 @@ public:
     ControllerKind kind() const noexcept override { return ControllerKind::Traditional; }
 
 protected:
-    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+    Status compute(const ControlInput& in, double h, const Vec3& d, const Vec3& coriolis_damping, bool first,
                    ControllerOutput& out) noexcept override;
 };
 
