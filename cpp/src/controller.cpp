@@ -43,7 +43,10 @@ ParameterCheck check(const ControllerParams& p) {
 
 Controller::Controller(const VesselModel& model, const ControllerParams& params)
     // The comma expression validates every parameter before any member is built from them.
-    : model_(model), params_(params), observer_((check(params).throw_if_invalid(), model), params.observer) {}
+    : model_(model),
+      params_(params),
+      observer_((check(params).throw_if_invalid(), model), params.observer),
+      has_limits_(params.limits.magnitude.array().isFinite().any() || params.limits.rate.array().isFinite().any()) {}
 
 Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     if (!d_hat0.allFinite() || !tau0.allFinite()) return Status::NonFiniteInput;
@@ -91,7 +94,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     if (s == Status::Ok) {
         out.d_hat = next.observer.d_hat;
         const Vec3& d = params_.use_true_disturbance ? in.d_true : out.d_hat;
-        s = compute(in, h_eff, d, first, out);
+        s = compute(in, h_eff, d, next.observer.coriolis_damping_prev, first, out);
         if (s == Status::Ok && !out.tau_demand.allFinite()) s = Status::NonFiniteOutput;
     }
     if (s != Status::Ok) {
@@ -105,7 +108,7 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
     out.tau = out.tau_demand;
     // On the first sample h may be meaningless: the rate limit then starts next sample.
     const double rate_h = (std::isfinite(h) && h > 0.0) ? h_eff : std::numeric_limits<double>::infinity();
-    const Status limited = apply_limits(params_.limits, now.tau_prev, rate_h, out.tau);
+    const Status limited = has_limits_ ? apply_limits(params_.limits, now.tau_prev, rate_h, out.tau) : Status::Ok;
     next.tau_prev = out.tau;
     next.tau_delivered = out.tau;  // until report_delivered() says otherwise
     next.d_hat0 = now.d_hat0;
@@ -119,10 +122,12 @@ Status Controller::step(const ControlInput& in, double h, ControllerOutput& out)
 
 // ---- (46) and (47): the laws with an analytic alpha' ------------------------------
 
-// Traditional backstepping (46) is (47) without its finite-time terms; `finite_time`
+// Traditional backstepping (46) is (47) without its finite-time terms; `power` (sig^g)
 // adds -s1 sig^g(z1) to alpha (15), its analytic derivative, and -s2 sig^g(z2) to tau (47).
-static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, bool finite_time,
-                                  const ControlInput& in, const Vec3& d, ControllerOutput& out) noexcept {
+static void analytic_backstepping(const VesselModel& model, const ControllerParams& p, const FixedPower* power,
+                                  const ControlInput& in, const Vec3& d, const Vec3& coriolis_damping,
+                                  ControllerOutput& out) noexcept {
+    const bool finite_time = power != nullptr;
     const ReferenceSample& ref = in.reference;
     const Mat3 R = rotation(in.eta[2]);
     const Mat3 Rt = R.transpose();
@@ -131,14 +136,17 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     Vec3 virtual_rate = -p.k1.cwiseProduct(out.z1) + ref.eta_dot;       // R alpha
     Vec3 virtual_rate_dot = -p.k1.cwiseProduct(z1_dot) + ref.eta_ddot;  // d/dt of it
     if (finite_time) {
-        virtual_rate -= p.s1.cwiseProduct(sig(out.z1, p.gamma));
+        virtual_rate -= p.s1.cwiseProduct(power->sig(out.z1));
         for (int i = 0; i < 3; ++i) {
             // s1 gamma |z1|^(gamma-1) z1': unbounded at z1_i = 0 with z1_i' != 0 (reported as
             // NonFiniteOutput). At z1_i = z1_i' = 0 (a set-point reached at rest) it is 0 * inf:
             // the term is |z1|^(gamma-1) z1' = d/dt sig^gamma(z1) / gamma, and sig^gamma(z1_i)
             // stays 0 along such a trajectory, so its limit 0 is used.
             if (out.z1[i] == 0.0 && z1_dot[i] == 0.0) continue;
-            virtual_rate_dot[i] -= p.s1[i] * p.gamma * std::pow(std::abs(out.z1[i]), p.gamma - 1.0) * z1_dot[i];
+            const double magnitude = std::abs(out.z1[i]);  // |z1|^(gamma-1) = |z1|^gamma / |z1|
+            const double slope = magnitude > 0.0 ? power->of_magnitude(magnitude) / magnitude
+                                                 : std::numeric_limits<double>::infinity();
+            virtual_rate_dot[i] -= p.s1[i] * p.gamma * slope * z1_dot[i];
         }
     }
     out.alpha = Rt * virtual_rate;
@@ -149,28 +157,27 @@ static void analytic_backstepping(const VesselModel& model, const ControllerPara
     out.omega2 = out.z2;
     out.xi1.setZero();
     out.xi2.setZero();
-    out.tau_demand = model.coriolis_damping_force(in.nu) + model.M() * out.beta_dot - Rt * out.z1 -
-                     p.k2.cwiseProduct(out.z2) - d;
-    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(sig(out.z2, p.gamma));
+    out.tau_demand = coriolis_damping + model.M() * out.beta_dot - Rt * out.z1 - p.k2.cwiseProduct(out.z2) - d;
+    if (finite_time) out.tau_demand -= p.s2.cwiseProduct(power->sig(out.z2));
 }
 
-Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                        ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, false, in, d, out);  // (46)
+Status TraditionalBackstepping::compute(const ControlInput& in, double, const Vec3& d, const Vec3& coriolis_damping,
+                                        bool, ControllerOutput& out) noexcept {
+    analytic_backstepping(model_, params_, nullptr, in, d, coriolis_damping, out);  // (46)
     return Status::Ok;
 }
 
-Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d, bool,
-                                               ControllerOutput& out) noexcept {
-    analytic_backstepping(model_, params_, true, in, d, out);  // (15), (23), (47)
+Status SingularFiniteTimeBackstepping::compute(const ControlInput& in, double, const Vec3& d,
+                                               const Vec3& coriolis_damping, bool, ControllerOutput& out) noexcept {
+    analytic_backstepping(model_, params_, &power_, in, d, coriolis_damping, out);  // (15), (23), (47)
     return Status::Ok;
 }
 
 // ---- (48) nonsingular finite-time backstepping, corrected (S-5) --------------------
 
 // R(psi)' v from sin and cos of psi, written out: the value of the Mat3 product, without it.
-static Vec3 to_body(double c, double s, const Vec3& v) noexcept {
-    return Vec3(c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]);
+static Vec3 to_body(const SinCos& psi, const Vec3& v) noexcept {
+    return Vec3(psi.c * v[0] + psi.s * v[1], -psi.s * v[0] + psi.c * v[1], v[2]);
 }
 
 static FilterCompensatorParams compensator_params(const ControllerParams& p) {
@@ -200,7 +207,8 @@ void NonsingularFiniteTimeBackstepping::reset_law() noexcept {
     law_states_[1].noise = law.noise;  // never written without an adaptive zone
 }
 
-Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d, bool first,
+Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double h, const Vec3& d,
+                                                  const Vec3& coriolis_damping, bool first,
                                                   ControllerOutput& out) noexcept {
     const ControllerParams& p = params_;
     const SaturationAwareParams& sat = p.saturation;
@@ -216,9 +224,9 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     if (!first && compensator_.advance(law.compensator, law.R, law.filter_error, h, next.compensator,
                                        sat.enabled ? &deficit : nullptr) != Status::Ok)
         return Status::NonFiniteOutput;
-    const double cos_psi = std::cos(in.eta[2]), sin_psi = std::sin(in.eta[2]);
-    Mat3& R = next.R;  // R(psi) (math.hpp rotation), kept for the compensator's next period
-    R << cos_psi, -sin_psi, 0.0, sin_psi, cos_psi, 0.0, 0.0, 0.0, 1.0;
+    const SinCos psi = sin_cos(in.eta[2]);
+    Mat3& R = next.R;  // R(psi), kept for the compensator's next period
+    R << psi.c, -psi.s, 0.0, psi.s, psi.c, 0.0, 0.0, 0.0, 1.0;
     out.z1 = pose_error(in.eta, ref.eta);
     out.xi1 = next.compensator.xi1;
     out.xi2 = next.compensator.xi2;
@@ -230,9 +238,8 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
         zone1 = zone1.cwiseMax(p.adaptive_zone.gain.cwiseProduct(sigma));
         filter_zone = shipbs::filter_zone(p.adaptive_zone, sigma, zone1, p.k1, p.s1, p.gamma);  // (S-9)
     }
-    out.alpha = to_body(cos_psi, sin_psi,
-                        -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
-                            p.s1.cwiseProduct(sig_linear_zone(out.omega1, p.gamma, zone1)));  // (26)
+    out.alpha = to_body(psi, -p.k1.cwiseProduct(out.z1) + ref.eta_dot -
+                                 p.s1.cwiseProduct(sig_linear_zone(out.omega1, power_, zone1)));  // (26)
     if (first) {
         // beta(0) = alpha(0), w(0) = 0: beta' = 0
         if (filter_.initial_state(out.alpha, next.filter) != Status::Ok) return Status::NonFiniteOutput;
@@ -249,12 +256,12 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
     }
     out.z2 = in.nu - out.beta;
     out.omega2 = out.z2 - out.xi2;
-    const Vec3 position_coupling = to_body(cos_psi, sin_psi, paper_literal_ ? out.omega1 : out.z1);
+    const Vec3 position_coupling = to_body(psi, paper_literal_ ? out.omega1 : out.z1);
     // (S-5); saturation-aware: -k2 omega2 in place of -k2 z2, the pair of (S-4') (SPEC §12).
     const Vec3& velocity_error = sat.enabled ? out.omega2 : out.z2;
-    out.tau_demand = model_.coriolis_damping_force(in.nu) + model_.M() * out.beta_dot - position_coupling -
+    out.tau_demand = coriolis_damping + model_.M() * out.beta_dot - position_coupling -
                      p.k2.cwiseProduct(velocity_error) - d -
-                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, p.gamma, p.linear_zone2));  // (S-5)
+                     p.s2.cwiseProduct(sig_linear_zone(out.omega2, power_, p.linear_zone2));  // (S-5)
     next.filter_error = out.beta - out.alpha;
     next.beta_limited = out.beta;
     next.tau_demand = out.tau_demand;

@@ -7,6 +7,7 @@
 
 #include "shipbs/controller.hpp"
 #include "shipbs/filter_compensator.hpp"
+#include "shipbs/fixed_power.hpp"
 #include "shipbs/levant_differentiator.hpp"
 #include "shipbs/noise_level.hpp"
 
@@ -36,7 +37,7 @@ public:
     const State& law_state() const noexcept { return law_states_[law_current_]; }
 
 protected:
-    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+    Status compute(const ControlInput& in, double h, const Vec3& d, const Vec3& coriolis_damping, bool first,
                    ControllerOutput& out) noexcept override;
     void commit() noexcept override;
     void reset_law() noexcept override;
@@ -47,6 +48,7 @@ private:
     FilterErrorCompensator compensator_;
     bool adaptive_zone_ = params_.adaptive_zone.gain.maxCoeff() > 0.0 ||
                           params_.adaptive_zone.filter_gain.maxCoeff() > 0.0;
+    FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
     // The law's state and the candidate of the sample being computed; commit() makes the
     // candidate current by flipping the index, not by a copy.
     State law_states_[2];

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "shipbs/controller.hpp"
+#include "shipbs/fixed_power.hpp"
 
 namespace shipbs {
 
@@ -17,8 +18,11 @@ public:
     ControllerKind kind() const noexcept override { return ControllerKind::Singular; }
 
 protected:
-    Status compute(const ControlInput& in, double h, const Vec3& d, bool first,
+    Status compute(const ControlInput& in, double h, const Vec3& d, const Vec3& coriolis_damping, bool first,
                    ControllerOutput& out) noexcept override;
+
+private:
+    FixedPower power_{params_.gamma};  // sig^gamma (params_ is checked by then)
 };
 
 }  // namespace shipbs
