@@ -60,6 +60,16 @@ def test_command_filter_with_a_rate_limit_and_its_status():
     np.testing.assert_array_equal(saturated, limited)
 
 
+def test_a_bandwidth_alone_filters_the_command():
+    """No magnitude or rate limit: the filter still runs (the controller skips apply_limits
+    only when every limit and bandwidth is infinite)."""
+    w = np.array([20.0, 5.0, 40.0])
+    r = shipbs.simulate(duration=1.0, fields=["tau", "tau_demand"], limits={"bandwidth": w.tolist()})
+    expected = numpy_command_filter(r.tau_demand, 1e-3, w, np.full(3, np.inf))
+    np.testing.assert_allclose(r.tau, expected, rtol=1e-12, atol=1e-12)
+    assert np.abs(r.tau - r.tau_demand).max() > 1.0
+
+
 def test_infinite_bandwidth_is_the_unfiltered_command_bit_for_bit():
     limits = {"magnitude": [40.0, 40.0, 20.0], "rate": [300.0, 300.0, 100.0]}
     a = shipbs.simulate(duration=2.0, fields=["tau", "eta"], limits=limits)

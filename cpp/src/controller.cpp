@@ -46,7 +46,8 @@ Controller::Controller(const VesselModel& model, const ControllerParams& params)
     : model_(model),
       params_(params),
       observer_((check(params).throw_if_invalid(), model), params.observer),
-      has_limits_(params.limits.magnitude.array().isFinite().any() || params.limits.rate.array().isFinite().any()) {}
+      has_limits_(params.limits.magnitude.array().isFinite().any() || params.limits.rate.array().isFinite().any() ||
+                  params.limits.bandwidth.array().isFinite().any()) {}
 
 Status Controller::reset(const Vec3& d_hat0, const Vec3& tau0) noexcept {
     if (!d_hat0.allFinite() || !tau0.allFinite()) return Status::NonFiniteInput;

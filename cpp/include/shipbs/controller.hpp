@@ -143,7 +143,7 @@ protected:
 
 private:
     FiniteTimeDisturbanceObserver observer_;  // the kernel; its state lives in states_
-    bool has_limits_;                         // a finite magnitude or rate limit: apply_limits() has work
+    bool has_limits_;                         // a finite magnitude, rate or bandwidth: apply_limits() has work
     // The state and the candidate of the sample being computed (written whole by step());
     // a sample that succeeds makes the candidate current by flipping the index, not by a copy.
     State states_[2];
