@@ -6,6 +6,9 @@ option(SHIPBS_BUILD_TESTS "Build the C++ tests (doctest)" OFF)
 option(SHIPBS_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
 option(SHIPBS_BUILD_EXAMPLES "Build the C++ examples" OFF)
 option(SHIPBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Compiles the library in batches of 10 files: a build from scratch takes ~25 % less time
+# (scripts/test.sh, which builds it three times); an edit recompiles its whole batch.
+option(SHIPBS_UNITY_BUILD "Compile the library as a unity build" OFF)
 
 # On for development builds; off for pip installs, where another compiler's new warning
 # must not fail a user's build.

@@ -43,6 +43,9 @@ add_library(shipbs_core
 )
 add_library(shipbs::core ALIAS shipbs_core)
 set_target_properties(shipbs_core PROPERTIES EXPORT_NAME core OUTPUT_NAME shipbs POSITION_INDEPENDENT_CODE ON)
+if(SHIPBS_UNITY_BUILD)
+  set_target_properties(shipbs_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
+endif()
 target_compile_features(shipbs_core PUBLIC cxx_std_17)
 target_include_directories(shipbs_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

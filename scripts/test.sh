@@ -22,14 +22,14 @@ step "C++ format gate (clang-format, .clang-format)"
 if command -v clang-format >/dev/null; then bash scripts/check_format.sh; else echo "clang-format not installed: skipped"; fi
 
 step "C++ build and tests (Release)"
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DSHIPBS_UNITY_BUILD=ON \
   -DSHIPBS_BUILD_TESTS=ON -DSHIPBS_BUILD_BENCH=ON -DSHIPBS_BUILD_EXAMPLES=ON \
   -DCMAKE_INSTALL_PREFIX="$root/build/install" >/dev/null
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
 step "C++ tests with AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHIPBS_UNITY_BUILD=ON \
   -DSHIPBS_BUILD_TESTS=ON -DSHIPBS_SANITIZE=ON >/dev/null
 cmake --build build/sanitize -j "$jobs"
 ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
@@ -41,7 +41,7 @@ cmake --build build/consumer -j "$jobs"
 ctest --test-dir build/consumer --output-on-failure
 
 step "Python package and tests"
-python3 -m pip install --quiet ".[test]"
+python3 -m pip install --quiet ".[test]" -Ccmake.define.SHIPBS_UNITY_BUILD=ON
 python3 -m pytest
 
 step "Python gates: ruff check, ruff format --check, mypy"
