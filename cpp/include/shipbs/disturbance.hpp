@@ -23,7 +23,7 @@ class PaperDisturbance final : public Disturbance {
 public:
     explicit PaperDisturbance(double scale = 1.0);
     Vec3 at(double t) const noexcept override;
-    // The six sines from two sincos by angle identities; at_stages shifts those two by h/2, h.
+    // The six sines at t from six sincos; the later stage times by angle addition (math.hpp).
     void at_stages(double t, double h, Vec3& d0, Vec3& d_mid, Vec3& d1) const noexcept override;
 
 private:

@@ -28,9 +28,4 @@ inline Vec3 sig_linear_zone(const Vec3& x, const FixedPower& power, const Vec3& 
                 sig_linear_zone(x[2], power, delta[2]));
 }
 
-inline Vec3 sig_linear_zone(const Vec3& x, double gamma, const Vec3& delta) noexcept {
-    return Vec3(sig_linear_zone(x[0], gamma, delta[0]), sig_linear_zone(x[1], gamma, delta[1]),
-                sig_linear_zone(x[2], gamma, delta[2]));
-}
-
 }  // namespace shipbs
