@@ -63,6 +63,13 @@ Mat3 mat3(py::handle obj, const std::string& name) {
     return m;
 }
 
+std::string text(py::handle obj, const std::string& name, const char* what) {
+    if (!py::isinstance<py::str>(obj))
+        throw py::type_error(name + " must be a str (" + what + "), got " +
+                             std::string(py::str(py::type::of(obj).attr("__name__"))));
+    return obj.cast<std::string>();
+}
+
 double scalar(py::handle obj, const std::string& name) {
     const auto a = as_double_array(obj, name);
     if (a.ndim() != 0) throw py::value_error(name + " must be a scalar, got shape " + shape_text(a));

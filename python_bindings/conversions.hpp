@@ -38,6 +38,33 @@ public:
     PYBIND11_OBJECT_DEFAULT(Number, py::object, accept_any)
 };
 
+// Parameters of a bound class T, an int and a str, converted by instance(), as_integer() and
+// text(), for the same reason as Number; typed for the stubs.
+template <class T>
+class InstanceOf : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(InstanceOf, py::object, accept_any)
+};
+class Integer : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(Integer, py::object, accept_any)
+};
+class Text : public py::object {
+public:
+    PYBIND11_OBJECT_DEFAULT(Text, py::object, accept_any)
+};
+
+// obj as a T (a bound class), or TypeError "<name> must be <what>, got <type>" (pybind11 would
+// otherwise answer a wrong type with its list of every signature).
+template <class T>
+const T& instance(const py::handle obj, const char* name, const char* what) {
+    if (!py::isinstance<T>(obj))
+        throw py::type_error(std::string(name) + " must be " + what + ", got " +
+                             std::string(py::str(py::type::of(obj).attr("__name__"))));
+    return obj.cast<const T&>();
+}
+std::string text(py::handle obj, const std::string& name, const char* what);
+
 std::string shape_text(const py::array& a);
 // A C-contiguous float64 array of obj; TypeError for None, text, bool and complex.
 py::array_t<double> as_double_array(py::handle obj, const std::string& name);
@@ -118,6 +145,18 @@ struct handle_type_name<shipbs_py::ArrayLike> {
 template <>
 struct handle_type_name<shipbs_py::OptionalArrayLike> {
     static constexpr auto name = const_name("numpy.typing.ArrayLike | None");
+};
+template <class T>
+struct handle_type_name<shipbs_py::InstanceOf<T>> {
+    static constexpr auto name = make_caster<T>::name;
+};
+template <>
+struct handle_type_name<shipbs_py::Integer> {
+    static constexpr auto name = const_name("typing.SupportsIndex");
+};
+template <>
+struct handle_type_name<shipbs_py::Text> {
+    static constexpr auto name = const_name("str");
 };
 template <>
 struct handle_type_name<shipbs_py::Number> {

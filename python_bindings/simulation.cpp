@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -118,10 +119,19 @@ void bind_simulation(py::module_& m) {
     // -- integrators and simulation
     m.def(
         "integrate",
-        [](const VesselModel& model, const Disturbance& dist, double t, ArrayLike eta, ArrayLike nu, ArrayLike tau,
-           double h, int substeps, const std::string& method) {
-            require_positive_h(h);
+        // Every argument is taken as an object and converted here, so that a wrong type is a
+        // TypeError naming the argument rather than pybind11's list of signatures.
+        [](InstanceOf<VesselModel> model_arg, InstanceOf<Disturbance> dist_arg, Number t_arg, ArrayLike eta,
+           ArrayLike nu, ArrayLike tau, Number h_arg, Integer substeps_arg, Text method_arg) {
+            const VesselModel& model = instance<VesselModel>(model_arg, "model", "a shipbs.VesselModel");
+            const Disturbance& dist = instance<Disturbance>(dist_arg, "disturbance", "a shipbs.Disturbance");
+            const double t = scalar(t_arg, "t");
+            const double h = scalar(h_arg, "h");
+            const long long substeps = as_integer(substeps_arg, "substeps", std::numeric_limits<int>::min(),
+                                                  std::numeric_limits<int>::max());
             if (substeps < 1) throw py::value_error("substeps must be >= 1, got " + std::to_string(substeps));
+            const std::string method = text(method_arg, "integrator", "'rk4' or 'euler'");
+            require_positive_h(h);
             const VesselState x{vec3(eta, "eta"), vec3(nu, "nu")};
             const Vec3 u = vec3(tau, "tau");
             if (!std::isfinite(t)) throw py::value_error("t must be finite, got " + detail::format_value(t));
@@ -129,7 +139,7 @@ void bind_simulation(py::module_& m) {
             require_finite(x.nu, "nu");
             require_finite(u, "tau");
             VesselState y = x;
-            const Status s = integrate(integrator(method), model, dist, t, y, u, h, substeps);
+            const Status s = integrate(integrator(method), model, dist, t, y, u, h, static_cast<int>(substeps));
             if (s != Status::Ok) throw py::value_error(std::string("integrate rejected: ") + status_message(s));
             return state_out(y);
         },

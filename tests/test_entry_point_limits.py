@@ -142,6 +142,9 @@ def test_a_bad_constant_disturbance_names_the_scenario_field(value):
         shipbs.simulate(sc, duration=0.01)
 
 
+_VM, _DIST, _Z = shipbs.cybership2(), shipbs.PaperDisturbance(), np.zeros(3)
+
+
 @pytest.mark.parametrize(
     "call, words",
     [
@@ -149,6 +152,12 @@ def test_a_bad_constant_disturbance_names_the_scenario_field(value):
         (lambda: shipbs.rotation("x"), "psi"),
         (lambda: shipbs.ssa(None), "angle"),
         (lambda: shipbs.make_controller("nonsingular", "cybership2"), "model must be a shipbs.VesselModel"),
+        (lambda: shipbs.integrate("cybership2", _DIST, 0, _Z, _Z, _Z, 1e-3), "model must be a shipbs.VesselModel"),
+        (lambda: shipbs.integrate(_VM, "paper", 0, _Z, _Z, _Z, 1e-3), "disturbance must be a shipbs.Disturbance"),
+        (lambda: shipbs.integrate(_VM, _DIST, "0", _Z, _Z, _Z, 1e-3), "t must be a number"),
+        (lambda: shipbs.integrate(_VM, _DIST, 0, _Z, _Z, _Z, None), "h must be a number"),
+        (lambda: shipbs.integrate(_VM, _DIST, 0, _Z, _Z, _Z, 1e-3, "2"), "substeps must be an int"),
+        (lambda: shipbs.integrate(_VM, _DIST, 0, _Z, _Z, _Z, 1e-3, 2, 4), "integrator must be a str"),
     ],
 )
 def test_a_wrong_type_is_a_type_error_naming_the_argument_not_a_signature_list(call, words):

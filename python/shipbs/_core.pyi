@@ -2834,7 +2834,7 @@ def estimator_defaults() -> dict:
     """
     The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).
     """
-def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
+def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
     """
