@@ -147,6 +147,11 @@ void bind_simulation(py::module_& m) {
         py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
         "Plant (1) over h with tau held, d at the stage times; returns (eta, nu).");
 
+    m.def("interrupt_runs", &interrupt_runs,
+          "Stop every simulate / run_batch run now in progress, in any thread, with KeyboardInterrupt\n"
+          "at its next poll (within 50 ms); runs started later are not affected. For a thread pool's\n"
+          "runs, which cannot see Ctrl-C (Python handles signals in the main thread only).");
+
     py::list log_fields;
     for (const LogField& f : kLogFields) log_fields.append(py::make_tuple(f.name, f.unit, f.description));
     m.attr("LOG_FIELDS") = py::tuple(log_fields);

@@ -170,3 +170,67 @@ def test_ssa_and_rotation_still_take_numbers():
     assert shipbs.ssa(np.float32(4.0)) == pytest.approx(4.0 - 2 * np.pi)
     assert shipbs.ssa(3) == 3.0
     assert np.allclose(shipbs.rotation(np.pi / 2), [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-16)
+
+
+def test_ctrl_c_stops_a_sweep_on_a_thread_pool_and_the_process_exits_within_1_s():
+    """A sweep's runs are one-run batches on pool threads, which cannot see Ctrl-C: the main
+    thread stopped, but the exit waited until every running run finished (runs of 1000 s at
+    substeps=20 here: tens of seconds). shipbs.interrupt_runs() now stops them."""
+    import signal
+    import subprocess
+    import sys
+    import textwrap
+    import time
+
+    code = textwrap.dedent("""
+        import time
+        from shipbs.sweep import sweep
+        print("ready", flush=True)
+        try:
+            sweep(base={"duration": 1000.0, "substeps": 20}, grid={"k2": [100.0, 120.0]}, workers=2, progress=False)
+            print("finished", flush=True)
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+    """)
+    with subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    ) as child:
+        try:
+            assert child.stdout.readline().strip() == "ready"
+            time.sleep(1.5)  # both runs inside their C++ loops
+            sent = time.monotonic()
+            child.send_signal(signal.SIGINT)
+            line = child.stdout.readline().strip()
+            _, err = child.communicate(timeout=120)
+            exited = time.monotonic()
+        finally:
+            child.kill()
+    assert line == "interrupted", (line, err)
+    print(f"SIGINT -> process exit {exited - sent:.3f} s")
+    assert exited - sent < 1.0
+
+
+def test_interrupt_runs_stops_a_run_on_another_thread_and_not_a_later_one():
+    import threading
+    import time
+
+    got: list = []
+
+    def worker():
+        start = time.monotonic()
+        try:
+            shipbs.simulate(duration=1000.0, substeps=20)
+            got.append(("finished", time.monotonic() - start))
+        except KeyboardInterrupt:
+            got.append(("interrupted", time.monotonic()))
+
+    t = threading.Thread(target=worker)
+    t.start()
+    time.sleep(0.5)
+    sent = time.monotonic()
+    shipbs.interrupt_runs()
+    t.join(timeout=60)
+    assert got and got[0][0] == "interrupted", got
+    assert got[0][1] - sent < 0.2
+    later = shipbs.simulate(duration=0.5)  # started after: runs to its end
+    assert later.summary["samples"] == 501

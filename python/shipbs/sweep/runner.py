@@ -15,6 +15,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
+from .. import _core
 from ..metrics import metric_names
 from ..results import SimulationResult
 from ..scenario import Gains, Scenario, paper_scenario
@@ -164,6 +165,9 @@ def sweep(
                 if bar is not None:
                     bar.update(1)
     except KeyboardInterrupt:
+        # The pool's threads cannot see Ctrl-C: stop their runs (our own, or a caller's
+        # executor's), so that the exit does not wait for running runs to finish.
+        _core.interrupt_runs()
         for f in futures:
             f.cancel()
         if own:
