@@ -1,4 +1,4 @@
-# C++ latency benchmarks (issue 5). Built with the project's flags: a Release
+# C++ latency benchmarks. Built with the project's flags: a Release
 # build is -O3 -DNDEBUG for x86-64 baseline (no -march), as users get it; pass
 # e.g. -DCMAKE_CXX_FLAGS=-march=x86-64-v3 to measure a tuned build.
 add_executable(shipbs_latency latency.cpp)

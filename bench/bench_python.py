@@ -1,4 +1,4 @@
-"""Whole-scenario speed from Python (issue 5), all timed in this one process.
+"""Whole-scenario speed from Python, all timed in this one process.
 
   1. shipbs.simulate, the 300 s paper scenario at h = 1 ms, per controller (median of runs);
   2. the same closed loop in plain NumPy (numpy_loop.py, a fixed-step Python loop) over a

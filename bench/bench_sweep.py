@@ -1,4 +1,4 @@
-"""Sweep throughput (issue 7): runs per second of the paper scenario shortened to 30 s
+"""Sweep throughput: runs per second of the paper scenario shortened to 30 s
 (nonsingular controller, dt = 1 ms, RK4, k2 drawn per run), each run reduced to its metrics.
 
 Cases: a plain Python loop over shipbs.simulate + shipbs.metrics.summarize (the baseline),

@@ -1,4 +1,4 @@
-// C++ per-call latency of every real-time piece of shipbs (issue 5).
+// C++ per-call latency of every real-time piece of shipbs.
 //
 // Each case replays inputs recorded from a paper-scenario closed loop, warms up,
 // then times every call individually with a fenced TSC read pair; the median

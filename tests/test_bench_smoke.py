@@ -1,4 +1,4 @@
-"""Smoke runs of the benchmarks (issue 5): tiny counts, no timing assertions.
+"""Smoke runs of the benchmarks: tiny counts, no timing assertions.
 
 Checks the output format (every JSON line parses, every case is present, percentiles are
 ordered) and that the plain-NumPy baseline computes the same closed loop as shipbs.

@@ -1,4 +1,4 @@
-"""Property-based tests (hypothesis) of issue 6: random parameters, states, references and
+"""Property-based tests (hypothesis): random parameters, states, references and
 disturbances give either a clear error at construction or finite outputs and a status;
 random garbage (NaN, +-inf, huge, tiny, wrong shapes, strings, None, bools) into every
 public function gives a result or a ValueError/TypeError, never a crash, a hang or another

@@ -1,4 +1,4 @@
-"""Reliability from Python (issue 6, docs/reliability.md): every bad input to every public
+"""Reliability from Python (docs/reliability.md): every bad input to every public
 function gives a ValueError/TypeError naming the parameter; the safe tau (last finite one
 held); the singular law's non-finite output kept out of the plant; actuator limits never
 exceeded; NaN/inf bursts in the measurements of the paper scenario; determinism (twice
