@@ -395,7 +395,7 @@ def test_garbage_work_amounts(substeps, decimation, integ):
 def test_every_public_callable_is_fuzzed():
     """A new public function or class must join PUBLIC (or be listed here with the reason)."""
     not_callables = {"CONTROLLERS", "NOISE_GENERATORS", "LOG_FIELDS", "Status", "__version__"}
-    no_arguments = {"cybership2", "cybership2_skjetne2004", "paper_scenario"}
+    no_arguments = {"cybership2", "cybership2_skjetne2004", "paper_scenario", "interrupt_runs"}
     base_or_result_types = {
         "Controller",
         "ControllerOutput",
