@@ -115,9 +115,15 @@ def _parameter(value: Any, default: Any, name: str) -> Any:
 
 
 def sensing_config(
-    sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None, dt: float, model: _core.VesselModel
+    sensor: Mapping[str, Any] | None,
+    estimator: str | Mapping[str, Any] | None,
+    dt: float,
+    model: _core.VesselModel,
+    sea: _core.WaveMotionParams | None = None,
 ) -> _core.SensingConfig:
-    """The checked C++ SensingConfig of a run (ValueError naming a bad field)."""
+    """The checked C++ SensingConfig of a run (ValueError naming a bad field). With ``sea``
+    (the run's wave motion) the estimators' wave model is the sea's where the user left it
+    unset (wave_model_from_sea)."""
     spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"), "sensor")
     # Without a seed of its own the sensor's is derived from the run's (docs/monte_carlo.md).
     seed = spec.get("seed", _core.DERIVED_SEED)
@@ -133,6 +139,8 @@ def sensing_config(
     c.sensor.seed = int(seed)
     _channel(spec.get("pose", {}), "pose", c.sensor.pose)
     _channel(spec.get("velocity"), "velocity", c.sensor.velocity)
+    given = set(estimator) - {"kind"} if isinstance(estimator, Mapping) else set()
+    params.update({k: v for k, v in wave_model_from_sea(sea).items() if k not in given})
     for k in DEFAULTS["ekf"]:
         setattr(c.estimator.ekf, k, params[k])
     for k in DEFAULTS["passive_observer"]:
@@ -141,8 +149,27 @@ def sensing_config(
     return c
 
 
-def describe(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any] | None) -> dict[str, Any]:
-    """A JSON-able record of the sensing setup, for a result's config."""
+def wave_model_from_sea(sea: _core.WaveMotionParams | None) -> dict[str, np.ndarray]:
+    """The estimators' wave-filter parameters of a sea (docs/sensing.md, "Wave model from the
+    sea"): with waves on (H_s > 0 and a non-zero RAO), wave_frequency = the sea's model-scale
+    peak frequency w0 and wave_damping = its lambda on every axis, and the EKF's wave_std =
+    rao * wave_motion_std(sigma, lambda, w0) (S-15); {} in calm water. The composition
+    (sensing_config) applies them where the user gave no value of their own."""
+    if sea is None or sea.significant_height <= 0 or not np.any(np.asarray(sea.rao) != 0):
+        return {}
+    scale = _core.wave_model_scale(sea)
+    w0, lam = float(scale["peak_frequency"]), float(scale["lambda"])
+    std = np.abs(np.asarray(sea.rao, dtype=float)) * _core.wave_motion_std(scale["sigma"], lam, w0)
+    return {"wave_frequency": np.full(3, w0), "wave_damping": np.full(3, lam), "wave_std": std}
+
+
+def describe(
+    sensor: Mapping[str, Any] | None,
+    estimator: str | Mapping[str, Any] | None,
+    sea: _core.WaveMotionParams | None = None,
+) -> dict[str, Any]:
+    """A JSON-able record of the sensing setup, for a result's config (the wave model taken
+    from ``sea`` included, as sensing_config applies it)."""
 
     def plain(v: Any) -> Any:
         if isinstance(v, Mapping):
@@ -152,6 +179,8 @@ def describe(sensor: Mapping[str, Any] | None, estimator: str | Mapping[str, Any
         return v
 
     kind, params = estimator_parameters(estimator if estimator is not None else "ekf")
+    given = set(estimator) - {"kind"} if isinstance(estimator, Mapping) else set()
+    params.update({k: v for k, v in wave_model_from_sea(sea).items() if k not in given})
     keep = DEFAULTS[kind]
     return {
         "sensor": plain(sensor if sensor is not None else {"pose": {}}),

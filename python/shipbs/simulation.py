@@ -594,7 +594,8 @@ def _prepare(
                 "give its noise_std and wrap_heading in sensor=..."
             )
         cfg.check()  # dt first: the sensor's rates are checked against it
-        cfg.sensing = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
+        # the estimators' wave model is the sea's unless given (docs/sensing.md)
+        cfg.sensing = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel, cfg.environment.wave)
     cfg.check()  # the C++ check(): ValueError naming the field and its value
     logged = _fields(fields, cfg.sensing.enabled)
     check_log_bytes(
@@ -658,7 +659,11 @@ def _prepare(
     disturbance = _disturbance(sc.disturbance, grid)
 
     core_args = (ctrl, plant if plant is not None else sc.vessel, reference, disturbance, sc.eta0, sc.nu0)
-    described = sensing.describe(sensor, estimator) if sensor is not None or estimator is not None else None
+    described = (
+        sensing.describe(sensor, estimator, cfg.environment.wave)
+        if sensor is not None or estimator is not None
+        else None
+    )
     run = _PreparedRun(core_args, cfg, logged, ctrl, name, limits, plant is not None, described)
     run.guidance = guidance
     return run
