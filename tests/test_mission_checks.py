@@ -174,7 +174,11 @@ BAD_KEYS = [
     (with_("environment.current", speed="fast"), TypeError, "environment.current.speed must be a number"),
     (with_("sensors", noise_eta_std=-0.1), ValueError, "sensors.noise_eta_std"),
     (with_("controller", gains={"k9": 1.0}), ValueError, "controller.gains"),
-    (with_("controller", gains="strong"), ValueError, "controller.gains must be a table of gain values, 'paper' or"),
+    (
+        with_("controller", gains="strong"),
+        ValueError,
+        "controller.gains must be a table of gain values, 'paper', 'robust' or 'lab'",
+    ),
     (with_("controller", limits={"magnitude": "x"}), TypeError, "controller.limits"),
     (with_("environment.waves", significant_height=1e200), ValueError, "environment.waves.significant_height"),
 ]

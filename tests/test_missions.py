@@ -66,9 +66,10 @@ def test_every_controller_completes_the_trajectory_mission(controller: str) -> N
     assert max(m["steady_cross_track"]) < 0.01
 
 
-PATH_FOLLOWING_EXAMPLES = [
-    p for p in sorted(EXAMPLES.glob("*.toml")) if mission.load(p)["mission"]["mode"] == "path_following"
-]
+# The lab-day missions (every piece on at once) are measured against their own goals by
+# shipbs.studies.lab_day and tests/test_lab_day.py (docs/lab_day.md), not against these.
+GOAL_EXAMPLES = [p for p in sorted(EXAMPLES.glob("*.toml")) if not p.stem.startswith("lab_day_")]
+PATH_FOLLOWING_EXAMPLES = [p for p in GOAL_EXAMPLES if mission.load(p)["mission"]["mode"] == "path_following"]
 
 
 @pytest.mark.parametrize("controller", CONTROLLERS)
@@ -223,7 +224,7 @@ def test_wave_motion_is_seeded_and_reproducible() -> None:
     assert np.array_equal(a, b) and not np.array_equal(a, c)
 
 
-@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", GOAL_EXAMPLES, ids=lambda p: p.stem)
 def test_every_example_mission_runs(path: pathlib.Path) -> None:
     r = mission.run_file(path)
     assert r.metrics["only_ok_or_saturated"], r.metrics["status_counts"]

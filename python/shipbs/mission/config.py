@@ -15,6 +15,7 @@ import numpy as np
 from .. import _core
 
 MODES = ("trajectory", "path_following", "setpoints")
+TRAJECTORIES = ("route", "paper")
 CONTROLLERS = _core.CONTROLLERS
 METHODS = ("los", "ilos", "alos")
 POSITIONS = ("auto", *_core.PATH_POSITIONS)
@@ -40,8 +41,15 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "substeps": 1,
     },
     "vessel": {"preset": "cybership2", "M": None, "damping": None},
-    "controller": {"gains": {}, "limits": None, "discretization": "implicit"},
+    # gains: a table of values, "paper", "robust" or "lab" (shipbs.actuators.lab_gains at mission.dt);
+    # saturation_aware: the nonsingular laws' saturation-aware filter and compensator (SPEC §12)
+    "controller": {"gains": {}, "limits": None, "discretization": "implicit", "saturation_aware": False},
     "route": {"waypoints": None, "turn_distance": 1.0, "ramp_time": 10.0},
+    # mode = "trajectory": what is tracked, the route's waypoint trajectory or the paper's
+    # ellipse (49) (then no route; docs/missions.md)
+    "trajectory": {"reference": "route"},
+    # The paper's disturbance (50) times paper_scale in the plant (0: none), added to the wave drift.
+    "disturbance": {"paper_scale": 0.0},
     "guidance": {
         "method": "alos",
         "lookahead": 1.0,
@@ -96,7 +104,7 @@ class MissionConfig:
 
 
 SEED_MAX = 2**63 - 1  # the C++ seeds are uint64; TOML integers are int64
-GAIN_PRESETS = ("paper", "robust")
+GAIN_PRESETS = ("paper", "robust", "lab")
 
 
 def _section(raw: Mapping[str, Any], name: str, where: str) -> dict[str, Any]:
@@ -219,7 +227,21 @@ def from_dict(raw: Mapping[str, Any], source: pathlib.Path | None = None) -> Mis
                 f"environment.current.direction_deg must be a number (degrees), got {current['direction_deg']!r}"
             )
         current["direction"] = math.radians(float(current["direction_deg"]))
-    if m["mode"] in ("trajectory", "path_following"):
+    trajectory = _choice(s["trajectory"]["reference"], TRAJECTORIES, "trajectory.reference")
+    if trajectory == "paper" and m["mode"] != "trajectory":
+        raise ValueError(
+            f"trajectory.reference = 'paper' is the tracked trajectory of mission.mode = 'trajectory', "
+            f"got mission.mode = {m['mode']!r}"
+        )
+    if trajectory == "paper" and s["route"]["waypoints"] is not None:
+        raise ValueError(
+            "trajectory.reference = 'paper' tracks the paper's ellipse (49), not a route: "
+            "give route.waypoints or trajectory.reference = 'paper', not both"
+        )
+    scale = s["disturbance"]["paper_scale"]
+    if not (math.isfinite(scale) and scale >= 0):
+        raise ValueError(f"disturbance.paper_scale must be >= 0 and finite, got {scale!r}")
+    if m["mode"] == "path_following" or (m["mode"] == "trajectory" and trajectory == "route"):
         w = s["route"]["waypoints"]
         a = _numbers(w, "route.waypoints")
         if a.ndim != 2 or a.shape[1] != 3 or len(a) < 2:
@@ -260,9 +282,9 @@ def _numbers(value: Any, name: str) -> np.ndarray:
 def _controller_section(c: dict[str, Any]) -> None:
     gains = c["gains"]
     if isinstance(gains, str) and gains not in GAIN_PRESETS:
-        raise ValueError(f"controller.gains must be a table of gain values, 'paper' or 'robust', got {gains!r}")
+        raise ValueError(f"controller.gains must be a table of gain values, 'paper', 'robust' or 'lab', got {gains!r}")
     if not isinstance(gains, (str, Mapping)):
-        raise TypeError(f"controller.gains must be a table of gain values, 'paper' or 'robust', got {gains!r}")
+        raise TypeError(f"controller.gains must be a table of gain values, 'paper', 'robust' or 'lab', got {gains!r}")
     if c["limits"] is not None and not isinstance(c["limits"], Mapping):
         raise TypeError(f"controller.limits must be a table (magnitude, rate, bandwidth), got {c['limits']!r}")
     disc = c["discretization"]

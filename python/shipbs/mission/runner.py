@@ -22,8 +22,9 @@ from ..simulation import make_controller, simulate
 from .config import MissionConfig, load
 
 # Bytes per sample of the mission run's log (the largest of its arrays): t, status and the nine
-# (N, 3) fields that _run_prepared asks simulate() for; and the cross-track error of a route.
+# (N, 3) fields that _run_prepared asks simulate() for (and nu_hat with a sensor); and the cross-track error of a route.
 LOG_ROW_BYTES = 8 + 4 + 9 * 3 * 8
+NU_HAT_ROW_BYTES = 3 * 8  # with a sensor
 CROSS_TRACK_ROW_BYTES = 8
 
 
@@ -191,6 +192,10 @@ def _gains(cfg: MissionConfig) -> dict[str, Any]:
     if isinstance(gains, str):
         if gains == "paper":
             return {"gains": Gains()}
+        if gains == "lab":  # the CyberShip II lab preset (docs/actuators.md), sized for the mission's dt
+            from ..actuators import lab_gains
+
+            return {"gains": lab_gains(_vessel(cfg), dt=float(cfg["mission"]["dt"]))}
         sens = cfg["sensors"]
         noise = {"eta": sens["noise_eta_std"], "nu": sens["noise_nu_std"]}
         return {"gains": Gains.robust(noise, float(cfg["mission"]["dt"]))}
@@ -217,14 +222,26 @@ def prepare(
         gains = _gains(cfg)
         make_controller(ctrl_name, model, discretization=c["discretization"], **gains)
     with _named("controller.limits"):
-        ctrl = make_controller(ctrl_name, model, limits=c["limits"], discretization=c["discretization"], **gains)
+        make_controller(ctrl_name, model, limits=c["limits"], discretization=c["discretization"], **gains)
+    with _named("controller.saturation_aware"):
+        ctrl = make_controller(
+            ctrl_name,
+            model,
+            limits=c["limits"],
+            discretization=c["discretization"],
+            saturation_aware=bool(c["saturation_aware"]),
+            **gains,
+        )
     # config.from_dict requires a route in the modes that read it.
     w = cfg.waypoints if cfg.waypoints is not None else np.zeros((0, 3))
     reference: _core.Reference | None = None
     feedback: _core.FeedbackReference | None = None
     mode = m["mode"]
     model_kw = {name: rm[name] for name in _core.ReferenceModelParams.FIELDS if name in rm}
-    if mode == "trajectory":
+    if mode == "trajectory" and cfg["trajectory"]["reference"] == "paper":
+        reference = _core.PaperReference()  # the ellipse (49)
+        planned = 300.0  # the paper's run
+    elif mode == "trajectory":
         with _named("route"):
             reference = _core.WaypointTrajectory(
                 w, turn_distance=cfg["route"]["turn_distance"], ramp_time=cfg["route"]["ramp_time"]
@@ -256,7 +273,12 @@ def prepare(
     T = float(duration or m["duration"] or planned)
     rows = int(round(T / dt)) + 1
     simulation.check_log_bytes(
-        rows * (LOG_ROW_BYTES + (CROSS_TRACK_ROW_BYTES if len(w) else 0)),
+        rows
+        * (
+            LOG_ROW_BYTES
+            + (CROSS_TRACK_ROW_BYTES if len(w) else 0)
+            + (NU_HAT_ROW_BYTES if cfg["sensor"]["pose"] is not None else 0)
+        ),
         f"the mission ({rows} samples: mission.duration = {T!r} s at mission.dt = {dt!r} s)",
         "shorten mission.duration or raise mission.dt",
     )
@@ -273,6 +295,12 @@ def prepare(
             kind="memory",
         )
         disturbance = _core.WaveDriftDisturbance(params)
+    scale = float(cfg["disturbance"]["paper_scale"])
+    if scale > 0:  # (50) times paper_scale, on top of the wave drift
+        paper = _core.PaperDisturbance(scale)
+        disturbance = (
+            paper if isinstance(disturbance, _core.ConstantDisturbance) else _core.SumDisturbance(paper, disturbance)
+        )
     try:
         env = environment(cfg)
         env.check()
@@ -305,13 +333,20 @@ def prepare(
 
 
 def run(
-    cfg: MissionConfig, *, controller: str | None = None, duration: float | None = None, method: str | None = None
+    cfg: MissionConfig,
+    *,
+    controller: str | None = None,
+    duration: float | None = None,
+    method: str | None = None,
+    plant: _core.VesselModel | None = None,
 ) -> MissionResult:
-    """Runs a mission; `controller`, `duration` and `method` override the file's."""
-    return _run_prepared(prepare(cfg, controller=controller, duration=duration, method=method))
+    """Runs a mission; `controller`, `duration` and `method` override the file's; `plant` is
+    a VesselModel for the plant only (model-error studies: the controller and the estimator
+    keep the mission's vessel)."""
+    return _run_prepared(prepare(cfg, controller=controller, duration=duration, method=method), plant)
 
 
-def _run_prepared(p: PreparedMission) -> MissionResult:
+def _run_prepared(p: PreparedMission, plant: _core.VesselModel | None = None) -> MissionResult:
     cfg = p.config
     m, sens = cfg["mission"], cfg["sensors"]
     dt = float(m["dt"])
@@ -336,7 +371,9 @@ def _run_prepared(p: PreparedMission) -> MissionResult:
         seed=int(sens["seed"]),
         environment=p.environment,
         actuators=bool(cfg["actuators"]["enabled"]),
-        fields=["eta", "nu", "eta_d", "tau", "tau_demand", "d_hat", "tau_applied", "eta_hat", "eta_measured"],
+        fields=["eta", "nu", "eta_d", "tau", "tau_demand", "d_hat", "tau_applied", "eta_hat", "eta_measured"]
+        + (["nu_hat"] if p.sensing else []),
+        plant=plant,
         **p.sensing,
     )
     arrays = _arrays(result, cfg, mode)

@@ -17,6 +17,7 @@ STUDIES = {
     "sensing": "Position-only sensing (docs/sensing.md)",
     "actuators": "Actuators and saturation (docs/actuators.md)",
     "missions": "Missions: guidance, reference models, environment (docs/missions.md)",
+    "lab_day": "A day in the lab: every piece at once (docs/lab_day.md)",
 }
 REPORT = "beyond.md"
 

@@ -1,0 +1,135 @@
+"""A day in the lab (docs/lab_day.md): the study's scenarios are the mission files, the mission
+keys they need (the paper's ellipse, (50) in the plant, the lab preset) work and are checked,
+and the goals the study meets are asserted (those it does not meet are in the docs' table)."""
+
+import copy
+import math
+import pathlib
+
+import numpy as np
+import pytest
+import shipbs
+from reference_numpy import paper_disturbance
+from shipbs import _core, mission
+from shipbs.actuators import lab_gains
+from shipbs.mission.config import from_dict
+from shipbs.mission.runner import prepare
+from shipbs.studies import lab_day
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples" / "missions"
+
+
+@pytest.mark.parametrize("scenario", sorted(lab_day.SCENARIOS))
+def test_the_studys_scenarios_are_the_mission_files(scenario: str) -> None:
+    name, raw = lab_day.SCENARIOS[scenario]
+    assert mission.load(EXAMPLES / name).sections == from_dict(copy.deepcopy(raw)).sections
+
+
+ELLIPSE = {
+    "mission": {"mode": "trajectory", "dt": 1e-3, "duration": 3.0, "eta0": [-0.5, 0.6, math.pi / 4]},
+    "trajectory": {"reference": "paper"},
+    "disturbance": {"paper_scale": 0.1},
+}
+
+
+def test_the_ellipse_mission_is_the_paper_scenario_with_a_tenth_of_50() -> None:
+    r = mission.run(from_dict(copy.deepcopy(ELLIPSE)))
+    direct = shipbs.simulate(shipbs.Scenario(disturbance="paper_tenth"), duration=3.0)
+    np.testing.assert_array_equal(r.arrays["eta"], direct.eta)
+    np.testing.assert_array_equal(r.arrays["tau"], direct.tau)
+
+
+def test_paper_scale_adds_50_to_the_wave_drift() -> None:
+    drift = {"mean": [0.3, 0.2, 0.0], "std": [0.0, 0.0, 0.0]}  # a constant drift: 0.3, 0.2 N
+    with_drift = copy.deepcopy(ELLIPSE) | {"environment": {"wave_drift": drift}}
+    r = mission.run(from_dict(with_drift))
+    plain = shipbs.simulate(shipbs.Scenario(disturbance=lambda t: _paper_tenth(t) + [0.3, 0.2, 0.0]), duration=3.0)
+    np.testing.assert_allclose(r.arrays["eta"], plain.eta, rtol=0, atol=1e-9)
+    assert not np.allclose(r.arrays["eta"], mission.run(from_dict(copy.deepcopy(ELLIPSE))).arrays["eta"], atol=1e-9)
+
+
+def _paper_tenth(t: float) -> np.ndarray:
+    """(50) / 10, the NumPy reference's (tests/reference_numpy.py)."""
+    return np.asarray(paper_disturbance(t, 0.1))
+
+
+def test_paper_tenth_written_out_is_the_libraries() -> None:
+    d = _core.PaperDisturbance(0.1)
+    for t in (0.0, 1.7, 123.4):
+        np.testing.assert_allclose(d.at(t), _paper_tenth(t), atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "change, error, words",
+    [
+        ({"mission": {"mode": "path_following"}}, ValueError, ["trajectory.reference", "mission.mode"]),
+        ({"route": {"waypoints": [[0, 0, 0.1], [5, 0, 0.1]]}}, ValueError, ["trajectory.reference", "route.waypoints"]),
+        ({"trajectory": {"reference": "circle"}}, ValueError, ["trajectory.reference", "'route', 'paper'"]),
+        ({"disturbance": {"paper_scale": -0.1}}, ValueError, ["disturbance.paper_scale", "-0.1"]),
+        ({"disturbance": {"paper_scale": "big"}}, TypeError, ["disturbance.paper_scale"]),
+        ({"controller": {"gains": "fast"}}, ValueError, ["controller.gains", "'lab'"]),
+        ({"controller": {"saturation_aware": 1}}, TypeError, ["controller.saturation_aware"]),
+    ],
+)
+def test_the_new_mission_keys_are_checked(change: dict, error: type, words: list[str]) -> None:
+    raw = copy.deepcopy(ELLIPSE)
+    for section, values in change.items():
+        raw.setdefault(section, {}).update(values)
+    with pytest.raises(error) as e:
+        prepare(from_dict(raw))
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_lab_gains_and_saturation_awareness_reach_the_law() -> None:
+    raw = copy.deepcopy(ELLIPSE) | {
+        "controller": {"gains": "lab", "saturation_aware": True, "limits": {"magnitude": [8, 3, 2]}}
+    }
+    raw["mission"]["dt"] = 0.02
+    p = prepare(from_dict(raw))
+    expected = lab_gains(shipbs.cybership2(), dt=0.02).as_dict()
+    got = shipbs.scenario.flat_values(p.controller.params)
+    for k, v in expected.items():
+        assert np.all(np.asarray(got[k]) == np.asarray(v)), k
+    # sized for the mission's dt, not the 1 ms default
+    assert not np.array_equal(lab_gains(shipbs.cybership2(), dt=1e-3).linear_zone1, expected["linear_zone1"])
+    assert p.controller.params.saturation.enabled
+    raw["controller"]["saturation_aware"] = False
+    assert not prepare(from_dict(raw)).controller.params.saturation.enabled
+
+
+@pytest.fixture(scope="module")
+def quick() -> lab_day.Study:
+    return lab_day.measure_all(quick=True)
+
+
+def test_quick_study_meets_the_goals_it_meets(quick: lab_day.Study) -> None:
+    # (c) without the sea, pose at 1 kHz: tau RMS within 1.5x of the full-state run, both estimators
+    assert {(r["plant"], r["estimator"]) for r in quick.model_error} >= {
+        ("nominal", "ekf"),
+        ("nominal", "passive_observer"),
+    }
+    for r in quick.model_error:
+        assert np.all(r["ratio"] <= 1.5), r
+    for c in quick.goal_runs:
+        f = c.figures
+        assert f["command_share"] <= 1.0 + 1e-9, c.label  # actuator commands within their limits
+        assert f["replay_mismatch"] < 1e-9, c.label  # ...as the run itself commanded them
+        assert f["statuses_ok"], (c.label, f["statuses"])
+    for r in quick.wave_band:  # the pose samples carry the wave motion (x, y: RAO 1)
+        assert np.all(r["pose_wave_std"][:2] >= 0.7 * r["expected_std"][:2]), r
+
+
+def test_quick_report_has_every_goal_row(quick: lab_day.Study, tmp_path: pathlib.Path) -> None:
+    md = lab_day.report(quick, tmp_path, quick=True)
+    rows = lab_day.goals(quick)
+    assert len(rows) == 11
+    for r in rows:
+        assert f"| {r['goal']} |" in md
+    assert (tmp_path / "lab_day.png").stat().st_size > 10_000
+
+
+def test_the_study_is_a_beyond_the_paper_section() -> None:
+    from shipbs.paper.beyond import STUDIES
+
+    assert "lab_day" in STUDIES
