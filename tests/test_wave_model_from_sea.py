@@ -5,7 +5,6 @@ import math
 
 import numpy as np
 import pytest
-
 import shipbs
 from shipbs import _core, simulation
 
@@ -57,7 +56,9 @@ def test_calm_water_keeps_the_defaults() -> None:
     defaults = shipbs.sensing.DEFAULTS
     for env in (_core.Environment(), sea(0.6, height=0.0)):
         c = used({"kind": "passive_observer", "wave_filter": True}, env)
-        np.testing.assert_array_equal(c.estimator.observer.wave_frequency, defaults["passive_observer"]["wave_frequency"])
+        np.testing.assert_array_equal(
+            c.estimator.observer.wave_frequency, defaults["passive_observer"]["wave_frequency"]
+        )
         np.testing.assert_array_equal(c.estimator.ekf.wave_std, defaults["ekf"]["wave_std"])
 
 
