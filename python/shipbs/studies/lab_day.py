@@ -69,9 +69,10 @@ def _everything_on() -> dict[str, Any]:
 
 
 def _route(name: str, mode: str) -> dict[str, Any]:
-    raw = {**copy.deepcopy(GOAL), **_everything_on()}
+    goal: dict[str, Any] = copy.deepcopy(GOAL)
+    raw = {**goal, **_everything_on()}
     raw["mission"] = {**raw["mission"], "name": name, "mode": mode, "dt": 1e-3}
-    raw["environment"]["current"] = dict(GOAL["environment"]["current"])
+    raw["environment"]["current"] = goal["environment"]["current"]
     raw["sensors"] = {"velocity_through_water": mode == "path_following"}
     if mode == "trajectory":
         del raw["guidance"], raw["reference_model"]
@@ -138,14 +139,28 @@ def config(
     return from_dict(raw)
 
 
+# Rows of a run's trace kept for the figure (the run's own logs are dropped once measured).
+TRACE_ROWS = 4000
+
+
 @dataclass
 class Case:
-    """One run and what it measured."""
+    """One run: what it measured, its status counts and a thinned trace (t and the error the
+    figure shows: cross-track for (a), planar error otherwise)."""
 
     label: str
     scenario: str
-    mission: MissionResult = field(repr=False)
     figures: dict[str, Any]
+    status_counts: dict[str, int]
+    trace: dict[str, np.ndarray] = field(repr=False)
+
+
+def _case(label: str, scenario: str, r: MissionResult, replay: bool = True) -> Case:
+    a = r.arrays
+    step = max(1, len(a["t"]) // TRACE_ROWS)
+    error = a["cross_track"] if scenario == "a" else metrics.position_error(a["eta"], a["eta_d"])
+    trace = {"t": a["t"][::step].copy(), "error": np.asarray(error)[::step].copy()}
+    return Case(label, scenario, measure(scenario, r, replay), dict(r.metrics["status_counts"]), trace)
 
 
 def _steady_mask(r: MissionResult, settle: float = 0.7) -> np.ndarray:
@@ -259,7 +274,7 @@ def _goal_runs(quick: bool) -> list[Case]:
             for rate in POSE_RATES[:1] if quick else POSE_RATES:
                 for est in ESTIMATORS[:1] if quick else ESTIMATORS:
                     r = run_mission(config(scenario, rate=rate, estimator=est, dt=dt, duration=durations[scenario]))
-                    cases.append(Case(_label(scenario, rate, est, dt), scenario, r, measure(scenario, r)))
+                    cases.append(_case(_label(scenario, rate, est, dt), scenario, r))
     return cases
 
 
@@ -271,7 +286,7 @@ def _law_runs(quick: bool) -> list[Case]:
         dt = CONTROL_DT[scenario][-1]
         for law in _core.CONTROLLERS:
             r = run_mission(config(scenario, dt=dt, law=law, duration=durations[scenario]))
-            cases.append(Case(_label(scenario, 50.0, "ekf", dt, f", {law}"), scenario, r, measure(scenario, r, False)))
+            cases.append(_case(_label(scenario, 50.0, "ekf", dt, f", {law}"), scenario, r, replay=False))
     return cases
 
 
@@ -467,7 +482,7 @@ def _runs_table(s: Study) -> str:
         err = ", ".join(f"{x:.3g}" for x in f["cross_track"]) if "cross_track" in f else f"{f['planar_rms']:.3g}"
         if c.scenario == "a" and not f["finished"]:
             err += " (not finished)"
-        st = ", ".join(f"{k} {v}" for k, v in c.mission.metrics["status_counts"].items())
+        st = ", ".join(f"{k} {v}" for k, v in c.status_counts.items())
         share = f"{f['command_share']:.3g}" if "command_share" in f else "—"
         lines.append(f"| {c.label} | {st} | {err} | {f['heading_rms']:.3g} | {f['tau_demand_ratio']:.3g} | {share} |")
     return "\n".join(lines)
@@ -502,27 +517,21 @@ def _figure(s: Study, out: pathlib.Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    titles = {"a": "(a) route by ALOS", "b": "(b) route as a trajectory", "c": "(c) ellipse (49), (50)/10"}
     for scenario, ax in zip("abc", axes):
-        first = next((c for c in s.goal_runs if c.scenario == scenario), None)
-        if first is None:
-            continue
-        a = first.mission.arrays
+        for c in (c for c in s.goal_runs if c.scenario == scenario):
+            if scenario == "a":
+                ax.plot(c.trace["t"], c.trace["error"], lw=0.7, label=c.label[4:])
+            else:
+                ax.semilogy(c.trace["t"], np.maximum(c.trace["error"], 1e-6), lw=0.7, label=c.label[4:])
+        ax.set_ylabel("cross-track error [m]" if scenario == "a" else "planar error [m]")
         if scenario == "a":
-            for c in (c for c in s.goal_runs if c.scenario == "a"):
-                ax.plot(c.mission.arrays["t"], c.mission.arrays["cross_track"], lw=0.7, label=c.label[4:])
-            ax.set_ylabel("cross-track error [m]")
             ax.set_ylim(-0.1, 0.1)
-        else:
-            for c in (c for c in s.goal_runs if c.scenario == scenario):
-                e = metrics.position_error(c.mission.arrays["eta"], c.mission.arrays["eta_d"])
-                ax.semilogy(c.mission.arrays["t"], np.maximum(e, 1e-6), lw=0.7, label=c.label[4:])
-            ax.set_ylabel("planar error [m]")
         ax.axvline(AFTER, color="k", lw=0.5, ls=":")
         ax.set_xlabel("t [s]")
-        ax.set_title(f"({scenario}) {first.mission.config['mission']['name'].split(': ', 1)[1]}", fontsize=9)
+        ax.set_title(titles[scenario], fontsize=9)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
-        del a
     fig.tight_layout()
     fig.savefig(out / "lab_day.png", dpi=110)
     plt.close(fig)
