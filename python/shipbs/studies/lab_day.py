@@ -344,16 +344,40 @@ def _model_error(quick: bool) -> list[dict[str, Any]]:
     return rows
 
 
+def disturbance_share(scale: float, duration: float = 300.0) -> np.ndarray:
+    """max over [0, duration] of abs((50) * scale) per axis, as a share of the tau box: above 1,
+    no law can hold the ellipse's error small within the box."""
+    d = _core.PaperDisturbance(scale)
+    peak = np.max(np.abs([d.at(t) for t in np.arange(0.0, duration, 0.05)]), axis=0)
+    return np.asarray(peak / LIMITS)
+
+
+# The lab preset's disturbance, (50)/50 (shipbs.actuators.LAB_DISTURBANCE_SCALE), for (c) beside the goal's (50)/10.
+LAB_SCALE = 1.0 / 50.0
+
+
+def _feasible_ellipse(quick: bool) -> list[Case]:
+    """(c) with the lab preset's disturbance (50)/50 instead of (50)/10, everything else the
+    same (pose 50 Hz, control 1 kHz): not a goal, what the pipeline does when the box can hold it."""
+    cases = []
+    for est in ESTIMATORS[:1] if quick else ESTIMATORS:
+        cfg = config("c", estimator=est, duration=_durations(quick)["c"])
+        cfg["disturbance"]["paper_scale"] = LAB_SCALE
+        cases.append(_case(_label("c", 50.0, est, 1e-3, ", (50)/50"), "c", run_mission(cfg)))
+    return cases
+
+
 @dataclass
 class Study:
     goal_runs: list[Case]
     law_runs: list[Case]
     wave_band: list[dict[str, Any]]
     model_error: list[dict[str, Any]]
+    lab_ellipse: list[Case]
 
 
 def measure_all(quick: bool) -> Study:
-    return Study(_goal_runs(quick), _law_runs(quick), _wave_band(quick), _model_error(quick))
+    return Study(_goal_runs(quick), _law_runs(quick), _wave_band(quick), _model_error(quick), _feasible_ellipse(quick))
 
 
 def goals(s: Study) -> list[dict[str, Any]]:
@@ -510,6 +534,25 @@ def _model_table(s: Study) -> str:
     return "\n".join(lines)
 
 
+def _box_text(s: Study) -> str:
+    goal, lab = disturbance_share(0.1), disturbance_share(LAB_SCALE)
+    lines = [
+        f"Peak of abs(d) over 300 s as a share of the tau box [8, 3, 2]: (50)/10 "
+        f"{' / '.join(f'{x:.2f}' for x in goal)}, (50)/50 {' / '.join(f'{x:.2f}' for x in lab)} (x, y, psi).",
+        "",
+        "| run | statuses | planar RMS [m] | heading RMS [rad] | max tau_demand / box | max command / limit |",
+        "|---|---|---|---|---|---|",
+    ]
+    for c in s.lab_ellipse:
+        f = c.figures
+        st = ", ".join(f"{k} {v}" for k, v in c.status_counts.items())
+        lines.append(
+            f"| {c.label} | {st} | {f['planar_rms']:.3g} | {f['heading_rms']:.3g} | "
+            f"{f['tau_demand_ratio']:.3g} | {f['command_share']:.3g} |"
+        )
+    return "\n".join(lines)
+
+
 def _figure(s: Study, out: pathlib.Path) -> None:
     import matplotlib
 
@@ -552,6 +595,8 @@ def report(s: Study, out: pathlib.Path | None = None, quick: bool = False) -> st
                 _wave_table(s),
                 "### (c) without the sea, pose at 1 kHz, plant error",
                 _model_table(s),
+                "### (c) and the tau box",
+                _box_text(s),
             ]
             + (["![lab day](lab_day.png)"] if out is not None else [])
         )
