@@ -153,6 +153,7 @@ class Case:
     figures: dict[str, Any]
     status_counts: dict[str, int]
     trace: dict[str, np.ndarray] = field(repr=False)
+    estimator: str | None = None
 
 
 def _case(label: str, scenario: str, r: MissionResult, replay: bool = True) -> Case:
@@ -160,7 +161,8 @@ def _case(label: str, scenario: str, r: MissionResult, replay: bool = True) -> C
     step = max(1, len(a["t"]) // TRACE_ROWS)
     error = a["cross_track"] if scenario == "a" else metrics.position_error(a["eta"], a["eta_d"])
     trace = {"t": a["t"][::step].copy(), "error": np.asarray(error)[::step].copy()}
-    return Case(label, scenario, measure(scenario, r, replay), dict(r.metrics["status_counts"]), trace)
+    kind = r.config["estimator"]["kind"] if r.config["sensor"]["pose"] is not None else None
+    return Case(label, scenario, measure(scenario, r, replay), dict(r.metrics["status_counts"]), trace, kind)
 
 
 def _steady_mask(r: MissionResult, settle: float = 0.7) -> np.ndarray:
@@ -264,15 +266,15 @@ def _durations(quick: bool) -> dict[str, float | None]:
 
 
 def _goal_runs(quick: bool) -> list[Case]:
-    """Every scenario x pose rate x estimator x control rate (quick: one each, pose 50 Hz,
-    EKF, control 50 Hz for the routes)."""
+    """Every scenario x pose rate x estimator x control rate (quick: pose 50 Hz, control
+    50 Hz for the routes, short runs)."""
     cases = []
     durations = _durations(quick)
     for scenario in ("a", "b", "c"):
         dts = (CONTROL_DT[scenario][-1],) if quick else CONTROL_DT[scenario]
         for dt in dts:
             for rate in POSE_RATES[:1] if quick else POSE_RATES:
-                for est in ESTIMATORS[:1] if quick else ESTIMATORS:
+                for est in ESTIMATORS:
                     r = run_mission(config(scenario, rate=rate, estimator=est, dt=dt, duration=durations[scenario]))
                     cases.append(_case(_label(scenario, rate, est, dt), scenario, r))
     return cases
@@ -382,37 +384,46 @@ def measure_all(quick: bool) -> Study:
 
 def goals(s: Study) -> list[dict[str, Any]]:
     """The goal table: goal, measured (worst case), how, met."""
-    a = [c.figures for c in s.goal_runs if c.scenario == "a"]
-    bc = {k: [c.figures for c in s.goal_runs if c.scenario == k] for k in ("b", "c")}
     every = [c.figures for c in s.goal_runs]
     rows = []
-    xte = max(max(f["cross_track"]) for f in a) if a else float("nan")
+
+    def worst_of(scenario: str, key: str, estimator: str) -> float:
+        values = [
+            float(np.max(c.figures[key])) for c in s.goal_runs if c.scenario == scenario and c.estimator == estimator
+        ]
+        return max(values) if values else float("nan")
+
+    def per_estimator(scenario: str, key: str, unit: str) -> tuple[str, dict[str, float]]:
+        w = {e: worst_of(scenario, key, e) for e in ESTIMATORS if any(c.estimator == e for c in s.goal_runs)}
+        return "; ".join(f"{e} {v:.3g}{unit}" for e, v in w.items()), w
+
+    text, xte = per_estimator("a", "cross_track", " m")
     rows.append(
         {
             "goal": "(a) steady cross-track <= 0.02 m on every leg",
-            "measured": f"{xte:.3g} m (worst leg, worst run; NaN: a leg not sailed)",
+            "measured": text + " (worst leg and run per estimator)",
             "how": "largest abs cross-track over each leg's steady part (70 % of its length to 1.5 m before its end)",
-            "met": bool(xte <= 0.02),
+            "met": all(v <= 0.02 for v in xte.values()),
         }
     )
-    hd = max(f["heading_rms"] for f in a) if a else float("nan")
+    text, hd = per_estimator("a", "heading_rms", " rad")
     rows.append(
         {
             "goal": "(a) heading error RMS <= 0.02 rad on the legs",
-            "measured": f"{hd:.3g} rad",
-            "how": "RMS of ssa(psi - psi_d) over the same steady parts of the legs, worst run",
-            "met": bool(hd <= 0.02),
+            "measured": text,
+            "how": "RMS of ssa(psi - psi_d) over the same steady parts of the legs, worst run per estimator",
+            "met": all(v <= 0.02 for v in hd.values()),
         }
     )
     for k in ("b", "c"):
-        pr = max(f["planar_rms"] for f in bc[k]) if bc[k] else float("nan")
-        hr = max(f["heading_rms"] for f in bc[k]) if bc[k] else float("nan")
+        text_p, pr = per_estimator(k, "planar_rms", " m")
+        text_h, hr = per_estimator(k, "heading_rms", " rad")
         rows.append(
             {
                 "goal": f"({k}) RMS planar error after the transient <= 0.01 m, heading RMS <= 0.02 rad",
-                "measured": f"{pr:.3g} m, {hr:.3g} rad",
-                "how": f"RMS of |p - p_d| and ssa(psi - psi_d) after {AFTER:g} s, worst run",
-                "met": bool(pr <= 0.01 and hr <= 0.02),
+                "measured": f"{text_p}; heading {text_h}",
+                "how": f"RMS of |p - p_d| and ssa(psi - psi_d) after {AFTER:g} s, worst run per estimator",
+                "met": all(v <= 0.01 for v in pr.values()) and all(v <= 0.02 for v in hr.values()),
             }
         )
     worst = max(float(np.max(r["ratio"])) for r in s.model_error)
@@ -469,7 +480,7 @@ def goals(s: Study) -> list[dict[str, Any]]:
         }
     )
     carried = min(float(np.min(r["pose_wave_std"][:2] / r["expected_std"][:2])) for r in s.wave_band)
-    ratio = min(float(np.min(r["ratio"])) for r in s.wave_band)
+    ratio = {e: min(float(np.min(r["ratio"])) for r in s.wave_band if r["estimator"] == e) for e in ESTIMATORS}
     rows.append(
         {
             "goal": "the pose the estimator receives carries the wave motion",
@@ -481,9 +492,9 @@ def goals(s: Study) -> list[dict[str, Any]]:
     rows.append(
         {
             "goal": "wave filter: tau's power in w0 +- 30 % >= 10x below the same run without it",
-            "measured": f"{ratio:.3g}x (worst axis, scenario, estimator)",
+            "measured": "; ".join(f"{e} {v:.3g}x" for e, v in ratio.items()) + " (worst axis and scenario)",
             "how": "Welch PSD of tau after 20 s integrated over the band, without / with wave_filter, pose 50 Hz, 1 kHz",
-            "met": bool(ratio >= 10.0),
+            "met": all(v >= 10.0 for v in ratio.values()),
         }
     )
     return rows
