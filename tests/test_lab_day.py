@@ -133,3 +133,38 @@ def test_the_study_is_a_beyond_the_paper_section() -> None:
     from shipbs.paper.beyond import STUDIES
 
     assert "lab_day" in STUDIES
+
+
+# ---- the full form's goals that are met (docs/lab_day.md) ---------------------------------------
+
+
+@pytest.mark.slow
+def test_the_passive_observer_meets_the_route_goals_at_1khz() -> None:
+    # (a) with everything on, pose 50 Hz, control 1 kHz: measured 0.0157 m and 8.5e-3 rad
+    r = mission.run(lab_day.config("a", estimator="passive_observer"))
+    f = lab_day.measure("a", r)
+    assert r.metrics["finished"] and f["statuses_ok"], f["statuses"]
+    assert max(f["cross_track"]) <= 0.02 and f["heading_rms"] <= 0.02
+    assert f["command_share"] <= 1.0 + 1e-9 and f["replay_mismatch"] < 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("estimator", lab_day.ESTIMATORS)
+@pytest.mark.parametrize("factor", [None, 1.2, 0.8])
+def test_ellipse_without_the_sea_keeps_tau_rms_within_1_5x_of_the_full_state_run(estimator: str, factor) -> None:
+    v = shipbs.cybership2()
+    plant = None if factor is None else _core.VesselModel(np.asarray(v.M) * factor, np.asarray(v.damping) * factor)
+    base = mission.run(lab_day.config("c", waves=False, sensor=False), plant=plant)
+    r = mission.run(lab_day.config("c", rate=1000.0, estimator=estimator, waves=False), plant=plant)
+    ratio = lab_day.measure("c", r, False)["tau_rms"] / lab_day.measure("c", base, False)["tau_rms"]
+    assert np.all(ratio <= 1.5), ratio
+
+
+@pytest.mark.slow
+def test_the_passive_observers_wave_filter_keeps_the_waves_out_of_tau_on_the_route() -> None:
+    w0 = lab_day.sea_peak_frequency()
+    power = {}
+    for wf in (True, False):
+        r = mission.run(lab_day.config("a", estimator="passive_observer", wave_filter=wf, duration=200.0))
+        power[wf] = lab_day.band_power(r.arrays["t"], r.arrays["tau"], w0)
+    assert np.all(power[False] / power[True] >= 10.0), power[False] / power[True]
