@@ -369,6 +369,25 @@ def _feasible_ellipse(quick: bool) -> list[Case]:
     return cases
 
 
+def _wave_model_rule(quick: bool) -> list[dict[str, Any]]:
+    """(a) at 50 Hz control with the estimators' wave model from the sea (the composition's rule)
+    and with their constant defaults (w0 = 6.69 rad/s, lambda 0.1, the EKF's wave_std 8.8 mm on
+    x, y): what the rule changes on a sea whose w0 is 5.02 rad/s."""
+    from ..sensing import DEFAULTS
+
+    rows = []
+    for est in ESTIMATORS:
+        keep = ("wave_frequency", "wave_damping") + (("wave_std",) if est == "ekf" else ())
+        for name, given in (("the sea's", {}), ("defaults", {k: DEFAULTS[est][k].tolist() for k in keep})):
+            cfg = config("a", estimator=est, dt=0.02, duration=_durations(quick)["a"])
+            cfg["estimator"].update(given)
+            f = measure("a", run_mission(cfg), False)
+            rows.append(
+                {"estimator": est, "wave_model": name, "cross_track": f["cross_track"], "heading_rms": f["heading_rms"]}
+            )
+    return rows
+
+
 @dataclass
 class Study:
     goal_runs: list[Case]
@@ -376,10 +395,18 @@ class Study:
     wave_band: list[dict[str, Any]]
     model_error: list[dict[str, Any]]
     lab_ellipse: list[Case]
+    wave_model: list[dict[str, Any]]
 
 
 def measure_all(quick: bool) -> Study:
-    return Study(_goal_runs(quick), _law_runs(quick), _wave_band(quick), _model_error(quick), _feasible_ellipse(quick))
+    return Study(
+        _goal_runs(quick),
+        _law_runs(quick),
+        _wave_band(quick),
+        _model_error(quick),
+        _feasible_ellipse(quick),
+        _wave_model_rule(quick),
+    )
 
 
 def goals(s: Study) -> list[dict[str, Any]]:
@@ -545,6 +572,16 @@ def _model_table(s: Study) -> str:
     return "\n".join(lines)
 
 
+def _wave_model_table(s: Study) -> str:
+    lines = ["| estimator | wave model | steady cross-track per leg [m] | heading RMS [rad] |", "|---|---|---|---|"]
+    for r in s.wave_model:
+        lines.append(
+            f"| {r['estimator']} | {r['wave_model']} | {', '.join(f'{x:.3g}' for x in r['cross_track'])} | "
+            f"{r['heading_rms']:.3g} |"
+        )
+    return "\n".join(lines)
+
+
 def _box_text(s: Study) -> str:
     goal, lab = disturbance_share(0.1), disturbance_share(LAB_SCALE)
     lines = [
@@ -608,6 +645,8 @@ def report(s: Study, out: pathlib.Path | None = None, quick: bool = False) -> st
                 _model_table(s),
                 "### (c) and the tau box",
                 _box_text(s),
+                "### The estimators' wave model: the sea's or the defaults ((a), control 50 Hz)",
+                _wave_model_table(s),
             ]
             + (["![lab day](lab_day.png)"] if out is not None else [])
         )
