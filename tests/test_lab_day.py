@@ -168,3 +168,51 @@ def test_the_passive_observers_wave_filter_keeps_the_waves_out_of_tau_on_the_rou
         r = mission.run(lab_day.config("a", estimator="passive_observer", wave_filter=wf, duration=200.0))
         power[wf] = lab_day.band_power(r.arrays["t"], r.arrays["tau"], w0)
     assert np.all(power[False] / power[True] >= 10.0), power[False] / power[True]
+
+
+def _synthetic(xte: float, status: str, wave_ratio: float) -> lab_day.Study:
+    """A Study of made-up figures: every goal met except where the arguments say otherwise."""
+    common = {
+        "statuses": {status},
+        "statuses_ok": status in lab_day.ALLOWED_STATUSES,
+        "diverged": False,
+        "tau_demand_ratio": 1.2,
+        "command_share": 0.9,
+        "replay_mismatch": 0.0,
+        "heading_rms": 0.01,
+    }
+    trace = {"t": np.zeros(1), "error": np.zeros(1)}
+    cases = [
+        lab_day.Case("a", "a", {**common, "cross_track": [xte] * 4, "finished": True}, {status: 1}, trace, e)
+        for e in lab_day.ESTIMATORS
+    ]
+    cases += [
+        lab_day.Case(k, k, {**common, "planar_rms": 0.005}, {status: 1}, trace, e)
+        for k in ("b", "c")
+        for e in lab_day.ESTIMATORS
+    ]
+    wave = [
+        {
+            "estimator": e,
+            "ratio": np.full(3, wave_ratio),
+            "pose_wave_std": np.full(3, 0.009),
+            "expected_std": np.full(3, 0.009),
+        }
+        for e in lab_day.ESTIMATORS
+    ]
+    model = [{"plant": "nominal", "estimator": e, "ratio": np.ones(3)} for e in lab_day.ESTIMATORS]
+    return lab_day.Study(cases, cases[:2], wave, model, [], [])
+
+
+def test_the_goal_table_says_met_only_within_each_bound() -> None:
+    def met(study: lab_day.Study) -> dict[str, bool]:
+        return {r["goal"]: r["met"] for r in lab_day.goals(study)}
+
+    assert all(met(_synthetic(0.019, "Ok", 11.0)).values())
+    worse = met(_synthetic(0.021, "NonFiniteOutput", 9.0))
+    assert [g for g, ok in worse.items() if not ok] == [
+        "(a) steady cross-track <= 0.02 m on every leg",
+        "statuses only Ok, Saturated, PoseDropout",
+        "every law completes (a) and (b)",
+        "wave filter: tau's power in w0 +- 30 % >= 10x below the same run without it",
+    ]

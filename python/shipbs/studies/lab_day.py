@@ -237,6 +237,7 @@ def measure(scenario: str, r: MissionResult, replay: bool = True) -> dict[str, A
     out: dict[str, Any] = {
         "statuses": statuses,
         "statuses_ok": statuses <= ALLOWED_STATUSES and not r.metrics["plant_diverged"],
+        "diverged": bool(r.metrics["plant_diverged"]),
         "tau_demand_ratio": float(np.max(np.abs(a["tau_demand"][late]) / LIMITS)) if late.any() else float("nan"),
         "tau_rms": metrics.rms(a["tau"], t, AFTER),
     }
@@ -481,14 +482,9 @@ def goals(s: Study) -> list[dict[str, Any]]:
             "met": bool(demand <= 1.5),
         }
     )
-    bad = sorted(
-        {st for c in s.goal_runs + s.law_runs for st in c.figures["statuses"]} - ALLOWED_STATUSES
-        | {
-            c.label
-            for c in s.goal_runs + s.law_runs
-            if not c.figures["statuses_ok"] and not c.figures["statuses"] - ALLOWED_STATUSES
-        }
-    )
+    runs = s.goal_runs + s.law_runs
+    bad = sorted({st for c in runs for st in c.figures["statuses"]} - ALLOWED_STATUSES)
+    bad += [f"plant diverged in {c.label}" for c in runs if c.figures["diverged"]]
     rows.append(
         {
             "goal": "statuses only Ok, Saturated, PoseDropout",
