@@ -1,4 +1,4 @@
-"""A day in the lab (issue #23, docs/lab_day.md): every piece on at once, measured against the goals.
+"""A day in the lab (docs/lab_day.md): every piece on at once, measured against the autopilot goals.
 
 Scenarios, each a mission (examples/missions/lab_day_*.toml; a test keeps them equal to the
 dicts below): (a) the goal route of docs/missions.md by ALOS path following, (b) the same route
@@ -37,7 +37,7 @@ POSE_RATES = (50.0, 10.0)  # Hz
 CONTROL_DT = {"a": (1e-3, 0.02), "b": (1e-3, 0.02), "c": (1e-3,)}
 ESTIMATORS = ("ekf", "passive_observer")
 AFTER = 20.0  # s: the transient, and the start of the windup check
-# The statuses a goal run may show (issue #23).
+# The statuses a goal run may show.
 ALLOWED_STATUSES = {"Ok", "Saturated", "PoseDropout"}
 # Laws whose saturation-aware filter and compensator exist (the others refuse it, docs/actuators.md).
 SATURATION_AWARE_LAWS = ("nonsingular", "paper_literal")
@@ -630,7 +630,7 @@ def report(s: Study, out: pathlib.Path | None = None, quick: bool = False) -> st
     return (
         "\n\n".join(
             [
-                "## A day in the lab (issue #23)" + (" — quick form" if quick else ""),
+                "## A day in the lab" + (" — quick form" if quick else ""),
                 "### Goals",
                 _goal_table(goals(s)),
                 "### Every run",
