@@ -64,8 +64,8 @@ from ._core import (
     status_message,
 )
 from .actuators import lab_scenario
-from .mcap_log import read_mcap
-from .results import LOG_FIELDS, RunSummary, SimulationResult
+from .log_fields import LOG_FIELDS
+from .results import RunSummary, SimulationResult, read_mcap
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import (
     CONTROLLERS,

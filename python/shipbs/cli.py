@@ -9,11 +9,12 @@ from __future__ import annotations
 import argparse
 import functools
 import importlib
-import math
 import sys
 import time
 from pathlib import Path
 from typing import Callable, NoReturn, Optional, Sequence
+
+from .arguments import nonnegative_float, positive_float, positive_int, usage_error
 
 DESCRIPTION = """\
 Finite-time trajectory tracking of a marine surface vessel (CyberShip II): simulate the
@@ -43,41 +44,6 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message}\n")
-
-
-# -- option types: argparse names the option in the error ("argument --dt: ...") -----------
-
-
-def _number(text: str) -> float:
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
-
-
-def positive_float(text: str) -> float:
-    """A finite number > 0 (a time, a period, a gain)."""
-    v = _number(text)
-    if not (math.isfinite(v) and v > 0):
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
-    return v
-
-
-def nonnegative_float(text: str) -> float:
-    v = _number(text)
-    if not (math.isfinite(v) and v >= 0):
-        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text!r}")
-    return v
-
-
-def positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
-    if not 1 <= v <= 2**31 - 1:
-        raise argparse.ArgumentTypeError(f"must be an integer in [1, {2**31 - 1}], got {text!r}")
-    return v
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
@@ -227,12 +193,6 @@ def _run(args: argparse.Namespace) -> int:
     if args.mcap:
         print(f"wrote {r.to_mcap(args.mcap)}")
     return 1 if r.summary["plant_diverged"] else 0
-
-
-def usage_error(command: str, message: str) -> int:
-    """Print a command-line mistake as one line; the exit status of a usage error."""
-    print(f"shipbs {command}: error: {message}", file=sys.stderr)
-    return 2
 
 
 def _lazy(module: str) -> Callable[[argparse.Namespace], int]:

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import re
 
-from .results import LOG_FIELDS as LOG_TABLE
+from .log_fields import LOG_FIELDS as LOG_TABLE
+from .struct_fields import STRUCT_FIELDS
 
 # Log fields: the mathtext symbol (without $) and its subscript; the units per component come
-# from the one log-field table (shipbs.results.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
+# from the one log-field table (shipbs.log_fields.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
 SYMBOLS = {
     "eta": (r"\eta", ""),
     "nu": (r"\nu", ""),
@@ -157,10 +158,8 @@ _METRICS = [
 
 
 def _struct_field_label(name: str) -> str:
-    """A sweep field read from a C++ field list (shipbs.sweep.fields.STRUCT_FIELDS): its path in
+    """A sweep field read from a C++ field list (shipbs.struct_fields.STRUCT_FIELDS): its path in
     words and the unit of its documentation ("current speed [m/s]")."""
-    from .sweep.fields import STRUCT_FIELDS
-
     if name not in STRUCT_FIELDS:
         return ""
     struct, path = STRUCT_FIELDS[name]

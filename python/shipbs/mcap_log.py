@@ -224,16 +224,6 @@ def to_mcap(result: "SimulationResult", path: PathLike, rate: Optional[float] = 
     return write_mcap(path, {k: getattr(result, k) for k in result.fields}, meta, rate)
 
 
-def read_mcap(path: PathLike) -> "SimulationResult":
-    """The SimulationResult of a file written by SimulationResult.to_mcap, bit for bit."""
-    from .results import SimulationResult
-
-    arrays, meta = read_mcap_arrays(path)
-    if meta.get("kind") != "SimulationResult":
-        raise ValueError(f"{path} holds no SimulationResult (use shipbs.mcap_log.read_mcap_arrays for its arrays)")
-    return SimulationResult(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])
-
-
 def _jsonable(x: Any) -> Any:
     if isinstance(x, np.ndarray):
         return x.tolist()

@@ -10,16 +10,12 @@ from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
-from . import _core, metrics
+from . import mcap_log, metrics
 from .files import atomic_open
+from .log_fields import LOG_FIELDS as LOG_FIELDS  # the log tables, kept importable from here
+from .log_fields import SENSING_FIELDS, VECTOR_FIELDS
+from .log_fields import SENSING_LOG_FIELDS as SENSING_LOG_FIELDS
 
-# The (N, 3) logs: name -> (unit, description), from the one C++ table (shipbs/log_fields.hpp).
-LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.LOG_FIELDS}
-VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
-# (N, 3) logs of a run with a sensor and a state estimator (simulate(sensor=..., estimator=...)):
-# what the controller used (eta_hat, nu_hat) and the estimator's own disturbance estimate.
-SENSING_LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.SENSING_LOG_FIELDS}
-SENSING_FIELDS: tuple[str, ...] = tuple(SENSING_LOG_FIELDS)
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
 _ALL_FIELDS = ("t",) + VECTOR_FIELDS + SENSING_FIELDS + ("status",)
 # What metrics() and plot() read.
@@ -177,9 +173,7 @@ class SimulationResult:
         Foxglove and ros2 bag; docs/onboard.md): the typed topics at most ``rate`` Hz (None:
         every row), and every row exactly, so that shipbs.read_mcap gives this result back bit
         for bit. Needs the ``mcap`` package. Returns the path."""
-        from .mcap_log import to_mcap
-
-        return to_mcap(self, path, rate)
+        return mcap_log.to_mcap(self, path, rate)
 
     def to_csv(self, path: PathLike) -> Path:
         """One row per sample: t, eta_x, eta_y, eta_psi, nu_u, ... , status (header line first)."""
@@ -235,3 +229,11 @@ def jsonable(x: Any) -> Any:
     if isinstance(x, np.generic):
         return x.item()
     return str(x)
+
+
+def read_mcap(path: PathLike) -> SimulationResult:
+    """The SimulationResult of a file written by SimulationResult.to_mcap, bit for bit."""
+    arrays, meta = mcap_log.read_mcap_arrays(path)
+    if meta.get("kind") != "SimulationResult":
+        raise ValueError(f"{path} holds no SimulationResult (use shipbs.mcap_log.read_mcap_arrays for its arrays)")
+    return SimulationResult(arrays, meta["controller"], meta["dt"], meta["config"], meta["summary"])

@@ -16,6 +16,7 @@ from typing import Any, Callable, Optional, Union
 import numpy as np
 
 from . import _core
+from .noise import noise_per_signal
 
 GainValue = Union[float, "np.typing.ArrayLike"]
 
@@ -117,8 +118,6 @@ class Gains:
         alpha_ddot_bound is the command filter's Lipschitz bound L (default: the C++ default, 8),
         disturbance_rate_bound a bound of |d'| (the FTDO's). The paper's gains with a noise-proof
         filter and observer."""
-        from .simulation import noise_per_signal
-
         sigma = noise_per_signal(noise_std)
         params = _core.robust_gains(
             sigma_position=max(sigma["position"]),

@@ -507,7 +507,7 @@ def main(
     (a mistake: one line on stderr, exit status 2, before anything runs), runs the mission,
     writes its files (and an MCAP file at `mcap`), prints the metrics. Exit status 1 if the
     plant diverged."""
-    from ..cli import usage_error
+    from ..arguments import usage_error
 
     out = pathlib.Path(out_dir) if out_dir else pathlib.Path(path).with_suffix("")
     try:

@@ -18,7 +18,8 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List, Mapping
 
 from ..files import atomic_open, check_writable_dir
-from ..simulation import CONTROLLERS
+from ..scenario import paper_scenario
+from ..simulation import CONTROLLERS, simulate
 from . import claims, html, runs
 
 FIGURES = {
@@ -140,8 +141,6 @@ def main(args: argparse.Namespace) -> int:
     except ImportError as e:
         print(f"shipbs paper: error: needs matplotlib ({e}); pip install 'shipbs[plot]'", file=sys.stderr)
         return 2
-    import shipbs
-
     say = (lambda msg: None) if args.quiet else runs.stderr_progress
     t0 = time.perf_counter()
     os.makedirs(args.out, exist_ok=True)
@@ -160,7 +159,7 @@ def main(args: argparse.Namespace) -> int:
 
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         traces: Mapping[str, runs.Trace] = runs.Runs(
-            pool, shipbs.simulate, shipbs.paper_scenario(), specs, after, say if bar is None else tick
+            pool, simulate, paper_scenario(), specs, after, say if bar is None else tick
         )
         # Figures first: each waits only for its own runs, so drawing overlaps the simulations.
         sweep_t = min(args.sweep_duration, args.duration)

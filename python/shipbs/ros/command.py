@@ -14,7 +14,7 @@ import argparse
 import sys
 from typing import Any
 
-from ..cli import positive_float, usage_error
+from ..arguments import positive_float, usage_error
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:

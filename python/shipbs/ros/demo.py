@@ -240,7 +240,8 @@ def _reference(step: Any) -> _core.Reference:
 def in_process(setup: DemoSetup) -> Any:
     """The same configuration simulated in one process (shipbs.simulate): the plant's dt, sensor
     and sea, the autopilot's controller, estimator and reference."""
-    import shipbs
+    from ..scenario import Scenario
+    from ..simulation import simulate
 
     ap, plant = setup.autopilot, setup.plant
     step = parameters.build_autopilot(ap)
@@ -250,7 +251,7 @@ def in_process(setup: DemoSetup) -> Any:
     parameters._set_struct(sensing.sensor, "sensor", plant)
     parameters._set_struct(sensing.estimator, "estimator", ap)
     cfg.sensing = sensing
-    sc = shipbs.Scenario(
+    sc = Scenario(
         vessel=parameters.vessel_model(plant),
         reference=_reference(step),
         disturbance=vessel.disturbance,
@@ -258,7 +259,7 @@ def in_process(setup: DemoSetup) -> Any:
         nu0=np.asarray(plant["nu0"], dtype=float),
         duration=setup.duration,
     )
-    return shipbs.simulate(sc, step.controller, config=cfg)
+    return simulate(sc, step.controller, config=cfg)
 
 
 def run_demo(setup: DemoSetup) -> int:

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 from typing import Optional
 
-from ..cli import positive_float, positive_int, usage_error
+from ..arguments import positive_float, positive_int, usage_error
 from ..files import check_writable_dir, write_text
 from .config import ConfigError, load
 from .journal import JournalError, count

@@ -9,9 +9,11 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from ..noise import noise_per_signal
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
-from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS, noise_per_signal
+from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS
+from ..struct_fields import ENVIRONMENT_FIELDS, SENSING_STRUCT_FIELDS, STRUCT_FIELDS, WAVE_DRIFT_FIELDS, doc
 
 # Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
 GAIN_FIELDS = tuple(GAIN_DEFAULTS)
@@ -51,48 +53,13 @@ OTHER_FIELDS = {
 }
 
 
-def struct_leaves(struct: type, prefix: tuple[str, ...] = ()) -> dict[str, tuple[type, tuple[str, ...]]]:
-    """{"<path joined by _>": (the struct that holds the leaf, the path)} of every leaf field of
-    a bound C++ struct, read from its field list (FIELDS; a field whose value has FIELDS is a
-    struct and is walked into)."""
-    out: dict[str, tuple[type, tuple[str, ...]]] = {}
-    default = struct()
-    for name in struct.FIELDS:  # type: ignore[attr-defined]
-        value = getattr(default, name)
-        if hasattr(type(value), "FIELDS"):
-            out.update(struct_leaves(type(value), prefix + (name,)))
-        else:
-            out["_".join(prefix + (name,))] = (struct, prefix + (name,))
-    return out
-
-
-def _doc(struct: type, name: str) -> str:
-    return getattr(struct, name).__doc__ or ""
-
-
-# The sea (shipbs.Environment, SPEC §13): every leaf of its field list, by its path
-# (current_speed, wave_significant_height, ..., velocity_through_water).
-ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
-# Slow wave-drift loads added to the scenario's disturbance (WaveDriftParams; its duration
-# is the run's).
-WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}
-# Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
-# front of the controller. The pose channel's fields (SensorChannelParams) and each
-# estimator's (ExtendedKalmanFilterParams as ekf_*, PassiveObserverParams as observer_*).
-SENSING_STRUCT_FIELDS = {
-    **{f"pose_{k}": v for k, v in struct_leaves(_core.SensorChannelParams).items() if k != "enabled"},
-    **{f"ekf_{k}": v for k, v in struct_leaves(_core.ExtendedKalmanFilterParams).items()},
-    **{f"observer_{k}": v for k, v in struct_leaves(_core.PassiveObserverParams).items()},
-}
-# Every field read from a C++ field list: {sweep name: (struct, path)}.
-STRUCT_FIELDS = {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS, **SENSING_STRUCT_FIELDS}
 SENSING_FIELDS = {
     "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
-    **{k: _doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
+    **{k: doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
 }
 OTHER_FIELDS.update(SENSING_FIELDS)
 OTHER_FIELDS.update(
-    {k: _doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
+    {k: doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
 )
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 

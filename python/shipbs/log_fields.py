@@ -1,0 +1,15 @@
+"""The logged fields of a run, read from the one C++ table (shipbs/sim/log_fields.hpp)."""
+
+from __future__ import annotations
+
+from . import _core
+
+# The (N, 3) logs: name -> (unit, description), from the one C++ table (shipbs/log_fields.hpp).
+LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.LOG_FIELDS}
+VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
+# (N, 3) logs of a run with a sensor and a state estimator (simulate(sensor=..., estimator=...)):
+# what the controller used (eta_hat, nu_hat) and the estimator's own disturbance estimate.
+SENSING_LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.SENSING_LOG_FIELDS}
+SENSING_FIELDS: tuple[str, ...] = tuple(SENSING_LOG_FIELDS)
+
+__all__ = ["LOG_FIELDS", "SENSING_FIELDS", "SENSING_LOG_FIELDS", "VECTOR_FIELDS"]
