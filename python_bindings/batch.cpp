@@ -81,10 +81,10 @@ void bind_batch(py::module_& m) {
             for (std::size_t i = 0; i < runs.size(); ++i) {
                 const std::string where = "runs[" + std::to_string(i) + "]";
                 const auto item = runs[i].cast<py::tuple>();
-                if (item.size() != 8)
+                if (item.size() != 8 && item.size() != 9)
                     throw py::value_error(where +
                                           " must be (controller, plant, reference, disturbance, eta0, nu0, "
-                                          "config, fields), got " +
+                                          "config, fields[, guidance]), got " +
                                           std::to_string(item.size()) + " items");
                 BatchRun& r = batch[i];
                 r.controller = &item[0].cast<Controller&>();
@@ -94,6 +94,14 @@ void bind_batch(py::module_& m) {
                 r.x0.eta = vec3(item[4], where + ".eta0");
                 r.x0.nu = vec3(item[5], where + ".nu0");
                 r.config = from_python<SimulationConfig>(item[6], where + ".config");
+                if (item.size() == 9 && !item[8].is_none()) {  // a prototype: the run copies it
+                    if (!py::isinstance<FeedbackReference>(item[8]))
+                        throw py::type_error(where +
+                                             ".guidance must be a FeedbackReference (PathFollowingReference, "
+                                             "SetpointReference) or None, got " +
+                                             std::string(py::str(py::type::of(item[8]).attr("__name__"))));
+                    r.guidance = &item[8].cast<const FeedbackReference&>();
+                }
                 if (!item[7].is_none()) {  // logged: the arrays stay alive in `arrays`
                     const auto fields = item[7].cast<std::vector<std::string>>();
                     arrays[i] = allocate_log(r.config, fields, r.log);
@@ -119,9 +127,11 @@ void bind_batch(py::module_& m) {
         py::arg("runs"), py::kw_only(), py::arg("after") = 20.0,
         py::arg("thresholds") = std::vector<double>{1e-2, 1e-3}, py::arg("threads") = 0,
         "Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.\n"
-        "runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config\n"
-        "a SimulationConfig, fields None (scores only) or the logged (N, 3)\n"
-        "fields (t and status always). Returns per run (arrays or None, summary, scores), scores\n"
+        "runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields[, guidance]) tuples;\n"
+        "config a SimulationConfig, fields None (scores only) or the logged (N, 3)\n"
+        "fields (t and status always), guidance None or a FeedbackReference: each run runs a copy of\n"
+        "its own (the same one may serve many runs; it is left as it was). Returns per run (arrays or None, summary, "
+        "scores), scores\n"
         "computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.\n"
         "Ctrl-C stops every run (KeyboardInterrupt).");
 }

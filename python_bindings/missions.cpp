@@ -67,6 +67,52 @@ py::dict command_dict(const GuidanceCommand& c) {
     return d;
 }
 
+// The scalar fields of LosGuidanceParams by name, for replace() and guidance_fields.
+py::dict guidance_fields(const PathFollowingReference& r) {
+    const LosGuidanceParams& p = r.guidance().params();
+    py::dict d;
+    d["method"] = p.method == LosMethod::Los ? "los" : p.method == LosMethod::Ilos ? "ilos" : "alos";
+    d["lookahead"] = p.lookahead;
+    d["kappa"] = p.kappa;
+    d["gamma"] = p.gamma;
+    d["acceptance_radius"] = p.acceptance_radius;
+    d["along_track_switching"] = p.along_track_switching;
+    return d;
+}
+
+std::unique_ptr<PathFollowingReference> replaced_guidance(const PathFollowingReference& r, const py::kwargs& changes) {
+    LosGuidanceParams p = r.guidance().params();
+    for (const auto& [key, value] : changes) {
+        const std::string name = py::str(key);
+        const bool flag = name == "along_track_switching", text = name == "method";
+        if ((flag && !py::isinstance<py::bool_>(value)) || (text && !py::isinstance<py::str>(value)) ||
+            (!flag && !text &&
+             (py::isinstance<py::bool_>(value) ||
+              !py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))))
+            throw py::type_error(name + " must be " +
+                                 (flag   ? "a bool"
+                                  : text ? "a str"
+                                         : "a number") +
+                                 ", got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+        if (name == "method")
+            p.method = los_method(value.cast<std::string>());
+        else if (name == "lookahead")
+            p.lookahead = value.cast<double>();
+        else if (name == "kappa")
+            p.kappa = value.cast<double>();
+        else if (name == "gamma")
+            p.gamma = value.cast<double>();
+        else if (name == "acceptance_radius")
+            p.acceptance_radius = value.cast<double>();
+        else if (name == "along_track_switching")
+            p.along_track_switching = value.cast<bool>();
+        else
+            throw py::type_error("replace() got an unknown guidance field '" + name +
+                                 "'; known: method, lookahead, kappa, gamma, acceptance_radius, along_track_switching");
+    }
+    return std::make_unique<PathFollowingReference>(p, r.model().params(), r.model().period(), r.position());
+}
+
 }  // namespace
 
 void bind_missions(py::module_& m) {
@@ -128,7 +174,11 @@ void bind_missions(py::module_& m) {
             py::arg("x"), py::arg("y"), py::arg("h"), "One sample at the measured position; a dict of the command.")
         .def_property_readonly("integral_state", &LosGuidance::integral_state);
 
-    py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.");
+    py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.")
+        .def("copy", &FeedbackReference::clone, "A copy: configuration and state (what each run follows).")
+        .def("__copy__", &FeedbackReference::clone)
+        .def(
+            "__deepcopy__", [](const FeedbackReference& r, const py::dict&) { return r.clone(); }, py::arg("memo"));
     py::class_<PathFollowingReference, FeedbackReference>(
         m, "PathFollowingReference", "LOS guidance through the reference model: a heading-and-speed reference.")
         .def(py::init([](const LosGuidance& g, double h, const py::object& model, const std::string& position,
@@ -151,6 +201,12 @@ void bind_missions(py::module_& m) {
             },
             py::arg("t"), py::arg("eta_measured"), py::arg("nu_measured") = Vec3::Zero())
         .def_property_readonly("command", [](const PathFollowingReference& r) { return command_dict(r.command()); })
+        .def("replace", &replaced_guidance,
+             "A new PathFollowingReference with the same route, reference model, h and position and the\n"
+             "guidance's fields changed by keyword (method, lookahead, kappa, gamma, acceptance_radius,\n"
+             "along_track_switching), in its initial state. What a sweep of a guidance field runs.")
+        .def_property_readonly("guidance_fields", &guidance_fields,
+                               "The guidance's fields replace() takes, as a dict (method as its name).")
         .def_property_readonly("position", [](const PathFollowingReference& r) {
             for (const auto& [text, value] : shipbs_py::path_position_names())
                 if (value == r.position()) return std::string(text);

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ namespace {
 py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, const Reference& reference,
                           const Disturbance& disturbance, ArrayLike eta0, ArrayLike nu0, const py::object& config,
                           const std::optional<std::vector<std::string>>& fields,
-                          const std::optional<SensingConfig>& sensing, FeedbackReference* guidance,
+                          const std::optional<SensingConfig>& sensing, const FeedbackReference* guidance,
                           const py::kwargs& changes) {
     SimulationConfig c = config.is_none() ? SimulationConfig{} : from_python<SimulationConfig>(config, "config");
     assign(c, changes);
@@ -38,7 +39,10 @@ py::tuple run_closed_loop(Controller& controller, const VesselModel& plant, cons
     require_finite(x0.eta, "eta0");
     require_finite(x0.nu, "nu0");
     ClosedLoopSimulator sim(controller, plant, reference, disturbance, c);  // checks c
-    sim.set_feedback_reference(guidance);                                   // null: the reference
+    // The run follows a copy of the guidance of its own, from its initial state (as run_batch):
+    // the caller's object is left as it was, and may serve other runs meanwhile.
+    const std::unique_ptr<FeedbackReference> own = guidance ? guidance->clone() : nullptr;
+    sim.set_feedback_reference(own.get());  // null: the reference
 
     SimulationLog log;
     py::dict arrays = allocate_log(c, fields, log);
@@ -179,5 +183,6 @@ void bind_simulation(py::module_& m) {
           "a second user of the same controller meanwhile is refused (RuntimeError). sensing: a\n"
           "SensingConfig (sensor and state estimator, docs/sensing.md); its logs (SENSING_LOG_FIELDS) are\n"
           "kept by default only with it. guidance: a FeedbackReference (PathFollowingReference,\n"
-          "SetpointReference) run on the pose the controller is given; it replaces `reference`.");
+          "SetpointReference) run on the pose the controller is given; it replaces `reference`. The run\n"
+          "follows a copy of it: the object is left as it was.");
 }

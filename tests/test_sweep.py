@@ -14,7 +14,7 @@ import pytest
 import shipbs
 from shipbs import metrics
 from shipbs.sweep import FIELDS, SweepResult, sweep
-from shipbs.sweep.fields import ENVIRONMENT_FIELDS, SENSING_FIELDS, WAVE_DRIFT_FIELDS, apply_fields
+from shipbs.sweep.fields import ENVIRONMENT_FIELDS, GUIDANCE_FIELDS, SENSING_FIELDS, WAVE_DRIFT_FIELDS, apply_fields
 
 SHORT = {"duration": 1.0}
 
@@ -215,6 +215,7 @@ def test_every_field_is_accepted_by_a_run():
         - set(SENSING_FIELDS)  # tests/test_sensing.py
         - set(ENVIRONMENT_FIELDS)  # tests/test_environment_fields.py
         - set(WAVE_DRIFT_FIELDS)
+        - set(GUIDANCE_FIELDS)  # tests/test_guidance_batches.py (they need a guided scenario)
     )
     assert not missing
     res = sweep(base={**values, "duration": 0.5}, progress=False)

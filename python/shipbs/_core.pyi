@@ -2558,6 +2558,14 @@ class FeedbackReference:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def __copy__(self) -> FeedbackReference:
+        ...
+    def __deepcopy__(self, memo: dict) -> FeedbackReference:
+        ...
+    def copy(self) -> FeedbackReference:
+        """
+        A copy: configuration and state (what each run follows).
+        """
 class PathFollowingReference(FeedbackReference):
     """
     LOS guidance through the reference model: a heading-and-speed reference.
@@ -2571,6 +2579,12 @@ class PathFollowingReference(FeedbackReference):
         speed, axis 2 the heading (axis 1 unused). position: 'measured' (eta_d's position is the measured
         one) or 'virtual_target' (a target sailing eta_d' from the initial position, docs/missions.md).
         """
+    def replace(self, **kwargs) -> PathFollowingReference:
+        """
+        A new PathFollowingReference with the same route, reference model, h and position and the
+        guidance's fields changed by keyword (method, lookahead, kappa, gamma, acceptance_radius,
+        along_track_switching), in its initial state. What a sweep of a guidance field runs.
+        """
     def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     def update(self, t: typing.SupportsFloat | typing.SupportsIndex, eta_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> tuple:
@@ -2578,6 +2592,11 @@ class PathFollowingReference(FeedbackReference):
     @property
     def command(self) -> dict:
         ...
+    @property
+    def guidance_fields(self) -> dict:
+        """
+        The guidance's fields replace() takes, as a dict (method as its name).
+        """
     @property
     def position(self) -> str:
         ...
@@ -2872,9 +2891,10 @@ def rotation(psi: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
 def run_batch(runs: list, *, after: typing.SupportsFloat | typing.SupportsIndex = 20.0, thresholds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.01, 0.001], threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
     """
     Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.
-    runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config
-    a SimulationConfig, fields None (scores only) or the logged (N, 3)
-    fields (t and status always). Returns per run (arrays or None, summary, scores), scores
+    runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields[, guidance]) tuples;
+    config a SimulationConfig, fields None (scores only) or the logged (N, 3)
+    fields (t and status always), guidance None or a FeedbackReference: each run runs a copy of
+    its own (the same one may serve many runs; it is left as it was). Returns per run (arrays or None, summary, scores), scores
     computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
     Ctrl-C stops every run (KeyboardInterrupt).
     """
@@ -2887,7 +2907,8 @@ def run_closed_loop(controller: Controller, plant: VesselModel, reference: Refer
     a second user of the same controller meanwhile is refused (RuntimeError). sensing: a
     SensingConfig (sensor and state estimator, docs/sensing.md); its logs (SENSING_LOG_FIELDS) are
     kept by default only with it. guidance: a FeedbackReference (PathFollowingReference,
-    SetpointReference) run on the pose the controller is given; it replaces `reference`.
+    SetpointReference) run on the pose the controller is given; it replaces `reference`. The run
+    follows a copy of it: the object is left as it was.
     """
 def sized_disturbance_noise(model: VesselModel, rate_bound: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], r_eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], pose_period: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
     """

@@ -692,7 +692,9 @@ def simulate_many(
     ScoredRun per run, in order, whose metrics equal ``shipbs.metrics.summarize(simulate(...),
     after=after, thresholds=thresholds)`` of the same run alone (to round-off; the
     simulation itself is bit-identical). Without ``traces`` no log is kept: a run costs its
-    C++ loop and nothing else. ``threads``: worker threads (default: one per core).
+    C++ loop and nothing else. ``threads``: worker threads (default: one per core). A guided
+    scenario (``reference`` a PathFollowingReference or SetpointReference) may appear in many
+    runs: each run starts from a copy of its own, and the object itself is left as it was.
     """
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1):
         raise ValueError(f"threads must be an int >= 1, got {threads!r}")
@@ -720,13 +722,7 @@ def simulate_scored(scenario: Scenario, *, traces: bool = False, after: float = 
 def _prepare_scored(scenario: Any, options: dict[str, Any]) -> _PreparedRun:
     options = dict(options)
     controller = options.pop("controller", "nonsingular")
-    run = _prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options})
-    if run.guidance is not None:
-        raise ValueError(
-            "simulate_many and scenario.reference = a FeedbackReference: guidance holds the state "
-            "of one run; run guided scenarios with simulate (one FeedbackReference per run)"
-        )
-    return run
+    return _prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options})
 
 
 def _run_scored(
@@ -740,7 +736,8 @@ def _run_scored(
             "run fewer at once, raise decimation, keep fewer fields or shorten duration",
             kind="logs in total",
         )
-    core_runs = [(*r.core_args, r.cfg, list(r.logged) if traces else None) for r in prepared]
+    # A guidance (scenario.reference = a FeedbackReference) is a prototype: each run copies it.
+    core_runs = [(*r.core_args, r.cfg, list(r.logged) if traces else None, r.guidance) for r in prepared]
     outcomes = _core.run_batch(core_runs, after=float(after), thresholds=list(thresholds), threads=int(threads or 0))
     results = []
     for run, (arrays, counts, scores) in zip(prepared, outcomes):

@@ -145,3 +145,81 @@ TEST_CASE("run_batch: a monitor polled on the calling thread stops every worker 
         check_same(with[i], without[i]);
     }
 }
+
+namespace {
+
+LosGuidanceParams square_route() {
+    LosGuidanceParams p;
+    p.waypoints = {{0.0, 0.0, 0.15}, {4.0, 0.0, 0.15}, {4.0, 4.0, 0.15}};
+    p.method = LosMethod::Alos;
+    p.gamma = 0.05;  // an adaptation state that moves within the runs
+    return p;
+}
+
+BatchResult alone_with(const BatchRun& r, FeedbackReference& guidance) {
+    ClosedLoopSimulator sim(*r.controller, *r.plant, *r.reference, *r.disturbance, r.config);
+    sim.set_feedback_reference(&guidance);
+    RunMetrics m(after_2s());
+    BatchResult res;
+    res.summary = sim.run(r.x0, SimulationLog{}, m);
+    res.scores = m.scores();
+    return res;
+}
+
+}  // namespace
+
+TEST_CASE("run_batch: a guidance serves many runs, each from a copy of its own, bit for bit as alone" *
+          doctest::test_suite("closed_loop")) {
+    Runs batch(4);
+    const double dt = batch.runs[0].config.dt;
+    PathFollowingReference path(square_route(), ReferenceModelParams{}, dt);
+    SetpointReference setpoints({0.0, 2.0}, {Vec3(0.5, 0.5, 0.0), Vec3(1.0, 0.0, 0.5)}, ReferenceModelParams{}, dt);
+    // The prototypes are not in their initial state: a run must start from reset, not from them.
+    ReferenceSample scratch;
+    for (int k = 0; k < 50; ++k) path.update(k * dt, Vec3(0.1 * k, -0.5, 0.2), scratch);
+    const GuidanceCommand before = path.command();
+    const double integral_before = path.guidance().integral_state();
+    for (std::size_t i = 0; i < batch.runs.size(); ++i) {
+        batch.runs[i].guidance = i == 3 ? static_cast<const FeedbackReference*>(&setpoints) : &path;
+        batch.runs[i].x0.eta = Vec3(0.0, -0.3 - 0.1 * static_cast<double>(i), 0.0);
+    }
+    std::vector<BatchResult> alone;
+    for (std::size_t i = 0; i < batch.runs.size(); ++i) {
+        PathFollowingReference fresh_path(square_route(), ReferenceModelParams{}, dt);
+        SetpointReference fresh_setpoints({0.0, 2.0}, {Vec3(0.5, 0.5, 0.0), Vec3(1.0, 0.0, 0.5)},
+                                          ReferenceModelParams{}, dt);
+        alone.push_back(alone_with(batch.runs[i], i == 3 ? static_cast<FeedbackReference&>(fresh_setpoints)
+                                                         : static_cast<FeedbackReference&>(fresh_path)));
+    }
+    for (int threads : {1, 3}) {
+        const std::vector<BatchResult> results = run_batch(batch.runs, after_2s(), threads);
+        REQUIRE(results.size() == alone.size());
+        for (std::size_t i = 0; i < results.size(); ++i) check_same(results[i], alone[i]);
+    }
+    // The prototypes are left as they were.
+    CHECK(path.command().heading == before.heading);
+    CHECK(path.command().cross_track == before.cross_track);
+    CHECK(path.guidance().integral_state() == integral_before);
+    // The guidance is what the runs follow: without it run 0 tracks the paper's ellipse instead.
+    BatchRun unguided = batch.runs[0];
+    unguided.guidance = nullptr;
+    const std::vector<BatchResult> plain = run_batch({unguided}, after_2s(), 1);
+    CHECK(plain[0].scores.pos.rms != alone[0].scores.pos.rms);
+    // Different starts on one route: the runs are not one run copied.
+    CHECK(alone[0].scores.pos.rms != alone[1].scores.pos.rms);
+}
+
+TEST_CASE("FeedbackReference::clone copies configuration and state") {
+    const double dt = 0.01;
+    PathFollowingReference path(square_route(), ReferenceModelParams{}, dt);
+    ReferenceSample a, b;
+    for (int k = 0; k < 30; ++k) path.update(k * dt, Vec3(0.05 * k, -0.4, 0.1), a);
+    const std::unique_ptr<FeedbackReference> copy = path.clone();
+    for (int k = 30; k < 60; ++k) {
+        path.update(k * dt, Vec3(0.05 * k, -0.4, 0.1), a);
+        copy->update(k * dt, Vec3(0.05 * k, -0.4, 0.1), b);
+        CHECK(a.eta == b.eta);
+        CHECK(a.eta_dot == b.eta_dot);
+        CHECK(a.eta_ddot == b.eta_ddot);
+    }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <thread>
 #include <unordered_set>
@@ -66,6 +67,10 @@ std::vector<BatchResult> run_batch(const std::vector<BatchRun>& runs, const RunM
     check(runs).throw_if_invalid();
     check(metrics).throw_if_invalid();
     std::vector<BatchResult> results(runs.size());
+    // Each run's own guidance, copied here (it allocates, so may throw) rather than in a worker.
+    std::vector<std::unique_ptr<FeedbackReference>> guidance(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        if (runs[i].guidance) guidance[i] = runs[i].guidance->clone();
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     const auto work = [&](RunMonitor& m) noexcept {
@@ -77,6 +82,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchRun>& runs, const RunM
             }
             const BatchRun& run = runs[i];
             ClosedLoopSimulator sim(*run.controller, *run.plant, *run.reference, *run.disturbance, run.config);
+            sim.set_feedback_reference(guidance[i].get());  // null: the run's reference
             results[i].summary = sim.run(run.x0, run.log, scores, &m);
             results[i].scores = scores.scores();
         }

@@ -58,6 +58,17 @@ SENSING_FIELDS = {
     **{k: doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
 }
 OTHER_FIELDS.update(SENSING_FIELDS)
+# Path following (the base scenario's reference a PathFollowingReference): the guidance's
+# fields, given to PathFollowingReference.replace; each run follows a guidance of its own.
+GUIDANCE_FIELDS = {
+    "los_method": "'los', 'ilos' or 'alos' (path-following guidance)",
+    "los_lookahead": "LOS lookahead distance Delta [m]",
+    "los_kappa": "ILOS integral gain kappa",
+    "los_gamma": "ALOS adaptation gain gamma",
+    "los_acceptance_radius": "radius of the circle of acceptance [m]",
+    "los_along_track_switching": "true: also switch legs once past (leg length - radius) along track",
+}
+OTHER_FIELDS.update(GUIDANCE_FIELDS)
 OTHER_FIELDS.update(
     {k: doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
 )
@@ -92,6 +103,8 @@ CHOICES = {
     **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
     "saturation_aware": (True, False),
     "actuators": (True, False),
+    "los_method": ("los", "ilos", "alos"),
+    "los_along_track_switching": (True, False),
     **_struct_choices(),
 }
 # What the C++ side and the table's int64 columns hold (seeds: 2**63 - 1, the int64 columns').
@@ -214,6 +227,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
             raise ValueError(f"plant_D_scale must be finite, got {sd!r}")
         v = scenario.vessel
         kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
+    guidance = {k[len("los_") :]: fields[k] for k in GUIDANCE_FIELDS if k in fields}
+    if guidance:
+        changes["reference"] = _guidance(scenario.reference, guidance)
     if any(k in fields for k in SENSING_FIELDS):
         kwargs.update(_sensing(fields))
     if any(k in fields for k in ENVIRONMENT_FIELDS):
@@ -258,6 +274,23 @@ def _core_disturbance(spec: Any) -> _core.Disturbance:
     if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
         return _core.ConstantDisturbance(np.asarray(spec, dtype=float))
     raise ValueError(f"wave drift fields need disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
+
+
+def _guidance(reference: Any, changes: dict[str, Any]) -> _core.PathFollowingReference:
+    """A path-following reference of the run's own with the guidance fields changed."""
+    names = ", ".join(f"los_{k}" for k in changes)
+    if not isinstance(reference, _core.PathFollowingReference):
+        raise ValueError(
+            f"{names} change the path-following guidance, but scenario.reference is "
+            f"{type(reference).__name__} {reference!r}: give the base scenario a shipbs.PathFollowingReference"
+        )
+    for key in ("lookahead", "kappa", "gamma", "acceptance_radius"):
+        if key in changes:
+            changes[key] = _number(changes[key], f"los_{key}")
+    try:
+        return reference.replace(**changes)
+    except (TypeError, ValueError) as e:  # the C++ message names the LosGuidanceParams field
+        raise type(e)(f"los_{e}" if str(e).split(" ")[0] in changes else f"{names}: {e}") from None
 
 
 def _sensing(fields: dict[str, Any]) -> dict[str, Any]:

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "shipbs/guidance/los_guidance.hpp"
@@ -25,6 +26,9 @@ public:
     Status update(double t, const Vec3& eta_measured, ReferenceSample& out) noexcept {
         return update(t, eta_measured, Vec3::Zero(), out);
     }
+    // A copy of this reference, configuration and state (run_batch gives each run its own,
+    // so that runs share no state). Allocates: not for the real-time path.
+    virtual std::unique_ptr<FeedbackReference> clone() const = 0;
 };
 
 // A schedule of set-points through the third-order reference model: from time
@@ -37,6 +41,7 @@ public:
     void reset(const Vec3& eta0) noexcept override;
     using FeedbackReference::update;
     Status update(double t, const Vec3& eta_measured, const Vec3& nu_measured, ReferenceSample& out) noexcept override;
+    std::unique_ptr<FeedbackReference> clone() const override { return std::make_unique<SetpointReference>(*this); }
 
 private:
     std::vector<double> times_;
@@ -74,9 +79,13 @@ public:
     void reset(const Vec3& eta0) noexcept override;
     using FeedbackReference::update;
     Status update(double t, const Vec3& eta_measured, const Vec3& nu_measured, ReferenceSample& out) noexcept override;
+    std::unique_ptr<FeedbackReference> clone() const override {
+        return std::make_unique<PathFollowingReference>(*this);
+    }
 
     const GuidanceCommand& command() const noexcept { return command_; }
     const LosGuidance& guidance() const noexcept { return guidance_; }
+    const ThirdOrderReferenceModel& model() const noexcept { return model_; }
     PathPosition position() const noexcept { return position_; }
 
 private:

@@ -13,12 +13,16 @@
 namespace shipbs {
 
 // One run. The pointed-to objects must outlive run_batch; a controller may appear in one
-// run only (it holds that loop's state). `log` may be empty (metrics only).
+// run only (it holds that loop's state). `log` may be empty (metrics only). `guidance`
+// (optional: path following, set-points; ClosedLoopSimulator::set_feedback_reference) is a
+// prototype: the run gets a copy of its own (FeedbackReference::clone), so the same
+// guidance may serve many runs, which share no state, and the prototype is left untouched.
 struct BatchRun {
     Controller* controller = nullptr;
     const VesselModel* plant = nullptr;
     const Reference* reference = nullptr;
     const Disturbance* disturbance = nullptr;
+    const FeedbackReference* guidance = nullptr;
     VesselState x0{};
     SimulationConfig config{};
     SimulationLog log{};
@@ -34,7 +38,7 @@ struct BatchResult {
 // "runs[i].<field>").
 ParameterCheck check(const std::vector<BatchRun>& runs);
 
-// Runs every run on `threads` worker threads (<= 0: std::thread::hardware_concurrency();
+// Runs every run on `threads` worker threads (each run's guidance copied before any starts) (<= 0: std::thread::hardware_concurrency();
 // never more than the runs) and returns their results in order. Throws InvalidParameter
 // when check(runs) or check(metrics) fails, before any run starts.
 // `monitor` (optional) is polled on the calling thread only (the Python bindings run the
