@@ -352,6 +352,13 @@ PUBLIC = {
         lambda a, b: shipbs.make_controller("singular", gains=shipbs.Gains(kappa1=a, rho2=b)),
         2,
     ),
+    "RunSpec.of + simulate_spec": (
+        lambda a, b, c, d: shipbs.simulate_spec(
+            shipbs.RunSpec.of(a, duration=_short(b, 0.0, 1e9, 0.05), sensor=c, noise_generator=d)
+        ),
+        4,
+    ),
+    "RunSpec.replace": (lambda a, b: shipbs.RunSpec.of(duration=0.02).replace(estimator=a, wrap_heading=b), 2),
 }
 
 

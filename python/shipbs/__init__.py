@@ -66,6 +66,7 @@ from ._core import (
 from .actuators import lab_scenario
 from .log_fields import LOG_FIELDS
 from .results import RunSummary, SimulationResult, read_mcap
+from .run_spec import RunSpec
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import (
     CONTROLLERS,
@@ -75,6 +76,7 @@ from .simulation import (
     make_controller,
     simulate,
     simulate_many,
+    simulate_spec,
     stage_grid,
 )
 
@@ -114,6 +116,7 @@ __all__ = [
     "PaperDisturbance",
     "PaperReference",
     "Reference",
+    "RunSpec",
     "RunSummary",
     "SampledDisturbance",
     "SampledReference",
@@ -135,6 +138,7 @@ __all__ = [
     "read_mcap",
     "rotation",
     "simulate",
+    "simulate_spec",
     "ssa",
     "stage_grid",
     "status_message",

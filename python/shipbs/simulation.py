@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import inspect
 from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -13,6 +12,7 @@ from .noise import NOISE_SIGNALS as NOISE_SIGNALS  # kept importable from here
 from .noise import noise_per_signal as noise_per_signal
 from .noise import noise_vectors as _noise
 from .results import SENSING_FIELDS, VECTOR_FIELDS, RunSummary, SimulationResult
+from .run_spec import RunSpec
 from .scenario import GAIN_DEFAULTS, Gains, Scenario, flat_values
 
 # The laws' names, from the C++ ControllerKind (to_string): the one list of them.
@@ -426,33 +426,16 @@ def simulate(
     controller (shipbs.sensing, docs/sensing.md; then ``noise_std`` and ``wrap_heading`` must
     be left unset): eta_hat, nu_hat and the estimator's d_est are logged beside the truth.
     """
-    run = _prepare(
-        scenario,
-        controller,
-        dt=dt,
-        substeps=substeps,
-        integrator=integrator,
-        discretization=discretization,
-        noise_std=noise_std,
-        seed=seed,
-        decimation=decimation,
-        duration=duration,
-        plant=plant,
-        limits=limits,
-        use_true_disturbance=use_true_disturbance,
-        wrap_heading=wrap_heading,
-        stop_on_error=stop_on_error,
-        fields=fields,
-        divergence_bound=divergence_bound,
-        config=config,
-        gains=gains,
-        sensor=sensor,
-        estimator=estimator,
-        noise_generator=noise_generator,
-        saturation_aware=saturation_aware,
-        actuators=actuators,
-        environment=environment,
-    )
+    # The arguments as given are the run's specification (RunSpec: the one list of the options).
+    return simulate_spec(RunSpec.of(**dict(locals())))
+
+
+def simulate_spec(spec: RunSpec) -> SimulationResult:
+    """The run of a RunSpec (what simulate() builds from its arguments; sweeps and mission
+    files build one too)."""
+    if not isinstance(spec, RunSpec):
+        raise TypeError(f"spec must be a shipbs.RunSpec, got {type(spec).__name__}")
+    run = prepare(spec)
     # A second user of the same Controller meanwhile is refused by the bindings (RuntimeError).
     ctrl, plant_model, reference, disturbance, eta0, nu0 = run.core_args
     arrays, counts = _core.run_closed_loop(
@@ -481,74 +464,40 @@ class _PreparedRun:
         self.guidance: Any = None  # a FeedbackReference (path following, set-points) or None
 
 
-def _prepare(
-    scenario: Optional[Scenario],
-    controller: Union[str, _core.Controller],
-    *,
-    dt: Optional[float],
-    substeps: Optional[int],
-    integrator: Optional[str],
-    discretization: Union[str, Mapping[str, str]],
-    noise_std: Any,
-    seed: Optional[int],
-    decimation: Optional[int],
-    duration: Optional[float],
-    plant: Optional[_core.VesselModel],
-    limits: Optional[Mapping[str, Any]],
-    use_true_disturbance: bool,
-    wrap_heading: Optional[bool],
-    stop_on_error: Optional[bool],
-    fields: Optional[Sequence[str]],
-    divergence_bound: Optional[float],
-    config: Optional[_core.SimulationConfig],
-    gains: Union[None, str, Gains],
-    sensor: Optional[Mapping[str, Any]],
-    estimator: Union[str, Mapping[str, Any], None],
-    noise_generator: Optional[str],
-    saturation_aware: Union[None, bool, Mapping[str, Any]],
-    actuators: Union[None, bool, _core.ActuatorSystemParams],
-    environment: Optional[_core.Environment],
-) -> _PreparedRun:
-    """Checks simulate()'s arguments and builds the core objects of the run."""
-    sc = scenario if scenario is not None else Scenario()
-    if not isinstance(sc, Scenario):
-        raise TypeError(f"scenario must be a shipbs.Scenario, got {type(sc).__name__}")
-    if config is not None and not isinstance(config, _core.SimulationConfig):
-        raise TypeError(f"config must be a shipbs.SimulationConfig, got {type(config).__name__}")
+def prepare(spec: RunSpec) -> _PreparedRun:
+    """The core objects of a run, built from its RunSpec (fresh ones each call: a Controller
+    holds one run's state) and checked by the C++ check()."""
+    sc, controller, config = spec.scenario, spec.controller, spec.config
+    noise_std, wrap_heading, sensor, estimator = spec.noise_std, spec.wrap_heading, spec.sensor, spec.estimator
+    gains, limits, plant, fields = spec.gains, spec.limits, spec.plant, spec.fields
+    duration, environment, actuators = spec.duration, spec.environment, spec.actuators
     noise_eta, noise_nu = _noise(noise_std)
     changes = {
-        "dt": dt,
-        "substeps": substeps,
-        "integrator": integrator,
-        "seed": seed,
-        "decimation": decimation,
+        "dt": spec.dt,
+        "substeps": spec.substeps,
+        "integrator": spec.integrator,
+        "seed": spec.seed,
+        "decimation": spec.decimation,
         "wrap_measured_heading": wrap_heading,
-        "stop_on_error": stop_on_error,
-        "divergence_bound": divergence_bound,
+        "stop_on_error": spec.stop_on_error,
+        "divergence_bound": spec.divergence_bound,
         "noise_eta_std": noise_eta,
         "noise_nu_std": noise_nu,
-        "noise_generator": noise_generator,
+        "noise_generator": spec.noise_generator,
     }
     act = sc.actuators if actuators is None else actuators
     if isinstance(act, _core.ActuatorSystemParams):
         changes["actuators"] = act
         act = True
-    if not isinstance(act, bool):
+    if not isinstance(act, bool):  # scenario.actuators (RunSpec checked the argument)
         raise TypeError(f"actuators must be a bool or a shipbs.ActuatorSystemParams, got {type(act).__name__}")
     if act:
         changes["drive_through_actuators"] = True  # SPEC §12: the plant gets what the actuators deliver
-    if environment is not None and not isinstance(environment, _core.Environment):
-        raise TypeError(f"environment must be a shipbs.Environment, got {type(environment).__name__}")
     changes["environment"] = environment
     cfg = (config if config is not None else _core.SimulationConfig()).replace(
         duration=sc.duration if duration is None else duration, **{k: v for k, v in changes.items() if v is not None}
     )
-    if sensor is not None or estimator is not None:
-        if noise_std is not None or wrap_heading:
-            raise ValueError(
-                "noise_std and wrap_heading configure the full-state measurement; with a sensor, "
-                "give its noise_std and wrap_heading in sensor=..."
-            )
+    if spec.has_sensor:  # RunSpec refused full-state measurement options beside it
         cfg.check()  # dt first: the sensor's rates are checked against it
         cfg.sensing = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel)
     cfg.check()  # the C++ check(): ValueError naming the field and its value
@@ -560,21 +509,8 @@ def _prepare(
     )
     if not isinstance(sc.vessel, _core.VesselModel):
         raise TypeError(f"scenario.vessel must be a VesselModel, got {type(sc.vessel).__name__}")
-    if plant is not None and not isinstance(plant, _core.VesselModel):
-        raise TypeError(f"plant must be a VesselModel, got {type(plant).__name__}")
 
-    if isinstance(controller, _core.Controller):
-        if (
-            discretization != "implicit"
-            or limits is not None
-            or use_true_disturbance
-            or gains is not None
-            or saturation_aware is not None
-        ):
-            raise ValueError(
-                "discretization, limits, use_true_disturbance, gains and saturation_aware configure a "
-                "controller built by simulate; pass them to make_controller when giving a Controller"
-            )
+    if isinstance(controller, _core.Controller):  # RunSpec refused the options of a controller built here
         ctrl, name = controller, controller.kind
     else:
         if isinstance(gains, str) and gains == "robust":
@@ -590,10 +526,10 @@ def _prepare(
             controller,
             sc.vessel,
             gains=run_gains,
-            discretization=discretization,
+            discretization=spec.discretization,
             limits=limits,
-            use_true_disturbance=use_true_disturbance,
-            saturation_aware=sc.saturation_aware if saturation_aware is None else saturation_aware,
+            use_true_disturbance=spec.use_true_disturbance,
+            saturation_aware=sc.saturation_aware if spec.saturation_aware is None else spec.saturation_aware,
         )
         name = controller
     guidance = sc.reference if isinstance(sc.reference, _core.FeedbackReference) else None
@@ -606,9 +542,9 @@ def _prepare(
     )
     if needs_grid:
         points = stage_points(cfg.dt, cfg.substeps, cfg.duration)
-        for name, spec, width in (("reference", sc.reference, 9), ("disturbance", sc.disturbance, 3)):
-            if callable(spec) and not isinstance(spec, (_core.Reference, _core.Disturbance)):
-                check_grid_bytes(points, width, name, cfg.dt, cfg.substeps, cfg.duration)
+        for what, signal, width in (("reference", sc.reference, 9), ("disturbance", sc.disturbance, 3)):
+            if callable(signal) and not isinstance(signal, (_core.Reference, _core.Disturbance)):
+                check_grid_bytes(points, width, what, cfg.dt, cfg.substeps, cfg.duration)
     grid = stage_grid(cfg.dt, cfg.substeps, cfg.duration) if needs_grid else np.zeros(2)
     reference = _reference(sc.reference, grid)
     disturbance = _disturbance(sc.disturbance, grid)
@@ -686,8 +622,8 @@ def simulate_many(
 ) -> list[ScoredRun]:
     """Many closed loops in one call, on C++ worker threads with the GIL released.
 
-    Each item of ``runs`` is a Scenario or a ``(Scenario, kwargs)`` pair; the kwargs are
-    simulate()'s keyword arguments for that run, on top of ``common`` (shared by every run;
+    Each item of ``runs`` is a Scenario, a ``(Scenario, kwargs)`` pair or a RunSpec; the kwargs
+    are simulate()'s keyword arguments for that run, on top of ``common`` (shared by every run;
     ``controller`` may be among them, as a name: each run gets its own Controller). Returns a
     ScoredRun per run, in order, whose metrics equal ``shipbs.metrics.summarize(simulate(...),
     after=after, thresholds=thresholds)`` of the same run alone (to round-off; the
@@ -700,11 +636,8 @@ def simulate_many(
         raise ValueError(f"threads must be an int >= 1, got {threads!r}")
     prepared = []
     for i, item in enumerate(runs):
-        scenario, kwargs = (item, {}) if not isinstance(item, tuple) else item
-        if not isinstance(kwargs, Mapping):
-            raise TypeError(f"runs[{i}] must be a Scenario or a (Scenario, dict) pair, got a {type(kwargs).__name__}")
         try:
-            prepared.append(_prepare_scored(scenario, {**common, **kwargs}))
+            prepared.append(prepare(_spec_of(item, common)))
         except TypeError as e:
             raise TypeError(f"runs[{i}]: {e}") from e
         except ValueError as e:
@@ -712,17 +645,29 @@ def simulate_many(
     return _run_scored(prepared, traces, after, thresholds, threads)
 
 
-def simulate_scored(scenario: Scenario, *, traces: bool = False, after: float = 20.0, **options: Any) -> ScoredRun:
+def simulate_scored(
+    scenario: Union[Scenario, RunSpec], *, traces: bool = False, after: float = 20.0, **options: Any
+) -> ScoredRun:
     """One run of :func:`simulate_many` on the calling thread, its errors unprefixed (the
-    message names simulate()'s parameter, as simulate's would): what a sweep runs."""
-    [scored] = _run_scored([_prepare_scored(scenario, options)], traces, after, (1e-2, 1e-3), 1)
+    message names simulate()'s parameter, as simulate's would): what a sweep runs. ``scenario``
+    may be a RunSpec (then no options)."""
+    if isinstance(scenario, RunSpec):
+        spec = scenario.replace(**options) if options else scenario
+    else:
+        spec = RunSpec.of(scenario, **options)
+    [scored] = _run_scored([prepare(spec)], traces, after, (1e-2, 1e-3), 1)
     return scored
 
 
-def _prepare_scored(scenario: Any, options: dict[str, Any]) -> _PreparedRun:
-    options = dict(options)
-    controller = options.pop("controller", "nonsingular")
-    return _prepare(scenario, controller, **{**_SIMULATE_DEFAULTS, **options})
+def _spec_of(item: Any, common: Mapping[str, Any]) -> RunSpec:
+    """The RunSpec of one item of simulate_many's runs: a RunSpec (``common`` applied on top), a
+    Scenario, or a (Scenario, options) pair."""
+    if isinstance(item, RunSpec):
+        return item.replace(**common) if common else item
+    scenario, options = (item, {}) if not isinstance(item, tuple) else item
+    if not isinstance(options, Mapping):
+        raise TypeError(f"must be a Scenario, a RunSpec or a (Scenario, dict) pair, got a {type(options).__name__}")
+    return RunSpec.of(scenario, **{**common, **options})
 
 
 def _run_scored(
@@ -749,10 +694,3 @@ def _run_scored(
             )
         )
     return results
-
-
-_SIMULATE_DEFAULTS = {
-    name: p.default
-    for name, p in inspect.signature(simulate).parameters.items()
-    if p.kind is inspect.Parameter.KEYWORD_ONLY
-}

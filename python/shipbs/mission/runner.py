@@ -17,8 +17,9 @@ import numpy as np
 from .. import _core, simulation
 from ..files import check_writable_dir, deferred_interrupt
 from ..results import SimulationResult
+from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Gains, Scenario
-from ..simulation import make_controller, simulate
+from ..simulation import make_controller, simulate_spec
 from .config import MissionConfig, load
 
 # Bytes per sample of the mission run's log (the largest of its arrays): t, status and the nine
@@ -327,7 +328,7 @@ def _run_prepared(p: PreparedMission) -> MissionResult:
         disturbance=p.disturbance,
         duration=p.duration,
     )
-    result = simulate(
+    spec = RunSpec.of(
         scenario,
         p.controller,
         dt=dt,
@@ -339,6 +340,7 @@ def _run_prepared(p: PreparedMission) -> MissionResult:
         fields=["eta", "nu", "eta_d", "tau", "tau_demand", "d_hat", "tau_applied", "eta_hat", "eta_measured"],
         **p.sensing,
     )
+    result = simulate_spec(spec)  # a mission is one RunSpec, run as simulate runs it
     arrays = _arrays(result, cfg, mode)
     arrays = dict(arrays)
     if p.cut_at_finish:

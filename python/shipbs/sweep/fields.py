@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import _core
 from ..noise import noise_per_signal
+from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
 from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS
@@ -169,6 +170,12 @@ def check_field(name: Any) -> str:
     if not isinstance(name, str) or name not in FIELDS:
         raise ValueError(f"unknown sweep field {name!r}; known: {', '.join(FIELDS)}")
     return name
+
+
+def run_spec(scenario: Scenario, fields: dict[str, Any]) -> RunSpec:
+    """The checked RunSpec of one run of the sweep: its fields applied to the base scenario."""
+    sc, kwargs = apply_fields(scenario, fields)
+    return RunSpec.of(sc, **kwargs)
 
 
 def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, dict[str, Any]]:

@@ -11,10 +11,11 @@ import time
 from typing import Any
 
 from .. import metrics
+from ..run_spec import RunSpec
 from ..scenario import Scenario
-from ..simulation import ScoredRun, simulate
+from ..simulation import ScoredRun, simulate_spec
 from ..simulation import simulate_scored as simulate_one
-from .fields import apply_fields
+from .fields import run_spec
 
 OUTCOMES = ("ok", "non_finite", "diverged", "error")
 
@@ -30,21 +31,21 @@ def _error_count(summary: Any) -> int:
     return sum(int(summary.get(name, 0)) for code, name in metrics.STATUS_NAMES.items() if code < 0)
 
 
-def simulate_scored(scenario: Scenario, kwargs: dict[str, Any], keep_trace: Any, after: float) -> ScoredRun:
+def simulate_scored(spec: RunSpec, keep_trace: Any, after: float) -> ScoredRun:
     """One run scored in C++ while it runs (as shipbs.simulate_many, no log kept) unless its
     trace is kept: keep_trace True, or "failed" and the run failed, which runs it once more
     with logs (the run is deterministic: the same trace)."""
-    if kwargs.get("sensor") is not None or kwargs.get("estimator") is not None:
-        # simulate_many runs full-state measurement only: a run with a sensor is scored from its log
-        r = simulate(scenario, **kwargs)
+    if spec.has_sensor:
+        # a run with a sensor is scored from its log (the table's metrics as they always were)
+        r = simulate_spec(spec)
         s = r.summary
         keep = keep_trace is True or (keep_trace == "failed" and (_diverged(s) or _error_count(s) > 0))
         return ScoredRun(metrics.summarize(r, after=after), s, r if keep else None, float(r.t[-1]) if len(r.t) else 0.0)
-    scored = simulate_one(scenario, traces=keep_trace is True, after=after, **kwargs)
+    scored = simulate_one(spec, traces=keep_trace is True, after=after)
     s = scored.summary
     failed = _diverged(s) or _error_count(s) > 0
     if keep_trace == "failed" and failed:
-        scored = simulate_one(scenario, traces=True, after=after, **kwargs)
+        scored = simulate_one(spec, traces=True, after=after)
     return scored
 
 
@@ -67,8 +68,7 @@ def run_task(
         "trace": None,
     }
     try:
-        sc, kwargs = apply_fields(scenario, fields)
-        scored = simulate_scored(sc, kwargs, keep_trace, after)
+        scored = simulate_scored(run_spec(scenario, fields), keep_trace, after)
         m = scored.metrics
     except Exception as e:  # a bad run is data, not a reason to stop the sweep
         out["error"] = f"{type(e).__name__}: {e}"
