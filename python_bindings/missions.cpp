@@ -176,6 +176,7 @@ void bind_missions(py::module_& m) {
 
     py::class_<FeedbackReference>(m, "FeedbackReference", "A reference that needs the measured pose each sample.")
         .def("copy", &FeedbackReference::clone, "A copy: configuration and state (what each run follows).")
+        .def_property_readonly("period", &FeedbackReference::period, "The sample period h it was built for [s].")
         .def("__copy__", &FeedbackReference::clone)
         .def(
             "__deepcopy__", [](const FeedbackReference& r, const py::dict&) { return r.clone(); }, py::arg("memo"));

@@ -130,3 +130,15 @@ def test_every_guidance_field_is_accepted_by_a_guided_run():
     assert set(values) == set(GUIDANCE_FIELDS) and set(GUIDANCE_FIELDS) <= set(FIELDS)
     table = shipbs.sweep(_scenario(_path()), base={**values, "dt": DT, "duration": 0.5}, progress=False)
     assert table["outcome"][0] == "ok", table["error"][0]
+
+
+def test_a_guidance_built_for_another_period_is_refused_naming_both():
+    """It ran before, its reference model advancing h per sample of dt: 10x too fast here."""
+    fast = shipbs.PathFollowingReference(shipbs.LosGuidance(ROUTE, "alos"), 10 * DT)
+    assert fast.period == 10 * DT
+    with pytest.raises(ValueError, match=r"scenario.reference .*h = 0.1 s.*dt = 0.01 s"):
+        shipbs.simulate(_scenario(fast), dt=DT)
+    with pytest.raises(ValueError, match=r"runs\[1\]: scenario.reference .*dt"):
+        shipbs.simulate_many([_scenario(_path()), _scenario(fast)], dt=DT)
+    table = shipbs.sweep(_scenario(_path()), grid={"dt": [DT, DT / 2]}, progress=False)
+    assert list(table["outcome"]) == ["ok", "error"] and "dt" in table["error"][1]

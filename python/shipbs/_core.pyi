@@ -2566,6 +2566,11 @@ class FeedbackReference:
         """
         A copy: configuration and state (what each run follows).
         """
+    @property
+    def period(self) -> float:
+        """
+        The sample period h it was built for [s].
+        """
 class PathFollowingReference(FeedbackReference):
     """
     LOS guidance through the reference model: a heading-and-speed reference.

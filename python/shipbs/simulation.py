@@ -533,6 +533,12 @@ def prepare(spec: RunSpec) -> _PreparedRun:
         )
         name = controller
     guidance = sc.reference if isinstance(sc.reference, _core.FeedbackReference) else None
+    if guidance is not None and abs(guidance.period - cfg.dt) > 1e-9 * cfg.dt:
+        # updated every dt: a reference model built for another period runs at the wrong speed
+        raise ValueError(
+            f"scenario.reference (a {type(guidance).__name__}) was built for h = {guidance.period!r} s, but the "
+            f"run's dt = {cfg.dt!r} s: build it with h = dt"
+        )
     needs_grid = (
         guidance is None
         and callable(sc.reference)

@@ -223,3 +223,16 @@ TEST_CASE("FeedbackReference::clone copies configuration and state") {
         CHECK(a.eta_ddot == b.eta_ddot);
     }
 }
+
+TEST_CASE("run_batch: a guidance built for another period than the run's dt is refused, naming both") {
+    Runs batch(2);
+    PathFollowingReference path(square_route(), ReferenceModelParams{}, 10.0 * batch.runs[1].config.dt);
+    batch.runs[1].guidance = &path;
+    const ParameterCheck c = check(batch.runs);
+    CHECK(c.parameter == "runs[1].guidance");
+    CHECK(c.message.find("runs[1].config.dt") != std::string::npos);
+    CHECK_THROWS_AS(run_batch(batch.runs), InvalidParameter);
+    PathFollowingReference matching(square_route(), ReferenceModelParams{}, batch.runs[1].config.dt);
+    batch.runs[1].guidance = &matching;
+    CHECK(check(batch.runs).ok());
+}

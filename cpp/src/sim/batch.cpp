@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <thread>
@@ -31,6 +32,9 @@ private:
     RunMonitor* caller_;  // null on the other workers
 };
 
+// A guidance is updated every dt: it must have been built for that period (to round-off).
+bool same_period(double h, double dt) noexcept { return std::abs(h - dt) <= 1e-9 * std::abs(dt); }
+
 // How often the calling thread polls the monitor once its own share of runs is done.
 constexpr std::chrono::milliseconds kWaitPoll{10};
 
@@ -48,6 +52,11 @@ ParameterCheck check(const std::vector<BatchRun>& runs) {
         } else if (!controllers.insert(run.controller).second) {
             r.parameter = where + ".controller";
             r.message = where + " uses a controller of an earlier run: give each run its own";
+        } else if (run.guidance && !same_period(run.guidance->period(), run.config.dt)) {
+            r.parameter = where + ".guidance";
+            r.message = where + ".guidance runs at h = " + detail::format_value(run.guidance->period()) + " s, but " +
+                        where + ".config.dt = " + detail::format_value(run.config.dt) +
+                        " s: build the guidance with the run's dt";
         } else if (!(run.x0.eta.allFinite() && run.x0.nu.allFinite())) {
             r.parameter = where + ".x0";
             r.message = where + ".x0 must be finite";

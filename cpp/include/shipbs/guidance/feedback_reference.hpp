@@ -29,6 +29,8 @@ public:
     // A copy of this reference, configuration and state (run_batch gives each run its own,
     // so that runs share no state). Allocates: not for the real-time path.
     virtual std::unique_ptr<FeedbackReference> clone() const = 0;
+    // The sample period h it was built for: update() must be called every h (a run's dt).
+    virtual double period() const noexcept = 0;
 };
 
 // A schedule of set-points through the third-order reference model: from time
@@ -42,6 +44,7 @@ public:
     using FeedbackReference::update;
     Status update(double t, const Vec3& eta_measured, const Vec3& nu_measured, ReferenceSample& out) noexcept override;
     std::unique_ptr<FeedbackReference> clone() const override { return std::make_unique<SetpointReference>(*this); }
+    double period() const noexcept override { return model_.period(); }
 
 private:
     std::vector<double> times_;
@@ -82,6 +85,7 @@ public:
     std::unique_ptr<FeedbackReference> clone() const override {
         return std::make_unique<PathFollowingReference>(*this);
     }
+    double period() const noexcept override { return model_.period(); }
 
     const GuidanceCommand& command() const noexcept { return command_; }
     const LosGuidance& guidance() const noexcept { return guidance_; }

@@ -33,7 +33,8 @@ struct BatchResult {
     RunScores scores{};
 };
 
-// Valid runs: non-null objects, distinct controllers, each config passing check().
+// Valid runs: non-null objects, distinct controllers, a guidance built for the run's dt,
+// each config passing check().
 // Returns the index of the first bad run and why, in the ParameterCheck (parameter
 // "runs[i].<field>").
 ParameterCheck check(const std::vector<BatchRun>& runs);
