@@ -65,8 +65,9 @@ from ._core import (
     status_message,
 )
 from .actuators import lab_scenario
-from .mcap_log import read_mcap
-from .results import LOG_FIELDS, RunSummary, SimulationResult
+from .log_fields import LOG_FIELDS
+from .results import RunSummary, SimulationResult, read_mcap
+from .run_spec import RunSpec
 from .scenario import Gains, Scenario, paper_scenario
 from .simulation import (
     CONTROLLERS,
@@ -76,6 +77,7 @@ from .simulation import (
     make_controller,
     simulate,
     simulate_many,
+    simulate_spec,
     stage_grid,
 )
 
@@ -115,6 +117,7 @@ __all__ = [
     "PaperDisturbance",
     "PaperReference",
     "Reference",
+    "RunSpec",
     "RunSummary",
     "SampledDisturbance",
     "SampledReference",
@@ -137,6 +140,7 @@ __all__ = [
     "read_mcap",
     "rotation",
     "simulate",
+    "simulate_spec",
     "ssa",
     "stage_grid",
     "status_message",

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import re
 
-from .results import LOG_FIELDS as LOG_TABLE
+from .log_fields import LOG_FIELDS as LOG_TABLE
+from .struct_fields import STRUCT_FIELDS
 
 # Log fields: the mathtext symbol (without $) and its subscript; the units per component come
-# from the one log-field table (shipbs.results.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
+# from the one log-field table (shipbs.log_fields.LOG_FIELDS, from the C++ shipbs/log_fields.hpp).
 SYMBOLS = {
     "eta": (r"\eta", ""),
     "nu": (r"\nu", ""),
@@ -98,6 +99,12 @@ FIELDS = {
     "beta_max": r"command-filter limit $|\beta|$",
     "beta_rate_max": r"command-filter limit $|\dot\beta|$",
     "actuators": "through CyberShip II's actuators",
+    "los_method": "guidance law (LOS, ILOS, ALOS)",
+    "los_lookahead": r"lookahead $\Delta$ [m]",
+    "los_kappa": r"ILOS gain $\kappa$",
+    "los_gamma": r"ALOS gain $\gamma$",
+    "los_acceptance_radius": "circle of acceptance [m]",
+    "los_along_track_switching": "switch legs along track",
     "wall_s": "wall time per run [s]",
     "eta0_x": r"initial $x$ [m]",
     "eta0_y": r"initial $y$ [m]",
@@ -157,10 +164,8 @@ _METRICS = [
 
 
 def _struct_field_label(name: str) -> str:
-    """A sweep field read from a C++ field list (shipbs.sweep.fields.STRUCT_FIELDS): its path in
+    """A sweep field read from a C++ field list (shipbs.struct_fields.STRUCT_FIELDS): its path in
     words and the unit of its documentation ("current speed [m/s]")."""
-    from .sweep.fields import STRUCT_FIELDS
-
     if name not in STRUCT_FIELDS:
         return ""
     struct, path = STRUCT_FIELDS[name]

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <string>
 #include <thread>
 #include <unordered_set>
@@ -30,6 +32,9 @@ private:
     RunMonitor* caller_;  // null on the other workers
 };
 
+// A guidance is updated every dt: it must have been built for that period (to round-off).
+bool same_period(double h, double dt) noexcept { return std::abs(h - dt) <= 1e-9 * std::abs(dt); }
+
 // How often the calling thread polls the monitor once its own share of runs is done.
 constexpr std::chrono::milliseconds kWaitPoll{10};
 
@@ -47,6 +52,11 @@ ParameterCheck check(const std::vector<BatchRun>& runs) {
         } else if (!controllers.insert(run.controller).second) {
             r.parameter = where + ".controller";
             r.message = where + " uses a controller of an earlier run: give each run its own";
+        } else if (run.guidance && !same_period(run.guidance->period(), run.config.dt)) {
+            r.parameter = where + ".guidance";
+            r.message = where + ".guidance runs at h = " + detail::format_value(run.guidance->period()) + " s, but " +
+                        where + ".config.dt = " + detail::format_value(run.config.dt) +
+                        " s: build the guidance with the run's dt";
         } else if (!(run.x0.eta.allFinite() && run.x0.nu.allFinite())) {
             r.parameter = where + ".x0";
             r.message = where + ".x0 must be finite";
@@ -66,6 +76,10 @@ std::vector<BatchResult> run_batch(const std::vector<BatchRun>& runs, const RunM
     check(runs).throw_if_invalid();
     check(metrics).throw_if_invalid();
     std::vector<BatchResult> results(runs.size());
+    // Each run's own guidance, copied here (it allocates, so may throw) rather than in a worker.
+    std::vector<std::unique_ptr<FeedbackReference>> guidance(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        if (runs[i].guidance) guidance[i] = runs[i].guidance->clone();
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     const auto work = [&](RunMonitor& m) noexcept {
@@ -77,6 +91,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchRun>& runs, const RunM
             }
             const BatchRun& run = runs[i];
             ClosedLoopSimulator sim(*run.controller, *run.plant, *run.reference, *run.disturbance, run.config);
+            sim.set_feedback_reference(guidance[i].get());  // null: the run's reference
             results[i].summary = sim.run(run.x0, run.log, scores, &m);
             results[i].scores = scores.scores();
         }

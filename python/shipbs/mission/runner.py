@@ -17,8 +17,9 @@ import numpy as np
 from .. import _core, simulation
 from ..files import check_writable_dir, deferred_interrupt
 from ..results import SimulationResult
+from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Gains, Scenario
-from ..simulation import make_controller, simulate
+from ..simulation import make_controller, simulate_spec
 from .config import MissionConfig, load
 
 # Bytes per sample of the mission run's log (the largest of its arrays): t, status and the nine
@@ -362,7 +363,7 @@ def _run_prepared(p: PreparedMission, plant: _core.VesselModel | None = None) ->
         disturbance=p.disturbance,
         duration=p.duration,
     )
-    result = simulate(
+    spec = RunSpec.of(
         scenario,
         p.controller,
         dt=dt,
@@ -376,6 +377,7 @@ def _run_prepared(p: PreparedMission, plant: _core.VesselModel | None = None) ->
         plant=plant,
         **p.sensing,
     )
+    result = simulate_spec(spec)  # a mission is one RunSpec, run as simulate runs it
     arrays = _arrays(result, cfg, mode)
     arrays = dict(arrays)
     if p.cut_at_finish:
@@ -544,7 +546,7 @@ def main(
     (a mistake: one line on stderr, exit status 2, before anything runs), runs the mission,
     writes its files (and an MCAP file at `mcap`), prints the metrics. Exit status 1 if the
     plant diverged."""
-    from ..cli import usage_error
+    from ..arguments import usage_error
 
     out = pathlib.Path(out_dir) if out_dir else pathlib.Path(path).with_suffix("")
     try:

@@ -9,9 +9,12 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from ..noise import noise_per_signal
+from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
-from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS, noise_per_signal
+from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS
+from ..struct_fields import ENVIRONMENT_FIELDS, SENSING_STRUCT_FIELDS, STRUCT_FIELDS, WAVE_DRIFT_FIELDS, doc
 
 # Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
 GAIN_FIELDS = tuple(GAIN_DEFAULTS)
@@ -51,48 +54,24 @@ OTHER_FIELDS = {
 }
 
 
-def struct_leaves(struct: type, prefix: tuple[str, ...] = ()) -> dict[str, tuple[type, tuple[str, ...]]]:
-    """{"<path joined by _>": (the struct that holds the leaf, the path)} of every leaf field of
-    a bound C++ struct, read from its field list (FIELDS; a field whose value has FIELDS is a
-    struct and is walked into)."""
-    out: dict[str, tuple[type, tuple[str, ...]]] = {}
-    default = struct()
-    for name in struct.FIELDS:  # type: ignore[attr-defined]
-        value = getattr(default, name)
-        if hasattr(type(value), "FIELDS"):
-            out.update(struct_leaves(type(value), prefix + (name,)))
-        else:
-            out["_".join(prefix + (name,))] = (struct, prefix + (name,))
-    return out
-
-
-def _doc(struct: type, name: str) -> str:
-    return getattr(struct, name).__doc__ or ""
-
-
-# The sea (shipbs.Environment, SPEC §13): every leaf of its field list, by its path
-# (current_speed, wave_significant_height, ..., velocity_through_water).
-ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
-# Slow wave-drift loads added to the scenario's disturbance (WaveDriftParams; its duration
-# is the run's).
-WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}
-# Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
-# front of the controller. The pose channel's fields (SensorChannelParams) and each
-# estimator's (ExtendedKalmanFilterParams as ekf_*, PassiveObserverParams as observer_*).
-SENSING_STRUCT_FIELDS = {
-    **{f"pose_{k}": v for k, v in struct_leaves(_core.SensorChannelParams).items() if k != "enabled"},
-    **{f"ekf_{k}": v for k, v in struct_leaves(_core.ExtendedKalmanFilterParams).items()},
-    **{f"observer_{k}": v for k, v in struct_leaves(_core.PassiveObserverParams).items()},
-}
-# Every field read from a C++ field list: {sweep name: (struct, path)}.
-STRUCT_FIELDS = {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS, **SENSING_STRUCT_FIELDS}
 SENSING_FIELDS = {
     "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
-    **{k: _doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
+    **{k: doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
 }
 OTHER_FIELDS.update(SENSING_FIELDS)
+# Path following (the base scenario's reference a PathFollowingReference): the guidance's
+# fields, given to PathFollowingReference.replace; each run follows a guidance of its own.
+GUIDANCE_FIELDS = {
+    "los_method": "'los', 'ilos' or 'alos' (path-following guidance)",
+    "los_lookahead": "LOS lookahead distance Delta [m]",
+    "los_kappa": "ILOS integral gain kappa",
+    "los_gamma": "ALOS adaptation gain gamma",
+    "los_acceptance_radius": "radius of the circle of acceptance [m]",
+    "los_along_track_switching": "true: also switch legs once past (leg length - radius) along track",
+}
+OTHER_FIELDS.update(GUIDANCE_FIELDS)
 OTHER_FIELDS.update(
-    {k: _doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
+    {k: doc(struct, path[-1]) for k, (struct, path) in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}.items()}
 )
 FIELDS = GAIN_FIELDS + tuple(STATE_COMPONENTS) + DISCRETIZATION_FIELDS + SIMULATE_FIELDS + tuple(OTHER_FIELDS)
 
@@ -125,6 +104,8 @@ CHOICES = {
     **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
     "saturation_aware": (True, False),
     "actuators": (True, False),
+    "los_method": ("los", "ilos", "alos"),
+    "los_along_track_switching": (True, False),
     **_struct_choices(),
 }
 # What the C++ side and the table's int64 columns hold (seeds: 2**63 - 1, the int64 columns').
@@ -191,6 +172,12 @@ def check_field(name: Any) -> str:
     return name
 
 
+def run_spec(scenario: Scenario, fields: dict[str, Any]) -> RunSpec:
+    """The checked RunSpec of one run of the sweep: its fields applied to the base scenario."""
+    sc, kwargs = apply_fields(scenario, fields)
+    return RunSpec.of(sc, **kwargs)
+
+
 def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, dict[str, Any]]:
     """The scenario and the simulate() keyword arguments of one run."""
     for name in fields:
@@ -247,6 +234,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
             raise ValueError(f"plant_D_scale must be finite, got {sd!r}")
         v = scenario.vessel
         kwargs["plant"] = _core.VesselModel(v.M * sm, v.damping * sd)
+    guidance = {k[len("los_") :]: fields[k] for k in GUIDANCE_FIELDS if k in fields}
+    if guidance:
+        changes["reference"] = _guidance(scenario.reference, guidance)
     if any(k in fields for k in SENSING_FIELDS):
         kwargs.update(_sensing(fields))
     if any(k in fields for k in ENVIRONMENT_FIELDS):
@@ -291,6 +281,23 @@ def _core_disturbance(spec: Any) -> _core.Disturbance:
     if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
         return _core.ConstantDisturbance(np.asarray(spec, dtype=float))
     raise ValueError(f"wave drift fields need disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
+
+
+def _guidance(reference: Any, changes: dict[str, Any]) -> _core.PathFollowingReference:
+    """A path-following reference of the run's own with the guidance fields changed."""
+    names = ", ".join(f"los_{k}" for k in changes)
+    if not isinstance(reference, _core.PathFollowingReference):
+        raise ValueError(
+            f"{names} change the path-following guidance, but scenario.reference is "
+            f"{type(reference).__name__} {reference!r}: give the base scenario a shipbs.PathFollowingReference"
+        )
+    for key in ("lookahead", "kappa", "gamma", "acceptance_radius"):
+        if key in changes:
+            changes[key] = _number(changes[key], f"los_{key}")
+    try:
+        return reference.replace(**changes)
+    except (TypeError, ValueError) as e:  # the C++ message names the LosGuidanceParams field
+        raise type(e)(f"los_{e}" if str(e).split(" ")[0] in changes else f"{names}: {e}") from None
 
 
 def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
