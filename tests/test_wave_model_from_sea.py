@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import shipbs
 from shipbs import _core, simulation
+from shipbs.run_spec import RunSpec
 
 SENSOR = {"pose": {"rate": 50, "noise_std": 1e-3}}
 
@@ -22,8 +23,8 @@ def sea(peak_frequency: float, spectrum: str = "pierson_moskowitz", height: floa
 
 def used(estimator: object, env: _core.Environment) -> _core.SensingConfig:
     """The C++ SensingConfig a simulate() run of these arguments is given."""
-    options = {**simulation._SIMULATE_DEFAULTS, "sensor": SENSOR, "estimator": estimator, "environment": env}
-    return simulation._prepare(None, "nonsingular", **{**options, "duration": 1.0}).cfg.sensing
+    spec = RunSpec.of(None, "nonsingular", sensor=SENSOR, estimator=estimator, environment=env, duration=1.0)
+    return simulation.prepare(spec).cfg.sensing
 
 
 @pytest.mark.parametrize("kind", ["ekf", "passive_observer"])
