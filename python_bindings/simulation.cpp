@@ -107,6 +107,7 @@ py::dict summary_dict(const SimulationSummary& s) {
     summary["invalid_time_step"] = s.invalid_time_step;
     summary["pose_dropout"] = s.pose_dropout;
     summary["estimator_error"] = s.estimator_error;
+    summary["estimator_inconsistent"] = s.estimator_inconsistent;
     summary["stopped_early"] = s.stopped_early;
     summary["plant_diverged"] = s.plant_diverged;
     return summary;

@@ -2,6 +2,7 @@
 // the reference a run with a sensor follows, and logs bounded by the one log table.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -126,4 +127,61 @@ TEST_CASE("the Autopilot without an estimator holds tau on a missing sample, as 
     m.has_velocity = false;
     CHECK(ap.step(1e-3, m, out) == Status::NonFiniteInput);
     CHECK(out.control.tau == held);
+}
+
+TEST_CASE("sample_status: an error beats a warning beats Ok, the estimator's warning beats the law's") {
+    CHECK(sample_status(Status::Ok, Status::Ok) == Status::Ok);
+    CHECK(sample_status(Status::Ok, Status::Saturated) == Status::Saturated);
+    CHECK(sample_status(Status::EstimatorInconsistent, Status::Ok) == Status::EstimatorInconsistent);
+    CHECK(sample_status(Status::EstimatorInconsistent, Status::Saturated) == Status::EstimatorInconsistent);
+    CHECK(sample_status(Status::EstimatorInconsistent, Status::NonFiniteOutput) == Status::NonFiniteOutput);
+    CHECK(sample_status(Status::EstimatorNoPose, Status::NonFiniteInput) == Status::EstimatorNoPose);
+    CHECK(sample_status(Status::Ok, Status::NonFiniteInput) == Status::NonFiniteInput);
+}
+
+TEST_CASE("an inconsistent EKF reaches the closed-loop statuses, also while the law saturates") {
+    // A NIS bound of 1 (a chi-square(3) innovation exceeds it ~80 % of the time) makes most
+    // corrections inconsistent; the tau box makes the law report Saturated meanwhile. Each
+    // sample's expected status is worked out from the EKF's own NIS and the applied tau.
+    const VesselModel model(cybership2());
+    ControllerParams p;
+    p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+    auto controller = make_controller(ControllerKind::Nonsingular, model, p);
+    const PaperReference ref;
+    const PaperDisturbance d;
+    SimulationConfig config;
+    config.duration = 5.0;
+    config.sensing.enabled = true;
+    config.sensing.sensor.pose.rate = 50.0;
+    config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
+    config.sensing.estimator.ekf.nis_bound = 1.0;
+    ClosedLoopSimulator sim(*controller, model, ref, d, config);
+    sim.reset(test::paper_initial_state());
+    const auto* ekf = dynamic_cast<const ExtendedKalmanFilter*>(sim.autopilot().estimator());
+    REQUIRE(ekf != nullptr);
+    std::size_t inconsistent = 0, while_saturated = 0;
+    for (std::size_t k = 0; k < sample_count(config); ++k) {  // the samples run() runs
+        const Status s = sim.step();
+        const AutopilotOutput& out = sim.last_output();
+        const bool bad = out.estimate.corrected && ekf->last_nis() > config.sensing.estimator.ekf.nis_bound;
+        CAPTURE(k);
+        CAPTURE(static_cast<int>(s));
+        REQUIRE((s == Status::EstimatorInconsistent) == bad);
+        if (!bad) continue;
+        ++inconsistent;
+        if ((out.control.tau.cwiseAbs() - p.limits.magnitude).maxCoeff() >= 0.0) ++while_saturated;
+    }
+    CHECK(inconsistent > 100);  // 250 pose samples in 5 s
+    CHECK(while_saturated > 0);
+
+    // The run's log and summary carry it.
+    sim.reset(test::paper_initial_state());
+    std::vector<std::int32_t> status(log_count(config));
+    SimulationLog log;
+    log.capacity = status.size();
+    log.status = status.data();
+    const SimulationSummary summary = sim.run(test::paper_initial_state(), log);
+    CHECK(summary.estimator_inconsistent == inconsistent);
+    CHECK(std::count(status.begin(), status.end(), static_cast<std::int32_t>(Status::EstimatorInconsistent)) ==
+          static_cast<std::ptrdiff_t>(inconsistent));
 }

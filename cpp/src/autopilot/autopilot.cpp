@@ -96,8 +96,7 @@ Status Autopilot::step(double t, const Measurement& m, AutopilotOutput& out, con
     out.reference = input_.reference;
     // 3. The law, with its limits and command filter.
     input_.d_true = d_true;
-    const Status law = law_.step(input_, h, out.control);
-    if (!is_error(status)) status = law;
+    status = sample_status(status, law_.step(input_, h, out.control));
     // 4. Allocation onto the actuators, at the velocity the law was given; what they deliver is
     // fed back to the law (its FTDO and the saturation-aware deficit, SPEC §12).
     out.tau_delivered = out.control.tau;

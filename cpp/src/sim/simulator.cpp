@@ -220,6 +220,7 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             case Status::TimeStepTooLarge:  // cannot occur: dt <= max_period is checked at construction
             case Status::InvalidArgument: ++summary.invalid_time_step; break;
             case Status::PoseDropout: ++summary.pose_dropout; break;
+            case Status::EstimatorInconsistent: ++summary.estimator_inconsistent; break;
             case Status::EstimatorNonFinite:
             case Status::EstimatorNoPose: ++summary.estimator_error; break;
             default: break;  // statuses that controllers do not return (ReferenceLimited)

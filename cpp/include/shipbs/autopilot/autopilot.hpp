@@ -63,6 +63,16 @@ struct AutopilotOutput {
     Status status = Status::Ok;
 };
 
+// What one sample reports from the estimator's and the law's statuses: an error beats a warning
+// beats Ok (the estimator's error first: the law's error is then its consequence); between two
+// warnings the estimator's, because EstimatorInconsistent says that what the law acted on is
+// suspect, which a Saturated from the law would otherwise hide for as long as tau is limited.
+constexpr Status sample_status(Status estimator, Status law) noexcept {
+    if (is_error(estimator)) return estimator;
+    if (is_error(law)) return law;
+    return estimator != Status::Ok ? estimator : law;
+}
+
 class Autopilot {
 public:
     // Builds the law, the estimator and the actuators of `config` on the controller's model.
@@ -78,9 +88,11 @@ public:
 
     // One control period at time t with the samples that arrived (either may be absent).
     // `d_true` is read only by a law in the use_true_disturbance diagnostic mode. Never throws,
-    // never allocates. Returns the estimator's error (EstimatorNoPose, EstimatorNonFinite: tau
-    // and the commands are held), else the law's status (Ok, Saturated, or an error that holds
-    // tau). The allocation's own status is in actuators().
+    // never allocates. Returns the most severe of the estimator's and the law's statuses
+    // (sample_status below): an error of either (EstimatorNoPose, EstimatorNonFinite: tau and
+    // the commands are held; a law error holds tau), else the estimator's warning
+    // (EstimatorInconsistent: the law's input is suspect), else the law's (Ok, Saturated). The
+    // allocation's own status is in actuators().
     Status step(double t, const Measurement& m, AutopilotOutput& out, const Vec3& d_true = Vec3::Zero()) noexcept;
 
     // Replaces what is tracked while set (nullptr: back to config.reference): how the

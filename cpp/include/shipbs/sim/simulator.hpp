@@ -115,9 +115,10 @@ struct SimulationSummary {
     std::size_t rows = 0;     // rows written
     std::size_t ok = 0, saturated = 0, non_finite_input = 0, non_finite_output = 0, invalid_time_step = 0;
     std::size_t pose_dropout = 0, estimator_error = 0;
-    bool stopped_early = false;   // stop_on_error, a full log, or a diverged plant
-    bool plant_diverged = false;  // plant state non-finite or beyond divergence_bound
-    bool interrupted = false;     // a RunMonitor asked to stop
+    std::size_t estimator_inconsistent = 0;  // EKF innovation beyond its NIS bound (S-16): a warning
+    bool stopped_early = false;              // stop_on_error, a full log, or a diverged plant
+    bool plant_diverged = false;             // plant state non-finite or beyond divergence_bound
+    bool interrupted = false;                // a RunMonitor asked to stop
 };
 
 // Polled by run() every `poll_every` samples, never inside a sample: returning false stops
