@@ -162,6 +162,42 @@ TEST_CASE("constrained allocation equals the brute-force optimum on random deman
     CHECK(unattainable > cases / 10);
 }
 
+TEST_CASE("a warm-started allocation reaches the brute-force optimum from any working set") {
+    // The actuator loop starts each sample's active set from the previous one: whatever the
+    // start, the result is the optimum (to round-off) with the same status.
+    std::mt19937_64 rng(11);
+    std::uniform_int_distribution<int> side(-1, 1);
+    const long cases = test::property_cases(1000);
+    const AllocationParams p = params_with(Vec5::Ones(), Vec3::Ones());
+    const ThrustAllocator a(p);
+    int unattainable = 0, fewer = 0;
+    for (long k = 0; k < cases; ++k) {
+        const Draw d = random_draw(rng);
+        AllocationResult cold;
+        const Status s = a.allocate(d.tau, d.lo, d.hi, cold);
+        for (int start = 0; start < 4; ++start) {
+            WorkingSet w;
+            for (auto& x : w) x = static_cast<std::int8_t>(start == 0 ? 0 : side(rng));
+            if (start == 3) w = cold.working_set;  // the optimum's own: one iteration
+            AllocationResult warm;
+            REQUIRE(a.allocate(d.tau, d.lo, d.hi, warm, &w) == s);
+            REQUIRE(((warm.f - d.lo).array() >= 0.0).all());
+            REQUIRE(((d.hi - warm.f).array() >= 0.0).all());
+            CHECK((warm.f - cold.f).cwiseAbs().maxCoeff() <= 1e-9);
+            if (s == Status::Unattainable) {
+                CHECK((warm.f - brute_least_squares(p, d.tau, d.lo, d.hi)).cwiseAbs().maxCoeff() <= 1e-7);
+                if (start == 3) {
+                    CHECK(warm.iterations == 1);
+                    fewer += warm.iterations < cold.iterations;
+                }
+            }
+        }
+        unattainable += s == Status::Unattainable;
+    }
+    CHECK(unattainable > cases / 10);
+    CHECK(fewer > 0);
+}
+
 TEST_CASE("bad bounds or demand: a status, f within the box when there is one") {
     const ThrustAllocator a(allocation_params(kActuators));
     AllocationResult r;

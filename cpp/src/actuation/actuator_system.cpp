@@ -36,11 +36,14 @@ Status ActuatorSystem::step(const Vec3& tau_command, const Vec3& nu, double h, A
     if (!tau_command.allFinite() || !nu.allFinite()) return hold(Status::NonFiniteInput);
     if (!(std::isfinite(h) && h > 0.0)) return hold(Status::InvalidTimeStep);
     const ForceBounds b = model_.force_bounds(u_, nu, h);
-    const Status s = allocator_.allocate(tau_command, b.lower, b.upper, out.allocation);
+    const Status s = allocator_.allocate(tau_command, b.lower, b.upper, out.allocation,
+                                         warm_ ? &working_set_ : nullptr);
     if (is_error(s)) return hold(s);  // e.g. bounds that overflow at an absurd nu
     const ActuatorCommand u = model_.commands(out.allocation.f, nu, u_, h);
     if (!u.allFinite()) return hold(Status::NonFiniteOutput);
     u_ = u;
+    warm_ = s != Status::Ok;
+    working_set_ = out.allocation.working_set;
     out.command = u_;
     out.tau = model_.tau(u_, nu);
     return s;

@@ -25,22 +25,37 @@ ParameterCheck check(const OceanCurrentParams& p) {
 OceanCurrent::OceanCurrent(const OceanCurrentParams& params) : params_(params) {
     check(params).throw_if_invalid();
     active_ = params.speed != 0.0;
+    steady_ = params.speed_amplitude == 0.0 && params.direction_amplitude == 0.0;
+    steady_velocity_ = {params.speed * std::cos(params.direction), params.speed * std::sin(params.direction)};
+}
+
+void OceanCurrent::kinematics(double t, Eigen::Vector2d& v, Eigen::Vector2d& a) const noexcept {
+    if (steady_) {  // the formulas below with both amplitudes 0
+        v = steady_velocity_;
+        a.setZero();
+        return;
+    }
+    const double w = 2.0 * kPi / params_.period, phase = 2.0 * kPi * t / params_.period;
+    const double sp = std::sin(phase), cp = std::cos(phase);
+    const double V = params_.speed + params_.speed_amplitude * sp;
+    const double b = params_.direction + params_.direction_amplitude * sp;
+    const double cb = std::cos(b), sb = std::sin(b);
+    const double Vd = params_.speed_amplitude * w * cp;
+    const double bd = params_.direction_amplitude * w * cp;
+    v = {V * cb, V * sb};
+    a = {Vd * cb - V * bd * sb, Vd * sb + V * bd * cb};
 }
 
 Eigen::Vector2d OceanCurrent::velocity(double t) const noexcept {
-    const double phase = 2.0 * kPi * t / params_.period;
-    const double V = params_.speed + params_.speed_amplitude * std::sin(phase);
-    const double b = params_.direction + params_.direction_amplitude * std::sin(phase);
-    return {V * std::cos(b), V * std::sin(b)};
+    Eigen::Vector2d v, a;
+    kinematics(t, v, a);
+    return v;
 }
 
 Eigen::Vector2d OceanCurrent::acceleration(double t) const noexcept {
-    const double w = 2.0 * kPi / params_.period, phase = w * t;
-    const double V = params_.speed + params_.speed_amplitude * std::sin(phase);
-    const double b = params_.direction + params_.direction_amplitude * std::sin(phase);
-    const double Vd = params_.speed_amplitude * w * std::cos(phase);
-    const double bd = params_.direction_amplitude * w * std::cos(phase);
-    return {Vd * std::cos(b) - V * bd * std::sin(b), Vd * std::sin(b) + V * bd * std::cos(b)};
+    Eigen::Vector2d v, a;
+    kinematics(t, v, a);
+    return a;
 }
 
 // R(psi)' [v, 0] from cos psi and sin psi.
@@ -60,8 +75,9 @@ StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const
 StateDerivative OceanCurrent::dynamics(const VesselModel& model, double t, const Vec3&, const Vec3& nu, const Vec3& tau,
                                        const Vec3& d, double c, double s) const noexcept {
     const double r = nu[2];
-    const Vec3 nu_c = to_body(velocity(t), c, s);
-    const Eigen::Vector2d a = acceleration(t);
+    Eigen::Vector2d v, a;
+    kinematics(t, v, a);
+    const Vec3 nu_c = to_body(v, c, s);
     const Vec3 nu_r = nu - nu_c;
     // nu_c' = -S(r) nu_c + R' v_c' (SPEC §13: irrotational current).
     const Vec3 nu_c_dot(r * nu_c[1] + c * a.x() + s * a.y(), -r * nu_c[0] - s * a.x() + c * a.y(), 0.0);

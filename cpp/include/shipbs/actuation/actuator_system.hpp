@@ -27,7 +27,11 @@ class ActuatorSystem {
 public:
     explicit ActuatorSystem(const ActuatorSystemParams& params = {});  // throws InvalidParameter
 
-    void reset(const ActuatorCommand& u0 = ActuatorCommand::Zero()) noexcept { u_ = u0; }
+    void reset(const ActuatorCommand& u0 = ActuatorCommand::Zero()) noexcept {
+        u_ = u0;
+        warm_ = false;
+        working_set_.fill(0);
+    }
 
     // One period h: allocate tau_command at the measured velocity nu, update the commands.
     // Returns the allocation's status. A sample that fails changes no state: a non-finite
@@ -46,6 +50,9 @@ private:
     CyberShip2Actuators model_;
     ThrustAllocator allocator_;
     ActuatorCommand u_{ActuatorCommand::Zero()};
+    // The last unattainable sample's working set: the next allocation starts from it.
+    bool warm_ = false;
+    WorkingSet working_set_{};
 };
 
 }  // namespace shipbs

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 
 #include "shipbs/core/parameter_error.hpp"
 #include "shipbs/core/types.hpp"
@@ -37,11 +39,15 @@ struct AllocationParams {
 
 ParameterCheck check(const AllocationParams& p);
 
+// Which bound each f_i is held at by the active-set method: -1 lower, +1 upper, 0 free.
+using WorkingSet = std::array<std::int8_t, 5>;
+
 struct AllocationResult {
     Vec5 f{Vec5::Zero()};    // generalised actuator forces, within the box
     Vec3 tau{Vec3::Zero()};  // B f: what they deliver
     int iterations = 0;      // active-set iterations (0 when tau is attainable)
     Status status = Status::Ok;
+    WorkingSet working_set{};  // the least-squares optimum's (Unattainable); all free otherwise
 };
 
 class ThrustAllocator {
@@ -56,7 +62,11 @@ public:
     //  Ok - tau attainable, B f = tau;  Unattainable - the least-squares optimum;
     //  AllocationNotConverged - iteration bound hit (f feasible, not optimal; never
     //  observed); NonFiniteInput / InvalidActuatorBounds - out.f = clamp(0), nothing solved.
-    Status allocate(const Vec3& tau, const Vec5& lower, const Vec5& upper, AllocationResult& out) const noexcept;
+    // `warm_start`: the working set the active-set method starts from (the previous sample's,
+    // which is usually the optimum's again: fewer iterations); any working set gives the same
+    // optimum to round-off. nullptr: the clamped unconstrained minimiser's.
+    Status allocate(const Vec3& tau, const Vec5& lower, const Vec5& upper, AllocationResult& out,
+                    const WorkingSet* warm_start = nullptr) const noexcept;
 
     const AllocationParams& params() const noexcept { return params_; }
     const Mat53& pseudo_inverse_matrix() const noexcept { return P_; }
@@ -64,13 +74,26 @@ public:
 
 private:
     bool attainable(const Vec3& tau, const Vec5& lower, const Vec5& upper, Vec5& f) const noexcept;
-    int least_squares(const Vec3& tau, const Vec5& lower, const Vec5& upper, Vec5& f) const noexcept;
+    int least_squares(const Vec3& tau, const Vec5& lower, const Vec5& upper, const WorkingSet* warm_start, Vec5& f,
+                      WorkingSet& working_set) const noexcept;
 
+    // What every sample would otherwise recompute from the constant B, W, Q, mu: built once.
+    struct Corner {             // the intersection of the boundary lines of f_i and f_j:
+        double p0, q0, p1, q1;  // z = (b p0 - d q0, d p1 - b q1) for f_i at b and f_j at d
+        bool ok;                // false: the lines are parallel
+    };
     AllocationParams params_;
-    Mat53 P_;  // weighted pseudo-inverse
-    Mat52 N_;  // W-orthonormal null-space basis
-    Mat5 H_;   // B' Q B + mu W
-    Mat53 G_;  // B' Q
+    Mat53 P_;                           // weighted pseudo-inverse
+    Mat52 N_;                           // W-orthonormal null-space basis
+    Mat5 H_;                            // B' Q B + mu W
+    Mat53 G_;                           // B' Q
+    Mat52 foot_;                        // row i: N_i / |N_i|^2, the foot of the perpendicular on f_i = b is b foot_i
+    std::array<bool, 5> line_ok_{};     // false: f_i is fixed by tau (N_i = 0)
+    std::array<Corner, 10> corners_{};  // pairs (i, j), i < j, in loop order
+    double n_scale_ = 0.0;              // max |N_ij|
+    // (H restricted to the free variables)^-1, zero elsewhere, for each of the 32 free sets
+    // (bit i set: f_i free): the active set's subproblem solved by one product.
+    std::array<Mat5, 32> h_free_inverse_{};
 };
 
 }  // namespace shipbs

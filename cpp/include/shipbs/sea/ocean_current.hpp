@@ -42,8 +42,14 @@ public:
     const OceanCurrentParams& params() const noexcept { return params_; }
 
 private:
+    // velocity(t) and acceleration(t) together, each sine and cosine computed once; a steady
+    // current (no amplitude) from the constants below, without any.
+    void kinematics(double t, Eigen::Vector2d& v, Eigen::Vector2d& a) const noexcept;
+
     OceanCurrentParams params_;
     bool active_;
+    bool steady_;                                               // speed_amplitude = direction_amplitude = 0
+    Eigen::Vector2d steady_velocity_{Eigen::Vector2d::Zero()};  // speed [cos direction, sin direction]
 };
 
 }  // namespace shipbs
