@@ -209,3 +209,28 @@ def test_sized_q_b_on_the_tenth_disturbance_is_as_good_as_the_best_of_a_grid():
     assert np.all(e_sized < e_default / 1.3), (e_sized, e_default)
     for e in grid:
         assert np.all(e_sized <= 1.1 * e), (e_sized, e)
+
+
+def test_an_inconsistent_ekf_reaches_the_run_statuses():
+    """A filter that believes the pose 100x more precise than it is (r_eta for sigma 1e-5 m,
+    the sensor's sigma is 1e-3 m): most corrections exceed the NIS bound, and the run's
+    status array says so. The same samples replayed through a standalone EKF give the
+    expected status of every row (before, the law's Ok hid every one of them)."""
+    est_kw = {"kind": "ekf", "r_eta": 1e-10}
+    r = shipbs.simulate(
+        duration=5.0,
+        sensor={"pose": {"rate": 50, "noise_std": 1e-3}},
+        estimator=est_kw,
+        fields=["eta_measured", "tau_applied", "eta_hat"],
+    )
+    est = ekf(**{k: v for k, v in est_kw.items() if k != "kind"})
+    expected = []
+    for k in range(len(r.t)):
+        y = r.eta_measured[k]
+        out = est.step(None if np.isnan(y).any() else y, None, r.tau_applied[k - 1] if k else np.zeros(3), 1e-3)
+        np.testing.assert_array_equal(out["eta_hat"], r.eta_hat[k])
+        expected.append(out["status"])
+    expected = np.array(expected)
+    assert (expected == INCONSISTENT).sum() > 200  # of 250 pose samples
+    np.testing.assert_array_equal(r.status, expected)  # the law's status is Ok throughout
+    assert r.summary["estimator_inconsistent"] == (r.status == INCONSISTENT).sum()
