@@ -12,6 +12,12 @@ each for the standard and the ziggurat noise generator. Then: three 300 s runs w
 (full) logs from Python against the same in C++, and the 1002-run robustness study
 (examples/sweep_robustness.toml, 2 workers).
 
+--composed: only the composed runs (docs/benchmarks.md, "Composed runs"): the pose at 50 Hz
+into the EKF, the law with the lab's tau box and command filter, CyberShip II's actuators,
+(50)/50, a current and waves, on the paper's trajectory; simulate_many on 1 thread against
+`shipbs_throughput --composed`, the same runs (their checksums, the summed position RMS,
+must agree).
+
 The machine is shared: every case is timed --repeat times, interleaved with the raw C++
 loop, and reported as the median of its CPU time per sample (process CPU time of all
 threads, which other jobs' load inflates much less than wall time) and the median of its
@@ -45,11 +51,19 @@ NOISE = 1e-4
 CONFIGS = {"standard": ("standard", "rk4"), "ziggurat": ("ziggurat", "rk4")}
 
 
-def raw(binary: str, runs: int, duration: float, config: str, threads: int = 1, logs: str = "metrics") -> dict:
+def raw(
+    binary: str,
+    runs: int,
+    duration: float,
+    config: str,
+    threads: int = 1,
+    logs: str = "metrics",
+    composed: bool = False,
+) -> dict:
     noise, integrator = CONFIGS.get(config, (config, "rk4"))
     out = subprocess.run(
         [
-            binary,
+            *([binary, "--composed"] if composed else [binary]),
             "--runs",
             str(runs),
             "--duration",
@@ -71,7 +85,7 @@ def raw(binary: str, runs: int, duration: float, config: str, threads: int = 1, 
         text=True,
     ).stdout
     r = json.loads(out.strip().splitlines()[-1])
-    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "samples": r["samples"]}
+    return {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"], "samples": r["samples"], "checksum": r["checksum"]}
 
 
 def timed(fn) -> dict:
@@ -90,6 +104,51 @@ def scenarios(n: int, duration: float, config: str) -> list:
         )
         for i in range(n)
     ]
+
+
+def composed_runs(n: int, duration: float) -> list:
+    """The runs of `shipbs_throughput --composed` (bench/throughput.cpp), as simulate_many takes them."""
+    sc = shipbs.paper_scenario().replace(
+        disturbance="paper_lab", limits={"magnitude": [8.0, 3.0, 2.0], "bandwidth": 10.0}, actuators=True
+    )
+    env = shipbs.Environment(
+        current_speed=0.05, current_direction=0.5, wave_spectrum="jonswap", wave_significant_height=2.5
+    )
+    common = dict(
+        duration=duration,
+        sensor={"pose": {"rate": 50.0, "noise_std": 1e-3, "delay": 5}},
+        estimator="ekf",
+        environment=env,
+    )
+    return [(sc.replace(gains=sc.gains.replace(k2=100.0 + 40.0 * i / n)), dict(common, seed=i)) for i in range(n)]
+
+
+def composed_case(binary: str, n: int, duration: float, repeat: int, emit) -> None:
+    """simulate_many (1 thread) against the raw C++ loop over the same composed runs, interleaved."""
+    runs = composed_runs(n, duration)
+    pairs = []
+    for _ in range(repeat):
+        base = raw(binary, n, duration, "none", composed=True)
+        scored: list = []
+
+        def many() -> int:
+            scored[:] = shipbs.simulate_many(runs, threads=1)
+            return sum(x.summary["samples"] for x in scored)
+
+        r = timed(many)
+        r["checksum"] = sum(x.metrics["rms_pos_m"] for x in scored)
+        pairs.append((r, base))
+    ns = [1e9 * r["cpu_s"] / r["samples"] for r, _ in pairs]
+    raw_ns = [1e9 * b["cpu_s"] / b["samples"] for _, b in pairs]
+    emit(
+        "composed/simulate_many_1",
+        cpu_ns_per_sample=statistics.median(ns),
+        raw_cpp_cpu_ns_per_sample=statistics.median(raw_ns),
+        rate_vs_raw_cpp=statistics.median(b / r for r, b in zip(ns, raw_ns)),
+        checksum_relative_difference=abs(pairs[0][0]["checksum"] / pairs[0][1]["checksum"] - 1.0),
+        wall_s=statistics.median(r["wall_s"] for r, _ in pairs),
+        raw_cpp_wall_s=statistics.median(b["wall_s"] for _, b in pairs),
+    )
 
 
 def simulate_loop(runs: list) -> int:
@@ -150,6 +209,7 @@ def main() -> None:
     ap.add_argument("--throughput", default=str(ROOT / "build/release/bench/shipbs_throughput"))
     ap.add_argument("--no-study", action="store_true", help="skip the 1002-run robustness study")
     ap.add_argument("--study-only", action="store_true", help="only the robustness study")
+    ap.add_argument("--composed", action="store_true", help="only the composed runs against the raw C++ loop")
     ap.add_argument(
         "--old-path",
         action="store_true",
@@ -171,6 +231,10 @@ def main() -> None:
 
     emit("machine", cpus=os.cpu_count(), load_avg_1min=os.getloadavg()[0], runs=n, duration_s=dur)
     shipbs.simulate(duration=0.1)  # lazy imports, first-call costs
+    if a.composed:
+        composed_case(a.throughput, n, dur, repeat, emit)
+        emit("machine_end", load_avg_1min=os.getloadavg()[0])
+        return
     for gen in [] if a.study_only else CONFIGS:
         runs = scenarios(n, dur, gen)
         cases = {

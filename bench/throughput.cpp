@@ -3,7 +3,7 @@
 //
 //   shipbs_throughput [--runs N] [--duration S] [--noise none|standard|ziggurat]
 //                     [--std X] [--threads K] [--logs none|metrics|full]
-//                     [--integrator rk4|euler] [--json]
+//                     [--integrator rk4|euler] [--composed] [--json]
 //
 // Each run is the paper scenario (SPEC §9) with the nonsingular controller, dt = 1 ms, RK4,
 // k2 varied per run, measurement noise of std X on every measured component. --logs none:
@@ -11,6 +11,12 @@
 // field into preallocated buffers (what shipbs.simulate writes by default) and no metrics.
 // --threads K > 1 runs the N runs with run_batch on K threads. Prints samples per second
 // (wall) and per core (samples / (wall * threads)) and the process CPU time.
+// --composed: every run is the composed sample of docs/benchmarks.md on the paper's
+// trajectory (49) (simulate_many takes no guidance): the pose at 50 Hz (sigma 1e-3, 5-sample
+// delay) into the EKF, the law with the tau box [8, 3, 2] and the 10 rad/s command filter,
+// allocation onto CyberShip II's actuators, (50)/50, a 0.05 m/s current and JONSWAP waves
+// (H_s 2.5 m) on the measured pose; --noise and --std do not apply. bench/bench_batch.py
+// --composed runs the same runs through shipbs.simulate_many and compares the checksums.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +40,7 @@ struct Options {
     int threads = 1;
     std::string logs = "metrics";
     std::string integrator = "rk4";
+    bool composed = false;
     bool json = false;
 };
 
@@ -64,6 +71,8 @@ Options parse(int argc, char** argv) {
             o.integrator = value();
         else if (a == "--json")
             o.json = true;
+        else if (a == "--composed")
+            o.composed = true;
         else {
             std::fprintf(stderr, "shipbs_throughput: unknown option %s\n", a.c_str());
             std::exit(2);
@@ -101,11 +110,21 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     const VesselModel model(cybership2());
     const PaperReference reference;
-    const PaperDisturbance disturbance;
+    const PaperDisturbance disturbance(o.composed ? 1.0 / 50.0 : 1.0);  // "paper_lab" when composed
     SimulationConfig config;
     config.duration = o.duration;
     config.integrator = o.integrator == "euler" ? Integrator::Euler : Integrator::RK4;
-    if (o.noise != "none") {
+    if (o.composed) {
+        config.sensing.enabled = true;
+        config.sensing.sensor.pose.rate = 50.0;
+        config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
+        config.sensing.sensor.pose.delay = 5;
+        config.drive_through_actuators = true;
+        config.environment.current.speed = 0.05;
+        config.environment.current.direction = 0.5;
+        config.environment.waves.spectrum = WaveSpectrum::Jonswap;
+        config.environment.waves.significant_height = 2.5;
+    } else if (o.noise != "none") {
         config.noise_eta_std = config.noise_nu_std = Vec3::Constant(o.std_dev);
         config.noise_generator = o.noise == "ziggurat" ? NoiseGenerator::Ziggurat : NoiseGenerator::Standard;
     }
@@ -116,6 +135,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < o.runs; ++i) {
         ControllerParams p;
         p.k2 = Vec3::Constant(100.0 + 40.0 * i / std::max(1, o.runs));
+        if (o.composed) {
+            p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+            p.limits.bandwidth = Vec3::Constant(10.0);
+        }
         controllers.push_back(make_controller(ControllerKind::Nonsingular, model, p));
         BatchRun r{controllers.back().get(), &model, &reference, &disturbance, x0, config, {}};
         r.config.seed = static_cast<std::uint64_t>(i);
@@ -149,11 +172,11 @@ int main(int argc, char** argv) {
     const double samples = static_cast<double>(samples_per_run) * o.runs;
     if (o.json)
         std::printf(
-            "{\"bench\": \"shipbs_throughput\", \"runs\": %d, \"duration_s\": %g, \"noise\": \"%s\", "
+            "{\"bench\": \"shipbs_throughput\", \"runs\": %d, \"duration_s\": %g, \"noise\": \"%s\", \"composed\": %s, "
             "\"threads\": %d, \"logs\": \"%s\", \"wall_s\": %.6f, \"cpu_s\": %.6f, \"samples\": %.0f, "
             "\"samples_per_s\": %.1f, \"samples_per_s_per_core\": %.1f, \"checksum\": %.17g}\n",
-            o.runs, o.duration, o.noise.c_str(), o.threads, o.logs.c_str(), wall, cpu, samples, samples / wall,
-            samples / (wall * o.threads), checksum);
+            o.runs, o.duration, o.noise.c_str(), o.composed ? "true" : "false", o.threads, o.logs.c_str(), wall, cpu,
+            samples, samples / wall, samples / (wall * o.threads), checksum);
     else
         std::printf(
             "%d runs x %g s, noise %s, %d thread(s), logs %s: %.3f s wall, %.3f s CPU, "

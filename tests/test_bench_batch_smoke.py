@@ -44,3 +44,25 @@ def test_bench_batch_smoke():
         assert f"robustness_study_{gen}" in cases
     three = next(r for r in rows if r["case"] == "three_300s_runs_full_logs")
     assert three["python_cpu_s"] > 0 and three["cpp_cpu_s"] > 0
+
+
+def test_bench_batch_composed_smoke():
+    """--composed: simulate_many and `shipbs_throughput --composed` run the same composed runs
+    (their summed position RMS agrees), and the ratio is reported."""
+    if not BINARY.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"{BINARY} not built (scripts/test.sh builds it)")
+        pytest.skip("shipbs_throughput not built: set SHIPBS_THROUGHPUT_BIN or build the bench targets")
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "bench/bench_batch.py"), "--composed", "--smoke", "--json"]
+        + ["--throughput", str(BINARY)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=True,
+    )
+    rows = [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
+    row = next(r for r in rows if r["case"] == "composed/simulate_many_1")
+    assert row["cpu_ns_per_sample"] > 0 and row["raw_cpp_cpu_ns_per_sample"] > 0, row
+    assert math.isfinite(row["rate_vs_raw_cpp"]), row
+    assert row["checksum_relative_difference"] <= 1e-12, row
