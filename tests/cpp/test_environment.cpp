@@ -51,6 +51,25 @@ TEST_CASE("current: the relative-velocity dynamics by hand, with a turning vesse
     CHECK(check(p).parameter == "speed");
 }
 
+TEST_CASE("current: a steady one (no amplitude: its velocity from constants) by hand as well") {
+    const VesselModel model(cybership2());
+    OceanCurrentParams p;
+    p.speed = 0.1;
+    p.direction = -0.4;
+    const OceanCurrent current(p);
+    const double t = 7.0, psi = 1.1;
+    const Vec3 nu(0.3, -0.05, 0.2), tau(1.0, 0.5, -0.2), d(0.1, 0.0, 0.05);
+    const StateDerivative got = current.dynamics(model, t, Vec3(0.0, 0.0, psi), nu, tau, d);
+    auto nu_c = [&](double ps) { return Vec3(0.1 * std::cos(-0.4 - ps), 0.1 * std::sin(-0.4 - ps), 0.0); };
+    const double e = 1e-6;
+    const Vec3 nu_c_dot = (nu_c(psi + e * nu[2]) - nu_c(psi - e * nu[2])) / (2 * e);  // the turn alone
+    const Vec3 nu_r = nu - nu_c(psi);
+    const Vec3 expected = model.M().inverse() * (tau + d - (model.C(nu_r) + model.D(nu_r)) * nu_r) + nu_c_dot;
+    CHECK((got.nu_dot - expected).cwiseAbs().maxCoeff() < 1e-8);
+    CHECK(current.acceleration(t) == Eigen::Vector2d::Zero());
+    CHECK((current.velocity(123.4) - Eigen::Vector2d(0.1 * std::cos(-0.4), 0.1 * std::sin(-0.4))).norm() == 0.0);
+}
+
 TEST_CASE("wave drift: seeded, reproducible, with the stationary mean and std asked for") {
     WaveDriftParams p;
     p.mean = Vec3(0.5, -0.2, 0.0);

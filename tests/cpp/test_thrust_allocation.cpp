@@ -162,6 +162,26 @@ TEST_CASE("constrained allocation equals the brute-force optimum on random deman
     CHECK(unattainable > cases / 10);
 }
 
+TEST_CASE("a demand at a corner of the attainable set is attainable (the prefilter's margin)") {
+    // tau = B f with every f_i at a bound: on the edge of what the box reaches, where the
+    // necessary-condition prefilter must not refuse it on round-off.
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<int> coin(0, 1);
+    const long cases = test::property_cases(2000);
+    for (long k = 0; k < cases; ++k) {
+        std::uniform_real_distribution<double> u(0.2, 3.0);
+        const AllocationParams p = params_with(Vec5(u(rng), u(rng), u(rng), u(rng), u(rng)), Vec3::Ones());
+        const ThrustAllocator a(p);
+        const Draw d = random_draw(rng);
+        Vec5 corner;
+        for (int i = 0; i < 5; ++i) corner[i] = coin(rng) ? d.hi[i] : d.lo[i];
+        const Vec3 tau = p.B * corner;
+        AllocationResult r;
+        REQUIRE(a.allocate(tau, d.lo, d.hi, r) == Status::Ok);
+        CHECK((r.tau - tau).cwiseAbs().maxCoeff() <= 1e-9);
+    }
+}
+
 TEST_CASE("a warm-started allocation reaches the brute-force optimum from any working set") {
     // The actuator loop starts each sample's active set from the previous one: whatever the
     // start, the result is the optimum (to round-off) with the same status.
