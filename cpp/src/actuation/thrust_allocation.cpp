@@ -58,11 +58,11 @@ ThrustAllocator::ThrustAllocator(const AllocationParams& params) : params_(param
     H_ = G_ * B;
     H_.diagonal() += params.tie_break * params.effort_weight;
     // The attainable case's candidate lines and corners (see attainable()).
-    n_scale_ = N_.cwiseAbs().maxCoeff();
+    const double n_scale = N_.cwiseAbs().maxCoeff();
     int k = 0;
     for (int i = 0; i < 5; ++i) {
         const double a0 = N_(i, 0), a1 = N_(i, 1), aa = a0 * a0 + a1 * a1;
-        line_ok_[i] = aa > 1e-24 * n_scale_ * n_scale_;
+        line_ok_[i] = aa > 1e-24 * n_scale * n_scale;
         foot_.row(i) = line_ok_[i] ? Eigen::RowVector2d(a0 / aa, a1 / aa) : Eigen::RowVector2d::Zero();
         for (int j = i + 1; j < 5; ++j, ++k) {
             const double c0 = N_(j, 0), c1 = N_(j, 1), det = a0 * c1 - a1 * c0;

@@ -90,7 +90,6 @@ private:
     Mat52 foot_;                        // row i: N_i / |N_i|^2, the foot of the perpendicular on f_i = b is b foot_i
     std::array<bool, 5> line_ok_{};     // false: f_i is fixed by tau (N_i = 0)
     std::array<Corner, 10> corners_{};  // pairs (i, j), i < j, in loop order
-    double n_scale_ = 0.0;              // max |N_ij|
     // (H restricted to the free variables)^-1, zero elsewhere, for each of the 32 free sets
     // (bit i set: f_i free): the active set's subproblem solved by one product.
     std::array<Mat5, 32> h_free_inverse_{};
