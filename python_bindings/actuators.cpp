@@ -56,14 +56,7 @@ CyberShip2ActuatorParams actuator_params(const py::object& params, const py::kwa
     return shipbs_py::params_or_default<CyberShip2ActuatorParams>(params, kw);
 }
 
-py::dict allocation_dict(const AllocationResult& r) {
-    py::dict d;
-    d["f"] = array_out(r.f);
-    d["tau"] = array_out(r.tau);
-    d["iterations"] = r.iterations;
-    d["status"] = r.status;
-    return d;
-}
+py::dict allocation_dict(const AllocationResult& r) { return shipbs_py::output_dict(r); }
 
 }  // namespace
 

@@ -19,45 +19,13 @@ namespace py = pybind11;
 using namespace shipbs;
 using namespace shipbs_py;
 
-namespace {
-
-py::tuple settle_tuple(const ErrorScores& e, int n) {
-    py::tuple t(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = e.settle[static_cast<std::size_t>(i)];
-    return t;
-}
-
-void put_error(py::dict& d, const char* name, const ErrorScores& e, int n_thresholds) {
-    const std::string n = name;
-    d[py::str("rms_" + n)] = e.rms;
-    d[py::str("max_" + n)] = e.max;
-    d[py::str("rms_" + n + "_after")] = e.rms_after;
-    d[py::str("max_" + n + "_after")] = e.max_after;
-    d[py::str("settle_" + n)] = settle_tuple(e, n_thresholds);
-}
-
-}  // namespace
-
 namespace shipbs_py {
 
+// From RunScores' field list (sim/output_fields.hpp); the settling times of the thresholds in use.
 py::dict scores_dict(const RunScores& s, const RunMetricsParams& p) {
-    py::dict d;
-    d["rows"] = s.rows;
-    d["t_first"] = s.t_first;
-    d["t_last"] = s.t_last;
-    put_error(d, "pos", s.pos, p.n_thresholds);
-    put_error(d, "psi", s.psi, p.n_thresholds);
-    d["peak_tau"] = out(s.peak_tau);
-    d["tv_tau_per_s"] = out(s.tv_tau_per_s);
-    d["energy"] = s.energy;
-    d["rms_d_err_after"] = out(s.rms_d_err_after);
-    py::dict status;
-    for (int code = -RunScores::kStatusSpan; code <= RunScores::kStatusSpan; ++code) {
-        const std::size_t n = s.status_rows[static_cast<std::size_t>(code + RunScores::kStatusSpan)];
-        if (n) status[py::int_(code)] = n;
-    }
-    d["status_rows"] = status;
-    d["other_status_rows"] = s.other_status;
+    py::dict d = output_dict(s);
+    for (const char* key : {"settle_pos", "settle_psi"})
+        d[key] = d[key].cast<py::tuple>()[py::slice(0, p.n_thresholds, 1)];
     return d;
 }
 

@@ -191,6 +191,17 @@ const std::vector<std::pair<const char*, EstimatorKind>>& estimator_kind_names()
         {to_string(EstimatorKind::PassiveObserver), EstimatorKind::PassiveObserver}};
     return names;
 }
+const std::vector<std::pair<const char*, LosMethod>>& los_method_names() {
+    // Named by to_string(LosMethod), the core's one list of names.
+    static const std::vector<std::pair<const char*, LosMethod>> names{{to_string(LosMethod::Los), LosMethod::Los},
+                                                                      {to_string(LosMethod::Ilos), LosMethod::Ilos},
+                                                                      {to_string(LosMethod::Alos), LosMethod::Alos}};
+    return names;
+}
+const char* to_text(LosMethod m) { return text_of(los_method_names(), m); }
+LosMethod from_text(const std::string& s, const std::string& name, LosMethod*) {
+    return parse(los_method_names(), s, name);
+}
 const std::vector<std::pair<const char*, PathPosition>>& path_position_names() {
     static const std::vector<std::pair<const char*, PathPosition>> names{
         {"measured", PathPosition::Measured}, {"virtual_target", PathPosition::VirtualTarget}};

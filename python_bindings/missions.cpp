@@ -21,22 +21,6 @@ using namespace shipbs;
 
 namespace {
 
-std::vector<Waypoint> waypoints(const Eigen::MatrixXd& w) {
-    if (w.cols() != 3)
-        throw py::value_error("waypoints must have shape (N, 3) with columns x, y, speed, got " +
-                              std::to_string(w.rows()) + " x " + std::to_string(w.cols()));
-    std::vector<Waypoint> r(static_cast<std::size_t>(w.rows()));
-    for (Eigen::Index i = 0; i < w.rows(); ++i) r[i] = {w(i, 0), w(i, 1), w(i, 2)};
-    return r;
-}
-
-LosMethod los_method(const std::string& s) {
-    if (s == "los") return LosMethod::Los;
-    if (s == "ilos") return LosMethod::Ilos;
-    if (s == "alos") return LosMethod::Alos;
-    throw py::value_error("method must be 'los', 'ilos' or 'alos', got '" + s + "'");
-}
-
 // A struct from its field list: the defaults, or `params`, changed by keyword (structs.hpp).
 template <class T>
 T changed(const py::object& params, const py::kwargs& changes) {
@@ -55,17 +39,7 @@ py::tuple sample_tuple(const ReferenceSample& s) {
     return py::make_tuple(Vec3(s.eta), Vec3(s.eta_dot), Vec3(s.eta_ddot));
 }
 
-py::dict command_dict(const GuidanceCommand& c) {
-    py::dict d;
-    d["heading"] = c.heading;
-    d["speed"] = c.speed;
-    d["cross_track"] = c.cross_track;
-    d["along_track"] = c.along_track;
-    d["path_angle"] = c.path_angle;
-    d["leg"] = c.leg;
-    d["finished"] = c.finished;
-    return d;
-}
+py::dict command_dict(const GuidanceCommand& c) { return shipbs_py::output_dict(c); }
 
 }  // namespace
 
@@ -89,32 +63,28 @@ void bind_missions(py::module_& m) {
 
     py::class_<WaypointTrajectory, Reference>(m, "WaypointTrajectory",
                                               "A route as a smooth time-parametrised reference (SPEC §13).")
-        .def(py::init([](const Eigen::MatrixXd& w, double turn_distance, double ramp_time) {
-                 WaypointTrajectoryParams p;
-                 p.waypoints = waypoints(w);
-                 p.turn_distance = turn_distance;
-                 p.ramp_time = ramp_time;
+        .def(py::init([](const py::object& w, const py::kwargs& changes) {
+                 WaypointTrajectoryParams p = changed<WaypointTrajectoryParams>(py::none(), changes);
+                 p.waypoints = shipbs_py::waypoints_from(w, "waypoints");
                  return std::make_unique<WaypointTrajectory>(p);
              }),
-             py::arg("waypoints"), py::arg("turn_distance") = 0.5, py::arg("ramp_time") = 10.0,
-             "waypoints: (N, 3) rows [x, y, speed of the leg that starts there].")
+             py::arg("waypoints"),
+             "waypoints: (N, 3) rows [x, y, speed of the leg that starts there]; the other fields of\n"
+             "WaypointTrajectoryParams (turn_distance, ramp_time) by keyword, default its C++ defaults.")
         .def_property_readonly("duration", &WaypointTrajectory::duration);
 
     py::class_<LosGuidance>(m, "LosGuidance", "LOS / ILOS / ALOS guidance along a route (SPEC §13).")
-        .def(py::init([](const Eigen::MatrixXd& w, const std::string& method, double lookahead, double kappa,
-                         double gamma, double acceptance_radius, bool along_track_switching) {
-                 LosGuidanceParams p;
-                 p.waypoints = waypoints(w);
-                 p.method = los_method(method);
-                 p.lookahead = lookahead;
-                 p.kappa = kappa;
-                 p.gamma = gamma;
-                 p.acceptance_radius = acceptance_radius;
-                 p.along_track_switching = along_track_switching;
+        .def(py::init([](const py::object& w, const py::object& method, const py::kwargs& changes) {
+                 LosGuidanceParams p = changed<LosGuidanceParams>(py::none(), changes);
+                 p.waypoints = shipbs_py::waypoints_from(w, "waypoints");
+                 if (!method.is_none()) p.method = shipbs_py::from_python<LosMethod>(method, "method");
                  return std::make_unique<LosGuidance>(p);
              }),
-             py::arg("waypoints"), py::arg("method") = "alos", py::arg("lookahead") = 1.0, py::arg("kappa") = 1.0,
-             py::arg("gamma") = 0.002, py::arg("acceptance_radius") = 0.5, py::arg("along_track_switching") = true)
+             py::arg("waypoints"), py::arg("method") = py::none(),
+             "waypoints: (N, 3) rows [x, y, speed]; method 'los', 'ilos' or 'alos' (None: the default);\n"
+             "the other fields of LosGuidanceParams (lookahead, kappa, gamma, acceptance_radius,\n"
+             "along_track_switching) by keyword, default its C++ defaults.")
+        .def_property_readonly("params", &LosGuidance::params, "The LosGuidanceParams it runs.")
         .def("reset", &LosGuidance::reset)
         .def(
             "step",
@@ -201,13 +171,7 @@ void bind_missions(py::module_& m) {
     m.def(
         "wave_model_scale",
         [](const py::object& params, const py::kwargs& changes) {
-            const WaveModelScale s = model_scale(checked_waves(params, changes));
-            py::dict d;
-            d["significant_height"] = s.significant_height;
-            d["peak_frequency"] = s.peak_frequency;
-            d["lambda"] = s.lambda;
-            d["sigma"] = s.sigma;
-            return d;
+            return shipbs_py::output_dict(model_scale(checked_waves(params, changes)));
         },
         py::arg("params") = py::none(), "Model-scale H_s, w0, lambda and sigma of a WaveMotionParams.");
 

@@ -44,6 +44,13 @@ void bind_params(py::module_& m) {
     m.attr("ESTIMATORS") = py::tuple(estimators);
     bind_struct<ReferenceModelParams>(m, "ReferenceModelParams",
                                       "Fossen's third-order reference model per axis (SPEC §13).");
+    bind_struct<WaypointTrajectoryParams>(m, "WaypointTrajectoryParams",
+                                          "A route as a smooth time-parametrised reference (SPEC §13).");
+    py::list los_methods;
+    for (const auto& l : los_method_names()) los_methods.append(l.first);
+    m.attr("LOS_METHODS") = py::tuple(los_methods);
+    bind_struct<LosGuidanceParams>(m, "LosGuidanceParams",
+                                   "LOS / ILOS / ALOS guidance along a route (SPEC §13); defaults: docs/missions.md.");
     bind_struct<OceanCurrentParams>(m, "OceanCurrentParams",
                                     "An ocean current, constant or slowly varying (SPEC §13).");
     bind_struct<WaveMotionParams>(m, "WaveMotionParams",
@@ -69,4 +76,13 @@ void bind_params(py::module_& m) {
     bind_struct<ActuatorSystemParams>(m, "ActuatorSystemParams",
                                       "The actuator loop: actuator parameters and allocation weights (SPEC §12).");
     bind_struct<SimulationConfig>(m, "SimulationConfig", "How a closed loop is simulated (SPEC §8).");
+    // The keys of each output struct's dict, from its field list (shipbs/sim/output_fields.hpp).
+    py::dict outputs;
+    outputs["SimulationSummary"] = output_keys<SimulationSummary>();
+    outputs["GuidanceCommand"] = output_keys<GuidanceCommand>();
+    outputs["RunScores"] = output_keys<RunScores>();
+    outputs["AllocationResult"] = output_keys<AllocationResult>();
+    outputs["EstimatorOutput"] = output_keys<EstimatorOutput>();
+    outputs["WaveModelScale"] = output_keys<WaveModelScale>();
+    m.attr("OUTPUT_FIELDS") = outputs;
 }

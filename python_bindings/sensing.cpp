@@ -36,15 +36,7 @@ Measurement measurement(const std::optional<Arr>& eta, const std::optional<Arr>&
     return m;
 }
 
-py::dict estimate_dict(const EstimatorOutput& o) {
-    py::dict d;
-    d["eta_hat"] = copy_out(o.eta_hat);
-    d["nu_hat"] = copy_out(o.nu_hat);
-    d["d_hat"] = copy_out(o.d_hat);
-    d["corrected"] = o.corrected;
-    d["status"] = static_cast<int>(o.status);
-    return d;
-}
+py::dict estimate_dict(const EstimatorOutput& o) { return shipbs_py::output_dict(o); }
 
 }  // namespace
 

@@ -96,19 +96,10 @@ py::dict allocate_log(const SimulationConfig& c, const std::optional<std::vector
     return arrays;
 }
 
+// Every field of SimulationSummary but `interrupted` (which raises KeyboardInterrupt instead).
 py::dict summary_dict(const SimulationSummary& s) {
-    py::dict summary;
-    summary["samples"] = s.samples;
-    summary["rows"] = s.rows;
-    summary["ok"] = s.ok;
-    summary["saturated"] = s.saturated;
-    summary["non_finite_input"] = s.non_finite_input;
-    summary["non_finite_output"] = s.non_finite_output;
-    summary["invalid_time_step"] = s.invalid_time_step;
-    summary["pose_dropout"] = s.pose_dropout;
-    summary["estimator_error"] = s.estimator_error;
-    summary["stopped_early"] = s.stopped_early;
-    summary["plant_diverged"] = s.plant_diverged;
+    py::dict summary = output_dict(s);
+    summary.attr("pop")("interrupted");
     return summary;
 }
 

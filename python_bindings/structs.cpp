@@ -46,4 +46,24 @@ std::uint64_t as_uint64(py::handle obj, const std::string& name) {
     return static_cast<std::uint64_t>(v);
 }
 
+std::vector<shipbs::Waypoint> waypoints_from(py::handle obj, const std::string& name) {
+    const auto a = as_double_array(obj, name);
+    if (a.size() == 0) return {};
+    if (a.ndim() != 2 || a.shape(1) != 3)
+        throw py::value_error(name + " must have shape (N, 3) with columns x, y, speed, got shape " + shape_text(a));
+    std::vector<shipbs::Waypoint> w(static_cast<std::size_t>(a.shape(0)));
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = {a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]};
+    return w;
+}
+
+py::array_t<double> waypoints_out(const std::vector<shipbs::Waypoint>& w) {
+    py::array_t<double> a({static_cast<py::ssize_t>(w.size()), py::ssize_t(3)});
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        a.mutable_data()[3 * i] = w[i].x;
+        a.mutable_data()[3 * i + 1] = w[i].y;
+        a.mutable_data()[3 * i + 2] = w[i].speed;
+    }
+    return readonly(a);
+}
+
 }  // namespace shipbs_py

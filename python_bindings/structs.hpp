@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <map>
 #include <set>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "conversions.hpp"
+#include "shipbs/sim/output_fields.hpp"
 #include "shipbs/sim/parameter_fields.hpp"
 
 namespace shipbs_py {
@@ -42,6 +44,11 @@ struct has_fields : std::false_type {};
 template <class T>
 struct has_fields<T, std::void_t<decltype(sizeof(shipbs::FieldsOf<T>))>> : std::true_type {};
 
+template <class T>
+struct is_double_array : std::false_type {};
+template <std::size_t N>
+struct is_double_array<std::array<double, N>> : std::true_type {};
+
 template <class M>
 struct member_value;
 template <class T, class V>
@@ -56,6 +63,9 @@ std::string repr_double(double x);
 bool as_bool(py::handle obj, const std::string& name);
 long long as_integer(py::handle obj, const std::string& name, long long low, long long high);
 std::uint64_t as_uint64(py::handle obj, const std::string& name);
+// A route: an (N, 3) array of rows [x, y, speed] (N = 0: none yet); its checks are the C++ ones.
+std::vector<shipbs::Waypoint> waypoints_from(py::handle obj, const std::string& name);
+py::array_t<double> waypoints_out(const std::vector<shipbs::Waypoint>& w);
 
 template <class V>
 V from_python(py::handle obj, const std::string& name) {
@@ -75,6 +85,8 @@ V from_python(py::handle obj, const std::string& name) {
     } else if constexpr (std::is_same_v<V, int>) {
         return static_cast<int>(
             as_integer(obj, name, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    } else if constexpr (std::is_same_v<V, std::vector<Waypoint>>) {
+        return waypoints_from(obj, name);
     } else if constexpr (is_named_enum<V>) {
         if (!py::isinstance<py::str>(obj)) throw py::type_error(name + " must be a str, got " + type_name(obj));
         return from_text(obj.cast<std::string>(), name, static_cast<V*>(nullptr));
@@ -98,8 +110,19 @@ py::object to_python(const V& v) {
         return py::bool_(v);
     } else if constexpr (std::is_integral_v<V>) {
         return py::int_(v);
+    } else if constexpr (std::is_same_v<V, std::vector<Waypoint>>) {
+        return waypoints_out(v);
     } else if constexpr (is_named_enum<V>) {
         return py::str(to_text(v));
+    } else if constexpr (std::is_same_v<V, StatusRows>) {  // {code: rows} of the codes with rows
+        py::dict d;
+        for (int code = -StatusRows::kSpan; code <= StatusRows::kSpan; ++code)
+            if (const std::size_t n = v[static_cast<std::size_t>(code + StatusRows::kSpan)]) d[py::int_(code)] = n;
+        return d;
+    } else if constexpr (is_double_array<V>::value) {
+        py::tuple t(v.size());
+        for (std::size_t i = 0; i < v.size(); ++i) t[i] = v[i];
+        return t;
     } else {
         return py::cast(v);
     }
@@ -246,6 +269,39 @@ py::dict state(const T& p) {
     py::dict d;
     shipbs::FieldsOf<T>::visit([&](const char* name, auto member, const char*) { d[name] = to_python(p.*member); });
     return d;
+}
+
+// The dict of an output struct (a summary, a command, scores) from its field list
+// (shipbs/sim/output_fields.hpp). A nested struct's fields are spliced in, each named by its
+// own name with "{}" replaced by the member's (ErrorScores "rms_{}_after" in RunScores::pos:
+// "rms_pos_after"), or "<member>_<name>" when it has no "{}".
+template <class T>
+void put_fields(py::dict& d, const T& s, const std::string& member = "") {
+    shipbs::FieldsOf<T>::visit([&](const char* name, auto field, const char*) {
+        using V = member_value_t<decltype(field)>;
+        std::string key = name;
+        if (!member.empty()) {
+            const auto at = key.find("{}");
+            key = at == std::string::npos ? member + "_" + key : key.replace(at, 2, member);
+        }
+        if constexpr (has_fields<V>::value)
+            put_fields(d, s.*field, key);
+        else
+            d[py::str(key)] = to_python(s.*field);
+    });
+}
+
+template <class T>
+py::dict output_dict(const T& s) {
+    py::dict d;
+    put_fields(d, s);
+    return d;
+}
+
+// The keys output_dict gives (for Python's OUTPUT_FIELDS and the tests).
+template <class T>
+py::tuple output_keys() {
+    return py::tuple(output_dict(T{}).attr("keys")());
 }
 
 template <class T>

@@ -280,7 +280,9 @@ PUBLIC = {
         ),
         4,
     ),
-    "WaypointTrajectory": (shipbs.WaypointTrajectory, 3),
+    "WaypointTrajectory": (lambda w, a, b: shipbs.WaypointTrajectory(w, turn_distance=a, ramp_time=b), 3),
+    "WaypointTrajectoryParams": (lambda w, a: shipbs.WaypointTrajectoryParams(waypoints=w, ramp_time=a).check(), 2),
+    "LosGuidanceParams": (lambda w, m, k: shipbs.LosGuidanceParams(waypoints=w, method=m, kappa=k).check(), 3),
     "Environment": (
         lambda a, b, c, d: shipbs.Environment(
             current_speed=a, current_direction=b, significant_height=c, peak_frequency=d

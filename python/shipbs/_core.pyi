@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'NOISE_GENERATORS', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
+__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -1034,6 +1034,152 @@ class ReferenceModelParams:
         """
     @zeta.setter
     def zeta(self, arg1: typing.Any) -> None:
+        ...
+class WaypointTrajectoryParams:
+    """
+    A route as a smooth time-parametrised reference (SPEC §13).
+    """
+    CHOICES: typing.ClassVar[dict] = {}
+    FIELDS: typing.ClassVar[tuple] = ('waypoints', 'turn_distance', 'ramp_time')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'waypoints': ('waypoints'), 'turn_distance': ('turn_distance'), 'ramp_time': ('ramp_time')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> WaypointTrajectoryParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> WaypointTrajectoryParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> WaypointTrajectoryParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def ramp_time(self) -> typing.Any:
+        """
+        from rest to the first speed, and from the last to rest [s]
+        """
+    @ramp_time.setter
+    def ramp_time(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def turn_distance(self) -> typing.Any:
+        """
+        where a turn leaves / joins the legs [m] (shortened on short legs)
+        """
+    @turn_distance.setter
+    def turn_distance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def waypoints(self) -> typing.Any:
+        """
+        the route: rows [x, y, speed of the leg that starts there] (SPEC §13)
+        """
+    @waypoints.setter
+    def waypoints(self, arg1: typing.Any) -> None:
+        ...
+class LosGuidanceParams:
+    """
+    LOS / ILOS / ALOS guidance along a route (SPEC §13); defaults: docs/missions.md.
+    """
+    CHOICES: typing.ClassVar[dict] = {'method': ('los', 'ilos', 'alos')}
+    FIELDS: typing.ClassVar[tuple] = ('waypoints', 'method', 'lookahead', 'kappa', 'gamma', 'acceptance_radius', 'along_track_switching')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'waypoints': ('waypoints'), 'method': ('method'), 'lookahead': ('lookahead'), 'kappa': ('kappa'), 'gamma': ('gamma'), 'acceptance_radius': ('acceptance_radius'), 'along_track_switching': ('along_track_switching')}
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __copy__(self) -> LosGuidanceParams:
+        ...
+    def __deepcopy__(self, memo: typing.Any) -> LosGuidanceParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        The C++ defaults, changed by keyword (field names or flat names, see FLAT_FIELDS).
+        """
+    def __reduce__(self) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def check(self) -> None:
+        """
+        ValueError naming the field and value if the C++ check() rejects these values.
+        """
+    def replace(self, **kwargs) -> LosGuidanceParams:
+        """
+        A copy with the given fields (or flat names) changed.
+        """
+    @property
+    def acceptance_radius(self) -> typing.Any:
+        """
+        circle of acceptance around each waypoint [m]
+        """
+    @acceptance_radius.setter
+    def acceptance_radius(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def along_track_switching(self) -> typing.Any:
+        """
+        also switch legs when past (leg length - acceptance_radius) along track
+        """
+    @along_track_switching.setter
+    def along_track_switching(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def gamma(self) -> typing.Any:
+        """
+        ALOS adaptation gain (> 0)
+        """
+    @gamma.setter
+    def gamma(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def kappa(self) -> typing.Any:
+        """
+        ILOS integral gain (> 0)
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def lookahead(self) -> typing.Any:
+        """
+        lookahead distance Delta [m], a few ship lengths
+        """
+    @lookahead.setter
+    def lookahead(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def method(self) -> typing.Any:
+        """
+        'los', 'ilos' or 'alos' (SPEC §13)
+        """
+    @method.setter
+    def method(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def waypoints(self) -> typing.Any:
+        """
+        the route: rows [x, y, speed of the leg that starts there] (SPEC §13)
+        """
+    @waypoints.setter
+    def waypoints(self, arg1: typing.Any) -> None:
         ...
 class OceanCurrentParams:
     """
@@ -2526,9 +2672,10 @@ class WaypointTrajectory(Reference):
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], turn_distance: typing.SupportsFloat | typing.SupportsIndex = 0.5, ramp_time: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+    def __init__(self, waypoints: typing.Any, **kwargs) -> None:
         """
-        waypoints: (N, 3) rows [x, y, speed of the leg that starts there].
+        waypoints: (N, 3) rows [x, y, speed of the leg that starts there]; the other fields of
+        WaypointTrajectoryParams (turn_distance, ramp_time) by keyword, default its C++ defaults.
         """
     @property
     def duration(self) -> float:
@@ -2540,8 +2687,12 @@ class LosGuidance:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
-    def __init__(self, waypoints: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], method: str = 'alos', lookahead: typing.SupportsFloat | typing.SupportsIndex = 1.0, kappa: typing.SupportsFloat | typing.SupportsIndex = 1.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.002, acceptance_radius: typing.SupportsFloat | typing.SupportsIndex = 0.5, along_track_switching: bool = True) -> None:
-        ...
+    def __init__(self, waypoints: typing.Any, method: typing.Any = None, **kwargs) -> None:
+        """
+        waypoints: (N, 3) rows [x, y, speed]; method 'los', 'ilos' or 'alos' (None: the default);
+        the other fields of LosGuidanceParams (lookahead, kappa, gamma, acceptance_radius,
+        along_track_switching) by keyword, default its C++ defaults.
+        """
     def reset(self) -> None:
         ...
     def step(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, h: typing.SupportsFloat | typing.SupportsIndex) -> dict:
@@ -2551,6 +2702,11 @@ class LosGuidance:
     @property
     def integral_state(self) -> float:
         ...
+    @property
+    def params(self) -> LosGuidanceParams:
+        """
+        The LosGuidanceParams it runs.
+        """
 class FeedbackReference:
     """
     A reference that needs the measured pose each sample.
@@ -2929,7 +3085,9 @@ ESTIMATORS: tuple = ('ekf', 'passive_observer')
 FILTER_KINDS: tuple = ('levant', 'second_order', 'filtering', 'linear')
 INTEGRATORS: tuple = ('rk4', 'euler')
 LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'), ('tau_applied', 'N, N, N m', 'what the plant received: tau, or what the actuators delivered (SPEC §12)'))
+LOS_METHODS: tuple = ('los', 'ilos', 'alos')
 NOISE_GENERATORS: tuple = ('standard', 'ziggurat')
+OUTPUT_FIELDS: dict = {'SimulationSummary': ('samples', 'rows', 'ok', 'saturated', 'non_finite_input', 'non_finite_output', 'invalid_time_step', 'pose_dropout', 'estimator_error', 'stopped_early', 'plant_diverged', 'interrupted'), 'GuidanceCommand': ('heading', 'speed', 'cross_track', 'along_track', 'path_angle', 'leg', 'finished'), 'RunScores': ('rows', 't_first', 't_last', 'rms_pos', 'max_pos', 'rms_pos_after', 'max_pos_after', 'settle_pos', 'rms_psi', 'max_psi', 'rms_psi_after', 'max_psi_after', 'settle_psi', 'peak_tau', 'tv_tau_per_s', 'energy', 'rms_d_err_after', 'status_rows', 'other_status_rows'), 'AllocationResult': ('f', 'tau', 'iterations', 'status'), 'EstimatorOutput': ('eta_hat', 'nu_hat', 'd_hat', 'corrected', 'status'), 'WaveModelScale': ('significant_height', 'peak_frequency', 'lambda', 'sigma')}
 PATH_POSITIONS: tuple = ('measured', 'virtual_target')
 RANDOM_STREAMS: tuple = ('measurement_noise', 'sensor_noise', 'sensor_dropouts', 'waves', 'wave_drift')
 SENSING_LOG_FIELDS: tuple = (('eta_hat', 'm, m, rad', 'pose the controller used: the estimate, or the measurement'), ('nu_hat', 'm/s, m/s, rad/s', 'velocity the controller used: the estimate, or the measurement'), ('d_est', 'N, N, N m', "the state estimator's own disturbance estimate (0 without one)"), ('eta_measured', 'm, m, rad', 'the pose sample that arrived: with the wave motion, noise, delay (NaN when none)'), ('nu_measured', 'm/s, m/s, rad/s', 'the velocity sample that arrived: over ground or through the water (NaN when none)'))

@@ -41,7 +41,8 @@ add_executable(shipbs_tests
   test_thrust_allocation.cpp
   test_cybership2_actuators.cpp
   test_saturation_aware.cpp
-  test_pipeline.cpp)
+  test_pipeline.cpp
+  test_field_lists.cpp)
 # A user translation unit built without exceptions: the public headers must compile so.
 set_source_files_properties(no_exceptions_user.cpp PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread

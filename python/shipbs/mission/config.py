@@ -16,7 +16,7 @@ from .. import _core
 
 MODES = ("trajectory", "path_following", "setpoints")
 CONTROLLERS = _core.CONTROLLERS
-METHODS = ("los", "ilos", "alos")
+METHODS = _core.LOS_METHODS
 POSITIONS = ("auto", *_core.PATH_POSITIONS)
 SPECTRA = _core.WAVE_SPECTRA
 
@@ -43,12 +43,8 @@ SECTIONS: dict[str, dict[str, Any]] = {
     "controller": {"gains": {}, "limits": None, "discretization": "implicit"},
     "route": {"waypoints": None, "turn_distance": 1.0, "ramp_time": 10.0},
     "guidance": {
-        "method": "alos",
-        "lookahead": 1.0,
-        "kappa": 0.075,
-        "gamma": 0.075,
-        "acceptance_radius": 0.5,
-        "along_track_switching": True,
+        # The fields of LosGuidanceParams with its C++ defaults; the route is [route] waypoints.
+        **{k: v for k, v in _defaults(_core.LosGuidanceParams).items() if k != "waypoints"},
         # where eta_d's position comes from: "measured", "virtual_target", or "auto" (the
         # virtual target for the singular law, which cannot follow z1 = 0; docs/missions.md)
         "position": "auto",

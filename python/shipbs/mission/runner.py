@@ -232,15 +232,8 @@ def prepare(
         planned = reference.duration + 20.0
     elif mode == "path_following":
         with _named("guidance"):
-            guidance = _core.LosGuidance(
-                w,
-                method or g["method"],
-                lookahead=g["lookahead"],
-                kappa=g["kappa"],
-                gamma=g["gamma"],
-                acceptance_radius=g["acceptance_radius"],
-                along_track_switching=g["along_track_switching"],
-            )
+            los = {k: g[k] for k in _core.LosGuidanceParams.FIELDS if k not in ("waypoints", "method")}
+            guidance = _core.LosGuidance(w, method or g["method"], **los)
         with _named("reference_model"):
             feedback = _core.PathFollowingReference(
                 guidance, dt, position=path_position(g["position"], ctrl_name), **model_kw

@@ -22,12 +22,15 @@ enum class LosMethod : std::int32_t { Los = 0, Ilos = 1, Alos = 2 };
 
 const char* to_string(LosMethod m) noexcept;
 
+// kappa and gamma default to the gains of docs/missions.md's goal route (CS2 at model scale),
+// where both meet the steady cross-track goal (< 1 cm against a 0.05 m/s cross current). The
+// one place these defaults live: the bindings and the mission file read them from here.
 struct LosGuidanceParams {
     std::vector<Waypoint> waypoints;
     LosMethod method = LosMethod::Alos;
     double lookahead = 1.0;             // Delta [m], a few ship lengths (CS2: 1.255 m)
-    double kappa = 1.0;                 // ILOS integral gain (> 0)
-    double gamma = 0.002;               // ALOS adaptation gain (> 0)
+    double kappa = 0.075;               // ILOS integral gain (> 0)
+    double gamma = 0.075;               // ALOS adaptation gain (> 0)
     double acceptance_radius = 0.5;     // [m] circle of acceptance
     bool along_track_switching = true;  // also switch when past (leg length - radius) along track
 };

@@ -15,6 +15,10 @@ struct Waypoint {
     double speed = 0.0;       // [m/s] on the leg from this waypoint to the next (last: unused)
 };
 
+inline bool operator==(const Waypoint& a, const Waypoint& b) noexcept {
+    return a.x == b.x && a.y == b.y && a.speed == b.speed;
+}
+
 // At least two waypoints, finite coordinates, consecutive waypoints apart, leg speeds > 0.
 ParameterCheck check(const std::vector<Waypoint>& route);
 

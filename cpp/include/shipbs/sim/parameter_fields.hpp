@@ -8,7 +8,9 @@
 #include "shipbs/control/controller.hpp"
 #include "shipbs/control/filter_compensator.hpp"
 #include "shipbs/control/noise_level.hpp"
+#include "shipbs/guidance/los_guidance.hpp"
 #include "shipbs/guidance/reference_model.hpp"
+#include "shipbs/guidance/waypoint_trajectory.hpp"
 #include "shipbs/model/vessel_model.hpp"
 #include "shipbs/sea/wave_drift.hpp"
 #include "shipbs/sim/simulator.hpp"
@@ -172,6 +174,33 @@ struct FieldsOf<ReferenceModelParams> {
         f("max_velocity", &P::max_velocity, "|eta_d'| limit per axis (inf: none)");
         f("max_acceleration", &P::max_acceleration, "|eta_d''| limit per axis (inf: none)");
         f("shortest_turn", &P::shortest_turn, "the heading axis turns the shortest way");
+    }
+};
+
+template <>
+struct FieldsOf<WaypointTrajectoryParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = WaypointTrajectoryParams;
+        f("waypoints", &P::waypoints, "the route: rows [x, y, speed of the leg that starts there] (SPEC §13)");
+        f("turn_distance", &P::turn_distance, "where a turn leaves / joins the legs [m] (shortened on short legs)");
+        f("ramp_time", &P::ramp_time, "from rest to the first speed, and from the last to rest [s]");
+    }
+};
+
+template <>
+struct FieldsOf<LosGuidanceParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = LosGuidanceParams;
+        f("waypoints", &P::waypoints, "the route: rows [x, y, speed of the leg that starts there] (SPEC §13)");
+        f("method", &P::method, "'los', 'ilos' or 'alos' (SPEC §13)");
+        f("lookahead", &P::lookahead, "lookahead distance Delta [m], a few ship lengths");
+        f("kappa", &P::kappa, "ILOS integral gain (> 0)");
+        f("gamma", &P::gamma, "ALOS adaptation gain (> 0)");
+        f("acceptance_radius", &P::acceptance_radius, "circle of acceptance around each waypoint [m]");
+        f("along_track_switching", &P::along_track_switching,
+          "also switch legs when past (leg length - acceptance_radius) along track");
     }
 };
 

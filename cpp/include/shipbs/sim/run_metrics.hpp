@@ -38,6 +38,12 @@ struct ErrorScores {
     std::array<double, RunMetricsParams::kMaxThresholds> settle{};  // [s]
 };
 
+// Rows per logged status code in [-kSpan, kSpan] (index code + kSpan): a type of its own so
+// that its dict form ({code: rows}) follows from the field list (sim/output_fields.hpp).
+struct StatusRows : std::array<std::size_t, 2 * 31 + 1> {
+    static constexpr int kSpan = 31;
+};
+
 struct RunScores {
     std::size_t rows = 0;
     double t_first = 0.0, t_last = 0.0;
@@ -47,8 +53,8 @@ struct RunScores {
     double energy = 0.0;  // [N^2 s]
     Vec3 rms_d_err_after{Vec3::Zero()};
     // Rows per logged status code; codes outside [-kStatusSpan, kStatusSpan] go to `other_status`.
-    static constexpr int kStatusSpan = 31;
-    std::array<std::size_t, 2 * kStatusSpan + 1> status_rows{};
+    static constexpr int kStatusSpan = StatusRows::kSpan;
+    StatusRows status_rows{};
     std::size_t other_status = 0;
     std::size_t rows_with(Status s) const noexcept;
 };
@@ -86,7 +92,7 @@ private:
     Vec3 tau_prev_{Vec3::Zero()}, peak_tau_{Vec3::Zero()}, tv_sum_{Vec3::Zero()};
     double energy_ = 0.0;
     Vec3 d_err_sum2_{Vec3::Zero()};
-    std::array<std::size_t, 2 * RunScores::kStatusSpan + 1> status_rows_{};
+    StatusRows status_rows_{};
     std::size_t other_status_ = 0;
 };
 
