@@ -1,7 +1,7 @@
 """Whole-scenario speed from Python (issue 5), all timed in this one process.
 
   1. shipbs.simulate, the 300 s paper scenario at h = 1 ms, per controller (median of runs);
-  2. the same closed loop in plain NumPy (numpy_loop.py, a fixed-step Python loop) over a
+  2. the same closed loop in plain NumPy (tests/reference_numpy.py, the test oracle: a fixed-step Python loop) over a
      shorter run, scaled to 300 s (a fixed-step loop costs the same per sample throughout),
      with its agreement with shipbs over that run as the check that it is the same loop;
   3. scipy.integrate.solve_ivp with a Python RHS for the traditional controller
@@ -32,7 +32,8 @@ from typing import Callable
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import numpy_loop  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import reference_numpy  # noqa: E402  (the one plain-NumPy model of the loop: the baseline)
 import scipy_baseline  # noqa: E402
 import shipbs  # noqa: E402
 
@@ -145,7 +146,7 @@ def bench_numpy(
 ) -> None:
     scale = full_duration / np_duration
     rep.text(
-        f"\n## plain NumPy loop (bench/numpy_loop.py) over {np_duration:g} s, scaled x{scale:g} "
+        f"\n## plain NumPy loop (tests/reference_numpy.py) over {np_duration:g} s, scaled x{scale:g} "
         f"to {full_duration:g} s (median of {repeat})"
     )
     rep.text(
@@ -153,7 +154,8 @@ def bench_numpy(
         f"{'cpu ratio':>10} {'same-run ratio':>15} {'max|d eta| m':>13}"
     )
     for c in CONTROLLERS:
-        med, times, (_, eta_np, _, _), cpu = timed(lambda: numpy_loop.simulate(c, np_duration), repeat)
+        med, times, log, cpu = timed(lambda: reference_numpy.simulate(c, np_duration), repeat)
+        eta_np = log["eta"]
         short, _, res, _ = timed(lambda: shipbs.simulate(sc, c, duration=np_duration), max(repeat, 3))
         diff = float(np.max(np.abs(eta_np - res.eta)))
         ratio, cpu_ratio = med * scale / shipbs_full[c], cpu * scale / shipbs_cpu[c]
@@ -230,7 +232,7 @@ def bench_step(rep: Report, sc, n_calls: int) -> None:
     """Controller.step from Python on inputs recorded from a paper-scenario run."""
     n = min(n_calls, 20000)
     res = shipbs.simulate(sc, "nonsingular", duration=(n - 1) * 1e-3)
-    refs = [numpy_loop.reference(t) for t in res.t]
+    refs = [reference_numpy.paper_reference(t) for t in res.t]
     args = [(res.eta[k], res.nu[k], refs[k][0], refs[k][1], refs[k][2]) for k in range(len(res.t))]
     rep.text(f"\n## one Controller.step() call from Python ({n_calls} calls, numpy float64 inputs)")
     rep.text(f"{'call':<34} {'median ns':>10} {'p99 ns':>10}")

@@ -6,7 +6,8 @@ at every RHS call. The FTDO (S-1) has a sign(Pi) term, a discontinuous right-han
 which an adaptive solver chatters with tiny steps; so the default feeds the law the true
 d (shipbs's named diagnostic mode use_true_disturbance) and the RHS is smooth.
 ``with_observer=True`` integrates the FTDO as ODE states too (12 states), to measure that
-cost. Model, reference and disturbance come from numpy_loop.py (independent of shipbs).
+cost. Model, gains, reference and disturbance come from tests/reference_numpy.py, the plain-NumPy
+model of the loop (written from SPEC, independent of shipbs).
 
     python bench/scipy_baseline.py [--duration 300] [--with-observer]
 """
@@ -14,11 +15,21 @@ cost. Model, reference and disturbance come from numpy_loop.py (independent of s
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
-from numpy_loop import ETA0, K1, K2, KAPPA1, KAPPA2, M_INV, M, coriolis_damping, disturbance, reference, rotation, ssa
 from scipy.integrate import solve_ivp
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+import reference_numpy as ref  # noqa: E402
+
+MODEL = ref.Model()
+M, M_INV, coriolis_damping = MODEL.M, MODEL.Minv, MODEL.drift
+reference, disturbance, rotation, ssa = ref.paper_reference, ref.paper_disturbance, ref.R, ref.ssa
+K1, K2, KAPPA1, KAPPA2 = (ref.PAPER_GAINS[k] for k in ("k1", "k2", "kappa1", "kappa2"))
+ETA0 = np.array(ref.PAPER_ETA0)
 
 
 def traditional_tau(t: float, eta: np.ndarray, nu: np.ndarray, d_hat: np.ndarray) -> np.ndarray:

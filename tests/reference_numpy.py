@@ -8,6 +8,9 @@ each sample the FTDO advances first over the elapsed period (drift at the previo
 measurement, the sign part implicit or explicit), then the compensator over the same
 period driven by the previous sample's filter error and R, then the law.
 
+It is also the plain-NumPy baseline of bench/bench_python.py and bench/scipy_baseline.py
+(what a user writes before reaching for shipbs): the one NumPy model of the loop.
+
 The implicit steps are solved here by methods other than the core's closed forms:
 - the super-twisting step (FTDO, filter) by Newton's method on the backward-Euler
   equation |e| + h l1 sqrt|e| = |b| - h^2 l2 (SPEC §8), not by the quadratic formula;
@@ -33,6 +36,13 @@ DAMPING_CS2 = np.array(
         [1.900, 0.0, 0.0, -0.080, 0.750],
     ]
 )
+
+
+# ---- SPEC §7 (the paper's gains; s1 = s2 = 1 is ours) and §9 (the initial pose) ------------
+PAPER_GAINS = dict(
+    k1=0.05, k2=120.0, s1=1.0, s2=1.0, gamma=0.6, rho1=10.0, rho2=10.0, kappa1=20.0, kappa2=6.0, l1=200.0, l2=4000.0
+)
+PAPER_ETA0 = (-0.5, 0.6, math.pi / 4)
 
 
 def sig(x, a):
@@ -238,17 +248,17 @@ class Controller:
         self,
         kind,
         model,
-        k1=0.05,
-        k2=120.0,
-        s1=1.0,
-        s2=1.0,
-        gamma=0.6,
-        rho1=10.0,
-        rho2=10.0,
-        kappa1=20.0,
-        kappa2=6.0,
-        l1=200.0,
-        l2=4000.0,
+        k1=PAPER_GAINS["k1"],
+        k2=PAPER_GAINS["k2"],
+        s1=PAPER_GAINS["s1"],
+        s2=PAPER_GAINS["s2"],
+        gamma=PAPER_GAINS["gamma"],
+        rho1=PAPER_GAINS["rho1"],
+        rho2=PAPER_GAINS["rho2"],
+        kappa1=PAPER_GAINS["kappa1"],
+        kappa2=PAPER_GAINS["kappa2"],
+        l1=PAPER_GAINS["l1"],
+        l2=PAPER_GAINS["l2"],
         discretization="implicit",
     ):
         disc = (
@@ -328,7 +338,7 @@ def simulate(
     duration,
     dt=1e-3,
     discretization="implicit",
-    eta0=(-0.5, 0.6, math.pi / 4),
+    eta0=PAPER_ETA0,
     nu0=(0, 0, 0),
     model=None,
     **gains,
