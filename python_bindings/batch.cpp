@@ -19,30 +19,11 @@ namespace py = pybind11;
 using namespace shipbs;
 using namespace shipbs_py;
 
-namespace shipbs_py {
-
-// From RunScores' field list (sim/output_fields.hpp); the settling times of the thresholds in use.
-py::dict scores_dict(const RunScores& s, const RunMetricsParams& p) {
-    py::dict d = output_dict(s);
-    for (const char* key : {"settle_pos", "settle_psi"})
-        d[key] = d[key].cast<py::tuple>()[py::slice(0, p.n_thresholds, 1)];
-    return d;
-}
-
-}  // namespace shipbs_py
-
 void bind_batch(py::module_& m) {
     m.def(
         "run_batch",
         [](const py::list& runs, double after, const std::vector<double>& thresholds, int threads) {
-            RunMetricsParams mp;
-            mp.after = after;
-            if (thresholds.size() > static_cast<std::size_t>(RunMetricsParams::kMaxThresholds))
-                throw py::value_error("thresholds: at most " + std::to_string(RunMetricsParams::kMaxThresholds) +
-                                      " values, got " + std::to_string(thresholds.size()));
-            mp.n_thresholds = static_cast<int>(thresholds.size());
-            std::copy(thresholds.begin(), thresholds.end(), mp.thresholds.begin());
-            check(mp).throw_if_invalid();
+            const RunMetricsParams mp = metrics_params(after, thresholds);
 
             std::vector<BatchRun> batch(runs.size());
             std::vector<py::object> arrays(runs.size(), py::none());

@@ -18,6 +18,7 @@ void bind_actuators(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_sensing(py::module_& m);  // needs VesselModel (model.cpp)
 void bind_batch(py::module_& m);
+void bind_scores(py::module_& m);
 void bind_noise_generators(py::module_& m);
 void bind_noise(py::module_& m);
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
@@ -36,6 +37,7 @@ PYBIND11_MODULE(_core, m) {
     bind_actuators(m);
     bind_simulation(m);
     bind_batch(m);
+    bind_scores(m);
     bind_noise_generators(m);
     bind_noise(m);
     refuse_use_before_init(m);

@@ -20,4 +20,8 @@ py::dict allocate_log(const shipbs::SimulationConfig& c, const std::optional<std
 
 py::dict summary_dict(const shipbs::SimulationSummary& s);
 
+// The metrics' parameters (ValueError naming a bad one) and a run's scores as a dict (scores.cpp).
+shipbs::RunMetricsParams metrics_params(double after, const std::vector<double>& thresholds);
+py::dict scores_dict(const shipbs::RunScores& s, const shipbs::RunMetricsParams& p);
+
 }  // namespace shipbs_py

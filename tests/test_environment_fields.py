@@ -8,11 +8,12 @@ from __future__ import annotations
 import math
 import pickle
 
+import metrics_numpy
 import numpy as np
 import pytest
 import reference_numpy as ref
 import shipbs
-from shipbs import _core, metrics
+from shipbs import _core
 from shipbs.sweep import sweep
 from shipbs.sweep.config import ConfigError, parse
 from shipbs.sweep.fields import ENVIRONMENT_FIELDS, FIELDS, STRUCT_FIELDS, WAVE_DRIFT_FIELDS, apply_fields
@@ -198,7 +199,7 @@ def test_a_sweep_row_with_environment_fields_equals_a_direct_simulate():
         wave_rao=[1.0, 1.0, 0.01],
         velocity_through_water=True,
     )
-    expected = metrics.summarize(shipbs.simulate(duration=2.0, environment=env), after=1.0)
+    expected = metrics_numpy.summarize(shipbs.simulate(duration=2.0, environment=env), after=1.0)
     for k, value in expected.items():
         assert res.table[0][k] == pytest.approx(value, rel=1e-12, abs=1e-15), k
     assert res.table[0]["rms_pos_m"] != res.table[1]["rms_pos_m"]  # the current changed the run

@@ -1,10 +1,13 @@
-"""shipbs.metrics against values computed by hand on tiny signals."""
+"""shipbs.metrics against values computed by hand on tiny signals, and its run scores (the
+C++ RunMetrics) against the plain-NumPy oracle tests/metrics_numpy.py on real runs."""
 
 import math
 from types import SimpleNamespace
 
+import metrics_numpy
 import numpy as np
 import pytest
+import shipbs
 from shipbs import metrics
 
 
@@ -155,3 +158,44 @@ def test_ssa_is_the_core_ssa_bit_for_bit_at_the_edges():
     expected = np.array([shipbs._core.ssa(float(v)) for v in values])
     assert np.array_equal(got, expected)
     assert np.all((got >= -math.pi) & (got < math.pi))
+
+
+def _same(got: dict, want: dict) -> None:
+    assert list(got) == list(want)
+    for k, w in want.items():
+        if isinstance(w, float) and not math.isfinite(w):
+            assert got[k] == w or (math.isnan(got[k]) and math.isnan(w)), k
+        else:
+            assert got[k] == pytest.approx(w, rel=1e-11, abs=1e-300), k
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {},
+        {"noise_std": 1e-3, "seed": 3},
+        {"limits": {"magnitude": [5.0, 5.0, 2.0]}},
+    ],
+    ids=["clean", "noisy", "saturated"],
+)
+def test_run_scores_are_the_numpy_definitions(kw):
+    r = shipbs.simulate(duration=25.0, decimation=7, **kw)
+    _same(metrics.summarize(r), metrics_numpy.summarize(r))
+    _same(
+        metrics.summarize(r, after=3.0, thresholds=(0.3, 1e-2, 1e-5)),
+        metrics_numpy.summarize(r, after=3.0, thresholds=(0.3, 1e-2, 1e-5)),
+    )
+    arrays = {k: getattr(r, k) for k in ("t", "eta", "eta_d", "tau", "d", "d_hat")}
+    for after in (0.0, 20.0, 24.99):
+        _same(metrics.headline(arrays, after), metrics_numpy.headline(arrays, after))
+
+
+def test_scores_of_a_synthetic_run_match_the_oracle_and_refuse_bad_rows():
+    run = _synthetic_run()
+    _same(metrics.summarize(run, after=20.0), metrics_numpy.summarize(run, after=20.0))
+    short = {k: getattr(run, k)[:1] for k in ("t", "eta", "eta_d", "tau", "d", "d_hat")}
+    _same(metrics.headline(short, 20.0), metrics_numpy.headline(short, 20.0))  # no row after: NaN
+    with pytest.raises(ValueError, match=r"eta_d must have shape \(5, 3\)"):
+        shipbs._core.score_log(run.t, run.eta, run.eta_d[:4], run.tau, run.d, run.d_hat, run.status)
+    with pytest.raises(ValueError, match=r"thresholds\[0\]"):
+        metrics.summarize(run, thresholds=(0.0,))

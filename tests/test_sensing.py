@@ -276,7 +276,7 @@ def test_a_sweep_row_with_sensing_fields_equals_a_direct_simulate():
         estimator={"kind": "passive_observer", "bandwidth": [5.0, 5.0, 9.0]},
     )
     assert r.summary["pose_dropout"] == 2 * 10  # two bursts of 0.2 s at 50 Hz
-    expected = metrics.summarize(r, after=1.0)
+    expected = metrics.summarize(r, after=1.0)  # the same C++ RunMetrics: bit for bit
     for k, value in expected.items():
         assert res.table[0][k] == value, k
     np.testing.assert_array_equal(res.traces[0].nu_hat, r.nu_hat)

@@ -1,13 +1,13 @@
-"""simulate_many against simulate + shipbs.metrics.summarize run alone, and the fast noise
+"""simulate_many against simulate + the NumPy scores (tests/metrics_numpy.py) run alone, and the fast noise
 generator against scipy's normal."""
 
 import math
 
+import metrics_numpy
 import numpy as np
 import pytest
 import shipbs
 from scipy import stats
-from shipbs import metrics
 
 SC = shipbs.paper_scenario()
 
@@ -47,7 +47,7 @@ def test_metrics_equal_summarize_of_each_run_alone(threads):
     assert len(many) == len(CASES)
     for (name, _), (sc, kw), got in zip(CASES, runs, many):
         r = shipbs.simulate(sc, **kw)
-        assert_same_metrics(got.metrics, metrics.summarize(r))
+        assert_same_metrics(got.metrics, metrics_numpy.summarize(r))
         assert dict(got.summary) == dict(r.summary), name
         assert got.trace is None
         assert got.last_t == r.t[-1]
@@ -61,7 +61,7 @@ def test_other_after_and_thresholds_and_traces():
     kw = dict(duration=12.0, noise_std=1e-4, seed=2)
     [got] = shipbs.simulate_many([(SC, kw)], after=5.0, thresholds=(0.05, 1e-2, 1e-4), traces=True)
     r = shipbs.simulate(SC, **kw)
-    assert_same_metrics(got.metrics, metrics.summarize(r, after=5.0, thresholds=(0.05, 1e-2, 1e-4)))
+    assert_same_metrics(got.metrics, metrics_numpy.summarize(r, after=5.0, thresholds=(0.05, 1e-2, 1e-4)))
     for f in ("t", "eta", "tau", "d_hat", "status"):
         np.testing.assert_array_equal(getattr(got.trace, f), getattr(r, f))  # the run is bit-identical
     # a fields list limits the trace as in simulate
@@ -72,8 +72,8 @@ def test_other_after_and_thresholds_and_traces():
 def test_common_options_and_per_run_overrides():
     many = shipbs.simulate_many([SC, (SC, {"seed": 5})], duration=3.0, noise_std=1e-3, seed=1)
     a, b = (shipbs.simulate(SC, duration=3.0, noise_std=1e-3, seed=s) for s in (1, 5))
-    assert many[0].metrics["rms_pos_m"] == pytest.approx(metrics.summarize(a)["rms_pos_m"], rel=1e-12)
-    assert many[1].metrics["rms_pos_m"] == pytest.approx(metrics.summarize(b)["rms_pos_m"], rel=1e-12)
+    assert many[0].metrics["rms_pos_m"] == pytest.approx(metrics_numpy.summarize(a)["rms_pos_m"], rel=1e-12)
+    assert many[1].metrics["rms_pos_m"] == pytest.approx(metrics_numpy.summarize(b)["rms_pos_m"], rel=1e-12)
 
 
 def test_a_diverging_run_stops_and_is_reported():

@@ -9,10 +9,10 @@ import math
 import multiprocessing
 import threading
 
+import metrics_numpy
 import numpy as np
 import pytest
 import shipbs
-from shipbs import metrics
 from shipbs.sweep import FIELDS, SweepResult, sweep
 from shipbs.sweep.fields import ENVIRONMENT_FIELDS, SENSING_FIELDS, WAVE_DRIFT_FIELDS, apply_fields
 
@@ -137,7 +137,7 @@ def test_a_row_equals_metrics_of_a_direct_simulate():
         seed=4,
         plant=shipbs.VesselModel(v.M * 1.15, v.damping * 0.85),
     )
-    expected = metrics.summarize(r, after=1.0)
+    expected = metrics_numpy.summarize(r, after=1.0)
     row = res.table[0]
     assert row["outcome"] == "ok" and row["steps"] == 2001
     # the sweep scores while simulating (C++, one pass): equal to round-off, the run bit-identical

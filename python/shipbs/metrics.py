@@ -1,8 +1,12 @@
-"""Scores for a closed-loop run (SPEC §9), pure NumPy.
+"""Scores for a closed-loop run (SPEC §9).
 
-Every function takes plain arrays, so it works on any result object that has
-``t (N,)`` and ``(N, 3)`` arrays ``eta, eta_d, tau, d, d_hat`` (and ``status``);
-:func:`summarize` collects them into one flat dict for a table.
+The scores of a run (:func:`summarize`, :func:`headline`, the mission metrics and the
+sweeps' scores) have one definition: the C++ streaming ``RunMetrics``
+(cpp/include/shipbs/sim/run_metrics.hpp), which ``run_batch`` runs inside the loop and
+``_core.score_log`` over logged rows. :func:`from_scores` names its dict for a table. The
+plain-NumPy version of the same definitions is the test oracle (tests/metrics_numpy.py).
+The array helpers below (:func:`rms`, :func:`settling_time`, ...) are for other signals and
+windows (an estimate's error, a study's own window); they follow the same conventions.
 
 Conventions, chosen so that each number means one thing:
 
@@ -20,6 +24,7 @@ from __future__ import annotations
 
 import math
 import re
+from types import SimpleNamespace
 from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
@@ -40,6 +45,7 @@ __all__ = [
     "high_frequency_rms",
     "control_energy",
     "status_counts",
+    "scores",
     "summarize",
     "metric_names",
     "headline",
@@ -199,65 +205,57 @@ def metric_names(after: float = 20.0, thresholds=(1e-2, 1e-3)) -> list[str]:
     return names
 
 
-def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
-    """All scores of one run as a flat {name: value} dict (names carry the unit).
+def scores(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, Any]:
+    """The C++ RunMetrics dict of one logged run (``t, eta, eta_d, tau, d, d_hat, status``):
+    the same dict ``run_batch`` returns per run."""
+    return _core.score_log(
+        result.t,
+        result.eta,
+        result.eta_d,
+        result.tau,
+        result.d,
+        result.d_hat,
+        result.status,
+        after=float(after),
+        thresholds=[float(x) for x in thresholds],
+    )
 
-    ``result`` needs ``t, eta, eta_d, tau, d, d_hat, status``.
-    """
-    t = np.asarray(result.t, dtype=float)
-    e = tracking_error(result.eta, result.eta_d)
-    pos, psi = np.hypot(e[:, 0], e[:, 1]), np.abs(e[:, 2])
-    tau = np.asarray(result.tau, dtype=float)
-    dd = np.asarray(result.d, dtype=float) - np.asarray(result.d_hat, dtype=float)
-    out: Dict[str, float] = {}
-    for name, err, unit in (("pos", pos, "m"), ("psi", psi, "rad")):
-        out[f"rms_{name}_{unit}"] = float(rms(err))
-        out[f"max_{name}_{unit}"] = float(max_abs(err))
-        out[f"rms_{name}_after{after:g}s_{unit}"] = float(rms(err, t, after))
-        out[f"max_{name}_after{after:g}s_{unit}"] = float(max_abs(err, t, after))
-        for thr in thresholds:
-            out[f"settle_{name}_{thr:g}_s"] = settling_time(t, err, thr)
-    for i, v in enumerate(peak_abs(tau)):
-        out[f"peak_tau{i + 1}"] = float(v)
-    for i, v in enumerate(total_variation_rate(t, tau)):
-        out[f"tv_tau{i + 1}_per_s"] = float(v)
-    out["energy_N2s"] = control_energy(t, tau)
-    for i, v in enumerate(np.atleast_1d(rms(dd, t, after))):
-        out[f"rms_d_err{i + 1}_after{after:g}s"] = float(v)
-    counts = status_counts(result.status)
-    for code, name in STATUS_NAMES.items():
-        if code != 0:
-            out[f"n_{name}"] = counts.get(name, 0)
-    assert list(out) == metric_names(after, thresholds)  # the declared names, in order
-    return out
+
+def summarize(result: Any, *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
+    """All scores of one run as a flat {name: value} dict (names carry the unit), computed by
+    the C++ RunMetrics over the logged rows. ``result`` needs ``t, eta, eta_d, tau, d, d_hat,
+    status``."""
+    return from_scores(scores(result, after=after, thresholds=thresholds), after=after, thresholds=thresholds)
 
 
 def headline(arrays: Dict[str, np.ndarray], after: float) -> Dict[str, float]:
     """The four scores of SimulationResult.metrics and its text summary, from its arrays:
     max position and heading error and the largest per-axis RMS(d - d_hat) over t >= after,
-    and peak |tau| over t >= 5 s (past the initial transient, whatever ``after``)."""
-    t = arrays["t"]
-    m = t >= after
-    e = tracking_error(arrays["eta"][m], arrays["eta_d"][m])
-    de = arrays["d"][m] - arrays["d_hat"][m]
-    tau_window = arrays["tau"][t >= 5.0]
+    and peak |tau| over t >= 5 s (past the initial transient, whatever ``after``). The C++
+    RunMetrics computes them (the peak over the rows with t >= 5 s)."""
+    t = np.asarray(arrays["t"], dtype=float)
+    names = ("eta", "eta_d", "tau", "d", "d_hat")
 
-    def mx(x: np.ndarray) -> float:
-        return float(np.max(x)) if x.size else math.nan
+    def scored(rows: np.ndarray, from_t: float) -> Dict[str, Any]:
+        run = SimpleNamespace(t=t[rows], status=np.zeros(int(rows.sum()), np.int32))
+        for k in names:
+            setattr(run, k, np.asarray(arrays[k], dtype=float)[rows])
+        return scores(run, after=from_t, thresholds=())
 
+    s = scored(np.ones(t.size, dtype=bool), after)
+    late = t >= 5.0
     return {
-        "max_position_error": mx(np.hypot(e[:, 0], e[:, 1])),
-        "max_heading_error": mx(np.abs(e[:, 2])),
-        "rms_d_error": float(np.sqrt(np.mean(de**2, axis=0)).max()) if de.size else math.nan,
-        "peak_abs_tau_after_5s": mx(np.abs(tau_window)),
+        "max_position_error": float(s["max_pos_after"]),
+        "max_heading_error": float(s["max_psi_after"]),
+        "rms_d_error": float(np.max(s["rms_d_err_after"])),
+        "peak_abs_tau_after_5s": float(np.max(scored(late, 5.0)["peak_tau"])) if late.any() else math.nan,
     }
 
 
 def from_scores(scores: Mapping[str, Any], *, after: float = 20.0, thresholds=(1e-2, 1e-3)) -> Dict[str, float]:
     """The :func:`summarize` dict (same keys, same order) from the scores the C++ core
-    computed while simulating (``shipbs.simulate_many``; cpp/include/shipbs/sim/run_metrics.hpp
-    implements the definitions above in one pass). ``after`` and ``thresholds`` must be the
-    ones the scores were computed with.
+    computed (``run_batch`` while simulating, ``shipbs.simulate_many``; ``score_log`` over
+    logged rows). ``after`` and ``thresholds`` must be the ones the scores were computed with.
     """
     settle = {name: tuple(scores[f"settle_{name}"]) for name in ("pos", "psi")}
     if any(len(v) != len(thresholds) for v in settle.values()):

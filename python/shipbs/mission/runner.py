@@ -437,17 +437,21 @@ def _vec(v: Any) -> list[float]:
 
 def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str) -> dict[str, Any]:
     status = a["status"]
-    codes, counts = np.unique(status, return_counts=True)
     mode = cfg["mission"]["mode"]
+    # statuses, peak |tau| and the trajectory errors: the C++ RunMetrics (shipbs.metrics)
+    zero = np.zeros((len(status), 3))  # d is not logged here; no d score is read
+    scores = _core.score_log(a["t"], a["eta"], a["eta_d"], a["tau"], zero, zero, status, thresholds=[])
+    rows = scores["status_rows"]
     out: dict[str, Any] = {
         "name": cfg["mission"]["name"],
         "mode": mode,
         "controller": controller,
         "samples": len(status),
-        "status_counts": {str(_core.Status(int(k)).name): int(n) for k, n in zip(codes, counts)},
-        "only_ok_or_saturated": bool(np.all((status == 0) | (status == 1))),
+        "status_counts": {str(_core.Status(code).name): int(rows[code]) for code in sorted(rows)},
+        "only_ok_or_saturated": sum(rows.values()) == rows.get(0, 0) + rows.get(1, 0)
+        and not scores["other_status_rows"],
         "plant_diverged": bool(a["plant_diverged"]),
-        "tau_abs_max": np.abs(a["tau"]).max(axis=0).tolist(),
+        "tau_abs_max": [float(v) for v in scores["peak_tau"]],
         "final_eta": a["eta"][-1].tolist(),
     }
     if mode == "path_following":
@@ -456,9 +460,8 @@ def _metrics(cfg: MissionConfig, a: dict[str, Any], controller: str, method: str
         out["finished"] = bool(len(done))
         out["finish_time"] = float(a["t"][done[0]]) if len(done) else None
     if mode == "trajectory":
-        err = np.linalg.norm(a["eta"][:, :2] - a["eta_d"][:, :2], axis=1)
-        out["position_error_max"] = float(err.max())
-        out["position_error_rms"] = float(np.sqrt(np.mean(err**2)))
+        out["position_error_max"] = float(scores["max_pos"])
+        out["position_error_rms"] = float(scores["rms_pos"])
     if "cross_track" in a and cfg.waypoints is not None:
         out["steady_cross_track"] = steady_cross_track(a, cfg.waypoints, mode)
     return out
