@@ -220,11 +220,10 @@ EstimatorKind from_text(const std::string& s, const std::string& name, Estimator
 }
 
 const std::vector<ControllerKind>& controller_kinds() {
-    // The kinds are numbered from 0 and named by to_string(), the one list of them.
+    // The registered laws (control/laws.hpp), the one list of them.
     static const std::vector<ControllerKind> kinds = [] {
         std::vector<ControllerKind> k;
-        for (std::int32_t i = 0; std::string(to_string(static_cast<ControllerKind>(i))) != "unknown"; ++i)
-            k.push_back(static_cast<ControllerKind>(i));
+        for (const ControlLaw& law : kControlLaws) k.push_back(law.kind);
         return k;
     }();
     return kinds;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -67,21 +68,17 @@ bool same_bits(const D& a, const D& b) {
 // a step. kCountsRejectedTime: a rejected sample's period is added to the next good one (the
 // controller and the estimators integrate over the time they could not use).
 
-template <ControllerKind Kind>
+// Every registered law (control/laws.hpp), built by its make_law and copied as its class.
+template <ControllerKind Kind, class Law>
 struct ControllerSlot {
-    using Component =
-        std::conditional_t<Kind == ControllerKind::Traditional, TraditionalBackstepping,
-                           std::conditional_t<Kind == ControllerKind::Singular, SingularFiniteTimeBackstepping,
-                                              NonsingularFiniteTimeBackstepping>>;
+    using Component = Law;
     using Output = ControllerOutput;
     static constexpr bool kCountsRejectedTime = true;
     static const char* name() { return to_string(Kind); }
     static Component make() {
-        if constexpr (Kind == ControllerKind::Nonsingular || Kind == ControllerKind::NonsingularPaperLiteral) {
-            return Component(model(), ControllerParams{}, Kind == ControllerKind::NonsingularPaperLiteral);
-        } else {
-            return Component(model(), ControllerParams{});
-        }
+        const std::unique_ptr<Controller> made = make_law<Kind>(model(), ControllerParams{});
+        REQUIRE(made->kind() == Kind);
+        return dynamic_cast<const Law&>(*made);
     }
     static void reset(Component& c) noexcept { c.reset(); }
     static Status step(Component& c, int k, Output& out, double h = kH) noexcept {
@@ -363,10 +360,10 @@ void check_every_nan_is_named(const char* struct_name, Check check_fn) {
 }  // namespace
 
 TEST_CASE("the real-time contract holds for every component") {
-    check_contract<ControllerSlot<ControllerKind::Traditional>>();
-    check_contract<ControllerSlot<ControllerKind::Singular>>();
-    check_contract<ControllerSlot<ControllerKind::Nonsingular>>();
-    check_contract<ControllerSlot<ControllerKind::NonsingularPaperLiteral>>();
+#define SHIPBS_LAW_CONTRACT(kind, code, name, command_filter, Class) \
+    check_contract<ControllerSlot<ControllerKind::kind, Class>>();
+    SHIPBS_CONTROL_LAWS(SHIPBS_LAW_CONTRACT)
+#undef SHIPBS_LAW_CONTRACT
     check_contract<ObserverSlot>();
     check_contract<FilterSlot<CommandFilterKind::Levant>>();
     check_contract<FilterSlot<CommandFilterKind::SecondOrder>>();

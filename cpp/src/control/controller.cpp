@@ -12,14 +12,16 @@
 
 namespace shipbs {
 
+// The registered law of a kind (control/laws.hpp), null for an unregistered value.
+static const ControlLaw* law_of(ControllerKind kind) noexcept {
+    for (const ControlLaw& law : kControlLaws)
+        if (law.kind == kind) return &law;
+    return nullptr;
+}
+
 const char* to_string(ControllerKind kind) noexcept {
-    switch (kind) {
-        case ControllerKind::Traditional: return "traditional";
-        case ControllerKind::Singular: return "singular";
-        case ControllerKind::Nonsingular: return "nonsingular";
-        case ControllerKind::NonsingularPaperLiteral: return "paper_literal";
-    }
-    return "unknown";
+    const ControlLaw* law = law_of(kind);
+    return law ? law->name : "unknown";
 }
 
 ParameterCheck check(const ControllerParams& p) {
@@ -43,8 +45,8 @@ ParameterCheck check(const ControllerParams& p) {
 
 ParameterCheck check(ControllerKind kind, const ControllerParams& p) {
     ParameterCheck c = check(p);
-    const bool has_command_filter = kind == ControllerKind::Nonsingular ||
-                                    kind == ControllerKind::NonsingularPaperLiteral;
+    const ControlLaw* law = law_of(kind);
+    const bool has_command_filter = law && law->command_filter;
     if (c.ok() && p.saturation.enabled && !has_command_filter) {
         c.parameter = "saturation.enabled";
         c.message = std::string(
@@ -284,22 +286,40 @@ Status NonsingularFiniteTimeBackstepping::compute(const ControlInput& in, double
 
 void NonsingularFiniteTimeBackstepping::commit() noexcept { law_current_ ^= 1; }
 
+template <>
+std::unique_ptr<Controller> make_law<ControllerKind::Traditional>(const VesselModel& model,
+                                                                  const ControllerParams& params) {
+    return std::make_unique<TraditionalBackstepping>(model, params);
+}
+
+template <>
+std::unique_ptr<Controller> make_law<ControllerKind::Singular>(const VesselModel& model,
+                                                               const ControllerParams& params) {
+    return std::make_unique<SingularFiniteTimeBackstepping>(model, params);
+}
+
+template <>
+std::unique_ptr<Controller> make_law<ControllerKind::Nonsingular>(const VesselModel& model,
+                                                                  const ControllerParams& params) {
+    return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, false);
+}
+
+template <>
+std::unique_ptr<Controller> make_law<ControllerKind::NonsingularPaperLiteral>(const VesselModel& model,
+                                                                              const ControllerParams& params) {
+    return std::make_unique<NonsingularFiniteTimeBackstepping>(model, params, true);
+}
+
 Checked<std::unique_ptr<Controller>> try_make_controller(ControllerKind kind, const VesselModel& model,
                                                          const ControllerParams& params) {
     ParameterCheck c = check(kind, params);
     if (!c.ok()) return c;
-    switch (kind) {
-        case ControllerKind::Traditional:
-            return Checked<std::unique_ptr<Controller>>(std::in_place,
-                                                        std::make_unique<TraditionalBackstepping>(model, params));
-        case ControllerKind::Singular:
-            return Checked<std::unique_ptr<Controller>>(
-                std::in_place, std::make_unique<SingularFiniteTimeBackstepping>(model, params));
-        case ControllerKind::Nonsingular:
-        case ControllerKind::NonsingularPaperLiteral:
-            return Checked<std::unique_ptr<Controller>>(
-                std::in_place, std::make_unique<NonsingularFiniteTimeBackstepping>(
-                                   model, params, kind == ControllerKind::NonsingularPaperLiteral));
+    switch (kind) {  // one case per registered law (control/laws.hpp)
+#define SHIPBS_LAW_CASE(kind_name, code, name, command_filter, Class) \
+    case ControllerKind::kind_name:                                   \
+        return Checked<std::unique_ptr<Controller>>(std::in_place, make_law<ControllerKind::kind_name>(model, params));
+        SHIPBS_CONTROL_LAWS(SHIPBS_LAW_CASE)
+#undef SHIPBS_LAW_CASE
     }
     c.parameter = "kind";
     c.message = "unknown controller kind " + std::to_string(static_cast<int>(kind));

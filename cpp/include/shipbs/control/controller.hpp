@@ -8,6 +8,7 @@
 
 #include "shipbs/control/actuator_limits.hpp"
 #include "shipbs/control/disturbance_observer.hpp"
+#include "shipbs/control/laws.hpp"
 #include "shipbs/control/levant_differentiator.hpp"
 #include "shipbs/control/noise_level.hpp"
 #include "shipbs/control/saturation_aware.hpp"
@@ -19,14 +20,27 @@
 
 namespace shipbs {
 
+// The laws of control/laws.hpp (one registration line each).
 enum class ControllerKind : std::int32_t {
-    Traditional = 0,              // (46)
-    Singular = 1,                 // (15), (23), (47)
-    Nonsingular = 2,              // (26), (38), (48) corrected: (S-5)
-    NonsingularPaperLiteral = 3,  // (38) as printed: -R' omega1 in place of -R' z1
+#define SHIPBS_LAW_ENUMERATOR(kind, code, name, command_filter, Class) kind = code,
+    SHIPBS_CONTROL_LAWS(SHIPBS_LAW_ENUMERATOR)
+#undef SHIPBS_LAW_ENUMERATOR
 };
 
-const char* to_string(ControllerKind kind) noexcept;
+struct ControlLaw {
+    ControllerKind kind;
+    const char* name;     // to_string(kind)
+    bool command_filter;  // has the command filter and compensator (saturation-aware options)
+};
+
+// Every registered law, in the order of control/laws.hpp.
+inline constexpr ControlLaw kControlLaws[] = {
+#define SHIPBS_LAW_ENTRY(kind, code, name, command_filter, Class) {ControllerKind::kind, name, command_filter},
+    SHIPBS_CONTROL_LAWS(SHIPBS_LAW_ENTRY)
+#undef SHIPBS_LAW_ENTRY
+};
+
+const char* to_string(ControllerKind kind) noexcept;  // "unknown" for an unregistered value
 
 // Gains are per axis (diagonal); defaults are the paper's (SPEC §7), s1 = s2 = 1.
 struct ControllerParams {
@@ -153,6 +167,11 @@ private:
     State states_[2];
     int current_ = 0;
 };
+
+// The law of one registered kind, built from parameters check(kind, params) accepted; each
+// law's source defines its specialization (control/laws.hpp).
+template <ControllerKind Kind>
+std::unique_ptr<Controller> make_law(const VesselModel& model, const ControllerParams& params);
 
 // Without exceptions: any kind; an unknown kind fails with parameter "kind".
 Checked<std::unique_ptr<Controller>> try_make_controller(ControllerKind kind, const VesselModel& model,
