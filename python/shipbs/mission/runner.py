@@ -18,6 +18,7 @@ from .. import _core, simulation
 from ..files import check_writable_dir, deferred_interrupt
 from ..results import SimulationResult
 from ..scenario import GAIN_DEFAULTS, Gains, Scenario
+from ..sensing import MeasurementNoise
 from ..simulation import make_controller, simulate
 from .config import MissionConfig, load
 
@@ -192,7 +193,7 @@ def _gains(cfg: MissionConfig) -> dict[str, Any]:
         if gains == "paper":
             return {"gains": Gains()}
         sens = cfg["sensors"]
-        noise = {"eta": sens["noise_eta_std"], "nu": sens["noise_nu_std"]}
+        noise = MeasurementNoise(sens["noise_eta_std"], sens["noise_nu_std"])
         return {"gains": Gains.robust(noise, float(cfg["mission"]["dt"]))}
     unknown = sorted(set(gains) - set(GAIN_DEFAULTS))
     if unknown:
@@ -325,7 +326,7 @@ def _run_prepared(p: PreparedMission) -> MissionResult:
         p.controller,
         dt=dt,
         substeps=int(m["substeps"]),
-        noise_std=None if p.sensing else {"eta": _vec(sens["noise_eta_std"]), "nu": _vec(sens["noise_nu_std"])},
+        noise_std=None if p.sensing else MeasurementNoise(_vec(sens["noise_eta_std"]), _vec(sens["noise_nu_std"])),
         seed=int(sens["seed"]),
         environment=p.environment,
         actuators=bool(cfg["actuators"]["enabled"]),
