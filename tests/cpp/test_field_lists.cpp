@@ -109,5 +109,8 @@ TEST_CASE("every member of a parameter struct is in its field list") {
     SHIPBS_EVERY_MEMBER_LISTED(SensingConfig);
     SHIPBS_EVERY_MEMBER_LISTED(CyberShip2ActuatorParams);
     SHIPBS_EVERY_MEMBER_LISTED(ActuatorSystemParams);
+    SHIPBS_EVERY_MEMBER_LISTED(AllocationParams);
+    SHIPBS_EVERY_MEMBER_LISTED(RunMetricsParams);
+    SHIPBS_EVERY_MEMBER_LISTED(AutopilotConfig);
     SHIPBS_EVERY_MEMBER_LISTED(SimulationConfig);
 }

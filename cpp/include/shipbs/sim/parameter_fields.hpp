@@ -5,6 +5,8 @@
 // the TOML schema without another edit. Defaults stay in the structs themselves.
 #pragma once
 
+#include "shipbs/actuation/thrust_allocation.hpp"
+#include "shipbs/autopilot/autopilot.hpp"
 #include "shipbs/control/controller.hpp"
 #include "shipbs/control/filter_compensator.hpp"
 #include "shipbs/control/noise_level.hpp"
@@ -13,6 +15,7 @@
 #include "shipbs/guidance/waypoint_trajectory.hpp"
 #include "shipbs/model/vessel_model.hpp"
 #include "shipbs/sea/wave_drift.hpp"
+#include "shipbs/sim/run_metrics.hpp"
 #include "shipbs/sim/simulator.hpp"
 
 namespace shipbs {
@@ -395,6 +398,47 @@ struct FieldsOf<ActuatorSystemParams> {
         f("actuators", &P::actuators, "CyberShip II's actuator parameters");
         f("effort_weight", &P::effort_weight, "W of the allocation, per generalised force (5)");
         f("error_weight", &P::error_weight, "Q of the allocation, per axis of tau");
+    }
+};
+
+template <>
+struct FieldsOf<AllocationParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = AllocationParams;
+        f("B", &P::B, "configuration matrix: tau = B f, rank 3 (5)");
+        f("effort_weight", &P::effort_weight, "W (diagonal) > 0, per generalised force (5)");
+        f("error_weight", &P::error_weight, "Q (diagonal) > 0, per axis of tau [N, N, N m]");
+        f("tie_break", &P::tie_break, "mu > 0: effort weight when tau is unattainable");
+        f("max_iterations", &P::max_iterations, "active-set iteration bound (>= 5)");
+    }
+};
+
+template <>
+struct FieldsOf<RunMetricsParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = RunMetricsParams;
+        f("after", &P::after, "start of the 'after' window [s] (SPEC §9)");
+        f("n_thresholds", &P::n_thresholds, "settling thresholds in use, 0 .. kMaxThresholds");
+        f("thresholds", &P::thresholds, "settling thresholds (> 0), the first n_thresholds");
+    }
+};
+
+template <>
+struct FieldsOf<AutopilotConfig> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = AutopilotConfig;
+        f("dt", &P::dt, "control period h [s]");
+        f("law", &P::law, "the control law (control/laws.hpp)");
+        f("controller", &P::controller, "gains, limits and command filter");
+        f("use_estimator", &P::use_estimator, "a state estimator between the samples and the law");
+        f("estimator", &P::estimator, "the state estimator");
+        f("use_actuators", &P::use_actuators, "allocate tau onto CyberShip II's actuators (SPEC §12)");
+        f("actuators", &P::actuators, "the actuators and allocation weights");
+        f("reference", &P::reference, "a trajectory to track (not owned), or");
+        f("guidance", &P::guidance, "a reference that needs the estimated pose (not owned)");
     }
 };
 
