@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
             p.limits.bandwidth = Vec3::Constant(10.0);
         }
         controllers.push_back(make_controller(ControllerKind::Nonsingular, model, p));
-        BatchRun r{controllers.back().get(), &model, &reference, &disturbance, x0, config, {}};
+        BatchRun r{controllers.back().get(), &model, &reference, &disturbance, nullptr, x0, config, {}};
         r.config.seed = static_cast<std::uint64_t>(i);
         runs.push_back(r);
     }

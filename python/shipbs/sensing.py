@@ -17,11 +17,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from . import _core
+from .noise import NOISE_SIGNALS as NOISE_SIGNALS  # kept importable from here
+from .noise import MeasurementNoise as MeasurementNoise
 
 ESTIMATORS: tuple[str, ...] = _core.ESTIMATORS  # to_string(EstimatorKind) of the core
 # The C++ defaults (ExtendedKalmanFilterParams, PassiveObserverParams), one source of truth.
@@ -191,14 +194,8 @@ def describe(
 def robust_noise(c: _core.SensingConfig, dt: float) -> tuple[dict[str, float], float]:
     """What the "robust" preset is sized from in a run with this sensor: the std of each measured
     signal (a channel that is off measures nothing: 0) and the pose channel's sample period."""
-    pose, vel = c.sensor.pose, c.sensor.velocity
-    sigma = {
-        "position": float(max(pose.noise_std[0], pose.noise_std[1])),
-        "heading": float(pose.noise_std[2]),
-        "velocity": float(max(vel.noise_std[0], vel.noise_std[1])) if vel.enabled else 0.0,
-        "yaw_rate": float(vel.noise_std[2]) if vel.enabled else 0.0,
-    }
-    return sigma, (1.0 / pose.rate if pose.rate > 0 else dt)
+    pose = c.sensor.pose
+    return MeasurementNoise.of_sensor(c).sigma(), (1.0 / pose.rate if pose.rate > 0 else dt)
 
 
 def _plain(v: Any) -> Any:

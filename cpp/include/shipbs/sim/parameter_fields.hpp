@@ -5,12 +5,17 @@
 // the TOML schema without another edit. Defaults stay in the structs themselves.
 #pragma once
 
+#include "shipbs/actuation/thrust_allocation.hpp"
+#include "shipbs/autopilot/autopilot.hpp"
 #include "shipbs/control/controller.hpp"
 #include "shipbs/control/filter_compensator.hpp"
 #include "shipbs/control/noise_level.hpp"
+#include "shipbs/guidance/los_guidance.hpp"
 #include "shipbs/guidance/reference_model.hpp"
+#include "shipbs/guidance/waypoint_trajectory.hpp"
 #include "shipbs/model/vessel_model.hpp"
 #include "shipbs/sea/wave_drift.hpp"
+#include "shipbs/sim/run_metrics.hpp"
 #include "shipbs/sim/simulator.hpp"
 
 namespace shipbs {
@@ -172,6 +177,33 @@ struct FieldsOf<ReferenceModelParams> {
         f("max_velocity", &P::max_velocity, "|eta_d'| limit per axis (inf: none)");
         f("max_acceleration", &P::max_acceleration, "|eta_d''| limit per axis (inf: none)");
         f("shortest_turn", &P::shortest_turn, "the heading axis turns the shortest way");
+    }
+};
+
+template <>
+struct FieldsOf<WaypointTrajectoryParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = WaypointTrajectoryParams;
+        f("waypoints", &P::waypoints, "the route: rows [x, y, speed of the leg that starts there] (SPEC §13)");
+        f("turn_distance", &P::turn_distance, "where a turn leaves / joins the legs [m] (shortened on short legs)");
+        f("ramp_time", &P::ramp_time, "from rest to the first speed, and from the last to rest [s]");
+    }
+};
+
+template <>
+struct FieldsOf<LosGuidanceParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = LosGuidanceParams;
+        f("waypoints", &P::waypoints, "the route: rows [x, y, speed of the leg that starts there] (SPEC §13)");
+        f("method", &P::method, "'los', 'ilos' or 'alos' (SPEC §13)");
+        f("lookahead", &P::lookahead, "lookahead distance Delta [m], a few ship lengths");
+        f("kappa", &P::kappa, "ILOS integral gain (> 0)");
+        f("gamma", &P::gamma, "ALOS adaptation gain (> 0)");
+        f("acceptance_radius", &P::acceptance_radius, "circle of acceptance around each waypoint [m]");
+        f("along_track_switching", &P::along_track_switching,
+          "also switch legs when past (leg length - acceptance_radius) along track");
     }
 };
 
@@ -366,6 +398,47 @@ struct FieldsOf<ActuatorSystemParams> {
         f("actuators", &P::actuators, "CyberShip II's actuator parameters");
         f("effort_weight", &P::effort_weight, "W of the allocation, per generalised force (5)");
         f("error_weight", &P::error_weight, "Q of the allocation, per axis of tau");
+    }
+};
+
+template <>
+struct FieldsOf<AllocationParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = AllocationParams;
+        f("B", &P::B, "configuration matrix: tau = B f, rank 3 (5)");
+        f("effort_weight", &P::effort_weight, "W (diagonal) > 0, per generalised force (5)");
+        f("error_weight", &P::error_weight, "Q (diagonal) > 0, per axis of tau [N, N, N m]");
+        f("tie_break", &P::tie_break, "mu > 0: effort weight when tau is unattainable");
+        f("max_iterations", &P::max_iterations, "active-set iteration bound (>= 5)");
+    }
+};
+
+template <>
+struct FieldsOf<RunMetricsParams> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = RunMetricsParams;
+        f("after", &P::after, "start of the 'after' window [s] (SPEC §9)");
+        f("n_thresholds", &P::n_thresholds, "settling thresholds in use, 0 .. kMaxThresholds");
+        f("thresholds", &P::thresholds, "settling thresholds (> 0), the first n_thresholds");
+    }
+};
+
+template <>
+struct FieldsOf<AutopilotConfig> {
+    template <class F>
+    static void visit(F&& f) {
+        using P = AutopilotConfig;
+        f("dt", &P::dt, "control period h [s]");
+        f("law", &P::law, "the control law (control/laws.hpp)");
+        f("controller", &P::controller, "gains, limits and command filter");
+        f("use_estimator", &P::use_estimator, "a state estimator between the samples and the law");
+        f("estimator", &P::estimator, "the state estimator");
+        f("use_actuators", &P::use_actuators, "allocate tau onto CyberShip II's actuators (SPEC §12)");
+        f("actuators", &P::actuators, "the actuators and allocation weights");
+        f("reference", &P::reference, "a trajectory to track (not owned), or");
+        f("guidance", &P::guidance, "a reference that needs the estimated pose (not owned)");
     }
 };
 
