@@ -41,49 +41,18 @@ py::tuple sample_tuple(const ReferenceSample& s) {
 
 py::dict command_dict(const GuidanceCommand& c) { return shipbs_py::output_dict(c); }
 
-// The scalar fields of LosGuidanceParams by name, for replace() and guidance_fields.
+// LosGuidanceParams by its field list but the route, for replace() and guidance_fields.
 py::dict guidance_fields(const PathFollowingReference& r) {
-    const LosGuidanceParams& p = r.guidance().params();
-    py::dict d;
-    d["method"] = p.method == LosMethod::Los ? "los" : p.method == LosMethod::Ilos ? "ilos" : "alos";
-    d["lookahead"] = p.lookahead;
-    d["kappa"] = p.kappa;
-    d["gamma"] = p.gamma;
-    d["acceptance_radius"] = p.acceptance_radius;
-    d["along_track_switching"] = p.along_track_switching;
+    py::dict d = shipbs_py::output_dict(r.guidance().params());
+    d.attr("pop")("waypoints");
     return d;
 }
 
 std::unique_ptr<PathFollowingReference> replaced_guidance(const PathFollowingReference& r, const py::kwargs& changes) {
+    if (changes.contains("waypoints"))
+        throw py::type_error("replace() changes the guidance's fields, not its route (waypoints): build a new one");
     LosGuidanceParams p = r.guidance().params();
-    for (const auto& [key, value] : changes) {
-        const std::string name = py::str(key);
-        const bool flag = name == "along_track_switching", text = name == "method";
-        if ((flag && !py::isinstance<py::bool_>(value)) || (text && !py::isinstance<py::str>(value)) ||
-            (!flag && !text &&
-             (py::isinstance<py::bool_>(value) ||
-              !py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))))
-            throw py::type_error(name + " must be " +
-                                 (flag   ? "a bool"
-                                  : text ? "a str"
-                                         : "a number") +
-                                 ", got " + std::string(py::str(py::type::of(value).attr("__name__"))));
-        if (name == "method")
-            p.method = los_method(value.cast<std::string>());
-        else if (name == "lookahead")
-            p.lookahead = value.cast<double>();
-        else if (name == "kappa")
-            p.kappa = value.cast<double>();
-        else if (name == "gamma")
-            p.gamma = value.cast<double>();
-        else if (name == "acceptance_radius")
-            p.acceptance_radius = value.cast<double>();
-        else if (name == "along_track_switching")
-            p.along_track_switching = value.cast<bool>();
-        else
-            throw py::type_error("replace() got an unknown guidance field '" + name +
-                                 "'; known: method, lookahead, kappa, gamma, acceptance_radius, along_track_switching");
-    }
+    shipbs_py::assign(p, changes);  // TypeError/ValueError naming an unknown field or a bad value
     return std::make_unique<PathFollowingReference>(p, r.model().params(), r.model().period(), r.position());
 }
 

@@ -87,7 +87,7 @@ def test_replace_changes_the_guidance_fields_and_keeps_the_rest():
     other = path.replace(lookahead=2.5, method="alos", gamma=0.01)
     assert other.guidance_fields == {**path.guidance_fields, "lookahead": 2.5, "method": "alos", "gamma": 0.01}
     assert other.position == "virtual_target"
-    with pytest.raises(TypeError, match="unknown guidance field 'speed'"):
+    with pytest.raises(TypeError, match="no field 'speed'"):
         path.replace(speed=1.0)
     with pytest.raises(ValueError, match="lookahead"):
         path.replace(lookahead=0.0)

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
+__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -2714,6 +2714,19 @@ class FeedbackReference:
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
         ...
+    def __copy__(self) -> FeedbackReference:
+        ...
+    def __deepcopy__(self, memo: dict) -> FeedbackReference:
+        ...
+    def copy(self) -> FeedbackReference:
+        """
+        A copy: configuration and state (what each run follows).
+        """
+    @property
+    def period(self) -> float:
+        """
+        The sample period h it was built for [s].
+        """
 class PathFollowingReference(FeedbackReference):
     """
     LOS guidance through the reference model: a heading-and-speed reference.
@@ -2727,6 +2740,12 @@ class PathFollowingReference(FeedbackReference):
         speed, axis 2 the heading (axis 1 unused). position: 'measured' (eta_d's position is the measured
         one) or 'virtual_target' (a target sailing eta_d' from the initial position, docs/missions.md).
         """
+    def replace(self, **kwargs) -> PathFollowingReference:
+        """
+        A new PathFollowingReference with the same route, reference model, h and position and the
+        guidance's fields changed by keyword (method, lookahead, kappa, gamma, acceptance_radius,
+        along_track_switching), in its initial state. What a sweep of a guidance field runs.
+        """
     def reset(self, eta0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
     def update(self, t: typing.SupportsFloat | typing.SupportsIndex, eta_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu_measured: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> tuple:
@@ -2734,6 +2753,11 @@ class PathFollowingReference(FeedbackReference):
     @property
     def command(self) -> dict:
         ...
+    @property
+    def guidance_fields(self) -> dict:
+        """
+        The guidance's fields replace() takes, as a dict (method as its name).
+        """
     @property
     def position(self) -> str:
         ...
@@ -2990,9 +3014,15 @@ def estimator_defaults() -> dict:
     """
     The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).
     """
-def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
+def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
     """
     Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
+    """
+def interrupt_runs() -> None:
+    """
+    Stop every simulate / run_batch run now in progress, in any thread, with KeyboardInterrupt
+    at its next poll (within 50 ms); runs started later are not affected. For a thread pool's
+    runs, which cannot see Ctrl-C (Python handles signals in the main thread only).
     """
 def make_controller(kind: str, model: VesselModel, params: typing.Any = None, **kwargs) -> Controller:
     """
@@ -3028,9 +3058,10 @@ def rotation(psi: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
 def run_batch(runs: list, *, after: typing.SupportsFloat | typing.SupportsIndex = 20.0, thresholds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.01, 0.001], threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
     """
     Many closed loops on `threads` C++ worker threads (0: one per core) with the GIL released.
-    runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields) tuples; config
-    a SimulationConfig, fields None (scores only) or the logged (N, 3)
-    fields (t and status always). Returns per run (arrays or None, summary, scores), scores
+    runs: (controller, plant, reference, disturbance, eta0, nu0, config, fields[, guidance]) tuples;
+    config a SimulationConfig, fields None (scores only) or the logged (N, 3)
+    fields (t and status always), guidance None or a FeedbackReference: each run runs a copy of
+    its own (the same one may serve many runs; it is left as it was). Returns per run (arrays or None, summary, scores), scores
     computed on the logged rows with shipbs.metrics' definitions. A controller may appear in one run only.
     Ctrl-C stops every run (KeyboardInterrupt).
     """
@@ -3043,7 +3074,8 @@ def run_closed_loop(controller: Controller, plant: VesselModel, reference: Refer
     a second user of the same controller meanwhile is refused (RuntimeError). sensing: a
     SensingConfig (sensor and state estimator, docs/sensing.md); its logs (SENSING_LOG_FIELDS) are
     kept by default only with it. guidance: a FeedbackReference (PathFollowingReference,
-    SetpointReference) run on the pose the controller is given; it replaces `reference`.
+    SetpointReference) run on the pose the controller is given; it replaces `reference`. The run
+    follows a copy of it: the object is left as it was.
     """
 def score_log(t: numpy.typing.ArrayLike, eta: numpy.typing.ArrayLike, eta_d: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, d: numpy.typing.ArrayLike, d_hat: numpy.typing.ArrayLike, status: numpy.typing.ArrayLike, *, after: typing.SupportsFloat | typing.SupportsIndex = 20.0, thresholds: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [0.01, 0.001]) -> dict:
     """
@@ -3092,7 +3124,7 @@ INTEGRATORS: tuple = ('rk4', 'euler')
 LOG_FIELDS: tuple = (('eta', 'm, m, rad', 'plant pose [x, y, psi] at t (true, before noise)'), ('nu', 'm/s, m/s, rad/s', 'plant body velocity [u, v, r] at t'), ('eta_d', 'm, m, rad', 'reference pose eta_d(t)'), ('tau', 'N, N, N m', 'command applied from t to t + dt (after limits)'), ('tau_demand', 'N, N, N m', "the law's command before limits (may be non-finite)"), ('d', 'N, N, N m', 'true disturbance d(t)'), ('d_hat', 'N, N, N m', 'FTDO estimate of d'), ('z1', 'm, m, rad', 'position tracking error eta - eta_d (heading wrapped)'), ('z2', 'm/s, m/s, rad/s', 'velocity error nu - beta'), ('alpha', 'm/s, m/s, rad/s', 'virtual control alpha'), ('beta', 'm/s, m/s, rad/s', 'command-filter output beta (= alpha without a filter)'), ('beta_dot', 'm/s2, m/s2, rad/s2', "command-filter derivative beta'"), ('xi1', 'm, m, rad', 'filter-error compensator state xi1'), ('xi2', 'm/s, m/s, rad/s', 'filter-error compensator state xi2'), ('omega1', 'm, m, rad', 'compensated error z1 - xi1'), ('omega2', 'm/s, m/s, rad/s', 'compensated error z2 - xi2'), ('tau_applied', 'N, N, N m', 'what the plant received: tau, or what the actuators delivered (SPEC §12)'))
 LOS_METHODS: tuple = ('los', 'ilos', 'alos')
 NOISE_GENERATORS: tuple = ('standard', 'ziggurat')
-OUTPUT_FIELDS: dict = {'SimulationSummary': ('samples', 'rows', 'ok', 'saturated', 'non_finite_input', 'non_finite_output', 'invalid_time_step', 'pose_dropout', 'estimator_error', 'stopped_early', 'plant_diverged', 'interrupted'), 'GuidanceCommand': ('heading', 'speed', 'cross_track', 'along_track', 'path_angle', 'leg', 'finished'), 'RunScores': ('rows', 't_first', 't_last', 'rms_pos', 'max_pos', 'rms_pos_after', 'max_pos_after', 'settle_pos', 'rms_psi', 'max_psi', 'rms_psi_after', 'max_psi_after', 'settle_psi', 'peak_tau', 'tv_tau_per_s', 'energy', 'rms_d_err_after', 'status_rows', 'other_status_rows'), 'AllocationResult': ('f', 'tau', 'iterations', 'status'), 'EstimatorOutput': ('eta_hat', 'nu_hat', 'd_hat', 'corrected', 'status'), 'WaveModelScale': ('significant_height', 'peak_frequency', 'lambda', 'sigma')}
+OUTPUT_FIELDS: dict = {'SimulationSummary': ('samples', 'rows', 'ok', 'saturated', 'non_finite_input', 'non_finite_output', 'invalid_time_step', 'pose_dropout', 'estimator_error', 'estimator_inconsistent', 'stopped_early', 'plant_diverged', 'interrupted'), 'GuidanceCommand': ('heading', 'speed', 'cross_track', 'along_track', 'path_angle', 'leg', 'finished'), 'RunScores': ('rows', 't_first', 't_last', 'rms_pos', 'max_pos', 'rms_pos_after', 'max_pos_after', 'settle_pos', 'rms_psi', 'max_psi', 'rms_psi_after', 'max_psi_after', 'settle_psi', 'peak_tau', 'tv_tau_per_s', 'energy', 'rms_d_err_after', 'status_rows', 'other_status_rows'), 'AllocationResult': ('f', 'tau', 'iterations', 'status'), 'EstimatorOutput': ('eta_hat', 'nu_hat', 'd_hat', 'corrected', 'status'), 'WaveModelScale': ('significant_height', 'peak_frequency', 'lambda', 'sigma')}
 PATH_POSITIONS: tuple = ('measured', 'virtual_target')
 RANDOM_STREAMS: tuple = ('measurement_noise', 'sensor_noise', 'sensor_dropouts', 'waves', 'wave_drift')
 SENSING_LOG_FIELDS: tuple = (('eta_hat', 'm, m, rad', 'pose the controller used: the estimate, or the measurement'), ('nu_hat', 'm/s, m/s, rad/s', 'velocity the controller used: the estimate, or the measurement'), ('d_est', 'N, N, N m', "the state estimator's own disturbance estimate (0 without one)"), ('eta_measured', 'm, m, rad', 'the pose sample that arrived: with the wave motion, noise, delay (NaN when none)'), ('nu_measured', 'm/s, m/s, rad/s', 'the velocity sample that arrived: over ground or through the water (NaN when none)'))

@@ -16,10 +16,10 @@ import numpy as np
 
 from .. import _core, simulation
 from ..files import check_writable_dir, deferred_interrupt
+from ..noise import MeasurementNoise
 from ..results import SimulationResult
 from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Gains, Scenario
-from ..noise import MeasurementNoise
 from ..simulation import make_controller, simulate_spec
 from .config import MissionConfig, load
 
