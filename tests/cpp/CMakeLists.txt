@@ -72,8 +72,10 @@ set_tests_properties(allocations PROPERTIES LABELS "unit")
 if(NOT SHIPBS_SANITIZE)
   find_program(SHIPBS_VALGRIND valgrind)
   if(SHIPBS_VALGRIND)
+    # --fair-sched=yes: valgrind runs one thread at a time, and its default lock can starve one
+    # for a whole batch (run_batch's calling thread then never polls its monitor).
     add_test(NAME unit_memcheck
-      COMMAND ${SHIPBS_VALGRIND} --tool=memcheck --error-exitcode=1 --leak-check=full
+      COMMAND ${SHIPBS_VALGRIND} --tool=memcheck --fair-sched=yes --error-exitcode=1 --leak-check=full
               --errors-for-leak-kinds=definite,indirect --quiet
               $<TARGET_FILE:shipbs_tests> --test-suite-exclude=scenario,closed_loop,long_double
               "--test-case-exclude=measurement bursts*")

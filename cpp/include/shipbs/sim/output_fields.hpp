@@ -94,6 +94,7 @@ struct FieldsOf<AllocationResult> {
         f("tau", &P::tau, "B f: what they deliver");
         f("iterations", &P::iterations, "active-set iterations (0 when tau is attainable)");
         f("status", &P::status, "status code");
+        f("working_set", &P::working_set, "bound each f_i is held at by the optimum: -1 lower, +1 upper, 0 free");
     }
 };
 
