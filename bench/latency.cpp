@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "composed_sample.hpp"
 #include "recording.hpp"
 #include "shipbs/shipbs.hpp"
 #include "timing.hpp"
@@ -255,33 +256,17 @@ int main(int argc, char** argv) {
         };
     };
 
-    // The composed sample (docs/benchmarks.md): ALOS path following on the 20 m square through
-    // the reference model, the pose at 50 Hz (sigma 1e-3, 5-sample delay) into the EKF, the
-    // nonsingular law with the lab's tau box and command filter, allocation onto CyberShip II's
-    // actuators, and the plant in a 0.05 m/s current with JONSWAP waves on the measured pose.
+    // The composed sample (bench/composed_sample.hpp, docs/benchmarks.md).
     auto composed_case = [&]() -> Timed {
-        std::shared_ptr<Controller> c = make_controller(ControllerKind::Nonsingular, model, [] {
-            ControllerParams p;
-            p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
-            p.limits.bandwidth = Vec3::Constant(10.0);
-            return p;
-        }());
+        std::shared_ptr<Controller> c = make_controller(ControllerKind::Nonsingular, model,
+                                                        composed::controller_params());
         SimulationConfig config;
         config.dt = kH;
         config.duration = static_cast<double>(total + 1) * kH;
-        config.sensing.enabled = true;
-        config.sensing.sensor.pose.rate = 50.0;
-        config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
-        config.sensing.sensor.pose.delay = 5;
-        config.drive_through_actuators = true;
-        config.environment.current.speed = 0.05;
-        config.environment.current.direction = 0.5;
-        config.environment.waves.spectrum = WaveSpectrum::Jonswap;
-        config.environment.waves.significant_height = 2.5;
-        LosGuidanceParams g;
-        g.waypoints = {{0, 0, 0.15}, {20, 0, 0.15}, {20, 20, 0.15}, {0, 20, 0.15}, {0, 0, 0.15}};
+        composed::configure(config);
+        const LosGuidanceParams g = composed::route();
         auto path = std::make_shared<PathFollowingReference>(g, ReferenceModelParams{}, kH);
-        auto lab = std::make_shared<PaperDisturbance>(0.02);  // (50)/50: the lab scale of shipbs.lab_scenario
+        auto lab = std::make_shared<PaperDisturbance>(composed::kLabDisturbanceScale);
         auto sim = std::make_shared<ClosedLoopSimulator>(*c, model, reference, *lab, config);
         sim->set_feedback_reference(path.get());
         VesselState x0;

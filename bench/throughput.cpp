@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "composed_sample.hpp"
 #include "shipbs/shipbs.hpp"
 
 using namespace shipbs;
@@ -110,20 +111,12 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     const VesselModel model(cybership2());
     const PaperReference reference;
-    const PaperDisturbance disturbance(o.composed ? 1.0 / 50.0 : 1.0);  // "paper_lab" when composed
+    const PaperDisturbance disturbance(o.composed ? composed::kLabDisturbanceScale : 1.0);  // "paper_lab" when composed
     SimulationConfig config;
     config.duration = o.duration;
     config.integrator = o.integrator == "euler" ? Integrator::Euler : Integrator::RK4;
     if (o.composed) {
-        config.sensing.enabled = true;
-        config.sensing.sensor.pose.rate = 50.0;
-        config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
-        config.sensing.sensor.pose.delay = 5;
-        config.drive_through_actuators = true;
-        config.environment.current.speed = 0.05;
-        config.environment.current.direction = 0.5;
-        config.environment.waves.spectrum = WaveSpectrum::Jonswap;
-        config.environment.waves.significant_height = 2.5;
+        composed::configure(config);
     } else if (o.noise != "none") {
         config.noise_eta_std = config.noise_nu_std = Vec3::Constant(o.std_dev);
         config.noise_generator = o.noise == "ziggurat" ? NoiseGenerator::Ziggurat : NoiseGenerator::Standard;
@@ -133,12 +126,8 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<Controller>> controllers;
     std::vector<BatchRun> runs;
     for (int i = 0; i < o.runs; ++i) {
-        ControllerParams p;
+        ControllerParams p = o.composed ? composed::controller_params() : ControllerParams{};
         p.k2 = Vec3::Constant(100.0 + 40.0 * i / std::max(1, o.runs));
-        if (o.composed) {
-            p.limits.magnitude = Vec3(8.0, 3.0, 2.0);
-            p.limits.bandwidth = Vec3::Constant(10.0);
-        }
         controllers.push_back(make_controller(ControllerKind::Nonsingular, model, p));
         BatchRun r{controllers.back().get(), &model, &reference, &disturbance, nullptr, x0, config, {}};
         r.config.seed = static_cast<std::uint64_t>(i);

@@ -53,6 +53,8 @@ target_compile_options(shipbs_tests PRIVATE ${SHIPBS_WARNINGS})
 
 add_executable(shipbs_allocation_test test_allocations.cpp test_contract.cpp)
 target_link_libraries(shipbs_allocation_test PRIVATE shipbs::core doctest::doctest)
+# the composed sample the latency benchmark times (bench/composed_sample.hpp)
+target_include_directories(shipbs_allocation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../bench)
 target_compile_options(shipbs_allocation_test PRIVATE ${SHIPBS_WARNINGS})
 
 # Under ASan/UBSan the test sources (not the library) compile at -O1 with line tables

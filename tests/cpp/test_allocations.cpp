@@ -13,6 +13,7 @@
 #include <shipbs/shipbs.hpp>
 
 #include "allocation_counter.hpp"
+#include "composed_sample.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -290,22 +291,11 @@ TEST_CASE("zero allocations in Autopilot::step: guidance, EKF, law, allocation o
 TEST_CASE("zero allocations in the composed sample: guidance, EKF at 50 Hz, law, actuators, current, waves") {
     const VesselModel model(cybership2());
     const PaperReference unused;
-    const PaperDisturbance lab(0.02);
-    ControllerParams params;
-    params.limits.magnitude = Vec3(8.0, 3.0, 2.0);
-    params.limits.bandwidth = Vec3::Constant(10.0);
-    auto controller = make_controller(ControllerKind::Nonsingular, model, params);
+    const PaperDisturbance lab(composed::kLabDisturbanceScale);
+    auto controller = make_controller(ControllerKind::Nonsingular, model, composed::controller_params());
     SimulationConfig config;
-    config.sensing.enabled = true;
-    config.sensing.sensor.pose.rate = 50.0;
-    config.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
-    config.sensing.sensor.pose.delay = 5;
-    config.drive_through_actuators = true;
-    config.environment.current.speed = 0.05;
-    config.environment.waves.spectrum = WaveSpectrum::Jonswap;
-    config.environment.waves.significant_height = 2.5;
-    LosGuidanceParams g;
-    g.waypoints = {{0, 0, 0.15}, {20, 0, 0.15}, {20, 20, 0.15}, {0, 20, 0.15}};
+    composed::configure(config);
+    const LosGuidanceParams g = composed::route();
     PathFollowingReference path(g, ReferenceModelParams{}, config.dt);
     ClosedLoopSimulator sim(*controller, model, unused, lab, config);
     sim.set_feedback_reference(&path);
