@@ -31,13 +31,17 @@ def test_los_defaults_live_in_the_cpp_struct_only():
 
 def test_trajectory_defaults_live_in_the_cpp_struct_only():
     p = shipbs.WaypointTrajectoryParams(waypoints=ROUTE)
-    assert (p.turn_distance, p.ramp_time) == (0.5, 10.0)
+    assert (p.turn_distance, p.ramp_time) == (1.0, 10.0)
     np.testing.assert_array_equal(p.waypoints, ROUTE)
     assert (
         _core.WaypointTrajectory(ROUTE).duration
-        == _core.WaypointTrajectory(ROUTE, turn_distance=0.5, ramp_time=10.0).duration
+        == _core.WaypointTrajectory(ROUTE, turn_distance=1.0, ramp_time=10.0).duration
     )
     assert _core.WaypointTrajectory(ROUTE, ramp_time=4.0).duration < _core.WaypointTrajectory(ROUTE).duration
+    # a mission's [route] defaults are the struct's (they were 1.0 in the mission, 0.5 in C++)
+    from shipbs.mission.config import SECTIONS
+
+    assert SECTIONS["route"] == {"waypoints": None, "turn_distance": p.turn_distance, "ramp_time": p.ramp_time}
 
 
 def test_a_bad_route_or_field_is_refused_by_name():

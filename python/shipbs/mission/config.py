@@ -44,7 +44,8 @@ SECTIONS: dict[str, dict[str, Any]] = {
     # gains: a table of values, "paper", "robust" or "lab" (shipbs.actuators.lab_gains at mission.dt);
     # saturation_aware: the nonsingular laws' saturation-aware filter and compensator (SPEC §12)
     "controller": {"gains": {}, "limits": None, "discretization": "implicit", "saturation_aware": False},
-    "route": {"waypoints": None, "turn_distance": 1.0, "ramp_time": 10.0},
+    # the fields of WaypointTrajectoryParams with its C++ defaults
+    "route": {**_defaults(_core.WaypointTrajectoryParams), "waypoints": None},
     # mode = "trajectory": what is tracked, the route's waypoint trajectory or the paper's
     # ellipse (49) (then no route; docs/missions.md)
     "trajectory": {"reference": "route"},

@@ -19,7 +19,7 @@ namespace shipbs {
 
 struct WaypointTrajectoryParams {
     std::vector<Waypoint> waypoints;
-    double turn_distance = 0.5;  // [m] where a turn leaves / joins the legs (shortened on short legs)
+    double turn_distance = 1.0;  // [m] where a turn leaves / joins the legs (shortened on short legs)
     double ramp_time = 10.0;     // [s] from rest to the first speed, and from the last to rest
 };
 
