@@ -199,3 +199,56 @@ def robust_noise(c: _core.SensingConfig, dt: float) -> tuple[dict[str, float], f
 
 def _plain(v: Any) -> Any:
     return v.tolist() if isinstance(v, np.ndarray) else v
+
+
+# (50)'s rate bound per body axis (the sum of each axis' sines' amplitude * frequency, SPEC §3);
+# (50) times s has s times it.
+PAPER_RATE_BOUND = np.array([1.9, 4.9, 1.3])
+
+
+def drift_disturbance_noise(drift: _core.WaveDriftParams) -> np.ndarray:
+    """The EKF's q_b for wave drift (S-19): the drift's Gauss-Markov part b' = -b/T + w with
+    stationary std s has a driving noise of intensity 2 s^2 / T [N^2/s], the random walk the
+    EKF models (its mean is a constant: no rate)."""
+    return 2.0 * np.asarray(drift.std, dtype=float) ** 2 / float(drift.time_constant)
+
+
+def declared_disturbance_noise(
+    model: _core.VesselModel,
+    r_eta: Any,
+    pose_period: float,
+    *,
+    drift: _core.WaveDriftParams | None = None,
+    rate_bound: Any = None,
+) -> np.ndarray | None:
+    """The EKF's q_b for the disturbance a run declares: S-19 for its wave drift plus S-17 for
+    an analytic disturbance with a known rate bound [N/s, N/s, N m/s] (independent parts: their
+    noise intensities add); None when the run declares neither (the EKF keeps its q_b)."""
+    parts = []
+    if drift is not None and np.any(np.asarray(drift.std) != 0):
+        parts.append(drift_disturbance_noise(drift))
+    if rate_bound is not None and np.any(np.asarray(rate_bound) != 0):
+        r = np.broadcast_to(np.asarray(r_eta, dtype=float), (3,))
+        parts.append(np.asarray(_core.sized_disturbance_noise(model, np.asarray(rate_bound, float), r, pose_period)))
+    return np.sum(parts, axis=0) if parts else None
+
+
+def with_declared_disturbance(
+    estimator: Mapping[str, Any],
+    model: _core.VesselModel,
+    pose_period: float,
+    *,
+    drift: _core.WaveDriftParams | None = None,
+    rate_bound: Any = None,
+) -> dict[str, Any]:
+    """``estimator`` ({"kind": ..., **parameters}) with the EKF's q_b sized from the run's
+    declared disturbance (declared_disturbance_noise, docs/sensing.md "q_b from the declared
+    disturbance") unless the user gave q_b or disturbance_rate; anything else unchanged."""
+    out = dict(estimator)
+    if out.get("kind", "ekf") != "ekf" or "q_b" in out or "disturbance_rate" in out:
+        return out
+    r_eta = out.get("r_eta", DEFAULTS["ekf"]["r_eta"])
+    q_b = declared_disturbance_noise(model, r_eta, pose_period, drift=drift, rate_bound=rate_bound)
+    if q_b is not None:
+        out["q_b"] = q_b
+    return out

@@ -15,6 +15,7 @@ from typing import Any, Callable, Iterator, Optional
 import numpy as np
 
 from .. import _core, simulation
+from .. import sensing as sensing_mod
 from ..files import check_writable_dir, deferred_interrupt
 from ..noise import MeasurementNoise
 from ..results import SimulationResult
@@ -278,18 +279,21 @@ def prepare(
         "shorten mission.duration or raise mission.dt",
     )
     disturbance: _core.Disturbance = _core.ConstantDisturbance(0.0)
+    drift_params: _core.WaveDriftParams | None = None
     if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
         with _named("environment.wave_drift", "."):
             drift_seed = _core.resolve_seed(int(drift["seed"]), int(cfg["sensors"]["seed"]), "wave_drift")
-            params = _core.WaveDriftParams(**{**{k: drift[k] for k in drift}, "duration": T + 1.0, "seed": drift_seed})
-            params.check()
+            drift_params = _core.WaveDriftParams(
+                **{**{k: drift[k] for k in drift}, "duration": T + 1.0, "seed": drift_seed}
+            )
+            drift_params.check()
         simulation.check_log_bytes(
-            int((T + 1.0) / params.grid_dt + 2) * 3 * 8 * 2,
-            f"the wave drift over {T + 1.0!r} s at environment.wave_drift.grid_dt = {params.grid_dt!r} s",
+            int((T + 1.0) / drift_params.grid_dt + 2) * 3 * 8 * 2,
+            f"the wave drift over {T + 1.0!r} s at environment.wave_drift.grid_dt = {drift_params.grid_dt!r} s",
             "raise environment.wave_drift.grid_dt",
             kind="memory",
         )
-        disturbance = _core.WaveDriftDisturbance(params)
+        disturbance = _core.WaveDriftDisturbance(drift_params)
     scale = float(cfg["disturbance"]["paper_scale"])
     if scale > 0:  # (50) times paper_scale, on top of the wave drift
         paper = _core.PaperDisturbance(scale)
@@ -306,6 +310,15 @@ def prepare(
         raise type(e)(section + text.replace("wave.", "waves.", 1)) from None
     sens = cfg["sensors"]
     sensing = _sensing(cfg)
+    if sensing:  # the EKF's q_b from the declared drift and (50)'s rate bound (S-19, S-17)
+        rate = float(sensing["sensor"]["pose"].get("rate", 0.0))
+        sensing["estimator"] = sensing_mod.with_declared_disturbance(
+            sensing["estimator"],
+            model,
+            1.0 / rate if rate > 0 else dt,
+            drift=drift_params,
+            rate_bound=scale * sensing_mod.PAPER_RATE_BOUND if scale > 0 else None,
+        )
     if sensing and (np.any(np.asarray(sens["noise_eta_std"]) != 0) or np.any(np.asarray(sens["noise_nu_std"]) != 0)):
         raise ValueError(
             "sensor and sensors.noise_eta_std/noise_nu_std both give the measurement noise: "
