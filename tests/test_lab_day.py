@@ -140,12 +140,23 @@ def test_the_study_is_a_beyond_the_paper_section() -> None:
 
 @pytest.mark.slow
 def test_the_passive_observer_meets_the_route_goals_at_1khz() -> None:
-    # (a) with everything on, pose 50 Hz, control 1 kHz: measured 0.0157 m and 8.5e-3 rad
+    # (a) with everything on, pose 50 Hz, control 1 kHz: measured 0.0158 m and 7.5e-3 rad
     r = mission.run(lab_day.config("a", estimator="passive_observer"))
     f = lab_day.measure("a", r)
     assert r.metrics["finished"] and f["statuses_ok"], f["statuses"]
     assert max(f["cross_track"]) <= 0.02 and f["heading_rms"] <= 0.02
     assert f["command_share"] <= 1.0 + 1e-9 and f["replay_mismatch"] < 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("rate", lab_day.POSE_RATES)
+def test_the_ekf_sized_from_the_declared_drift_meets_the_route_goals(rate: float) -> None:
+    # (a) with everything on, control 50 Hz: q_b from the wave drift (S-19); measured 0.0127 m,
+    # 3.7e-3 rad (pose 50 Hz), 0.0143 m, 3.3e-3 rad (10 Hz); with the default q_b = 1: 0.32 m, 0.45 rad
+    r = mission.run(lab_day.config("a", rate=rate, estimator="ekf", dt=0.02))
+    f = lab_day.measure("a", r)
+    assert r.metrics["finished"] and f["statuses_ok"], f["statuses"]
+    assert max(f["cross_track"]) <= 0.02 and f["heading_rms"] <= 0.02, (f["cross_track"], f["heading_rms"])
 
 
 @pytest.mark.slow
@@ -161,11 +172,13 @@ def test_ellipse_without_the_sea_keeps_tau_rms_within_1_5x_of_the_full_state_run
 
 
 @pytest.mark.slow
-def test_the_passive_observers_wave_filter_keeps_the_waves_out_of_tau_on_the_route() -> None:
+@pytest.mark.parametrize("estimator", lab_day.ESTIMATORS)
+def test_the_wave_filter_keeps_the_waves_out_of_tau_on_the_route(estimator: str) -> None:
+    # measured (200 s): EKF 387 / 180 / 13.1 (5-6 on psi with the default q_b = 1)
     w0 = lab_day.sea_peak_frequency()
     power = {}
     for wf in (True, False):
-        r = mission.run(lab_day.config("a", estimator="passive_observer", wave_filter=wf, duration=200.0))
+        r = mission.run(lab_day.config("a", estimator=estimator, wave_filter=wf, duration=200.0))
         power[wf] = lab_day.band_power(r.arrays["t"], r.arrays["tau"], w0)
     assert np.all(power[False] / power[True] >= 10.0), power[False] / power[True]
 
