@@ -185,6 +185,7 @@ void bind_missions(py::module_& m) {
              py::arg("h"), py::arg("params") = py::none(),
              "params: a WaveMotionParams (default: calm), changed by keyword (significant_height=...).")
         .def("reset", &WaveMotion::reset)
+        .def_property_readonly("active", &WaveMotion::active, "False in calm water (H_s = 0): no samples drawn")
         .def(
             "sample",
             [](WaveMotion& w, py::ssize_t n) {
@@ -194,6 +195,17 @@ void bind_missions(py::module_& m) {
                 return y;
             },
             py::arg("n"), "The next n samples, shape (n, 3).");
+    py::class_<OceanCurrent>(m, "OceanCurrent",
+                             "An ocean current in the plant (SPEC §13): for shipbs.integrate(current=...) and\n"
+                             "the velocity a speed log measures through the water.")
+        .def(py::init([](const py::object& params, const py::kwargs& changes) {
+                 return std::make_unique<OceanCurrent>(changed<OceanCurrentParams>(params, changes));
+             }),
+             py::arg("params") = py::none(),
+             "params: an OceanCurrentParams (default: none), changed by keyword (speed=...).")
+        .def_property_readonly("active", &OceanCurrent::active)
+        .def("body_velocity", &OceanCurrent::body_velocity, py::arg("t"), py::arg("psi"),
+             "nu_c = R(psi)' [V_cx, V_cy, 0] at t (SPEC §13).");
     m.def(
         "wave_model_scale",
         [](const py::object& params, const py::kwargs& changes) {

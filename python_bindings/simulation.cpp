@@ -70,7 +70,9 @@ py::dict allocate_log(const SimulationConfig& c, const std::optional<std::vector
             const auto named = [&](const LogField& l) { return f == l.name; };
             const bool known = f == "t" || f == "status" ||
                                std::any_of(std::begin(kLogFields), std::end(kLogFields), named) ||
-                               std::any_of(std::begin(kSensingLogFields), std::end(kSensingLogFields), named);
+                               std::any_of(std::begin(kSensingLogFields), std::end(kSensingLogFields), named) ||
+                               std::any_of(std::begin(kActuatorLogFields), std::end(kActuatorLogFields),
+                                           [&](const ActuatorLogField& l) { return f == l.name; });
             if (!known) throw py::value_error("fields: unknown field '" + f + "'");
         }
     }
@@ -97,6 +99,14 @@ py::dict allocate_log(const SimulationConfig& c, const std::optional<std::vector
         log.*f.buffer = a.mutable_data();
         arrays[f.name] = a;
     }
+    for (const ActuatorLogField& f : kActuatorLogFields) {
+        // Named in fields, or (without fields) when the run drives the plant through the actuators.
+        if (fields ? std::find(fields->begin(), fields->end(), f.name) == fields->end() : !c.drive_through_actuators)
+            continue;
+        py::array_t<double> a({n, static_cast<py::ssize_t>(f.width)});
+        log.*f.buffer = a.mutable_data();
+        arrays[f.name] = a;
+    }
     arrays["status"] = status;
     return arrays;
 }
@@ -117,7 +127,8 @@ void bind_simulation(py::module_& m) {
         // Every argument is taken as an object and converted here, so that a wrong type is a
         // TypeError naming the argument rather than pybind11's list of signatures.
         [](InstanceOf<VesselModel> model_arg, InstanceOf<Disturbance> dist_arg, Number t_arg, ArrayLike eta,
-           ArrayLike nu, ArrayLike tau, Number h_arg, Integer substeps_arg, Text method_arg) {
+           ArrayLike nu, ArrayLike tau, Number h_arg, Integer substeps_arg, Text method_arg,
+           const py::object& current_arg) {
             const VesselModel& model = instance<VesselModel>(model_arg, "model", "a shipbs.VesselModel");
             const Disturbance& dist = instance<Disturbance>(dist_arg, "disturbance", "a shipbs.Disturbance");
             const double t = scalar(t_arg, "t");
@@ -133,14 +144,23 @@ void bind_simulation(py::module_& m) {
             require_finite(x.eta, "eta");
             require_finite(x.nu, "nu");
             require_finite(u, "tau");
+            if (!current_arg.is_none() && !py::isinstance<OceanCurrent>(current_arg))
+                throw py::type_error("current must be a shipbs.OceanCurrent or None, got " +
+                                     std::string(py::str(py::type::handle_of(current_arg).attr("__name__"))));
+            const OceanCurrent* current = current_arg.is_none() ? nullptr : &current_arg.cast<const OceanCurrent&>();
             VesselState y = x;
-            const Status s = integrate(integrator(method), model, dist, t, y, u, h, static_cast<int>(substeps));
+            // As the simulator steps its plant (simulator.cpp): the current's kernel only when active.
+            const Status s = current && current->active()
+                                 ? integrate(integrator(method), model, dist, *current, t, y, u, h,
+                                             static_cast<int>(substeps))
+                                 : integrate(integrator(method), model, dist, t, y, u, h, static_cast<int>(substeps));
             if (s != Status::Ok) throw py::value_error(std::string("integrate rejected: ") + status_message(s));
             return state_out(y);
         },
         py::arg("model"), py::arg("disturbance"), py::arg("t"), py::arg("eta"), py::arg("nu"), py::arg("tau"),
-        py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
-        "Plant (1) over h with tau held, d at the stage times; returns (eta, nu).");
+        py::arg("h"), py::arg("substeps") = 1, py::arg("integrator") = "rk4", py::arg("current") = py::none(),
+        "Plant (1) over h with tau held, d at the stage times; returns (eta, nu). current: an\n"
+        "OceanCurrent in the plant (SPEC §13), as in simulate(environment=...).");
 
     m.def("interrupt_runs", &interrupt_runs,
           "Stop every simulate / run_batch run now in progress, in any thread, with KeyboardInterrupt\n"
@@ -154,6 +174,10 @@ void bind_simulation(py::module_& m) {
     for (const LogField& f : kSensingLogFields)
         sensing_log_fields.append(py::make_tuple(f.name, f.unit, f.description));
     m.attr("SENSING_LOG_FIELDS") = py::tuple(sensing_log_fields);
+    py::list actuator_log_fields;  // (name, unit, description, width)
+    for (const ActuatorLogField& f : kActuatorLogFields)
+        actuator_log_fields.append(py::make_tuple(f.name, f.unit, f.description, f.width));
+    m.attr("ACTUATOR_LOG_FIELDS") = py::tuple(actuator_log_fields);
     // One seed per run (core/seeds.hpp): the streams, their derived seeds, the sentinel.
     py::list streams;
     for (int k = 0; k < kRandomStreamCount; ++k) streams.append(to_string(static_cast<RandomStream>(k)));

@@ -43,7 +43,14 @@ def test_every_cpp_field_is_a_parameter_with_its_cpp_default():
     assert set(defaults) == set(expected) | own
     plant = parameters.plant_defaults()
     sensor = dict(leaves(_core.SensorParams(), "sensor"))
-    assert set(plant) == set(sensor) | set(parameters.PLANT)
+    environment = dict(leaves(_core.Environment(), "environment"))
+    assert set(plant) == set(sensor) | set(environment) | set(parameters.PLANT)
+    for name, value in environment.items():
+        if isinstance(value, np.ndarray):
+            value = list(value)
+        elif name.endswith(".seed") and value == _core.DERIVED_SEED:
+            value = parameters.ROS_DERIVED_SEED
+        assert plant[name] == value, name
     assert plant["sensor.pose.rate"] == 50.0 and plant["sensor.pose.enabled"] is True
 
 
@@ -345,3 +352,77 @@ def test_without_the_ros_wheels_one_line_says_what_to_install():
     code = "import sys; sys.modules['rclpy'] = None; from shipbs.cli import main; sys.exit(main(['ros', 'plant']))"
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and "shipbs[ros]" in proc.stderr
+
+
+def _plant_run(env, seed, sensor, dt=0.02, duration=4.0):
+    sc = shipbs.paper_scenario()
+    r = shipbs.simulate(sc, dt=dt, duration=duration, sensor=sensor, estimator="ekf", environment=env, seed=seed)
+    return sc, r
+
+
+def _replay(vessel, tau):
+    # the plant node's vessel fed the run's applied wrench, sample by sample
+    eta, pose, velocity = [], [], []
+    nan = np.full(3, np.nan)
+    for k in range(len(tau)):
+        eta.append(vessel.eta)
+        p, v, _ = vessel.sample()
+        pose.append(nan if p is None else p)
+        velocity.append(nan if v is None else v)
+        vessel.advance(tau[k])
+    return np.array(eta), np.array(pose), np.array(velocity)
+
+
+def test_the_plant_vessel_in_a_current_and_waves_is_the_simulators_plant():
+    # A current in the plant, wave motion on the measured pose, the speed log through the water:
+    # the same poses and samples as shipbs.simulate with the same environment and seed.
+    env = shipbs.Environment(
+        current_speed=0.05, current_direction=2.0, wave_significant_height=2.0, velocity_through_water=True
+    )
+    sensor = {"pose": {"rate": 25, "noise_std": 1e-3}, "velocity": {"rate": 50, "noise_std": 1e-3}}
+    dt, seed = 0.02, 11
+    sc, r = _plant_run(env, seed, sensor, dt)
+    cfg = sensing.sensing_config(sensor, "ekf", dt, sc.vessel, env.wave)
+    vessel = SimulatedVessel(sc.vessel, _core.PaperDisturbance(), cfg, dt, sc.eta0, sc.nu0, environment=env, seed=seed)
+    eta, pose, velocity = _replay(vessel, r.tau_applied)
+    # bit for bit: the same C++ current, waves, sensor and integrator on the same inputs
+    assert eta.tobytes() == r.eta.tobytes()
+    assert pose.tobytes() == r.eta_measured.tobytes() and velocity.tobytes() == r.nu_measured.tobytes()
+    # and the sea is in it: without it the poses and samples differ
+    calm = SimulatedVessel(sc.vessel, _core.PaperDisturbance(), cfg, dt, sc.eta0, sc.nu0, seed=seed)
+    calm_eta, calm_pose, _ = _replay(calm, r.tau_applied)
+    assert np.abs(calm_eta - eta).max() > 1e-3
+    arrived = ~np.isnan(pose[:, 0])
+    wave_std, noise_std = np.std((pose - eta)[arrived, :2]), np.std((calm_pose - calm_eta)[arrived, :2])
+    assert wave_std > 3 * noise_std  # the wave motion on x, y beside the sensor's 1 mm noise
+
+
+def test_the_plant_nodes_environment_parameters_come_from_the_field_list():
+    defaults = parameters.plant_defaults()
+    env = _core.Environment()
+    for path in _core.Environment.FLAT_FIELDS.values():
+        assert "environment." + ".".join(path) in defaults, path
+    assert defaults["environment.wave.seed"] == parameters.ROS_DERIVED_SEED
+    values = {
+        "rate": 50.0,
+        "environment.current.speed": 0.05,
+        "environment.current.direction": 2.0,
+        "environment.wave.significant_height": 2.0,
+        "environment.velocity_through_water": True,
+        "sensor.velocity.enabled": True,
+        "sensor.velocity.rate": 50.0,
+        "seed": 11,
+    }
+    vessel = parameters.build_plant(parameters.configure("plant", values))
+    env = shipbs.Environment(
+        current_speed=0.05, current_direction=2.0, wave_significant_height=2.0, velocity_through_water=True
+    )
+    sensor = {"pose": {"rate": 50}, "velocity": {"rate": 50}}
+    sc, r = _plant_run(env, 11, sensor, 0.02, 2.0)
+    eta, pose, velocity = _replay(vessel, r.tau_applied)
+    assert eta.tobytes() == r.eta.tobytes() and pose.tobytes() == r.eta_measured.tobytes()
+    assert velocity.tobytes() == r.nu_measured.tobytes()
+    with pytest.raises(ValueError, match="environment.current.speed"):
+        parameters.configure("plant", {"environment.current.speed": -1.0})
+    with pytest.raises(ValueError, match="'seed'"):
+        parameters.configure("plant", {"seed": -2})

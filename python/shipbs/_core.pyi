@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
+__all__: list[str] = ['ACTUATOR_LOG_FIELDS', 'ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrent', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -2789,6 +2789,30 @@ class WaveMotion:
         """
         The next n samples, shape (n, 3).
         """
+    @property
+    def active(self) -> bool:
+        """
+        False in calm water (H_s = 0): no samples drawn
+        """
+class OceanCurrent:
+    """
+    An ocean current in the plant (SPEC §13): for shipbs.integrate(current=...) and
+    the velocity a speed log measures through the water.
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, params: typing.Any = None, **kwargs) -> None:
+        """
+        params: an OceanCurrentParams (default: none), changed by keyword (speed=...).
+        """
+    def body_velocity(self, t: typing.SupportsFloat | typing.SupportsIndex, psi: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        nu_c = R(psi)' [V_cx, V_cy, 0] at t (SPEC §13).
+        """
+    @property
+    def active(self) -> bool:
+        ...
 class WaveDriftDisturbance(Disturbance):
     """
     Slowly varying wave-drift loads (SPEC §13), seeded.
@@ -3014,9 +3038,10 @@ def estimator_defaults() -> dict:
     """
     The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).
     """
-def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsIndex = 1, integrator: str = 'rk4') -> tuple:
+def integrate(model: VesselModel, disturbance: Disturbance, t: typing.SupportsFloat | typing.SupportsIndex, eta: numpy.typing.ArrayLike, nu: numpy.typing.ArrayLike, tau: numpy.typing.ArrayLike, h: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsIndex = 1, integrator: str = 'rk4', current: typing.Any = None) -> tuple:
     """
-    Plant (1) over h with tau held, d at the stage times; returns (eta, nu).
+    Plant (1) over h with tau held, d at the stage times; returns (eta, nu). current: an
+    OceanCurrent in the plant (SPEC §13), as in simulate(environment=...).
     """
 def interrupt_runs() -> None:
     """
@@ -3114,6 +3139,7 @@ def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64,
     S(omega) [m^2 s] of the spectrum of a WaveMotionParams (changed by keyword: spectrum=...,
     significant_height=..., peak_frequency=...), full scale (no Froude scaling).
     """
+ACTUATOR_LOG_FIELDS: tuple = (('propeller_speed', 'rev/s, rev/s', 'main propeller speed commands [n1, n2] (after the actuator limits)', 2), ('rudder_angle', 'rad, rad', 'rudder angle commands [delta1, delta2] (after the limits)', 2), ('tunnel_thruster', 'rev/s', 'bow tunnel thruster speed command [n3] (after the limits)', 1))
 CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
 DERIVATIVES: tuple = ('sliding', 'integral')
 DERIVED_SEED: int = 18446744073709551615

@@ -11,5 +11,24 @@ VECTOR_FIELDS: tuple[str, ...] = tuple(LOG_FIELDS)
 # what the controller used (eta_hat, nu_hat) and the estimator's own disturbance estimate.
 SENSING_LOG_FIELDS: dict[str, tuple[str, str]] = {name: (unit, text) for name, unit, text in _core.SENSING_LOG_FIELDS}
 SENSING_FIELDS: tuple[str, ...] = tuple(SENSING_LOG_FIELDS)
+# (N, width) logs of a run through the actuators (drive_through_actuators): the autopilot's
+# actuator commands [n1, n2], [delta1, delta2], [n3] (SPEC §12).
+ACTUATOR_LOG_FIELDS: dict[str, tuple[str, str]] = {
+    name: (unit, text) for name, unit, text, _ in _core.ACTUATOR_LOG_FIELDS
+}
+ACTUATOR_FIELDS: tuple[str, ...] = tuple(ACTUATOR_LOG_FIELDS)
+# The columns of each log: 3, but the actuator logs' own widths.
+LOG_WIDTHS: dict[str, int] = {
+    **{k: 3 for k in VECTOR_FIELDS + SENSING_FIELDS},
+    **{name: int(width) for name, _, _, width in _core.ACTUATOR_LOG_FIELDS},
+}
 
-__all__ = ["LOG_FIELDS", "SENSING_FIELDS", "SENSING_LOG_FIELDS", "VECTOR_FIELDS"]
+__all__ = [
+    "ACTUATOR_FIELDS",
+    "ACTUATOR_LOG_FIELDS",
+    "LOG_FIELDS",
+    "LOG_WIDTHS",
+    "SENSING_FIELDS",
+    "SENSING_LOG_FIELDS",
+    "VECTOR_FIELDS",
+]

@@ -4,7 +4,8 @@ A file holds two views of the same run, every message stamped with simulation ti
 log and publish times and the headers' stamps, in ns):
 
 - standard ROS 2 messages for the field's tools (``TYPED_TOPICS``: the vessel's, the
-  reference's and the estimate's odometry, the wrenches, the status), at most ``rate`` Hz;
+  reference's and the estimate's odometry, the wrenches, the status, the actuator commands),
+  at most ``rate`` Hz;
 - every logged row, exactly: ``/shipbs/log``, std_msgs/Float64MultiArray blocks of
   ``BLOCK_ROWS`` rows x the columns (named in the ``shipbs`` metadata record), from which
   ``read_mcap`` gives the arrays back bit for bit.
@@ -50,6 +51,25 @@ TYPED_TOPICS: dict[str, tuple[str, tuple[str, ...], str]] = {
     "/shipbs/disturbance_estimate": ("geometry_msgs/WrenchStamped", ("d_hat",), "the FTDO's estimate"),
     "/shipbs/estimate/disturbance": ("geometry_msgs/WrenchStamped", ("d_est",), "the state estimator's estimate"),
     "/shipbs/status": ("std_msgs/Int32", ("status",), "the Status code of the sample"),
+    # The actuator commands (runs through the actuators): one std_msgs/Float64MultiArray of the
+    # field's columns a message, in the log's units (rev/s, rad), its dimension labelled with the
+    # field's name. Not sensor_msgs/JointState: that would split rudders (position, rad) from
+    # propellers (velocity, rad/s, so rev/s x 2 pi: no longer the logged numbers).
+    "/shipbs/actuators/propeller_speed": (
+        "std_msgs/Float64MultiArray",
+        ("propeller_speed",),
+        "main propeller speed commands [n1, n2], rev/s",
+    ),
+    "/shipbs/actuators/rudder_angle": (
+        "std_msgs/Float64MultiArray",
+        ("rudder_angle",),
+        "rudder angle commands [delta1, delta2], rad",
+    ),
+    "/shipbs/actuators/tunnel_thruster": (
+        "std_msgs/Float64MultiArray",
+        ("tunnel_thruster",),
+        "bow tunnel thruster speed command [n3], rev/s",
+    ),
 }
 
 
@@ -172,8 +192,14 @@ def _typed_rows(t: np.ndarray, rate: Optional[float]) -> np.ndarray:
 def _encode_typed(
     type_name: str, names: tuple[str, ...], arrays: Mapping[str, Any], rows: np.ndarray, ns: np.ndarray
 ) -> list[bytes]:
-    layout = cdr.Layout(type_name, _STRINGS.get(type_name))
     a = [np.asarray(arrays[k])[rows] for k in names]
+    if type_name == "std_msgs/Float64MultiArray":  # one row of an (N, width) log a message
+        block = a[0].astype(float).reshape(len(rows), -1)
+        layout = cdr.float64_multiarray([names[0]], block.shape[1:])
+        buf = layout.encode(len(rows), {"data": block}).tobytes()
+        size = layout.dtype.itemsize
+        return [buf[i * size : (i + 1) * size] for i in range(len(rows))]
+    layout = cdr.Layout(type_name, _STRINGS.get(type_name))
     if type_name == "nav_msgs/Odometry":
         values = odometry_values(ns, a[0].astype(float), a[1].astype(float) if len(a) > 1 else None)
     elif type_name == "geometry_msgs/WrenchStamped":

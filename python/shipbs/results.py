@@ -12,12 +12,13 @@ import numpy as np
 
 from . import mcap_log, metrics
 from .files import atomic_open
+from .log_fields import ACTUATOR_FIELDS, SENSING_FIELDS, VECTOR_FIELDS
+from .log_fields import ACTUATOR_LOG_FIELDS as ACTUATOR_LOG_FIELDS
 from .log_fields import LOG_FIELDS as LOG_FIELDS  # the log tables, kept importable from here
-from .log_fields import SENSING_FIELDS, VECTOR_FIELDS
 from .log_fields import SENSING_LOG_FIELDS as SENSING_LOG_FIELDS
 
 ARRAY_FIELDS = ("t",) + VECTOR_FIELDS + ("status",)
-_ALL_FIELDS = ("t",) + VECTOR_FIELDS + SENSING_FIELDS + ("status",)
+_ALL_FIELDS = ("t",) + VECTOR_FIELDS + SENSING_FIELDS + ACTUATOR_FIELDS + ("status",)
 # What metrics() and plot() read.
 SCORED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
 PLOTTED_FIELDS = ("eta", "eta_d", "tau", "d", "d_hat")
@@ -187,13 +188,14 @@ class SimulationResult:
 
 
 def csv_columns(r: SimulationResult) -> tuple[list[str], list[np.ndarray]]:
-    """Column names and 1-D columns of a result: t, eta_0 .. eta_2, nu_0 .., status."""
+    """Column names and 1-D columns of a result: t, eta_0 .. eta_2, nu_0 .., status (an
+    actuator log has its own width: propeller_speed_0, propeller_speed_1, ...)."""
     names, columns = ["t"], [r.t]
-    for k in VECTOR_FIELDS + SENSING_FIELDS:
+    for k in VECTOR_FIELDS + SENSING_FIELDS + ACTUATOR_FIELDS:
         if k in r.fields:
             a = getattr(r, k)
-            names += [f"{k}_{i}" for i in range(3)]
-            columns += [a[:, i] for i in range(3)]
+            names += [f"{k}_{i}" for i in range(a.shape[1])]
+            columns += [a[:, i] for i in range(a.shape[1])]
     return names + ["status"], columns + [r.status]
 
 

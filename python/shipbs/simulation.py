@@ -8,6 +8,7 @@ import numpy as np
 
 from . import _core, metrics, sensing
 from .actuators import LAB_DISTURBANCE_SCALE, saturation_options
+from .log_fields import ACTUATOR_FIELDS, LOG_WIDTHS
 from .noise import NOISE_SIGNALS as NOISE_SIGNALS  # kept importable from here
 from .noise import noise_per_signal as noise_per_signal
 from .noise import noise_vectors as _noise
@@ -35,7 +36,7 @@ LIMIT_KEYS: tuple[str, ...] = tuple(_core.ActuatorLimits.FIELDS)
 
 
 def _bytes_per_row(fields: Sequence[str]) -> int:
-    return 8 + 4 + len(fields) * 3 * 8  # t, status and the (N, 3) logs
+    return 8 + 4 + sum(LOG_WIDTHS.get(f, 3) for f in fields) * 8  # t, status and the (N, width) logs
 
 
 def _log_bytes(cfg: _core.SimulationConfig, fields: Sequence[str]) -> int:
@@ -112,12 +113,12 @@ def make_controller(
     return _core.make_controller(name, model if model is not None else _core.cybership2(), params)
 
 
-def _fields(spec: Optional[Sequence[str]], sensing: bool = False) -> tuple[str, ...]:
-    """The (N, 3) logs to keep, in VECTOR_FIELDS order; None means all (with the
-    SENSING_FIELDS when a run has a sensor)."""
-    known = VECTOR_FIELDS + SENSING_FIELDS
+def _fields(spec: Optional[Sequence[str]], sensing: bool = False, actuators: bool = False) -> tuple[str, ...]:
+    """The logs to keep, in VECTOR_FIELDS order; None means all (with the SENSING_FIELDS
+    when a run has a sensor, the ACTUATOR_FIELDS when it drives the plant through the actuators)."""
+    known = VECTOR_FIELDS + SENSING_FIELDS + ACTUATOR_FIELDS
     if spec is None:
-        return VECTOR_FIELDS + (SENSING_FIELDS if sensing else ())
+        return VECTOR_FIELDS + (SENSING_FIELDS if sensing else ()) + (ACTUATOR_FIELDS if actuators else ())
     if isinstance(spec, str) or not isinstance(spec, (list, tuple, set, frozenset)):
         raise TypeError(f"fields must be a list of field names, got {type(spec).__name__}")
     for f in spec:
@@ -411,7 +412,8 @@ def simulate(
     component exceeds ``divergence_bound`` (default 1e9) in magnitude (or is non-finite).
     ``limits``, ``saturation_aware`` (see make_controller) and ``actuators`` (True, or a
     shipbs.ActuatorSystemParams for other actuator parameters or allocation weights: the plant
-    receives what CyberShip II's actuators deliver, logged as ``tau_applied``) default to the
+    receives what CyberShip II's actuators deliver, logged as ``tau_applied``, with the
+    commands in ``propeller_speed``, ``rudder_angle`` and ``tunnel_thruster``) default to the
     scenario's. ``environment`` is a shipbs.Environment (SPEC §13, docs/missions.md): an ocean
     current in the plant, wave motion on the measured pose, the velocity measured through the
     water (default: the config's, calm water).
@@ -502,7 +504,7 @@ def prepare(spec: RunSpec) -> _PreparedRun:
         # the estimators' wave model is the sea's unless given (docs/sensing.md)
         cfg.sensing = sensing.sensing_config(sensor, estimator, cfg.dt, sc.vessel, cfg.environment.wave)
     cfg.check()  # the C++ check(): ValueError naming the field and its value
-    logged = _fields(fields, cfg.sensing.enabled)
+    logged = _fields(fields, cfg.sensing.enabled, cfg.drive_through_actuators)
     check_log_bytes(
         _log_bytes(cfg, logged),
         f"duration={cfg.duration!r} s at dt={cfg.dt!r} s with decimation={cfg.decimation}",

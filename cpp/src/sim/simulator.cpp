@@ -175,6 +175,8 @@ static bool has_buffers(const SimulationLog& l) noexcept {
         if (l.*f.buffer) return true;
     for (const LogField& f : kSensingLogFields)
         if (l.*f.buffer) return true;
+    for (const ActuatorLogField& f : kActuatorLogFields)
+        if (l.*f.buffer) return true;
     return false;
 }
 
@@ -260,6 +262,10 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             put(log.tau_applied, row, tau_applied_);
             if (log.eta_measured) put(log.eta_measured, row, sample_or_nan(measurement_.has_pose, measurement_.eta));
             if (log.nu_measured) put(log.nu_measured, row, sample_or_nan(measurement_.has_velocity, measurement_.nu));
+            for (const ActuatorLogField& f : kActuatorLogFields)
+                if (double* b = log.*f.buffer)
+                    for (std::size_t i = 0; i < f.width; ++i)
+                        b[f.width * row + i] = autopilot_out_.command[static_cast<Eigen::Index>(f.first + i)];
             if (log.status) log.status[row] = static_cast<std::int32_t>(window);
             window = Status::Ok;
             ++summary.rows;

@@ -251,6 +251,7 @@ def in_process(setup: DemoSetup) -> Any:
     parameters._set_struct(sensing.sensor, "sensor", plant)
     parameters._set_struct(sensing.estimator, "estimator", ap)
     cfg.sensing = sensing
+    cfg.seed, cfg.environment = int(plant["seed"]), vessel.environment  # the plant's sea and seed
     sc = Scenario(
         vessel=parameters.vessel_model(plant),
         reference=_reference(step),

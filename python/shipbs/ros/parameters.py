@@ -59,6 +59,9 @@ PLANT: dict[str, Value] = {
     "eta0": [-0.5, 0.6, math.pi / 4],  # the paper's initial pose
     "nu0": [0.0, 0.0, 0.0],
     "duration": 0.0,  # stop after this much simulated time (0: run until stopped)
+    # the run's seed, as SimulationConfig.seed: sensor.seed and environment.wave.seed left at -1
+    # (derived) are derived from it as simulate derives them (core/seeds.hpp)
+    "seed": 0,
     "topics.odometry": "measurement/odom",
     "topics.wrench": "control/force/command",
     "topics.state": "plant/state",
@@ -110,10 +113,11 @@ def autopilot_defaults() -> dict[str, Value]:
 
 
 def plant_defaults() -> dict[str, Value]:
-    """Every parameter of the plant node with its default (the sensor: a 50 Hz pose sensor)."""
+    """Every parameter of the plant node with its default (the sensor: a 50 Hz pose sensor; the
+    sea: calm water, the C++ Environment's defaults)."""
     sensor = _core.SensorParams()
     sensor.pose.enabled, sensor.pose.rate = True, 50.0
-    return {**PLANT, **struct_parameters("sensor", sensor)}
+    return {**PLANT, **struct_parameters("sensor", sensor), **struct_parameters("environment", _core.Environment())}
 
 
 def _kind(value: Any) -> str:
@@ -296,9 +300,11 @@ def mission_reference(path: str) -> _core.Reference:
 
 def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
     """(autopilot, plant) parameters of a trajectory-mode mission file: its route as the
-    reference, its controller, gains and limits, its dt, vessel preset and initial state. The
-    mission's current, waves and wave drift are not modelled by the plant node (calm water)."""
+    reference, its controller, gains and limits, its dt, vessel preset and initial state, and
+    its current, waves and velocity sensor (environment.*) with its sensor seed; the mission's
+    wave drift is not modelled by the plant node."""
     from ..mission.config import load
+    from ..mission.runner import environment
 
     mission_reference(path)  # the checks, with their messages
     cfg = load(path)
@@ -319,7 +325,10 @@ def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
         "eta0": [float(x) for x in m["eta0"]],
         "nu0": [float(x) for x in m["nu0"]],
         "disturbance": "zero",
+        **struct_parameters("environment", environment(cfg)),
     }
+    if cfg["sensors"]["seed"] is not None:
+        plant["seed"] = int(cfg["sensors"]["seed"])
     if cfg["vessel"]["M"] is None:
         autopilot["vessel"] = plant["vessel"] = cfg["vessel"]["preset"]
     return autopilot, plant
@@ -343,7 +352,15 @@ def build_plant(values: Mapping[str, Value]) -> Any:
     sensing = _core.SensingConfig(enabled=True)
     _set_struct(sensing.sensor, "sensor", values)
     _checked("sensor", lambda: _core.check_sensing(sensing, dt, model))
-    return SimulatedVessel(model, disturbance, sensing, dt, values["eta0"], values["nu0"], substeps)
+    seed = values["seed"]
+    if not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"parameter 'seed' must be an int >= 0, got {seed!r}")
+    environment = _core.Environment()
+    _set_struct(environment, "environment", values)
+    _checked("environment", environment.check)
+    return SimulatedVessel(
+        model, disturbance, sensing, dt, values["eta0"], values["nu0"], substeps, environment=environment, seed=seed
+    )
 
 
 def configure(

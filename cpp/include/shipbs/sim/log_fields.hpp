@@ -55,10 +55,43 @@ inline constexpr LogField kSensingLogFields[] = {
 };
 inline constexpr std::size_t kSensingLogFieldCount = sizeof(kSensingLogFields) / sizeof(kSensingLogFields[0]);
 
-// SimulationLog is capacity, t, one buffer per row of kLogFields and kSensingLogFields, and status.
-static_assert(sizeof(SimulationLog) == sizeof(std::size_t) +
-                                           (kLogFieldCount + kSensingLogFieldCount + 1) * sizeof(double*) +
-                                           sizeof(std::int32_t*),
-              "a SimulationLog buffer has no row in kLogFields or kSensingLogFields (log_fields.hpp)");
+// The logs of a run through the actuators (SimulationConfig::drive_through_actuators): the
+// autopilot's ActuatorCommand [n1, n2, delta1, delta2, n3] (SPEC §12), one buffer per kind of
+// actuator, each (N, width) with the command's entries first .. first + width - 1. Python logs
+// them by default only in such runs (or when named in `fields`).
+struct ActuatorLogField {
+    const char* name;
+    const char* unit;
+    const char* description;
+    double* SimulationLog::*buffer;
+    std::size_t first;  // the command entry of the buffer's first column
+    std::size_t width;  // columns
+};
+
+inline constexpr ActuatorLogField kActuatorLogFields[] = {
+    {"propeller_speed", "rev/s, rev/s", "main propeller speed commands [n1, n2] (after the actuator limits)",
+     &SimulationLog::propeller_speed, 0, 2},
+    {"rudder_angle", "rad, rad", "rudder angle commands [delta1, delta2] (after the limits)",
+     &SimulationLog::rudder_angle, 2, 2},
+    {"tunnel_thruster", "rev/s", "bow tunnel thruster speed command [n3] (after the limits)",
+     &SimulationLog::tunnel_thruster, 4, 1},
+};
+inline constexpr std::size_t kActuatorLogFieldCount = sizeof(kActuatorLogFields) / sizeof(kActuatorLogFields[0]);
+
+// The actuator table covers the whole command, each entry once.
+constexpr bool covers_command(std::size_t k = 0, std::size_t next = 0) {
+    return k == kActuatorLogFieldCount
+               ? next == std::size_t(ActuatorCommand::RowsAtCompileTime)
+               : kActuatorLogFields[k].first == next && covers_command(k + 1, next + kActuatorLogFields[k].width);
+}
+static_assert(covers_command(), "kActuatorLogFields must split ActuatorCommand in order (log_fields.hpp)");
+
+// SimulationLog is capacity, t, one buffer per row of the three tables, and status.
+static_assert(sizeof(SimulationLog) ==
+                  sizeof(std::size_t) +
+                      (kLogFieldCount + kSensingLogFieldCount + kActuatorLogFieldCount + 1) * sizeof(double*) +
+                      sizeof(std::int32_t*),
+              "a SimulationLog buffer has no row in kLogFields, kSensingLogFields or kActuatorLogFields "
+              "(log_fields.hpp)");
 
 }  // namespace shipbs

@@ -107,6 +107,10 @@ struct SimulationLog {
     double* tau_applied = nullptr;   // what the plant received (tau unless drive_through_actuators)
     double* eta_measured = nullptr;  // the pose sample that arrived (NaN when none)
     double* nu_measured = nullptr;   // the velocity sample that arrived (NaN when none)
+    // The actuator commands (drive_through_actuators): n x 2, n x 2 and n x 1 buffers.
+    double* propeller_speed = nullptr;  // [n1, n2] rev/s
+    double* rudder_angle = nullptr;     // [delta1, delta2] rad
+    double* tunnel_thruster = nullptr;  // [n3] rev/s
     std::int32_t* status = nullptr;
 };
 
