@@ -64,6 +64,45 @@ TEST_CASE("every buffer of the log tables bounds the log by its capacity") {
     }
 }
 
+TEST_CASE("each actuator log is its slice of the autopilot's command, bounded by the capacity") {
+    const VesselModel model(cybership2());
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.duration = 0.1;  // 101 samples
+    config.drive_through_actuators = true;
+    const std::size_t rows = 5;
+    // One simulator steps sample by sample, the other runs with every actuator buffer.
+    auto stepped_controller = make_controller(ControllerKind::Nonsingular, model);
+    ClosedLoopSimulator stepped(*stepped_controller, model, reference, disturbance, config);
+    stepped.reset(test::paper_initial_state());
+    std::vector<ActuatorCommand> commands;
+    for (std::size_t k = 0; k < rows; ++k) {
+        stepped.step();
+        commands.push_back(stepped.last_output().command);
+    }
+    auto controller = make_controller(ControllerKind::Nonsingular, model);
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    std::vector<std::vector<double>> buffers;
+    SimulationLog log;
+    log.capacity = rows;
+    for (const ActuatorLogField& f : kActuatorLogFields) {
+        buffers.emplace_back(f.width * 101, 7.0);
+        log.*f.buffer = buffers.back().data();
+    }
+    const SimulationSummary s = sim.run(test::paper_initial_state(), log);
+    CHECK(s.rows == rows);
+    for (std::size_t j = 0; j < kActuatorLogFieldCount; ++j) {
+        const ActuatorLogField& f = kActuatorLogFields[j];
+        CAPTURE(std::string(f.name));
+        for (std::size_t k = 0; k < rows; ++k)
+            for (std::size_t i = 0; i < f.width; ++i)
+                REQUIRE(buffers[j][f.width * k + i] == commands[k][static_cast<Eigen::Index>(f.first + i)]);
+        for (std::size_t i = f.width * rows; i < buffers[j].size(); ++i) REQUIRE(buffers[j][i] == 7.0);
+    }
+    CHECK(commands.back().cwiseAbs().maxCoeff() > 0.0);  // the actuators were driven
+}
+
 TEST_CASE("with a sensor, the reference is the feedback reference (set-points through the model)") {
     const VesselModel model(cybership2());
     auto controller = make_controller(ControllerKind::Nonsingular, model);
