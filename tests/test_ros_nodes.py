@@ -426,3 +426,22 @@ def test_the_plant_nodes_environment_parameters_come_from_the_field_list():
         parameters.configure("plant", {"environment.current.speed": -1.0})
     with pytest.raises(ValueError, match="'seed'"):
         parameters.configure("plant", {"seed": -2})
+
+
+def test_a_missions_current_and_waves_reach_the_plant_node(tmp_path):
+    from pathlib import Path
+
+    from shipbs.mission.config import load
+    from shipbs.mission.runner import environment
+
+    base = (Path(__file__).parents[1] / "examples" / "missions" / "trajectory_waypoints.toml").read_text()
+    path = tmp_path / "sea.toml"
+    path.write_text(
+        base + "\n[environment.current]\nspeed = 0.05\ndirection = 2.0\n"
+        "\n[environment.waves]\nsignificant_height = 2.0\nseed = 4\n"
+    )
+    _, plant = parameters.mission_parameters(str(path))
+    vessel = parameters.build_plant(parameters.configure("plant", plant))
+    expected = environment(load(str(path)))
+    assert vessel.environment == expected
+    assert expected.current.speed == 0.05 and expected.wave.significant_height == 2.0 and expected.wave.seed == 4
