@@ -445,3 +445,22 @@ def test_a_missions_current_and_waves_reach_the_plant_node(tmp_path):
     expected = environment(load(str(path)))
     assert vessel.environment == expected
     assert expected.current.speed == 0.05 and expected.wave.significant_height == 2.0 and expected.wave.seed == 4
+
+
+def test_a_mission_with_a_gains_preset_sets_the_autopilot():
+    # "lab" gains (a preset name, not a table) were a TypeError before
+    from pathlib import Path
+
+    from shipbs.actuators import lab_gains
+
+    path = Path(__file__).parents[1] / "examples" / "missions" / "lab_day_route_trajectory.toml"
+    ap, plant = parameters.mission_parameters(str(path))
+    step = parameters.build_autopilot(parameters.configure("autopilot", ap))
+    vessel = parameters.build_plant(parameters.configure("plant", plant))
+    expected = lab_gains(shipbs.cybership2(), dt=vessel.dt).as_dict()
+    for name in ("k1", "k2", "s1", "gamma", "l1", "l2"):
+        got = step.controller.params
+        for part in _core.ControllerParams.FLAT_FIELDS[name]:
+            got = getattr(got, part)
+        assert np.array_equal(got, np.broadcast_to(expected[name], np.shape(got))), name
+    assert vessel.environment.current.speed > 0 and vessel.environment.wave.significant_height > 0

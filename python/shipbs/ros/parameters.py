@@ -304,6 +304,7 @@ def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
     its current, waves and velocity sensor (environment.*) with its sensor seed; the mission's
     wave drift is not modelled by the plant node."""
     from ..mission.config import load
+    from ..mission.runner import _gains as mission_gains
     from ..mission.runner import environment
 
     mission_reference(path)  # the checks, with their messages
@@ -316,7 +317,10 @@ def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
         "controller.kind": m["controller"],
         "rate": 1.0 / float(m["dt"]),
     }
-    for name, value in {**c["gains"], **(c["limits"] or {})}.items():
+    gains = c["gains"]
+    if isinstance(gains, str):  # a preset ("paper", "robust", "lab"): its values, as the mission's run sizes them
+        gains = mission_gains(cfg)["gains"].as_dict()
+    for name, value in {**gains, **(c["limits"] or {})}.items():
         key = "controller." + ".".join(flat[name]) if name in flat else f"controller.limits.{name}"
         autopilot[key] = value if not isinstance(value, (list, tuple)) else [float(x) for x in value]
     plant: dict[str, Value] = {
