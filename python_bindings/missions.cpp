@@ -196,7 +196,7 @@ void bind_missions(py::module_& m) {
             },
             py::arg("n"), "The next n samples, shape (n, 3).");
     py::class_<OceanCurrent>(m, "OceanCurrent",
-                             "An ocean current in the plant (SPEC §13): for shipbs.integrate(current=...) and\n"
+                             "An ocean current in the plant (SPEC §13): for integrate(current=...) and\n"
                              "the velocity a speed log measures through the water.")
         .def(py::init([](const py::object& params, const py::kwargs& changes) {
                  return std::make_unique<OceanCurrent>(changed<OceanCurrentParams>(params, changes));

@@ -145,7 +145,7 @@ void bind_simulation(py::module_& m) {
             require_finite(x.nu, "nu");
             require_finite(u, "tau");
             if (!current_arg.is_none() && !py::isinstance<OceanCurrent>(current_arg))
-                throw py::type_error("current must be a shipbs.OceanCurrent or None, got " +
+                throw py::type_error("current must be a shipbs._core.OceanCurrent or None, got " +
                                      std::string(py::str(py::type::handle_of(current_arg).attr("__name__"))));
             const OceanCurrent* current = current_arg.is_none() ? nullptr : &current_arg.cast<const OceanCurrent&>();
             VesselState y = x;

@@ -2796,7 +2796,7 @@ class WaveMotion:
         """
 class OceanCurrent:
     """
-    An ocean current in the plant (SPEC §13): for shipbs.integrate(current=...) and
+    An ocean current in the plant (SPEC §13): for integrate(current=...) and
     the velocity a speed log measures through the water.
     """
     @staticmethod
