@@ -42,15 +42,16 @@ LAYERS: dict[str, set[str]] = {
 }
 
 # "shipbs/<area>/x.hpp" is a public header; "<area>/x.hpp" a header private to the library
-# (cpp/src/<area>/x.hpp), which no public header may include (it is not installed).
-INCLUDE = re.compile(r'^\s*#\s*include\s+"(shipbs/)?([a-z_]+)/[a-z0-9_]+\.hpp"', re.M)
+# (cpp/src/<area>/x.hpp), which no public header may include (it is not installed). An area may
+# have slot folders (control/laws/): their files belong to the area.
+INCLUDE = re.compile(r'^\s*#\s*include\s+"(shipbs/)?([a-z_]+)/(?:[a-z0-9_]+/)*[a-z0-9_]+\.hpp"', re.M)
 
 
 def area_of(path: pathlib.Path) -> str | None:
-    """The area of a library file: the folder under cpp/include/shipbs or cpp/src."""
+    """The area of a library file: the first folder under cpp/include/shipbs or cpp/src."""
     rel = path.relative_to(ROOT / "cpp")
     parts = rel.parts[2:] if rel.parts[0] == "include" else rel.parts[1:]
-    return parts[0] if len(parts) == 2 else None
+    return parts[0] if len(parts) >= 2 else None
 
 
 def area_graph() -> tuple[dict[str, set[str]], list[str]]:

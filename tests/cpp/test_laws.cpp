@@ -29,7 +29,9 @@ TEST_CASE("every registered law is named, built and checked from its registratio
         CHECK(check(law.kind, saturation_aware).ok() == law.command_filter);
         CHECK(try_make_controller(law.kind, model, saturation_aware).ok() == law.command_filter);
     }
-    CHECK(names.size() == 4);  // the paper's three laws and (38) as printed
+    // The paper's three laws and (38) as printed are among them (a new law adds a line, no count).
+    for (const char* paper : {"traditional", "singular", "nonsingular", "paper_literal"})
+        CHECK(names.count(paper) == 1);
 }
 
 TEST_CASE("an unregistered kind is unknown and refused by name") {

@@ -1,0 +1,190 @@
+"""A new control law is its file pair and one registration line (docs/architecture.md, "add a law").
+
+The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/) to a temporary folder, adds a toy
+law there ("zero": tau_demand = 0, Status Ok) as a maintainer would, with no edit anywhere else
+but its line in control/laws.hpp, counts what changed against the original tree and builds the
+core library with a small program: the shared contract test (tests/cpp/test_contract.cpp, which
+runs every registered law through noexcept step, no allocation, NaN input, reset bit for bit,
+copy and move), the registry test (tests/cpp/test_laws.cpp) and a check that
+make_controller(kind) builds the toy law, to_string names it and its tau is 0. Release, no
+tests/bench of the project itself: one library build (about 1-3 minutes on 2 cores; ccache
+makes a repeat faster when CMAKE_CXX_COMPILER_LAUNCHER is set, as CI does).
+"""
+
+from __future__ import annotations
+
+import filecmp
+import os
+import pathlib
+import shutil
+import subprocess
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+LAWS = "cpp/include/shipbs/control/laws.hpp"
+
+ZERO_HPP = """\
+// A toy law for tests/test_new_law.py: tau_demand = 0.
+#pragma once
+
+#include "shipbs/control/controller.hpp"
+
+namespace shipbs {
+
+class ZeroLaw final : public Controller {
+public:
+    explicit ZeroLaw(const VesselModel& model, const ControllerParams& params = {}) : Controller(model, params) {}
+    ControllerKind kind() const noexcept override { return ControllerKind::Zero; }
+
+protected:
+    Status compute(const ControlInput& in, double, const Vec3&, const Vec3&, bool, ControllerOutput& out) noexcept override {
+        out.z1 = in.eta - in.reference.eta;
+        out.tau_demand.setZero();
+        return Status::Ok;
+    }
+};
+
+}  // namespace shipbs
+"""
+
+ZERO_CPP = """\
+#include "shipbs/control/laws/zero_law.hpp"
+
+namespace shipbs {
+
+template <>
+std::unique_ptr<Controller> make_law<ControllerKind::Zero>(const VesselModel& model, const ControllerParams& params) {
+    return std::make_unique<ZeroLaw>(model, params);
+}
+
+}  // namespace shipbs
+"""
+
+REGISTRATION = '    X(Zero, 4, "zero", false, ZeroLaw)                                                             \\\n'
+
+TOY_CHECK = """\
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <type_traits>
+
+#include <shipbs/shipbs.hpp>
+
+using namespace shipbs;
+
+TEST_CASE("the toy law is built by kind, named and gives tau = 0") {
+    const VesselModel model(cybership2());
+    const std::unique_ptr<Controller> law = make_controller(ControllerKind::Zero, model);
+    CHECK(law->kind() == ControllerKind::Zero);
+    CHECK(dynamic_cast<ZeroLaw*>(law.get()) != nullptr);  // its header came in by shipbs.hpp
+    CHECK(std::strcmp(to_string(ControllerKind::Zero), "zero") == 0);
+    CHECK(std::strcmp(kControlLaws[std::size(kControlLaws) - 1].name, "zero") == 0);
+    ControlInput in;
+    in.eta = Vec3(1.0, -2.0, 0.3);
+    ControllerOutput out;
+    static_assert(noexcept(law->step(in, 1e-3, out)));
+    REQUIRE(law->reset() == Status::Ok);
+    for (int k = 0; k < 5; ++k) {
+        CHECK(law->step(in, 1e-3, out) == Status::Ok);
+        CHECK(out.tau == Vec3::Zero());
+    }
+}
+"""
+
+TOY_CMAKE = """\
+cmake_minimum_required(VERSION 3.18)
+project(toy_law LANGUAGES CXX)
+add_subdirectory(${SHIPBS_TREE} shipbs)
+find_package(doctest REQUIRED)
+set(tests ${SHIPBS_TESTS})
+add_executable(toy_law ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_laws.cpp
+  ${tests}/property_cases.cpp toy_check.cpp)
+target_include_directories(toy_law PRIVATE ${tests} ${SHIPBS_BENCH})
+target_link_libraries(toy_law PRIVATE shipbs::core doctest::doctest)
+"""
+
+
+def add_toy_law(tree: pathlib.Path) -> None:
+    """What a maintainer writes: the law's two files and its registration line."""
+    (tree / "cpp/include/shipbs/control/laws/zero_law.hpp").write_text(ZERO_HPP)
+    (tree / "cpp/src/control/laws/zero_law.cpp").write_text(ZERO_CPP)
+    laws = tree / LAWS
+    lines = laws.read_text().splitlines(keepends=True)
+    last = next(i for i, line in enumerate(lines) if "a new law: one line above" in line)
+    lines.insert(last, REGISTRATION)
+    laws.write_text("".join(lines))
+
+
+def changes(before: pathlib.Path, after: pathlib.Path) -> tuple[list[str], list[str], int]:
+    """New files, edited files and the number of changed lines in the edited ones."""
+    new, edited, lines = [], [], 0
+    for path in sorted(after.rglob("*")):
+        if not path.is_file():
+            continue
+        rel = path.relative_to(after)
+        old = before / rel
+        if not old.exists():
+            new.append(str(rel))
+        elif not filecmp.cmp(old, path, shallow=False):
+            edited.append(str(rel))
+            a, b = old.read_text().splitlines(), path.read_text().splitlines()
+            lines += len(set(b) - set(a)) + len(set(a) - set(b))
+    return new, edited, lines
+
+
+def copy_tree(dest: pathlib.Path) -> None:
+    shutil.copytree(ROOT / "cpp", dest / "cpp")
+    shutil.copytree(ROOT / "cmake", dest / "cmake")
+    shutil.copy2(ROOT / "CMakeLists.txt", dest / "CMakeLists.txt")
+
+
+def test_counting_sees_every_kind_of_change(tmp_path: pathlib.Path) -> None:
+    """The count itself, on a made-up change: one new file, one edited file with two lines."""
+    (tmp_path / "a").mkdir()
+    (tmp_path / "a/x.txt").write_text("1\n2\n3\n")
+    shutil.copytree(tmp_path / "a", tmp_path / "b")
+    (tmp_path / "b/x.txt").write_text("1\n2\n4\n")
+    (tmp_path / "b/y.txt").write_text("new\n")
+    assert changes(tmp_path / "a", tmp_path / "b") == (["y.txt"], ["x.txt"], 2)
+
+
+@pytest.mark.slow
+def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
+    original, tree = tmp_path / "original", tmp_path / "tree"
+    copy_tree(original)
+    copy_tree(tree)
+    add_toy_law(tree)
+    new, edited, lines = changes(original, tree)
+    print(f"toy law: {len(new)} new files {new}, {len(edited)} edited file {edited}, {lines} changed line")
+    assert new == ["cpp/include/shipbs/control/laws/zero_law.hpp", "cpp/src/control/laws/zero_law.cpp"]
+    assert edited == [LAWS] and lines == 1
+
+    toy = tmp_path / "toy"
+    toy.mkdir()
+    (toy / "CMakeLists.txt").write_text(TOY_CMAKE)
+    (toy / "toy_check.cpp").write_text(TOY_CHECK)
+    (toy / "property_cases.cpp").write_text("namespace shipbs::test {\nlong g_property_cases = 0;\n}\n")
+    build = tmp_path / "build"
+    configure = ["cmake", "-S", str(toy), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
+    configure += [f"-DSHIPBS_TREE={tree}", f"-DSHIPBS_TESTS={ROOT / 'tests/cpp'}", f"-DSHIPBS_BENCH={ROOT / 'bench'}"]
+    configure += ["-DSHIPBS_UNITY_BUILD=ON"]  # a build from scratch: about 25 % less time
+    if shutil.which("ninja"):
+        configure += ["-G", "Ninja"]
+    if shutil.which("ccache"):
+        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
+    env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
+    subprocess.run(configure, check=True, capture_output=True, text=True, env=env)
+    jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
+    built = subprocess.run(
+        ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
+    )
+    assert built.returncode == 0, built.stdout[-4000:] + built.stderr[-4000:]
+    ran = subprocess.run([str(build / "toy_law")], capture_output=True, text=True)
+    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
+    # Every test case ran: the shared contract (over every registered law, the toy's too), the
+    # registry's two and the toy's own, the allocation test's.
+    listed = subprocess.run([str(build / "toy_law"), "--list-test-cases"], capture_output=True, text=True).stdout
+    assert "the real-time contract holds for every component" in listed
+    assert "the toy law is built by kind, named and gives tau = 0" in listed
+    assert "0 failed" in ran.stdout and "test cases:" in ran.stdout
