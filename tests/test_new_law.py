@@ -6,9 +6,10 @@ but its line in control/laws.hpp, counts what changed against the original tree 
 core library with a small program: the shared contract test (tests/cpp/test_contract.cpp, which
 runs every registered law through noexcept step, no allocation, NaN input, reset bit for bit,
 copy and move), the registry test (tests/cpp/test_laws.cpp) and a check that
-make_controller(kind) builds the toy law, to_string names it and its tau is 0. Release, no
-tests/bench of the project itself: one library build (about 1-3 minutes on 2 cores; ccache
-makes a repeat faster when CMAKE_CXX_COMPILER_LAUNCHER is set, as CI does).
+make_controller(kind) builds the toy law, to_string names it and its tau is 0. Only the core
+library (a unity build, Release) and that program are built, nothing else of the project: 37 s
+on 2 cores without ccache (load 4), 4 s with a warm ccache (CCACHE_BASEDIR makes the copies'
+paths no obstacle).
 """
 
 from __future__ import annotations
@@ -99,7 +100,7 @@ add_subdirectory(${SHIPBS_TREE} shipbs)
 find_package(doctest REQUIRED)
 set(tests ${SHIPBS_TESTS})
 add_executable(toy_law ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_laws.cpp
-  ${tests}/property_cases.cpp toy_check.cpp)
+  property_cases.cpp toy_check.cpp)
 target_include_directories(toy_law PRIVATE ${tests} ${SHIPBS_BENCH})
 target_link_libraries(toy_law PRIVATE shipbs::core doctest::doctest)
 """
@@ -174,7 +175,8 @@ def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
     if shutil.which("ccache"):
         configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
     env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
-    subprocess.run(configure, check=True, capture_output=True, text=True, env=env)
+    configured = subprocess.run(configure, capture_output=True, text=True, env=env)
+    assert configured.returncode == 0, configured.stdout[-3000:] + configured.stderr[-3000:]
     jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
     built = subprocess.run(
         ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
