@@ -109,6 +109,11 @@ TEST_CASE("an AutopilotConfig is checked once: one of reference and guidance, bo
     CHECK(check(c, model).parameter.rfind("estimator.", 0) == 0);
     c.estimator.ekf.q_b[1] = 1.0;
     CHECK(check(c, model).ok());
+    // An unregistered estimator kind is refused by name (not checked as the passive observer).
+    c.estimator.kind = static_cast<EstimatorKind>(99);
+    const ParameterCheck unknown = check(c, model);
+    CHECK(unknown.parameter == "estimator.kind");
+    CHECK(unknown.message.find("99") != std::string::npos);
 }
 
 TEST_CASE("the Autopilot without an estimator holds tau on a missing sample, as the law does for a dropped one") {

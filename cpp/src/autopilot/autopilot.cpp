@@ -15,6 +15,19 @@ std::unique_ptr<StateEstimator> make_estimator(const EstimatorConfig& config, co
     throw InvalidParameter("estimator", "unknown estimator kind " + std::to_string(static_cast<int>(config.kind)));
 }
 
+// The parameters of the chosen estimator. A switch, like make_estimator's: an estimator kind
+// without its case is a -Wswitch error, not another estimator's check.
+static ParameterCheck check(const EstimatorConfig& e, const VesselModel& model) {
+    switch (e.kind) {
+        case EstimatorKind::ExtendedKalmanFilter: return check(e.ekf);
+        case EstimatorKind::PassiveObserver: return check(e.passive, model);
+    }
+    ParameterCheck unknown;
+    unknown.parameter = "kind";
+    unknown.message = "kind: unknown estimator kind " + std::to_string(static_cast<int>(e.kind));
+    return unknown;
+}
+
 ParameterCheck check(const AutopilotConfig& c, const VesselModel& model) {
     ParameterCheck r;
     detail::require_positive(r, "dt", c.dt);
@@ -25,9 +38,7 @@ ParameterCheck check(const AutopilotConfig& c, const VesselModel& model) {
     }
     if (r.ok() && c.use_actuators) r = check(c.actuators);
     if (r.ok() && c.use_estimator) {
-        const ParameterCheck e = c.estimator.kind == EstimatorKind::ExtendedKalmanFilter
-                                     ? check(c.estimator.ekf)
-                                     : check(c.estimator.passive, model);
+        const ParameterCheck e = check(c.estimator, model);
         if (!e.ok()) {
             r.parameter = "estimator." + e.parameter;
             r.message = "estimator." + e.message;
