@@ -192,10 +192,12 @@ const std::vector<std::pair<const char*, WaveSpectrum>>& wave_spectrum_names() {
     return names;
 }
 const std::vector<std::pair<const char*, EstimatorKind>>& estimator_kind_names() {
-    // Named by to_string(EstimatorKind), the core's one list of names.
-    static const std::vector<std::pair<const char*, EstimatorKind>> names{
-        {to_string(EstimatorKind::ExtendedKalmanFilter), EstimatorKind::ExtendedKalmanFilter},
-        {to_string(EstimatorKind::PassiveObserver), EstimatorKind::PassiveObserver}};
+    // The registered estimators (sensing/estimators.hpp), named by to_string(EstimatorKind).
+    static const std::vector<std::pair<const char*, EstimatorKind>> names = [] {
+        std::vector<std::pair<const char*, EstimatorKind>> n;
+        for (const EstimatorKind k : kEstimatorKinds) n.emplace_back(to_string(k), k);
+        return n;
+    }();
     return names;
 }
 const std::vector<std::pair<const char*, LosMethod>>& los_method_names() {

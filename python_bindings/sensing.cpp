@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "shipbs/shipbs.hpp"
 #include "structs.hpp"
@@ -126,11 +127,22 @@ void bind_sensing(py::module_& m) {
         "estimator_defaults",
         []() {
             py::dict d;
-            d["ekf"] = shipbs_py::state(ExtendedKalmanFilterParams{});
-            d["passive_observer"] = shipbs_py::state(PassiveObserverParams{});
+#define SHIPBS_ESTIMATOR_DEFAULTS(Kind, code, name, Params, member, Class) d[name] = shipbs_py::state(Params{});
+            SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_DEFAULTS)
+#undef SHIPBS_ESTIMATOR_DEFAULTS
             return d;
         },
         "The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).");
+    // Which EstimatorConfig field (its FieldsOf name) holds each registered estimator's parameters.
+    py::dict fields_of;
+#define SHIPBS_ESTIMATOR_FIELD(Kind, code, name, Params, member, Class)                  \
+    FieldsOf<EstimatorConfig>::visit([&](const char* field, auto pointer, const char*) { \
+        if constexpr (std::is_same_v<decltype(pointer), Params EstimatorConfig::*>)      \
+            if (pointer == &EstimatorConfig::member) fields_of[name] = field;            \
+    });
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_FIELD)
+#undef SHIPBS_ESTIMATOR_FIELD
+    m.attr("ESTIMATOR_FIELDS") = fields_of;
     m.def(
         "coriolis_damping_jacobian",
         [](const VesselModel& model, const Arr& nu) { return copy_out(coriolis_damping_jacobian(model, nu)); },

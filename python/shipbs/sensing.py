@@ -26,8 +26,10 @@ from .noise import NOISE_SIGNALS as NOISE_SIGNALS  # kept importable from here
 from .noise import MeasurementNoise as MeasurementNoise
 
 ESTIMATORS: tuple[str, ...] = _core.ESTIMATORS  # to_string(EstimatorKind) of the core
-# The C++ defaults (ExtendedKalmanFilterParams, PassiveObserverParams), one source of truth.
+# The C++ defaults of each registered estimator's parameters, one source of truth.
 DEFAULTS: dict[str, dict[str, np.ndarray]] = _core.estimator_defaults()
+# The EstimatorConfig field that holds each estimator's parameters ("passive_observer": "observer").
+FIELDS: dict[str, str] = _core.ESTIMATOR_FIELDS
 _CHANNEL_KEYS = ("rate", "noise_std", "bias", "delay", "dropout")
 _DROPOUT_KEYS = ("period", "start", "duration", "rate")
 
@@ -92,13 +94,14 @@ def estimator_parameters(estimator: str | Mapping[str, Any]) -> tuple[str, dict[
     unknown = sorted(set(values) - set(known))
     if unknown:
         raise ValueError(f"estimator {kind!r} has unknown parameter(s) {unknown}; known: {list(known)}")
-    params = {**DEFAULTS["ekf"], **DEFAULTS["passive_observer"], **values}
+    params = {k: v for defaults in DEFAULTS.values() for k, v in defaults.items()}
+    params.update(values)
     return kind, {k: _parameter(v, _default_of(k), f"estimator[{k!r}]") for k, v in params.items()}
 
 
 def _default_of(name: str) -> Any:
-    """The C++ default of an estimator parameter (either kind's; shared names agree)."""
-    return DEFAULTS["ekf"][name] if name in DEFAULTS["ekf"] else DEFAULTS["passive_observer"][name]
+    """The C++ default of an estimator parameter (the first kind's that has it; shared names agree)."""
+    return next(defaults[name] for defaults in DEFAULTS.values() if name in defaults)
 
 
 def _parameter(value: Any, default: Any, name: str) -> Any:
@@ -143,10 +146,10 @@ def sensing_config(
     _channel(spec.get("velocity"), "velocity", c.sensor.velocity)
     given = set(estimator) - {"kind"} if isinstance(estimator, Mapping) else set()
     params.update({k: v for k, v in wave_model_from_sea(sea).items() if k not in given})
-    for k in DEFAULTS["ekf"]:
-        setattr(c.estimator.ekf, k, params[k])
-    for k in DEFAULTS["passive_observer"]:
-        setattr(c.estimator.observer, k, params[k])
+    for estimator_kind, defaults in DEFAULTS.items():
+        member = getattr(c.estimator, FIELDS[estimator_kind])
+        for k in defaults:
+            setattr(member, k, params[k])
     _core.check_sensing(c, float(dt), model)
     return c
 

@@ -33,11 +33,20 @@ ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
 WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}
 # Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
 # front of the controller. The pose channel's fields (SensorChannelParams) and each
-# estimator's (ExtendedKalmanFilterParams as ekf_*, PassiveObserverParams as observer_*).
+# registered estimator's, prefixed by its EstimatorConfig field (ExtendedKalmanFilterParams
+# as ekf_*, PassiveObserverParams as observer_*).
+_ESTIMATOR_CONFIG = _core.SensingConfig().estimator
+# Each registered estimator's parameter struct: {"ekf": ExtendedKalmanFilterParams, ...}.
+ESTIMATOR_PARAMS: dict[str, type] = {
+    kind: type(getattr(_ESTIMATOR_CONFIG, field)) for kind, field in _core.ESTIMATOR_FIELDS.items()
+}
 SENSING_STRUCT_FIELDS = {
     **{f"pose_{k}": v for k, v in struct_leaves(_core.SensorChannelParams).items() if k != "enabled"},
-    **{f"ekf_{k}": v for k, v in struct_leaves(_core.ExtendedKalmanFilterParams).items()},
-    **{f"observer_{k}": v for k, v in struct_leaves(_core.PassiveObserverParams).items()},
+    **{
+        f"{_core.ESTIMATOR_FIELDS[kind]}_{k}": v
+        for kind, struct in ESTIMATOR_PARAMS.items()
+        for k, v in struct_leaves(struct).items()
+    },
 }
 # Every field read from a C++ field list: {sweep name: (struct, path)}.
 STRUCT_FIELDS = {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS, **SENSING_STRUCT_FIELDS}

@@ -209,10 +209,20 @@ struct ActuatorSlot {
     static auto digest(const Component& c, const Output& o) { return digest_of(c.command(), o.tau); }
 };
 
+// The StateEstimator subclass of each registered estimator (sensing/estimators.hpp).
+template <EstimatorKind Kind>
+struct EstimatorClass;
+#define SHIPBS_ESTIMATOR_CLASS(Kind, code, name, Params, member, Class) \
+    template <>                                                         \
+    struct EstimatorClass<EstimatorKind::Kind> {                        \
+        using type = Class;                                             \
+    };
+SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CLASS)
+#undef SHIPBS_ESTIMATOR_CLASS
+
 template <EstimatorKind Kind>
 struct EstimatorSlot {
-    using Component =
-        std::conditional_t<Kind == EstimatorKind::ExtendedKalmanFilter, ExtendedKalmanFilter, PassiveObserver>;
+    using Component = typename EstimatorClass<Kind>::type;
     using Output = EstimatorOutput;
     static constexpr bool kCountsRejectedTime = true;
     static const char* name() { return to_string(Kind); }
@@ -375,8 +385,10 @@ TEST_CASE("the real-time contract holds for every component") {
     check_contract<GuidanceSlot<LosMethod::Ilos>>();
     check_contract<GuidanceSlot<LosMethod::Alos>>();
     check_contract<ActuatorSlot>();
-    check_contract<EstimatorSlot<EstimatorKind::ExtendedKalmanFilter>>();
-    check_contract<EstimatorSlot<EstimatorKind::PassiveObserver>>();
+#define SHIPBS_ESTIMATOR_CONTRACT(Kind, code, name, Params, member, Class) \
+    check_contract<EstimatorSlot<EstimatorKind::Kind>>();
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CONTRACT)
+#undef SHIPBS_ESTIMATOR_CONTRACT
 }
 
 TEST_CASE("every parameter check names the field of a NaN") {

@@ -2,6 +2,8 @@
 
 #include <limits>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "core/parameter_checks.hpp"
 
@@ -9,18 +11,39 @@ namespace shipbs {
 
 std::unique_ptr<StateEstimator> make_estimator(const EstimatorConfig& config, const VesselModel& model) {
     switch (config.kind) {
-        case EstimatorKind::ExtendedKalmanFilter: return std::make_unique<ExtendedKalmanFilter>(model, config.ekf);
-        case EstimatorKind::PassiveObserver: return std::make_unique<PassiveObserver>(model, config.passive);
+#define SHIPBS_ESTIMATOR_MAKE(Kind, code, name, Params, member, Class) \
+    case EstimatorKind::Kind: return std::make_unique<Class>(model, config.member);
+        SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_MAKE)
+#undef SHIPBS_ESTIMATOR_MAKE
     }
     throw InvalidParameter("estimator", "unknown estimator kind " + std::to_string(static_cast<int>(config.kind)));
 }
 
-// The parameters of the chosen estimator. A switch, like make_estimator's: an estimator kind
-// without its case is a -Wswitch error, not another estimator's check.
+// An estimator's parameter check, with the model if its check takes one.
+template <class Params, class = void>
+struct ChecksWithModel : std::false_type {};
+template <class Params>
+struct ChecksWithModel<Params,
+                       std::void_t<decltype(check(std::declval<const Params&>(), std::declval<const VesselModel&>()))>>
+    : std::true_type {};
+
+template <class Params>
+static ParameterCheck check_params(const Params& p, const VesselModel& model) {
+    if constexpr (ChecksWithModel<Params>::value) {
+        return check(p, model);
+    } else {
+        return check(p);
+    }
+}
+
+// The parameters of the chosen estimator: a switch over the registered ones, like
+// make_estimator's.
 static ParameterCheck check(const EstimatorConfig& e, const VesselModel& model) {
     switch (e.kind) {
-        case EstimatorKind::ExtendedKalmanFilter: return check(e.ekf);
-        case EstimatorKind::PassiveObserver: return check(e.passive, model);
+#define SHIPBS_ESTIMATOR_CHECK(Kind, code, name, Params, member, Class) \
+    case EstimatorKind::Kind: return check_params(e.member, model);
+        SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CHECK)
+#undef SHIPBS_ESTIMATOR_CHECK
     }
     ParameterCheck unknown;
     unknown.parameter = "kind";

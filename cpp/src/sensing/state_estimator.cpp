@@ -6,8 +6,10 @@ namespace shipbs {
 
 const char* to_string(EstimatorKind kind) noexcept {
     switch (kind) {
-        case EstimatorKind::ExtendedKalmanFilter: return "ekf";
-        case EstimatorKind::PassiveObserver: return "passive_observer";
+#define SHIPBS_ESTIMATOR_NAME(Kind, code, name, Params, member, Class) \
+    case EstimatorKind::Kind: return name;
+        SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_NAME)
+#undef SHIPBS_ESTIMATOR_NAME
     }
     return "unknown";
 }

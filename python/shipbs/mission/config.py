@@ -71,10 +71,7 @@ SECTIONS: dict[str, dict[str, Any]] = {
     "sensor": {"pose": None, "velocity": None, "wrap_heading": True, "seed": None},
     "estimator": {
         "kind": None,
-        **{
-            k: None
-            for k in sorted({**_core.estimator_defaults()["ekf"], **_core.estimator_defaults()["passive_observer"]})
-        },
+        **{k: None for k in sorted({k for d in _core.estimator_defaults().values() for k in d})},
     },
     # Drive the plant through CyberShip II's actuators with allocation (SPEC §12).
     "actuators": {"enabled": False},

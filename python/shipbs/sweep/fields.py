@@ -14,7 +14,14 @@ from ..run_spec import RunSpec
 from ..scenario import GAIN_DEFAULTS, Scenario
 from ..sensing import ESTIMATORS
 from ..simulation import CONTROLLERS, DISTURBANCE_PRESETS, NOISE_GENERATORS
-from ..struct_fields import ENVIRONMENT_FIELDS, SENSING_STRUCT_FIELDS, STRUCT_FIELDS, WAVE_DRIFT_FIELDS, doc
+from ..struct_fields import (
+    ENVIRONMENT_FIELDS,
+    ESTIMATOR_PARAMS,
+    SENSING_STRUCT_FIELDS,
+    STRUCT_FIELDS,
+    WAVE_DRIFT_FIELDS,
+    doc,
+)
 
 # Every gain of the C++ ControllerParams (shipbs.scenario.GAIN_DEFAULTS), by its flat name.
 GAIN_FIELDS = tuple(GAIN_DEFAULTS)
@@ -55,7 +62,7 @@ OTHER_FIELDS = {
 
 
 SENSING_FIELDS = {
-    "estimator": "'ekf' or 'passive_observer' (default 'ekf')",
+    "estimator": " or ".join(repr(e) for e in ESTIMATORS) + " (default 'ekf')",
     **{k: doc(struct, path[-1]) for k, (struct, path) in SENSING_STRUCT_FIELDS.items()},
 }
 OTHER_FIELDS.update(SENSING_FIELDS)
@@ -311,7 +318,7 @@ def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
                 pose.setdefault(path[0], {})[path[1]] = fields[name]
     kind = fields.get("estimator", "ekf")
     estimator: dict[str, Any] = {"kind": kind}
-    owners = {_core.ExtendedKalmanFilterParams: "ekf", _core.PassiveObserverParams: "passive_observer"}
+    owners = {struct: owner for owner, struct in ESTIMATOR_PARAMS.items()}
     for name, (struct, path) in SENSING_STRUCT_FIELDS.items():
         if name in fields and struct in owners:
             if kind != owners[struct]:

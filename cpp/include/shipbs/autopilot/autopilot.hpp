@@ -17,17 +17,19 @@
 #include "shipbs/actuation/actuator_system.hpp"
 #include "shipbs/control/controller.hpp"
 #include "shipbs/guidance/feedback_reference.hpp"
-#include "shipbs/sensing/kalman_filter.hpp"
+#include "shipbs/sensing/kalman_filter.hpp"  // the registered estimators' headers (sensing/estimators.hpp)
 #include "shipbs/sensing/passive_observer.hpp"
 #include "shipbs/sensing/state_estimator.hpp"
 
 namespace shipbs {
 
-// Which estimator an autopilot runs, with each kind's parameters.
+// Which estimator an autopilot runs, with each kind's parameters (one member per registered
+// estimator, sensing/estimators.hpp).
 struct EstimatorConfig {
     EstimatorKind kind = EstimatorKind::ExtendedKalmanFilter;
-    ExtendedKalmanFilterParams ekf{};
-    PassiveObserverParams passive{};
+#define SHIPBS_ESTIMATOR_MEMBER(Kind, code, name, Params, member, Class) Params member{};
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_MEMBER)
+#undef SHIPBS_ESTIMATOR_MEMBER
 };
 
 // Checked factory. Throws InvalidParameter.

@@ -9,13 +9,22 @@
 #include "shipbs/core/parameter_error.hpp"
 #include "shipbs/core/types.hpp"
 #include "shipbs/model/vessel_model.hpp"
+#include "shipbs/sensing/estimators.hpp"
 #include "shipbs/sensing/sensor.hpp"
 
 namespace shipbs {
 
+// The registered estimators (sensing/estimators.hpp).
 enum class EstimatorKind : std::int32_t {
-    ExtendedKalmanFilter = 0,  // EKF on [eta, nu, b] with the vessel model
-    PassiveObserver = 1,       // Fossen & Strand (1999), with or without the wave filter
+#define SHIPBS_ESTIMATOR_KIND(Kind, code, name, Params, member, Class) Kind = code,
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_KIND)
+#undef SHIPBS_ESTIMATOR_KIND
+};
+
+inline constexpr EstimatorKind kEstimatorKinds[] = {
+#define SHIPBS_ESTIMATOR_KIND(Kind, code, name, Params, member, Class) EstimatorKind::Kind,
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_KIND)
+#undef SHIPBS_ESTIMATOR_KIND
 };
 
 const char* to_string(EstimatorKind kind) noexcept;
