@@ -59,7 +59,7 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "position": "auto",
     },
     # The keys of these sections are the fields of the C++ structs, with their defaults.
-    "reference_model": {**_defaults(_core.ReferenceModelParams), "omega": [0.25, 0.25, 1.0]},
+    "reference_model": _defaults(_core.ReferenceModelParams),
     "setpoints": {"times": None, "values": None},
     "current": {**_defaults(_core.OceanCurrentParams), "direction_deg": None},
     "waves": _defaults(_core.WaveMotionParams),
