@@ -134,7 +134,7 @@ PACKAGE = ROOT / "python" / "shipbs"
 # or a package holding it ("shipbs.sweep" holds shipbs.sweep.fields).
 PY_LAYERS: dict[str, tuple[str, ...]] = {
     # the extension and helpers that know nothing of a run
-    "base": ("shipbs._core", "shipbs.files", "shipbs.cdr", "shipbs.arguments"),
+    "base": ("shipbs._core", "shipbs.files", "shipbs.cdr", "shipbs.arguments", "shipbs.markdown"),
     # vocabularies read from the C++ tables: noise, logs, struct fields, metrics, sensing, labels
     "tables": (
         "shipbs.noise",

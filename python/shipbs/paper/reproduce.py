@@ -18,6 +18,7 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Dict, List, Mapping
 
 from ..files import atomic_open, check_writable_dir
+from ..markdown import table as markdown_table
 from ..scenario import paper_scenario
 from ..simulation import CONTROLLERS, simulate
 from . import claims, html, runs
@@ -254,17 +255,6 @@ def write_metrics_csv(path: str, traces: List[runs.Trace]) -> None:
         w.writerows(rows)
 
 
-def md_cell(text: str) -> str:
-    """A table cell for GitHub-flavoured Markdown: a literal | would end the cell."""
-    return str(text).replace("|", "\\|").replace("\n", " ")
-
-
-def _md_table(header: List[str], rows: List[List[str]]) -> str:
-    lines = ["| " + " | ".join(map(md_cell, header)) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(map(md_cell, r)) + " |" for r in rows]
-    return "\n".join(lines) + "\n"
-
-
 def write_metrics_md(path: str, traces: List[runs.Trace], after: float) -> None:
     a = f"{after:g}"
     parts = [
@@ -276,7 +266,7 @@ def write_metrics_md(path: str, traces: List[runs.Trace], after: float) -> None:
     for title, cols in MD_GROUPS.items():
         header = ["run"] + [c[0].format(a=a) for c in cols]
         rows = [[tr.spec.label] + [claims.g(tr.metrics[c[1].format(a=a)]) for c in cols] for tr in traces]
-        parts.append(f"## {title}\n\n" + _md_table(header, rows))
+        parts.append(f"## {title}\n\n" + markdown_table(header, rows) + "\n")
     with atomic_open(path, "w") as f:
         f.write("\n".join(parts))
 
@@ -327,7 +317,7 @@ def write_discretization_md(path: str, traces: Mapping[str, runs.Trace], after: 
             "closed-form backward Euler of SPEC §8. The compensator (S-3, S-4) is implicit in both; "
             "the last row (all_explicit) makes it explicit too, as a naive port would.\n\n"
         )
-        f.write(_md_table(header, rows))
+        f.write(markdown_table(header, rows) + "\n")
 
 
 def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
@@ -385,7 +375,7 @@ def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
             "the nonsingular one.\n\n"
         )
         f.write(
-            _md_table(
+            markdown_table(
                 [
                     "controller",
                     "s1 = s2",
@@ -403,9 +393,9 @@ def write_singularity(out: str, rows: List[Dict], duration: float) -> None:
                     for c in ("singular", "nonsingular")
                 ],
             )
-            + "\n"
+            + "\n\n"
         )
-        f.write(_md_table(header, body))
+        f.write(markdown_table(header, body) + "\n")
 
 
 def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after: float) -> None:
@@ -418,7 +408,7 @@ def write_summary(path: str, verdicts: List[Dict], found: List[str], args, after
     ]
     header = ["claim", "paper", "s1 = s2", "verdict", "numbers"]
     rows = [[v["claim"], v["figure"], str(v["s"]), f"**{v['verdict']}**", v["evidence"]] for v in verdicts]
-    lines.append(_md_table(header, rows))
+    lines.append(markdown_table(header, rows) + "\n")
     lines.append("\n## What the paper does not say\n")
     lines += [f"- {x}" for x in found]
     with atomic_open(path, "w") as f:

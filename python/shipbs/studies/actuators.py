@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import _core
+from .. import _core, markdown
 from ..actuators import LAB_DISTURBANCE_SCALE, LAB_LIMITS, lab_gains, lab_scenario
 from ..scenario import Gains, Scenario
 from ..simulation import simulate
@@ -105,9 +105,7 @@ def _fmt(v: Any) -> str:
 
 def _table(rows: list[dict[str, Any]]) -> str:
     keys = list(rows[0])
-    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-    lines += ["| " + " | ".join(_fmt(r[k]) for k in keys) + " |" for r in rows]
-    return "\n".join(lines)
+    return markdown.table(keys, [[_fmt(r[k]) for k in keys] for r in rows])
 
 
 def _figure_infeasible(runs: dict[str, Any], limits: list[float], path: Path) -> None:

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core
+from .. import _core, markdown
 from ..scenario import Gains, Scenario
 from ..sensing import sensing_config
 from ..simulation import simulate
@@ -79,11 +79,15 @@ def wave_table(duration: float) -> str:
     truth = truth_of("paper", duration)
     waves = np.asarray(_core.WaveMotion(H, None, **sea).sample(len(truth.t)))
     m = truth.t >= AFTER
-    rows = [
-        "| estimator | pose rate | wave-band power ratio, eta_hat x / y / psi | nu_hat u / v / r "
-        "| pose error RMS without / with wave states [mm, mm, mrad] | statuses |",
-        "|---|---|---|---|---|---|",
-    ]
+    header = (
+        "estimator",
+        "pose rate",
+        "wave-band power ratio, eta_hat x / y / psi",
+        "nu_hat u / v / r",
+        "pose error RMS without / with wave states [mm, mm, mrad]",
+        "statuses",
+    )
+    rows = []
     for rate, period in ((50, 20), (10, 100)):
         ys = poses(truth, period, waves)
         for kind, extra in (("ekf", {"wave_std": std}), ("passive_observer", {})):
@@ -94,19 +98,28 @@ def wave_table(duration: float) -> str:
             e0 = 1e3 * np.sqrt(np.mean((eta0[m] - truth.eta[m]) ** 2, axis=0))
             e1 = 1e3 * np.sqrt(np.mean((eta1[m] - truth.eta[m]) ** 2, axis=0))
             rows.append(
-                f"| {kind} | {rate} Hz | {' / '.join(f'{x:.0f}' for x in r_eta)} | "
-                f"{' / '.join(f'{x:.0f}' for x in r_nu)} | "
-                f"{' / '.join(f'{x:.2f}' for x in e0)} → {' / '.join(f'{x:.2f}' for x in e1)} | {sorted(st)} |"
+                (
+                    kind,
+                    f"{rate} Hz",
+                    " / ".join(f"{x:.0f}" for x in r_eta),
+                    " / ".join(f"{x:.0f}" for x in r_nu),
+                    f"{' / '.join(f'{x:.2f}' for x in e0)} → {' / '.join(f'{x:.2f}' for x in e1)}",
+                    str(sorted(st)),
+                )
             )
-    return "\n".join(rows)
+    return markdown.table(header, rows)
 
 
 def qb_table(duration: float, grid: np.ndarray) -> str:
-    rows = [
-        "| disturbance | pose rate | nu_hat RMS, default q_b = 1 [mm/s, mm/s, mrad/s] | sized (S-17) "
-        "| best of grid (q_b per axis) | sized / best |",
-        "|---|---|---|---|---|---|",
-    ]
+    header = (
+        "disturbance",
+        "pose rate",
+        "nu_hat RMS, default q_b = 1 [mm/s, mm/s, mrad/s]",
+        "sized (S-17)",
+        "best of grid (q_b per axis)",
+        "sized / best",
+    )
+    rows = []
     for disturbance in ("paper_tenth", "paper"):
         truth = truth_of(disturbance, duration)
         m = truth.t >= AFTER
@@ -125,10 +138,16 @@ def qb_table(duration: float, grid: np.ndarray) -> str:
                 return " / ".join(f"{x:.3f}" for x in v)
 
             rows.append(
-                f"| {disturbance} | {rate} Hz | {fmt(default)} | {fmt(sized)} | {fmt(best)} "
-                f"({' / '.join(f'{q:.3g}' for q in best_q)}) | {' / '.join(f'{x:.2f}' for x in sized / best)} |"
+                (
+                    disturbance,
+                    f"{rate} Hz",
+                    fmt(default),
+                    fmt(sized),
+                    f"{fmt(best)} ({' / '.join(f'{q:.3g}' for q in best_q)})",
+                    " / ".join(f"{x:.2f}" for x in sized / best),
+                )
             )
-    return "\n".join(rows)
+    return markdown.table(header, rows)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from .. import _core, metrics
+from .. import _core, markdown, metrics
 from ..mission import MissionConfig
 from ..mission import run as run_mission
 from ..mission.config import from_dict
@@ -524,77 +524,101 @@ def goals(s: Study) -> list[dict[str, Any]]:
 
 
 def _goal_table(rows: list[dict[str, Any]]) -> str:
-    lines = ["| goal | measured | how measured | met |", "|---|---|---|---|"]
-    lines += [f"| {r['goal']} | {r['measured']} | {r['how']} | {'yes' if r['met'] else '**no**'} |" for r in rows]
-    return "\n".join(lines)
+    return markdown.table(
+        ("goal", "measured", "how measured", "met"),
+        [(r["goal"], r["measured"], r["how"], "yes" if r["met"] else "**no**") for r in rows],
+    )
 
 
 def _runs_table(s: Study) -> str:
-    lines = [
-        "| run | statuses | steady cross-track per leg [m] / planar RMS [m] | heading RMS [rad] | "
-        "max tau_demand / box | max command / limit |",
-        "|---|---|---|---|---|---|",
-    ]
+    rows = []
     for c in s.goal_runs + s.law_runs:
         f = c.figures
         err = ", ".join(f"{x:.3g}" for x in f["cross_track"]) if "cross_track" in f else f"{f['planar_rms']:.3g}"
         if c.scenario == "a" and not f["finished"]:
             err += " (not finished)"
-        st = ", ".join(f"{k} {v}" for k, v in c.status_counts.items())
         share = f"{f['command_share']:.3g}" if "command_share" in f else "—"
-        lines.append(f"| {c.label} | {st} | {err} | {f['heading_rms']:.3g} | {f['tau_demand_ratio']:.3g} | {share} |")
-    return "\n".join(lines)
+        rows.append((c.label, _statuses(c), err, f"{f['heading_rms']:.3g}", f"{f['tau_demand_ratio']:.3g}", share))
+    header = (
+        "run",
+        "statuses",
+        "steady cross-track per leg [m] / planar RMS [m]",
+        "heading RMS [rad]",
+        "max tau_demand / box",
+        "max command / limit",
+    )
+    return markdown.table(header, rows)
+
+
+def _statuses(c: Any) -> str:
+    return ", ".join(f"{k} {v}" for k, v in c.status_counts.items())
+
+
+def _slashed(values: Any, fmt: str = ".3g", scale: float = 1.0) -> str:
+    return " / ".join(f"{scale * x:{fmt}}" for x in values)
 
 
 def _wave_table(s: Study) -> str:
-    lines = [
-        "| scenario | estimator | tau wave-band power without / with the wave filter (x, y, psi) | "
-        "std(eta_measured - eta) [mm, mm, mrad] | expected [mm, mm, mrad] |",
-        "|---|---|---|---|---|",
-    ]
-    for r in s.wave_band:
-        lines.append(
-            f"| ({r['scenario']}) | {r['estimator']} | {' / '.join(f'{x:.3g}' for x in r['ratio'])} | "
-            f"{' / '.join(f'{1e3 * x:.2f}' for x in r['pose_wave_std'])} | "
-            f"{' / '.join(f'{1e3 * x:.2f}' for x in r['expected_std'])} |"
+    header = (
+        "scenario",
+        "estimator",
+        "tau wave-band power without / with the wave filter (x, y, psi)",
+        "std(eta_measured - eta) [mm, mm, mrad]",
+        "expected [mm, mm, mrad]",
+    )
+    rows = [
+        (
+            f"({r['scenario']})",
+            r["estimator"],
+            _slashed(r["ratio"]),
+            _slashed(r["pose_wave_std"], ".2f", 1e3),
+            _slashed(r["expected_std"], ".2f", 1e3),
         )
-    return "\n".join(lines)
+        for r in s.wave_band
+    ]
+    return markdown.table(header, rows)
 
 
 def _model_table(s: Study) -> str:
-    lines = ["| plant | estimator | tau RMS / full-state noise-free (x, y, psi) |", "|---|---|---|"]
-    for r in s.model_error:
-        lines.append(f"| {r['plant']} | {r['estimator']} | {' / '.join(f'{x:.3g}' for x in r['ratio'])} |")
-    return "\n".join(lines)
+    return markdown.table(
+        ("plant", "estimator", "tau RMS / full-state noise-free (x, y, psi)"),
+        [(r["plant"], r["estimator"], _slashed(r["ratio"])) for r in s.model_error],
+    )
 
 
 def _wave_model_table(s: Study) -> str:
-    lines = ["| estimator | wave model | steady cross-track per leg [m] | heading RMS [rad] |", "|---|---|---|---|"]
-    for r in s.wave_model:
-        lines.append(
-            f"| {r['estimator']} | {r['wave_model']} | {', '.join(f'{x:.3g}' for x in r['cross_track'])} | "
-            f"{r['heading_rms']:.3g} |"
-        )
-    return "\n".join(lines)
+    return markdown.table(
+        ("estimator", "wave model", "steady cross-track per leg [m]", "heading RMS [rad]"),
+        [
+            (
+                r["estimator"],
+                r["wave_model"],
+                ", ".join(f"{x:.3g}" for x in r["cross_track"]),
+                f"{r['heading_rms']:.3g}",
+            )
+            for r in s.wave_model
+        ],
+    )
 
 
 def _box_text(s: Study) -> str:
     goal, lab = disturbance_share(0.1), disturbance_share(LAB_SCALE)
-    lines = [
-        f"Peak of abs(d) over 300 s as a share of the tau box [8, 3, 2]: (50)/10 "
-        f"{' / '.join(f'{x:.2f}' for x in goal)}, (50)/50 {' / '.join(f'{x:.2f}' for x in lab)} (x, y, psi).",
-        "",
-        "| run | statuses | planar RMS [m] | heading RMS [rad] | max tau_demand / box | max command / limit |",
-        "|---|---|---|---|---|---|",
-    ]
-    for c in s.lab_ellipse:
-        f = c.figures
-        st = ", ".join(f"{k} {v}" for k, v in c.status_counts.items())
-        lines.append(
-            f"| {c.label} | {st} | {f['planar_rms']:.3g} | {f['heading_rms']:.3g} | "
-            f"{f['tau_demand_ratio']:.3g} | {f['command_share']:.3g} |"
+    header = ("run", "statuses", "planar RMS [m]", "heading RMS [rad]", "max tau_demand / box", "max command / limit")
+    rows = [
+        (
+            c.label,
+            _statuses(c),
+            f"{c.figures['planar_rms']:.3g}",
+            f"{c.figures['heading_rms']:.3g}",
+            f"{c.figures['tau_demand_ratio']:.3g}",
+            f"{c.figures['command_share']:.3g}",
         )
-    return "\n".join(lines)
+        for c in s.lab_ellipse
+    ]
+    return (
+        f"Peak of abs(d) over 300 s as a share of the tau box [8, 3, 2]: (50)/10 "
+        f"{_slashed(goal, '.2f')}, (50)/50 {_slashed(lab, '.2f')} (x, y, psi).\n\n" + markdown.table(header, rows)
+    )
 
 
 def _figure(s: Study, out: pathlib.Path) -> None:

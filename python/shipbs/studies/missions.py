@@ -10,7 +10,7 @@ import pathlib
 
 import numpy as np
 
-from .. import _core, mission
+from .. import _core, markdown, mission
 from ..mission.config import from_dict
 
 # The goal mission, as examples/missions/route_current_alos.toml (a test keeps them equal).
@@ -51,16 +51,18 @@ def _guidance_comparison(out: pathlib.Path) -> tuple[str, dict]:
     results = {m: mission.run(goal_config(method=m)) for m in ("los", "ilos", "alos")}
     V, U, delta = 0.05, 0.15, 1.0
     crab = delta * (V / U) / math.sqrt(1 - (V / U) ** 2)
-    rows = [
-        "| guidance | steady cross-track, legs 1-4 [m] | statuses | max abs(tau) [N, N, N m] |",
-        "|---|---|---|---|",
-    ]
-    for m, r in results.items():
-        st = ", ".join(f"{k} {v}" for k, v in r.metrics["status_counts"].items())
-        rows.append(
-            f"| {m.upper()} | {', '.join(f'{x:.2g}' for x in r.metrics['steady_cross_track'])} | {st} | "
-            f"{', '.join(f'{x:.2f}' for x in r.metrics['tau_abs_max'])} |"
-        )
+    rows = markdown.table(
+        ("guidance", "steady cross-track, legs 1-4 [m]", "statuses", "max abs(tau) [N, N, N m]"),
+        [
+            (
+                m.upper(),
+                ", ".join(f"{x:.2g}" for x in r.metrics["steady_cross_track"]),
+                ", ".join(f"{k} {v}" for k, v in r.metrics["status_counts"].items()),
+                ", ".join(f"{x:.2f}" for x in r.metrics["tau_abs_max"]),
+            )
+            for m, r in results.items()
+        ],
+    )
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
     w = results["los"].config.waypoints
     assert w is not None
@@ -84,15 +86,12 @@ def _guidance_comparison(out: pathlib.Path) -> tuple[str, dict]:
     fig.savefig(out / "missions_guidance.png", dpi=110)
     plt.close(fig)
     results["alos"].save(out / "goal_alos")
-    text = f"LOS crab offset by hand, Delta (V/U) / sqrt(1 - (V/U)^2) = {crab:.4f} m.\n\n" + "\n".join(rows)
+    text = f"LOS crab offset by hand, Delta (V/U) / sqrt(1 - (V/U)^2) = {crab:.4f} m.\n\n" + rows
     return text, results
 
 
 def _controllers() -> str:
-    rows = [
-        "| controller | mode | statuses | max abs(tau) within [8, 2.5, 2] | steady cross-track max [m] |",
-        "|---|---|---|---|---|",
-    ]
+    rows = []
     cases = [("trajectory", c, "auto") for c in CONTROLLERS]
     cases += [("path_following", c, p) for p in ("measured", "virtual_target") for c in CONTROLLERS]
     for mode, c, position in cases:
@@ -105,8 +104,9 @@ def _controllers() -> str:
         within = bool(np.all(np.abs(r.arrays["tau"]) <= LIMITS + 1e-12))
         xte = max(m["steady_cross_track"]) if np.all(np.isfinite(m["steady_cross_track"])) else float("nan")
         label = mode if mode == "trajectory" else f"{mode} ({position})"
-        rows.append(f"| {c} | {label} | {st} | {'yes' if within else 'no'} | {xte:.2g} |")
-    return "\n".join(rows)
+        rows.append((c, label, st, "yes" if within else "no", f"{xte:.2g}"))
+    header = ("controller", "mode", "statuses", "max abs(tau) within [8, 2.5, 2]", "steady cross-track max [m]")
+    return markdown.table(header, rows)
 
 
 def _waves(out: pathlib.Path, quick: bool) -> str:
@@ -117,11 +117,16 @@ def _waves(out: pathlib.Path, quick: bool) -> str:
     from scipy import signal  # type: ignore[import-untyped]
 
     Hs, w0, scale, h = 2.5, 0.6, 70.0, 0.02
-    rows = [
-        "| spectrum | w0 model [rad/s] | measured peak [rad/s] | S_max [m^2 s] | measured peak PSD | "
-        "H_s model [m] | measured 4 std [m] |",
-        "|---|---|---|---|---|---|---|",
-    ]
+    header = (
+        "spectrum",
+        "w0 model [rad/s]",
+        "measured peak [rad/s]",
+        "S_max [m^2 s]",
+        "measured peak PSD",
+        "H_s model [m]",
+        "measured 4 std [m]",
+    )
+    rows = []
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in ("pierson_moskowitz", "jonswap"):
         waves = _core.WaveMotionParams(spectrum=kind, significant_height=Hs, peak_frequency=w0, scale=scale)
@@ -134,8 +139,15 @@ def _waves(out: pathlib.Path, quick: bool) -> str:
         ax.plot(om, S, lw=1, label=f"{kind}: lambda-model, measured")
         ax.plot(grid, target, lw=0.8, ls="--", label=f"{kind}: spectrum (scaled)")
         rows.append(
-            f"| {kind} | {ms['peak_frequency']:.3f} | {om[np.argmax(S)]:.3f} | {ms['sigma'] ** 2:.3g} | "
-            f"{S.max():.3g} | {ms['significant_height']:.4f} | {4 * y.std():.4f} |"
+            (
+                kind,
+                f"{ms['peak_frequency']:.3f}",
+                f"{om[np.argmax(S)]:.3f}",
+                f"{ms['sigma'] ** 2:.3g}",
+                f"{S.max():.3g}",
+                f"{ms['significant_height']:.4f}",
+                f"{4 * y.std():.4f}",
+            )
         )
     ax.set_xlim(0, 15)
     ax.set_xlabel("omega [rad/s] (model scale)")
@@ -145,7 +157,7 @@ def _waves(out: pathlib.Path, quick: bool) -> str:
     fig.tight_layout()
     fig.savefig(out / "missions_waves.png", dpi=110)
     plt.close(fig)
-    return "\n".join(rows)
+    return markdown.table(header, rows)
 
 
 def run(out_dir: pathlib.Path, quick: bool = False) -> str:

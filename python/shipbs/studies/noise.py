@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import _core
+from .. import _core, markdown
 from ..metrics import ssa
 from ..scenario import Gains, Scenario, paper_scenario
 from ..simulation import simulate
@@ -212,16 +212,16 @@ def run(out_dir: Path, quick: bool = False) -> str:
     for label, ctrl, gains in options:
         table[label] = [metrics(_run(ctrl, gains(s), s, duration)) for s in sigmas]
     _sweep_figure(out_dir / "noise_sweep.png", sigmas, table)
-    md += [
-        "| law | σ | τ RMS | mean abs(dτ/dt) [N/s] | true max abs(η − η_d) | planar RMS [m] |",
-        "|---|---|---|---|---|---|",
-    ]
-    for label, ms in table.items():
-        for s, m in zip(sigmas, ms):
-            md.append(
-                f"| {label} | {s:g} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | "
-                f"{m['planar_rms']:.3g} |"
-            )
+    md.append(
+        markdown.table(
+            ("law", "σ", "τ RMS", "mean abs(dτ/dt) [N/s]", "true max abs(η − η_d)", "planar RMS [m]"),
+            [
+                (label, f"{s:g}", _v(m["tau_rms"]), _v(m["tau_rate"]), _v(m["max_error"]), f"{m['planar_rms']:.3g}")
+                for label, ms in table.items()
+                for s, m in zip(sigmas, ms)
+            ],
+        )
+    )
     md += ["", "![noise sweep](noise_sweep.png)", ""]
 
     # noise-free transient
@@ -239,11 +239,15 @@ def run(out_dir: Path, quick: bool = False) -> str:
         for label, g in _rejected():
             points[label] = metrics(_run("nonsingular", g, s, duration))
     _pareto_figure(out_dir / "noise_pareto.png", points, s)
-    md += ["| option (σ = 1e-3) | τ RMS | mean abs(dτ/dt) | true max error | planar RMS |", "|---|---|---|---|---|"]
-    for label, m in points.items():
-        md.append(
-            f"| {label} | {_v(m['tau_rms'])} | {_v(m['tau_rate'])} | {_v(m['max_error'])} | {m['planar_rms']:.3g} |"
+    md.append(
+        markdown.table(
+            ("option (σ = 1e-3)", "τ RMS", "mean abs(dτ/dt)", "true max error", "planar RMS"),
+            [
+                (label, _v(m["tau_rms"]), _v(m["tau_rate"]), _v(m["max_error"]), f"{m['planar_rms']:.3g}")
+                for label, m in points.items()
+            ],
         )
+    )
     md += ["", "![Pareto](noise_pareto.png)", ""]
 
     # goal table of the preset on the robustness cases
@@ -269,13 +273,17 @@ def goal_table(duration: float, quick: bool = False) -> list[str]:
     presets: list[tuple[str, Callable[[float], Gains]]] = [("", Gains.robust)]
     if not quick:
         presets.append((" (previous preset)", previous_preset))
-    lines = [
-        (
-            "| case | τ RMS / noise-free | mean abs(dτ/dt) / traditional's | max error / singular's | "
-            "planar RMS [m] | noise-free max error after 20 s | position < 1 cm by [s] | peak abs(τ) after 5 s |"
-        ),
-        "|---|---|---|---|---|---|---|---|",
-    ]
+    header = (
+        "case",
+        "τ RMS / noise-free",
+        "mean abs(dτ/dt) / traditional's",
+        "max error / singular's",
+        "planar RMS [m]",
+        "noise-free max error after 20 s",
+        "position < 1 cm by [s]",
+        "peak abs(τ) after 5 s",
+    )
+    rows = []
     for name, scen, plant, sigma in cases:
         trad = metrics(_run("traditional", Gains(), sigma, duration, scen, plant))
         sing = metrics(_run("singular", Gains(), sigma, duration, scen, plant))
@@ -283,13 +291,20 @@ def goal_table(duration: float, quick: bool = False) -> list[str]:
             gains = preset(sigma)
             noisy = metrics(_run("nonsingular", gains, sigma, duration, scen, plant))
             clean = metrics(_run("nonsingular", gains, 0.0, duration, scen, plant))
-            lines.append(
-                f"| {name}{suffix} | {_v(noisy['tau_rms'] / clean['tau_rms'], '{:.2f}')} | "
-                f"{_v(noisy['tau_rate'] / trad['tau_rate'], '{:.2f}')} | "
-                f"{_v(noisy['max_error'] / sing['max_error'], '{:.2f}')} | {noisy['planar_rms']:.3g} | "
-                f"{_v(clean['max_error'])} | {clean['t_1cm']:.3g} | {_v(clean['peak_tau_after_5'])} |"
+            rows.append(
+                (
+                    f"{name}{suffix}",
+                    _v(noisy["tau_rms"] / clean["tau_rms"], "{:.2f}"),
+                    _v(noisy["tau_rate"] / trad["tau_rate"], "{:.2f}"),
+                    _v(noisy["max_error"] / sing["max_error"], "{:.2f}"),
+                    f"{noisy['planar_rms']:.3g}",
+                    _v(clean["max_error"]),
+                    f"{clean['t_1cm']:.3g}",
+                    _v(clean["peak_tau_after_5"]),
+                )
             )
-    lines += [
+    lines = [
+        markdown.table(header, rows),
         "",
         (
             "Goals (at σ = 1e-3): τ RMS ratio ≤ 1.2, dτ/dt ratio ≤ 2, error ratio ≤ 1, planar RMS ≤ 1.5e-3 m, "

@@ -11,13 +11,12 @@ run(out_dir, quick) writes the figures and returns the Markdown section.
 from __future__ import annotations
 
 import pathlib
-from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import metrics
+from .. import markdown, metrics
 from .._core import VesselModel
 from ..paper.figures import _save
 from ..scenario import Gains, Scenario
@@ -229,12 +228,6 @@ def detail_rows(res: dict[Any, Any]) -> list[tuple[str, ...]]:
     return rows
 
 
-def _table(header: tuple[str, ...], rows: Sequence[tuple[str, ...]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(lines)
-
-
 def plot_estimates(res: dict[Any, Any], path: pathlib.Path, window: tuple[float, float]) -> None:
     fig = Figure(figsize=(9, 6))
     fig.subplots_adjust(left=0.09, right=0.98, bottom=0.08, top=0.93, hspace=0.3, wspace=0.25)
@@ -288,8 +281,8 @@ def run(out_dir: pathlib.Path, quick: bool = False) -> str:
     res = run_all(duration)
     plot_estimates(res, out_dir / "sensing_estimates.png", (20.0, 40.0) if quick else (100.0, 160.0))
     plot_dropout(res, out_dir / "sensing_dropout.png")
-    goals = _table(("goal", "estimator", "measured", "met"), goal_rows(res))
-    details = _table(
+    goals = markdown.table(("goal", "estimator", "measured", "met"), goal_rows(res))
+    details = markdown.table(
         (
             "run",
             "estimator",
