@@ -13,6 +13,7 @@ import os
 import signal
 import tempfile
 import threading
+import tomllib
 from pathlib import Path
 from typing import IO, Iterator, Union
 
@@ -106,3 +107,22 @@ def check_writable_file(path: PathLike, option: str) -> Path:
             f"{option} {str(p)!r}: directory {str(parent)!r} is not writable ({e.strerror or e})"
         ) from None
     return p
+
+
+def read_toml(path: PathLike, what: str, error: type[ValueError] = ValueError) -> dict:
+    """A TOML file's table. Every way it can fail is one `error` naming the file: missing, a
+    directory, unreadable, not UTF-8, not TOML. `what` names the kind of file ("mission file")."""
+    p = Path(path)
+    try:
+        with p.open("rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError:
+        raise error(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise error(f"{p} is a directory, not a {what}") from None
+    except OSError as e:
+        raise error(f"{p}: cannot be read ({e.strerror or e})") from None
+    except UnicodeDecodeError as e:
+        raise error(f"{p}: not UTF-8 text, not a {what} ({e.reason} at byte {e.start})") from None
+    except tomllib.TOMLDecodeError as e:
+        raise error(f"{p}: not valid TOML: {e}") from None

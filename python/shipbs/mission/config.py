@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import pathlib
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -13,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from ..files import read_toml
 
 MODES = ("trajectory", "path_following", "setpoints")
 TRAJECTORIES = ("route", "paper")
@@ -289,19 +289,7 @@ def _controller_section(c: dict[str, Any]) -> None:
 def load(path: str | pathlib.Path) -> MissionConfig:
     """Reads and validates a mission file."""
     p = pathlib.Path(path)
-    try:
-        with p.open("rb") as f:
-            raw = tomllib.load(f)
-    except FileNotFoundError:
-        raise ValueError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise ValueError(f"{p} is a directory, not a mission file") from None
-    except OSError as e:
-        raise ValueError(f"{p}: cannot be read ({e.strerror or e})") from None
-    except UnicodeDecodeError as e:
-        raise ValueError(f"{p}: not UTF-8 text, not a mission file ({e.reason} at byte {e.start})") from None
-    except tomllib.TOMLDecodeError as e:
-        raise ValueError(f"{p}: not valid TOML: {e}") from e
+    raw = read_toml(p, "mission file")
     try:
         return from_dict(raw, p)
     except (TypeError, ValueError) as e:

@@ -18,12 +18,12 @@ Instead of [grid]/[random], [[runs]] tables list the runs one by one. Errors nam
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 from typing import Any, Optional
 
 from .. import _core
 from ..actuators import lab_scenario
+from ..files import read_toml
 from ..metrics import metric_names
 from ..scenario import paper_scenario
 from .fields import CHOICES, INTEGER_FIELDS, check_value
@@ -171,17 +171,7 @@ def _check_random(name: str, spec: Any) -> None:
 def load(path: Any, max_runs: Optional[int] = None) -> tuple[dict, dict]:
     """parse() of a TOML file; ConfigError names the file."""
     path = Path(path)
-    try:
-        with open(path, "rb") as f:
-            doc = tomllib.load(f)
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise ConfigError(f"{path} is a directory, not a TOML file") from None
-    except OSError as e:
-        raise ConfigError(f"{path}: cannot be read ({e.strerror or e})") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-        raise ConfigError(f"{path}: not valid TOML: {e}") from None
+    doc = read_toml(path, "TOML file", ConfigError)
     try:
         return parse(doc, max_runs)
     except ConfigError as e:
