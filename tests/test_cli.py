@@ -48,7 +48,7 @@ def mistakes(tmp_path, config):
         (["run", "--save", str(tmp_path / "sub.npz")], ["--save", "sub.npz", "directory"]),
         (["sweep", str(config), "--out", str(a_file)], ["--out", str(a_file), "not a directory"]),
         (["sweep", str(tmp_path), "--out", out], [str(tmp_path), "is a directory"]),
-        (["sweep", str(binary), "--out", out], [str(binary), "not valid TOML"]),
+        (["sweep", str(binary), "--out", out], [str(binary), "not UTF-8"]),
         (["sweep", str(tmp_path / "missing.toml"), "--out", out], ["missing.toml", "no such file"]),
         (["sweep", str(config), "--out", out, "--workers", "0"], ["--workers", "'0'"]),
         (["sweep", str(config), "--out", out, "--max-runs", "-5"], ["--max-runs", "'-5'"]),
