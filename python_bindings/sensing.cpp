@@ -52,7 +52,13 @@ void bind_sensing(py::module_& m) {
         "ValueError naming the field if the sensor does not fit the control period dt (rates must divide\n"
         "1/dt) or the estimator's parameters are invalid for the model.");
 
-    py::class_<Sensor>(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).")
+    // The registered channels (sensing/sensor_channels.hpp): {name: on by default}, in list order.
+    py::dict channels;
+    for (const SensorChannelInfo& c : kSensorChannels) channels[c.name] = c.enabled;
+    m.attr("SENSOR_CHANNELS") = channels;
+
+    py::class_<Sensor> sensor(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).");
+    sensor
         .def(py::init([](const SensingConfig& c, double dt) { return std::make_unique<Sensor>(c.sensor, dt); }),
              py::arg("config"), py::arg("dt"))
         .def("reset", &Sensor::reset, "Forget the history and reseed.")
@@ -66,9 +72,16 @@ void bind_sensing(py::module_& m) {
                                       static_cast<int>(st));
             },
             py::arg("k"), py::arg("eta"), py::arg("nu"),
-            "Samples at control step k of the true state: (eta or None, nu or None, status).")
-        .def_property_readonly("pose_period", &Sensor::pose_period)
-        .def_property_readonly("velocity_period", &Sensor::velocity_period);
+            "Samples at control step k of the true state: (eta or None, nu or None, status).");
+    // <channel>_period: control samples between two samples of each registered channel.
+    for (std::size_t i = 0; i < kSensorChannelCount; ++i) {
+        const auto channel = static_cast<SensorChannel>(i);
+        sensor.def_property_readonly(
+            (std::string(kSensorChannels[i].name) + "_period").c_str(),
+            [channel](const Sensor& s) { return s.period(channel); },
+            (std::string("Control samples between two samples of the ") + kSensorChannels[i].name + " channel.")
+                .c_str());
+    }
 
     py::class_<StateEstimator>(m, "StateEstimator", "EKF or passive observer (see make_estimator).")
         .def_property_readonly("kind", [](const StateEstimator& e) { return std::string(to_string(e.kind())); })

@@ -4,7 +4,8 @@ state estimator ("ekf" or "passive_observer") in front of the controller (docs/s
     simulate(sc, "nonsingular", sensor={"pose": {"rate": 50, "noise_std": 1e-3}}, estimator="ekf")
 
 ``sensor`` is a dict {"pose": channel, "velocity": channel or None, "wrap_heading": bool,
-"seed": int}; a channel is {"rate": Hz (0: every control sample), "noise_std", "bias"
+"seed": int} (a key per registered channel, CHANNELS; one on by default is on unless given
+None, the others are off unless given); a channel is {"rate": Hz (0: every control sample), "noise_std", "bias"
 (scalars or length 3), "delay": control samples, "dropout": {"period", "start", "duration",
 "rate"}}; without a "seed" the sensor's is derived from the run's seed. ``estimator`` is a name
 or {"kind": name, **parameters}: the EKF's q_eta, q_nu, q_b, r_eta, r_nu, p0_eta, p0_nu, p0_b,
@@ -30,6 +31,8 @@ ESTIMATORS: tuple[str, ...] = _core.ESTIMATORS  # to_string(EstimatorKind) of th
 DEFAULTS: dict[str, dict[str, np.ndarray]] = _core.estimator_defaults()
 # The EstimatorConfig field that holds each estimator's parameters ("passive_observer": "observer").
 FIELDS: dict[str, str] = _core.ESTIMATOR_FIELDS
+# The registered sensor channels (sensing/sensor_channels.hpp): {name: on by default}, in order.
+CHANNELS: dict[str, bool] = _core.SENSOR_CHANNELS
 _CHANNEL_KEYS = ("rate", "noise_std", "bias", "delay", "dropout")
 _DROPOUT_KEYS = ("period", "start", "duration", "rate")
 
@@ -129,7 +132,7 @@ def sensing_config(
     """The checked C++ SensingConfig of a run (ValueError naming a bad field). With ``sea``
     (the run's wave motion) the estimators' wave model is the sea's where the user left it
     unset (wave_model_from_sea)."""
-    spec = _keys(sensor if sensor is not None else {"pose": {}}, ("pose", "velocity", "wrap_heading", "seed"), "sensor")
+    spec = _keys(sensor if sensor is not None else {"pose": {}}, (*CHANNELS, "wrap_heading", "seed"), "sensor")
     # Without a seed of its own the sensor's is derived from the run's (docs/monte_carlo.md).
     seed = spec.get("seed", _core.DERIVED_SEED)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
@@ -142,8 +145,8 @@ def sensing_config(
         raise TypeError(f"sensor.wrap_heading must be True or False, got {wrap!r}")
     c = _core.SensingConfig(enabled=True, kind=kind, wrap_heading=bool(wrap))
     c.sensor.seed = int(seed)
-    _channel(spec.get("pose", {}), "pose", c.sensor.pose)
-    _channel(spec.get("velocity"), "velocity", c.sensor.velocity)
+    for name, on_by_default in CHANNELS.items():  # a channel on by default is on unless given None
+        _channel(spec.get(name, {} if on_by_default else None), name, getattr(c.sensor, name))
     given = set(estimator) - {"kind"} if isinstance(estimator, Mapping) else set()
     params.update({k: v for k, v in wave_model_from_sea(sea).items() if k not in given})
     for estimator_kind, defaults in DEFAULTS.items():

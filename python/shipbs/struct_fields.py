@@ -32,7 +32,8 @@ ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
 # is the run's).
 WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}
 # Position-only sensing (shipbs.sensing): any of these puts a pose sensor and an estimator in
-# front of the controller. The pose channel's fields (SensorChannelParams) and each
+# front of the controller. Each registered channel's fields (SensorChannelParams) as
+# <channel>_* (pose_rate, velocity_rate; a channel off by default is on once one is given) and each
 # registered estimator's, prefixed by its EstimatorConfig field (ExtendedKalmanFilterParams
 # as ekf_*, PassiveObserverParams as observer_*).
 _ESTIMATOR_CONFIG = _core.SensingConfig().estimator
@@ -41,7 +42,12 @@ ESTIMATOR_PARAMS: dict[str, type] = {
     kind: type(getattr(_ESTIMATOR_CONFIG, field)) for kind, field in _core.ESTIMATOR_FIELDS.items()
 }
 SENSING_STRUCT_FIELDS = {
-    **{f"pose_{k}": v for k, v in struct_leaves(_core.SensorChannelParams).items() if k != "enabled"},
+    **{
+        f"{channel}_{k}": v
+        for channel in _core.SENSOR_CHANNELS
+        for k, v in struct_leaves(_core.SensorChannelParams).items()
+        if k != "enabled"
+    },
     **{
         f"{_core.ESTIMATOR_FIELDS[kind]}_{k}": v
         for kind, struct in ESTIMATOR_PARAMS.items()

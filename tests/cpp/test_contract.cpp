@@ -246,6 +246,56 @@ struct EstimatorSlot {
     static auto digest(const Component&, const Output& o) { return digest_of(o.eta_hat, o.nu_hat, o.d_hat); }
 };
 
+// The sensor with every registered channel on (sensing/sensor_channels.hpp): the first at every
+// sample, the others at 50 Hz, each with noise, bias, delay and random dropouts, so that every
+// draw of the two streams is in the digest.
+struct SensorSlot {
+    using Component = Sensor;
+    using Output = Measurement;
+    static const char* name() { return "Sensor"; }
+    static Component make() {
+        SensorParams p;
+        p.seed = 7;
+        int channel = 0;
+        FieldsOf<SensorParams>::visit([&](const char*, auto member, const char*) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(p.*member)>, SensorChannelParams>) {
+                SensorChannelParams& c = p.*member;
+                c.enabled = true;
+                c.rate = channel++ == 0 ? 0.0 : 50.0;
+                c.noise_std = Vec3(1e-3, 2e-3, 3e-3);
+                c.bias = Vec3(0.01, 0.0, -0.02);
+                c.delay = 3;
+                c.dropout.rate = 20.0;
+                c.dropout.duration = 0.01;
+            }
+        });
+        return Component(p, kH);
+    }
+    static void reset(Component& c) noexcept { c.reset(); }
+    static VesselState state(int k) noexcept {
+        const ControlInput in = control_input(k);
+        return VesselState{in.eta + Vec3(0, 0, 4.0), in.nu};  // psi beyond pi: the wrap acts
+    }
+    static Status step(Component& c, int k, Output& out, double h = kH) noexcept {
+        (void)h;  // its period is fixed at construction
+        return c.sample(static_cast<std::size_t>(k), state(k), out);
+    }
+    static Status step_bad(Component& c, int k, Output& out) noexcept {
+        VesselState x = state(k);
+        x.nu[2] = kNaN;
+        return c.sample(static_cast<std::size_t>(k), x, out);
+    }
+    // A channel's value is read only with its flag (between samples it is whatever it was).
+    static auto digest(const Component&, const Output& o) {
+        return digest_of(
+#define SHIPBS_SENSOR_CHANNEL_DIGEST(member, value, measured, on, wrapped, dropped, doc) \
+    o.has_##member ? o.value : Vec3(Vec3::Zero()), static_cast<double>(o.has_##member),
+            SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_DIGEST)
+#undef SHIPBS_SENSOR_CHANNEL_DIGEST
+                0.0);
+    }
+};
+
 // ---- the contract -------------------------------------------------------------------------
 
 template <class Slot, class = void>
@@ -389,6 +439,7 @@ TEST_CASE("the real-time contract holds for every component") {
     check_contract<EstimatorSlot<EstimatorKind::Kind>>();
     SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CONTRACT)
 #undef SHIPBS_ESTIMATOR_CONTRACT
+    check_contract<SensorSlot>();
 }
 
 TEST_CASE("every parameter check names the field of a NaN") {
@@ -406,11 +457,16 @@ TEST_CASE("every parameter check names the field of a NaN") {
     check_every_nan_is_named<OceanCurrentParams>("OceanCurrentParams", [](const auto& p) { return check(p); });
     check_every_nan_is_named<WaveMotionParams>("WaveMotionParams", [](const auto& p) { return check(p); });
     check_every_nan_is_named<WaveDriftParams>("WaveDriftParams", [](const auto& p) { return check(p); });
-    check_every_nan_is_named<SensorChannelParams>("SensorChannelParams", [](const auto& p) {
-        SensorParams s;
-        s.pose = p;
-        return check(s, kH);
+#define SHIPBS_SENSOR_CHANNEL_NAN(member, value, measured, on, wrapped, dropped, doc)           \
+    check_every_nan_is_named<SensorChannelParams>("SensorParams::" #member, [](const auto& p) { \
+        SensorParams s;                                                                         \
+        s.member = p;                                                                           \
+        const ParameterCheck c = check(s, kH);                                                  \
+        CHECK((c.ok() || c.parameter.rfind(#member ".", 0) == 0));                              \
+        return c;                                                                               \
     });
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_NAN)
+#undef SHIPBS_SENSOR_CHANNEL_NAN
     check_every_nan_is_named<ExtendedKalmanFilterParams>("ExtendedKalmanFilterParams",
                                                          [](const auto& p) { return check(p); });
     check_every_nan_is_named<PassiveObserverParams>("PassiveObserverParams",

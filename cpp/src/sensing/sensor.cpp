@@ -51,9 +51,18 @@ static void check_channel(ParameterCheck& c, const std::string& name, const Sens
 ParameterCheck check(const SensorParams& p, double dt) {
     ParameterCheck c;
     detail::require_positive(c, "dt", dt);
-    check_channel(c, "pose", p.pose, dt);
-    check_channel(c, "velocity", p.velocity, dt);
+#define SHIPBS_CHECK_SENSOR_CHANNEL(member, value, measured, on, wrapped, dropped, doc) \
+    check_channel(c, #member, p.member, dt);
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_CHECK_SENSOR_CHANNEL)
+#undef SHIPBS_CHECK_SENSOR_CHANNEL
     return c;
+}
+
+static constexpr std::size_t index(SensorChannel c) { return static_cast<std::size_t>(c); }
+
+// The heading as a compass reports it: component `i` of v wrapped by ssa (i < 0: none).
+static void wrap_component(Vec3& v, int i) noexcept {
+    if (i >= 0) v[i] = ssa(v[i]);
 }
 
 static int period_of(const SensorChannelParams& p, double dt) {
@@ -62,10 +71,11 @@ static int period_of(const SensorChannelParams& p, double dt) {
 
 Sensor::Sensor(const SensorParams& params, double dt) : params_(params), dt_(dt) {
     check(params, dt).throw_if_invalid();
-    pose_.p = params.pose;
-    velocity_.p = params.velocity;
-    pose_.period = period_of(params.pose, dt);
-    velocity_.period = period_of(params.velocity, dt);
+#define SHIPBS_SENSOR_CHANNEL_SETUP(member, value, measured, on, wrapped, dropped, doc) \
+    channels_[index(SensorChannel::member)].p = params.member;
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SETUP)
+#undef SHIPBS_SENSOR_CHANNEL_SETUP
+    for (Channel& c : channels_) c.period = period_of(c.p, dt);
     reset();
 }
 
@@ -75,7 +85,7 @@ void Sensor::reset() noexcept {
     dropout_rng_.seed(stream_seed(params_.seed, RandomStream::SensorDropouts));
     normal_.reset();
     uniform_.reset();
-    pose_.random_burst_end = velocity_.random_burst_end = 0;
+    for (Channel& c : channels_) c.random_burst_end = 0;
 }
 
 bool Sensor::in_dropout(Channel& c, std::size_t k) noexcept {
@@ -116,12 +126,33 @@ Sensor::Reading Sensor::read(Channel& c, std::size_t k, const Vec3& truth, Vec3&
 }
 
 Status Sensor::sample(std::size_t k, const VesselState& x, Measurement& out) noexcept {
-    const Reading pose = read(pose_, k, x.eta, out.eta);
-    const Reading velocity = read(velocity_, k, x.nu, out.nu);
-    out.has_pose = pose == Reading::Sample;
-    out.has_velocity = velocity == Reading::Sample;
-    if (out.has_pose && params_.wrap_heading) out.eta[2] = ssa(out.eta[2]);
-    return pose == Reading::Dropped ? Status::PoseDropout : Status::Ok;
+    // What each channel measures of x; a non-finite one changes nothing (no history, no draw).
+    std::array<Vec3, kSensorChannelCount> truth;
+    bool finite = true;
+#define SHIPBS_SENSOR_CHANNEL_TRUTH(member, value, measured, on, wrapped, dropped, doc) \
+    truth[index(SensorChannel::member)] = (measured);                                   \
+    finite = finite && (!params_.member.enabled || truth[index(SensorChannel::member)].allFinite());
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_TRUTH)
+#undef SHIPBS_SENSOR_CHANNEL_TRUTH
+    if (!finite) {
+#define SHIPBS_SENSOR_CHANNEL_NONE(member, value, measured, on, wrapped, dropped, doc) out.has_##member = false;
+        SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_NONE)
+#undef SHIPBS_SENSOR_CHANNEL_NONE
+        return Status::NonFiniteInput;
+    }
+    // The channels in list order: the draws from the shared streams keep that order.
+    Status status = Status::Ok;
+#define SHIPBS_SENSOR_CHANNEL_READ(member, value, measured, on, wrapped, dropped, doc)     \
+    {                                                                                      \
+        const std::size_t i = index(SensorChannel::member);                                \
+        const Reading reading = read(channels_[i], k, truth[i], out.value);                \
+        out.has_##member = reading == Reading::Sample;                                     \
+        if (out.has_##member && params_.wrap_heading) wrap_component(out.value, wrapped);  \
+        if (reading == Reading::Dropped && status == Status::Ok) status = Status::dropped; \
+    }
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_READ)
+#undef SHIPBS_SENSOR_CHANNEL_READ
+    return status;
 }
 
 }  // namespace shipbs

@@ -67,8 +67,9 @@ SECTIONS: dict[str, dict[str, Any]] = {
     "wave_drift": {k: v for k, v in _defaults(_core.WaveDriftParams).items() if k != "duration"},
     "sensors": {"noise_eta_std": 0.0, "noise_nu_std": 0.0, "seed": 0, "velocity_through_water": False},
     # A sensor and state estimator in front of the controller (docs/sensing.md; the keys of
-    # shipbs.simulate's sensor= and estimator=); none by default: [sensors] full-state noise.
-    "sensor": {"pose": None, "velocity": None, "wrap_heading": True, "seed": None},
+    # shipbs.simulate's sensor= and estimator=: a [sensor.<channel>] table per registered
+    # channel); none by default: [sensors] full-state noise.
+    "sensor": {**{name: None for name in _core.SENSOR_CHANNELS}, "wrap_heading": True, "seed": None},
     "estimator": {
         "kind": None,
         **{k: None for k in sorted({k for d in _core.estimator_defaults().values() for k in d})},

@@ -409,9 +409,8 @@ def _sensing(cfg: MissionConfig) -> dict[str, Any]:
         return {}
     if sensor["pose"] is None:
         raise ValueError("estimator.kind needs a sensor: give [sensor] with at least sensor.pose")
-    spec: dict[str, Any] = {"pose": dict(sensor["pose"]), "wrap_heading": bool(sensor["wrap_heading"])}
-    if sensor["velocity"] is not None:
-        spec["velocity"] = dict(sensor["velocity"])
+    spec: dict[str, Any] = {name: dict(sensor[name]) for name in _core.SENSOR_CHANNELS if sensor[name] is not None}
+    spec["wrap_heading"] = bool(sensor["wrap_heading"])
     if sensor["seed"] is not None:
         spec["seed"] = int(sensor["seed"])
     kind = estimator["kind"] or "ekf"

@@ -309,13 +309,15 @@ def _guidance(reference: Any, changes: dict[str, Any]) -> _core.PathFollowingRef
 
 def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
     """simulate()'s sensor and estimator from the flat sweep fields."""
-    pose: dict[str, Any] = {}
+    sensor: dict[str, dict[str, Any]] = {"pose": {}}  # a pose sensor always; other channels when given
     for name, (_, path) in SENSING_STRUCT_FIELDS.items():
-        if name in fields and name.startswith("pose_"):
+        channel = next((c for c in _core.SENSOR_CHANNELS if name.startswith(c + "_")), None)
+        if name in fields and channel is not None:
+            values = sensor.setdefault(channel, {})
             if len(path) == 1:
-                pose[path[0]] = fields[name]
+                values[path[0]] = fields[name]
             else:  # dropout_*
-                pose.setdefault(path[0], {})[path[1]] = fields[name]
+                values.setdefault(path[0], {})[path[1]] = fields[name]
     kind = fields.get("estimator", "ekf")
     estimator: dict[str, Any] = {"kind": kind}
     owners = {struct: owner for owner, struct in ESTIMATOR_PARAMS.items()}
@@ -324,7 +326,7 @@ def _sensing(fields: dict[str, Any]) -> dict[str, Any]:
             if kind != owners[struct]:
                 raise ValueError(f"{name} configures the {owners[struct]!r} estimator, but estimator is {kind!r}")
             estimator[path[-1]] = fields[name]
-    return {"sensor": {"pose": pose}, "estimator": estimator}
+    return {"sensor": sensor, "estimator": estimator}
 
 
 def _number(value: Any, name: str) -> float:

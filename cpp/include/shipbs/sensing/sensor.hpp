@@ -1,7 +1,8 @@
-// What a vessel measures (docs/sensing.md): a pose sensor (motion capture or GNSS plus a
-// compass) and an optional velocity sensor, each sampled at its own rate, with per-axis
-// Gaussian noise, a constant bias, a constant delay and bursts of missing samples
-// (dropouts). Seeded and allocation-free; the heading is wrapped as a compass gives it.
+// What a vessel measures (docs/sensing.md): the registered channels (sensor_channels.hpp: a
+// pose sensor, motion capture or GNSS plus a compass, and an optional velocity sensor), each
+// sampled at its own rate, with per-axis Gaussian noise, a constant bias, a constant delay and
+// bursts of missing samples (dropouts). Seeded and allocation-free; the heading is wrapped as a
+// compass gives it.
 #pragma once
 
 #include <array>
@@ -13,6 +14,7 @@
 #include "shipbs/core/seeds.hpp"
 #include "shipbs/core/types.hpp"
 #include "shipbs/plant/integrators.hpp"
+#include "shipbs/sensing/sensor_channels.hpp"
 
 namespace shipbs {
 
@@ -38,16 +40,42 @@ struct SensorChannelParams {
     DropoutParams dropout{};
 };
 
-inline SensorChannelParams disabled_channel() {
+inline SensorChannelParams channel_enabled(bool enabled) {
     SensorChannelParams c;
-    c.enabled = false;
+    c.enabled = enabled;
     return c;
 }
 
+inline SensorChannelParams disabled_channel() { return channel_enabled(false); }
+
+// The registered channels, in list order: SensorChannel::pose, ::velocity, ...
+enum class SensorChannel : int {
+#define SHIPBS_SENSOR_CHANNEL_ENUM(member, value, measured, on, wrapped, dropped, doc) member,
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_ENUM)
+#undef SHIPBS_SENSOR_CHANNEL_ENUM
+};
+
+struct SensorChannelInfo {
+    const char* name;  // SensorParams' member: the Python and TOML key
+    bool enabled;      // on by default
+};
+
+// One entry per registered channel, in list order.
+inline constexpr SensorChannelInfo kSensorChannels[] = {
+#define SHIPBS_SENSOR_CHANNEL_INFO(member, value, measured, on, wrapped, dropped, doc) {#member, on},
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_INFO)
+#undef SHIPBS_SENSOR_CHANNEL_INFO
+};
+inline constexpr std::size_t kSensorChannelCount = std::size(kSensorChannels);
+
 struct SensorParams {
-    SensorChannelParams pose{};                         // [x, y, psi]
-    SensorChannelParams velocity = disabled_channel();  // [u, v, r]; off by default
-    bool wrap_heading = true;                           // report ssa(psi), as a compass does
+    // One SensorChannelParams per registered channel: pose [x, y, psi], velocity [u, v, r] (off
+    // by default), ...
+#define SHIPBS_SENSOR_CHANNEL_MEMBER(member, value, measured, on, wrapped, dropped, doc) \
+    SensorChannelParams member = channel_enabled(on);
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_MEMBER)
+#undef SHIPBS_SENSOR_CHANNEL_MEMBER
+    bool wrap_heading = true;  // report ssa(psi), as a compass does
     // Noise stream; the random dropouts use stream_seed(seed, SensorDropouts). kDerivedSeed (the
     // default): in a simulation, derived from the run's seed (core/seeds.hpp).
     std::uint64_t seed = kDerivedSeed;
@@ -56,12 +84,16 @@ struct SensorParams {
 // Checks against the control period dt (a channel's rate must divide 1/dt).
 ParameterCheck check(const SensorParams& p, double dt);
 
-// One control sample's measurements; a channel without a new sample has `has_* = false`.
+// One control sample's measurements, a value and a flag per registered channel (eta, nu, ...;
+// has_pose, has_velocity, ...); a channel without a new sample has `has_* = false` and its
+// value as it was.
 struct Measurement {
-    Vec3 eta{Vec3::Zero()};
-    Vec3 nu{Vec3::Zero()};
-    bool has_pose = false;
-    bool has_velocity = false;
+#define SHIPBS_SENSOR_CHANNEL_VALUE(member, value, measured, on, wrapped, dropped, doc) Vec3 value{Vec3::Zero()};
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_VALUE)
+#undef SHIPBS_SENSOR_CHANNEL_VALUE
+#define SHIPBS_SENSOR_CHANNEL_FLAG(member, value, measured, on, wrapped, dropped, doc) bool has_##member = false;
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_FLAG)
+#undef SHIPBS_SENSOR_CHANNEL_FLAG
 };
 
 class Sensor {
@@ -75,13 +107,19 @@ public:
     // The measurements at control sample k (time k dt) of the true state x. Call once per
     // sample with k = 0, 1, 2, ... after reset(). Before `delay` samples have passed, a
     // delayed channel reports the state at k = 0. Returns PoseDropout when a pose sample
-    // was due but fell in a dropout, else Ok.
+    // was due but fell in a dropout (the first channel's `dropped` status of the list), else
+    // Ok; NonFiniteInput when what an enabled channel measures of x is not finite: then no
+    // channel has a sample and nothing changes (no history, no random draw).
     Status sample(std::size_t k, const VesselState& x, Measurement& out) noexcept;
 
     const SensorParams& params() const noexcept { return params_; }
-    // Control samples between two samples of a channel.
-    int pose_period() const noexcept { return pose_.period; }
-    int velocity_period() const noexcept { return velocity_.period; }
+    // Control samples between two samples of a channel: period(SensorChannel::pose) or
+    // pose_period(), velocity_period(), ...
+    int period(SensorChannel c) const noexcept { return channels_[static_cast<std::size_t>(c)].period; }
+#define SHIPBS_SENSOR_CHANNEL_PERIOD(member, value, measured, on, wrapped, dropped, doc) \
+    int member##_period() const noexcept { return period(SensorChannel::member); }
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_PERIOD)
+#undef SHIPBS_SENSOR_CHANNEL_PERIOD
 
 private:
     struct Channel {
@@ -96,7 +134,7 @@ private:
 
     SensorParams params_;
     double dt_;
-    Channel pose_, velocity_;
+    std::array<Channel, kSensorChannelCount> channels_;  // in list order
     std::mt19937_64 noise_rng_, dropout_rng_;
     std::normal_distribution<double> normal_{0.0, 1.0};
     std::uniform_real_distribution<double> uniform_{0.0, 1.0};

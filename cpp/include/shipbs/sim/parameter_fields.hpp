@@ -294,8 +294,9 @@ struct FieldsOf<SensorParams> {
     template <class F>
     static void visit(F&& f) {
         using P = SensorParams;
-        f("pose", &P::pose, "pose channel [x, y, psi]");
-        f("velocity", &P::velocity, "velocity channel [u, v, r]; off by default");
+#define SHIPBS_SENSOR_CHANNEL_FIELD(member, value, measured, on, wrapped, dropped, doc) f(#member, &P::member, doc);
+        SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_FIELD)  // sensing/sensor_channels.hpp
+#undef SHIPBS_SENSOR_CHANNEL_FIELD
         f("wrap_heading", &P::wrap_heading, "report ssa(psi), as a compass does");
         f("seed", &P::seed, "seed of the sensor noise and random dropouts");
     }

@@ -1,0 +1,186 @@
+"""A new sensor channel is one registration line (docs/architecture.md, "A sensor channel").
+
+The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/) to a temporary folder, registers a
+toy channel there ("heading": a compass that measures psi alone, [psi, 0, 0], off by default,
+its heading wrapped) with one line in sensing/sensor_channels.hpp and no other edit, counts
+what changed against the original tree and builds the core library with a small program: the
+shared contract test (tests/cpp/test_contract.cpp, which runs the Sensor with every registered
+channel on through noexcept sample, no allocation, NaN state, reset bit for bit, copy and move,
+and names the field of every NaN channel parameter), the sensor's own tests
+(tests/cpp/test_sensor.cpp: with the toy channel off, every existing number is unchanged) and a
+check of the toy channel against an independent computation (the sample of psi at k - delay,
+wrapped, at its own rate), of its names and of the pose samples next to it. The count and the
+copy come from tests/test_new_law.py (copy_tree, changes).
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+
+import pytest
+import shipbs
+from shipbs import _core
+from shipbs.mission.config import SECTIONS
+from shipbs.sensing import sensing_config
+from shipbs.sweep.fields import SENSING_FIELDS, _sensing
+from test_new_law import ROOT, changes, copy_tree
+
+CHANNELS = "cpp/include/shipbs/sensing/sensor_channels.hpp"
+
+REGISTRATION = '    X(heading, heading, (Vec3(x.eta[2], 0.0, 0.0)), false, 0, Ok, "compass heading [psi, 0, 0]")  \\\n'
+
+TOY_CHECK = """\
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include <shipbs/shipbs.hpp>
+
+using namespace shipbs;
+
+namespace {
+VesselState truth(std::size_t k) {  // psi from 3 rad on, past pi
+    const double t = 1e-3 * static_cast<double>(k);
+    return VesselState{Vec3(t, -t, 3.0 + 2.0 * t), Vec3(0.1, 0.0, 2.0)};
+}
+double wrapped(double a) { return std::atan2(std::sin(a), std::cos(a)); }  // not ssa: independent
+}  // namespace
+
+TEST_CASE("the toy heading channel is registered, named and samples psi at its own rate") {
+    CHECK(std::strcmp(kSensorChannels[kSensorChannelCount - 1].name, "heading") == 0);
+    CHECK_FALSE(kSensorChannels[kSensorChannelCount - 1].enabled);
+    CHECK_FALSE(SensorParams{}.heading.enabled);
+    std::string names;
+    FieldsOf<SensorParams>::visit([&](const char* name, auto, const char*) { names += std::string(name) + " "; });
+    CHECK(names == "pose velocity heading wrap_heading seed ");
+
+    SensorParams p;
+    p.seed = 3;
+    p.pose.rate = 50.0;
+    p.pose.noise_std = Vec3(1e-3, 1e-3, 1e-3);
+    SensorParams with = p;
+    with.heading.enabled = true;
+    with.heading.rate = 10.0;  // every 100 control samples
+    with.heading.delay = 2;
+    Sensor plain(p, 1e-3), compass(with, 1e-3);
+    CHECK(compass.heading_period() == 100);
+    CHECK(compass.period(SensorChannel::heading) == 100);
+    int samples = 0;
+    for (std::size_t k = 0; k < 1000; ++k) {
+        Measurement a, b;
+        CHECK(plain.sample(k, truth(k), a) == Status::Ok);
+        CHECK(compass.sample(k, truth(k), b) == Status::Ok);
+        // The pose channel before it draws the same numbers: a noiseless channel draws none.
+        CHECK(a.has_pose == b.has_pose);
+        if (a.has_pose) CHECK(a.eta == b.eta);
+        CHECK_FALSE(a.has_heading);
+        CHECK(b.has_heading == (k % 100 == 0));
+        if (b.has_heading) {
+            ++samples;
+            const double psi = truth(k >= 2 ? k - 2 : 0).eta[2];
+            CHECK(b.heading[0] == doctest::Approx(wrapped(psi)).epsilon(1e-14));
+            CHECK(b.heading[1] == 0.0);
+            CHECK(std::abs(b.heading[0]) <= std::acos(-1.0));
+        }
+    }
+    CHECK(samples == 10);
+
+    with.heading.rate = std::nan("");
+    const ParameterCheck c = check(with, 1e-3);
+    CHECK(c.parameter == "heading.rate");
+}
+"""
+
+TOY_CMAKE = """\
+cmake_minimum_required(VERSION 3.18)
+project(toy_channel LANGUAGES CXX)
+add_subdirectory(${SHIPBS_TREE} shipbs)
+find_package(doctest REQUIRED)
+set(tests ${SHIPBS_TESTS})
+add_executable(toy_channel ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_sensor.cpp
+  property_cases.cpp toy_check.cpp)
+target_include_directories(toy_channel PRIVATE ${tests} ${SHIPBS_BENCH})
+target_link_libraries(toy_channel PRIVATE shipbs::core doctest::doctest)
+"""
+
+
+def registered() -> dict[str, bool]:
+    """The list as its header has it, read as text: {name: on by default}."""
+    text = (ROOT / CHANNELS).read_text()
+    return {m[1]: m[2] == "true" for m in re.finditer(r"^    X\((\w+), \w+, .*?, (true|false), ", text, re.M)}
+
+
+def test_every_registered_channel_reaches_python_toml_and_sweeps() -> None:
+    channels = registered()
+    assert channels == {"pose": True, "velocity": False}  # the parse itself sees the list
+    assert _core.SENSOR_CHANNELS == channels and list(_core.SENSOR_CHANNELS) == list(channels)
+    model = shipbs.cybership2()
+    sensor = _core.Sensor(sensing_config({"pose": {}}, "ekf", 1e-3, model), 1e-3)
+    for name, on in channels.items():
+        assert list(SECTIONS["sensor"]).count(name) == 1  # the mission file's [sensor.<name>]
+        default = sensing_config({}, "ekf", 1e-3, model).sensor
+        assert getattr(default, name).enabled == on
+        given = sensing_config({name: {"rate": 50.0, "delay": 3}}, "ekf", 1e-3, model).sensor
+        assert getattr(given, name).enabled and getattr(given, name).rate == 50.0 and getattr(given, name).delay == 3
+        assert getattr(sensor, f"{name}_period") == 1
+        assert {f"{name}_rate", f"{name}_dropout_period"} <= set(SENSING_FIELDS)
+        assert _sensing({f"{name}_rate": 25.0, f"{name}_dropout_rate": 0.5})["sensor"][name] == {
+            "rate": 25.0,
+            "dropout": {"rate": 0.5},
+        }
+        with pytest.raises(ValueError, match=f"^{name}.rate must divide the control rate"):
+            sensing_config({name: {"rate": 300.0}}, "ekf", 1e-3, model)
+
+
+def add_toy_channel(tree: pathlib.Path) -> None:
+    """What a maintainer writes: the channel's registration line."""
+    path = tree / CHANNELS
+    lines = path.read_text().splitlines(keepends=True)
+    last = next(i for i, line in enumerate(lines) if "a new channel: one line above" in line)
+    lines.insert(last, REGISTRATION)
+    path.write_text("".join(lines))
+
+
+@pytest.mark.slow
+def test_a_toy_channel_is_one_line(tmp_path: pathlib.Path) -> None:
+    original, tree = tmp_path / "original", tmp_path / "tree"
+    copy_tree(original)
+    copy_tree(tree)
+    add_toy_channel(tree)
+    new, edited, lines = changes(original, tree)
+    print(f"toy channel: {len(new)} new files, {len(edited)} edited file {edited}, {lines} changed line")
+    assert new == [] and edited == [CHANNELS] and lines == 1
+
+    toy = tmp_path / "toy"
+    toy.mkdir()
+    (toy / "CMakeLists.txt").write_text(TOY_CMAKE)
+    (toy / "toy_check.cpp").write_text(TOY_CHECK)
+    (toy / "property_cases.cpp").write_text("namespace shipbs::test {\nlong g_property_cases = 0;\n}\n")
+    build = tmp_path / "build"
+    configure = ["cmake", "-S", str(toy), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
+    configure += [f"-DSHIPBS_TREE={tree}", f"-DSHIPBS_TESTS={ROOT / 'tests/cpp'}", f"-DSHIPBS_BENCH={ROOT / 'bench'}"]
+    configure += ["-DSHIPBS_UNITY_BUILD=ON"]
+    if shutil.which("ninja"):
+        configure += ["-G", "Ninja"]
+    if shutil.which("ccache"):
+        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
+    env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
+    configured = subprocess.run(configure, capture_output=True, text=True, env=env)
+    assert configured.returncode == 0, configured.stdout[-3000:] + configured.stderr[-3000:]
+    jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
+    built = subprocess.run(
+        ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
+    )
+    assert built.returncode == 0, built.stdout[-4000:] + built.stderr[-4000:]
+    ran = subprocess.run([str(build / "toy_channel")], capture_output=True, text=True)
+    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
+    listed = subprocess.run([str(build / "toy_channel"), "--list-test-cases"], capture_output=True, text=True).stdout
+    assert "the real-time contract holds for every component" in listed
+    assert "the toy heading channel is registered, named and samples psi at its own rate" in listed
+    assert "0 failed" in ran.stdout and "test cases:" in ran.stdout
