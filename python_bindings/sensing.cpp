@@ -72,7 +72,21 @@ void bind_sensing(py::module_& m) {
                                       static_cast<int>(st));
             },
             py::arg("k"), py::arg("eta"), py::arg("nu"),
-            "Samples at control step k of the true state: (eta or None, nu or None, status).");
+            "Samples at control step k of the true state: (eta or None, nu or None, status).")
+        .def(
+            "sample_channels",
+            [](Sensor& s, std::size_t k, const Arr& eta, const Arr& nu) {
+                Measurement m;
+                const Status st = s.sample(k, VesselState{eta, nu}, m);
+                py::dict d;
+#define SHIPBS_SENSOR_CHANNEL_SAMPLE(member, value, measured, on, wrapped, dropped, doc) \
+    d[#member] = m.has_##member ? py::object(copy_out(m.value)) : py::object(py::none());
+                SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SAMPLE)
+#undef SHIPBS_SENSOR_CHANNEL_SAMPLE
+                return py::make_tuple(d, static_cast<int>(st));
+            },
+            py::arg("k"), py::arg("eta"), py::arg("nu"),
+            "sample() with every registered channel: ({channel: its sample or None}, status).");
     // <channel>_period: control samples between two samples of each registered channel.
     for (std::size_t i = 0; i < kSensorChannelCount; ++i) {
         const auto channel = static_cast<SensorChannel>(i);

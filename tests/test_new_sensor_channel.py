@@ -21,6 +21,7 @@ import re
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 import shipbs
 from shipbs import _core
@@ -136,6 +137,40 @@ def test_every_registered_channel_reaches_python_toml_and_sweeps() -> None:
         }
         with pytest.raises(ValueError, match=f"^{name}.rate must divide the control rate"):
             sensing_config({name: {"rate": 300.0}}, "ekf", 1e-3, model)
+
+
+def test_sample_channels_gives_every_channel_as_sample_does_and_as_computed() -> None:
+    """Both channels on (pose at 50 Hz, 3 samples late, with a bias; velocity at 100 Hz): each
+    sample against the true state of k - delay plus bias, psi wrapped, computed here in NumPy."""
+    c = sensing_config(
+        {"pose": {"rate": 50.0, "delay": 3, "bias": [0.1, 0.0, 0.2]}, "velocity": {"rate": 100.0}},
+        "ekf",
+        1e-3,
+        shipbs.cybership2(),
+    )
+    a, b = _core.Sensor(c, 1e-3), _core.Sensor(c, 1e-3)
+    assert (a.pose_period, a.velocity_period) == (20, 10)
+
+    def state(k: int) -> tuple[np.ndarray, np.ndarray]:
+        return np.array([1e-3 * k, -2e-3 * k, 3.0 + 1e-3 * k]), np.array([0.1, 1e-4 * k, -0.2])
+
+    for k in range(200):
+        eta, nu = state(k)
+        pose, velocity, status = a.sample(k, eta, nu)
+        channels, status_b = b.sample_channels(k, eta, nu)
+        assert list(channels) == list(_core.SENSOR_CHANNELS) and status == status_b == 0
+        for got, expected in ((channels["pose"], pose), (channels["velocity"], velocity)):
+            assert (got is None) == (expected is None) and (got is None or np.array_equal(got, expected))
+        assert (pose is not None) == (k % 20 == 0) and (velocity is not None) == (k % 10 == 0)
+        if pose is not None:
+            late = state(max(k - 3, 0))[0] + [0.1, 0.0, 0.2]
+            late[2] = (late[2] + np.pi) % (2 * np.pi) - np.pi
+            np.testing.assert_allclose(pose, late, rtol=0, atol=1e-12)
+        if velocity is not None:
+            np.testing.assert_array_equal(velocity, nu)
+    eta, nu = state(200)
+    nu[1] = np.nan
+    assert b.sample_channels(200, eta, nu) == ({"pose": None, "velocity": None}, int(_core.Status.NonFiniteInput))
 
 
 def add_toy_channel(tree: pathlib.Path) -> None:

@@ -2852,6 +2852,10 @@ class Sensor:
         """
         Samples at control step k of the true state: (eta or None, nu or None, status).
         """
+    def sample_channels(self, k: typing.SupportsInt | typing.SupportsIndex, eta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], nu: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[dict, int]:
+        """
+        sample() with every registered channel: ({channel: its sample or None}, status).
+        """
     @property
     def pose_period(self) -> int:
         """
