@@ -15,3 +15,9 @@ target_compile_options(shipbs_throughput PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(shipbs_rt rt.cpp)
 target_link_libraries(shipbs_rt PRIVATE shipbs::core)
 target_compile_options(shipbs_rt PRIVATE -Wall -Wextra -Wpedantic)
+
+# The registered thrust allocators on the same demands: tau error, effort, ns per allocation
+# (docs/actuators.md, "Choosing an allocator").
+add_executable(shipbs_allocators allocators.cpp)
+target_link_libraries(shipbs_allocators PRIVATE shipbs::core)
+target_compile_options(shipbs_allocators PRIVATE -Wall -Wextra -Wpedantic)

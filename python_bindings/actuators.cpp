@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "shipbs/shipbs.hpp"
 #include "structs.hpp"
@@ -58,6 +60,63 @@ CyberShip2ActuatorParams actuator_params(const py::object& params, const py::kwa
 
 py::dict allocation_dict(const AllocationResult& r) { return shipbs_py::output_dict(r); }
 
+template <class A, class = void>
+struct has_pseudo_inverse : std::false_type {};
+template <class A>
+struct has_pseudo_inverse<A, std::void_t<decltype(std::declval<const A&>().pseudo_inverse(Vec3()))>> : std::true_type {
+};
+template <class A, class = void>
+struct has_null_space : std::false_type {};
+template <class A>
+struct has_null_space<A, std::void_t<decltype(std::declval<const A&>().null_space())>> : std::true_type {};
+
+// A registered allocator's Python class: built from B and the weights, allocate() into a
+// dict; the pseudo-inverse and the null space where the class has them.
+template <class A>
+py::object bind_allocator(py::module_& m, const char* python_name, AllocatorKind kind) {
+    const std::string doc = std::string("The registered allocator '") + to_string(kind) +
+                            "' (actuation/allocators.hpp, docs/actuators.md): allocate(tau, lower, upper)\n"
+                            "gives f within lower <= f <= upper; status Ok when B f = tau, else Unattainable.";
+    py::class_<A> cls(m, python_name, doc.c_str());
+    cls.def(py::init([](py::object B, py::object effort_weight, py::object error_weight, double tie_break) {
+                AllocationParams p;
+                const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(B);
+                if (!a || a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 5) {
+                    PyErr_Clear();
+                    throw py::value_error("B must have shape (3, 5)");
+                }
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 5; ++j) p.B(i, j) = a.data()[5 * i + j];
+                p.effort_weight = vector_arg<5>(effort_weight, "effort_weight", false);
+                p.error_weight = vector_arg<3>(error_weight, "error_weight", false);
+                p.tie_break = tie_break;
+                return A(p);
+            }),
+            py::arg("B"), py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0,
+            py::arg("tie_break") = AllocationParams{}.tie_break)
+        .def_property_readonly("B", [](const A& t) { return array_out(t.params().B); })
+        .def_property_readonly(
+            "name", [kind](const A&) { return std::string(to_string(kind)); }, "Its name in ALLOCATORS.")
+        .def(
+            "allocate",
+            [](const A& t, py::object tau, py::object lower, py::object upper) {
+                AllocationResult r;
+                t.allocate(vector_arg<3>(tau, "tau", false), vector_arg<5>(lower, "lower", false),
+                           vector_arg<5>(upper, "upper", false), r);
+                return allocation_dict(r);
+            },
+            py::arg("tau"), py::arg("lower"), py::arg("upper"),
+            "f within lower <= f <= upper: dict f, tau (= B f), iterations, status, working_set.");
+    if constexpr (has_pseudo_inverse<A>::value)
+        cls.def(
+            "pseudo_inverse",
+            [](const A& t, py::object tau) { return array_out(t.pseudo_inverse(vector_arg<3>(tau, "tau"))); },
+            py::arg("tau"), "f = W^-1 B' (B W^-1 B')^-1 tau (no limits).");
+    if constexpr (has_null_space<A>::value)
+        cls.def_property_readonly("null_space", [](const A& t) { return array_out(t.null_space()); });
+    return std::move(cls);
+}
+
 }  // namespace
 
 void bind_actuators(py::module_& m) {
@@ -106,44 +165,14 @@ void bind_actuators(py::module_& m) {
             py::arg("f"), py::arg("nu"), py::arg("u_prev"), py::arg("h"),
             "Commands producing f, limited to what is reachable from u_prev within h.");
 
-    py::class_<ThrustAllocator>(m, "ThrustAllocator",
-                                "Weighted pseudo-inverse and exact box-constrained allocation (SPEC §12).\n"
-                                "Optimum: attainable tau -> min f'Wf/2 s.t. B f = tau within the box;\n"
-                                "otherwise min |B f - tau|_Q^2/2 + tie_break f'Wf/2 within the box.")
-        .def(py::init([](py::object B, py::object effort_weight, py::object error_weight, double tie_break) {
-                 AllocationParams p;
-                 const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(B);
-                 if (!a || a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 5) {
-                     PyErr_Clear();
-                     throw py::value_error("B must have shape (3, 5)");
-                 }
-                 for (int i = 0; i < 3; ++i)
-                     for (int j = 0; j < 5; ++j) p.B(i, j) = a.data()[5 * i + j];
-                 p.effort_weight = vector_arg<5>(effort_weight, "effort_weight", false);
-                 p.error_weight = vector_arg<3>(error_weight, "error_weight", false);
-                 p.tie_break = tie_break;
-                 return ThrustAllocator(p);
-             }),
-             py::arg("B"), py::arg("effort_weight") = 1.0, py::arg("error_weight") = 1.0,
-             py::arg("tie_break") = AllocationParams{}.tie_break)
-        .def_property_readonly("B", [](const ThrustAllocator& t) { return array_out(t.params().B); })
-        .def_property_readonly("null_space", [](const ThrustAllocator& t) { return array_out(t.null_space()); })
-        .def(
-            "pseudo_inverse",
-            [](const ThrustAllocator& t, py::object tau) {
-                return array_out(t.pseudo_inverse(vector_arg<3>(tau, "tau")));
-            },
-            py::arg("tau"), "f = W^-1 B' (B W^-1 B')^-1 tau (no limits).")
-        .def(
-            "allocate",
-            [](const ThrustAllocator& t, py::object tau, py::object lower, py::object upper) {
-                AllocationResult r;
-                t.allocate(vector_arg<3>(tau, "tau", false), vector_arg<5>(lower, "lower", false),
-                           vector_arg<5>(upper, "upper", false), r);
-                return allocation_dict(r);
-            },
-            py::arg("tau"), py::arg("lower"), py::arg("upper"),
-            "The documented optimum within lower <= f <= upper: dict f, tau (= B f), iterations, status.");
+    // One Python class per registered allocator (actuation/allocators.hpp), named as its class.
+    // ALLOCATOR_CLASSES: {name: class}.
+    py::dict allocator_classes;
+#define SHIPBS_ALLOCATOR_BINDING(Kind, code, name, Class) \
+    allocator_classes[name] = bind_allocator<Class>(m, #Class, AllocatorKind::Kind);
+    SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_BINDING)
+#undef SHIPBS_ALLOCATOR_BINDING
+    m.attr("ALLOCATOR_CLASSES") = allocator_classes;
 
     py::class_<ActuatorSystem>(m, "ActuatorSystem",
                                "The actuator loop: allocate tau within one period's reach, command the actuators,\n"

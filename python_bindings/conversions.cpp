@@ -211,6 +211,19 @@ const char* to_text(LosMethod m) { return text_of(los_method_names(), m); }
 LosMethod from_text(const std::string& s, const std::string& name, LosMethod*) {
     return parse(los_method_names(), s, name);
 }
+const std::vector<std::pair<const char*, AllocatorKind>>& allocator_kind_names() {
+    // The registered allocators (actuation/allocators.hpp), named by to_string(AllocatorKind).
+    static const std::vector<std::pair<const char*, AllocatorKind>> names = [] {
+        std::vector<std::pair<const char*, AllocatorKind>> n;
+        for (const AllocatorKind k : kAllocatorKinds) n.emplace_back(to_string(k), k);
+        return n;
+    }();
+    return names;
+}
+const char* to_text(AllocatorKind k) { return text_of(allocator_kind_names(), k); }
+AllocatorKind from_text(const std::string& s, const std::string& name, AllocatorKind*) {
+    return parse(allocator_kind_names(), s, name);
+}
 const std::vector<std::pair<const char*, PathPosition>>& path_position_names() {
     static const std::vector<std::pair<const char*, PathPosition>> names{
         {"measured", PathPosition::Measured}, {"virtual_target", PathPosition::VirtualTarget}};

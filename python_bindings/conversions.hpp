@@ -109,6 +109,9 @@ const char* to_text(shipbs::EstimatorKind k);
 shipbs::WaveSpectrum from_text(const std::string& s, const std::string& name, shipbs::WaveSpectrum*);
 shipbs::EstimatorKind from_text(const std::string& s, const std::string& name, shipbs::EstimatorKind*);
 const std::vector<std::pair<const char*, shipbs::LosMethod>>& los_method_names();
+const std::vector<std::pair<const char*, shipbs::AllocatorKind>>& allocator_kind_names();
+const char* to_text(shipbs::AllocatorKind k);
+shipbs::AllocatorKind from_text(const std::string& s, const std::string& name, shipbs::AllocatorKind*);
 const char* to_text(shipbs::LosMethod m);
 shipbs::LosMethod from_text(const std::string& s, const std::string& name, shipbs::LosMethod*);
 const std::vector<std::pair<const char*, shipbs::PathPosition>>& path_position_names();
@@ -122,6 +125,7 @@ inline const auto& names_of(shipbs::NoiseGenerator*) { return noise_generator_na
 inline const auto& names_of(shipbs::WaveSpectrum*) { return wave_spectrum_names(); }
 inline const auto& names_of(shipbs::EstimatorKind*) { return estimator_kind_names(); }
 inline const auto& names_of(shipbs::LosMethod*) { return los_method_names(); }
+inline const auto& names_of(shipbs::AllocatorKind*) { return allocator_kind_names(); }
 template <class V>
 inline constexpr bool is_named_enum = std::is_same_v<V, shipbs::Discretization> ||
                                       std::is_same_v<V, shipbs::Integrator> ||
@@ -129,7 +133,8 @@ inline constexpr bool is_named_enum = std::is_same_v<V, shipbs::Discretization> 
                                       std::is_same_v<V, shipbs::DerivativeEstimate> ||
                                       std::is_same_v<V, shipbs::NoiseGenerator> ||
                                       std::is_same_v<V, shipbs::WaveSpectrum> ||
-                                      std::is_same_v<V, shipbs::EstimatorKind> || std::is_same_v<V, shipbs::LosMethod>;
+                                      std::is_same_v<V, shipbs::EstimatorKind> ||
+                                      std::is_same_v<V, shipbs::LosMethod> || std::is_same_v<V, shipbs::AllocatorKind>;
 const std::vector<shipbs::ControllerKind>& controller_kinds();
 shipbs::ControllerKind controller_kind(const std::string& s);
 

@@ -73,6 +73,9 @@ void bind_params(py::module_& m) {
         m, "SensingConfig", "Sensor + state estimator in front of the controller (docs/sensing.md); off by default.");
     bind_struct<CyberShip2ActuatorParams>(m, "CyberShip2ActuatorParams",
                                           "CyberShip II's actuators: geometry, coefficients, limits (SPEC §12).");
+    py::list allocators;
+    for (const auto& a : allocator_kind_names()) allocators.append(a.first);
+    m.attr("ALLOCATORS") = py::tuple(allocators);
     bind_struct<ActuatorSystemParams>(m, "ActuatorSystemParams",
                                       "The actuator loop: actuator parameters and allocation weights (SPEC §12).");
     bind_struct<SimulationConfig>(m, "SimulationConfig", "How a closed loop is simulated (SPEC §8).");

@@ -14,15 +14,13 @@ paths no obstacle).
 
 from __future__ import annotations
 
-import filecmp
-import os
 import pathlib
 import shutil
 import subprocess
 
 import pytest
+from tree_copy import build_toy, changes, copy_tree
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 LAWS = "cpp/include/shipbs/control/laws.hpp"
 
 ZERO_HPP = """\
@@ -117,29 +115,6 @@ def add_toy_law(tree: pathlib.Path) -> None:
     laws.write_text("".join(lines))
 
 
-def changes(before: pathlib.Path, after: pathlib.Path) -> tuple[list[str], list[str], int]:
-    """New files, edited files and the number of changed lines in the edited ones."""
-    new, edited, lines = [], [], 0
-    for path in sorted(after.rglob("*")):
-        if not path.is_file():
-            continue
-        rel = path.relative_to(after)
-        old = before / rel
-        if not old.exists():
-            new.append(str(rel))
-        elif not filecmp.cmp(old, path, shallow=False):
-            edited.append(str(rel))
-            a, b = old.read_text().splitlines(), path.read_text().splitlines()
-            lines += len(set(b) - set(a)) + len(set(a) - set(b))
-    return new, edited, lines
-
-
-def copy_tree(dest: pathlib.Path) -> None:
-    shutil.copytree(ROOT / "cpp", dest / "cpp")
-    shutil.copytree(ROOT / "cmake", dest / "cmake")
-    shutil.copy2(ROOT / "CMakeLists.txt", dest / "CMakeLists.txt")
-
-
 def test_counting_sees_every_kind_of_change(tmp_path: pathlib.Path) -> None:
     """The count itself, on a made-up change: one new file, one edited file with two lines."""
     (tmp_path / "a").mkdir()
@@ -161,27 +136,9 @@ def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
     assert new == ["cpp/include/shipbs/control/laws/zero_law.hpp", "cpp/src/control/laws/zero_law.cpp"]
     assert edited == [LAWS] and lines == 1
 
-    toy = tmp_path / "toy"
-    toy.mkdir()
-    (toy / "CMakeLists.txt").write_text(TOY_CMAKE)
-    (toy / "toy_check.cpp").write_text(TOY_CHECK)
-    (toy / "property_cases.cpp").write_text("namespace shipbs::test {\nlong g_property_cases = 0;\n}\n")
-    build = tmp_path / "build"
-    configure = ["cmake", "-S", str(toy), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
-    configure += [f"-DSHIPBS_TREE={tree}", f"-DSHIPBS_TESTS={ROOT / 'tests/cpp'}", f"-DSHIPBS_BENCH={ROOT / 'bench'}"]
-    configure += ["-DSHIPBS_UNITY_BUILD=ON"]  # a build from scratch: about 25 % less time
-    if shutil.which("ninja"):
-        configure += ["-G", "Ninja"]
-    if shutil.which("ccache"):
-        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
-    env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
-    configured = subprocess.run(configure, capture_output=True, text=True, env=env)
-    assert configured.returncode == 0, configured.stdout[-3000:] + configured.stderr[-3000:]
-    jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
-    built = subprocess.run(
-        ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
-    )
-    assert built.returncode == 0, built.stdout[-4000:] + built.stderr[-4000:]
+    cases = "namespace shipbs::test {\nlong g_property_cases = 0;\n}\n"
+    files = {"CMakeLists.txt": TOY_CMAKE, "toy_check.cpp": TOY_CHECK, "property_cases.cpp": cases}
+    build = build_toy(tmp_path, tree, files)
     ran = subprocess.run([str(build / "toy_law")], capture_output=True, text=True)
     assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
     # Every test case ran: the shared contract (over every registered law, the toy's too), the

@@ -1,8 +1,9 @@
 """CyberShip II's actuators, thrust allocation and saturation-aware control (SPEC §12).
 
-The C++ pieces are ``CyberShip2Actuators``, ``ThrustAllocator`` and ``ActuatorSystem``
-(from ``shipbs._core``); this module adds the saturation-aware defaults and the lab
-scenario preset (docs/actuators.md).
+The C++ pieces are ``CyberShip2Actuators``, the registered thrust allocators (``ALLOCATORS``:
+"box_qp", ``ThrustAllocator``, the default; "pseudo_inverse", ``PseudoInverseAllocator``) and
+``ActuatorSystem`` (from ``shipbs._core``); this module adds ``allocator(name, B)``, the
+saturation-aware defaults and the lab scenario preset (docs/actuators.md).
 """
 
 from __future__ import annotations
@@ -18,6 +19,9 @@ from .scenario import Gains, Scenario
 
 CyberShip2Actuators = _core.CyberShip2Actuators
 ThrustAllocator = _core.ThrustAllocator
+PseudoInverseAllocator = _core.PseudoInverseAllocator
+# The registered allocators' names (actuation/allocators.hpp), the first the default.
+ALLOCATORS: tuple[str, ...] = _core.ALLOCATORS
 ActuatorSystem = _core.ActuatorSystem
 
 # Chosen: the saturation-aware command filter never asks for a speed whose damping alone
@@ -55,6 +59,14 @@ LAB_NOISE_STD = 1e-3
 # 1.7) is beyond it: the allocation falls short at 25 of 150 sampled instants, by up to
 # 0.38 N; with (50) / 50 by at most 2 mN (docs/actuators.md).
 LAB_DISTURBANCE_SCALE = 1.0 / 50.0
+
+
+def allocator(name: str, B: Any, **weights: Any) -> Any:
+    """The registered allocator ``name`` (one of ALLOCATORS) for configuration matrix ``B``;
+    ``weights``: effort_weight, error_weight, tie_break."""
+    if not isinstance(name, str) or name not in _core.ALLOCATOR_CLASSES:
+        raise ValueError(f"allocator must be one of {', '.join(map(repr, ALLOCATORS))}, got {name!r}")
+    return _core.ALLOCATOR_CLASSES[name](B, **weights)
 
 
 def damping_limited_speed(vessel: _core.VesselModel, axis: int, force: float) -> float:

@@ -44,7 +44,8 @@ add_executable(shipbs_tests
   test_pipeline.cpp
   test_field_lists.cpp
   test_laws.cpp
-  test_estimators.cpp)
+  test_estimators.cpp
+  test_allocators.cpp)
 # A user translation unit built without exceptions: the public headers must compile so.
 set_source_files_properties(no_exceptions_user.cpp PROPERTIES COMPILE_OPTIONS -fno-exceptions)
 find_package(Threads REQUIRED)  # test_reliability.cpp runs simulations on std::thread

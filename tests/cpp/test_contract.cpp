@@ -193,11 +193,21 @@ struct GuidanceSlot {
     }
 };
 
+// The actuator loop with each registered allocator (actuation/allocators.hpp).
+template <AllocatorKind Kind>
 struct ActuatorSlot {
     using Component = ActuatorSystem;
     using Output = ActuatorSystemOutput;
-    static const char* name() { return "ActuatorSystem"; }
-    static Component make() { return Component(); }
+    static const char* name() {
+        static const std::string n = std::string("ActuatorSystem/") + to_string(Kind);
+        return n.c_str();
+    }
+    static ActuatorSystemParams params() {
+        ActuatorSystemParams p;
+        p.allocator = Kind;
+        return p;
+    }
+    static Component make() { return Component(params()); }
     static void reset(Component& c) noexcept { c.reset(); }
     static Vec3 tau(int k) noexcept { return Vec3(2 * std::sin(0.01 * k), 0.5, -0.3 * std::cos(0.02 * k)); }
     static Status step(Component& c, int k, Output& out, double h = kH) noexcept {
@@ -207,6 +217,31 @@ struct ActuatorSlot {
         return c.step(tau(k), Vec3(kNaN, 0, 0), kH, out);
     }
     static auto digest(const Component& c, const Output& o) { return digest_of(c.command(), o.tau); }
+};
+
+// Every registered allocator as its class, on a fixed box that the demands leave now and then.
+template <AllocatorKind Kind, class Class>
+struct AllocatorSlot {
+    using Component = Class;
+    using Output = AllocationResult;
+    static_assert(noexcept(std::declval<const Class&>().allocate(std::declval<const Vec3&>(),
+                                                                 std::declval<const Vec5&>(),
+                                                                 std::declval<const Vec5&>(),
+                                                                 std::declval<AllocationResult&>(), nullptr)),
+                  "an allocator's allocate is noexcept");
+    static const char* name() { return to_string(Kind); }
+    static Component make() { return Component(allocation_params(CyberShip2Actuators())); }
+    static void reset(Component&) noexcept {}
+    static Vec5 bound() noexcept { return Vec5(2.0, 2.0, 1.0, 1.0, 1.5); }
+    static Status step(Component& c, int k, Output& out, double = kH) noexcept {
+        return c.allocate(ActuatorSlot<Kind>::tau(k) * (1.0 + 2.0 * std::sin(0.005 * k)), -bound(), bound(), out);
+    }
+    static Status step_bad(Component& c, int k, Output& out) noexcept {
+        return c.allocate(Vec3(kNaN, 0.0, 0.1 * k), -bound(), bound(), out);
+    }
+    static auto digest(const Component&, const Output& o) {
+        return digest_of(o.f, o.tau, static_cast<double>(o.status), static_cast<double>(o.iterations));
+    }
 };
 
 // The StateEstimator subclass of each registered estimator (sensing/estimators.hpp).
@@ -434,7 +469,11 @@ TEST_CASE("the real-time contract holds for every component") {
     check_contract<GuidanceSlot<LosMethod::Los>>();
     check_contract<GuidanceSlot<LosMethod::Ilos>>();
     check_contract<GuidanceSlot<LosMethod::Alos>>();
-    check_contract<ActuatorSlot>();
+#define SHIPBS_ALLOCATOR_CONTRACT(Kind, code, name, Class)       \
+    check_contract<AllocatorSlot<AllocatorKind::Kind, Class>>(); \
+    check_contract<ActuatorSlot<AllocatorKind::Kind>>();
+    SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_CONTRACT)
+#undef SHIPBS_ALLOCATOR_CONTRACT
 #define SHIPBS_ESTIMATOR_CONTRACT(Kind, code, name, Params, member, Class) \
     check_contract<EstimatorSlot<EstimatorKind::Kind>>();
     SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CONTRACT)
@@ -474,4 +513,11 @@ TEST_CASE("every parameter check names the field of a NaN") {
     check_every_nan_is_named<CyberShip2ActuatorParams>("CyberShip2ActuatorParams",
                                                        [](const auto& p) { return check(p); });
     check_every_nan_is_named<SimulationConfig>("SimulationConfig", [](const auto& p) { return check(p); });
+#define SHIPBS_ALLOCATOR_PARAMS_NAMED(Kind, code, name, Class)                        \
+    check_every_nan_is_named<ActuatorSystemParams>(name, [](ActuatorSystemParams p) { \
+        p.allocator = AllocatorKind::Kind;                                            \
+        return check(p);                                                              \
+    });
+    SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_PARAMS_NAMED)
+#undef SHIPBS_ALLOCATOR_PARAMS_NAMED
 }

@@ -1,11 +1,17 @@
 #include "shipbs/actuation/actuator_system.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace shipbs {
 
 ParameterCheck check(const ActuatorSystemParams& p) {
     ParameterCheck c = check(p.actuators);
+    if (c.ok() && !is_registered(p.allocator)) {
+        c.parameter = "allocator";
+        c.message = "allocator must be a registered allocator, got code " +
+                    std::to_string(static_cast<std::int32_t>(p.allocator));
+    }
     if (c.ok()) {
         AllocationParams a;
         a.B = Mat35::Identity();  // the weights only; B is checked with the actuators
@@ -23,7 +29,7 @@ ParameterCheck check(const ActuatorSystemParams& p) {
 ActuatorSystem::ActuatorSystem(const ActuatorSystemParams& params)
     : params_(params),
       model_((check(params).throw_if_invalid(), params.actuators)),
-      allocator_(allocation_params(model_, params.effort_weight, params.error_weight)) {}
+      allocator_(params.allocator, allocation_params(model_, params.effort_weight, params.error_weight)) {}
 
 Status ActuatorSystem::step(const Vec3& tau_command, const Vec3& nu, double h, ActuatorSystemOutput& out) noexcept {
     // A sample that fails changes no state: the commands are held, and out reports them.

@@ -74,8 +74,9 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "kind": None,
         **{k: None for k in sorted({k for d in _core.estimator_defaults().values() for k in d})},
     },
-    # Drive the plant through CyberShip II's actuators with allocation (SPEC §12).
-    "actuators": {"enabled": False},
+    # Drive the plant through CyberShip II's actuators with allocation (SPEC §12); allocator:
+    # one of shipbs.ALLOCATORS (actuation/allocators.hpp, docs/actuators.md).
+    "actuators": {"enabled": False, "allocator": _core.ActuatorSystemParams().allocator},
     "output": {"figure": True},
 }
 ENVIRONMENT = ("current", "waves", "wave_drift")
@@ -198,6 +199,7 @@ def from_dict(raw: Mapping[str, Any], source: pathlib.Path | None = None) -> Mis
     _choice(s["guidance"]["method"], METHODS, "guidance.method")
     _choice(s["guidance"]["position"], POSITIONS, "guidance.position")
     _choice(s["waves"]["spectrum"], SPECTRA, "environment.waves.spectrum")
+    _choice(s["actuators"]["allocator"], tuple(_core.ALLOCATORS), "actuators.allocator")
     _positive(m["dt"], "mission.dt")
     if m["duration"] is not None:
         _positive(m["duration"], "mission.duration")

@@ -378,7 +378,9 @@ def _run_prepared(p: PreparedMission, plant: _core.VesselModel | None = None) ->
         noise_std=None if p.sensing else MeasurementNoise(_vec(sens["noise_eta_std"]), _vec(sens["noise_nu_std"])),
         seed=int(sens["seed"]),
         environment=p.environment,
-        actuators=bool(cfg["actuators"]["enabled"]),
+        actuators=_core.ActuatorSystemParams(allocator=cfg["actuators"]["allocator"])
+        if cfg["actuators"]["enabled"]
+        else False,
         fields=["eta", "nu", "eta_d", "tau", "tau_demand", "d_hat", "tau_applied", "eta_hat", "eta_measured"]
         + (["nu_hat"] if p.sensing else []),
         plant=plant,

@@ -58,6 +58,8 @@ OTHER_FIELDS = {
     },
     "saturation_aware": "true: the saturation-aware filter and compensator (SPEC §12)",
     "actuators": "true: drive the plant through CyberShip II's actuators",
+    "allocator": " or ".join(map(repr, _core.ALLOCATORS))
+    + " (default 'box_qp'): the thrust allocator (docs/actuators.md); drives the plant through the actuators",
 }
 
 
@@ -111,6 +113,7 @@ CHOICES = {
     **dict.fromkeys(DISCRETIZATION_FIELDS, _core.DISCRETIZATIONS),
     "saturation_aware": (True, False),
     "actuators": (True, False),
+    "allocator": _core.ALLOCATORS,
     "los_method": ("los", "ilos", "alos"),
     "los_along_track_switching": (True, False),
     **_struct_choices(),
@@ -232,6 +235,8 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
     for flag in ("saturation_aware", "actuators"):
         if flag in fields:
             kwargs[flag] = bool(fields[flag])
+    if "allocator" in fields:
+        kwargs["actuators"] = _allocator(scenario, fields)
     if "plant_M_scale" in fields or "plant_D_scale" in fields:
         sm = _number(fields.get("plant_M_scale", 1.0), "plant_M_scale")
         sd = _number(fields.get("plant_D_scale", 1.0), "plant_D_scale")
@@ -265,6 +270,19 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         own = _core_disturbance(changes["disturbance"])
         changes["disturbance"] = _core.SumDisturbance(own, _core.WaveDriftDisturbance(drift))
     return scenario.replace(**changes), kwargs
+
+
+def _allocator(scenario: Scenario, fields: dict[str, Any]) -> _core.ActuatorSystemParams:
+    """The run's actuator parameters (the scenario's, or the defaults) with its allocator."""
+    if fields.get("actuators", True) is False:
+        raise ValueError(f"allocator = {fields['allocator']!r} needs the actuators, but actuators is false")
+    base = scenario.actuators if isinstance(scenario.actuators, _core.ActuatorSystemParams) else None
+    params = base.replace() if base is not None else _core.ActuatorSystemParams()
+    try:
+        params.allocator = fields["allocator"]
+    except ValueError as e:  # the bindings' message names the options
+        raise ValueError(f"sweep field {e}") from None
+    return params
 
 
 def _set_path(struct: Any, path: tuple[str, ...], value: Any, name: str) -> None:

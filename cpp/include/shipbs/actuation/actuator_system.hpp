@@ -4,15 +4,16 @@
 // tau those commands deliver is what drives the plant.
 #pragma once
 
+#include "shipbs/actuation/allocator.hpp"
 #include "shipbs/actuation/cybership2_actuators.hpp"
-#include "shipbs/actuation/thrust_allocation.hpp"
 
 namespace shipbs {
 
 struct ActuatorSystemParams {
     CyberShip2ActuatorParams actuators{};
-    Vec5 effort_weight{Vec5::Ones()};  // W of the allocation
-    Vec3 error_weight{Vec3::Ones()};   // Q of the allocation
+    Vec5 effort_weight{Vec5::Ones()};                // W of the allocation
+    Vec3 error_weight{Vec3::Ones()};                 // Q of the allocation
+    AllocatorKind allocator = AllocatorKind::BoxQp;  // a registered allocator (actuation/allocators.hpp)
 };
 
 ParameterCheck check(const ActuatorSystemParams& p);
@@ -43,12 +44,12 @@ public:
     const ActuatorCommand& command() const noexcept { return u_; }
     const ActuatorSystemParams& params() const noexcept { return params_; }
     const CyberShip2Actuators& actuators() const noexcept { return model_; }
-    const ThrustAllocator& allocator() const noexcept { return allocator_; }
+    const Allocator& allocator() const noexcept { return allocator_; }
 
 private:
     ActuatorSystemParams params_;
     CyberShip2Actuators model_;
-    ThrustAllocator allocator_;
+    Allocator allocator_;
     ActuatorCommand u_{ActuatorCommand::Zero()};
     // The last unattainable sample's working set: the next allocation starts from it.
     bool warm_ = false;

@@ -399,6 +399,7 @@ struct FieldsOf<ActuatorSystemParams> {
         f("actuators", &P::actuators, "CyberShip II's actuator parameters");
         f("effort_weight", &P::effort_weight, "W of the allocation, per generalised force (5)");
         f("error_weight", &P::error_weight, "Q of the allocation, per axis of tau");
+        f("allocator", &P::allocator, "a registered allocator (ALLOCATORS): 'box_qp' (default) or 'pseudo_inverse'");
     }
 };
 

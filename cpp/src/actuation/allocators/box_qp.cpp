@@ -1,48 +1,17 @@
-#include "shipbs/actuation/thrust_allocation.hpp"
+#include "shipbs/actuation/allocators/box_qp.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
 #include <limits>
-#include "core/parameter_checks.hpp"
 
 namespace shipbs {
-
-ParameterCheck check(const AllocationParams& p) {
-    ParameterCheck c;
-    for (int i = 0; i < 5; ++i) {
-        if (!(std::isfinite(p.effort_weight[i]) && p.effort_weight[i] > 0.0))
-            detail::require_positive(c, "effort_weight[" + std::to_string(i) + "]", p.effort_weight[i]);
-    }
-    detail::require_positive(c, "error_weight", p.error_weight);
-    detail::require_positive(c, "tie_break", p.tie_break);
-    if (c.ok() && p.max_iterations < 5) {
-        c.parameter = "max_iterations";
-        c.message = "max_iterations must be >= 5, got " + std::to_string(p.max_iterations);
-    }
-    if (c.ok() && !p.B.allFinite()) {
-        c.parameter = "B";
-        c.message = "B must be finite";
-    }
-    if (c.ok()) {
-        Eigen::FullPivLU<Mat35> lu(p.B);
-        lu.setThreshold(1e-9);
-        if (lu.rank() < 3) {
-            c.parameter = "B";
-            c.message = "B must have rank 3, got rank " + std::to_string(lu.rank());
-        }
-    }
-    return c;
-}
 
 ThrustAllocator::ThrustAllocator(const AllocationParams& params) : params_(params) {
     check(params).throw_if_invalid();
     const Mat35& B = params.B;
-    const Vec5 w_inv = params.effort_weight.cwiseInverse();
-    const Mat53 WiBt = w_inv.asDiagonal() * B.transpose();
-    P_ = WiBt * (B * WiBt).inverse();  // Fossen 2021 (11.38)
+    P_ = weighted_pseudo_inverse(B, params.effort_weight);  // Fossen 2021 (11.38)
     // Null space of B, made W-orthonormal (Gram-Schmidt in <a, b> = a' W b).
     const Eigen::FullPivLU<Mat35> lu(B);
     Eigen::Matrix<double, 5, Eigen::Dynamic> K = lu.kernel();  // construction only: may allocate
@@ -151,9 +120,7 @@ bool ThrustAllocator::attainable(const Vec3& tau, const Vec5& lower, const Vec5&
     if (!std::isfinite(best)) return false;
     f = (fp + N_.col(0) * bz0 + N_.col(1) * bz1).cwiseMax(lower).cwiseMin(upper);
     // Attainable means B f = tau: to round-off of the sizes involved, checked, not assumed.
-    const Vec3 residual = params_.B * f - tau;
-    const double size = 1.0 + tau.cwiseAbs().maxCoeff() + (params_.B.cwiseAbs() * f.cwiseAbs()).maxCoeff();
-    return residual.cwiseAbs().maxCoeff() <= 1e-11 * size;
+    return delivers(params_.B, f, tau);
 }
 
 // Unattainable case: primal active-set method for the strictly convex box QP
@@ -236,13 +203,8 @@ Status ThrustAllocator::allocate(const Vec3& tau, const Vec5& lower, const Vec5&
                                  const WorkingSet* warm_start) const noexcept {
     out.iterations = 0;
     out.working_set.fill(0);
-    const bool bounds_ok = lower.allFinite() && upper.allFinite() && (lower.array() <= upper.array()).all();
-    if (!tau.allFinite() || !bounds_ok) {
-        out.f = bounds_ok ? Vec5(Vec5::Zero().cwiseMax(lower).cwiseMin(upper)) : Vec5(Vec5::Zero());
-        out.tau = params_.B * out.f;
-        out.status = bounds_ok ? Status::NonFiniteInput : Status::InvalidActuatorBounds;
-        return out.status;
-    }
+    if (const Status refused = refuse_invalid_sample(params_.B, tau, lower, upper, out); refused != Status::Ok)
+        return refused;
     if (attainable(tau, lower, upper, out.f)) {
         out.status = Status::Ok;
     } else {
