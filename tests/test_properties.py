@@ -248,6 +248,11 @@ PUBLIC = {
         lambda *a: shipbs.ThrustAllocator(shipbs.CyberShip2Actuators().B).pseudo_inverse(*a),
         1,
     ),
+    "PseudoInverseAllocator": (shipbs.PseudoInverseAllocator, 4),
+    "PseudoInverseAllocator.allocate": (
+        lambda *a: shipbs.PseudoInverseAllocator(shipbs.CyberShip2Actuators().B).allocate(*a),
+        3,
+    ),
     "ActuatorSystem": (shipbs.ActuatorSystem, 2),
     "ActuatorSystem.step": (lambda *a: shipbs.ActuatorSystem().step(*a), 3),
     "lab_scenario": (lambda *a: shipbs.simulate(shipbs.lab_scenario(eta0=a[0]), duration=0.01), 1),

@@ -195,6 +195,7 @@ def test_every_field_is_accepted_by_a_run():
         "noise_generator": "ziggurat",
         "saturation_aware": True,
         "actuators": True,
+        "allocator": "pseudo_inverse",
     }
     values.update({g: getattr(shipbs.Gains(), g) for g in shipbs.Gains().as_dict() if g not in values})
     values.update({f: 0.0 for f in FIELDS if f.startswith(("eta0_", "nu0_")) and f not in values})
