@@ -99,6 +99,7 @@ FIELDS = {
     "beta_max": r"command-filter limit $|\beta|$",
     "beta_rate_max": r"command-filter limit $|\dot\beta|$",
     "actuators": "through CyberShip II's actuators",
+    "allocator": "thrust allocator",
     "los_method": "guidance law (LOS, ILOS, ALOS)",
     "los_lookahead": r"lookahead $\Delta$ [m]",
     "los_kappa": r"ILOS gain $\kappa$",
