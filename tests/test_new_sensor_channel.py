@@ -28,7 +28,7 @@ from shipbs import _core
 from shipbs.mission.config import SECTIONS
 from shipbs.sensing import sensing_config
 from shipbs.sweep.fields import SENSING_FIELDS, _sensing
-from test_new_law import ROOT, changes, copy_tree
+from tree_copy import ROOT, changes, copy_tree
 
 CHANNELS = "cpp/include/shipbs/sensing/sensor_channels.hpp"
 

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ACTUATOR_LOG_FIELDS', 'ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'ESTIMATOR_FIELDS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrent', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SENSOR_CHANNELS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
+__all__: list[str] = ['ACTUATOR_LOG_FIELDS', 'ALLOCATORS', 'ALLOCATOR_CLASSES', 'ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'ESTIMATOR_FIELDS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrent', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'PseudoInverseAllocator', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SENSOR_CHANNELS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -2239,9 +2239,9 @@ class ActuatorSystemParams:
     """
     The actuator loop: actuator parameters and allocation weights (SPEC §12).
     """
-    CHOICES: typing.ClassVar[dict] = {}
-    FIELDS: typing.ClassVar[tuple] = ('actuators', 'effort_weight', 'error_weight')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'effort_weight': ('effort_weight'), 'error_weight': ('error_weight'), 'propeller_x': ('actuators', 'propeller_x'), 'propeller_y': ('actuators', 'propeller_y'), 'rudder_x': ('actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'wash_coefficient')}
+    CHOICES: typing.ClassVar[dict] = {'allocator': ('box_qp', 'pseudo_inverse')}
+    FIELDS: typing.ClassVar[tuple] = ('actuators', 'effort_weight', 'error_weight', 'allocator')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'effort_weight': ('effort_weight'), 'error_weight': ('error_weight'), 'allocator': ('allocator'), 'propeller_x': ('actuators', 'propeller_x'), 'propeller_y': ('actuators', 'propeller_y'), 'rudder_x': ('actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'wash_coefficient')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -2277,6 +2277,14 @@ class ActuatorSystemParams:
     def actuators(self, arg1: typing.Any) -> None:
         ...
     @property
+    def allocator(self) -> typing.Any:
+        """
+        a registered allocator (ALLOCATORS): 'box_qp' (default) or 'pseudo_inverse'
+        """
+    @allocator.setter
+    def allocator(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def effort_weight(self) -> typing.Any:
         """
         W of the allocation, per generalised force (5)
@@ -2298,7 +2306,7 @@ class SimulationConfig:
     """
     CHOICES: typing.ClassVar[dict] = {'integrator': ('rk4', 'euler'), 'noise_generator': ('standard', 'ziggurat')}
     FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'noise_generator', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound', 'drive_through_actuators', 'environment', 'sensing', 'actuators')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators'), 'velocity_through_water': ('environment', 'velocity_through_water'), 'speed': ('environment', 'current', 'speed'), 'direction': ('environment', 'current', 'direction'), 'speed_amplitude': ('environment', 'current', 'speed_amplitude'), 'direction_amplitude': ('environment', 'current', 'direction_amplitude'), 'period': ('environment', 'current', 'period'), 'spectrum': ('environment', 'wave', 'spectrum'), 'significant_height': ('environment', 'wave', 'significant_height'), 'peak_frequency': ('environment', 'wave', 'peak_frequency'), 'scale': ('environment', 'wave', 'scale'), 'relative_damping': ('environment', 'wave', 'relative_damping'), 'jonswap_gamma': ('environment', 'wave', 'jonswap_gamma'), 'rao': ('environment', 'wave', 'rao'), 'environment_wave_seed': ('environment', 'wave', 'seed'), 'enabled': ('sensing', 'enabled'), 'wrap_heading': ('sensing', 'sensor', 'wrap_heading'), 'sensing_sensor_seed': ('sensing', 'sensor', 'seed'), 'pose_enabled': ('sensing', 'sensor', 'pose', 'enabled'), 'pose_rate': ('sensing', 'sensor', 'pose', 'rate'), 'pose_noise_std': ('sensing', 'sensor', 'pose', 'noise_std'), 'pose_bias': ('sensing', 'sensor', 'pose', 'bias'), 'pose_delay': ('sensing', 'sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensing', 'sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensing', 'sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensing', 'sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensing', 'sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensing', 'sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensing', 'sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensing', 'sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensing', 'sensor', 'velocity', 'bias'), 'velocity_delay': ('sensing', 'sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensing', 'sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensing', 'sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensing', 'sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensing', 'sensor', 'velocity', 'dropout', 'rate'), 'kind': ('sensing', 'estimator', 'kind'), 'q_eta': ('sensing', 'estimator', 'ekf', 'q_eta'), 'q_nu': ('sensing', 'estimator', 'ekf', 'q_nu'), 'q_b': ('sensing', 'estimator', 'ekf', 'q_b'), 'r_eta': ('sensing', 'estimator', 'ekf', 'r_eta'), 'r_nu': ('sensing', 'estimator', 'ekf', 'r_nu'), 'p0_eta': ('sensing', 'estimator', 'ekf', 'p0_eta'), 'p0_nu': ('sensing', 'estimator', 'ekf', 'p0_nu'), 'p0_b': ('sensing', 'estimator', 'ekf', 'p0_b'), 'disturbance_rate': ('sensing', 'estimator', 'ekf', 'disturbance_rate'), 'nis_bound': ('sensing', 'estimator', 'ekf', 'nis_bound'), 'ekf_wave_filter': ('sensing', 'estimator', 'ekf', 'wave_filter'), 'ekf_wave_frequency': ('sensing', 'estimator', 'ekf', 'wave_frequency'), 'ekf_wave_damping': ('sensing', 'estimator', 'ekf', 'wave_damping'), 'wave_std': ('sensing', 'estimator', 'ekf', 'wave_std'), 'bandwidth': ('sensing', 'estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('sensing', 'estimator', 'observer', 'bias_time_constant'), 'observer_wave_filter': ('sensing', 'estimator', 'observer', 'wave_filter'), 'observer_wave_frequency': ('sensing', 'estimator', 'observer', 'wave_frequency'), 'observer_wave_damping': ('sensing', 'estimator', 'observer', 'wave_damping'), 'notch_damping': ('sensing', 'estimator', 'observer', 'notch_damping'), 'cutoff_ratio': ('sensing', 'estimator', 'observer', 'cutoff_ratio'), 'low_frequency_bandwidth': ('sensing', 'estimator', 'observer', 'low_frequency_bandwidth'), 'effort_weight': ('actuators', 'effort_weight'), 'error_weight': ('actuators', 'error_weight'), 'propeller_x': ('actuators', 'actuators', 'propeller_x'), 'propeller_y': ('actuators', 'actuators', 'propeller_y'), 'rudder_x': ('actuators', 'actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'actuators', 'wash_coefficient')}
+    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators'), 'velocity_through_water': ('environment', 'velocity_through_water'), 'speed': ('environment', 'current', 'speed'), 'direction': ('environment', 'current', 'direction'), 'speed_amplitude': ('environment', 'current', 'speed_amplitude'), 'direction_amplitude': ('environment', 'current', 'direction_amplitude'), 'period': ('environment', 'current', 'period'), 'spectrum': ('environment', 'wave', 'spectrum'), 'significant_height': ('environment', 'wave', 'significant_height'), 'peak_frequency': ('environment', 'wave', 'peak_frequency'), 'scale': ('environment', 'wave', 'scale'), 'relative_damping': ('environment', 'wave', 'relative_damping'), 'jonswap_gamma': ('environment', 'wave', 'jonswap_gamma'), 'rao': ('environment', 'wave', 'rao'), 'environment_wave_seed': ('environment', 'wave', 'seed'), 'enabled': ('sensing', 'enabled'), 'wrap_heading': ('sensing', 'sensor', 'wrap_heading'), 'sensing_sensor_seed': ('sensing', 'sensor', 'seed'), 'pose_enabled': ('sensing', 'sensor', 'pose', 'enabled'), 'pose_rate': ('sensing', 'sensor', 'pose', 'rate'), 'pose_noise_std': ('sensing', 'sensor', 'pose', 'noise_std'), 'pose_bias': ('sensing', 'sensor', 'pose', 'bias'), 'pose_delay': ('sensing', 'sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensing', 'sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensing', 'sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensing', 'sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensing', 'sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensing', 'sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensing', 'sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensing', 'sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensing', 'sensor', 'velocity', 'bias'), 'velocity_delay': ('sensing', 'sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensing', 'sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensing', 'sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensing', 'sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensing', 'sensor', 'velocity', 'dropout', 'rate'), 'kind': ('sensing', 'estimator', 'kind'), 'q_eta': ('sensing', 'estimator', 'ekf', 'q_eta'), 'q_nu': ('sensing', 'estimator', 'ekf', 'q_nu'), 'q_b': ('sensing', 'estimator', 'ekf', 'q_b'), 'r_eta': ('sensing', 'estimator', 'ekf', 'r_eta'), 'r_nu': ('sensing', 'estimator', 'ekf', 'r_nu'), 'p0_eta': ('sensing', 'estimator', 'ekf', 'p0_eta'), 'p0_nu': ('sensing', 'estimator', 'ekf', 'p0_nu'), 'p0_b': ('sensing', 'estimator', 'ekf', 'p0_b'), 'disturbance_rate': ('sensing', 'estimator', 'ekf', 'disturbance_rate'), 'nis_bound': ('sensing', 'estimator', 'ekf', 'nis_bound'), 'ekf_wave_filter': ('sensing', 'estimator', 'ekf', 'wave_filter'), 'ekf_wave_frequency': ('sensing', 'estimator', 'ekf', 'wave_frequency'), 'ekf_wave_damping': ('sensing', 'estimator', 'ekf', 'wave_damping'), 'wave_std': ('sensing', 'estimator', 'ekf', 'wave_std'), 'bandwidth': ('sensing', 'estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('sensing', 'estimator', 'observer', 'bias_time_constant'), 'observer_wave_filter': ('sensing', 'estimator', 'observer', 'wave_filter'), 'observer_wave_frequency': ('sensing', 'estimator', 'observer', 'wave_frequency'), 'observer_wave_damping': ('sensing', 'estimator', 'observer', 'wave_damping'), 'notch_damping': ('sensing', 'estimator', 'observer', 'notch_damping'), 'cutoff_ratio': ('sensing', 'estimator', 'observer', 'cutoff_ratio'), 'low_frequency_bandwidth': ('sensing', 'estimator', 'observer', 'low_frequency_bandwidth'), 'effort_weight': ('actuators', 'effort_weight'), 'error_weight': ('actuators', 'error_weight'), 'allocator': ('actuators', 'allocator'), 'propeller_x': ('actuators', 'actuators', 'propeller_x'), 'propeller_y': ('actuators', 'actuators', 'propeller_y'), 'rudder_x': ('actuators', 'actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'actuators', 'wash_coefficient')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -2971,9 +2979,8 @@ class CyberShip2Actuators:
         ...
 class ThrustAllocator:
     """
-    Weighted pseudo-inverse and exact box-constrained allocation (SPEC §12).
-    Optimum: attainable tau -> min f'Wf/2 s.t. B f = tau within the box;
-    otherwise min |B f - tau|_Q^2/2 + tie_break f'Wf/2 within the box.
+    The registered allocator 'box_qp' (actuation/allocators.hpp, docs/actuators.md): allocate(tau, lower, upper)
+    gives f within lower <= f <= upper; status Ok when B f = tau, else Unattainable.
     """
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -2982,7 +2989,7 @@ class ThrustAllocator:
         ...
     def allocate(self, tau: typing.Any, lower: typing.Any, upper: typing.Any) -> dict:
         """
-        The documented optimum within lower <= f <= upper: dict f, tau (= B f), iterations, status.
+        f within lower <= f <= upper: dict f, tau (= B f), iterations, status, working_set.
         """
     def pseudo_inverse(self, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -2992,8 +2999,39 @@ class ThrustAllocator:
     def B(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
+    def name(self) -> str:
+        """
+        Its name in ALLOCATORS.
+        """
+    @property
     def null_space(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+class PseudoInverseAllocator:
+    """
+    The registered allocator 'pseudo_inverse' (actuation/allocators.hpp, docs/actuators.md): allocate(tau, lower, upper)
+    gives f within lower <= f <= upper; status Ok when B f = tau, else Unattainable.
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, B: typing.Any, effort_weight: typing.Any = 1.0, error_weight: typing.Any = 1.0, tie_break: typing.SupportsFloat | typing.SupportsIndex = 1e-06) -> None:
+        ...
+    def allocate(self, tau: typing.Any, lower: typing.Any, upper: typing.Any) -> dict:
+        """
+        f within lower <= f <= upper: dict f, tau (= B f), iterations, status, working_set.
+        """
+    def pseudo_inverse(self, tau: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f = W^-1 B' (B W^-1 B')^-1 tau (no limits).
+        """
+    @property
+    def B(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        Its name in ALLOCATORS.
+        """
 class ActuatorSystem:
     """
     The actuator loop: allocate tau within one period's reach, command the actuators,
@@ -3148,6 +3186,8 @@ def wave_spectrum(omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64,
     significant_height=..., peak_frequency=...), full scale (no Froude scaling).
     """
 ACTUATOR_LOG_FIELDS: tuple = (('propeller_speed', 'rev/s, rev/s', 'main propeller speed commands [n1, n2] (after the actuator limits)', 2), ('rudder_angle', 'rad, rad', 'rudder angle commands [delta1, delta2] (after the limits)', 2), ('tunnel_thruster', 'rev/s', 'bow tunnel thruster speed command [n3] (after the limits)', 1))
+ALLOCATORS: tuple = ('box_qp', 'pseudo_inverse')
+ALLOCATOR_CLASSES: dict = {'box_qp': ThrustAllocator, 'pseudo_inverse': PseudoInverseAllocator}
 CONTROLLERS: tuple = ('traditional', 'singular', 'nonsingular', 'paper_literal')
 DERIVATIVES: tuple = ('sliding', 'integral')
 DERIVED_SEED: int = 18446744073709551615
