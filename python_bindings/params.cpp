@@ -64,10 +64,11 @@ void bind_params(py::module_& m) {
     bind_struct<SensorChannelParams>(m, "SensorChannelParams",
                                      "One sensor channel: rate, noise, bias, delay, dropouts (docs/sensing.md).");
     bind_struct<SensorParams>(m, "SensorParams", "The pose (and optional velocity) sensor (docs/sensing.md).");
-    bind_struct<ExtendedKalmanFilterParams>(m, "ExtendedKalmanFilterParams",
-                                            "Noise densities and initial covariance of the EKF (docs/sensing.md).");
-    bind_struct<PassiveObserverParams>(m, "PassiveObserverParams",
-                                       "Bandwidth and bias time constant of the passive observer (docs/sensing.md).");
+    // Each registered estimator's parameters (sensing/estimators.hpp), named as the C++ struct.
+#define SHIPBS_ESTIMATOR_PARAMS(Kind, code, name, Params, member, Class) \
+    bind_struct<Params>(m, #Params, FieldsOf<Params>::kDoc);
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_PARAMS)
+#undef SHIPBS_ESTIMATOR_PARAMS
     bind_struct<EstimatorConfig>(m, "EstimatorConfig", "Which state estimator runs, with each kind's parameters.");
     bind_struct<SensingConfig>(
         m, "SensingConfig", "Sensor + state estimator in front of the controller (docs/sensing.md); off by default.");

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <optional>
 #include <string>
-#include <type_traits>
 
 #include "shipbs/shipbs.hpp"
 #include "structs.hpp"
@@ -133,13 +132,10 @@ void bind_sensing(py::module_& m) {
             return d;
         },
         "The C++ defaults of each estimator's parameters: {kind: {name: array}} (their field lists).");
-    // Which EstimatorConfig field (its FieldsOf name) holds each registered estimator's parameters.
+    // Which EstimatorConfig field holds each registered estimator's parameters (its member's
+    // name, FieldsOf<EstimatorConfig>).
     py::dict fields_of;
-#define SHIPBS_ESTIMATOR_FIELD(Kind, code, name, Params, member, Class)                  \
-    FieldsOf<EstimatorConfig>::visit([&](const char* field, auto pointer, const char*) { \
-        if constexpr (std::is_same_v<decltype(pointer), Params EstimatorConfig::*>)      \
-            if (pointer == &EstimatorConfig::member) fields_of[name] = field;            \
-    });
+#define SHIPBS_ESTIMATOR_FIELD(Kind, code, name, Params, member, Class) fields_of[name] = #member;
     SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_FIELD)
 #undef SHIPBS_ESTIMATOR_FIELD
     m.attr("ESTIMATOR_FIELDS") = fields_of;

@@ -1,28 +1,25 @@
 """A new control law is its file pair and one registration line (docs/architecture.md, "add a law").
 
-The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/) to a temporary folder, adds a toy
-law there ("zero": tau_demand = 0, Status Ok) as a maintainer would, with no edit anywhere else
-but its line in control/laws.hpp, counts what changed against the original tree and builds the
-core library with a small program: the shared contract test (tests/cpp/test_contract.cpp, which
-runs every registered law through noexcept step, no allocation, NaN input, reset bit for bit,
-copy and move), the registry test (tests/cpp/test_laws.cpp) and a check that
-make_controller(kind) builds the toy law, to_string names it and its tau is 0. Only the core
-library (a unity build, Release) and that program are built, nothing else of the project: 37 s
-on 2 cores without ccache (load 4), 4 s with a warm ccache (CCACHE_BASEDIR makes the copies'
-paths no obstacle).
+The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/; tests/slot_tree.py, shared with
+tests/test_new_estimator.py) to a temporary folder, adds a toy law there ("zero": tau_demand =
+0, Status Ok) as a maintainer would, with no edit anywhere else but its line in
+control/laws.hpp, counts what changed against the original tree and builds the core library with
+a small program: the shared contract test (tests/cpp/test_contract.cpp, which runs every
+registered law through noexcept step, no allocation, NaN input, reset bit for bit, copy and
+move), the registry test (tests/cpp/test_laws.cpp) and a check that make_controller(kind) builds
+the toy law, to_string names it and its tau is 0. Only the core library (a unity build, Release)
+and that program are built, nothing else of the project: 37 s on 2 cores without ccache (load
+4), 4 s with a warm ccache (CCACHE_BASEDIR makes the copies' paths no obstacle).
 """
 
 from __future__ import annotations
 
-import filecmp
-import os
 import pathlib
 import shutil
-import subprocess
 
 import pytest
+from slot_tree import build_and_run_toy, changes, copy_tree, listed_test_cases, register
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 LAWS = "cpp/include/shipbs/control/laws.hpp"
 
 ZERO_HPP = """\
@@ -93,51 +90,12 @@ TEST_CASE("the toy law is built by kind, named and gives tau = 0") {
 }
 """
 
-TOY_CMAKE = """\
-cmake_minimum_required(VERSION 3.18)
-project(toy_law LANGUAGES CXX)
-add_subdirectory(${SHIPBS_TREE} shipbs)
-find_package(doctest REQUIRED)
-set(tests ${SHIPBS_TESTS})
-add_executable(toy_law ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_laws.cpp
-  property_cases.cpp toy_check.cpp)
-target_include_directories(toy_law PRIVATE ${tests} ${SHIPBS_BENCH})
-target_link_libraries(toy_law PRIVATE shipbs::core doctest::doctest)
-"""
-
 
 def add_toy_law(tree: pathlib.Path) -> None:
     """What a maintainer writes: the law's two files and its registration line."""
     (tree / "cpp/include/shipbs/control/laws/zero_law.hpp").write_text(ZERO_HPP)
     (tree / "cpp/src/control/laws/zero_law.cpp").write_text(ZERO_CPP)
-    laws = tree / LAWS
-    lines = laws.read_text().splitlines(keepends=True)
-    last = next(i for i, line in enumerate(lines) if "a new law: one line above" in line)
-    lines.insert(last, REGISTRATION)
-    laws.write_text("".join(lines))
-
-
-def changes(before: pathlib.Path, after: pathlib.Path) -> tuple[list[str], list[str], int]:
-    """New files, edited files and the number of changed lines in the edited ones."""
-    new, edited, lines = [], [], 0
-    for path in sorted(after.rglob("*")):
-        if not path.is_file():
-            continue
-        rel = path.relative_to(after)
-        old = before / rel
-        if not old.exists():
-            new.append(str(rel))
-        elif not filecmp.cmp(old, path, shallow=False):
-            edited.append(str(rel))
-            a, b = old.read_text().splitlines(), path.read_text().splitlines()
-            lines += len(set(b) - set(a)) + len(set(a) - set(b))
-    return new, edited, lines
-
-
-def copy_tree(dest: pathlib.Path) -> None:
-    shutil.copytree(ROOT / "cpp", dest / "cpp")
-    shutil.copytree(ROOT / "cmake", dest / "cmake")
-    shutil.copy2(ROOT / "CMakeLists.txt", dest / "CMakeLists.txt")
+    register(tree / LAWS, "a new law: one line above", REGISTRATION)
 
 
 def test_counting_sees_every_kind_of_change(tmp_path: pathlib.Path) -> None:
@@ -161,32 +119,9 @@ def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
     assert new == ["cpp/include/shipbs/control/laws/zero_law.hpp", "cpp/src/control/laws/zero_law.cpp"]
     assert edited == [LAWS] and lines == 1
 
-    toy = tmp_path / "toy"
-    toy.mkdir()
-    (toy / "CMakeLists.txt").write_text(TOY_CMAKE)
-    (toy / "toy_check.cpp").write_text(TOY_CHECK)
-    (toy / "property_cases.cpp").write_text("namespace shipbs::test {\nlong g_property_cases = 0;\n}\n")
-    build = tmp_path / "build"
-    configure = ["cmake", "-S", str(toy), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
-    configure += [f"-DSHIPBS_TREE={tree}", f"-DSHIPBS_TESTS={ROOT / 'tests/cpp'}", f"-DSHIPBS_BENCH={ROOT / 'bench'}"]
-    configure += ["-DSHIPBS_UNITY_BUILD=ON"]  # a build from scratch: about 25 % less time
-    if shutil.which("ninja"):
-        configure += ["-G", "Ninja"]
-    if shutil.which("ccache"):
-        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
-    env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
-    configured = subprocess.run(configure, capture_output=True, text=True, env=env)
-    assert configured.returncode == 0, configured.stdout[-3000:] + configured.stderr[-3000:]
-    jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
-    built = subprocess.run(
-        ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
-    )
-    assert built.returncode == 0, built.stdout[-4000:] + built.stderr[-4000:]
-    ran = subprocess.run([str(build / "toy_law")], capture_output=True, text=True)
-    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
-    # Every test case ran: the shared contract (over every registered law, the toy's too), the
-    # registry's two and the toy's own, the allocation test's.
-    listed = subprocess.run([str(build / "toy_law"), "--list-test-cases"], capture_output=True, text=True).stdout
+    # The shared contract (over every registered law, the toy's too), the registry's two test
+    # cases, the allocation test's and the toy's own.
+    build_and_run_toy(tmp_path, tree, ["test_allocations.cpp", "test_contract.cpp", "test_laws.cpp"], TOY_CHECK)
+    listed = listed_test_cases(tmp_path)
     assert "the real-time contract holds for every component" in listed
     assert "the toy law is built by kind, named and gives tau = 0" in listed
-    assert "0 failed" in ran.stdout and "test cases:" in ran.stdout

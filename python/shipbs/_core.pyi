@@ -1980,7 +1980,7 @@ class EstimatorConfig:
     @property
     def ekf(self) -> ExtendedKalmanFilterParams:
         """
-        the extended Kalman filter's parameters
+        Noise densities and initial covariance of the EKF (docs/sensing.md).
         """
     @ekf.setter
     def ekf(self, arg1: typing.Any) -> None:
@@ -1988,7 +1988,7 @@ class EstimatorConfig:
     @property
     def kind(self) -> typing.Any:
         """
-        'ekf' or 'passive_observer'
+        the estimator that runs, registered (sensing/estimators.hpp): 'ekf' 'passive_observer'
         """
     @kind.setter
     def kind(self, arg1: typing.Any) -> None:
@@ -1996,7 +1996,7 @@ class EstimatorConfig:
     @property
     def observer(self) -> PassiveObserverParams:
         """
-        the passive observer's parameters
+        Bandwidth and bias time constant of the passive observer (docs/sensing.md).
         """
     @observer.setter
     def observer(self, arg1: typing.Any) -> None:

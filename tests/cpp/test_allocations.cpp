@@ -212,7 +212,7 @@ TEST_CASE("zero allocations across 1e5 samples with a sensor and each state esti
         CAPTURE(waves);
         SimulationConfig config;
         config.sensing.estimator.ekf.wave_filter = waves;
-        config.sensing.estimator.passive.wave_filter = waves;
+        config.sensing.estimator.observer.wave_filter = waves;
         if (waves) config.sensing.estimator.ekf.disturbance_rate = Vec3(1.9, 4.9, 1.3);
         config.sensing.enabled = true;
         config.sensing.sensor.pose.rate = 50.0;

@@ -411,10 +411,10 @@ TEST_CASE("every parameter check names the field of a NaN") {
         s.pose = p;
         return check(s, kH);
     });
-    check_every_nan_is_named<ExtendedKalmanFilterParams>("ExtendedKalmanFilterParams",
-                                                         [](const auto& p) { return check(p); });
-    check_every_nan_is_named<PassiveObserverParams>("PassiveObserverParams",
-                                                    [](const auto& p) { return check(p, model()); });
+#define SHIPBS_ESTIMATOR_NAN_NAMED(Kind, code, name, Params, member, Class) \
+    check_every_nan_is_named<Params>(#Params, [](const auto& p) { return check_estimator_params(p, model()); });
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_NAN_NAMED)
+#undef SHIPBS_ESTIMATOR_NAN_NAMED
     check_every_nan_is_named<CyberShip2ActuatorParams>("CyberShip2ActuatorParams",
                                                        [](const auto& p) { return check(p); });
     check_every_nan_is_named<SimulationConfig>("SimulationConfig", [](const auto& p) { return check(p); });

@@ -2,7 +2,6 @@
 
 #include <limits>
 #include <string>
-#include <type_traits>
 #include <utility>
 
 #include "core/parameter_checks.hpp"
@@ -19,29 +18,12 @@ std::unique_ptr<StateEstimator> make_estimator(const EstimatorConfig& config, co
     throw InvalidParameter("estimator", "unknown estimator kind " + std::to_string(static_cast<int>(config.kind)));
 }
 
-// An estimator's parameter check, with the model if its check takes one.
-template <class Params, class = void>
-struct ChecksWithModel : std::false_type {};
-template <class Params>
-struct ChecksWithModel<Params,
-                       std::void_t<decltype(check(std::declval<const Params&>(), std::declval<const VesselModel&>()))>>
-    : std::true_type {};
-
-template <class Params>
-static ParameterCheck check_params(const Params& p, const VesselModel& model) {
-    if constexpr (ChecksWithModel<Params>::value) {
-        return check(p, model);
-    } else {
-        return check(p);
-    }
-}
-
 // The parameters of the chosen estimator: a switch over the registered ones, like
 // make_estimator's.
 static ParameterCheck check(const EstimatorConfig& e, const VesselModel& model) {
     switch (e.kind) {
 #define SHIPBS_ESTIMATOR_CHECK(Kind, code, name, Params, member, Class) \
-    case EstimatorKind::Kind: return check_params(e.member, model);
+    case EstimatorKind::Kind: return check_estimator_params(e.member, model);
         SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CHECK)
 #undef SHIPBS_ESTIMATOR_CHECK
     }

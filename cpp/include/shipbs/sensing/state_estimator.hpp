@@ -5,6 +5,8 @@
 #pragma once
 
 #include <memory>
+#include <type_traits>
+#include <utility>
 
 #include "shipbs/core/parameter_error.hpp"
 #include "shipbs/core/types.hpp"
@@ -28,6 +30,25 @@ inline constexpr EstimatorKind kEstimatorKinds[] = {
 };
 
 const char* to_string(EstimatorKind kind) noexcept;
+
+// A registered estimator's parameter check (sensing/estimators.hpp: check(params) or
+// check(params, model)), called with the model if it takes one: the autopilot's config check
+// and the contract test's.
+template <class Params, class = void>
+struct ChecksWithModel : std::false_type {};
+template <class Params>
+struct ChecksWithModel<Params,
+                       std::void_t<decltype(check(std::declval<const Params&>(), std::declval<const VesselModel&>()))>>
+    : std::true_type {};
+
+template <class Params>
+ParameterCheck check_estimator_params(const Params& p, const VesselModel& model) {
+    if constexpr (ChecksWithModel<Params>::value) {
+        return check(p, model);
+    } else {
+        return check(p);
+    }
+}
 
 struct EstimatorOutput {
     Vec3 eta_hat{Vec3::Zero()};

@@ -1,8 +1,9 @@
-// The field list of every parameter and configuration struct: name, member and meaning, in
-// one place. FieldsOf<T>::visit(f) calls f(name, &T::member, doc) for each field of T, in
-// order. The Python bindings build their classes from these lists (attributes, repr,
-// equality, pickling, replace), so a field added here appears in Python, in sweeps and in
-// the TOML schema without another edit. Defaults stay in the structs themselves.
+// The field lists of the parameter and configuration structs (FieldsOf, core/fields_of.hpp):
+// name, member and meaning, in one place; an estimator's parameters have theirs beside the
+// struct (sensing/estimators/), and EstimatorConfig's follows the registered estimators. The
+// Python bindings build their classes from these lists (attributes, repr, equality, pickling,
+// replace), so a field added here appears in Python, in sweeps and in the TOML schema without
+// another edit. Defaults stay in the structs themselves.
 #pragma once
 
 #include "shipbs/actuation/thrust_allocation.hpp"
@@ -10,6 +11,7 @@
 #include "shipbs/control/controller.hpp"
 #include "shipbs/control/filter_compensator.hpp"
 #include "shipbs/control/noise_level.hpp"
+#include "shipbs/core/fields_of.hpp"
 #include "shipbs/guidance/los_guidance.hpp"
 #include "shipbs/guidance/reference_model.hpp"
 #include "shipbs/guidance/waypoint_trajectory.hpp"
@@ -19,9 +21,6 @@
 #include "shipbs/sim/simulator.hpp"
 
 namespace shipbs {
-
-template <class T>
-struct FieldsOf;  // specialized below for each struct that has a field list
 
 template <>
 struct FieldsOf<DampingEntry> {
@@ -302,54 +301,18 @@ struct FieldsOf<SensorParams> {
 };
 
 template <>
-struct FieldsOf<ExtendedKalmanFilterParams> {
-    template <class F>
-    static void visit(F&& f) {
-        using P = ExtendedKalmanFilterParams;
-        f("q_eta", &P::q_eta, "pose process noise density [m^2/s, rad^2/s]");
-        f("q_nu", &P::q_nu, "unmodelled acceleration density [(m/s)^2/s]");
-        f("q_b", &P::q_b, "disturbance random-walk density [N^2/s]");
-        f("r_eta", &P::r_eta, "pose sample variance [m^2, rad^2]");
-        f("r_nu", &P::r_nu, "velocity sample variance [(m/s)^2]");
-        f("p0_eta", &P::p0_eta, "initial pose covariance diagonal");
-        f("p0_nu", &P::p0_nu, "initial velocity covariance diagonal");
-        f("p0_b", &P::p0_b, "initial disturbance covariance diagonal");
-        f("disturbance_rate", &P::disturbance_rate,
-          "rate bound of d per body axis [N/s, N/s, N m/s]: q_b sized by (S-17); 0: q_b as given");
-        f("nis_bound", &P::nis_bound, "NIS above which a correction returns EstimatorInconsistent (S-16); inf: never");
-        f("wave_filter", &P::wave_filter, "carry the first-order wave states (S-14): the estimate is low-frequency");
-        f("wave_frequency", &P::wave_frequency, "wave peak frequency w0 per earth axis, model scale [rad/s] (S-14)");
-        f("wave_damping", &P::wave_damping, "wave model relative damping lambda per axis, in (0, 1) (S-14)");
-        f("wave_std", &P::wave_std, "stationary std of the wave motion on the pose [m, m, rad] (S-15)");
-    }
-};
-
-template <>
-struct FieldsOf<PassiveObserverParams> {
-    template <class F>
-    static void visit(F&& f) {
-        using P = PassiveObserverParams;
-        f("bandwidth", &P::bandwidth, "triple-pole bandwidth per earth axis [rad/s] (docs/sensing.md)");
-        f("bias_time_constant", &P::bias_time_constant, "bias time constant T [s]; huge: a pure integrator");
-        f("wave_filter", &P::wave_filter,
-          "Fossen & Strand's wave filter (S-14), (S-18): the estimate is low-frequency");
-        f("wave_frequency", &P::wave_frequency, "wave peak frequency w0 per earth axis, model scale [rad/s] (S-14)");
-        f("wave_damping", &P::wave_damping, "wave model relative damping lambda per axis, in (0, 1) (S-14)");
-        f("notch_damping", &P::notch_damping, "notch damping zeta_n per axis, > wave_damping (S-18)");
-        f("cutoff_ratio", &P::cutoff_ratio, "with the wave filter: K2 = w_c = this * w0, > 1 (S-18)");
-        f("low_frequency_bandwidth", &P::low_frequency_bandwidth,
-          "with the wave filter: velocity-loop crossover w_lf [rad/s] < w0 / 2, K4 = m w_lf w_c (S-18)");
-    }
-};
-
-template <>
 struct FieldsOf<EstimatorConfig> {
     template <class F>
     static void visit(F&& f) {
         using P = EstimatorConfig;
-        f("kind", &P::kind, "'ekf' or 'passive_observer'");
-        f("ekf", &P::ekf, "the extended Kalman filter's parameters");
-        f("observer", &P::passive, "the passive observer's parameters");
+#define SHIPBS_ESTIMATOR_NAME(Kind, code, name, Params, member, Class) " '" name "'"
+        f("kind", &P::kind,
+          "the estimator that runs, registered (sensing/estimators.hpp):" SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_NAME));
+#undef SHIPBS_ESTIMATOR_NAME
+        // One field per registered estimator, named as its member (sensing/estimators.hpp).
+#define SHIPBS_ESTIMATOR_FIELD(Kind, code, name, Params, member, Class) f(#member, &P::member, FieldsOf<Params>::kDoc);
+        SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_FIELD)
+#undef SHIPBS_ESTIMATOR_FIELD
     }
 };
 

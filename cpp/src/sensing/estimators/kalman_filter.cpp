@@ -1,4 +1,4 @@
-#include "shipbs/sensing/kalman_filter.hpp"
+#include "shipbs/sensing/estimators/kalman_filter.hpp"
 
 #include <cmath>
 

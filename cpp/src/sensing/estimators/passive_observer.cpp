@@ -1,4 +1,4 @@
-#include "shipbs/sensing/passive_observer.hpp"
+#include "shipbs/sensing/estimators/passive_observer.hpp"
 
 #include <algorithm>
 #include <cmath>

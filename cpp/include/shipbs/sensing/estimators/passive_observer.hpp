@@ -12,6 +12,7 @@
 // gap) and at 1 / (the largest gain of y~ onto the output eta_hat + C_w xi_hat).
 #pragma once
 
+#include "shipbs/core/fields_of.hpp"
 #include "shipbs/sensing/state_estimator.hpp"
 #include "shipbs/sensing/wave_filter.hpp"
 
@@ -37,6 +38,27 @@ struct PassiveObserverParams {
 };
 
 ParameterCheck check(const PassiveObserverParams& p, const VesselModel& model);
+
+// The field list (core/fields_of.hpp): the Python class, the sweep and TOML names; kDoc is the
+// class's docstring and its EstimatorConfig field's.
+template <>
+struct FieldsOf<PassiveObserverParams> {
+    static constexpr const char* kDoc = "Bandwidth and bias time constant of the passive observer (docs/sensing.md).";
+    template <class F>
+    static void visit(F&& f) {
+        using P = PassiveObserverParams;
+        f("bandwidth", &P::bandwidth, "triple-pole bandwidth per earth axis [rad/s] (docs/sensing.md)");
+        f("bias_time_constant", &P::bias_time_constant, "bias time constant T [s]; huge: a pure integrator");
+        f("wave_filter", &P::wave_filter,
+          "Fossen & Strand's wave filter (S-14), (S-18): the estimate is low-frequency");
+        f("wave_frequency", &P::wave_frequency, "wave peak frequency w0 per earth axis, model scale [rad/s] (S-14)");
+        f("wave_damping", &P::wave_damping, "wave model relative damping lambda per axis, in (0, 1) (S-14)");
+        f("notch_damping", &P::notch_damping, "notch damping zeta_n per axis, > wave_damping (S-18)");
+        f("cutoff_ratio", &P::cutoff_ratio, "with the wave filter: K2 = w_c = this * w0, > 1 (S-18)");
+        f("low_frequency_bandwidth", &P::low_frequency_bandwidth,
+          "with the wave filter: velocity-loop crossover w_lf [rad/s] < w0 / 2, K4 = m w_lf w_c (S-18)");
+    }
+};
 
 struct PassiveObserverGains {
     Vec3 k2, k3, k4;

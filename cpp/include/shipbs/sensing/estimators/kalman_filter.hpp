@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <limits>
 
+#include "shipbs/core/fields_of.hpp"
 #include "shipbs/sensing/state_estimator.hpp"
 #include "shipbs/sensing/wave_filter.hpp"
 
@@ -51,6 +52,32 @@ struct ExtendedKalmanFilterParams {
 };
 
 ParameterCheck check(const ExtendedKalmanFilterParams& p);
+
+// The field list (core/fields_of.hpp): the Python class, the sweep and TOML names; kDoc is the
+// class's docstring and its EstimatorConfig field's.
+template <>
+struct FieldsOf<ExtendedKalmanFilterParams> {
+    static constexpr const char* kDoc = "Noise densities and initial covariance of the EKF (docs/sensing.md).";
+    template <class F>
+    static void visit(F&& f) {
+        using P = ExtendedKalmanFilterParams;
+        f("q_eta", &P::q_eta, "pose process noise density [m^2/s, rad^2/s]");
+        f("q_nu", &P::q_nu, "unmodelled acceleration density [(m/s)^2/s]");
+        f("q_b", &P::q_b, "disturbance random-walk density [N^2/s]");
+        f("r_eta", &P::r_eta, "pose sample variance [m^2, rad^2]");
+        f("r_nu", &P::r_nu, "velocity sample variance [(m/s)^2]");
+        f("p0_eta", &P::p0_eta, "initial pose covariance diagonal");
+        f("p0_nu", &P::p0_nu, "initial velocity covariance diagonal");
+        f("p0_b", &P::p0_b, "initial disturbance covariance diagonal");
+        f("disturbance_rate", &P::disturbance_rate,
+          "rate bound of d per body axis [N/s, N/s, N m/s]: q_b sized by (S-17); 0: q_b as given");
+        f("nis_bound", &P::nis_bound, "NIS above which a correction returns EstimatorInconsistent (S-16); inf: never");
+        f("wave_filter", &P::wave_filter, "carry the first-order wave states (S-14): the estimate is low-frequency");
+        f("wave_frequency", &P::wave_frequency, "wave peak frequency w0 per earth axis, model scale [rad/s] (S-14)");
+        f("wave_damping", &P::wave_damping, "wave model relative damping lambda per axis, in (0, 1) (S-14)");
+        f("wave_std", &P::wave_std, "stationary std of the wave motion on the pose [m, m, rad] (S-15)");
+    }
+};
 
 // d/dnu of (C(nu) + D(nu)) nu (SPEC §2), analytic; d|x|/dx = sign(x) with sign(0) = 0.
 Mat3 coriolis_damping_jacobian(const VesselModel& model, const Vec3& nu) noexcept;
