@@ -34,16 +34,18 @@ const char* to_string(EstimatorKind kind) noexcept;
 // A registered estimator's parameter check (sensing/estimators.hpp: check(params) or
 // check(params, model)), called with the model if it takes one: the autopilot's config check
 // and the contract test's.
+namespace detail {
 template <class Params, class = void>
 struct ChecksWithModel : std::false_type {};
 template <class Params>
 struct ChecksWithModel<Params,
                        std::void_t<decltype(check(std::declval<const Params&>(), std::declval<const VesselModel&>()))>>
     : std::true_type {};
+}  // namespace detail
 
 template <class Params>
 ParameterCheck check_estimator_params(const Params& p, const VesselModel& model) {
-    if constexpr (ChecksWithModel<Params>::value) {
+    if constexpr (detail::ChecksWithModel<Params>::value) {
         return check(p, model);
     } else {
         return check(p);
