@@ -51,7 +51,13 @@ void bind_sensing(py::module_& m) {
         "ValueError naming the field if the sensor does not fit the control period dt (rates must divide\n"
         "1/dt) or the estimator's parameters are invalid for the model.");
 
-    py::class_<Sensor>(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).")
+    // The registered channels (sensing/sensor_channels.hpp): {name: on by default}, in list order.
+    py::dict channels;
+    for (const SensorChannelInfo& c : kSensorChannels) channels[c.name] = c.enabled;
+    m.attr("SENSOR_CHANNELS") = channels;
+
+    py::class_<Sensor> sensor(m, "Sensor", "Pose (and velocity) sensor: rate, noise, bias, delay, dropouts (seeded).");
+    sensor
         .def(py::init([](const SensingConfig& c, double dt) { return std::make_unique<Sensor>(c.sensor, dt); }),
              py::arg("config"), py::arg("dt"))
         .def("reset", &Sensor::reset, "Forget the history and reseed.")
@@ -66,8 +72,29 @@ void bind_sensing(py::module_& m) {
             },
             py::arg("k"), py::arg("eta"), py::arg("nu"),
             "Samples at control step k of the true state: (eta or None, nu or None, status).")
-        .def_property_readonly("pose_period", &Sensor::pose_period)
-        .def_property_readonly("velocity_period", &Sensor::velocity_period);
+        .def(
+            "sample_channels",
+            [](Sensor& s, std::size_t k, const Arr& eta, const Arr& nu) {
+                Measurement m;
+                const Status st = s.sample(k, VesselState{eta, nu}, m);
+                py::dict d;
+#define SHIPBS_SENSOR_CHANNEL_SAMPLE(member, value, measured, on, wrapped, dropped, doc) \
+    d[#member] = m.has_##member ? py::object(copy_out(m.value)) : py::object(py::none());
+                SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SAMPLE)
+#undef SHIPBS_SENSOR_CHANNEL_SAMPLE
+                return py::make_tuple(d, static_cast<int>(st));
+            },
+            py::arg("k"), py::arg("eta"), py::arg("nu"),
+            "sample() with every registered channel: ({channel: its sample or None}, status).");
+    // <channel>_period: control samples between two samples of each registered channel.
+    for (std::size_t i = 0; i < kSensorChannelCount; ++i) {
+        const auto channel = static_cast<SensorChannel>(i);
+        sensor.def_property_readonly(
+            (std::string(kSensorChannels[i].name) + "_period").c_str(),
+            [channel](const Sensor& s) { return s.period(channel); },
+            (std::string("Control samples between two samples of the ") + kSensorChannels[i].name + " channel.")
+                .c_str());
+    }
 
     py::class_<StateEstimator>(m, "StateEstimator", "EKF or passive observer (see make_estimator).")
         .def_property_readonly("kind", [](const StateEstimator& e) { return std::string(to_string(e.kind())); })

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import pathlib
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -13,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from .. import _core
+from ..files import read_toml
 
 MODES = ("trajectory", "path_following", "setpoints")
 TRAJECTORIES = ("route", "paper")
@@ -59,7 +59,7 @@ SECTIONS: dict[str, dict[str, Any]] = {
         "position": "auto",
     },
     # The keys of these sections are the fields of the C++ structs, with their defaults.
-    "reference_model": {**_defaults(_core.ReferenceModelParams), "omega": [0.25, 0.25, 1.0]},
+    "reference_model": _defaults(_core.ReferenceModelParams),
     "setpoints": {"times": None, "values": None},
     "current": {**_defaults(_core.OceanCurrentParams), "direction_deg": None},
     "waves": _defaults(_core.WaveMotionParams),
@@ -67,8 +67,9 @@ SECTIONS: dict[str, dict[str, Any]] = {
     "wave_drift": {k: v for k, v in _defaults(_core.WaveDriftParams).items() if k != "duration"},
     "sensors": {"noise_eta_std": 0.0, "noise_nu_std": 0.0, "seed": 0, "velocity_through_water": False},
     # A sensor and state estimator in front of the controller (docs/sensing.md; the keys of
-    # shipbs.simulate's sensor= and estimator=); none by default: [sensors] full-state noise.
-    "sensor": {"pose": None, "velocity": None, "wrap_heading": True, "seed": None},
+    # shipbs.simulate's sensor= and estimator=: a [sensor.<channel>] table per registered
+    # channel); none by default: [sensors] full-state noise.
+    "sensor": {**{name: None for name in _core.SENSOR_CHANNELS}, "wrap_heading": True, "seed": None},
     "estimator": {
         "kind": None,
         **{k: None for k in sorted({k for d in _core.estimator_defaults().values() for k in d})},
@@ -289,19 +290,7 @@ def _controller_section(c: dict[str, Any]) -> None:
 def load(path: str | pathlib.Path) -> MissionConfig:
     """Reads and validates a mission file."""
     p = pathlib.Path(path)
-    try:
-        with p.open("rb") as f:
-            raw = tomllib.load(f)
-    except FileNotFoundError:
-        raise ValueError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise ValueError(f"{p} is a directory, not a mission file") from None
-    except OSError as e:
-        raise ValueError(f"{p}: cannot be read ({e.strerror or e})") from None
-    except UnicodeDecodeError as e:
-        raise ValueError(f"{p}: not UTF-8 text, not a mission file ({e.reason} at byte {e.start})") from None
-    except tomllib.TOMLDecodeError as e:
-        raise ValueError(f"{p}: not valid TOML: {e}") from e
+    raw = read_toml(p, "mission file")
     try:
         return from_dict(raw, p)
     except (TypeError, ValueError) as e:
