@@ -10,8 +10,10 @@ original tree and builds the core library with one program: the shared contract 
 NaN input, reset bit for bit, copy and move, and every NaN field of its parameters named), the
 registry test (tests/cpp/test_estimators.cpp) and a check that make_estimator builds the toy,
 to_string names it, its estimate is the sample and its parameters are an EstimatorConfig field
-named by its member, the field list the bindings, sweeps and mission files read. Build times
-as test_new_law.py's (the same core library and a program of the same size).
+named by its member, the field list the bindings, sweeps and mission files read. The
+bindings are not built (minutes): the Python side follows from the same list (ESTIMATORS,
+estimator_defaults, the parameter class, the sweep's <member>_* values, the mission's
+[estimator] keys). 33 s on 2 cores without ccache (load 3.6), 2 s with a warm ccache.
 """
 
 from __future__ import annotations
