@@ -13,15 +13,24 @@ to_string names it, its estimate is the sample and its parameters are an Estimat
 named by its member, the field list the bindings, sweeps and mission files read. The
 bindings are not built (minutes): the Python side follows from the same list (ESTIMATORS,
 estimator_defaults, the parameter class, the sweep's <member>_* values, the mission's
-[estimator] keys). 33 s on 2 cores without ccache (load 3.6), 2 s with a warm ccache.
+[estimator] keys; test_every_registered_estimator_reaches_python_toml_and_sweeps checks them
+for the registered estimators). 33 s on 2 cores without ccache (load 3.6), 2 s with a warm
+ccache.
 """
 
 from __future__ import annotations
 
 import pathlib
+import re
 
+import numpy as np
 import pytest
-from slot_tree import build_and_run_toy, changes, copy_tree, listed_test_cases, register
+import shipbs
+from shipbs import _core
+from shipbs.mission.config import SECTIONS
+from shipbs.sensing import sensing_config
+from shipbs.sweep.fields import SENSING_FIELDS, _sensing
+from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
 
 ESTIMATORS = "cpp/include/shipbs/sensing/estimators.hpp"
 
@@ -159,6 +168,39 @@ TEST_CASE("the toy estimator is built by kind, named, estimates the sample and h
     CHECK(doc == "The toy estimator's offset.");
 }
 """
+
+
+def registered() -> list[tuple[str, str, str]]:
+    """The list as its header has it, read as text: [(name, Params, member)]."""
+    text = (ROOT / ESTIMATORS).read_text()
+    return re.findall(r'^    X\(\w+, \d+, "(\w+)", (\w+), (\w+), \w+\)', text, re.M)
+
+
+def test_every_registered_estimator_reaches_python_toml_and_sweeps() -> None:
+    """What follows from each registration line on the Python side: the name, the
+    EstimatorConfig field named as the member (its docstring the class's kDoc), the parameter
+    class named as the struct with the defaults' names, the mission's [estimator] keys, the
+    sweep's <member>_* values, and a run of simulate()'s sensing with it."""
+    estimators = registered()
+    assert [name for name, _, _ in estimators] == ["ekf", "passive_observer"]  # the parse sees the list
+    assert _core.ESTIMATORS == tuple(name for name, _, _ in estimators)
+    assert _core.ESTIMATOR_FIELDS == {name: member for name, _, member in estimators}
+    assert _core.EstimatorConfig.FIELDS == ("kind", *(member for _, _, member in estimators))
+    model = shipbs.cybership2()
+    for name, params, member in estimators:
+        cls = getattr(_core, params)
+        assert type(getattr(_core.EstimatorConfig(), member)) is cls
+        assert getattr(_core.EstimatorConfig, member).__doc__.strip() == cls.__doc__.strip() != ""
+        assert tuple(_core.estimator_defaults()[name]) == cls.FIELDS
+        assert set(cls.FIELDS) <= set(SECTIONS["estimator"])
+        first = cls.FIELDS[0]
+        assert f"{member}_{first}" in SENSING_FIELDS
+        value = np.asarray(_core.estimator_defaults()[name][first]) * 1.5
+        spec = _sensing({"estimator": name, f"{member}_{first}": value})["estimator"]
+        assert spec["kind"] == name and np.array_equal(spec[first], value)
+        c = sensing_config({"pose": {"rate": 50.0}}, {"kind": name, first: value}, 1e-3, model)
+        assert np.array_equal(np.asarray(getattr(getattr(c.estimator, member), first)), np.broadcast_to(value, (3,)))
+        assert _core.make_estimator(c, model).kind == name
 
 
 def add_toy_estimator(tree: pathlib.Path) -> None:
