@@ -1,7 +1,7 @@
 """A new thrust allocator is its file pair and one registration line (docs/architecture.md,
 "An allocator").
 
-The test copies the C++ tree to a temporary folder (tests/tree_copy.py), adds a toy allocator
+The test copies the C++ tree to a temporary folder (tests/slot_tree.py), adds a toy allocator
 there ("zero_force": f = 0 clamped into the box; Ok only when that delivers tau) as a
 maintainer would, with no edit anywhere else but its line in actuation/allocators.hpp, counts
 what changed against the original tree and builds the core library with a small program: the
@@ -15,10 +15,9 @@ it and its f is 0.
 from __future__ import annotations
 
 import pathlib
-import subprocess
 
 import pytest
-from tree_copy import build_toy, changes, copy_tree
+from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
 
 ALLOCATORS = "cpp/include/shipbs/actuation/allocators.hpp"
 
@@ -102,35 +101,17 @@ TEST_CASE("the toy allocator is built by kind, named and gives f = 0") {
 }
 """
 
-TOY_CMAKE = """\
-cmake_minimum_required(VERSION 3.18)
-project(toy_allocator LANGUAGES CXX)
-add_subdirectory(${SHIPBS_TREE} shipbs)
-find_package(doctest REQUIRED)
-set(tests ${SHIPBS_TESTS})
-add_executable(toy_allocator ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_allocators.cpp
-  property_cases.cpp toy_check.cpp)
-target_include_directories(toy_allocator PRIVATE ${tests} ${SHIPBS_BENCH})
-target_link_libraries(toy_allocator PRIVATE shipbs::core doctest::doctest)
-"""
-
 
 def add_toy_allocator(tree: pathlib.Path) -> None:
     """What a maintainer writes: the allocator's two files and its registration line."""
     (tree / "cpp/include/shipbs/actuation/allocators/zero_force.hpp").write_text(ZERO_HPP)
     (tree / "cpp/src/actuation/allocators/zero_force.cpp").write_text(ZERO_CPP)
-    registry = tree / ALLOCATORS
-    lines = registry.read_text().splitlines(keepends=True)
-    last = next(i for i, line in enumerate(lines) if "a new allocator: one line above" in line)
-    lines.insert(last, REGISTRATION)
-    registry.write_text("".join(lines))
+    register(tree / ALLOCATORS, "a new allocator: one line above", REGISTRATION)
 
 
 def test_the_registration_line_has_the_width_of_the_list() -> None:
     """The toy's line ends in its backslash where the list's lines do (clang-format leaves the
     list alone, so a maintainer aligns it by hand; the test keeps the toy honest)."""
-    from tree_copy import ROOT
-
     listed = [line for line in (ROOT / ALLOCATORS).read_text().splitlines() if line.startswith("    X(")]
     assert listed and all(len(line) == len(REGISTRATION.rstrip("\n")) for line in listed)
 
@@ -149,16 +130,11 @@ def test_a_toy_allocator_is_two_files_and_one_line(tmp_path: pathlib.Path) -> No
     ]
     assert edited == [ALLOCATORS] and lines == 1
 
-    cases = "namespace shipbs::test {\nlong g_property_cases = 0;\n}\n"
-    files = {"CMakeLists.txt": TOY_CMAKE, "toy_check.cpp": TOY_CHECK, "property_cases.cpp": cases}
-    build = build_toy(tmp_path, tree, files)
-    ran = subprocess.run([str(build / "toy_allocator")], capture_output=True, text=True)
-    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
-    # Every test case ran: the shared contract (over every registered allocator, the toy's
-    # too), the registry's, the toy's own.
-    listed = subprocess.run([str(build / "toy_allocator"), "--list-test-cases"], capture_output=True, text=True).stdout
+    # The shared contract (over every registered allocator, the toy's too), the registry's, the
+    # allocation test's and the toy's own.
+    build_and_run_toy(tmp_path, tree, ["test_allocations.cpp", "test_contract.cpp", "test_allocators.cpp"], TOY_CHECK)
+    listed = listed_test_cases(tmp_path)
     assert "the real-time contract holds for every component" in listed
     assert "every parameter check names the field of a NaN" in listed
     assert "every registered allocator is named, built and selected from its registration line" in listed
     assert "the toy allocator is built by kind, named and gives f = 0" in listed
-    assert "0 failed" in ran.stdout and "test cases:" in ran.stdout

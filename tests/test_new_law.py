@@ -1,25 +1,24 @@
 """A new control law is its file pair and one registration line (docs/architecture.md, "add a law").
 
-The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/) to a temporary folder, adds a toy
-law there ("zero": tau_demand = 0, Status Ok) as a maintainer would, with no edit anywhere else
-but its line in control/laws.hpp, counts what changed against the original tree and builds the
-core library with a small program: the shared contract test (tests/cpp/test_contract.cpp, which
-runs every registered law through noexcept step, no allocation, NaN input, reset bit for bit,
-copy and move), the registry test (tests/cpp/test_laws.cpp) and a check that
-make_controller(kind) builds the toy law, to_string names it and its tau is 0. Only the core
-library (a unity build, Release) and that program are built, nothing else of the project: 37 s
-on 2 cores without ccache (load 4), 4 s with a warm ccache (CCACHE_BASEDIR makes the copies'
-paths no obstacle).
+The test copies the C++ tree (cpp/, CMakeLists.txt, cmake/; tests/slot_tree.py, shared with
+tests/test_new_estimator.py) to a temporary folder, adds a toy law there ("zero": tau_demand =
+0, Status Ok) as a maintainer would, with no edit anywhere else but its line in
+control/laws.hpp, counts what changed against the original tree and builds the core library with
+a small program: the shared contract test (tests/cpp/test_contract.cpp, which runs every
+registered law through noexcept step, no allocation, NaN input, reset bit for bit, copy and
+move), the registry test (tests/cpp/test_laws.cpp) and a check that make_controller(kind) builds
+the toy law, to_string names it and its tau is 0. Only the core library (a unity build, Release)
+and that program are built, nothing else of the project: 37 s on 2 cores without ccache (load
+4), 4 s with a warm ccache (CCACHE_BASEDIR makes the copies' paths no obstacle).
 """
 
 from __future__ import annotations
 
 import pathlib
 import shutil
-import subprocess
 
 import pytest
-from tree_copy import build_toy, changes, copy_tree
+from slot_tree import build_and_run_toy, changes, copy_tree, listed_test_cases, register
 
 LAWS = "cpp/include/shipbs/control/laws.hpp"
 
@@ -91,28 +90,12 @@ TEST_CASE("the toy law is built by kind, named and gives tau = 0") {
 }
 """
 
-TOY_CMAKE = """\
-cmake_minimum_required(VERSION 3.18)
-project(toy_law LANGUAGES CXX)
-add_subdirectory(${SHIPBS_TREE} shipbs)
-find_package(doctest REQUIRED)
-set(tests ${SHIPBS_TESTS})
-add_executable(toy_law ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_laws.cpp
-  property_cases.cpp toy_check.cpp)
-target_include_directories(toy_law PRIVATE ${tests} ${SHIPBS_BENCH})
-target_link_libraries(toy_law PRIVATE shipbs::core doctest::doctest)
-"""
-
 
 def add_toy_law(tree: pathlib.Path) -> None:
     """What a maintainer writes: the law's two files and its registration line."""
     (tree / "cpp/include/shipbs/control/laws/zero_law.hpp").write_text(ZERO_HPP)
     (tree / "cpp/src/control/laws/zero_law.cpp").write_text(ZERO_CPP)
-    laws = tree / LAWS
-    lines = laws.read_text().splitlines(keepends=True)
-    last = next(i for i, line in enumerate(lines) if "a new law: one line above" in line)
-    lines.insert(last, REGISTRATION)
-    laws.write_text("".join(lines))
+    register(tree / LAWS, "a new law: one line above", REGISTRATION)
 
 
 def test_counting_sees_every_kind_of_change(tmp_path: pathlib.Path) -> None:
@@ -136,14 +119,9 @@ def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
     assert new == ["cpp/include/shipbs/control/laws/zero_law.hpp", "cpp/src/control/laws/zero_law.cpp"]
     assert edited == [LAWS] and lines == 1
 
-    cases = "namespace shipbs::test {\nlong g_property_cases = 0;\n}\n"
-    files = {"CMakeLists.txt": TOY_CMAKE, "toy_check.cpp": TOY_CHECK, "property_cases.cpp": cases}
-    build = build_toy(tmp_path, tree, files)
-    ran = subprocess.run([str(build / "toy_law")], capture_output=True, text=True)
-    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
-    # Every test case ran: the shared contract (over every registered law, the toy's too), the
-    # registry's two and the toy's own, the allocation test's.
-    listed = subprocess.run([str(build / "toy_law"), "--list-test-cases"], capture_output=True, text=True).stdout
+    # The shared contract (over every registered law, the toy's too), the registry's two test
+    # cases, the allocation test's and the toy's own.
+    build_and_run_toy(tmp_path, tree, ["test_allocations.cpp", "test_contract.cpp", "test_laws.cpp"], TOY_CHECK)
+    listed = listed_test_cases(tmp_path)
     assert "the real-time contract holds for every component" in listed
     assert "the toy law is built by kind, named and gives tau = 0" in listed
-    assert "0 failed" in ran.stdout and "test cases:" in ran.stdout

@@ -10,16 +10,14 @@ and names the field of every NaN channel parameter), the sensor's own tests
 (tests/cpp/test_sensor.cpp: with the toy channel off, every existing number is unchanged) and a
 check of the toy channel against an independent computation (the sample of psi at k - delay,
 wrapped, at its own rate), of its names and of the pose samples next to it. The count and the
-copy come from tests/test_new_law.py (copy_tree, changes).
+copy and the build come from tests/slot_tree.py (shared with tests/test_new_law.py and
+tests/test_new_estimator.py).
 """
 
 from __future__ import annotations
 
-import os
 import pathlib
 import re
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -28,7 +26,7 @@ from shipbs import _core
 from shipbs.mission.config import SECTIONS
 from shipbs.sensing import sensing_config
 from shipbs.sweep.fields import SENSING_FIELDS, _sensing
-from tree_copy import ROOT, changes, copy_tree
+from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
 
 CHANNELS = "cpp/include/shipbs/sensing/sensor_channels.hpp"
 
@@ -98,18 +96,6 @@ TEST_CASE("the toy heading channel is registered, named and samples psi at its o
 }
 """
 
-TOY_CMAKE = """\
-cmake_minimum_required(VERSION 3.18)
-project(toy_channel LANGUAGES CXX)
-add_subdirectory(${SHIPBS_TREE} shipbs)
-find_package(doctest REQUIRED)
-set(tests ${SHIPBS_TESTS})
-add_executable(toy_channel ${tests}/test_allocations.cpp ${tests}/test_contract.cpp ${tests}/test_sensor.cpp
-  property_cases.cpp toy_check.cpp)
-target_include_directories(toy_channel PRIVATE ${tests} ${SHIPBS_BENCH})
-target_link_libraries(toy_channel PRIVATE shipbs::core doctest::doctest)
-"""
-
 
 def registered() -> dict[str, bool]:
     """The list as its header has it, read as text: {name: on by default}."""
@@ -175,11 +161,7 @@ def test_sample_channels_gives_every_channel_as_sample_does_and_as_computed() ->
 
 def add_toy_channel(tree: pathlib.Path) -> None:
     """What a maintainer writes: the channel's registration line."""
-    path = tree / CHANNELS
-    lines = path.read_text().splitlines(keepends=True)
-    last = next(i for i, line in enumerate(lines) if "a new channel: one line above" in line)
-    lines.insert(last, REGISTRATION)
-    path.write_text("".join(lines))
+    register(tree / CHANNELS, "a new channel: one line above", REGISTRATION)
 
 
 @pytest.mark.slow
@@ -192,30 +174,8 @@ def test_a_toy_channel_is_one_line(tmp_path: pathlib.Path) -> None:
     print(f"toy channel: {len(new)} new files, {len(edited)} edited file {edited}, {lines} changed line")
     assert new == [] and edited == [CHANNELS] and lines == 1
 
-    toy = tmp_path / "toy"
-    toy.mkdir()
-    (toy / "CMakeLists.txt").write_text(TOY_CMAKE)
-    (toy / "toy_check.cpp").write_text(TOY_CHECK)
-    (toy / "property_cases.cpp").write_text("namespace shipbs::test {\nlong g_property_cases = 0;\n}\n")
-    build = tmp_path / "build"
-    configure = ["cmake", "-S", str(toy), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release"]
-    configure += [f"-DSHIPBS_TREE={tree}", f"-DSHIPBS_TESTS={ROOT / 'tests/cpp'}", f"-DSHIPBS_BENCH={ROOT / 'bench'}"]
-    configure += ["-DSHIPBS_UNITY_BUILD=ON"]
-    if shutil.which("ninja"):
-        configure += ["-G", "Ninja"]
-    if shutil.which("ccache"):
-        configure += ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
-    env = dict(os.environ, CCACHE_BASEDIR=str(tmp_path))  # the copies' paths do not defeat the cache
-    configured = subprocess.run(configure, capture_output=True, text=True, env=env)
-    assert configured.returncode == 0, configured.stdout[-3000:] + configured.stderr[-3000:]
-    jobs = os.environ.get("SHIPBS_TEST_JOBS", "2")
-    built = subprocess.run(
-        ["nice", "cmake", "--build", str(build), "-j", jobs], capture_output=True, text=True, env=env
-    )
-    assert built.returncode == 0, built.stdout[-4000:] + built.stderr[-4000:]
-    ran = subprocess.run([str(build / "toy_channel")], capture_output=True, text=True)
-    assert ran.returncode == 0, ran.stdout[-4000:] + ran.stderr[-2000:]
-    listed = subprocess.run([str(build / "toy_channel"), "--list-test-cases"], capture_output=True, text=True).stdout
+    ran = build_and_run_toy(tmp_path, tree, ["test_allocations.cpp", "test_contract.cpp", "test_sensor.cpp"], TOY_CHECK)
+    listed = listed_test_cases(tmp_path)
     assert "the real-time contract holds for every component" in listed
     assert "the toy heading channel is registered, named and samples psi at its own rate" in listed
     assert "0 failed" in ran.stdout and "test cases:" in ran.stdout

@@ -506,10 +506,10 @@ TEST_CASE("every parameter check names the field of a NaN") {
     });
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_NAN)
 #undef SHIPBS_SENSOR_CHANNEL_NAN
-    check_every_nan_is_named<ExtendedKalmanFilterParams>("ExtendedKalmanFilterParams",
-                                                         [](const auto& p) { return check(p); });
-    check_every_nan_is_named<PassiveObserverParams>("PassiveObserverParams",
-                                                    [](const auto& p) { return check(p, model()); });
+#define SHIPBS_ESTIMATOR_NAN_NAMED(Kind, code, name, Params, member, Class) \
+    check_every_nan_is_named<Params>(#Params, [](const auto& p) { return check_estimator_params(p, model()); });
+    SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_NAN_NAMED)
+#undef SHIPBS_ESTIMATOR_NAN_NAMED
     check_every_nan_is_named<CyberShip2ActuatorParams>("CyberShip2ActuatorParams",
                                                        [](const auto& p) { return check(p); });
     check_every_nan_is_named<SimulationConfig>("SimulationConfig", [](const auto& p) { return check(p); });
