@@ -521,3 +521,98 @@ TEST_CASE("every parameter check names the field of a NaN") {
     SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_PARAMS_NAMED)
 #undef SHIPBS_ALLOCATOR_PARAMS_NAMED
 }
+
+// The onboard object, composed of the components above (guidance, every registered estimator or
+// none, the law, the actuators), keeps their contract where it applies to it: step() is
+// noexcept and allocates nothing, reset() restores it bit for bit, a moved-to autopilot goes on
+// as the original, and a non-finite sample is an error status that holds tau and leaves the
+// estimate as it was. It is not copied (it owns its law and estimator; the guidance it follows
+// is the caller's), so that part of the contract is not its.
+TEST_CASE("the Autopilot keeps the contract: noexcept, no allocation, reset bit for bit, move, a bad sample holds tau") {
+    static_assert(noexcept(std::declval<Autopilot&>().step(0.0, std::declval<const Measurement&>(),
+                                                            std::declval<AutopilotOutput&>(),
+                                                            std::declval<const Vec3&>())));
+    static_assert(!std::is_copy_constructible_v<Autopilot> && std::is_move_constructible_v<Autopilot>);
+    LosGuidanceParams g;
+    g.waypoints = {{0, 0, 0.15}, {3, 0, 0.15}, {3, 3, 0.15}};
+    PathFollowingReference path(g, ReferenceModelParams{}, kH);
+    std::vector<std::pair<bool, EstimatorKind>> estimators{{false, EstimatorKind{}}};
+    for (EstimatorKind kind : kEstimatorKinds) estimators.emplace_back(true, kind);
+    for (const auto& [use_estimator, kind] : estimators) {
+        CAPTURE(std::string(use_estimator ? to_string(kind) : "none"));
+        AutopilotConfig config;
+        config.use_estimator = use_estimator;
+        config.estimator.kind = kind;
+        config.use_actuators = true;
+        config.controller.limits.magnitude = Vec3(8.0, 3.0, 2.0);
+        config.guidance = &path;
+        Autopilot autopilot(model(), config);
+        auto measurement = [&](int k) {
+            Measurement m;
+            m.eta = control_input(k).eta - control_input(0).eta;
+            m.nu = control_input(k).nu;
+            m.has_pose = !use_estimator || k % 20 == 0;
+            m.has_velocity = !use_estimator;
+            return m;
+        };
+        // Runs samples [k0, kSamples): the digests, and the allocations the step()s made.
+        auto run_on = [&](Autopilot& a, int k0, auto&& before_step) {
+            std::vector<Digest<20>> digests;
+            digests.reserve(kSamples);
+            AutopilotOutput out;
+            const long before = allocations_so_far();
+            for (int k = k0; k < kSamples; ++k) {
+                before_step(k, out);
+                a.step(k * kH, measurement(k), out);
+                digests.push_back(digest_of(out.control.tau, out.estimate.eta_hat, out.estimate.nu_hat,
+                                            out.reference.eta, out.command, Vec3(out.tau_delivered)));
+            }
+            return std::make_pair(digests, allocations_so_far() - before);
+        };
+        auto run = [&](auto&& before_step) { return run_on(autopilot, 0, before_step); };
+        auto nothing = [](int, AutopilotOutput&) {};
+        autopilot.reset(Vec3::Zero());
+        const auto expected = run(nothing).first;
+
+        // reset() after use: the same run again, bit for bit.
+        autopilot.reset(Vec3::Zero());
+        const auto [again, allocations] = run(nothing);
+        CHECK(allocations == 0);
+        bool same = true;
+        for (std::size_t i = 0; i < expected.size(); ++i) same = same && same_bits(expected[i], again[i]);
+        CHECK(same);
+
+        // Moved halfway through a run, the new autopilot goes on as the original would have.
+        autopilot.reset(Vec3::Zero());
+        AutopilotOutput half;
+        for (int k = 0; k < kSamples / 2; ++k) autopilot.step(k * kH, measurement(k), half);
+        Autopilot moved(std::move(autopilot));
+        const auto rest = run_on(moved, kSamples / 2, nothing).first;
+        bool same_moved = true;
+        for (std::size_t i = 0; i < rest.size(); ++i)
+            same_moved = same_moved && same_bits(rest[i], expected[i + kSamples / 2]);
+        CHECK(same_moved);
+        Autopilot& ap = moved;
+
+        // A NaN pose is an error: tau is held and the estimate is what it was.
+        ap.reset(Vec3::Zero());
+        bool statuses = true, held = true;
+        const long faulted_allocations = run_on(ap, 0, [&](int k, AutopilotOutput& out) {
+            if (k == 0 || !faulted_sample(k)) return;
+            const Vec3 tau = out.control.tau;
+            const EstimatorOutput estimate = ap.estimator() ? ap.estimator()->last() : EstimatorOutput{};
+            Measurement bad = measurement(k);
+            bad.has_pose = true;
+            bad.eta[1] = kNaN;
+            statuses = statuses && is_error(ap.step(k * kH, bad, out));
+            held = held && same_bits(digest_of(out.control.tau), digest_of(tau));
+            if (ap.estimator())
+                held = held && same_bits(digest_of(ap.estimator()->last().eta_hat,
+                                                   ap.estimator()->last().nu_hat),
+                                         digest_of(estimate.eta_hat, estimate.nu_hat));
+        }).second;
+        CHECK(faulted_allocations == 0);
+        CHECK(statuses);
+        CHECK(held);
+    }
+}
