@@ -528,10 +528,10 @@ TEST_CASE("every parameter check names the field of a NaN") {
 // as the original, and a non-finite sample is an error status that holds tau and leaves the
 // estimate as it was. It is not copied (it owns its law and estimator; the guidance it follows
 // is the caller's), so that part of the contract is not its.
-TEST_CASE("the Autopilot keeps the contract: noexcept, no allocation, reset bit for bit, move, a bad sample holds tau") {
-    static_assert(noexcept(std::declval<Autopilot&>().step(0.0, std::declval<const Measurement&>(),
-                                                            std::declval<AutopilotOutput&>(),
-                                                            std::declval<const Vec3&>())));
+TEST_CASE(
+    "the Autopilot keeps the contract: noexcept, no allocation, reset bit for bit, move, a bad sample holds tau") {
+    static_assert(noexcept(std::declval<Autopilot&>().step(
+        0.0, std::declval<const Measurement&>(), std::declval<AutopilotOutput&>(), std::declval<const Vec3&>())));
     static_assert(!std::is_copy_constructible_v<Autopilot> && std::is_move_constructible_v<Autopilot>);
     LosGuidanceParams g;
     g.waypoints = {{0, 0, 0.15}, {3, 0, 0.15}, {3, 3, 0.15}};
@@ -598,19 +598,20 @@ TEST_CASE("the Autopilot keeps the contract: noexcept, no allocation, reset bit 
         ap.reset(Vec3::Zero());
         bool statuses = true, held = true;
         const long faulted_allocations = run_on(ap, 0, [&](int k, AutopilotOutput& out) {
-            if (k == 0 || !faulted_sample(k)) return;
-            const Vec3 tau = out.control.tau;
-            const EstimatorOutput estimate = ap.estimator() ? ap.estimator()->last() : EstimatorOutput{};
-            Measurement bad = measurement(k);
-            bad.has_pose = true;
-            bad.eta[1] = kNaN;
-            statuses = statuses && is_error(ap.step(k * kH, bad, out));
-            held = held && same_bits(digest_of(out.control.tau), digest_of(tau));
-            if (ap.estimator())
-                held = held && same_bits(digest_of(ap.estimator()->last().eta_hat,
-                                                   ap.estimator()->last().nu_hat),
-                                         digest_of(estimate.eta_hat, estimate.nu_hat));
-        }).second;
+                                             if (k == 0 || !faulted_sample(k)) return;
+                                             const Vec3 tau = out.control.tau;
+                                             const EstimatorOutput estimate = ap.estimator() ? ap.estimator()->last()
+                                                                                             : EstimatorOutput{};
+                                             Measurement bad = measurement(k);
+                                             bad.has_pose = true;
+                                             bad.eta[1] = kNaN;
+                                             statuses = statuses && is_error(ap.step(k * kH, bad, out));
+                                             held = held && same_bits(digest_of(out.control.tau), digest_of(tau));
+                                             if (ap.estimator())
+                                                 held = held && same_bits(digest_of(ap.estimator()->last().eta_hat,
+                                                                                    ap.estimator()->last().nu_hat),
+                                                                          digest_of(estimate.eta_hat, estimate.nu_hat));
+                                         }).second;
         CHECK(faulted_allocations == 0);
         CHECK(statuses);
         CHECK(held);
