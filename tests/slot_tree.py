@@ -14,6 +14,7 @@ import os
 import pathlib
 import shutil
 import subprocess
+from typing import Callable
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -53,6 +54,20 @@ def changes(before: pathlib.Path, after: pathlib.Path) -> tuple[list[str], list[
             a, b = old.read_text().splitlines(), path.read_text().splitlines()
             lines += len(set(b) - set(a)) + len(set(a) - set(b))
     return new, edited, lines
+
+
+def toy_tree(
+    tmp_path: pathlib.Path, add: Callable[[pathlib.Path], None], what: str
+) -> tuple[pathlib.Path, list[str], list[str], int]:
+    """Copies the tree twice, lets `add` write a toy into the second copy as a maintainer would
+    and returns that copy with what changed against the first: (tree, new, edited, lines)."""
+    original, tree = tmp_path / "original", tmp_path / "tree"
+    copy_tree(original)
+    copy_tree(tree)
+    add(tree)
+    new, edited, lines = changes(original, tree)
+    print(f"toy {what}: {len(new)} new files {new}, {len(edited)} edited file {edited}, {lines} changed line")
+    return tree, new, edited, lines
 
 
 def register(registry: pathlib.Path, marker: str, line: str) -> None:

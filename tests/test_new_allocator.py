@@ -17,7 +17,7 @@ from __future__ import annotations
 import pathlib
 
 import pytest
-from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
+from slot_tree import ROOT, build_and_run_toy, listed_test_cases, register, toy_tree
 
 ALLOCATORS = "cpp/include/shipbs/actuation/allocators.hpp"
 
@@ -118,12 +118,7 @@ def test_the_registration_line_has_the_width_of_the_list() -> None:
 
 @pytest.mark.slow
 def test_a_toy_allocator_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
-    original, tree = tmp_path / "original", tmp_path / "tree"
-    copy_tree(original)
-    copy_tree(tree)
-    add_toy_allocator(tree)
-    new, edited, lines = changes(original, tree)
-    print(f"toy allocator: {len(new)} new files {new}, {len(edited)} edited file {edited}, {lines} changed line")
+    tree, new, edited, lines = toy_tree(tmp_path, add_toy_allocator, "allocator")
     assert new == [
         "cpp/include/shipbs/actuation/allocators/zero_force.hpp",
         "cpp/src/actuation/allocators/zero_force.cpp",

@@ -30,7 +30,7 @@ from shipbs import _core
 from shipbs.mission.config import SECTIONS
 from shipbs.sensing import sensing_config
 from shipbs.sweep.fields import SENSING_FIELDS, _sensing
-from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
+from slot_tree import ROOT, build_and_run_toy, listed_test_cases, register, toy_tree
 
 ESTIMATORS = "cpp/include/shipbs/sensing/estimators.hpp"
 
@@ -212,12 +212,7 @@ def add_toy_estimator(tree: pathlib.Path) -> None:
 
 @pytest.mark.slow
 def test_a_toy_estimator_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
-    original, tree = tmp_path / "original", tmp_path / "tree"
-    copy_tree(original)
-    copy_tree(tree)
-    add_toy_estimator(tree)
-    new, edited, lines = changes(original, tree)
-    print(f"toy estimator: {len(new)} new files {new}, {len(edited)} edited file {edited}, {lines} changed line")
+    tree, new, edited, lines = toy_tree(tmp_path, add_toy_estimator, "estimator")
     assert new == [
         "cpp/include/shipbs/sensing/estimators/passthrough.hpp",
         "cpp/src/sensing/estimators/passthrough.cpp",

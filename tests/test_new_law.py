@@ -18,7 +18,7 @@ import pathlib
 import shutil
 
 import pytest
-from slot_tree import build_and_run_toy, changes, copy_tree, listed_test_cases, register
+from slot_tree import build_and_run_toy, changes, listed_test_cases, register, toy_tree
 
 LAWS = "cpp/include/shipbs/control/laws.hpp"
 
@@ -110,12 +110,7 @@ def test_counting_sees_every_kind_of_change(tmp_path: pathlib.Path) -> None:
 
 @pytest.mark.slow
 def test_a_toy_law_is_two_files_and_one_line(tmp_path: pathlib.Path) -> None:
-    original, tree = tmp_path / "original", tmp_path / "tree"
-    copy_tree(original)
-    copy_tree(tree)
-    add_toy_law(tree)
-    new, edited, lines = changes(original, tree)
-    print(f"toy law: {len(new)} new files {new}, {len(edited)} edited file {edited}, {lines} changed line")
+    tree, new, edited, lines = toy_tree(tmp_path, add_toy_law, "law")
     assert new == ["cpp/include/shipbs/control/laws/zero_law.hpp", "cpp/src/control/laws/zero_law.cpp"]
     assert edited == [LAWS] and lines == 1
 

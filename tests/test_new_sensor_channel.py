@@ -26,7 +26,7 @@ from shipbs import _core
 from shipbs.mission.config import SECTIONS
 from shipbs.sensing import sensing_config
 from shipbs.sweep.fields import SENSING_FIELDS, _sensing
-from slot_tree import ROOT, build_and_run_toy, changes, copy_tree, listed_test_cases, register
+from slot_tree import ROOT, build_and_run_toy, listed_test_cases, register, toy_tree
 
 CHANNELS = "cpp/include/shipbs/sensing/sensor_channels.hpp"
 
@@ -166,12 +166,7 @@ def add_toy_channel(tree: pathlib.Path) -> None:
 
 @pytest.mark.slow
 def test_a_toy_channel_is_one_line(tmp_path: pathlib.Path) -> None:
-    original, tree = tmp_path / "original", tmp_path / "tree"
-    copy_tree(original)
-    copy_tree(tree)
-    add_toy_channel(tree)
-    new, edited, lines = changes(original, tree)
-    print(f"toy channel: {len(new)} new files, {len(edited)} edited file {edited}, {lines} changed line")
+    tree, new, edited, lines = toy_tree(tmp_path, add_toy_channel, "channel")
     assert new == [] and edited == [CHANNELS] and lines == 1
 
     ran = build_and_run_toy(tmp_path, tree, ["test_allocations.cpp", "test_contract.cpp", "test_sensor.cpp"], TOY_CHECK)
