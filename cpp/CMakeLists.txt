@@ -88,6 +88,7 @@ add_library(shipbs_core
   src/sim/batch.cpp
   src/sim/checked.cpp
   src/sim/run_metrics.cpp
+  src/sim/simulated_plant.cpp
   src/sim/simulator.cpp
 )
 add_library(shipbs::core ALIAS shipbs_core)

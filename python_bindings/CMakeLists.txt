@@ -19,7 +19,8 @@ endif()
 pybind11_add_module(_core MODULE
   module.cpp conversions.cpp status.cpp model.cpp references.cpp disturbances.cpp
   components.cpp controllers.cpp simulation.cpp params.cpp structs.cpp in_use.cpp init_guard.cpp
-  noise.cpp missions.cpp sensing.cpp batch.cpp scores.cpp noise_generators.cpp actuators.cpp)
+  noise.cpp missions.cpp sensing.cpp batch.cpp scores.cpp noise_generators.cpp actuators.cpp
+  simulated_plant.cpp)
 target_link_libraries(_core PRIVATE shipbs::core)
 if(SHIPBS_UNITY_BUILD)
   set_target_properties(_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)

@@ -21,6 +21,7 @@ void bind_batch(py::module_& m);
 void bind_scores(py::module_& m);
 void bind_noise_generators(py::module_& m);
 void bind_noise(py::module_& m);
+void bind_simulated_plant(py::module_& m);    // after simulation: it takes a SimulationConfig
 void refuse_use_before_init(py::module_& m);  // last: covers every class above
 
 PYBIND11_MODULE(_core, m) {
@@ -36,6 +37,7 @@ PYBIND11_MODULE(_core, m) {
     bind_sensing(m);  // before bind_simulation: run_closed_loop takes a SensingConfig
     bind_actuators(m);
     bind_simulation(m);
+    bind_simulated_plant(m);
     bind_batch(m);
     bind_scores(m);
     bind_noise_generators(m);

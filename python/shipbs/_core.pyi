@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ACTUATOR_LOG_FIELDS', 'ALLOCATORS', 'ALLOCATOR_CLASSES', 'ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'ESTIMATOR_FIELDS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrent', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'PseudoInverseAllocator', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SENSOR_CHANNELS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
+__all__: list[str] = ['ACTUATOR_LOG_FIELDS', 'ALLOCATORS', 'ALLOCATOR_CLASSES', 'ActuatorLimits', 'ActuatorSystem', 'ActuatorSystemParams', 'AdaptiveZoneParams', 'CONTROLLERS', 'ConstantDisturbance', 'Controller', 'ControllerOutput', 'ControllerParams', 'CyberShip2ActuatorParams', 'CyberShip2Actuators', 'DERIVATIVES', 'DERIVED_SEED', 'DISCRETIZATIONS', 'DampingCoefficients', 'DampingEntry', 'Disturbance', 'DisturbanceObserverParams', 'DropoutParams', 'ESTIMATORS', 'ESTIMATOR_FIELDS', 'Environment', 'EstimatorConfig', 'ExtendedKalmanFilter', 'ExtendedKalmanFilterParams', 'FILTER_KINDS', 'FeedbackReference', 'FilterCompensatorParams', 'FilterErrorCompensator', 'FiniteTimeDisturbanceObserver', 'INTEGRATORS', 'L1QuadraticSolver3', 'LOG_FIELDS', 'LOS_METHODS', 'LevantDifferentiator', 'LevantDifferentiatorParams', 'LosGuidance', 'LosGuidanceParams', 'NOISE_GENERATORS', 'OUTPUT_FIELDS', 'OceanCurrent', 'OceanCurrentParams', 'PATH_POSITIONS', 'PaperDisturbance', 'PaperReference', 'PassiveObserver', 'PassiveObserverParams', 'PathFollowingReference', 'PseudoInverseAllocator', 'RANDOM_STREAMS', 'Reference', 'ReferenceModel', 'ReferenceModelParams', 'SENSING_LOG_FIELDS', 'SENSOR_CHANNELS', 'SampledDisturbance', 'SampledReference', 'SaturationAwareParams', 'SensingConfig', 'Sensor', 'SensorChannelParams', 'SensorParams', 'SetpointReference', 'SimulatedPlant', 'SimulationConfig', 'SinusoidalDisturbance', 'StateEstimator', 'Status', 'SumDisturbance', 'ThrustAllocator', 'VesselModel', 'VesselParams', 'WAVE_SPECTRA', 'WaveDriftDisturbance', 'WaveDriftParams', 'WaveMotion', 'WaveMotionParams', 'WaypointTrajectory', 'WaypointTrajectoryParams', 'check_sensing', 'coriolis_damping_jacobian', 'cybership2', 'cybership2_skjetne2004', 'estimator_defaults', 'integrate', 'interrupt_runs', 'make_controller', 'make_estimator', 'normal_draws', 'passive_observer_gains', 'resolve_seed', 'robust_gains', 'rotation', 'run_batch', 'run_closed_loop', 'score_log', 'sized_disturbance_noise', 'ssa', 'status_message', 'stream_seed', 'wave_model_scale', 'wave_motion_std', 'wave_spectrum']
 class Status(enum.IntEnum):
     """
     Outcome of a real-time step: 0 ok, > 0 warning, < 0 error.
@@ -1439,8 +1439,8 @@ class Environment:
     water. Flat names: current_speed, current_direction, wave_significant_height, ...
     """
     CHOICES: typing.ClassVar[dict] = {}
-    FIELDS: typing.ClassVar[tuple] = ('current', 'wave', 'velocity_through_water')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'velocity_through_water': ('velocity_through_water'), 'speed': ('current', 'speed'), 'direction': ('current', 'direction'), 'speed_amplitude': ('current', 'speed_amplitude'), 'direction_amplitude': ('current', 'direction_amplitude'), 'period': ('current', 'period'), 'spectrum': ('wave', 'spectrum'), 'significant_height': ('wave', 'significant_height'), 'peak_frequency': ('wave', 'peak_frequency'), 'scale': ('wave', 'scale'), 'relative_damping': ('wave', 'relative_damping'), 'jonswap_gamma': ('wave', 'jonswap_gamma'), 'rao': ('wave', 'rao'), 'seed': ('wave', 'seed')}
+    FIELDS: typing.ClassVar[tuple] = ('current', 'wave', 'wave_drift', 'velocity_through_water')
+    FLAT_FIELDS: typing.ClassVar[dict] = {'velocity_through_water': ('velocity_through_water'), 'speed': ('current', 'speed'), 'direction': ('current', 'direction'), 'speed_amplitude': ('current', 'speed_amplitude'), 'direction_amplitude': ('current', 'direction_amplitude'), 'period': ('current', 'period'), 'spectrum': ('wave', 'spectrum'), 'significant_height': ('wave', 'significant_height'), 'peak_frequency': ('wave', 'peak_frequency'), 'scale': ('wave', 'scale'), 'relative_damping': ('wave', 'relative_damping'), 'jonswap_gamma': ('wave', 'jonswap_gamma'), 'rao': ('wave', 'rao'), 'wave_seed': ('wave', 'seed'), 'mean': ('wave_drift', 'mean'), 'std': ('wave_drift', 'std'), 'time_constant': ('wave_drift', 'time_constant'), 'duration': ('wave_drift', 'duration'), 'grid_dt': ('wave_drift', 'grid_dt'), 'wave_drift_seed': ('wave_drift', 'seed')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -1490,6 +1490,14 @@ class Environment:
         """
     @wave.setter
     def wave(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def wave_drift(self) -> WaveDriftParams:
+        """
+        slowly varying wave-drift loads added to the plant's disturbance (SPEC §13)
+        """
+    @wave_drift.setter
+    def wave_drift(self, arg1: typing.Any) -> None:
         ...
 class DropoutParams:
     """
@@ -2306,7 +2314,7 @@ class SimulationConfig:
     """
     CHOICES: typing.ClassVar[dict] = {'integrator': ('rk4', 'euler'), 'noise_generator': ('standard', 'ziggurat')}
     FIELDS: typing.ClassVar[tuple] = ('dt', 'substeps', 'integrator', 'duration', 'noise_eta_std', 'noise_nu_std', 'seed', 'noise_generator', 'decimation', 'wrap_measured_heading', 'stop_on_error', 'divergence_bound', 'drive_through_actuators', 'environment', 'sensing', 'actuators')
-    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators'), 'velocity_through_water': ('environment', 'velocity_through_water'), 'speed': ('environment', 'current', 'speed'), 'direction': ('environment', 'current', 'direction'), 'speed_amplitude': ('environment', 'current', 'speed_amplitude'), 'direction_amplitude': ('environment', 'current', 'direction_amplitude'), 'period': ('environment', 'current', 'period'), 'spectrum': ('environment', 'wave', 'spectrum'), 'significant_height': ('environment', 'wave', 'significant_height'), 'peak_frequency': ('environment', 'wave', 'peak_frequency'), 'scale': ('environment', 'wave', 'scale'), 'relative_damping': ('environment', 'wave', 'relative_damping'), 'jonswap_gamma': ('environment', 'wave', 'jonswap_gamma'), 'rao': ('environment', 'wave', 'rao'), 'environment_wave_seed': ('environment', 'wave', 'seed'), 'enabled': ('sensing', 'enabled'), 'wrap_heading': ('sensing', 'sensor', 'wrap_heading'), 'sensing_sensor_seed': ('sensing', 'sensor', 'seed'), 'pose_enabled': ('sensing', 'sensor', 'pose', 'enabled'), 'pose_rate': ('sensing', 'sensor', 'pose', 'rate'), 'pose_noise_std': ('sensing', 'sensor', 'pose', 'noise_std'), 'pose_bias': ('sensing', 'sensor', 'pose', 'bias'), 'pose_delay': ('sensing', 'sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensing', 'sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensing', 'sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensing', 'sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensing', 'sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensing', 'sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensing', 'sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensing', 'sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensing', 'sensor', 'velocity', 'bias'), 'velocity_delay': ('sensing', 'sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensing', 'sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensing', 'sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensing', 'sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensing', 'sensor', 'velocity', 'dropout', 'rate'), 'kind': ('sensing', 'estimator', 'kind'), 'q_eta': ('sensing', 'estimator', 'ekf', 'q_eta'), 'q_nu': ('sensing', 'estimator', 'ekf', 'q_nu'), 'q_b': ('sensing', 'estimator', 'ekf', 'q_b'), 'r_eta': ('sensing', 'estimator', 'ekf', 'r_eta'), 'r_nu': ('sensing', 'estimator', 'ekf', 'r_nu'), 'p0_eta': ('sensing', 'estimator', 'ekf', 'p0_eta'), 'p0_nu': ('sensing', 'estimator', 'ekf', 'p0_nu'), 'p0_b': ('sensing', 'estimator', 'ekf', 'p0_b'), 'disturbance_rate': ('sensing', 'estimator', 'ekf', 'disturbance_rate'), 'nis_bound': ('sensing', 'estimator', 'ekf', 'nis_bound'), 'ekf_wave_filter': ('sensing', 'estimator', 'ekf', 'wave_filter'), 'ekf_wave_frequency': ('sensing', 'estimator', 'ekf', 'wave_frequency'), 'ekf_wave_damping': ('sensing', 'estimator', 'ekf', 'wave_damping'), 'wave_std': ('sensing', 'estimator', 'ekf', 'wave_std'), 'bandwidth': ('sensing', 'estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('sensing', 'estimator', 'observer', 'bias_time_constant'), 'observer_wave_filter': ('sensing', 'estimator', 'observer', 'wave_filter'), 'observer_wave_frequency': ('sensing', 'estimator', 'observer', 'wave_frequency'), 'observer_wave_damping': ('sensing', 'estimator', 'observer', 'wave_damping'), 'notch_damping': ('sensing', 'estimator', 'observer', 'notch_damping'), 'cutoff_ratio': ('sensing', 'estimator', 'observer', 'cutoff_ratio'), 'low_frequency_bandwidth': ('sensing', 'estimator', 'observer', 'low_frequency_bandwidth'), 'effort_weight': ('actuators', 'effort_weight'), 'error_weight': ('actuators', 'error_weight'), 'allocator': ('actuators', 'allocator'), 'propeller_x': ('actuators', 'actuators', 'propeller_x'), 'propeller_y': ('actuators', 'actuators', 'propeller_y'), 'rudder_x': ('actuators', 'actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'actuators', 'wash_coefficient')}
+    FLAT_FIELDS: typing.ClassVar[dict] = {'dt': ('dt'), 'substeps': ('substeps'), 'integrator': ('integrator'), 'duration': ('duration'), 'noise_eta_std': ('noise_eta_std'), 'noise_nu_std': ('noise_nu_std'), 'seed': ('seed'), 'noise_generator': ('noise_generator'), 'decimation': ('decimation'), 'wrap_measured_heading': ('wrap_measured_heading'), 'stop_on_error': ('stop_on_error'), 'divergence_bound': ('divergence_bound'), 'drive_through_actuators': ('drive_through_actuators'), 'velocity_through_water': ('environment', 'velocity_through_water'), 'speed': ('environment', 'current', 'speed'), 'direction': ('environment', 'current', 'direction'), 'speed_amplitude': ('environment', 'current', 'speed_amplitude'), 'direction_amplitude': ('environment', 'current', 'direction_amplitude'), 'period': ('environment', 'current', 'period'), 'spectrum': ('environment', 'wave', 'spectrum'), 'significant_height': ('environment', 'wave', 'significant_height'), 'peak_frequency': ('environment', 'wave', 'peak_frequency'), 'scale': ('environment', 'wave', 'scale'), 'relative_damping': ('environment', 'wave', 'relative_damping'), 'jonswap_gamma': ('environment', 'wave', 'jonswap_gamma'), 'rao': ('environment', 'wave', 'rao'), 'wave_seed': ('environment', 'wave', 'seed'), 'mean': ('environment', 'wave_drift', 'mean'), 'std': ('environment', 'wave_drift', 'std'), 'time_constant': ('environment', 'wave_drift', 'time_constant'), 'environment_wave_drift_duration': ('environment', 'wave_drift', 'duration'), 'grid_dt': ('environment', 'wave_drift', 'grid_dt'), 'wave_drift_seed': ('environment', 'wave_drift', 'seed'), 'enabled': ('sensing', 'enabled'), 'wrap_heading': ('sensing', 'sensor', 'wrap_heading'), 'sensing_sensor_seed': ('sensing', 'sensor', 'seed'), 'pose_enabled': ('sensing', 'sensor', 'pose', 'enabled'), 'pose_rate': ('sensing', 'sensor', 'pose', 'rate'), 'pose_noise_std': ('sensing', 'sensor', 'pose', 'noise_std'), 'pose_bias': ('sensing', 'sensor', 'pose', 'bias'), 'pose_delay': ('sensing', 'sensor', 'pose', 'delay'), 'pose_dropout_period': ('sensing', 'sensor', 'pose', 'dropout', 'period'), 'pose_dropout_start': ('sensing', 'sensor', 'pose', 'dropout', 'start'), 'pose_dropout_duration': ('sensing', 'sensor', 'pose', 'dropout', 'duration'), 'pose_dropout_rate': ('sensing', 'sensor', 'pose', 'dropout', 'rate'), 'velocity_enabled': ('sensing', 'sensor', 'velocity', 'enabled'), 'velocity_rate': ('sensing', 'sensor', 'velocity', 'rate'), 'velocity_noise_std': ('sensing', 'sensor', 'velocity', 'noise_std'), 'velocity_bias': ('sensing', 'sensor', 'velocity', 'bias'), 'velocity_delay': ('sensing', 'sensor', 'velocity', 'delay'), 'velocity_dropout_period': ('sensing', 'sensor', 'velocity', 'dropout', 'period'), 'velocity_dropout_start': ('sensing', 'sensor', 'velocity', 'dropout', 'start'), 'velocity_dropout_duration': ('sensing', 'sensor', 'velocity', 'dropout', 'duration'), 'velocity_dropout_rate': ('sensing', 'sensor', 'velocity', 'dropout', 'rate'), 'kind': ('sensing', 'estimator', 'kind'), 'q_eta': ('sensing', 'estimator', 'ekf', 'q_eta'), 'q_nu': ('sensing', 'estimator', 'ekf', 'q_nu'), 'q_b': ('sensing', 'estimator', 'ekf', 'q_b'), 'r_eta': ('sensing', 'estimator', 'ekf', 'r_eta'), 'r_nu': ('sensing', 'estimator', 'ekf', 'r_nu'), 'p0_eta': ('sensing', 'estimator', 'ekf', 'p0_eta'), 'p0_nu': ('sensing', 'estimator', 'ekf', 'p0_nu'), 'p0_b': ('sensing', 'estimator', 'ekf', 'p0_b'), 'disturbance_rate': ('sensing', 'estimator', 'ekf', 'disturbance_rate'), 'nis_bound': ('sensing', 'estimator', 'ekf', 'nis_bound'), 'ekf_wave_filter': ('sensing', 'estimator', 'ekf', 'wave_filter'), 'ekf_wave_frequency': ('sensing', 'estimator', 'ekf', 'wave_frequency'), 'ekf_wave_damping': ('sensing', 'estimator', 'ekf', 'wave_damping'), 'wave_std': ('sensing', 'estimator', 'ekf', 'wave_std'), 'bandwidth': ('sensing', 'estimator', 'observer', 'bandwidth'), 'bias_time_constant': ('sensing', 'estimator', 'observer', 'bias_time_constant'), 'observer_wave_filter': ('sensing', 'estimator', 'observer', 'wave_filter'), 'observer_wave_frequency': ('sensing', 'estimator', 'observer', 'wave_frequency'), 'observer_wave_damping': ('sensing', 'estimator', 'observer', 'wave_damping'), 'notch_damping': ('sensing', 'estimator', 'observer', 'notch_damping'), 'cutoff_ratio': ('sensing', 'estimator', 'observer', 'cutoff_ratio'), 'low_frequency_bandwidth': ('sensing', 'estimator', 'observer', 'low_frequency_bandwidth'), 'effort_weight': ('actuators', 'effort_weight'), 'error_weight': ('actuators', 'error_weight'), 'allocator': ('actuators', 'allocator'), 'propeller_x': ('actuators', 'actuators', 'propeller_x'), 'propeller_y': ('actuators', 'actuators', 'propeller_y'), 'rudder_x': ('actuators', 'actuators', 'rudder_x'), 'tunnel_x': ('actuators', 'actuators', 'tunnel_x'), 'thrust_forward': ('actuators', 'actuators', 'thrust_forward'), 'thrust_reverse': ('actuators', 'actuators', 'thrust_reverse'), 'tunnel_coefficient': ('actuators', 'actuators', 'tunnel_coefficient'), 'lift_forward': ('actuators', 'actuators', 'lift_forward'), 'lift_forward_quadratic': ('actuators', 'actuators', 'lift_forward_quadratic'), 'lift_reverse': ('actuators', 'actuators', 'lift_reverse'), 'lift_reverse_quadratic': ('actuators', 'actuators', 'lift_reverse_quadratic'), 'propeller_speed_max': ('actuators', 'actuators', 'propeller_speed_max'), 'tunnel_speed_max': ('actuators', 'actuators', 'tunnel_speed_max'), 'rudder_angle_max': ('actuators', 'actuators', 'rudder_angle_max'), 'propeller_acceleration_max': ('actuators', 'actuators', 'propeller_acceleration_max'), 'tunnel_acceleration_max': ('actuators', 'actuators', 'tunnel_acceleration_max'), 'rudder_rate_max': ('actuators', 'actuators', 'rudder_rate_max'), 'wash_coefficient': ('actuators', 'actuators', 'wash_coefficient')}
     __hash__: typing.ClassVar[None] = None
     @staticmethod
     def __new__(*args, **kwargs) -> typing.Any:
@@ -2384,7 +2392,7 @@ class SimulationConfig:
     @property
     def environment(self) -> Environment:
         """
-        current, wave motion and velocity log of the sea (SPEC §13); calm by default
+        current, wave motion, wave drift and velocity log of the sea (SPEC §13); calm by default
         """
     @environment.setter
     def environment(self, arg1: typing.Any) -> None:
@@ -3059,6 +3067,64 @@ class ActuatorSystem:
     @property
     def command(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
+class SimulatedPlant:
+    """
+    The simulated plant of run_closed_loop (SPEC §8, §13): the vessel model, the disturbance plus the
+    environment's wave drift, the current, the wave motion on the measured pose, the sensor (sensing
+    enabled) or the full state with the seeded noise, and the integrator. Per sample: measure() once,
+    then advance(tau). Starts at rest at the origin; reset(eta0, nu0) to start elsewhere.
+    """
+    @staticmethod
+    def __new__(*args, **kwargs) -> typing.Any:
+        ...
+    def __init__(self, model: VesselModel, disturbance: Disturbance, config: typing.Any = None, *, sensing: SensingConfig | None = None, **kwargs) -> None:
+        """
+        config: a SimulationConfig (default: its defaults), then keyword changes of its fields
+        (dt=, substeps=, environment=, seed=, ...) and sensing= as in run_closed_loop; ValueError naming
+        a bad field. The plant reads dt, substeps, integrator, the noise, sensing.sensor, environment and
+        seed; component seeds left at DERIVED_SEED are derived from seed as the simulator derives them.
+        """
+    def advance(self, tau: numpy.typing.ArrayLike) -> Status:
+        """
+        The plant over one dt with tau held (current and wave drift in it), on to the next sample.
+        Returns the status: an error (non-finite tau or result) changes neither the state nor the time.
+        """
+    def disturbance_at(self, t: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        What the plant feels at t: the disturbance plus the wave drift.
+        """
+    def measure(self) -> tuple[typing.Any, typing.Any, Status]:
+        """
+        The measurement of the current sample (call once per sample, before advance):
+        (eta or None, nu or None, status); PoseDropout when a pose sample was due but lost.
+        """
+    def reset(self, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike = (0.0, 0.0, 0.0)) -> None:
+        """
+        The true state to (eta0, nu0) at t = 0; noise, waves and sensor reseeded.
+        """
+    @property
+    def dt(self) -> float:
+        ...
+    @property
+    def eta(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        True pose.
+        """
+    @property
+    def k(self) -> int:
+        """
+        Index of the current sample.
+        """
+    @property
+    def nu(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        True velocity.
+        """
+    @property
+    def t(self) -> float:
+        """
+        Time of the current sample, k dt [s].
+        """
 def _struct_from_fields(arg0: typing.Any, arg1: dict) -> typing.Any:
     """
     Unpickling helper: type(**fields).

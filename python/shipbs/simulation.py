@@ -415,8 +415,9 @@ def simulate(
     receives what CyberShip II's actuators deliver, logged as ``tau_applied``, with the
     commands in ``propeller_speed``, ``rudder_angle`` and ``tunnel_thruster``) default to the
     scenario's. ``environment`` is a shipbs.Environment (SPEC §13, docs/missions.md): an ocean
-    current in the plant, wave motion on the measured pose, the velocity measured through the
-    water (default: the config's, calm water).
+    current in the plant, wave motion on the measured pose, wave-drift loads added to the
+    plant's disturbance (``environment.wave_drift``), the velocity measured through the water
+    (default: the config's, calm water).
     ``config`` is a shipbs.SimulationConfig to start from (the keywords above change it;
     defaults are the C++ struct's). The loop runs in C++ without the GIL, so threads run
     simulations in parallel; Ctrl-C stops it (KeyboardInterrupt). Python callables for the

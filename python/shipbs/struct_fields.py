@@ -26,8 +26,9 @@ def doc(struct: type, name: str) -> str:
 
 
 # The sea (shipbs.Environment, SPEC §13): every leaf of its field list, by its path
-# (current_speed, wave_significant_height, ..., velocity_through_water).
-ENVIRONMENT_FIELDS = struct_leaves(_core.Environment)
+# (current_speed, wave_significant_height, ..., velocity_through_water), but its wave_drift:
+# a sweep's drift is WAVE_DRIFT_FIELDS below, generated over the run's duration.
+ENVIRONMENT_FIELDS = {k: v for k, v in struct_leaves(_core.Environment).items() if v[1][0] != "wave_drift"}
 # Slow wave-drift loads added to the scenario's disturbance (WaveDriftParams; its duration
 # is the run's).
 WAVE_DRIFT_FIELDS = {f"wave_drift_{k}": v for k, v in struct_leaves(_core.WaveDriftParams).items() if k != "duration"}

@@ -244,6 +244,46 @@ struct AllocatorSlot {
     }
 };
 
+// The simulated plant (sim/simulated_plant.hpp) in a sea with everything on: sensor noise and
+// dropouts, a current, waves, wave drift; a step is one measure() and one advance(tau). A bad
+// step offers a NaN wrench to advance(): refused, the sample is then taken as if it had not been.
+struct PlantSlot {
+    using Component = SimulatedPlant;
+    using Output = Measurement;
+    static const char* name() { return "SimulatedPlant"; }
+    static Component make() {
+        static const PaperDisturbance disturbance;
+        SimulationConfig c;
+        c.dt = kH;
+        c.seed = 7;
+        c.sensing.enabled = true;
+        c.sensing.sensor.pose.rate = 50.0;
+        c.sensing.sensor.pose.noise_std = Vec3::Constant(1e-3);
+        c.sensing.sensor.pose.dropout.rate = 2.0;
+        c.sensing.sensor.velocity.enabled = true;
+        c.sensing.sensor.velocity.noise_std = Vec3::Constant(1e-3);
+        c.environment.current.speed = 0.05;
+        c.environment.waves.significant_height = 2.0;
+        c.environment.velocity_through_water = true;
+        c.environment.wave_drift.mean = Vec3(0.3, 0.2, 0.0);
+        c.environment.wave_drift.std = Vec3(0.1, 0.1, 0.02);
+        c.environment.wave_drift.duration = 10.0;
+        return Component(model(), disturbance, c);
+    }
+    static void reset(Component& c) noexcept { c.reset(VesselState{Vec3(-0.5, 0.6, 0.8), Vec3(0.1, 0.0, 0.0)}); }
+    static Vec3 tau(int k) noexcept { return Vec3(2 * std::sin(0.01 * k), 0.5, -0.3 * std::cos(0.02 * k)); }
+    static Status step(Component& c, int k, Output& out, double = kH) noexcept {
+        const Status measured = c.measure(out);
+        const Status advanced = c.advance(tau(k));
+        return advanced == Status::Ok ? measured : advanced;
+    }
+    static Status step_bad(Component& c, int, Output&) noexcept { return c.advance(Vec3(kNaN, 0, 0)); }
+    static auto digest(const Component& c, const Output& m) {
+        return digest_of(c.state().eta, c.state().nu, m.has_pose ? m.eta : Vec3::Zero(),
+                         m.has_velocity ? m.nu : Vec3::Zero(), c.disturbance_at(c.time()));
+    }
+};
+
 // The StateEstimator subclass of each registered estimator (sensing/estimators.hpp).
 template <EstimatorKind Kind>
 struct EstimatorClass;
@@ -474,6 +514,7 @@ TEST_CASE("the real-time contract holds for every component") {
     check_contract<ActuatorSlot<AllocatorKind::Kind>>();
     SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_CONTRACT)
 #undef SHIPBS_ALLOCATOR_CONTRACT
+    check_contract<PlantSlot>();
 #define SHIPBS_ESTIMATOR_CONTRACT(Kind, code, name, Params, member, Class) \
     check_contract<EstimatorSlot<EstimatorKind::Kind>>();
     SHIPBS_ESTIMATORS(SHIPBS_ESTIMATOR_CONTRACT)

@@ -13,6 +13,7 @@ static ParameterCheck prefixed(ParameterCheck c, const std::string& prefix) {
 ParameterCheck check(const EnvironmentParams& p) {
     ParameterCheck c = prefixed(check(p.current), "current.");
     if (c.ok()) c = prefixed(check(p.waves), "wave.");  // its name in the field list
+    if (c.ok()) c = prefixed(check(p.wave_drift), "wave_drift.");
     return c;
 }
 

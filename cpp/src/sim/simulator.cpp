@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "core/parameter_checks.hpp"
-#include "shipbs/core/math.hpp"
 #include "shipbs/sim/log_fields.hpp"
 
 namespace shipbs {
@@ -63,14 +62,18 @@ std::size_t log_count(const SimulationConfig& c) noexcept {
     return (sample_count(c) - 1) / static_cast<std::size_t>(c.decimation) + 1;
 }
 
-// Validates before the members that need a valid config are built; every component seed left
-// at kDerivedSeed is derived from the run's seed (core/seeds.hpp).
-static SimulationConfig resolved(const SimulationConfig& c, const Controller& controller) {
-    check(c, controller).throw_if_invalid();
+SimulationConfig with_resolved_seeds(const SimulationConfig& c) noexcept {
     SimulationConfig r = c;
     r.sensing.sensor.seed = resolve_seed(c.sensing.sensor.seed, c.seed, RandomStream::SensorNoise);
     r.environment.waves.seed = resolve_seed(c.environment.waves.seed, c.seed, RandomStream::Waves);
+    r.environment.wave_drift.seed = resolve_seed(c.environment.wave_drift.seed, c.seed, RandomStream::WaveDrift);
     return r;
+}
+
+// Validates before the members that need a valid config are built.
+static SimulationConfig resolved(const SimulationConfig& c, const Controller& controller) {
+    check(c, controller).throw_if_invalid();
+    return with_resolved_seeds(c);
 }
 
 // The autopilot of a run: the simulator's controller, the sensing's estimator, the actuators.
@@ -88,53 +91,18 @@ static AutopilotConfig autopilot_config(const SimulationConfig& c, const Referen
 ClosedLoopSimulator::ClosedLoopSimulator(Controller& controller, const VesselModel& plant, const Reference& reference,
                                          const Disturbance& disturbance, const SimulationConfig& config)
     : controller_(controller),
-      plant_(plant),
       reference_(reference),
-      disturbance_(disturbance),
       config_(resolved(config, controller)),
-      current_(config_.environment.current),
-      waves_(config_.environment.waves, config_.dt),
-      sensor_(config_.sensing.enabled ? std::make_unique<Sensor>(config_.sensing.sensor, config_.dt) : nullptr),
+      plant_(plant, disturbance, config_),
       autopilot_(controller, autopilot_config(config_, reference)) {}
 
 void ClosedLoopSimulator::set_feedback_reference(FeedbackReference* r) noexcept { autopilot_.set_guidance(r); }
 
 void ClosedLoopSimulator::reset(const VesselState& x0) noexcept {
-    x_ = x0;
-    k_ = 0;
+    plant_.reset(x0);
     plant_failed_ = false;
-    rng_.seed(config_.seed);
-    normal_.reset();
-    fast_rng_.seed(config_.seed);
-    waves_.reset();
-    if (sensor_) sensor_->reset();
     autopilot_.reset(x0.eta);
     tau_applied_.setZero();
-}
-
-Status ClosedLoopSimulator::measure(double t) noexcept {
-    // SPEC §13: the wave motion is on the measured pose; a speed log measures nu - nu_c.
-    const bool waves = waves_.active(), through_water = config_.environment.velocity_through_water;
-    const Vec3 wave = waves ? waves_.step() : Vec3::Zero();
-    const Vec3 nu_c = through_water ? current_.body_velocity(t, x_.eta[2]) : Vec3::Zero();
-    if (sensor_) {
-        const VesselState measured{waves ? Vec3(x_.eta + wave) : x_.eta, through_water ? Vec3(x_.nu - nu_c) : x_.nu};
-        return sensor_->sample(k_, measured, measurement_);
-    }
-    // The full state every sample, with the simulator's noise (added before the waves: the
-    // order of earlier runs, kept bit for bit).
-    const bool fast = config_.noise_generator == NoiseGenerator::Ziggurat;
-    const auto draw = [&]() noexcept { return fast ? ziggurat_(fast_rng_) : normal_(rng_); };
-    Measurement& m = measurement_;
-    for (int i = 0; i < 3; ++i) {  // draw order eta_i, nu_i per axis: fixed, seeds stay reproducible
-        m.eta[i] = x_.eta[i] + (config_.noise_eta_std[i] > 0.0 ? config_.noise_eta_std[i] * draw() : 0.0);
-        m.nu[i] = x_.nu[i] + (config_.noise_nu_std[i] > 0.0 ? config_.noise_nu_std[i] * draw() : 0.0);
-    }
-    if (waves) m.eta += wave;
-    if (through_water) m.nu -= nu_c;
-    if (config_.wrap_measured_heading) m.eta[2] = ssa(m.eta[2]);
-    m.has_pose = m.has_velocity = true;
-    return Status::Ok;
 }
 
 Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
@@ -145,16 +113,12 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
 
 Status ClosedLoopSimulator::step() noexcept {
     const double t = time();
-    const Status sensed = measure(t);
-    const Vec3 d_true = controller_.params().use_true_disturbance ? disturbance_.at(t) : Vec3::Zero();
+    const Status sensed = plant_.measure(measurement_);
+    const Vec3 d_true = controller_.params().use_true_disturbance ? plant_.disturbance_at(t) : Vec3::Zero();
     Status s = autopilot_.step(t, measurement_, autopilot_out_, d_true);
     // The plant receives what the autopilot's commands deliver, held over the sample.
     tau_applied_ = autopilot_out_.tau_delivered;
-    plant_failed_ = (current_.active() ? integrate(config_.integrator, plant_, disturbance_, current_, t, x_,
-                                                   tau_applied_, config_.dt, config_.substeps)
-                                       : integrate(config_.integrator, plant_, disturbance_, t, x_, tau_applied_,
-                                                   config_.dt, config_.substeps)) != Status::Ok;
-    ++k_;
+    plant_failed_ = plant_.advance(tau_applied_) != Status::Ok;
     if (s == Status::Ok && sensed == Status::PoseDropout) s = Status::PoseDropout;
     return s;
 }
@@ -210,7 +174,7 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
     const ControllerOutput& out = autopilot_out_.control;
     const ControlInput& input = autopilot_.last_input();
     for (std::size_t k = 0; k < n; ++k) {
-        const VesselState x = x_;
+        const VesselState x = plant_.state();
         const double t = time();
         const Status s = step();
         switch (s) {
@@ -242,7 +206,7 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             put(log.tau, row, out.tau);
             put(log.tau_demand, row, out.tau_demand);
             if (log.d || metrics) {
-                const Vec3 d = disturbance_.at(t);
+                const Vec3 d = plant_.disturbance_at(t);
                 put(log.d, row, d);
                 if (metrics) metrics->add(t, x.eta, input.reference.eta, out.tau, d, out.d_hat, window);
             }
@@ -271,7 +235,8 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             ++summary.rows;
         }
         const double bound = config_.divergence_bound;  // the negated test also catches NaN
-        if (plant_failed_ || !(x_.eta.cwiseAbs().maxCoeff() <= bound && x_.nu.cwiseAbs().maxCoeff() <= bound)) {
+        const VesselState& now = plant_.state();
+        if (plant_failed_ || !(now.eta.cwiseAbs().maxCoeff() <= bound && now.nu.cwiseAbs().maxCoeff() <= bound)) {
             summary.plant_diverged = summary.stopped_early = true;
             break;
         }

@@ -1,14 +1,12 @@
-"""The simulated vessel of the plant node: the plant (1), the sea (a disturbance, an ocean
-current, wave motion) and the sensor, stepped as the closed-loop simulator steps them
-(cpp/src/sim/simulator.cpp): at control sample k the sensor samples the true state at
-t = k dt, with the wave motion on the pose and (``velocity_through_water``) the velocity
-through the water; then the plant is integrated over [t, t + dt] with the wrench held and
-the current in it. The current and the waves are the bound C++ OceanCurrent and WaveMotion,
-the integration the bound C++ integrate: no physics is written again here."""
+"""The simulated vessel of the plant node: a thin wrapper over the C++ SimulatedPlant
+(cpp/include/shipbs/sim/simulated_plant.hpp), the plant the closed-loop simulator sails. It
+holds the plant (1), the disturbance plus the environment's wave drift, the ocean current,
+the wave motion on the measured pose, the velocity through the water and the sensor: at
+control sample k the sensor samples the true state at t = k dt, then the plant is integrated
+over [t, t + dt] with the wrench held. No physics is written here."""
 
 from __future__ import annotations
 
-import copy
 from typing import Any, Optional
 
 import numpy as np
@@ -30,52 +28,45 @@ class SimulatedVessel:
         seed: Optional[int] = None,
     ) -> None:
         """``environment`` is the run's sea (default: calm water); ``seed`` the run's seed
-        (default: SimulationConfig's), from which a sensor or wave seed left at DERIVED_SEED is
-        derived as the simulator derives it (core/seeds.hpp)."""
+        (default: SimulationConfig's), from which a sensor, wave or wave-drift seed left at
+        DERIVED_SEED is derived as the simulator derives it (core/seeds.hpp)."""
         self.model, self.disturbance, self.dt, self.substeps = model, disturbance, float(dt), int(substeps)
-        env = environment if environment is not None else _core.Environment()
-        self.environment = env
-        run_seed = _core.SimulationConfig().seed if seed is None else int(seed)
-        sensing = copy.copy(sensing)  # the caller's config is not changed
-        sensing.sensor.seed = _core.resolve_seed(sensing.sensor.seed, run_seed, "sensor_noise")
-        self.sensor = _core.Sensor(sensing, self.dt)
-        waves = env.wave.replace(seed=_core.resolve_seed(env.wave.seed, run_seed, "waves"))
-        self.current = _core.OceanCurrent(env.current)
-        self.waves = _core.WaveMotion(self.dt, waves)
-        self.waves.reset()  # the simulator's reset(): the state drawn from the stationary law (S-12)
-        self.through_water = bool(env.velocity_through_water)
-        self.eta, self.nu = np.array(eta0, dtype=float), np.array(nu0, dtype=float)
-        self.k = 0
-        self._wave = self._next_wave()
+        self.environment = environment if environment is not None else _core.Environment()
+        changes: dict[str, Any] = {"dt": self.dt, "substeps": self.substeps, "environment": self.environment}
+        if seed is not None:
+            changes["seed"] = int(seed)
+        self.plant = _core.SimulatedPlant(model, disturbance, sensing=sensing, **changes)
+        self.plant.reset(eta0, nu0)
+        self._sample: Optional[tuple[Optional[np.ndarray], Optional[np.ndarray], int]] = None
 
     @property
     def t(self) -> float:
-        return self.k * self.dt
+        return self.plant.t
 
-    def _next_wave(self) -> Optional[np.ndarray]:
-        # one wave sample per control sample, drawn whether the sensor samples or not (as measure())
-        return self.waves.sample(1)[0] if self.waves.active else None
+    @property
+    def eta(self) -> np.ndarray:
+        return self.plant.eta
 
-    def measured_state(self) -> tuple[np.ndarray, np.ndarray]:
-        """What the sensor sees now: the pose with the wave motion, the velocity over ground or
-        through the water (SPEC §13)."""
-        eta = self.eta + self._wave if self._wave is not None else self.eta
-        nu = self.nu - np.asarray(self.current.body_velocity(self.t, self.eta[2])) if self.through_water else self.nu
-        return eta, nu
+    @property
+    def nu(self) -> np.ndarray:
+        return self.plant.nu
 
     def sample(self) -> tuple[Optional[np.ndarray], Optional[np.ndarray], int]:
-        """The sensor's samples at the current time: (eta or None, nu or None, status)."""
-        eta, nu = self.measured_state()
-        return self.sensor.sample(self.k, eta, nu)
+        """The sensor's samples at the current time: (eta or None, nu or None, status). The
+        plant measures once per sample; asked again, the same samples."""
+        if self._sample is None:
+            self._sample = self.plant.measure()
+        return self._sample
 
     def advance(self, tau: Any) -> None:
-        """The plant over one dt with tau held (RK4, d at the stage times, the current in the
-        plant); ValueError if it failed."""
-        self.eta, self.nu = _core.integrate(
-            self.model, self.disturbance, self.t, self.eta, self.nu, tau, self.dt, self.substeps, current=self.current
-        )
-        self.k += 1
-        self._wave = self._next_wave()
+        """The plant over one dt with tau held; ValueError if it failed (the state and the time
+        are then unchanged)."""
+        self.sample()  # a sample not asked for is still taken: the streams stay the simulator's
+        status = self.plant.advance(tau)
+        if status < 0:
+            raise ValueError(f"the plant's integration rejected the sample: {_core.status_message(status)}")
+        self._sample = None
 
     def disturbance_now(self) -> np.ndarray:
-        return np.asarray(self.disturbance.at(self.t))
+        """What the plant feels now: the disturbance plus the wave drift."""
+        return np.asarray(self.plant.disturbance_at(self.t))

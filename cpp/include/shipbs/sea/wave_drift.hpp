@@ -20,8 +20,11 @@ struct WaveDriftParams {
     double time_constant = 60.0;  // T [s]
     double duration = 600.0;      // [s] generated
     double grid_dt = 0.5;         // [s]
-    // kDerivedSeed: in a mission, derived from the run's seed (core/seeds.hpp).
+    // kDerivedSeed: derived from the run's seed (core/seeds.hpp).
     std::uint64_t seed = kDerivedSeed;
+
+    // Any load at all: a mean or a slow part (else the plant adds nothing).
+    bool active() const noexcept { return (mean.array() != 0.0).any() || (std.array() != 0.0).any(); }
 };
 
 ParameterCheck check(const WaveDriftParams& p);

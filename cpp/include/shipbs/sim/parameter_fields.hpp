@@ -257,6 +257,7 @@ struct FieldsOf<EnvironmentParams> {
         using P = EnvironmentParams;
         f("current", &P::current, "ocean current in the plant (relative velocity, SPEC §13)");
         f("wave", &P::waves, "first-order wave motion added to the measured pose (SPEC §13)");
+        f("wave_drift", &P::wave_drift, "slowly varying wave-drift loads added to the plant's disturbance (SPEC §13)");
         f("velocity_through_water", &P::velocity_through_water,
           "the controller gets nu - nu_c (a speed log), not nu over ground");
     }
@@ -427,7 +428,7 @@ struct FieldsOf<SimulationConfig> {
         f("drive_through_actuators", &P::drive_through_actuators,
           "the plant receives what CyberShip II's actuators deliver (default actuator parameters; SPEC §12)");
         f("environment", &P::environment,
-          "current, wave motion and velocity log of the sea (SPEC §13); calm by default");
+          "current, wave motion, wave drift and velocity log of the sea (SPEC §13); calm by default");
         f("sensing", &P::sensing,
           "sensor + state estimator in front of the controller (docs/sensing.md); off by default");
         f("actuators", &P::actuators, "CyberShip II's actuators and allocation weights, with drive_through_actuators");

@@ -1,23 +1,18 @@
-// Closed-loop simulation (SPEC §8, plant part): the onboard Autopilot (autopilot.hpp) run
-// against the plant. Each sample: the sea and the measurement (wave motion on the measured
-// pose, the velocity over ground or through the water, then either the full state with
-// seeded Gaussian noise or the Sensor model), one Autopilot::step (estimator, reference or
-// guidance, law, limits, allocation), and the plant integrated with `substeps` RK4 (or Euler)
-// steps with what the autopilot's commands deliver held over the sample. One code path for
-// every combination; the plant model may differ from the controller's. Logs go into
-// caller-provided buffers.
+// Closed-loop simulation (SPEC §8): the onboard Autopilot (autopilot.hpp) run against the
+// SimulatedPlant (simulated_plant.hpp). Each sample: the plant's measurement (the sea on it,
+// then the Sensor or the full state with seeded noise), one Autopilot::step (estimator,
+// reference or guidance, law, limits, allocation), and the plant advanced over the sample
+// with what the autopilot's commands deliver held. One code path for every combination; the
+// plant model may differ from the controller's. Logs go into caller-provided buffers.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
-#include <random>
 
 #include "shipbs/actuation/actuator_system.hpp"
 #include "shipbs/autopilot/autopilot.hpp"
 #include "shipbs/control/controller.hpp"
 #include "shipbs/core/seeds.hpp"
-#include "shipbs/detail/normal_generator.hpp"
 #include "shipbs/guidance/feedback_reference.hpp"
 #include "shipbs/model/disturbance.hpp"
 #include "shipbs/model/reference.hpp"
@@ -25,6 +20,7 @@
 #include "shipbs/sea/environment.hpp"
 #include "shipbs/sensing/sensor.hpp"
 #include "shipbs/sim/run_metrics.hpp"
+#include "shipbs/sim/simulated_plant.hpp"
 
 namespace shipbs {
 
@@ -50,7 +46,7 @@ struct SimulationConfig {
     Vec3 noise_eta_std{Vec3::Zero()};  // measurement noise std on [x, y, psi]
     Vec3 noise_nu_std{Vec3::Zero()};   // measurement noise std on [u, v, r]
     // The run's seed: the measurement noise's, and every component seed left at kDerivedSeed
-    // (sensor, waves) is derived from it by stream_seed (core/seeds.hpp).
+    // (sensor, waves, wave drift) is derived from it by stream_seed (core/seeds.hpp).
     std::uint64_t seed = 0;
     NoiseGenerator noise_generator = NoiseGenerator::Ziggurat;
     int decimation = 1;                  // log every decimation-th sample
@@ -59,7 +55,7 @@ struct SimulationConfig {
     // The run stops as diverged once any |eta_i| or |nu_i| of the plant exceeds this (or is
     // non-finite): a state of 1e80 m is as useless as NaN and would otherwise run to the end.
     double divergence_bound = 1e9;
-    EnvironmentParams environment{};  // current and wave motion (SPEC §13); default: calm water
+    EnvironmentParams environment{};  // current, waves, wave drift (SPEC §13); default: calm water
     // Sensor + state estimator in front of the controller (docs/sensing.md); when enabled,
     // noise_*_std and wrap_measured_heading are not used (the sensor has its own).
     SensingConfig sensing{};
@@ -71,6 +67,9 @@ struct SimulationConfig {
 };
 
 ParameterCheck check(const SimulationConfig& c);
+// The configuration with every component seed left at kDerivedSeed (sensor, waves, wave
+// drift) derived from the run's seed (core/seeds.hpp).
+SimulationConfig with_resolved_seeds(const SimulationConfig& c) noexcept;
 // check(c), and c.dt within the controller's max_period.
 ParameterCheck check(const SimulationConfig& c, const Controller& controller);
 
@@ -141,7 +140,7 @@ public:
     ClosedLoopSimulator(Controller& controller, const VesselModel& plant, const Reference& reference,
                         const Disturbance& disturbance, const SimulationConfig& config);
 
-    // Plant to x0 at t = 0, controller reset, noise reseeded.
+    // Plant to x0 at t = 0 (noise, waves and sensor reseeded), controller reset.
     void reset(const VesselState& x0) noexcept;
 
     // Optional: a reference that needs the measured pose (guidance, a reference model
@@ -162,11 +161,13 @@ public:
     SimulationSummary run(const VesselState& x0, const SimulationLog& log, RunMetrics& metrics,
                           RunMonitor* monitor = nullptr, std::size_t poll_every = 256) noexcept;
 
-    double time() const noexcept { return static_cast<double>(k_) * config_.dt; }
-    std::size_t sample_index() const noexcept { return k_; }
-    const VesselState& state() const noexcept { return x_; }
-    // The last step's plant integration was rejected (non-finite); the state is the one before it.
+    double time() const noexcept { return plant_.time(); }
+    std::size_t sample_index() const noexcept { return plant_.sample_index(); }
+    const VesselState& state() const noexcept { return plant_.state(); }
+    // The last step's plant integration was rejected (non-finite); the state and the time are
+    // those before it.
     bool plant_failed() const noexcept { return plant_failed_; }
+    const SimulatedPlant& plant() const noexcept { return plant_; }
     // The configuration as run: component seeds resolved (no kDerivedSeed left).
     const SimulationConfig& config() const noexcept { return config_; }
     // What the controller was given in the last step(): measured pose and velocity, reference.
@@ -183,27 +184,14 @@ private:
                                RunMonitor* monitor, std::size_t poll_every) noexcept;
 
     Controller& controller_;
-    VesselModel plant_;
     const Reference& reference_;
-    const Disturbance& disturbance_;
     SimulationConfig config_;
-    VesselState x_;
-    std::size_t k_ = 0;
+    SimulatedPlant plant_;       // the plant side of every sample: the measurement and the plant
     bool plant_failed_ = false;  // the last integration was rejected (non-finite plant)
-    std::mt19937_64 rng_;
-    std::normal_distribution<double> normal_{0.0, 1.0};
-    Xoshiro256pp fast_rng_;
-    ZigguratNormal ziggurat_;
-    OceanCurrent current_;
-    WaveMotion waves_;
-    std::unique_ptr<Sensor> sensor_;  // SimulationConfig::sensing.enabled; null otherwise
     Autopilot autopilot_;
     Measurement measurement_{};
     AutopilotOutput autopilot_out_{};
     Vec3 tau_applied_{Vec3::Zero()};
-    // The measurement of the current sample (SPEC §13 and the sensor): returns PoseDropout when
-    // a pose sample was due but lost.
-    Status measure(double t) noexcept;
 };
 
 }  // namespace shipbs

@@ -1,0 +1,102 @@
+// The simulated plant (SPEC §8, §13): the one definition of what the closed-loop simulator
+// (simulator.hpp) and the ROS plant node (python/shipbs/ros/vessel.py) sail. It owns the
+// vessel model (1), the sea (an ocean current in the plant, wave motion on the measured
+// pose, wave-drift loads added to the disturbance), the measurement (the Sensor, or the
+// full state with the run's seeded noise) and the integrator. Per control sample k, at
+// t = k dt: measure() once, then advance(tau) with tau held over [t, t + dt].
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+
+#include "shipbs/detail/normal_generator.hpp"
+#include "shipbs/model/disturbance.hpp"
+#include "shipbs/model/vessel_model.hpp"
+#include "shipbs/plant/integrators.hpp"
+#include "shipbs/sea/ocean_current.hpp"
+#include "shipbs/sea/wave_drift.hpp"
+#include "shipbs/sea/wave_motion.hpp"
+#include "shipbs/sensing/sensor.hpp"
+
+namespace shipbs {
+
+struct SimulationConfig;  // simulator.hpp
+
+class SimulatedPlant {
+public:
+    // Keeps a copy of the model and a reference to `disturbance` (it must outlive the plant
+    // and its copies); reads dt, substeps, integrator, the noise, the sensing's sensor, the
+    // environment and the seed of `config` (component seeds resolved as with_resolved_seeds).
+    // Throws InvalidParameter on check(config). The wave drift is generated here. Starts at
+    // rest at the origin: reset(x0) to start elsewhere.
+    SimulatedPlant(const VesselModel& model, const Disturbance& disturbance, const SimulationConfig& config);
+
+    // The true state to x0 at t = 0; noise, waves and sensor reseeded.
+    void reset(const VesselState& x0) noexcept;
+
+    // The measurement of the current sample (call once per sample, before advance): the wave
+    // motion on the pose, the velocity over ground or through the water, then the Sensor or
+    // the full state with the seeded noise. PoseDropout when a pose sample was due but lost.
+    Status measure(Measurement& out) noexcept;
+
+    // The plant over one dt with tau held (current and wave drift in it) and on to the next
+    // sample. An error (NonFiniteInput, NonFiniteOutput, ...) changes no state, not the time.
+    Status advance(const Vec3& tau) noexcept;
+
+    // What the plant feels at t: the disturbance plus the wave drift.
+    Vec3 disturbance_at(double t) const noexcept { return total_.at(t); }
+
+    double time() const noexcept { return static_cast<double>(k_) * settings_.dt; }
+    std::size_t sample_index() const noexcept { return k_; }
+    const VesselState& state() const noexcept { return x_; }
+    const VesselModel& model() const noexcept { return model_; }
+    double dt() const noexcept { return settings_.dt; }
+
+private:
+    // The disturbance plus the (shared, immutable) wave drift: plain pointers, so copies of
+    // the plant stay valid.
+    class TotalDisturbance final : public Disturbance {
+    public:
+        TotalDisturbance(const Disturbance* own, std::shared_ptr<const WaveDriftDisturbance> drift) noexcept
+            : own_(own), drift_(std::move(drift)) {}
+        Vec3 at(double t) const noexcept override { return drift_ ? Vec3(own_->at(t) + drift_->at(t)) : own_->at(t); }
+        // What the integrator is given: the disturbance itself when there is no drift (bit for bit as before).
+        const Disturbance& in_plant() const noexcept { return drift_ ? static_cast<const Disturbance&>(*this) : *own_; }
+
+    private:
+        const Disturbance* own_;
+        std::shared_ptr<const WaveDriftDisturbance> drift_;
+    };
+
+    // What the samples read of the configuration.
+    struct Settings {
+        double dt;
+        int substeps;
+        Integrator integrator;
+        Vec3 noise_eta_std, noise_nu_std;
+        std::uint64_t seed;
+        bool fast_noise;  // NoiseGenerator::Ziggurat
+        bool wrap_measured_heading;
+        bool velocity_through_water;
+    };
+    // The constructor's work, on the checked configuration with its seeds resolved.
+    SimulatedPlant(const VesselModel& model, const Disturbance& disturbance, const SimulationConfig& resolved, int);
+
+    Settings settings_;
+    VesselModel model_;
+    TotalDisturbance total_;
+    OceanCurrent current_;
+    WaveMotion waves_;
+    std::optional<Sensor> sensor_;  // SimulationConfig::sensing.enabled; none otherwise
+    VesselState x_;
+    std::size_t k_ = 0;
+    std::mt19937_64 rng_;
+    std::normal_distribution<double> normal_{0.0, 1.0};
+    Xoshiro256pp fast_rng_;
+    ZigguratNormal ziggurat_;
+};
+
+}  // namespace shipbs
