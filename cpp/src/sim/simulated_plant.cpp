@@ -1,6 +1,5 @@
 #include "shipbs/sim/simulated_plant.hpp"
 
-#include "shipbs/core/math.hpp"
 #include "shipbs/sim/simulator.hpp"  // SimulationConfig
 
 namespace shipbs {
@@ -44,42 +43,6 @@ void SimulatedPlant::reset(const VesselState& x0) noexcept {
     fast_rng_.seed(settings_.seed);
     waves_.reset();
     if (sensor_) sensor_->reset();
-}
-
-Status SimulatedPlant::measure(Measurement& m) noexcept {
-    // SPEC §13: the wave motion is on the measured pose; a speed log measures nu - nu_c.
-    const double t = time();
-    const bool waves = waves_.active(), through_water = settings_.velocity_through_water;
-    const Vec3 wave = waves ? waves_.step() : Vec3::Zero();
-    const Vec3 nu_c = through_water ? current_.body_velocity(t, x_.eta[2]) : Vec3::Zero();
-    if (sensor_) {
-        const VesselState measured{waves ? Vec3(x_.eta + wave) : x_.eta, through_water ? Vec3(x_.nu - nu_c) : x_.nu};
-        return sensor_->sample(k_, measured, m);
-    }
-    // The full state every sample, with the run's noise (added before the waves: the order of
-    // earlier runs, kept bit for bit).
-    const bool fast = settings_.fast_noise;
-    const auto draw = [&]() noexcept { return fast ? ziggurat_(fast_rng_) : normal_(rng_); };
-    for (int i = 0; i < 3; ++i) {  // draw order eta_i, nu_i per axis: fixed, seeds stay reproducible
-        m.eta[i] = x_.eta[i] + (settings_.noise_eta_std[i] > 0.0 ? settings_.noise_eta_std[i] * draw() : 0.0);
-        m.nu[i] = x_.nu[i] + (settings_.noise_nu_std[i] > 0.0 ? settings_.noise_nu_std[i] * draw() : 0.0);
-    }
-    if (waves) m.eta += wave;
-    if (through_water) m.nu -= nu_c;
-    if (settings_.wrap_measured_heading) m.eta[2] = ssa(m.eta[2]);
-    m.has_pose = m.has_velocity = true;
-    return Status::Ok;
-}
-
-Status SimulatedPlant::advance(const Vec3& tau) noexcept {
-    const double t = time();
-    const Disturbance& d = total_.in_plant();
-    const Status s = current_.active()
-                         ? integrate(settings_.integrator, model_, d, current_, t, x_, tau, settings_.dt,
-                                     settings_.substeps)
-                         : integrate(settings_.integrator, model_, d, t, x_, tau, settings_.dt, settings_.substeps);
-    if (s == Status::Ok) ++k_;  // integrate() leaves x unchanged on an error
-    return s;
 }
 
 }  // namespace shipbs

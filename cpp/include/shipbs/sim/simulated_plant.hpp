@@ -12,6 +12,7 @@
 #include <optional>
 #include <random>
 
+#include "shipbs/core/math.hpp"
 #include "shipbs/detail/normal_generator.hpp"
 #include "shipbs/model/disturbance.hpp"
 #include "shipbs/model/vessel_model.hpp"
@@ -98,5 +99,44 @@ private:
     Xoshiro256pp fast_rng_;
     ZigguratNormal ziggurat_;
 };
+
+// The two calls of every sample are defined here so that the simulator's step inlines them:
+// out of line, the composed sample (shipbs_throughput --composed) ran 5 % slower per CPU second.
+
+inline Status SimulatedPlant::measure(Measurement& m) noexcept {
+    // SPEC §13: the wave motion is on the measured pose; a speed log measures nu - nu_c.
+    const double t = time();
+    const bool waves = waves_.active(), through_water = settings_.velocity_through_water;
+    const Vec3 wave = waves ? waves_.step() : Vec3::Zero();
+    const Vec3 nu_c = through_water ? current_.body_velocity(t, x_.eta[2]) : Vec3::Zero();
+    if (sensor_) {
+        const VesselState measured{waves ? Vec3(x_.eta + wave) : x_.eta, through_water ? Vec3(x_.nu - nu_c) : x_.nu};
+        return sensor_->sample(k_, measured, m);
+    }
+    // The full state every sample, with the run's noise (added before the waves: the order of
+    // earlier runs, kept bit for bit).
+    const bool fast = settings_.fast_noise;
+    const auto draw = [&]() noexcept { return fast ? ziggurat_(fast_rng_) : normal_(rng_); };
+    for (int i = 0; i < 3; ++i) {  // draw order eta_i, nu_i per axis: fixed, seeds stay reproducible
+        m.eta[i] = x_.eta[i] + (settings_.noise_eta_std[i] > 0.0 ? settings_.noise_eta_std[i] * draw() : 0.0);
+        m.nu[i] = x_.nu[i] + (settings_.noise_nu_std[i] > 0.0 ? settings_.noise_nu_std[i] * draw() : 0.0);
+    }
+    if (waves) m.eta += wave;
+    if (through_water) m.nu -= nu_c;
+    if (settings_.wrap_measured_heading) m.eta[2] = ssa(m.eta[2]);
+    m.has_pose = m.has_velocity = true;
+    return Status::Ok;
+}
+
+inline Status SimulatedPlant::advance(const Vec3& tau) noexcept {
+    const double t = time();
+    const Disturbance& d = total_.in_plant();
+    const Status s = current_.active()
+                         ? integrate(settings_.integrator, model_, d, current_, t, x_, tau, settings_.dt,
+                                     settings_.substeps)
+                         : integrate(settings_.integrator, model_, d, t, x_, tau, settings_.dt, settings_.substeps);
+    if (s == Status::Ok) ++k_;  // integrate() leaves x unchanged on an error
+    return s;
+}
 
 }  // namespace shipbs
