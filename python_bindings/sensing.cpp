@@ -78,7 +78,7 @@ void bind_sensing(py::module_& m) {
                 Measurement m;
                 const Status st = s.sample(k, VesselState{eta, nu}, m);
                 py::dict d;
-#define SHIPBS_SENSOR_CHANNEL_SAMPLE(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_SENSOR_CHANNEL_SAMPLE(member, value, measured, on, wrapped, dropped, doc, unit) \
     d[#member] = m.has_##member ? py::object(copy_out(m.value)) : py::object(py::none());
                 SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SAMPLE)
 #undef SHIPBS_SENSOR_CHANNEL_SAMPLE

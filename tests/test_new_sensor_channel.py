@@ -30,7 +30,9 @@ from slot_tree import ROOT, build_and_run_toy, listed_test_cases, register, toy_
 
 CHANNELS = "cpp/include/shipbs/sensing/sensor_channels.hpp"
 
-REGISTRATION = '    X(heading, heading, (Vec3(x.eta[2], 0.0, 0.0)), false, 0, Ok, "compass heading [psi, 0, 0]")  \\\n'
+REGISTRATION = (
+    '    X(heading, heading, (Vec3(x.eta[2], 0.0, 0.0)), false, 0, Ok, "compass heading [psi, 0, 0]", "rad, -, -") \\\n'
+)
 
 TOY_CHECK = """\
 #include <doctest/doctest.h>
@@ -38,6 +40,7 @@ TOY_CHECK = """\
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <shipbs/shipbs.hpp>
 
@@ -94,6 +97,40 @@ TEST_CASE("the toy heading channel is registered, named and samples psi at its o
     const ParameterCheck c = check(with, 1e-3);
     CHECK(c.parameter == "heading.rate");
 }
+
+TEST_CASE("the toy heading channel's samples are logged by the simulator as heading_measured") {
+    const LogField& row = kSensingLogFields[kSensingLogFieldCount - 1];
+    CHECK(std::strcmp(row.name, "heading_measured") == 0);
+    CHECK(std::strcmp(row.unit, "rad, -, -") == 0);
+    CHECK(row.buffer == &SimulationLog::heading_measured);
+
+    const VesselModel model(cybership2());
+    auto controller = make_controller(ControllerKind::Nonsingular, model);
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config;
+    config.duration = 0.25;  // 251 samples at 1 kHz
+    config.sensing.enabled = true;
+    config.sensing.sensor.heading.enabled = true;
+    config.sensing.sensor.heading.rate = 10.0;  // every 100 control samples
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    std::vector<double> eta(3 * 251), heading(3 * 251, 7.0);
+    SimulationLog log;
+    log.capacity = 251;
+    log.eta = eta.data();
+    log.heading_measured = heading.data();
+    const VesselState x0{Vec3(0.5, -0.3, 3.1), Vec3(0.1, 0.0, 0.2)};  // psi passes pi
+    CHECK(sim.run(x0, log).rows == 251);
+    for (std::size_t k = 0; k < 251; ++k) {
+        CAPTURE(k);
+        if (k % 100 == 0) {
+            CHECK(heading[3 * k] == doctest::Approx(wrapped(eta[3 * k + 2])).epsilon(1e-14));
+            CHECK(heading[3 * k + 1] == 0.0);
+        } else {
+            CHECK(std::isnan(heading[3 * k]));
+        }
+    }
+}
 """
 
 
@@ -101,6 +138,27 @@ def registered() -> dict[str, bool]:
     """The list as its header has it, read as text: {name: on by default}."""
     text = (ROOT / CHANNELS).read_text()
     return {m[1]: m[2] == "true" for m in re.finditer(r"^    X\((\w+), \w+, .*?, (true|false), ", text, re.M)}
+
+
+def logged() -> dict[str, str]:
+    """The list as its header has it, read as text: {value: unit of its log}."""
+    text = (ROOT / CHANNELS).read_text()
+    return {m[1]: m[2] for m in re.finditer(r'^    X\(\w+, (\w+), .*, "([^"]*)"\) *\\$', text, re.M)}
+
+
+def test_every_registered_channel_is_logged_as_its_value_measured(tmp_path: pathlib.Path) -> None:
+    units = logged()
+    assert units == {"eta": "m, m, rad", "nu": "m/s, m/s, rad/s"}  # the parse itself sees the list
+    rows = {name: unit for name, unit, _ in _core.SENSING_LOG_FIELDS if name.endswith("_measured")}
+    assert rows == {f"{value}_measured": unit for value, unit in units.items()}
+    assert list(rows) == ["eta_measured", "nu_measured"]  # the names of earlier logs, in order
+    sensor = {"pose": {"rate": 250.0}, "velocity": {"rate": 500.0}}
+    r = shipbs.simulate(shipbs.paper_scenario(), duration=0.02, sensor=sensor, estimator="ekf")
+    header = r.to_csv(tmp_path / "run.csv").read_text().splitlines()[0].split(",")
+    for name, period in (("eta_measured", 4), ("nu_measured", 2)):
+        a = getattr(r, name)
+        assert a.shape == (21, 3) and all(np.isfinite(a[k]).all() == (k % period == 0) for k in range(21))
+        assert {f"{name}_{i}" for i in range(3)} <= set(header)
 
 
 def test_every_registered_channel_reaches_python_toml_and_sweeps() -> None:
@@ -173,4 +231,5 @@ def test_a_toy_channel_is_one_line(tmp_path: pathlib.Path) -> None:
     listed = listed_test_cases(tmp_path)
     assert "the real-time contract holds for every component" in listed
     assert "the toy heading channel is registered, named and samples psi at its own rate" in listed
+    assert "the toy heading channel's samples are logged by the simulator as heading_measured" in listed
     assert "0 failed" in ran.stdout and "test cases:" in ran.stdout

@@ -363,7 +363,7 @@ struct SensorSlot {
     // A channel's value is read only with its flag (between samples it is whatever it was).
     static auto digest(const Component&, const Output& o) {
         return digest_of(
-#define SHIPBS_SENSOR_CHANNEL_DIGEST(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_SENSOR_CHANNEL_DIGEST(member, value, measured, on, wrapped, dropped, doc, unit) \
     o.has_##member ? o.value : Vec3(Vec3::Zero()), static_cast<double>(o.has_##member),
             SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_DIGEST)
 #undef SHIPBS_SENSOR_CHANNEL_DIGEST
@@ -537,7 +537,7 @@ TEST_CASE("every parameter check names the field of a NaN") {
     check_every_nan_is_named<OceanCurrentParams>("OceanCurrentParams", [](const auto& p) { return check(p); });
     check_every_nan_is_named<WaveMotionParams>("WaveMotionParams", [](const auto& p) { return check(p); });
     check_every_nan_is_named<WaveDriftParams>("WaveDriftParams", [](const auto& p) { return check(p); });
-#define SHIPBS_SENSOR_CHANNEL_NAN(member, value, measured, on, wrapped, dropped, doc)           \
+#define SHIPBS_SENSOR_CHANNEL_NAN(member, value, measured, on, wrapped, dropped, doc, unit)     \
     check_every_nan_is_named<SensorChannelParams>("SensorParams::" #member, [](const auto& p) { \
         SensorParams s;                                                                         \
         s.member = p;                                                                           \

@@ -51,7 +51,7 @@ static void check_channel(ParameterCheck& c, const std::string& name, const Sens
 ParameterCheck check(const SensorParams& p, double dt) {
     ParameterCheck c;
     detail::require_positive(c, "dt", dt);
-#define SHIPBS_CHECK_SENSOR_CHANNEL(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_CHECK_SENSOR_CHANNEL(member, value, measured, on, wrapped, dropped, doc, unit) \
     check_channel(c, #member, p.member, dt);
     SHIPBS_SENSOR_CHANNELS(SHIPBS_CHECK_SENSOR_CHANNEL)
 #undef SHIPBS_CHECK_SENSOR_CHANNEL
@@ -71,7 +71,7 @@ static int period_of(const SensorChannelParams& p, double dt) {
 
 Sensor::Sensor(const SensorParams& params, double dt) : params_(params), dt_(dt) {
     check(params, dt).throw_if_invalid();
-#define SHIPBS_SENSOR_CHANNEL_SETUP(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_SENSOR_CHANNEL_SETUP(member, value, measured, on, wrapped, dropped, doc, unit) \
     channels_[index(SensorChannel::member)].p = params.member;
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SETUP)
 #undef SHIPBS_SENSOR_CHANNEL_SETUP
@@ -129,26 +129,26 @@ Status Sensor::sample(std::size_t k, const VesselState& x, Measurement& out) noe
     // What each channel measures of x; a non-finite one changes nothing (no history, no draw).
     std::array<Vec3, kSensorChannelCount> truth;
     bool finite = true;
-#define SHIPBS_SENSOR_CHANNEL_TRUTH(member, value, measured, on, wrapped, dropped, doc) \
-    truth[index(SensorChannel::member)] = (measured);                                   \
+#define SHIPBS_SENSOR_CHANNEL_TRUTH(member, value, measured, on, wrapped, dropped, doc, unit) \
+    truth[index(SensorChannel::member)] = (measured);                                         \
     finite = finite && (!params_.member.enabled || truth[index(SensorChannel::member)].allFinite());
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_TRUTH)
 #undef SHIPBS_SENSOR_CHANNEL_TRUTH
     if (!finite) {
-#define SHIPBS_SENSOR_CHANNEL_NONE(member, value, measured, on, wrapped, dropped, doc) out.has_##member = false;
+#define SHIPBS_SENSOR_CHANNEL_NONE(member, value, measured, on, wrapped, dropped, doc, unit) out.has_##member = false;
         SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_NONE)
 #undef SHIPBS_SENSOR_CHANNEL_NONE
         return Status::NonFiniteInput;
     }
     // The channels in list order: the draws from the shared streams keep that order.
     Status status = Status::Ok;
-#define SHIPBS_SENSOR_CHANNEL_READ(member, value, measured, on, wrapped, dropped, doc)     \
-    {                                                                                      \
-        const std::size_t i = index(SensorChannel::member);                                \
-        const Reading reading = read(channels_[i], k, truth[i], out.value);                \
-        out.has_##member = reading == Reading::Sample;                                     \
-        if (out.has_##member && params_.wrap_heading) wrap_component(out.value, wrapped);  \
-        if (reading == Reading::Dropped && status == Status::Ok) status = Status::dropped; \
+#define SHIPBS_SENSOR_CHANNEL_READ(member, value, measured, on, wrapped, dropped, doc, unit) \
+    {                                                                                        \
+        const std::size_t i = index(SensorChannel::member);                                  \
+        const Reading reading = read(channels_[i], k, truth[i], out.value);                  \
+        out.has_##member = reading == Reading::Sample;                                       \
+        if (out.has_##member && params_.wrap_heading) wrap_component(out.value, wrapped);    \
+        if (reading == Reading::Dropped && status == Status::Ok) status = Status::dropped;   \
     }
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_READ)
 #undef SHIPBS_SENSOR_CHANNEL_READ

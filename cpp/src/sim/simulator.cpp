@@ -224,8 +224,11 @@ SimulationSummary ClosedLoopSimulator::run_impl(const VesselState& x0, const Sim
             put(log.nu_hat, row, autopilot_out_.estimate.nu_hat);
             put(log.d_est, row, autopilot_out_.estimate.d_hat);
             put(log.tau_applied, row, tau_applied_);
-            if (log.eta_measured) put(log.eta_measured, row, sample_or_nan(measurement_.has_pose, measurement_.eta));
-            if (log.nu_measured) put(log.nu_measured, row, sample_or_nan(measurement_.has_velocity, measurement_.nu));
+#define SHIPBS_SENSOR_CHANNEL_LOG_WRITE(member, value, measured, on, wrapped, dropped, doc, unit) \
+    if (log.value##_measured)                                                                     \
+        put(log.value##_measured, row, sample_or_nan(measurement_.has_##member, measurement_.value));
+            SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_LOG_WRITE)
+#undef SHIPBS_SENSOR_CHANNEL_LOG_WRITE
             for (const ActuatorLogField& f : kActuatorLogFields)
                 if (double* b = log.*f.buffer)
                     for (std::size_t i = 0; i < f.width; ++i)

@@ -50,7 +50,7 @@ inline SensorChannelParams disabled_channel() { return channel_enabled(false); }
 
 // The registered channels, in list order: SensorChannel::pose, ::velocity, ...
 enum class SensorChannel : int {
-#define SHIPBS_SENSOR_CHANNEL_ENUM(member, value, measured, on, wrapped, dropped, doc) member,
+#define SHIPBS_SENSOR_CHANNEL_ENUM(member, value, measured, on, wrapped, dropped, doc, unit) member,
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_ENUM)
 #undef SHIPBS_SENSOR_CHANNEL_ENUM
 };
@@ -62,7 +62,7 @@ struct SensorChannelInfo {
 
 // One entry per registered channel, in list order.
 inline constexpr SensorChannelInfo kSensorChannels[] = {
-#define SHIPBS_SENSOR_CHANNEL_INFO(member, value, measured, on, wrapped, dropped, doc) {#member, on},
+#define SHIPBS_SENSOR_CHANNEL_INFO(member, value, measured, on, wrapped, dropped, doc, unit) {#member, on},
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_INFO)
 #undef SHIPBS_SENSOR_CHANNEL_INFO
 };
@@ -71,7 +71,7 @@ inline constexpr std::size_t kSensorChannelCount = std::size(kSensorChannels);
 struct SensorParams {
     // One SensorChannelParams per registered channel: pose [x, y, psi], velocity [u, v, r] (off
     // by default), ...
-#define SHIPBS_SENSOR_CHANNEL_MEMBER(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_SENSOR_CHANNEL_MEMBER(member, value, measured, on, wrapped, dropped, doc, unit) \
     SensorChannelParams member = channel_enabled(on);
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_MEMBER)
 #undef SHIPBS_SENSOR_CHANNEL_MEMBER
@@ -88,10 +88,10 @@ ParameterCheck check(const SensorParams& p, double dt);
 // has_pose, has_velocity, ...); a channel without a new sample has `has_* = false` and its
 // value as it was.
 struct Measurement {
-#define SHIPBS_SENSOR_CHANNEL_VALUE(member, value, measured, on, wrapped, dropped, doc) Vec3 value{Vec3::Zero()};
+#define SHIPBS_SENSOR_CHANNEL_VALUE(member, value, measured, on, wrapped, dropped, doc, unit) Vec3 value{Vec3::Zero()};
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_VALUE)
 #undef SHIPBS_SENSOR_CHANNEL_VALUE
-#define SHIPBS_SENSOR_CHANNEL_FLAG(member, value, measured, on, wrapped, dropped, doc) bool has_##member = false;
+#define SHIPBS_SENSOR_CHANNEL_FLAG(member, value, measured, on, wrapped, dropped, doc, unit) bool has_##member = false;
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_FLAG)
 #undef SHIPBS_SENSOR_CHANNEL_FLAG
 };
@@ -116,7 +116,7 @@ public:
     // Control samples between two samples of a channel: period(SensorChannel::pose) or
     // pose_period(), velocity_period(), ...
     int period(SensorChannel c) const noexcept { return channels_[static_cast<std::size_t>(c)].period; }
-#define SHIPBS_SENSOR_CHANNEL_PERIOD(member, value, measured, on, wrapped, dropped, doc) \
+#define SHIPBS_SENSOR_CHANNEL_PERIOD(member, value, measured, on, wrapped, dropped, doc, unit) \
     int member##_period() const noexcept { return period(SensorChannel::member); }
     SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_PERIOD)
 #undef SHIPBS_SENSOR_CHANNEL_PERIOD

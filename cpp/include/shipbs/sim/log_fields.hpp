@@ -41,17 +41,18 @@ inline constexpr LogField kLogFields[] = {
 inline constexpr std::size_t kLogFieldCount = sizeof(kLogFields) / sizeof(kLogFields[0]);
 
 // The logs of a run with a sensor and a state estimator (SimulationConfig::sensing): what the
-// controller used, the estimator's own disturbance estimate and what was measured. Python logs them by default
+// controller used, the estimator's own disturbance estimate and what each sensor channel measured. Python logs them by default
 // only in such runs (or when named in `fields`).
 inline constexpr LogField kSensingLogFields[] = {
     {"eta_hat", "m, m, rad", "pose the controller used: the estimate, or the measurement", &SimulationLog::eta_hat},
     {"nu_hat", "m/s, m/s, rad/s", "velocity the controller used: the estimate, or the measurement",
      &SimulationLog::nu_hat},
     {"d_est", "N, N, N m", "the state estimator's own disturbance estimate (0 without one)", &SimulationLog::d_est},
-    {"eta_measured", "m, m, rad", "the pose sample that arrived: with the wave motion, noise, delay (NaN when none)",
-     &SimulationLog::eta_measured},
-    {"nu_measured", "m/s, m/s, rad/s",
-     "the velocity sample that arrived: over ground or through the water (NaN when none)", &SimulationLog::nu_measured},
+// One row per sensor channel (sensing/sensor_channels.hpp): its samples that arrived.
+#define SHIPBS_SENSOR_CHANNEL_LOG_FIELD(member, value, measured, on, wrapped, dropped, doc, unit) \
+    {#value "_measured", unit, "the " #member " sample that arrived (NaN when none)", &SimulationLog::value##_measured},
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_LOG_FIELD)
+#undef SHIPBS_SENSOR_CHANNEL_LOG_FIELD
 };
 inline constexpr std::size_t kSensingLogFieldCount = sizeof(kSensingLogFields) / sizeof(kSensingLogFields[0]);
 

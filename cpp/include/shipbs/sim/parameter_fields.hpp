@@ -294,7 +294,8 @@ struct FieldsOf<SensorParams> {
     template <class F>
     static void visit(F&& f) {
         using P = SensorParams;
-#define SHIPBS_SENSOR_CHANNEL_FIELD(member, value, measured, on, wrapped, dropped, doc) f(#member, &P::member, doc);
+#define SHIPBS_SENSOR_CHANNEL_FIELD(member, value, measured, on, wrapped, dropped, doc, unit) \
+    f(#member, &P::member, doc);
         SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_FIELD)  // sensing/sensor_channels.hpp
 #undef SHIPBS_SENSOR_CHANNEL_FIELD
         f("wrap_heading", &P::wrap_heading, "report ssa(psi), as a compass does");

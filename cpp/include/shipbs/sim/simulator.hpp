@@ -102,10 +102,14 @@ struct SimulationLog {
     double* omega2 = nullptr;
     double* eta_hat = nullptr;  // what the controller used: the estimate, or the measurement
     double* nu_hat = nullptr;
-    double* d_est = nullptr;         // the state estimator's own disturbance estimate (0 without one)
-    double* tau_applied = nullptr;   // what the plant received (tau unless drive_through_actuators)
-    double* eta_measured = nullptr;  // the pose sample that arrived (NaN when none)
-    double* nu_measured = nullptr;   // the velocity sample that arrived (NaN when none)
+    double* d_est = nullptr;        // the state estimator's own disturbance estimate (0 without one)
+    double* tau_applied = nullptr;  // what the plant received (tau unless drive_through_actuators)
+    // Per sensor channel (sensing/sensor_channels.hpp), the sample that arrived (NaN when none):
+    // <value>_measured, so eta_measured (pose) and nu_measured (velocity).
+#define SHIPBS_SENSOR_CHANNEL_LOG_BUFFER(member, value, measured, on, wrapped, dropped, doc, unit) \
+    double* value##_measured = nullptr;
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_LOG_BUFFER)
+#undef SHIPBS_SENSOR_CHANNEL_LOG_BUFFER
     // The actuator commands (drive_through_actuators): n x 2, n x 2 and n x 1 buffers.
     double* propeller_speed = nullptr;  // [n1, n2] rev/s
     double* rudder_angle = nullptr;     // [delta1, delta2] rad
