@@ -18,6 +18,16 @@ namespace {
 
 py::object sample_or_none(bool arrived, const Vec3& v) { return arrived ? py::object(out(v)) : py::none(); }
 
+// {channel: its sample or None} for every registered channel (sensing/sensor_channels.hpp).
+py::dict channel_samples(const Measurement& m) {
+    py::dict d;
+#define SHIPBS_SENSOR_CHANNEL_SAMPLE(member, value, measured, on, wrapped, dropped, doc, unit) \
+    d[#member] = sample_or_none(m.has_##member, m.value);
+    SHIPBS_SENSOR_CHANNELS(SHIPBS_SENSOR_CHANNEL_SAMPLE)
+#undef SHIPBS_SENSOR_CHANNEL_SAMPLE
+    return d;
+}
+
 }  // namespace
 
 void bind_simulated_plant(py::module_& m) {
@@ -62,6 +72,15 @@ void bind_simulated_plant(py::module_& m) {
             },
             "The measurement of the current sample (call once per sample, before advance):\n"
             "(eta or None, nu or None, status); PoseDropout when a pose sample was due but lost.")
+        .def(
+            "measure_channels",
+            [](SimulatedPlant& p) {
+                Measurement s;
+                const Status st = p.measure(s);
+                return py::make_tuple(channel_samples(s), st);
+            },
+            "measure() with every registered sensor channel (SENSOR_CHANNELS): ({channel: its sample or None},\n"
+            "status), in place of measure() for the sample (each draws the sample's noise and waves).")
         .def(
             "advance", [](SimulatedPlant& p, ArrayLike tau) { return p.advance(vec3(tau, "tau")); }, py::arg("tau"),
             "The plant over one dt with tau held (current and wave drift in it), on to the next sample.\n"

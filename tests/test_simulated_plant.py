@@ -83,6 +83,34 @@ def test_the_plant_and_the_vessel_replay_a_run_with_sensor_current_waves_and_dri
     _same_as_run(_replay_vessel(_vessel(sc, env), r.tau_applied), r)
 
 
+def test_measure_channels_gives_every_channel_as_measure_does_and_as_the_run_logged_it():
+    # Two twin plants fed the run's applied wrench: one through measure_channels, one through
+    # measure; the run's <value>_measured logs as a third reading (NaN where no sample arrived).
+    env = _sea()
+    sensor = {**SENSOR, "pose": {**SENSOR["pose"], "dropout": {"period": 1.0, "start": 0.5, "duration": 0.1}}}
+    sc, r = _run(env, sensor=sensor, estimator="ekf")
+    cfg = sensing.sensing_config(sensor, "ekf", DT, sc.vessel, env.wave)
+    a, b = _bound_plant(sc, env, sensing=cfg), _bound_plant(sc, env, sensing=cfg)
+    logged = {"pose": r.eta_measured, "velocity": r.nu_measured}
+    assert list(_core.SENSOR_CHANNELS) == list(logged)
+    statuses = set()
+    for k, tau in enumerate(r.tau_applied):
+        channels, status = a.measure_channels()
+        pose, velocity, expected_status = b.measure()
+        assert list(channels) == list(_core.SENSOR_CHANNELS) and status == expected_status
+        statuses.add(status)
+        for name, expected in (("pose", pose), ("velocity", velocity)):
+            got = channels[name]
+            assert (got is None) == (expected is None) and (got is None or got.tobytes() == expected.tobytes())
+            assert (np.full(3, np.nan) if got is None else got).tobytes() == logged[name][k].tobytes()
+        assert a.advance(tau) == b.advance(tau) == _core.Status.Ok
+    assert statuses == {_core.Status.Ok, _core.Status.PoseDropout}  # the dropouts are seen
+    # without a sensor: the full state, every sample, in every channel it fills
+    full = _bound_plant(sc, env)
+    channels, status = full.measure_channels()
+    assert status == _core.Status.Ok and all(channels[c] is not None for c in ("pose", "velocity"))
+
+
 def test_the_plant_replays_a_run_with_the_full_state_noise_bit_for_bit():
     env = _sea()
     for generator in ("ziggurat", "standard"):

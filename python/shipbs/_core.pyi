@@ -3098,6 +3098,11 @@ class SimulatedPlant:
         The measurement of the current sample (call once per sample, before advance):
         (eta or None, nu or None, status); PoseDropout when a pose sample was due but lost.
         """
+    def measure_channels(self) -> tuple[dict, Status]:
+        """
+        measure() with every registered sensor channel (SENSOR_CHANNELS): ({channel: its sample or None},
+        status), in place of measure() for the sample (each draws the sample's noise and waves).
+        """
     def reset(self, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike = (0.0, 0.0, 0.0)) -> None:
         """
         The true state to (eta0, nu0) at t = 0; noise, waves and sensor reseeded.
