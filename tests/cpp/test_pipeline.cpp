@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -228,4 +229,36 @@ TEST_CASE("an inconsistent EKF reaches the closed-loop statuses, also while the 
     CHECK(summary.estimator_inconsistent == inconsistent);
     CHECK(std::count(status.begin(), status.end(), static_cast<std::int32_t>(Status::EstimatorInconsistent)) ==
           static_cast<std::ptrdiff_t>(inconsistent));
+}
+
+TEST_CASE("a true state the sensor cannot measure is the step's error, beating the autopilot's status") {
+    // The velocity channel on and a non-finite true nu: the sensor returns NonFiniteInput with no
+    // sample, and the autopilot reports what follows (its EKF, just reset, has no pose to start
+    // from). The step reports the cause: before, the sensor's error was dropped.
+    const VesselModel model(cybership2());
+    auto controller = make_controller(ControllerKind::Nonsingular, model);
+    const PaperReference reference;
+    const PaperDisturbance disturbance;
+    SimulationConfig config = sensing_config(0.1);
+    config.sensing.sensor.velocity.enabled = true;
+    ClosedLoopSimulator sim(*controller, model, reference, disturbance, config);
+    VesselState x0 = test::paper_initial_state();
+    x0.nu[1] = std::numeric_limits<double>::quiet_NaN();
+    sim.reset(x0);
+    CHECK(sim.step() == Status::NonFiniteInput);
+    CHECK(sim.last_output().status == Status::EstimatorNoPose);  // what the autopilot alone said
+    CHECK_FALSE(sim.last_measurement().has_pose);
+    CHECK_FALSE(sim.last_measurement().has_velocity);
+
+    // A run from that state logs and counts it.
+    std::vector<std::int32_t> status(101, -1);
+    SimulationLog log;
+    log.capacity = 101;
+    log.status = status.data();
+    const SimulationSummary s = sim.run(x0, log);
+    CHECK(s.rows == 1);
+    CHECK(s.non_finite_input == 1);
+    CHECK(s.estimator_error == 0);
+    CHECK(s.plant_diverged);  // the plant cannot integrate a non-finite state either
+    CHECK(status[0] == static_cast<std::int32_t>(Status::NonFiniteInput));
 }

@@ -111,6 +111,9 @@ Status ClosedLoopSimulator::step(ControllerOutput& out) noexcept {
     return s;
 }
 
+// Error beats warning beats ok.
+static int severity(Status s) noexcept { return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1); }
+
 Status ClosedLoopSimulator::step() noexcept {
     const double t = time();
     const Status sensed = plant_.measure(measurement_);
@@ -119,7 +122,10 @@ Status ClosedLoopSimulator::step() noexcept {
     // The plant receives what the autopilot's commands deliver, held over the sample.
     tau_applied_ = autopilot_out_.tau_delivered;
     plant_failed_ = plant_.advance(tau_applied_) != Status::Ok;
-    if (s == Status::Ok && sensed == Status::PoseDropout) s = Status::PoseDropout;
+    // The sensor's status beats the autopilot's when more severe (a PoseDropout over Ok), and its
+    // error always: a true state it cannot measure (NonFiniteInput) is the cause of whatever the
+    // autopilot then says of the missing sample (an estimator waiting for its first pose, ...).
+    if (is_error(sensed) || severity(sensed) > severity(s)) s = sensed;
     return s;
 }
 
@@ -148,9 +154,6 @@ static bool has_buffers(const SimulationLog& l) noexcept {
 static Vec3 sample_or_nan(bool arrived, const Vec3& v) noexcept {
     return arrived ? v : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
 }
-
-// Error beats warning beats ok.
-static int severity(Status s) noexcept { return s == Status::Ok ? 0 : (is_error(s) ? 2 : 1); }
 
 SimulationSummary ClosedLoopSimulator::run(const VesselState& x0, const SimulationLog& log, RunMonitor* monitor,
                                            std::size_t poll_every) noexcept {
