@@ -3098,6 +3098,11 @@ class SimulatedPlant:
         The measurement of the current sample (call once per sample, before advance):
         (eta or None, nu or None, status); PoseDropout when a pose sample was due but lost.
         """
+    def measure_channels(self) -> tuple[dict, Status]:
+        """
+        measure() with every registered sensor channel (SENSOR_CHANNELS): ({channel: its sample or None},
+        status), in place of measure() for the sample (each draws the sample's noise and waves).
+        """
     def reset(self, eta0: numpy.typing.ArrayLike, nu0: numpy.typing.ArrayLike = (0.0, 0.0, 0.0)) -> None:
         """
         The true state to (eta0, nu0) at t = 0; noise, waves and sensor reseeded.
@@ -3268,7 +3273,7 @@ NOISE_GENERATORS: tuple = ('standard', 'ziggurat')
 OUTPUT_FIELDS: dict = {'SimulationSummary': ('samples', 'rows', 'ok', 'saturated', 'non_finite_input', 'non_finite_output', 'invalid_time_step', 'pose_dropout', 'estimator_error', 'estimator_inconsistent', 'stopped_early', 'plant_diverged', 'interrupted'), 'GuidanceCommand': ('heading', 'speed', 'cross_track', 'along_track', 'path_angle', 'leg', 'finished'), 'RunScores': ('rows', 't_first', 't_last', 'rms_pos', 'max_pos', 'rms_pos_after', 'max_pos_after', 'settle_pos', 'rms_psi', 'max_psi', 'rms_psi_after', 'max_psi_after', 'settle_psi', 'peak_tau', 'tv_tau_per_s', 'energy', 'rms_d_err_after', 'status_rows', 'other_status_rows'), 'AllocationResult': ('f', 'tau', 'iterations', 'status', 'working_set'), 'EstimatorOutput': ('eta_hat', 'nu_hat', 'd_hat', 'corrected', 'status'), 'WaveModelScale': ('significant_height', 'peak_frequency', 'lambda', 'sigma')}
 PATH_POSITIONS: tuple = ('measured', 'virtual_target')
 RANDOM_STREAMS: tuple = ('measurement_noise', 'sensor_noise', 'sensor_dropouts', 'waves', 'wave_drift')
-SENSING_LOG_FIELDS: tuple = (('eta_hat', 'm, m, rad', 'pose the controller used: the estimate, or the measurement'), ('nu_hat', 'm/s, m/s, rad/s', 'velocity the controller used: the estimate, or the measurement'), ('d_est', 'N, N, N m', "the state estimator's own disturbance estimate (0 without one)"), ('eta_measured', 'm, m, rad', 'the pose sample that arrived: with the wave motion, noise, delay (NaN when none)'), ('nu_measured', 'm/s, m/s, rad/s', 'the velocity sample that arrived: over ground or through the water (NaN when none)'))
+SENSING_LOG_FIELDS: tuple = (('eta_hat', 'm, m, rad', 'pose the controller used: the estimate, or the measurement'), ('nu_hat', 'm/s, m/s, rad/s', 'velocity the controller used: the estimate, or the measurement'), ('d_est', 'N, N, N m', "the state estimator's own disturbance estimate (0 without one)"), ('eta_measured', 'm, m, rad', 'the pose sample that arrived (NaN when none)'), ('nu_measured', 'm/s, m/s, rad/s', 'the velocity sample that arrived (NaN when none)'))
 SENSOR_CHANNELS: dict = {'pose': True, 'velocity': False}
 WAVE_SPECTRA: tuple = ('pierson_moskowitz', 'jonswap')
 __version__: str = '0.1.0'
