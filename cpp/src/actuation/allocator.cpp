@@ -53,22 +53,15 @@ Allocator::Variant Allocator::make(AllocatorKind kind, const AllocationParams& p
 Allocator::Allocator(AllocatorKind kind, const AllocationParams& params)
     : kind_(registered(kind)), allocator_(make(kind, params)) {}
 
+// std::visit: the variant is never valueless (an allocator's copy and move do not throw).
 Status Allocator::allocate(const Vec3& tau, const Vec5& lower, const Vec5& upper, AllocationResult& out,
                            const WorkingSet* warm_start) const noexcept {
-#define SHIPBS_ALLOCATOR_CALL(Kind, code, name, Class) \
-    if (const Class* a = std::get_if<Class>(&allocator_)) return a->allocate(tau, lower, upper, out, warm_start);
-    SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_CALL)
-#undef SHIPBS_ALLOCATOR_CALL
-    return Status::InvalidArgument;  // not reached: the variant holds one of them
+    return std::visit([&](const auto& a) noexcept { return a.allocate(tau, lower, upper, out, warm_start); },
+                      allocator_);
 }
 
 const AllocationParams& Allocator::params() const noexcept {
-#define SHIPBS_ALLOCATOR_PARAMS(Kind, code, name, Class) \
-    if (const Class* a = std::get_if<Class>(&allocator_)) return a->params();
-    SHIPBS_ALLOCATORS(SHIPBS_ALLOCATOR_PARAMS)
-#undef SHIPBS_ALLOCATOR_PARAMS
-    static const AllocationParams none{};
-    return none;  // not reached
+    return std::visit([](const auto& a) noexcept -> const AllocationParams& { return a.params(); }, allocator_);
 }
 
 }  // namespace shipbs

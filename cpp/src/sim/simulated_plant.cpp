@@ -28,9 +28,11 @@ SimulatedPlant::SimulatedPlant(const VesselModel& model, const Disturbance& dist
                 c.wrap_measured_heading,
                 c.environment.velocity_through_water},
       model_(model),
-      total_(&disturbance, wave_drift(c.environment.wave_drift)),
+      own_(disturbance),
+      drift_(wave_drift(c.environment.wave_drift)),
       current_(c.environment.current),
       waves_(c.environment.waves, c.dt) {
+    if (drift_) with_drift_.emplace(own_, *drift_);
     if (c.sensing.enabled) sensor_.emplace(c.sensing.sensor, c.dt);
     reset(VesselState{});
 }

@@ -48,7 +48,7 @@ public:
     Status advance(const Vec3& tau) noexcept;
 
     // What the plant feels at t: the disturbance plus the wave drift.
-    Vec3 disturbance_at(double t) const noexcept { return total_.at(t); }
+    Vec3 disturbance_at(double t) const noexcept { return in_plant().at(t); }
 
     double time() const noexcept { return static_cast<double>(k_) * settings_.dt; }
     std::size_t sample_index() const noexcept { return k_; }
@@ -57,20 +57,11 @@ public:
     double dt() const noexcept { return settings_.dt; }
 
 private:
-    // The disturbance plus the (shared, immutable) wave drift: plain pointers, so copies of
-    // the plant stay valid.
-    class TotalDisturbance final : public Disturbance {
-    public:
-        TotalDisturbance(const Disturbance* own, std::shared_ptr<const WaveDriftDisturbance> drift) noexcept
-            : own_(own), drift_(std::move(drift)) {}
-        Vec3 at(double t) const noexcept override { return drift_ ? Vec3(own_->at(t) + drift_->at(t)) : own_->at(t); }
-        // What the integrator is given: the disturbance itself when there is no drift (bit for bit as before).
-        const Disturbance& in_plant() const noexcept { return drift_ ? static_cast<const Disturbance&>(*this) : *own_; }
-
-    private:
-        const Disturbance* own_;
-        std::shared_ptr<const WaveDriftDisturbance> drift_;
-    };
+    // What the integrator is given: the disturbance itself, or its sum with the wave drift
+    // (shared and immutable, on the heap: a copy of the plant refers to the same one).
+    const Disturbance& in_plant() const noexcept {
+        return with_drift_ ? static_cast<const Disturbance&>(*with_drift_) : own_;
+    }
 
     // What the samples read of the configuration.
     struct Settings {
@@ -88,7 +79,9 @@ private:
 
     Settings settings_;
     VesselModel model_;
-    TotalDisturbance total_;
+    const Disturbance& own_;
+    std::shared_ptr<const WaveDriftDisturbance> drift_;  // null without a wave drift
+    std::optional<SumDisturbance> with_drift_;           // own_ + drift_
     OceanCurrent current_;
     WaveMotion waves_;
     std::optional<Sensor> sensor_;  // SimulationConfig::sensing.enabled; none otherwise
@@ -130,7 +123,7 @@ inline Status SimulatedPlant::measure(Measurement& m) noexcept {
 
 inline Status SimulatedPlant::advance(const Vec3& tau) noexcept {
     const double t = time();
-    const Disturbance& d = total_.in_plant();
+    const Disturbance& d = in_plant();
     const Status s = current_.active()
                          ? integrate(settings_.integrator, model_, d, current_, t, x_, tau, settings_.dt,
                                      settings_.substeps)
