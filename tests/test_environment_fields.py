@@ -209,13 +209,30 @@ def test_wave_drift_fields_add_the_seeded_load_to_the_disturbance():
     sc, kwargs = apply_fields(
         shipbs.paper_scenario(), {"wave_drift_mean": [0.5, 0.0, 0.1], "wave_drift_std": 0.2, "duration": 2.0}
     )
-    drift = shipbs.WaveDriftDisturbance(_core.WaveDriftParams(mean=[0.5, 0.0, 0.1], std=0.2, duration=3.0))
-    t = np.linspace(0.0, 2.0, 9)
+    assert isinstance(sc.disturbance, str) and sc.disturbance == "paper"  # the plant adds the drift
     paper = shipbs.PaperDisturbance(1.0)
-    for x in t:
-        np.testing.assert_array_equal(sc.disturbance.at(x), paper.at(x) + drift.at(x))
+    for seed in (3, 4):  # a drift seed left derived follows the run's seed
+        own = _core.resolve_seed(_core.DERIVED_SEED, seed, "wave_drift")
+        drift = shipbs.WaveDriftDisturbance(
+            _core.WaveDriftParams(mean=[0.5, 0.0, 0.1], std=0.2, duration=3.0, seed=own)
+        )
+        plant = _core.SimulatedPlant(sc.vessel, paper, environment=kwargs["environment"], seed=seed)
+        for x in np.linspace(0.0, 2.0, 9):
+            np.testing.assert_array_equal(plant.disturbance_at(x), paper.at(x) + drift.at(x))
     r = shipbs.simulate(sc, **kwargs)
     assert r.summary["ok"] + r.summary["saturated"] == r.summary["samples"]
+
+
+def test_a_sweeps_wave_drift_differs_between_run_seeds_unless_its_seed_is_given():
+    """The drift's seed, left derived, follows the row's seed as the sensor noise does (before,
+    every row of a sweep felt the same drift); an explicit wave_drift_seed holds it."""
+    d = []
+    for fields in ({"seed": 1}, {"seed": 2}, {"seed": 1, "wave_drift_seed": 9}, {"seed": 2, "wave_drift_seed": 9}):
+        sc, kwargs = apply_fields(shipbs.paper_scenario(), {"wave_drift_std": 0.2, "duration": 3.0, **fields})
+        assert kwargs["seed"] == fields["seed"]  # what the sweep gives simulate()
+        d.append(shipbs.simulate(sc, **kwargs).d)
+    assert not np.array_equal(d[0], d[1])
+    np.testing.assert_array_equal(d[2], d[3])
 
 
 def test_toml_sweep_with_environment_fields_runs_and_the_current_changes_the_result():

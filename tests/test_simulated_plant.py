@@ -193,6 +193,8 @@ def test_a_missions_wave_drift_reaches_the_plant_node(tmp_path):
     path.write_text(base + "\n[environment.wave_drift]\nmean = [0.3, 0.2, 0.0]\nstd = [0.1, 0.1, 0.02]\n")
     _, plant = parameters.mission_parameters(str(path))
     vessel = parameters.build_plant(parameters.configure("plant", plant))
-    mission = prepare(load(str(path)))  # its disturbance: the drift alone (no paper_scale)
+    mission = prepare(load(str(path)))  # no paper_scale: its plant feels zero plus the environment's drift
+    drift = _core.WaveDriftDisturbance(mission.environment.wave_drift)
+    assert mission.environment.wave_drift.duration == mission.duration + 1.0
     for t in np.linspace(0.0, mission.duration, 9):
-        assert np.array_equal(vessel.plant.disturbance_at(t), mission.disturbance.at(t))
+        assert np.array_equal(vessel.plant.disturbance_at(t), mission.disturbance.at(t) + drift.at(t))

@@ -13,11 +13,14 @@ from shipbs.sweep.fields import apply_fields
 
 def test_lab_disturbance_under_wave_drift_fields_keeps_the_lab_scale():
     """A wave_drift_* field adds drift to the scenario's own disturbance: for the lab
-    scenario that is (50) times LAB_DISTURBANCE_SCALE, the scale the preset uses."""
-    scenario, _ = apply_fields(lab_scenario(), {"wave_drift_std": [0.0, 0.0, 0.0], "duration": 5.0})
+    scenario that is (50) times LAB_DISTURBANCE_SCALE, the scale the preset uses; the plant
+    feels both (its logged d)."""
+    mean = [0.3, -0.1, 0.0]  # a constant drift
+    scenario, kwargs = apply_fields(lab_scenario(), {"wave_drift_mean": mean, "duration": 0.5})
+    r = shipbs.simulate(scenario, **kwargs)
     expected = shipbs.PaperDisturbance(LAB_DISTURBANCE_SCALE)
-    for t in (0.0, 1.3, 4.0):
-        assert np.allclose(scenario.disturbance.at(t), expected.at(t), rtol=1e-12, atol=0.0)
+    d = np.array([expected.at(t) for t in r.t]) + mean
+    np.testing.assert_allclose(r.d, d, rtol=1e-12, atol=1e-15)
 
 
 def write(tmp_path, text, name="sweep.toml"):

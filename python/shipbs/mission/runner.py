@@ -293,15 +293,13 @@ def prepare(
             "raise environment.wave_drift.grid_dt",
             kind="memory",
         )
-        disturbance = _core.WaveDriftDisturbance(drift_params)
     scale = float(cfg["disturbance"]["paper_scale"])
-    if scale > 0:  # (50) times paper_scale, on top of the wave drift
-        paper = _core.PaperDisturbance(scale)
-        disturbance = (
-            paper if isinstance(disturbance, _core.ConstantDisturbance) else _core.SumDisturbance(paper, disturbance)
-        )
+    if scale > 0:  # (50) times paper_scale; the plant adds the wave drift to it (environment.wave_drift)
+        disturbance = _core.PaperDisturbance(scale)
     try:
         env = environment(cfg)
+        if drift_params is not None:
+            env.wave_drift = drift_params
         env.check()
         _core.WaveMotion(dt, env.wave)  # its discretization's range at this dt
     except (TypeError, ValueError) as e:  # the C++ names Environment's fields: name the file's sections

@@ -304,7 +304,7 @@ def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
     its current, waves, wave drift and velocity sensor (environment.*) with its sensor seed."""
     from ..mission.config import load
     from ..mission.runner import _gains as mission_gains
-    from ..mission.runner import environment, prepare
+    from ..mission.runner import prepare
 
     mission_reference(path)  # the checks, with their messages
     cfg = load(path)
@@ -328,24 +328,13 @@ def mission_parameters(path: str) -> tuple[dict[str, Value], dict[str, Value]]:
         "eta0": [float(x) for x in m["eta0"]],
         "nu0": [float(x) for x in m["nu0"]],
         "disturbance": "zero",
-        **struct_parameters("environment", _mission_sea(cfg, environment(cfg), prepare)),
+        **struct_parameters("environment", prepare(cfg).environment),  # its wave drift too, as the run has it
     }
     if cfg["sensors"]["seed"] is not None:
         plant["seed"] = int(cfg["sensors"]["seed"])
     if cfg["vessel"]["M"] is None:
         autopilot["vessel"] = plant["vessel"] = cfg["vessel"]["preset"]
     return autopilot, plant
-
-
-def _mission_sea(cfg: Any, env: _core.Environment, prepare: Any) -> _core.Environment:
-    """The mission's sea with its wave drift, which a mission run adds to its disturbance and the
-    plant node's SimulatedPlant to the plant's: generated over the run's duration + 1 s, as the
-    run generates it; its seed, left at DERIVED_SEED, is derived from the plant node's seed."""
-    drift = cfg["wave_drift"]
-    if np.any(np.asarray(drift["mean"]) != 0) or np.any(np.asarray(drift["std"]) != 0):
-        duration = prepare(cfg).duration + 1.0
-        env.wave_drift = _core.WaveDriftParams(**{**{k: drift[k] for k in drift}, "duration": duration})
-    return env
 
 
 def build_plant(values: Mapping[str, Value]) -> Any:

@@ -251,7 +251,7 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
         changes["reference"] = _guidance(scenario.reference, guidance)
     if any(k in fields for k in SENSING_FIELDS):
         kwargs.update(_sensing(fields))
-    if any(k in fields for k in ENVIRONMENT_FIELDS):
+    if any(k in fields for k in {**ENVIRONMENT_FIELDS, **WAVE_DRIFT_FIELDS}):
         env = _core.Environment()
         for name, (_, path) in ENVIRONMENT_FIELDS.items():
             if name in fields:
@@ -267,8 +267,9 @@ def apply_fields(scenario: Scenario, fields: dict[str, Any]) -> tuple[Scenario, 
             drift.check()
         except ValueError as e:  # the C++ message names the field of WaveDriftParams: name the sweep's
             raise ValueError(f"wave_drift_{e}") from None
-        own = _core_disturbance(changes["disturbance"])
-        changes["disturbance"] = _core.SumDisturbance(own, _core.WaveDriftDisturbance(drift))
+        # The plant adds it to the scenario's disturbance (environment.wave_drift); a seed left
+        # derived follows the run's, as the sensor's and the waves' do.
+        kwargs["environment"].wave_drift = drift
     return scenario.replace(**changes), kwargs
 
 
@@ -293,19 +294,6 @@ def _set_path(struct: Any, path: tuple[str, ...], value: Any, name: str) -> None
         setattr(struct, path[-1], value)
     except (TypeError, ValueError) as e:
         raise type(e)(f"{name}: {e}") from None
-
-
-def _core_disturbance(spec: Any) -> _core.Disturbance:
-    """The scenario's disturbance as a core Disturbance (to add wave drift to it)."""
-    if isinstance(spec, _core.Disturbance):
-        return spec
-    if isinstance(spec, str) and spec in DISTURBANCE_PRESETS:
-        return _core.PaperDisturbance(DISTURBANCE_PRESETS[spec])
-    if spec is None or (isinstance(spec, str) and spec == "zero"):
-        return _core.ConstantDisturbance(0.0)
-    if isinstance(spec, (list, tuple, np.ndarray, int, float, np.number)) and not isinstance(spec, bool):
-        return _core.ConstantDisturbance(np.asarray(spec, dtype=float))
-    raise ValueError(f"wave drift fields need disturbance 'paper', 'paper_tenth', 'zero' or a constant, got {spec!r}")
 
 
 def _guidance(reference: Any, changes: dict[str, Any]) -> _core.PathFollowingReference:
